@@ -1,0 +1,88 @@
+# lux: the top-level build. `make` builds the library and tools, `make test` runs every test.
+# Each part outside the core adds its own rules in mk/*.mk (one file per part, so parts never edit
+# each other's rules). Conventions for those fragments:
+#   TOOLS += build/bin/NAME     built by `make`
+#   TESTS += test-NAME          phony targets run by `make test` (each must fail on a failure)
+#   CHECKS += check-NAME        extra slow checks run by `make test` after TESTS
+# Overridable: CC, CXX, CFLAGS, CXXFLAGS, PREFIX, DESTDIR, V=1 for verbose commands.
+
+VERSION := $(shell sed -n 's/^\#define LUX_VERSION "\(.*\)"/\1/p' include/lux/lux.h)
+PREFIX  ?= /usr/local
+DESTDIR ?=
+CC      ?= cc
+CXX     ?= c++
+AR      ?= ar
+BUILD   ?= build
+OPT     ?= -O2
+
+# The documented warning set: every one of these is clean under gcc and clang.
+WARN := -std=c99 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wstrict-prototypes -Wundef \
+        -Wcast-align -Wmissing-prototypes
+CFLAGS   ?= $(OPT) -g
+CXXFLAGS ?= $(OPT) -g
+ifeq ($(WERROR),1)
+WARN += -Werror
+endif
+LUX_CFLAGS := $(WARN) -Iinclude -Ilib $(CFLAGS) -fPIC
+TOOL_CFLAGS := $(WARN) -Iinclude -Iextra $(CFLAGS)
+
+ifeq ($(V),1)
+Q :=
+else
+Q := @
+endif
+
+CORE_SRC := $(sort $(wildcard lib/*.c lib/*/*.c))
+CORE_OBJ := $(patsubst %.c,$(BUILD)/%.o,$(CORE_SRC))
+LIB      := $(BUILD)/liblux.a
+SHLIB    := $(BUILD)/liblux.so
+LIBM     := -lm
+
+TOOLS :=
+TESTS :=
+CHECKS :=
+
+all: $(LIB) $(SHLIB) tools
+
+$(BUILD)/lib/%.o: lib/%.c $(wildcard lib/*.h lib/*/*.h lib/*/*.inc include/lux/*.h)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC      $<")
+	$(Q)$(CC) $(LUX_CFLAGS) -c $< -o $@
+
+$(LIB): $(CORE_OBJ)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  AR      $@")
+	$(Q)rm -f $@ && $(AR) rcs $@ $^
+
+$(SHLIB): $(CORE_OBJ)
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) -shared -o $@ $^ $(LIBM)
+
+$(BUILD)/lux.pc: Makefile
+	@mkdir -p $(dir $@)
+	$(Q)printf 'prefix=%s\nlibdir=$${prefix}/lib\nincludedir=$${prefix}/include\n\nName: lux\nDescription: OpenGL 1.x fixed-function lighting pipeline in float and fixed point\nVersion: %s\nLibs: -L$${libdir} -llux -lm\nCflags: -I$${includedir}\n' '$(PREFIX)' '$(VERSION)' > $@
+
+# Debian packages every part needs; installed when run as root, else the exact command is printed.
+deps:
+	$(Q)sh tools/install-deps
+
+include $(sort $(wildcard mk/*.mk))
+
+tools: $(TOOLS)
+
+test: $(LIB) $(TESTS) $(CHECKS)
+	@echo "make test: all tests passed"
+
+install: $(LIB) $(SHLIB) $(BUILD)/lux.pc $(TOOLS)
+	install -d $(DESTDIR)$(PREFIX)/include/lux $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/bin
+	install -m 644 include/lux/*.h $(DESTDIR)$(PREFIX)/include/lux/
+	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/
+	install -m 755 $(SHLIB) $(DESTDIR)$(PREFIX)/lib/
+	install -m 644 $(BUILD)/lux.pc $(DESTDIR)$(PREFIX)/lib/pkgconfig/
+	$(if $(TOOLS),install -m 755 $(TOOLS) $(DESTDIR)$(PREFIX)/bin/)
+
+clean:
+	rm -rf $(BUILD)
+
+.PHONY: all tools test install clean deps $(TESTS) $(CHECKS)
+.DELETE_ON_ERROR:

@@ -1,0 +1,405 @@
+/* Context creation, errors, and the state both pipelines share: enables, per-fragment state,
+ * viewport, clears, begin/end and the client arrays. */
+#include "lux_internal.h"
+
+typedef char lux__context_fits[(sizeof(struct lux_context) <= LUX_CONTEXT_SIZE_MAX) ? 1 : -1];
+
+size_t lux_context_size(void) { return sizeof(struct lux_context); }
+
+size_t lux_work_size(const lux_desc *desc, size_t triangles)
+{
+    (void)desc; /* the record size is the same for every configuration */
+    if (triangles > (SIZE_MAX - 16) / sizeof(lux__rtri)) return SIZE_MAX;
+    return triangles * sizeof(lux__rtri) + 16; /* 16: room to align the start */
+}
+
+static int rows_of(const lux_desc *d) { return d->band_rows > 0 ? d->band_rows : d->height; }
+
+size_t lux_color_buffer_size(const lux_desc *d)
+{
+    if (!d || d->width < 1 || d->height < 1 || d->width > LUX_MAX_SIZE || d->height > LUX_MAX_SIZE) return 0;
+    lux_format f = d->format ? d->format : LUX_RGBA8888;
+    size_t stride = d->color_stride > 0 ? (size_t)d->color_stride : lux_format_row_bytes(f, d->width);
+    return stride * (size_t)rows_of(d);
+}
+
+size_t lux_depth_buffer_size(const lux_desc *d)
+{
+    if (!d || d->width < 1 || d->height < 1 || d->width > LUX_MAX_SIZE || d->height > LUX_MAX_SIZE) return 0;
+    lux_depth_format z = d->depth_format ? d->depth_format : LUX_DEPTH32;
+    if (z == LUX_DEPTH_NONE) return 0;
+    size_t bpp = z == LUX_DEPTH16 ? 2u : 4u;
+    size_t stride = d->depth_stride > 0 ? (size_t)d->depth_stride : bpp * (size_t)d->width;
+    return stride * (size_t)rows_of(d);
+}
+
+const char *lux_status_string(lux_status s)
+{
+    switch (s) {
+    case LUX_OK: return "ok";
+    case LUX_ERR_ARGUMENT: return "invalid argument";
+    case LUX_ERR_STORAGE: return "context storage too small or misaligned";
+    case LUX_ERR_WORK: return "work memory missing or too small";
+    case LUX_ERR_UNSUPPORTED: return "unsupported in this build";
+    }
+    return "unknown status";
+}
+
+lux_status lux_init(lux_context **out, void *mem, size_t mem_size, const lux_desc *desc_in)
+{
+    if (!out) return LUX_ERR_ARGUMENT;
+    *out = NULL;
+    if (!desc_in) return LUX_ERR_ARGUMENT;
+    if (!mem || mem_size < sizeof(lux_context) || ((uintptr_t)mem & 7u)) return LUX_ERR_STORAGE;
+    lux_desc d = *desc_in;
+    if (d.width < 1 || d.height < 1 || d.width > LUX_MAX_SIZE || d.height > LUX_MAX_SIZE) return LUX_ERR_ARGUMENT;
+#ifdef LUX_NO_FLOAT
+    if (d.numeric == LUX_NUMERIC_DEFAULT) d.numeric = LUX_FIXED;
+    if (d.numeric != LUX_FIXED) return LUX_ERR_UNSUPPORTED;
+#else
+    if (d.numeric == LUX_NUMERIC_DEFAULT) d.numeric = LUX_FLOAT;
+    if (d.numeric != LUX_FLOAT && d.numeric != LUX_FIXED) return LUX_ERR_ARGUMENT;
+#endif
+    if (d.format == LUX_FORMAT_DEFAULT) d.format = LUX_RGBA8888;
+    if ((unsigned)d.format >= LUX_FORMAT_COUNT) return LUX_ERR_ARGUMENT;
+    if (d.depth_format == LUX_DEPTH_DEFAULT) d.depth_format = LUX_DEPTH32;
+    if (d.depth_format != LUX_DEPTH_NONE && d.depth_format != LUX_DEPTH16 && d.depth_format != LUX_DEPTH32)
+        return LUX_ERR_ARGUMENT;
+    if (!d.color) return LUX_ERR_ARGUMENT;
+    size_t row = lux_format_row_bytes(d.format, d.width);
+    if (d.color_stride == 0) d.color_stride = (int)row;
+    if (d.color_stride < 0 || (size_t)d.color_stride < row) return LUX_ERR_ARGUMENT;
+    if (d.depth_format != LUX_DEPTH_NONE) {
+        if (!d.depth) return LUX_ERR_ARGUMENT;
+        int zrow = (d.depth_format == LUX_DEPTH16 ? 2 : 4) * d.width;
+        if (d.depth_stride == 0) d.depth_stride = zrow;
+        if (d.depth_stride < zrow) return LUX_ERR_ARGUMENT;
+    } else {
+        d.depth = NULL;
+        d.depth_stride = 0;
+    }
+    if (d.band_rows < 0 || d.band_rows > d.height) return LUX_ERR_ARGUMENT;
+    if (d.band_rows == d.height) d.band_rows = 0;
+    if (d.jobs.threads < 0 || (d.jobs.threads > 1 && !d.jobs.run)) return LUX_ERR_ARGUMENT;
+    if (d.jobs.threads == 0) d.jobs.threads = 1;
+
+    lux_context *ctx = (lux_context *)mem;
+    memset(ctx, 0, sizeof *ctx);
+    ctx->desc = d;
+    ctx->deferred = d.band_rows > 0 || d.jobs.threads > 1;
+    if (ctx->deferred) {
+        uintptr_t p = (uintptr_t)d.work, aligned = (p + 7u) & ~(uintptr_t)7u;
+        if (!d.work || d.work_size < (aligned - p) + sizeof(lux__rtri)) return LUX_ERR_WORK;
+        ctx->rec = (lux__rtri *)aligned;
+        ctx->rec_cap = (d.work_size - (aligned - p)) / sizeof(lux__rtri);
+    }
+    lux__target *t = &ctx->full;
+    t->color = (uint8_t *)d.color;
+    t->color_stride = d.color_stride;
+    t->depth = (uint8_t *)d.depth;
+    t->depth_stride = d.depth_stride;
+    t->x1 = d.width;
+    t->y1 = d.height;
+    t->format = d.format;
+    t->depth_format = d.depth_format;
+
+    ctx->matrix_mode = LUX_MODELVIEW;
+    ctx->shade_model = LUX_SMOOTH;
+    ctx->front_face = LUX_CCW;
+    ctx->cull_mode = LUX_BACK;
+    ctx->depth_func = LUX_LESS;
+    ctx->depth_write = 1;
+    ctx->cm_face = LUX_FRONT_AND_BACK;
+    ctx->cm_mode = LUX_AMBIENT_AND_DIFFUSE;
+    ctx->viewport[2] = d.width;
+    ctx->viewport[3] = d.height;
+    ctx->clear_depth = LUX__Z_ONE;
+    for (int i = 0; i < 3; i++) ctx->array[i].size = 4;
+    ctx->array[1].size = 3;
+    for (int i = 0; i < 3; i++) ctx->array[i].type = LUX_FIXED_TYPE;
+#ifndef LUX_NO_FLOAT
+    for (int i = 0; i < 3; i++) ctx->array[i].type = LUX_FLOAT_TYPE;
+    if (d.numeric == LUX_FLOAT) lux__reset_f(ctx);
+    else
+#endif
+        lux__reset_x(ctx);
+    ctx->magic = LUX__MAGIC;
+    *out = ctx;
+    return LUX_OK;
+}
+
+const lux_desc *lux_get_desc(const lux_context *ctx)
+{
+    LUX__CHECK_RET(ctx, NULL);
+    return &ctx->desc;
+}
+
+const char *lux_numeric_name(const lux_context *ctx)
+{
+    LUX__CHECK_RET(ctx, "none");
+    return lux__is_fixed(ctx) ? "fixed" : "float";
+}
+
+lux_enum lux_get_error(lux_context *ctx)
+{
+    LUX__CHECK_RET(ctx, LUX_INVALID_OPERATION);
+    lux_enum e = ctx->error;
+    ctx->error = LUX_NO_ERROR;
+    return e;
+}
+
+const char *lux_error_string(lux_enum e)
+{
+    switch (e) {
+    case LUX_NO_ERROR: return "no error";
+    case LUX_INVALID_ENUM: return "invalid enum";
+    case LUX_INVALID_VALUE: return "invalid value";
+    case LUX_INVALID_OPERATION: return "invalid operation";
+    case LUX_STACK_OVERFLOW: return "stack overflow";
+    case LUX_STACK_UNDERFLOW: return "stack underflow";
+    case LUX_OUT_OF_MEMORY: return "out of memory";
+    default: return "unknown error";
+    }
+}
+
+/* ---- enables ---- */
+
+static uint32_t cap_bit(lux_enum cap)
+{
+    switch (cap) {
+    case LUX_LIGHTING: return LUX__EN_LIGHTING;
+    case LUX_DEPTH_TEST: return LUX__EN_DEPTH_TEST;
+    case LUX_CULL_FACE: return LUX__EN_CULL_FACE;
+    case LUX_NORMALIZE: return LUX__EN_NORMALIZE;
+    case LUX_RESCALE_NORMAL: return LUX__EN_RESCALE;
+    case LUX_COLOR_MATERIAL: return LUX__EN_COLOR_MATERIAL;
+    case LUX_DITHER: return LUX__EN_DITHER;
+    case LUX_PHONG_SPECULAR: return LUX__EN_PHONG;
+    case LUX_AFFINE: return LUX__EN_AFFINE;
+    default: return 0;
+    }
+}
+
+static void track_color(lux_context *ctx)
+{
+#ifndef LUX_NO_FLOAT
+    if (!lux__is_fixed(ctx)) { lux__track_color_f(ctx); return; }
+#endif
+    lux__track_color_x(ctx);
+}
+
+static void set_cap(lux_context *ctx, lux_enum cap, int on)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (cap >= LUX_LIGHT0 && cap < LUX_LIGHT0 + LUX_MAX_LIGHTS) {
+        uint32_t bit = 1u << (cap - LUX_LIGHT0);
+        ctx->lights_on = on ? (ctx->lights_on | bit) : (ctx->lights_on & ~bit);
+        return;
+    }
+    uint32_t bit = cap_bit(cap);
+    if (!bit) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    ctx->enabled = on ? (ctx->enabled | bit) : (ctx->enabled & ~bit);
+    if (on && bit == LUX__EN_COLOR_MATERIAL) track_color(ctx);
+}
+
+void lux_enable(lux_context *ctx, lux_enum cap) { set_cap(ctx, cap, 1); }
+void lux_disable(lux_context *ctx, lux_enum cap) { set_cap(ctx, cap, 0); }
+
+int lux_is_enabled(lux_context *ctx, lux_enum cap)
+{
+    LUX__CHECK_RET(ctx, 0);
+    if (cap >= LUX_LIGHT0 && cap < LUX_LIGHT0 + LUX_MAX_LIGHTS) return (ctx->lights_on >> (cap - LUX_LIGHT0)) & 1u;
+    uint32_t bit = cap_bit(cap);
+    if (!bit) { lux__error(ctx, LUX_INVALID_ENUM); return 0; }
+    return (ctx->enabled & bit) != 0;
+}
+
+/* ---- per-fragment state ---- */
+
+void lux_shade_model(lux_context *ctx, lux_enum mode)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (mode != LUX_FLAT && mode != LUX_SMOOTH) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    ctx->shade_model = mode;
+}
+
+void lux_front_face(lux_context *ctx, lux_enum mode)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (mode != LUX_CW && mode != LUX_CCW) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    ctx->front_face = mode;
+}
+
+void lux_cull_face(lux_context *ctx, lux_enum mode)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (mode != LUX_FRONT && mode != LUX_BACK && mode != LUX_FRONT_AND_BACK) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    ctx->cull_mode = mode;
+}
+
+void lux_depth_func(lux_context *ctx, lux_enum func)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (func < LUX_NEVER || func > LUX_ALWAYS) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    ctx->depth_func = func;
+}
+
+void lux_depth_mask(lux_context *ctx, int write)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    ctx->depth_write = write != 0;
+}
+
+void lux_color_material(lux_context *ctx, lux_enum face, lux_enum mode)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (face != LUX_FRONT && face != LUX_BACK && face != LUX_FRONT_AND_BACK) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    if (mode != LUX_AMBIENT && mode != LUX_DIFFUSE && mode != LUX_SPECULAR && mode != LUX_EMISSION &&
+        mode != LUX_AMBIENT_AND_DIFFUSE) {
+        lux__error(ctx, LUX_INVALID_ENUM);
+        return;
+    }
+    ctx->cm_face = face;
+    ctx->cm_mode = mode;
+    track_color(ctx);
+}
+
+void lux_viewport(lux_context *ctx, int x, int y, int width, int height)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (width < 0 || height < 0) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    /* GL clamps the size to the implementation's maximum silently; the origin is kept in a range
+     * that keeps every window coordinate inside the rasteriser's 64-bit products */
+    if (width > LUX_MAX_SIZE) width = LUX_MAX_SIZE;
+    if (height > LUX_MAX_SIZE) height = LUX_MAX_SIZE;
+    if (x < -LUX_MAX_SIZE) x = -LUX_MAX_SIZE;
+    if (x > LUX_MAX_SIZE) x = LUX_MAX_SIZE;
+    if (y < -LUX_MAX_SIZE) y = -LUX_MAX_SIZE;
+    if (y > LUX_MAX_SIZE) y = LUX_MAX_SIZE;
+    ctx->viewport[0] = x; ctx->viewport[1] = y; ctx->viewport[2] = width; ctx->viewport[3] = height;
+}
+
+void lux_clear(lux_context *ctx, lux_bitfield mask)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (mask & ~(lux_bitfield)(LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    lux__rtri c;
+    memset(&c, 0, sizeof c);
+    if (mask & LUX_COLOR_BUFFER_BIT) c.flags |= LUX__R_CLEAR_COLOR;
+    if ((mask & LUX_DEPTH_BUFFER_BIT) && ctx->desc.depth_format != LUX_DEPTH_NONE) c.flags |= LUX__R_CLEAR_DEPTH;
+    if (!c.flags) return;
+    for (int k = 0; k < 4; k++) c.v[0].c[k] = ctx->clear_color[k];
+    c.v[0].z = ctx->clear_depth;
+    lux__frame_emit(ctx, &c);
+}
+
+/* ---- begin / end ---- */
+
+static int valid_mode(lux_enum mode) { return mode >= LUX_TRIANGLES && mode <= LUX_POLYGON; }
+
+void lux_begin(lux_context *ctx, lux_enum mode)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (!valid_mode(mode)) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    ctx->prim_mode = mode;
+    ctx->prim_count = 0;
+}
+
+void lux_end(lux_context *ctx)
+{
+    LUX__CHECK(ctx);
+    if (!ctx->prim_mode) { lux__error(ctx, LUX_INVALID_OPERATION); return; }
+    ctx->prim_mode = 0; /* an unfinished triangle or quad is discarded, as GL */
+    ctx->prim_count = 0;
+}
+
+/* ---- client arrays ---- */
+
+static lux__array *array_of(lux_context *ctx, lux_enum a)
+{
+    switch (a) {
+    case LUX_VERTEX_ARRAY: return &ctx->array[0];
+    case LUX_NORMAL_ARRAY: return &ctx->array[1];
+    case LUX_COLOR_ARRAY: return &ctx->array[2];
+    default: return NULL;
+    }
+}
+
+static void set_client(lux_context *ctx, lux_enum a, int on)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    lux__array *arr = array_of(ctx, a);
+    if (!arr) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    arr->enabled = on;
+}
+
+void lux_enable_client_state(lux_context *ctx, lux_enum a) { set_client(ctx, a, 1); }
+void lux_disable_client_state(lux_context *ctx, lux_enum a) { set_client(ctx, a, 0); }
+
+static int scalar_type_ok(lux_enum type)
+{
+#ifndef LUX_NO_FLOAT
+    if (type == LUX_FLOAT_TYPE) return 1;
+#endif
+    return type == LUX_FIXED_TYPE;
+}
+
+static void set_pointer(lux__array *a, int size, lux_enum type, int stride, const void *p)
+{
+    a->size = size; a->type = type; a->stride = stride; a->pointer = p;
+}
+
+void lux_vertex_pointer(lux_context *ctx, int size, lux_enum type, int stride, const void *p)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (!scalar_type_ok(type)) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    if (size < 2 || size > 4 || stride < 0) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    set_pointer(&ctx->array[0], size, type, stride, p);
+}
+
+void lux_normal_pointer(lux_context *ctx, lux_enum type, int stride, const void *p)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (!scalar_type_ok(type)) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    if (stride < 0) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    set_pointer(&ctx->array[1], 3, type, stride, p);
+}
+
+void lux_color_pointer(lux_context *ctx, int size, lux_enum type, int stride, const void *p)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (!scalar_type_ok(type) && type != LUX_UNSIGNED_BYTE) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    if ((size != 3 && size != 4) || stride < 0) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    set_pointer(&ctx->array[2], size, type, stride, p);
+}
+
+static void draw(lux_context *ctx, lux_enum mode, int first, int count, lux_enum type, const void *indices)
+{
+    for (int i = 0; i < 3; i++)
+        if (ctx->array[i].enabled && !ctx->array[i].pointer) { lux__error(ctx, LUX_INVALID_OPERATION); return; }
+    if (!ctx->array[0].enabled || count == 0) return; /* GL: nothing is drawn without vertices */
+#ifndef LUX_NO_FLOAT
+    if (!lux__is_fixed(ctx)) { lux__draw_f(ctx, mode, first, count, type, indices); return; }
+#endif
+    lux__draw_x(ctx, mode, first, count, type, indices);
+}
+
+void lux_draw_arrays(lux_context *ctx, lux_enum mode, int first, int count)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (!valid_mode(mode)) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    if (count < 0 || first < 0 || first > INT32_MAX - count) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    draw(ctx, mode, first, count, 0, NULL);
+}
+
+void lux_draw_elements(lux_context *ctx, lux_enum mode, int count, lux_enum type, const void *indices)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (!valid_mode(mode)) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    if (type != LUX_UNSIGNED_BYTE && type != LUX_UNSIGNED_SHORT && type != LUX_UNSIGNED_INT) {
+        lux__error(ctx, LUX_INVALID_ENUM);
+        return;
+    }
+    if (count < 0 || (count > 0 && !indices)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    draw(ctx, mode, 0, count, type, indices);
+}

@@ -1,0 +1,121 @@
+/* The context and what the parts of the core share. Private: not installed. */
+#ifndef LUX_INTERNAL_H
+#define LUX_INTERNAL_H
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+#include "lux/lux.h"
+#include "raster/raster.h"
+
+#define LUX__MAGIC 0x6c757821u        /* "lux!": catches an uninitialised or foreign pointer */
+#define LUX__VCACHE_SIZE 32           /* draw_elements cache without work memory (power of two) */
+#define LUX__TILE_ROWS 32             /* rows of a tile job when rendering with threads */
+
+/* ctx->enabled bits */
+#define LUX__EN_LIGHTING 0x001u
+#define LUX__EN_DEPTH_TEST 0x002u
+#define LUX__EN_CULL_FACE 0x004u
+#define LUX__EN_NORMALIZE 0x008u
+#define LUX__EN_RESCALE 0x010u
+#define LUX__EN_COLOR_MATERIAL 0x020u
+#define LUX__EN_DITHER 0x040u
+#define LUX__EN_PHONG 0x080u
+#define LUX__EN_AFFINE 0x100u
+
+/* ctx->dirty bits: which derived state validate() must recompute */
+#define LUX__DIRTY_NORMAL_MATRIX 0x1u
+#define LUX__DIRTY_LIGHTS 0x2u
+
+#define SCALAR float
+#define TAG(name) name##_f
+#include "pipeline/state_types.inc"
+#undef SCALAR
+#undef TAG
+#define SCALAR lux_fixed
+#define TAG(name) name##_x
+#include "pipeline/state_types.inc"
+#undef SCALAR
+#undef TAG
+
+typedef struct lux__array {
+    int enabled, size, stride;
+    lux_enum type;
+    const void *pointer;
+} lux__array;
+
+struct lux_context {
+    uint32_t magic;
+    lux_desc desc;                 /* as given, defaults filled in */
+    lux_enum error;
+    /* state both pipelines share (integers) */
+    uint32_t enabled;              /* LUX__EN_* */
+    uint32_t lights_on;            /* bit i: LUX_LIGHT0 + i enabled */
+    uint32_t dirty;                /* LUX__DIRTY_* */
+    lux_enum matrix_mode;
+    int mv_top, proj_top;          /* stack tops (0 = one matrix) */
+    lux_enum shade_model, front_face, cull_mode, depth_func;
+    int depth_write;
+    int local_viewer, two_side;
+    lux_enum cm_face, cm_mode;
+    int viewport[4];               /* x, y (from the bottom), width, height */
+    uint8_t clear_color[4];
+    uint32_t clear_depth;          /* units of 2^-30 */
+    /* begin/end */
+    lux_enum prim_mode;            /* 0 outside begin/end */
+    uint32_t prim_count;           /* vertices received since begin */
+    lux__array array[3];           /* vertex, normal, colour */
+    /* frame */
+    int deferred;                  /* clears and triangles are recorded, rendered by lux_finish */
+    lux__rtri *rec;
+    size_t rec_count, rec_cap;
+    int rec_overflow;
+    lux__target full;              /* immediate mode: the whole frame */
+    union {
+#ifndef LUX_NO_FLOAT
+        lux__state_f f;
+#endif
+        lux__state_x x;
+    } s;
+};
+
+static inline int lux__is_fixed(const lux_context *ctx)
+{
+#ifdef LUX_NO_FLOAT
+    (void)ctx;
+    return 1;
+#else
+    return ctx->desc.numeric == LUX_FIXED;
+#endif
+}
+
+/* Record the first error only, as GL. */
+static inline void lux__error(lux_context *ctx, lux_enum e)
+{
+    if (ctx->error == LUX_NO_ERROR) ctx->error = e;
+}
+
+/* A checked context or return: every entry point starts with this. */
+#define LUX__CHECK(ctx) do { if (!(ctx) || (ctx)->magic != LUX__MAGIC) return; } while (0)
+#define LUX__CHECK_RET(ctx, v) do { if (!(ctx) || (ctx)->magic != LUX__MAGIC) return (v); } while (0)
+/* GL: most calls are INVALID_OPERATION between begin and end. */
+#define LUX__OUTSIDE_BEGIN(ctx) do { LUX__CHECK(ctx); \
+    if ((ctx)->prim_mode) { lux__error((ctx), LUX_INVALID_OPERATION); return; } } while (0)
+
+/* frame.c: a finished triangle or a clear goes to the frame (raster now, or record). */
+void lux__frame_emit(lux_context *ctx, const lux__rtri *t);
+/* frame.c: the flags word of a triangle record under the current state. */
+uint32_t lux__frame_flags(const lux_context *ctx);
+
+/* The two pipelines' functions (pipe_float.c, pipe_fixed.c). */
+#define SCALAR float
+#define TAG(name) name##_f
+#include "pipeline/pipeline_decls.inc"
+#undef SCALAR
+#undef TAG
+#define SCALAR lux_fixed
+#define TAG(name) name##_x
+#include "pipeline/pipeline_decls.inc"
+#undef SCALAR
+#undef TAG
+
+#endif

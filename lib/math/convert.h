@@ -1,0 +1,18 @@
+/* Conversions between float and lux_fixed, for the float entry points (absent with LUX_NO_FLOAT). */
+#ifndef LUX_MATH_CONVERT_H
+#define LUX_MATH_CONVERT_H
+#ifndef LUX_NO_FLOAT
+#include <math.h>
+#include "lux/lux.h"
+
+/* Rounded to nearest, saturated to the S15.16 range; NaN becomes 0. */
+static inline lux_fixed lux__float_to_fixed(float f)
+{
+    if (!(f == f)) return 0;
+    if (f >= 32767.99998f) return (lux_fixed)INT32_MAX;
+    if (f <= -32767.99998f) return (lux_fixed)-INT32_MAX;
+    return (lux_fixed)lrintf(f * 65536.0f);
+}
+static inline float lux__fixed_to_float(lux_fixed x) { return (float)x * (1.0f / 65536.0f); }
+#endif
+#endif

@@ -1,0 +1,161 @@
+/* Fixed-point functions of the fixed pipeline (see fixed.h). Integer code only: this file must
+ * build with LUX_NO_FLOAT for a chip without an FPU, and the cross build proves it. */
+#include "math/fixed.h"
+
+lux_fixed lux__fx_div(lux_fixed a, lux_fixed b)
+{
+    if (b == 0) return a > 0 ? LUX__FX_MAX : a < 0 ? LUX__FX_MIN : 0;
+    int64_t n = (int64_t)a * 65536;
+    int64_t half = (b > 0 ? b : -(int64_t)b) / 2;
+    n += ((n >= 0) == (b > 0)) ? half : -half; /* round to nearest */
+    return lux__fx_sat64(n / b);
+}
+
+lux_fixed lux__fx_muldiv(lux_fixed a, lux_fixed b, lux_fixed c)
+{
+    if (c == 0) {
+        int64_t p = (int64_t)a * b;
+        return p > 0 ? LUX__FX_MAX : p < 0 ? LUX__FX_MIN : 0;
+    }
+    int64_t n = (int64_t)a * b;
+    int64_t half = (c > 0 ? c : -(int64_t)c) / 2;
+    n += ((n >= 0) == (c > 0)) ? half : -half;
+    return lux__fx_sat64(n / c);
+}
+
+/* Integer square root of a 64-bit value, bit by bit (no divide, no multiply: cheap on Cortex-M0). */
+static uint32_t isqrt64(uint64_t v)
+{
+    uint64_t root = 0, bit = (uint64_t)1 << 62;
+    while (bit > v) bit >>= 2;
+    while (bit) {
+        if (v >= root + bit) {
+            v -= root + bit;
+            root = (root >> 1) + bit;
+        } else {
+            root >>= 1;
+        }
+        bit >>= 2;
+    }
+    return (uint32_t)root;
+}
+
+lux_fixed lux__fx_sqrt(lux_fixed a)
+{
+    if (a <= 0) return 0;
+    /* sqrt(a / 2^16) * 2^16 = sqrt(a * 2^16); +1/2 ulp by rounding the radicand's root */
+    uint64_t r = isqrt64((uint64_t)a << 16);
+    uint64_t rr = r * r + r; /* (r + 1/2)^2 - 1/4: round to nearest */
+    if (((uint64_t)a << 16) > rr) r++;
+    return (lux_fixed)r;
+}
+
+lux_fixed lux__fx_rsqrt(lux_fixed a)
+{
+    if (a <= 0) return LUX__FX_MAX;
+    /* 1/sqrt(a/2^16) * 2^16 = 2^24 / sqrt(a): compute sqrt(a * 2^32) = sqrt(a) * 2^16 for precision */
+    uint64_t s = isqrt64((uint64_t)a << 32); /* sqrt(a) in units of 2^-16 */
+    if (s == 0) return LUX__FX_MAX;
+    uint64_t q = (((uint64_t)1 << 48) + s / 2) / s; /* 2^(16+16+16)/ (sqrt(a)*2^16) */
+    return q > INT32_MAX ? LUX__FX_MAX : (lux_fixed)q;
+}
+
+lux_fixed lux__fx_length3(lux_fixed x, lux_fixed y, lux_fixed z)
+{
+    /* components up to 2^31 square to 2^62; three of them still fit a uint64 */
+    uint64_t ax = (uint64_t)(x < 0 ? -(int64_t)x : x);
+    uint64_t ay = (uint64_t)(y < 0 ? -(int64_t)y : y);
+    uint64_t az = (uint64_t)(z < 0 ? -(int64_t)z : z);
+    uint64_t s = ax * ax + ay * ay + az * az; /* units 2^-32 */
+    uint64_t r = isqrt64(s);                  /* units 2^-16 */
+    if (r * r + r < s) r++;
+    return r > INT32_MAX ? LUX__FX_MAX : (lux_fixed)r;
+}
+
+int lux__fx_normalize3(lux_fixed v[3])
+{
+    lux_fixed len = lux__fx_length3(v[0], v[1], v[2]);
+    if (len == 0) return 0;
+    for (int i = 0; i < 3; i++) v[i] = lux__fx_div(v[i], len);
+    return 1;
+}
+
+/* log2(x) for x in (0, 1] S15.16, as Q2.30 in an int64 (<= 0). */
+static int64_t log2_q30(lux_fixed x)
+{
+    uint32_t m = (uint32_t)x;
+    int e = 0;
+    while (m < 0x10000u) { m <<= 1; e++; } /* m in [2^16, 2^17): x = m 2^-16 2^-e */
+    uint32_t t = m - 0x10000u;
+    uint32_t i = t >> 8, f = t & 0xffu;
+    uint32_t lo = lux__log2_table[i], hi = lux__log2_table[i + 1];
+    int64_t l = (int64_t)lo + (((int64_t)(hi - lo) * f + 128) >> 8);
+    return l - ((int64_t)e << 30);
+}
+
+/* 2^y for y <= 0 in Q2.30 (int64), as S15.16. */
+static lux_fixed exp2_neg_q30(int64_t y)
+{
+    int64_t ny = -y;
+    int64_t n = ny >> 30;
+    if (n >= 17) return 0; /* below half an ulp of S15.16 */
+    uint32_t f = (uint32_t)(ny & ((1 << 30) - 1));
+    uint32_t i = f >> 22, fr = (f >> 14) & 0xffu;
+    uint32_t a = lux__exp2_table[i], b = lux__exp2_table[i + 1];
+    uint64_t v = (uint64_t)a - (((uint64_t)(a - b) * fr + 128) >> 8); /* 2^-f in Q1.31 */
+    int sh = 15 + (int)n;
+    return (lux_fixed)((v + ((uint64_t)1 << (sh - 1))) >> sh);
+}
+
+lux_fixed lux__fx_pow(lux_fixed x, lux_fixed s)
+{
+    if (s <= 0) return LUX_FIXED_ONE; /* x^0 = 1, including 0^0 as GL */
+    if (x <= 0) return 0;
+    if (x >= LUX_FIXED_ONE) return LUX_FIXED_ONE;
+    int64_t l = log2_q30(x);          /* >= -16 * 2^30 */
+    int64_t y = (l * s) >> 16;        /* |l * s| < 2^34 * 2^23 = 2^57: fits */
+    return exp2_neg_q30(y);
+}
+
+/* sin and cos of x radians, x in [0, pi/4], Q2.30, by their Taylor series (error < 1e-9). */
+static void sincos_q30(int64_t x, int64_t *s, int64_t *c)
+{
+    const int64_t one = (int64_t)1 << 30;
+    int64_t x2 = (x * x) >> 30;
+    int64_t ts = one - x2 / 110;
+    ts = one - ((x2 * ts) >> 30) / 72;
+    ts = one - ((x2 * ts) >> 30) / 42;
+    ts = one - ((x2 * ts) >> 30) / 20;
+    ts = one - ((x2 * ts) >> 30) / 6;
+    *s = (x * ts) >> 30;
+    int64_t tc = one - x2 / 90;
+    tc = one - ((x2 * tc) >> 30) / 56;
+    tc = one - ((x2 * tc) >> 30) / 30;
+    tc = one - ((x2 * tc) >> 30) / 12;
+    *c = one - ((x2 * tc) >> 30) / 2;
+}
+
+void lux__fx_sincos_deg(lux_fixed degrees, lux_fixed *s, lux_fixed *c)
+{
+    const int32_t full = 360 << 16, quarter = 90 << 16, eighth = 45 << 16;
+    int32_t d = degrees % full;
+    if (d < 0) d += full;
+    int quadrant = d / quarter;
+    int32_t r = d - quadrant * quarter;
+    int swap = r > eighth;
+    if (swap) r = quarter - r;
+    /* pi/180 * 2^44, rounded: degrees S15.16 * this >> 30 = radians Q2.30 */
+    const int64_t deg_to_rad = 307041569098LL;
+    int64_t sn, cs;
+    sincos_q30(((int64_t)r * deg_to_rad) >> 30, &sn, &cs);
+    if (swap) { int64_t t = sn; sn = cs; cs = t; }
+    int64_t ss, cc;
+    switch (quadrant) {
+    case 0: ss = sn; cc = cs; break;
+    case 1: ss = cs; cc = -sn; break;
+    case 2: ss = -sn; cc = -cs; break;
+    default: ss = -cs; cc = sn; break;
+    }
+    *s = (lux_fixed)((ss + (1 << 13)) >> 14);
+    *c = (lux_fixed)((cc + (1 << 13)) >> 14);
+}

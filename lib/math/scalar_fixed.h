@@ -1,0 +1,34 @@
+/* Scalar operations of the fixed-point pipeline: S15.16 lux_fixed, integer code only (see
+ * fixed.h for rounding and saturation). The twin of scalar_float.h: the same names. */
+#ifndef LUX_MATH_SCALAR_FIXED_H
+#define LUX_MATH_SCALAR_FIXED_H
+#include "math/fixed.h"
+#include "math/convert.h"
+
+#define SCALAR lux_fixed
+#define TAG(name) name##_x
+#define S_IS_FIXED 1
+#define S_C(x) LUX_FX(x)                          /* a constant, folded at compile time */
+#define S_INT(i) ((lux_fixed)((i) * 65536))
+#define S_ZERO 0
+#define S_ONE LUX_FIXED_ONE
+#define S_MUL(a, b) lux__fx_mul(a, b)
+#define S_DIV(a, b) lux__fx_div(a, b)
+#define S_MULDIV(a, b, c) lux__fx_muldiv(a, b, c)
+#define S_DOT3(a0, b0, a1, b1, a2, b2) lux__fx_dot3(a0, b0, a1, b1, a2, b2)
+#define S_DOT4(a0, b0, a1, b1, a2, b2, a3, b3) lux__fx_dot4(a0, b0, a1, b1, a2, b2, a3, b3)
+#define S_SQRT(a) lux__fx_sqrt(a)
+#define S_LENGTH3(x, y, z) lux__fx_length3(x, y, z)
+#define S_POW(x, s) lux__fx_pow(x, s)
+#define S_ABS(a) ((a) < 0 ? -(a) : (a))
+#define S_FINITE(a) ((void)(a), 1)
+#define S_FROM_FIXED(x) (x)
+#define S_FROM_FLOAT_T(f) lux__float_to_fixed(f)
+#define S_TO_UNIT_INT(s, k) ((int32_t)(((int64_t)(s) * (k) + 0x8000) >> 16))
+
+static inline int TAG(lux__normalize3)(lux_fixed v[3]) { return lux__fx_normalize3(v); }
+static inline void TAG(lux__sincos_deg)(lux_fixed deg, lux_fixed *s, lux_fixed *c)
+{
+    lux__fx_sincos_deg(deg, s, c);
+}
+#endif

@@ -1,0 +1,55 @@
+/* Scalar operations of the float pipeline: plain C float arithmetic. The pipeline templates in
+ * lib/pipeline/ use only these names (and +, -, <, > which both number types share), so the float
+ * and the fixed-point pipelines come from one source. Its twin is scalar_fixed.h. */
+#ifndef LUX_MATH_SCALAR_FLOAT_H
+#define LUX_MATH_SCALAR_FLOAT_H
+#include <math.h>
+#include "lux/lux.h"
+#include "math/convert.h"
+
+#define SCALAR float
+#define TAG(name) name##_f
+#define S_IS_FIXED 0
+#define S_C(x) ((float)(x))                       /* a constant */
+#define S_INT(i) ((float)(i))
+#define S_ZERO 0.0f
+#define S_ONE 1.0f
+#define S_MUL(a, b) ((a) * (b))
+#define S_DIV(a, b) ((a) / (b))
+#define S_MULDIV(a, b, c) ((a) * (b) / (c))
+#define S_DOT3(a0, b0, a1, b1, a2, b2) ((a0) * (b0) + (a1) * (b1) + (a2) * (b2))
+#define S_DOT4(a0, b0, a1, b1, a2, b2, a3, b3) ((a0) * (b0) + (a1) * (b1) + (a2) * (b2) + (a3) * (b3))
+#define S_SQRT(a) sqrtf(a)
+#define S_LENGTH3(x, y, z) sqrtf((x) * (x) + (y) * (y) + (z) * (z))
+#define S_POW(x, s) lux__powf_spec(x, s)
+#define S_ABS(a) fabsf(a)
+#define S_FINITE(a) (isfinite(a))
+#define S_FROM_FIXED(x) ((float)(x) * (1.0f / 65536.0f))
+#define S_FROM_FLOAT_T(f) (f)
+/* Round a value in [0, 1] to an integer in [0, k]; the argument is clamped first. */
+#define S_TO_UNIT_INT(s, k) ((int32_t)((s) * (float)(k) + 0.5f))
+
+static inline int TAG(lux__normalize3)(float v[3])
+{
+    float len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    if (!(len2 > 0.0f) || !isfinite(len2)) return 0;
+    float inv = 1.0f / sqrtf(len2);
+    v[0] *= inv; v[1] *= inv; v[2] *= inv;
+    return 1;
+}
+
+static inline void TAG(lux__sincos_deg)(float deg, float *s, float *c)
+{
+    double r = fmod((double)deg, 360.0) * (3.14159265358979323846 / 180.0);
+    *s = (float)sin(r);
+    *c = (float)cos(r);
+}
+
+/* x^s for x in [0, 1]; 0^0 = 1 as GL. */
+static inline float lux__powf_spec(float x, float s)
+{
+    if (s == 0.0f) return 1.0f;
+    if (x <= 0.0f) return 0.0f;
+    return powf(x, s);
+}
+#endif

@@ -1,0 +1,280 @@
+/* Template: primitive assembly (GL's rules for every primitive type and its provoking vertex),
+ * clipping against the view volume in homogeneous clip space, projection to window coordinates,
+ * facing, culling and two-sided colour selection, then hand-over to the frame (lux__frame_emit).
+ * Inputs: SCALAR, TAG, S_*; state.inc and light.inc included before. */
+
+#define LUX__MAX_CLIP_VERTS 9 /* a triangle clipped by 6 planes gains at most one vertex per plane */
+
+/* Signed distance of v to clip plane i (inside >= 0): w + x, w - x, w + y, w - y, w + z, w - z. */
+static SCALAR TAG(plane_dist)(const SCALAR c[4], int plane)
+{
+    SCALAR a = c[plane >> 1];
+    return (plane & 1) ? c[3] - a : c[3] + a;
+}
+
+static uint32_t TAG(outcode)(const SCALAR c[4])
+{
+    uint32_t code = 0;
+    for (int p = 0; p < 6; p++)
+        if (!(TAG(plane_dist)(c, p) >= S_ZERO)) code |= 1u << p; /* NaN counts as outside */
+    return code;
+}
+
+/* The point of edge in -> out on plane p; always interpolated from the inside vertex so that two
+ * triangles sharing the edge get the very same point (no cracks along clipped edges). */
+static void TAG(intersect)(const TAG(lux__lit_vertex) *in, const TAG(lux__lit_vertex) *out, int p,
+                           TAG(lux__lit_vertex) *res)
+{
+    SCALAR di = TAG(plane_dist)(in->clip, p), dout = TAG(plane_dist)(out->clip, p);
+    SCALAR t = S_DIV(di, di - dout);
+    for (int k = 0; k < 4; k++) res->clip[k] = in->clip[k] + S_MUL(t, out->clip[k] - in->clip[k]);
+    for (int f = 0; f < 2; f++)
+        for (int k = 0; k < 4; k++)
+            res->color[f][k] = in->color[f][k] + S_MUL(t, out->color[f][k] - in->color[f][k]);
+}
+
+static int TAG(clip_polygon)(TAG(lux__lit_vertex) *poly, int n, uint32_t planes, TAG(lux__lit_vertex) *tmp)
+{
+    TAG(lux__lit_vertex) *src = poly, *dst = tmp;
+    for (int p = 0; p < 6 && n >= 3; p++) {
+        if (!(planes & (1u << p))) continue;
+        int m = 0;
+        for (int i = 0; i < n; i++) {
+            const TAG(lux__lit_vertex) *a = &src[i], *b = &src[(i + 1) % n];
+            int ain = TAG(plane_dist)(a->clip, p) >= S_ZERO, bin = TAG(plane_dist)(b->clip, p) >= S_ZERO;
+            if (ain) dst[m++] = *a;
+            if (ain != bin) {
+                if (ain) TAG(intersect)(a, b, p, &dst[m]);
+                else TAG(intersect)(b, a, p, &dst[m]);
+                m++;
+            }
+        }
+        n = m;
+        TAG(lux__lit_vertex) *t = src; src = dst; dst = t;
+    }
+    if (src != poly) memcpy(poly, src, sizeof(*poly) * (size_t)(n > 0 ? n : 0));
+    return n;
+}
+
+/* Window x, y (1/256 pixel, y down) and depth (2^-30) of a clip-space point with w > 0. */
+static void TAG(project)(const lux_context *ctx, const SCALAR c[4], lux__rvert *rv)
+{
+    const int *vp = ctx->viewport;
+    int64_t sx = (int64_t)vp[2] * (LUX__SUB / 2), sy = (int64_t)vp[3] * (LUX__SUB / 2);
+    int64_t ox = (int64_t)vp[0] * LUX__SUB + sx;
+    int64_t oy = (int64_t)vp[1] * LUX__SUB + sy; /* GL window y, from the bottom */
+    int64_t fh = (int64_t)ctx->desc.height * LUX__SUB;
+#if S_IS_FIXED
+    int64_t x = (int64_t)c[0] * sx / c[3], y = (int64_t)c[1] * sy / c[3];
+    int64_t z = ((int64_t)c[2] << 29) / c[3];
+#else
+    double iw = 1.0 / (double)c[3];
+    int64_t x = (int64_t)llrint((double)c[0] * iw * (double)sx), y = (int64_t)llrint((double)c[1] * iw * (double)sy);
+    int64_t z = (int64_t)llrint((double)c[2] * iw * (double)(1 << 29));
+#endif
+    int64_t wx = ox + x, wy = fh - (oy + y), wz = z + (1 << 29);
+    /* clipping bounds these to the viewport; the clamps only absorb rounding and huge viewports */
+    const int64_t lim = (int64_t)4 * LUX_MAX_SIZE * LUX__SUB;
+    rv->x = (int32_t)(wx < -lim ? -lim : wx > lim ? lim : wx);
+    rv->y = (int32_t)(wy < -lim ? -lim : wy > lim ? lim : wy);
+    rv->z = (uint32_t)(wz < 0 ? 0 : wz > (int64_t)LUX__Z_ONE ? LUX__Z_ONE : wz);
+}
+
+static void TAG(set_rcolor)(lux__rvert *rv, const SCALAR c[4])
+{
+    for (int k = 0; k < 4; k++) rv->c[k] = (uint16_t)S_TO_UNIT_INT(TAG(clamp01)(c[k]), LUX__C_MAX);
+}
+
+/* Perspective weights w_min / w of one triangle, in units of 2^-30. */
+static void TAG(set_weights)(lux__rtri *t, const SCALAR w0, const SCALAR w1, const SCALAR w2)
+{
+    SCALAR w[3] = {w0, w1, w2};
+    SCALAR wmin = w0 < w1 ? (w0 < w2 ? w0 : w2) : (w1 < w2 ? w1 : w2);
+    for (int i = 0; i < 3; i++) {
+#if S_IS_FIXED
+        t->v[i].q = w[i] > 0 ? (uint32_t)(((int64_t)wmin << 30) / w[i]) : LUX__Q_ONE;
+#else
+        t->v[i].q = w[i] > 0.0f ? (uint32_t)llrint((double)wmin / (double)w[i] * (double)LUX__Q_ONE) : LUX__Q_ONE;
+#endif
+    }
+}
+
+/* A triangle of lit vertices, with the provoking vertex's colours for flat shading. */
+static void TAG(triangle)(lux_context *ctx, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
+                          const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking)
+{
+    if (ctx->enabled & LUX__EN_CULL_FACE && ctx->cull_mode == LUX_FRONT_AND_BACK) return;
+    uint32_t oa = TAG(outcode)(a->clip), ob = TAG(outcode)(b->clip), oc = TAG(outcode)(c->clip);
+    if (oa & ob & oc) return; /* all outside one plane */
+    TAG(lux__lit_vertex) poly[LUX__MAX_CLIP_VERTS], tmp[LUX__MAX_CLIP_VERTS];
+    poly[0] = *a; poly[1] = *b; poly[2] = *c;
+    int flat = ctx->shade_model == LUX_FLAT;
+    if (flat)
+        for (int i = 0; i < 3; i++) memcpy(poly[i].color, provoking->color, sizeof poly[i].color);
+    int n = 3;
+    if (oa | ob | oc) {
+#if !S_IS_FIXED
+        for (int i = 0; i < 3; i++)
+            for (int k = 0; k < 4; k++)
+                if (!S_FINITE(poly[i].clip[k])) return; /* NaN or infinite geometry is dropped */
+#endif
+        n = TAG(clip_polygon)(poly, n, oa | ob | oc, tmp);
+        if (n < 3) return;
+    }
+    lux__rvert rv[LUX__MAX_CLIP_VERTS];
+    for (int i = 0; i < n; i++) {
+        if (!(poly[i].clip[3] > S_ZERO)) return; /* only the eye point itself survives with w = 0 */
+        TAG(project)(ctx, poly[i].clip, &rv[i]);
+    }
+    int64_t area = 0;
+    for (int i = 1; i + 1 < n; i++) area += lux__area2(&rv[0], &rv[i], &rv[i + 1]);
+    if (area == 0) return;
+    /* window y runs down here, so a counter-clockwise triangle in GL's window has negative area */
+    int ccw = area < 0;
+    int front = (ctx->front_face == LUX_CCW) ? ccw : !ccw;
+    if ((ctx->enabled & LUX__EN_CULL_FACE) && (ctx->cull_mode == LUX_BACK ? !front : front)) return;
+    int side = (ctx->two_side && (ctx->enabled & LUX__EN_LIGHTING) && !front) ? 1 : 0;
+    for (int i = 0; i < n; i++) TAG(set_rcolor)(&rv[i], poly[i].color[side]);
+    uint32_t flags = lux__frame_flags(ctx);
+    for (int i = 1; i + 1 < n; i++) {
+        lux__rtri t;
+        int i1 = i, i2 = i + 1;
+        if (area < 0) { i1 = i + 1; i2 = i; }
+        t.v[0] = rv[0]; t.v[1] = rv[i1]; t.v[2] = rv[i2];
+        if (lux__area2(&t.v[0], &t.v[1], &t.v[2]) <= 0) continue; /* a degenerate piece of the fan */
+        TAG(set_weights)(&t, poly[0].clip[3], poly[i1].clip[3], poly[i2].clip[3]);
+        t.flags = flags | (flat ? LUX__R_AFFINE : 0u);
+        lux__frame_emit(ctx, &t);
+    }
+}
+
+/* Feed the n-th vertex (0-based) of the current primitive; emits the triangles it completes. */
+static void TAG(assemble)(lux_context *ctx, const TAG(lux__lit_vertex) *v)
+{
+    TAG(lux__lit_vertex) *s = ST(ctx)->prim;
+    uint32_t n = ctx->prim_count++;
+    switch (ctx->prim_mode) {
+    case LUX_TRIANGLES:
+        s[n % 3] = *v;
+        if (n % 3 == 2) TAG(triangle)(ctx, &s[0], &s[1], &s[2], &s[2]);
+        break;
+    case LUX_TRIANGLE_STRIP:
+        s[n % 3] = *v;
+        if (n >= 2) {
+            const TAG(lux__lit_vertex) *a = &s[(n - 2) % 3], *b = &s[(n - 1) % 3], *c = &s[n % 3];
+            if ((n - 2) % 2 == 0) TAG(triangle)(ctx, a, b, c, c);
+            else TAG(triangle)(ctx, b, a, c, c);
+        }
+        break;
+    case LUX_TRIANGLE_FAN:
+    case LUX_POLYGON:
+        if (n == 0) { s[0] = *v; break; }
+        s[1 + n % 2] = *v;
+        if (n >= 2) {
+            const TAG(lux__lit_vertex) *prev = &s[1 + (n - 1) % 2], *cur = &s[1 + n % 2];
+            TAG(triangle)(ctx, &s[0], prev, cur, ctx->prim_mode == LUX_POLYGON ? &s[0] : cur);
+        }
+        break;
+    case LUX_QUADS:
+        s[n % 4] = *v;
+        if (n % 4 == 3) {
+            TAG(triangle)(ctx, &s[0], &s[1], &s[2], &s[3]);
+            TAG(triangle)(ctx, &s[0], &s[2], &s[3], &s[3]);
+        }
+        break;
+    case LUX_QUAD_STRIP:
+        s[n % 4] = *v;
+        if (n >= 3 && (n % 2) == 1) {
+            /* quad i = (n-3)/2: v2i, v2i+1, v2i+2, v2i+3 */
+            const TAG(lux__lit_vertex) *A = &s[(n - 3) % 4], *B = &s[(n - 2) % 4], *C = &s[(n - 1) % 4], *D = &s[n % 4];
+            TAG(triangle)(ctx, A, B, D, D);
+            TAG(triangle)(ctx, A, D, C, D);
+        }
+        break;
+    default:
+        break;
+    }
+}
+
+void TAG(lux__vertex)(lux_context *ctx, const SCALAR v[4])
+{
+    LUX__CHECK(ctx);
+    if (!ctx->prim_mode) { lux__error(ctx, LUX_INVALID_OPERATION); return; }
+    if (ctx->prim_count == UINT32_MAX) { lux__error(ctx, LUX_INVALID_OPERATION); return; }
+    if (ctx->dirty) TAG(validate)(ctx);
+    TAG(lux__lit_vertex) lv;
+    TAG(process_vertex)(ctx, v, ST(ctx)->current_normal, ST(ctx)->current_color, &lv);
+    TAG(assemble)(ctx, &lv);
+}
+
+/* ---- arrays ---- */
+
+static const uint8_t *TAG(element)(const lux__array *a, int32_t i, int packed)
+{
+    int stride = a->stride ? a->stride : packed;
+    return (const uint8_t *)a->pointer + (size_t)i * (size_t)stride;
+}
+
+static void TAG(fetch)(const lux__array *a, int32_t i, int n, SCALAR *out)
+{
+    int esize = a->type == LUX_UNSIGNED_BYTE ? 1 : 4;
+    const uint8_t *p = TAG(element)(a, i, esize * a->size);
+    for (int k = 0; k < n && k < a->size; k++) {
+        if (a->type == LUX_FIXED_TYPE) {
+            lux_fixed x;
+            memcpy(&x, p + 4 * k, 4);
+            out[k] = S_FROM_FIXED(x);
+        } else if (a->type == LUX_UNSIGNED_BYTE) {
+            out[k] = S_DIV(S_INT(p[k]), S_INT(255));
+#ifndef LUX_NO_FLOAT
+        } else {
+            float f;
+            memcpy(&f, p + 4 * k, 4);
+            out[k] = S_FINITE(f) ? (SCALAR)S_FROM_FLOAT_T(f) : S_ZERO;
+#endif
+        }
+    }
+}
+
+static void TAG(array_vertex)(lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *out)
+{
+    TAG(lux__state) *st = ST(ctx);
+    SCALAR p[4] = {S_ZERO, S_ZERO, S_ZERO, S_ONE};
+    SCALAR nrm[3], col[4];
+    TAG(fetch)(&ctx->array[0], i, 4, p);
+    const SCALAR *pn = st->current_normal, *pc = st->current_color;
+    if (ctx->array[1].enabled) { TAG(fetch)(&ctx->array[1], i, 3, nrm); pn = nrm; }
+    if (ctx->array[2].enabled) { col[3] = S_ONE; TAG(fetch)(&ctx->array[2], i, 4, col); pc = col; }
+    TAG(process_vertex)(ctx, p, pn, pc, out);
+}
+
+/* Arguments are checked by the entry point (api/draw.c). */
+void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, int count, lux_enum type, const void *indices)
+{
+    if (ctx->dirty) TAG(validate)(ctx);
+    TAG(lux__state) *st = ST(ctx);
+    ctx->prim_mode = mode;
+    ctx->prim_count = 0;
+    for (int32_t i = 0; i < LUX__VCACHE_SIZE; i++) st->cache_tag[i] = -1;
+    for (int k = 0; k < count; k++) {
+        int32_t idx;
+        if (!indices) idx = first + k;
+        else if (type == LUX_UNSIGNED_BYTE) idx = ((const uint8_t *)indices)[k];
+        else if (type == LUX_UNSIGNED_SHORT) idx = ((const uint16_t *)indices)[k];
+        else idx = (int32_t)(((const uint32_t *)indices)[k] & 0x7fffffffu);
+        if (!indices) {
+            TAG(lux__lit_vertex) lv;
+            TAG(array_vertex)(ctx, idx, &lv);
+            TAG(assemble)(ctx, &lv);
+            continue;
+        }
+        int slot = idx & (LUX__VCACHE_SIZE - 1);
+        if (st->cache_tag[slot] != idx) {
+            TAG(array_vertex)(ctx, idx, &st->cache[slot]);
+            st->cache_tag[slot] = idx;
+        }
+        TAG(assemble)(ctx, &st->cache[slot]);
+    }
+    ctx->prim_mode = 0;
+    ctx->prim_count = 0;
+}

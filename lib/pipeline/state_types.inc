@@ -1,0 +1,43 @@
+/* Template: the API state of one pipeline, in its number type. Included by lux_internal.h once per
+ * pipeline with SCALAR and TAG defined (see lib/math/scalar_*.h). Fields starting with _ are derived
+ * state, recomputed by validate() when ctx->dirty says the state they come from changed. */
+
+typedef struct TAG(lux__light_params) {
+    SCALAR ambient[4], diffuse[4], specular[4];
+    SCALAR position[4];          /* eye space: transformed by the modelview current when set */
+    SCALAR spot_direction[3];    /* eye space, as transformed */
+    SCALAR spot_exponent, spot_cutoff;
+    SCALAR attenuation[3];       /* constant, linear, quadratic */
+    SCALAR _spot_unit[3];        /* spot_direction normalised */
+    SCALAR _cos_cutoff;
+    SCALAR _point[3];            /* positional light: position / w */
+    SCALAR _vp_unit[3];          /* directional light: unit vector towards it */
+    SCALAR _h_infinite[3];       /* directional light, infinite viewer: unit half vector */
+} TAG(lux__light_params);
+
+typedef struct TAG(lux__material_params) {
+    SCALAR ambient[4], diffuse[4], specular[4], emission[4];
+    SCALAR shininess;
+} TAG(lux__material_params);
+
+/* A transformed and lit vertex: clip coordinates, front and back colours (unclamped until
+ * projection: clipping interpolates the lit values). */
+typedef struct TAG(lux__lit_vertex) {
+    SCALAR clip[4];
+    SCALAR color[2][4];
+} TAG(lux__lit_vertex);
+
+typedef struct TAG(lux__state) {
+    SCALAR modelview[LUX_MAX_MODELVIEW_STACK_DEPTH][16];
+    SCALAR projection[LUX_MAX_PROJECTION_STACK_DEPTH][16];
+    TAG(lux__light_params) light[LUX_MAX_LIGHTS];
+    TAG(lux__material_params) material[2];   /* front, back */
+    SCALAR model_ambient[4];
+    SCALAR current_color[4];
+    SCALAR current_normal[3];
+    SCALAR _normal_matrix[9];         /* inverse transpose of the modelview's upper 3x3, row-major */
+    SCALAR _rescale;                  /* GL_RESCALE_NORMAL's factor */
+    TAG(lux__lit_vertex) prim[4];         /* begin/end: the vertices a primitive still needs */
+    TAG(lux__lit_vertex) cache[LUX__VCACHE_SIZE]; /* draw_elements: post-transform vertex cache */
+    int32_t cache_tag[LUX__VCACHE_SIZE];
+} TAG(lux__state);

@@ -1,0 +1,75 @@
+/* Pixel formats: packing one pixel, once, as the rasteriser writes it. */
+#ifndef LUX_RASTER_FORMAT_H
+#define LUX_RASTER_FORMAT_H
+#include <stdint.h>
+#include <string.h>
+#include "lux/lux.h"
+
+extern const uint8_t lux__quant1[256], lux__quant2[256], lux__quant3[256], lux__quant5[256], lux__quant6[256];
+
+/* 4x4 Bayer matrix (Bayer 1973), thresholds 0..15 */
+static inline unsigned lux__bayer4(int x, int y)
+{
+    static const uint8_t m[16] = {0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5};
+    return m[((unsigned)y & 3u) * 4u + ((unsigned)x & 3u)];
+}
+
+/* floor(c * m / 255 + (2t + 1) / 32): an ordered-dither quantisation of c (0..255) to 0..m; its
+ * average over the 16 thresholds t of the matrix is c * m / 255, so flat areas keep their colour. */
+static inline unsigned lux__dither(unsigned c, unsigned m, unsigned t)
+{
+    return (c * m * 32u + (2u * t + 1u) * 255u) / 8160u;
+}
+
+/* Rec. 601 luma with weights summing to 256: round(0.299 R + 0.587 G + 0.114 B) */
+static inline unsigned lux__luma(unsigned r, unsigned g, unsigned b)
+{
+    return (77u * r + 150u * g + 29u * b + 128u) >> 8;
+}
+
+/* Write pixel x of a row (8-bit channels). */
+static inline void lux__put_pixel(lux_format f, uint8_t *row, int x, unsigned r, unsigned g, unsigned b,
+                                  unsigned a, int dither, int y)
+{
+    unsigned v;
+    switch (f) {
+    case LUX_RGB888:
+        row[3 * x] = (uint8_t)r; row[3 * x + 1] = (uint8_t)g; row[3 * x + 2] = (uint8_t)b;
+        break;
+    case LUX_RGB565:
+    case LUX_RGB565BE:
+        if (dither) {
+            unsigned t = lux__bayer4(x, y);
+            v = (lux__dither(r, 31, t) << 11) | (lux__dither(g, 63, t) << 5) | lux__dither(b, 31, t);
+        } else {
+            v = ((unsigned)lux__quant5[r] << 11) | ((unsigned)lux__quant6[g] << 5) | lux__quant5[b];
+        }
+        if (f == LUX_RGB565BE) { row[2 * x] = (uint8_t)(v >> 8); row[2 * x + 1] = (uint8_t)v; }
+        else { uint16_t h = (uint16_t)v; memcpy(row + 2 * x, &h, 2); }
+        break;
+    case LUX_RGB332:
+        if (dither) {
+            unsigned t = lux__bayer4(x, y);
+            v = (lux__dither(r, 7, t) << 5) | (lux__dither(g, 7, t) << 2) | lux__dither(b, 3, t);
+        } else {
+            v = ((unsigned)lux__quant3[r] << 5) | ((unsigned)lux__quant3[g] << 2) | lux__quant2[b];
+        }
+        row[x] = (uint8_t)v;
+        break;
+    case LUX_GRAY8:
+        row[x] = (uint8_t)lux__luma(r, g, b);
+        break;
+    case LUX_MONO1: {
+        unsigned l = lux__luma(r, g, b);
+        unsigned bit = dither ? lux__dither(l, 1, lux__bayer4(x, y)) : lux__quant1[l];
+        uint8_t mask = (uint8_t)(0x80u >> (x & 7));
+        if (bit) row[x >> 3] = (uint8_t)(row[x >> 3] | mask);
+        else row[x >> 3] = (uint8_t)(row[x >> 3] & ~mask);
+        break;
+    }
+    default: /* LUX_RGBA8888 */
+        row[4 * x] = (uint8_t)r; row[4 * x + 1] = (uint8_t)g; row[4 * x + 2] = (uint8_t)b; row[4 * x + 3] = (uint8_t)a;
+        break;
+    }
+}
+#endif

@@ -1,0 +1,61 @@
+/* The rasteriser: integer code shared by both pipelines.
+ *
+ * Its input is a triangle already clipped, projected and snapped by a pipeline (lux__rtri): window
+ * positions in 1/256 pixel with y growing downwards (row 0 is the top row of the frame), depth in
+ * units of 2^-30, colours in units of 1/256 of an 8-bit level, and a perspective weight per vertex.
+ * Because everything after the snap is integer, coverage and colour of a pixel are a function of
+ * the triangle and the pixel alone: bands, tiles and threads never change a byte. */
+#ifndef LUX_RASTER_H
+#define LUX_RASTER_H
+#include <stdint.h>
+#include "lux/lux.h"
+
+#define LUX__SUB (1 << LUX_SUBPIXEL_BITS)       /* sub-pixel units per pixel */
+#define LUX__Z_ONE ((uint32_t)1 << 30)          /* window depth 1.0 */
+#define LUX__Q_ONE ((uint32_t)1 << 30)          /* perspective weight of the nearest vertex */
+#define LUX__C_MAX (255 * 256)                  /* colour 1.0 in units of 1/256 level */
+
+typedef struct lux__rvert {
+    int32_t x, y;      /* window position, 1/256 pixel, y down */
+    uint32_t z;        /* window depth, 0..LUX__Z_ONE */
+    uint32_t q;        /* w_min / w of the triangle, 0..LUX__Q_ONE (perspective weight) */
+    uint16_t c[4];     /* R, G, B, A in 0..LUX__C_MAX */
+} lux__rvert;
+
+/* flags of a record */
+#define LUX__R_DEPTH_TEST 0x01u
+#define LUX__R_DEPTH_WRITE 0x02u
+#define LUX__R_DITHER 0x04u
+#define LUX__R_AFFINE 0x08u
+#define LUX__R_CLEAR_COLOR 0x10u   /* a clear, not a triangle: colour in v[0].c (8-bit), depth v[0].z */
+#define LUX__R_CLEAR_DEPTH 0x20u
+#define LUX__R_FUNC_SHIFT 8        /* depth function - LUX_NEVER, 3 bits */
+
+typedef struct lux__rtri {
+    lux__rvert v[3];   /* with positive area in the y-down window (clockwise on screen) */
+    uint32_t flags;
+    int16_t bbox[4];   /* pixel bounds x0, y0, x1, y1 (exclusive ends), for binning */
+} lux__rtri;
+
+/* Where the rasteriser may write: a rectangle of the frame and the buffers holding it. */
+typedef struct lux__target {
+    uint8_t *color;        /* pixel (x, buf_y0) of the frame is at color + row 0 */
+    int color_stride;
+    uint8_t *depth;
+    int depth_stride;
+    int buf_y0;            /* frame row held by the buffers' first row */
+    int x0, y0, x1, y1;    /* the rectangle (frame pixels, exclusive ends) this call may touch */
+    lux_format format;
+    lux_depth_format depth_format;
+} lux__target;
+
+/* Compute bbox (clamped to 0..LUX_MAX_SIZE) of a triangle record; returns 0 if it covers nothing. */
+int lux__raster_bbox(lux__rtri *t);
+void lux__raster_triangle(const lux__target *target, const lux__rtri *t);
+void lux__raster_clear(const lux__target *target, const lux__rtri *clear);
+/* Twice the signed area in the y-down window, in square sub-pixels. */
+static inline int64_t lux__area2(const lux__rvert *a, const lux__rvert *b, const lux__rvert *c)
+{
+    return (int64_t)(b->x - a->x) * (c->y - a->y) - (int64_t)(c->x - a->x) * (b->y - a->y);
+}
+#endif
