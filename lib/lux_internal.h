@@ -10,6 +10,7 @@
 #define LUX__MAGIC 0x6c757821u        /* "lux!": catches an uninitialised or foreign pointer */
 #define LUX__VCACHE_SIZE 32           /* draw_elements cache without work memory (power of two) */
 #define LUX__TILE_ROWS 32             /* rows of a tile job when rendering with threads */
+#define LUX__MAX_PARTS 32             /* jobs one draw is split into at most */
 
 /* ctx->enabled bits */
 #define LUX__EN_LIGHTING 0x001u
@@ -36,6 +37,14 @@
 #include "pipeline/state_types.inc"
 #undef SCALAR
 #undef TAG
+
+/* Where a pipeline puts finished triangles in deferred mode: the frame's records, or, while jobs
+ * assemble in parallel, one job's share of them. */
+typedef struct lux__sink {
+    lux__rtri *rec;
+    size_t count, cap;
+    int overflow;
+} lux__sink;
 
 typedef struct lux__array {
     int enabled, size, stride;
@@ -66,9 +75,10 @@ struct lux_context {
     lux__array array[3];           /* vertex, normal, colour */
     /* frame */
     int deferred;                  /* clears and triangles are recorded, rendered by lux_finish */
-    lux__rtri *rec;
-    size_t rec_count, rec_cap;
-    int rec_overflow;
+    lux__sink sink;                /* the recorded frame (deferred mode) */
+    uint8_t *work, *work_end;      /* desc.work, aligned: records from the start, a draw's lit
+                                      vertices borrowed from the end */
+    size_t rec_cap_full;           /* sink.cap when no draw borrows the end */
     lux__target full;              /* immediate mode: the whole frame */
     union {
 #ifndef LUX_NO_FLOAT
@@ -101,8 +111,18 @@ static inline void lux__error(lux_context *ctx, lux_enum e)
 #define LUX__OUTSIDE_BEGIN(ctx) do { LUX__CHECK(ctx); \
     if ((ctx)->prim_mode) { lux__error((ctx), LUX_INVALID_OPERATION); return; } } while (0)
 
-/* frame.c: a finished triangle or a clear goes to the frame (raster now, or record). */
-void lux__frame_emit(lux_context *ctx, const lux__rtri *t);
+/* frame.c: a finished triangle or a clear goes to the frame (raster now, or record into sink). */
+void lux__frame_emit(lux_context *ctx, lux__sink *sink, const lux__rtri *t);
+/* frame.c: borrow `bytes` (aligned to 8) from the end of the work memory for the current draw, or
+ * NULL when they do not fit beside the records; lux__work_return gives them back. */
+void *lux__work_borrow(lux_context *ctx, size_t bytes);
+void lux__work_return(lux_context *ctx);
+/* frame.c: run fn(arg, i) for i < count on the caller's job runner (or in this thread). */
+void lux__run_jobs(const lux_context *ctx, lux_job_fn fn, void *arg, int count);
+static inline int lux__threads(const lux_context *ctx)
+{
+    return ctx->desc.jobs.run && ctx->desc.jobs.threads > 1 ? ctx->desc.jobs.threads : 1;
+}
 /* frame.c: the flags word of a triangle record under the current state. */
 uint32_t lux__frame_flags(const lux_context *ctx);
 

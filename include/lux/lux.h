@@ -130,6 +130,13 @@ typedef unsigned int lux_bitfield;
 #define LUX_DITHER 0x0BD0          /* ordered dithering for formats under 8 bits a channel; default off */
 #define LUX_RESCALE_NORMAL 0x803A
 #define LUX_LIGHT0 0x4000          /* LUX_LIGHT0 + i, i < LUX_MAX_LIGHTS */
+#define LUX_LIGHT1 0x4001
+#define LUX_LIGHT2 0x4002
+#define LUX_LIGHT3 0x4003
+#define LUX_LIGHT4 0x4004
+#define LUX_LIGHT5 0x4005
+#define LUX_LIGHT6 0x4006
+#define LUX_LIGHT7 0x4007
 #define LUX_PHONG_SPECULAR 0x10001 /* lux extension: specular (r.v)^s instead of Blinn-Phong (n.h)^s */
 #define LUX_AFFINE 0x10002         /* lux extension: affine colour interpolation everywhere */
 

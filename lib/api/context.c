@@ -87,11 +87,15 @@ lux_status lux_init(lux_context **out, void *mem, size_t mem_size, const lux_des
     memset(ctx, 0, sizeof *ctx);
     ctx->desc = d;
     ctx->deferred = d.band_rows > 0 || d.jobs.threads > 1;
-    if (ctx->deferred) {
+    if (d.work && d.work_size >= 16) {
         uintptr_t p = (uintptr_t)d.work, aligned = (p + 7u) & ~(uintptr_t)7u;
-        if (!d.work || d.work_size < (aligned - p) + sizeof(lux__rtri)) return LUX_ERR_WORK;
-        ctx->rec = (lux__rtri *)aligned;
-        ctx->rec_cap = (d.work_size - (aligned - p)) / sizeof(lux__rtri);
+        ctx->work = (uint8_t *)aligned;
+        ctx->work_end = (uint8_t *)d.work + d.work_size;
+    }
+    if (ctx->deferred) {
+        if (!ctx->work || (size_t)(ctx->work_end - ctx->work) < sizeof(lux__rtri)) return LUX_ERR_WORK;
+        ctx->sink.rec = (lux__rtri *)(void *)ctx->work;
+        ctx->rec_cap_full = ctx->sink.cap = (size_t)(ctx->work_end - ctx->work) / sizeof(lux__rtri);
     }
     lux__target *t = &ctx->full;
     t->color = (uint8_t *)d.color;
@@ -290,7 +294,7 @@ void lux_clear(lux_context *ctx, lux_bitfield mask)
     if (!c.flags) return;
     for (int k = 0; k < 4; k++) c.v[0].c[k] = ctx->clear_color[k];
     c.v[0].z = ctx->clear_depth;
-    lux__frame_emit(ctx, &c);
+    lux__frame_emit(ctx, &ctx->sink, &c);
 }
 
 /* ---- begin / end ---- */

@@ -16,13 +16,38 @@ uint32_t lux__frame_flags(const lux_context *ctx)
     return f;
 }
 
+void *lux__work_borrow(lux_context *ctx, size_t bytes)
+{
+    if (!ctx->work) return NULL;
+    uint8_t *used = ctx->deferred ? (uint8_t *)(ctx->sink.rec + ctx->sink.count + 1) : ctx->work;
+    if (bytes > (size_t)(ctx->work_end - used)) return NULL;
+    uint8_t *p = (uint8_t *)((uintptr_t)(ctx->work_end - bytes) & ~(uintptr_t)7u);
+    if (p < used) return NULL;
+    if (ctx->deferred) ctx->sink.cap = (size_t)(p - (uint8_t *)ctx->sink.rec) / sizeof(lux__rtri);
+    return p;
+}
+
+void lux__work_return(lux_context *ctx)
+{
+    ctx->sink.cap = ctx->rec_cap_full;
+}
+
+void lux__run_jobs(const lux_context *ctx, lux_job_fn fn, void *arg, int count)
+{
+    if (lux__threads(ctx) > 1 && count > 1) {
+        ctx->desc.jobs.run(ctx->desc.jobs.runner, fn, arg, count);
+        return;
+    }
+    for (int i = 0; i < count; i++) fn(arg, i);
+}
+
 static void replay(const lux__target *target, const lux__rtri *t)
 {
     if (t->flags & (LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH)) lux__raster_clear(target, t);
     else lux__raster_triangle(target, t);
 }
 
-void lux__frame_emit(lux_context *ctx, const lux__rtri *t)
+void lux__frame_emit(lux_context *ctx, lux__sink *sink, const lux__rtri *t)
 {
     lux__rtri r = *t;
     int is_clear = (r.flags & (LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH)) != 0;
@@ -31,14 +56,14 @@ void lux__frame_emit(lux_context *ctx, const lux__rtri *t)
         replay(&ctx->full, &r);
         return;
     }
-    if (ctx->rec_count < ctx->rec_cap) ctx->rec[ctx->rec_count++] = r;
-    else ctx->rec_overflow = 1;
+    if (sink->count < sink->cap) sink->rec[sink->count++] = r;
+    else sink->overflow = 1;
 }
 
 static void replay_rect(const lux_context *ctx, const lux__target *target)
 {
-    for (size_t i = 0; i < ctx->rec_count; i++) {
-        const lux__rtri *t = &ctx->rec[i];
+    for (size_t i = 0; i < ctx->sink.count; i++) {
+        const lux__rtri *t = &ctx->sink.rec[i];
         if (!(t->flags & (LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH)) &&
             (t->bbox[1] >= target->y1 || t->bbox[3] <= target->y0 || t->bbox[0] >= target->x1 ||
              t->bbox[2] <= target->x0))
@@ -47,13 +72,60 @@ static void replay_rect(const lux_context *ctx, const lux__target *target)
     }
 }
 
+/* Tiles are bands of LUX__TILE_ROWS rows; each record is listed in the bins of the tiles its bounding
+ * box touches (clears in all), in recording order, so a tile job reads only its own triangles. */
+typedef struct tile_bins {
+    const lux_context *ctx;
+    const uint32_t *entry;       /* NULL: no memory for bins, every tile scans all records */
+    uint32_t start[LUX_MAX_SIZE / LUX__TILE_ROWS + 2];
+} tile_bins;
+
+static void tile_rows(const lux_context *ctx, int index, int *y0, int *y1)
+{
+    *y0 = index * LUX__TILE_ROWS;
+    *y1 = *y0 + LUX__TILE_ROWS < ctx->desc.height ? *y0 + LUX__TILE_ROWS : ctx->desc.height;
+}
+
 static void tile_job(void *arg, int index)
 {
-    const lux_context *ctx = (const lux_context *)arg;
+    const tile_bins *b = (const tile_bins *)arg;
+    const lux_context *ctx = b->ctx;
     lux__target t = ctx->full;
-    t.y0 = index * LUX__TILE_ROWS;
-    t.y1 = t.y0 + LUX__TILE_ROWS < ctx->desc.height ? t.y0 + LUX__TILE_ROWS : ctx->desc.height;
-    replay_rect(ctx, &t);
+    tile_rows(ctx, index, &t.y0, &t.y1);
+    if (!b->entry) { replay_rect(ctx, &t); return; }
+    for (uint32_t i = b->start[index]; i < b->start[index + 1]; i++) replay(&t, &ctx->sink.rec[b->entry[i]]);
+}
+
+static int is_clear(const lux__rtri *t) { return (t->flags & (LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH)) != 0; }
+
+static void bin_records(lux_context *ctx, tile_bins *b, int tiles)
+{
+    b->ctx = ctx;
+    b->entry = NULL;
+    memset(b->start, 0, sizeof b->start);
+    size_t total = 0;
+    for (size_t i = 0; i < ctx->sink.count; i++) {
+        const lux__rtri *r = &ctx->sink.rec[i];
+        int a = is_clear(r) ? 0 : r->bbox[1] / LUX__TILE_ROWS;
+        int z = is_clear(r) ? tiles - 1 : (r->bbox[3] - 1) / LUX__TILE_ROWS;
+        if (z > tiles - 1) z = tiles - 1;
+        for (int k = a; k <= z; k++) b->start[k + 1]++;
+        total += (size_t)(z - a + 1);
+    }
+    if (total > UINT32_MAX) return;
+    uint32_t *entry = (uint32_t *)lux__work_borrow(ctx, total * sizeof(uint32_t));
+    if (!entry) return;
+    for (int k = 0; k < tiles; k++) b->start[k + 1] += b->start[k];
+    uint32_t fill[LUX_MAX_SIZE / LUX__TILE_ROWS + 2];
+    memcpy(fill, b->start, sizeof(uint32_t) * (size_t)(tiles + 1));
+    for (size_t i = 0; i < ctx->sink.count; i++) {
+        const lux__rtri *r = &ctx->sink.rec[i];
+        int a = is_clear(r) ? 0 : r->bbox[1] / LUX__TILE_ROWS;
+        int z = is_clear(r) ? tiles - 1 : (r->bbox[3] - 1) / LUX__TILE_ROWS;
+        if (z > tiles - 1) z = tiles - 1;
+        for (int k = a; k <= z; k++) entry[fill[k]++] = (uint32_t)i;
+    }
+    b->entry = entry;
 }
 
 static void flush(const lux_context *ctx, int y, int rows, const uint8_t *color)
@@ -95,13 +167,15 @@ lux_status lux_finish(lux_context *ctx)
         }
     } else {
         int tiles = (d->height + LUX__TILE_ROWS - 1) / LUX__TILE_ROWS;
-        if (d->jobs.run) d->jobs.run(d->jobs.runner, tile_job, ctx, tiles);
-        else for (int i = 0; i < tiles; i++) tile_job(ctx, i);
+        tile_bins bins;
+        bin_records(ctx, &bins, tiles);
+        lux__run_jobs(ctx, tile_job, &bins, tiles);
+        lux__work_return(ctx);
         flush(ctx, 0, d->height, ctx->full.color);
     }
-    ctx->rec_count = 0;
-    if (ctx->rec_overflow) {
-        ctx->rec_overflow = 0;
+    ctx->sink.count = 0;
+    if (ctx->sink.overflow) {
+        ctx->sink.overflow = 0;
         return LUX_ERR_WORK;
     }
     return LUX_OK;

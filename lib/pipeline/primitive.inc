@@ -85,47 +85,57 @@ static void TAG(set_rcolor)(lux__rvert *rv, const SCALAR c[4])
     for (int k = 0; k < 4; k++) rv->c[k] = (uint16_t)S_TO_UNIT_INT(TAG(clamp01)(c[k]), LUX__C_MAX);
 }
 
-/* Perspective weights w_min / w of one triangle, in units of 2^-30. */
-static void TAG(set_weights)(lux__rtri *t, const SCALAR w0, const SCALAR w1, const SCALAR w2)
+/* Snap a lit vertex for the triangles that will share it: outcode, and inside the view volume its
+ * window position and colours (the projection is per vertex, not per triangle). */
+static void TAG(finish_vertex)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
 {
-    SCALAR w[3] = {w0, w1, w2};
-    SCALAR wmin = w0 < w1 ? (w0 < w2 ? w0 : w2) : (w1 < w2 ? w1 : w2);
-    for (int i = 0; i < 3; i++) {
-#if S_IS_FIXED
-        t->v[i].q = w[i] > 0 ? (uint32_t)(((int64_t)wmin << 30) / w[i]) : LUX__Q_ONE;
-#else
-        t->v[i].q = w[i] > 0.0f ? (uint32_t)llrint((double)wmin / (double)w[i] * (double)LUX__Q_ONE) : LUX__Q_ONE;
-#endif
-    }
+    v->outcode = TAG(outcode)(v->clip);
+    if (v->outcode) return;
+    if (!(v->clip[3] > S_ZERO)) { v->outcode = 1u << 6; return; } /* w = 0: the eye point itself */
+    TAG(project)(ctx, v->clip, &v->win);
+    TAG(set_rcolor)(&v->win, v->color[0]);
+    lux__rvert b;
+    TAG(set_rcolor)(&b, v->color[1]);
+    memcpy(v->back16, b.c, sizeof v->back16);
 }
 
-/* A triangle of lit vertices, with the provoking vertex's colours for flat shading. */
-static void TAG(triangle)(lux_context *ctx, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
-                          const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking)
+/* Perspective weights w_min / w of one triangle, in units of 2^-30, or the affine flag when
+ * perspective correction would change no colour by 1/32 of a level: the affine error is about
+ * (colour range) (w_max / w_min - 1) / 4. */
+static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, uint32_t flags)
 {
-    if (ctx->enabled & LUX__EN_CULL_FACE && ctx->cull_mode == LUX_FRONT_AND_BACK) return;
-    uint32_t oa = TAG(outcode)(a->clip), ob = TAG(outcode)(b->clip), oc = TAG(outcode)(c->clip);
-    if (oa & ob & oc) return; /* all outside one plane */
-    TAG(lux__lit_vertex) poly[LUX__MAX_CLIP_VERTS], tmp[LUX__MAX_CLIP_VERTS];
-    poly[0] = *a; poly[1] = *b; poly[2] = *c;
-    int flat = ctx->shade_model == LUX_FLAT;
-    if (flat)
-        for (int i = 0; i < 3; i++) memcpy(poly[i].color, provoking->color, sizeof poly[i].color);
-    int n = 3;
-    if (oa | ob | oc) {
-#if !S_IS_FIXED
-        for (int i = 0; i < 3; i++)
-            for (int k = 0; k < 4; k++)
-                if (!S_FINITE(poly[i].clip[k])) return; /* NaN or infinite geometry is dropped */
+    int32_t range = 0;
+    for (int k = 0; k < 4; k++) {
+        int32_t lo = t->v[0].c[k], hi = lo;
+        for (int i = 1; i < 3; i++) { if (t->v[i].c[k] < lo) lo = t->v[i].c[k]; if (t->v[i].c[k] > hi) hi = t->v[i].c[k]; }
+        if (hi - lo > range) range = hi - lo;
+    }
+    SCALAR w[3] = {w0, w1, w2};
+    SCALAR wmin = w0 < w1 ? (w0 < w2 ? w0 : w2) : (w1 < w2 ? w1 : w2);
+    SCALAR wmax = w0 > w1 ? (w0 > w2 ? w0 : w2) : (w1 > w2 ? w1 : w2);
+#if S_IS_FIXED
+    int affine = (int64_t)range * (wmax - wmin) < (int64_t)wmin * 32;
+#else
+    int affine = (double)range * (double)(wmax - wmin) < (double)wmin * 32.0;
 #endif
-        n = TAG(clip_polygon)(poly, n, oa | ob | oc, tmp);
-        if (n < 3) return;
+    if (affine || (flags & LUX__R_AFFINE)) {
+        for (int i = 0; i < 3; i++) t->v[i].q = LUX__Q_ONE;
+        return flags | LUX__R_AFFINE;
     }
-    lux__rvert rv[LUX__MAX_CLIP_VERTS];
-    for (int i = 0; i < n; i++) {
-        if (!(poly[i].clip[3] > S_ZERO)) return; /* only the eye point itself survives with w = 0 */
-        TAG(project)(ctx, poly[i].clip, &rv[i]);
+    for (int i = 0; i < 3; i++) {
+#if S_IS_FIXED
+        t->v[i].q = (uint32_t)(((int64_t)wmin << 30) / w[i]);
+#else
+        t->v[i].q = (uint32_t)llrint((double)wmin / (double)w[i] * (double)LUX__Q_ONE);
+#endif
     }
+    return flags;
+}
+
+/* Facing, culling and colour choice of a projected polygon, then its fan of triangles to the frame.
+ * front16/back16 give each vertex's snapped colours. */
+static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, lux__rvert *rv, const uint16_t (*back16)[4], const SCALAR *w, int n)
+{
     int64_t area = 0;
     for (int i = 1; i + 1 < n; i++) area += lux__area2(&rv[0], &rv[i], &rv[i + 1]);
     if (area == 0) return;
@@ -133,19 +143,66 @@ static void TAG(triangle)(lux_context *ctx, const TAG(lux__lit_vertex) *a, const
     int ccw = area < 0;
     int front = (ctx->front_face == LUX_CCW) ? ccw : !ccw;
     if ((ctx->enabled & LUX__EN_CULL_FACE) && (ctx->cull_mode == LUX_BACK ? !front : front)) return;
-    int side = (ctx->two_side && (ctx->enabled & LUX__EN_LIGHTING) && !front) ? 1 : 0;
-    for (int i = 0; i < n; i++) TAG(set_rcolor)(&rv[i], poly[i].color[side]);
+    if (ctx->two_side && (ctx->enabled & LUX__EN_LIGHTING) && !front)
+        for (int i = 0; i < n; i++) memcpy(rv[i].c, back16[i], sizeof rv[i].c);
     uint32_t flags = lux__frame_flags(ctx);
+    if (ctx->shade_model == LUX_FLAT) flags |= LUX__R_AFFINE;
     for (int i = 1; i + 1 < n; i++) {
         lux__rtri t;
         int i1 = i, i2 = i + 1;
         if (area < 0) { i1 = i + 1; i2 = i; }
         t.v[0] = rv[0]; t.v[1] = rv[i1]; t.v[2] = rv[i2];
         if (lux__area2(&t.v[0], &t.v[1], &t.v[2]) <= 0) continue; /* a degenerate piece of the fan */
-        TAG(set_weights)(&t, poly[0].clip[3], poly[i1].clip[3], poly[i2].clip[3]);
-        t.flags = flags | (flat ? LUX__R_AFFINE : 0u);
-        lux__frame_emit(ctx, &t);
+        t.flags = TAG(set_weights)(&t, w[0], w[i1], w[i2], flags);
+        lux__frame_emit(ctx, sink, &t);
     }
+}
+
+/* A triangle of lit vertices, with the provoking vertex's colours for flat shading. */
+static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
+                          const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking)
+{
+    if (ctx->enabled & LUX__EN_CULL_FACE && ctx->cull_mode == LUX_FRONT_AND_BACK) return;
+    uint32_t oa = a->outcode, ob = b->outcode, oc = c->outcode;
+    if (oa & ob & oc) return; /* all outside one plane */
+    int flat = ctx->shade_model == LUX_FLAT;
+    lux__rvert rv[LUX__MAX_CLIP_VERTS];
+    uint16_t back16[LUX__MAX_CLIP_VERTS][4];
+    SCALAR w[LUX__MAX_CLIP_VERTS];
+    if (!(oa | ob | oc)) {
+        /* inside the view volume: the vertices are projected already */
+        const TAG(lux__lit_vertex) *in[3] = {a, b, c};
+        for (int i = 0; i < 3; i++) {
+            rv[i] = in[i]->win;
+            memcpy(back16[i], in[i]->back16, sizeof back16[i]);
+            w[i] = in[i]->clip[3];
+            if (flat) { memcpy(rv[i].c, provoking->win.c, sizeof rv[i].c); memcpy(back16[i], provoking->back16, sizeof back16[i]); }
+        }
+        TAG(emit_polygon)(ctx, sink, rv, (const uint16_t (*)[4])back16, w, 3);
+        return;
+    }
+    if ((oa | ob | oc) & (1u << 6)) return; /* a vertex at the eye point itself */
+    TAG(lux__lit_vertex) poly[LUX__MAX_CLIP_VERTS], tmp[LUX__MAX_CLIP_VERTS];
+    poly[0] = *a; poly[1] = *b; poly[2] = *c;
+    if (flat)
+        for (int i = 0; i < 3; i++) memcpy(poly[i].color, provoking->color, sizeof poly[i].color);
+#if !S_IS_FIXED
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 4; k++)
+            if (!S_FINITE(poly[i].clip[k])) return; /* NaN or infinite geometry is dropped */
+#endif
+    int n = TAG(clip_polygon)(poly, 3, oa | ob | oc, tmp);
+    if (n < 3) return;
+    for (int i = 0; i < n; i++) {
+        if (!(poly[i].clip[3] > S_ZERO)) return;
+        TAG(project)(ctx, poly[i].clip, &rv[i]);
+        TAG(set_rcolor)(&rv[i], poly[i].color[0]);
+        lux__rvert bk;
+        TAG(set_rcolor)(&bk, poly[i].color[1]);
+        memcpy(back16[i], bk.c, sizeof back16[i]);
+        w[i] = poly[i].clip[3];
+    }
+    TAG(emit_polygon)(ctx, sink, rv, (const uint16_t (*)[4])back16, w, n);
 }
 
 /* Feed the n-th vertex (0-based) of the current primitive; emits the triangles it completes. */
@@ -156,14 +213,14 @@ static void TAG(assemble)(lux_context *ctx, const TAG(lux__lit_vertex) *v)
     switch (ctx->prim_mode) {
     case LUX_TRIANGLES:
         s[n % 3] = *v;
-        if (n % 3 == 2) TAG(triangle)(ctx, &s[0], &s[1], &s[2], &s[2]);
+        if (n % 3 == 2) TAG(triangle)(ctx, &ctx->sink, &s[0], &s[1], &s[2], &s[2]);
         break;
     case LUX_TRIANGLE_STRIP:
         s[n % 3] = *v;
         if (n >= 2) {
             const TAG(lux__lit_vertex) *a = &s[(n - 2) % 3], *b = &s[(n - 1) % 3], *c = &s[n % 3];
-            if ((n - 2) % 2 == 0) TAG(triangle)(ctx, a, b, c, c);
-            else TAG(triangle)(ctx, b, a, c, c);
+            if ((n - 2) % 2 == 0) TAG(triangle)(ctx, &ctx->sink, a, b, c, c);
+            else TAG(triangle)(ctx, &ctx->sink, b, a, c, c);
         }
         break;
     case LUX_TRIANGLE_FAN:
@@ -172,14 +229,14 @@ static void TAG(assemble)(lux_context *ctx, const TAG(lux__lit_vertex) *v)
         s[1 + n % 2] = *v;
         if (n >= 2) {
             const TAG(lux__lit_vertex) *prev = &s[1 + (n - 1) % 2], *cur = &s[1 + n % 2];
-            TAG(triangle)(ctx, &s[0], prev, cur, ctx->prim_mode == LUX_POLYGON ? &s[0] : cur);
+            TAG(triangle)(ctx, &ctx->sink, &s[0], prev, cur, ctx->prim_mode == LUX_POLYGON ? &s[0] : cur);
         }
         break;
     case LUX_QUADS:
         s[n % 4] = *v;
         if (n % 4 == 3) {
-            TAG(triangle)(ctx, &s[0], &s[1], &s[2], &s[3]);
-            TAG(triangle)(ctx, &s[0], &s[2], &s[3], &s[3]);
+            TAG(triangle)(ctx, &ctx->sink, &s[0], &s[1], &s[2], &s[3]);
+            TAG(triangle)(ctx, &ctx->sink, &s[0], &s[2], &s[3], &s[3]);
         }
         break;
     case LUX_QUAD_STRIP:
@@ -187,8 +244,8 @@ static void TAG(assemble)(lux_context *ctx, const TAG(lux__lit_vertex) *v)
         if (n >= 3 && (n % 2) == 1) {
             /* quad i = (n-3)/2: v2i, v2i+1, v2i+2, v2i+3 */
             const TAG(lux__lit_vertex) *A = &s[(n - 3) % 4], *B = &s[(n - 2) % 4], *C = &s[(n - 1) % 4], *D = &s[n % 4];
-            TAG(triangle)(ctx, A, B, D, D);
-            TAG(triangle)(ctx, A, D, C, D);
+            TAG(triangle)(ctx, &ctx->sink, A, B, D, D);
+            TAG(triangle)(ctx, &ctx->sink, A, D, C, D);
         }
         break;
     default:
@@ -204,6 +261,7 @@ void TAG(lux__vertex)(lux_context *ctx, const SCALAR v[4])
     if (ctx->dirty) TAG(validate)(ctx);
     TAG(lux__lit_vertex) lv;
     TAG(process_vertex)(ctx, v, ST(ctx)->current_normal, ST(ctx)->current_color, &lv);
+    TAG(finish_vertex)(ctx, &lv);
     TAG(assemble)(ctx, &lv);
 }
 
@@ -246,22 +304,163 @@ static void TAG(array_vertex)(lux_context *ctx, int32_t i, TAG(lux__lit_vertex) 
     if (ctx->array[1].enabled) { TAG(fetch)(&ctx->array[1], i, 3, nrm); pn = nrm; }
     if (ctx->array[2].enabled) { col[3] = S_ONE; TAG(fetch)(&ctx->array[2], i, 4, col); pc = col; }
     TAG(process_vertex)(ctx, p, pn, pc, out);
+    TAG(finish_vertex)(ctx, out);
 }
 
-/* Arguments are checked by the entry point (api/draw.c). */
+/* The triangle k of a primitive of `count` vertices, as positions in the vertex list (GL's rules;
+ * see lux.h): 0 when k is past the end. Index-based, so any range of triangles can be assembled on
+ * its own (and in parallel). */
+static int TAG(prim_triangle)(lux_enum mode, int count, int k, int p[4])
+{
+    switch (mode) {
+    case LUX_TRIANGLES:
+        if (k >= count / 3) return 0;
+        p[0] = 3 * k; p[1] = 3 * k + 1; p[2] = 3 * k + 2; p[3] = p[2];
+        return 1;
+    case LUX_TRIANGLE_STRIP:
+        if (k >= count - 2) return 0;
+        p[0] = (k & 1) ? k + 1 : k; p[1] = (k & 1) ? k : k + 1; p[2] = k + 2; p[3] = k + 2;
+        return 1;
+    case LUX_TRIANGLE_FAN: case LUX_POLYGON:
+        if (k >= count - 2) return 0;
+        p[0] = 0; p[1] = k + 1; p[2] = k + 2; p[3] = mode == LUX_POLYGON ? 0 : k + 2;
+        return 1;
+    case LUX_QUADS: {
+        if (k >= (count / 4) * 2) return 0;
+        int b = 4 * (k / 2);
+        p[0] = b; p[1] = (k & 1) ? b + 2 : b + 1; p[2] = (k & 1) ? b + 3 : b + 2; p[3] = b + 3;
+        return 1;
+    }
+    case LUX_QUAD_STRIP: {
+        if (count < 4 || k >= ((count - 2) / 2) * 2) return 0;
+        int b = 2 * (k / 2);
+        p[0] = b; p[1] = (k & 1) ? b + 3 : b + 1; p[2] = (k & 1) ? b + 2 : b + 3; p[3] = b + 3;
+        return 1;
+    }
+    default:
+        return 0;
+    }
+}
+
+static int TAG(prim_triangles)(lux_enum mode, int count)
+{
+    switch (mode) {
+    case LUX_TRIANGLES: return count / 3;
+    case LUX_QUADS: return (count / 4) * 2;
+    case LUX_QUAD_STRIP: return count < 4 ? 0 : ((count - 2) / 2) * 2;
+    default: return count > 2 ? count - 2 : 0;
+    }
+}
+
+static int32_t TAG(index_at)(lux_enum type, const void *indices, int first, int k)
+{
+    if (!indices) return first + k;
+    if (type == LUX_UNSIGNED_BYTE) return ((const uint8_t *)indices)[k];
+    if (type == LUX_UNSIGNED_SHORT) return ((const uint16_t *)indices)[k];
+    return (int32_t)(((const uint32_t *)indices)[k] & 0x7fffffffu);
+}
+
+/* A draw whose vertices are lit once into borrowed work memory, then assembled by index. */
+typedef struct TAG(draw_job) {
+    lux_context *ctx;
+    lux_enum mode, type;
+    const void *indices;
+    int first, count, lo, nverts, ntris, parts;
+    TAG(lux__lit_vertex) *lit;
+    lux__sink part[LUX__MAX_PARTS];
+} TAG(draw_job);
+
+static void TAG(light_job)(void *arg, int part)
+{
+    TAG(draw_job) *j = (TAG(draw_job) *)arg;
+    int per = (j->nverts + j->parts - 1) / j->parts;
+    int a = part * per, b = a + per < j->nverts ? a + per : j->nverts;
+    for (int i = a; i < b; i++) TAG(array_vertex)(j->ctx, j->lo + i, &j->lit[i]);
+}
+
+static void TAG(assemble_job)(void *arg, int part)
+{
+    TAG(draw_job) *j = (TAG(draw_job) *)arg;
+    int per = (j->ntris + j->parts - 1) / j->parts;
+    int a = part * per, b = a + per < j->ntris ? a + per : j->ntris;
+    for (int k = a; k < b; k++) {
+        int p[4];
+        if (!TAG(prim_triangle)(j->mode, j->count, k, p)) break;
+        const TAG(lux__lit_vertex) *v[4];
+        for (int i = 0; i < 4; i++) v[i] = &j->lit[TAG(index_at)(j->type, j->indices, j->first, p[i]) - j->lo];
+        TAG(triangle)(j->ctx, &j->part[part], v[0], v[1], v[2], v[3]);
+    }
+}
+
+static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, int count, lux_enum type,
+                              const void *indices)
+{
+    int32_t lo = INT32_MAX, hi = -1;
+    for (int k = 0; k < count; k++) {
+        int32_t i = TAG(index_at)(type, indices, first, k);
+        if (i < lo) lo = i;
+        if (i > hi) hi = i;
+    }
+    if (hi < lo) return 1;
+    size_t nverts = (size_t)(hi - lo) + 1;
+    if (nverts > (size_t)INT32_MAX / sizeof(TAG(lux__lit_vertex))) return 0;
+    TAG(draw_job) j;
+    j.lit = (TAG(lux__lit_vertex) *)lux__work_borrow(ctx, nverts * sizeof(TAG(lux__lit_vertex)));
+    if (!j.lit) return 0;
+    j.ctx = ctx; j.mode = mode; j.type = type; j.indices = indices; j.first = first; j.count = count;
+    j.lo = lo; j.nverts = (int)nverts; j.ntris = TAG(prim_triangles)(mode, count);
+    int threads = lux__threads(ctx);
+    /* enough work per job to pay for handing it out */
+    j.parts = threads > 1 && j.nverts >= 1024 ? (threads * 4 < LUX__MAX_PARTS ? threads * 4 : LUX__MAX_PARTS) : 1;
+    lux__run_jobs(ctx, TAG(light_job), &j, j.parts);
+    j.parts = threads > 1 && ctx->deferred && j.ntris >= 1024 ? j.parts : 1;
+    if (j.parts == 1) {
+        j.part[0] = ctx->sink;
+        TAG(assemble_job)(&j, 0);
+        ctx->sink = j.part[0];
+    } else {
+        /* each job fills its own share of the free records; the shares are then closed up in job
+         * order, which is the order a single thread would have produced */
+        size_t free_recs = ctx->sink.cap - ctx->sink.count, share = free_recs / (size_t)j.parts;
+        for (int p = 0; p < j.parts; p++) {
+            j.part[p].rec = ctx->sink.rec + ctx->sink.count + (size_t)p * share;
+            j.part[p].count = 0;
+            j.part[p].cap = share;
+            j.part[p].overflow = 0;
+        }
+        lux__run_jobs(ctx, TAG(assemble_job), &j, j.parts);
+        int overflow = 0;
+        for (int p = 0; p < j.parts; p++) overflow |= j.part[p].overflow;
+        if (overflow) {
+            /* a share ran out although the whole may fit: assemble again in one piece */
+            j.parts = 1;
+            j.part[0] = ctx->sink;
+            TAG(assemble_job)(&j, 0);
+            ctx->sink = j.part[0];
+        } else {
+            for (int p = 0; p < j.parts; p++) {
+                if (j.part[p].rec != ctx->sink.rec + ctx->sink.count)
+                    memmove(ctx->sink.rec + ctx->sink.count, j.part[p].rec, j.part[p].count * sizeof(lux__rtri));
+                ctx->sink.count += j.part[p].count;
+            }
+        }
+    }
+    lux__work_return(ctx);
+    return 1;
+}
+
+/* Arguments are checked by the entry point (api/context.c). */
 void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, int count, lux_enum type, const void *indices)
 {
     if (ctx->dirty) TAG(validate)(ctx);
+    if (TAG(draw_lit_once)(ctx, mode, first, count, type, indices)) return;
+    /* no work memory for the whole vertex range: stream through a small vertex cache */
     TAG(lux__state) *st = ST(ctx);
     ctx->prim_mode = mode;
     ctx->prim_count = 0;
     for (int32_t i = 0; i < LUX__VCACHE_SIZE; i++) st->cache_tag[i] = -1;
     for (int k = 0; k < count; k++) {
-        int32_t idx;
-        if (!indices) idx = first + k;
-        else if (type == LUX_UNSIGNED_BYTE) idx = ((const uint8_t *)indices)[k];
-        else if (type == LUX_UNSIGNED_SHORT) idx = ((const uint16_t *)indices)[k];
-        else idx = (int32_t)(((const uint32_t *)indices)[k] & 0x7fffffffu);
+        int32_t idx = TAG(index_at)(type, indices, first, k);
         if (!indices) {
             TAG(lux__lit_vertex) lv;
             TAG(array_vertex)(ctx, idx, &lv);

@@ -20,11 +20,15 @@ typedef struct TAG(lux__material_params) {
     SCALAR shininess;
 } TAG(lux__material_params);
 
-/* A transformed and lit vertex: clip coordinates, front and back colours (unclamped until
- * projection: clipping interpolates the lit values). */
+/* A transformed and lit vertex: clip coordinates, front and back colours (clipping interpolates
+ * these), and, for a vertex inside the view volume (outcode 0), its window position and colours
+ * already snapped, so the triangles sharing it do not project it again. */
 typedef struct TAG(lux__lit_vertex) {
     SCALAR clip[4];
     SCALAR color[2][4];
+    uint32_t outcode;
+    lux__rvert win;        /* window x, y, z and the front colour; valid when outcode == 0 */
+    uint16_t back16[4];    /* the back colour, snapped */
 } TAG(lux__lit_vertex);
 
 typedef struct TAG(lux__state) {

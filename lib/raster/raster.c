@@ -98,22 +98,47 @@ typedef struct plane {
     int64_t ref, gx, gy;
 } plane;
 
-#define G_LIMIT ((int64_t)1 << 40) /* slivers: bounded gradients keep every product in 64 bits */
+/* The gradients of every attribute of a triangle are combinations of four numbers that depend on
+ * its shape alone, so a triangle costs four divisions however many attributes it has:
+ *   gx = (d1 bx1 - d2 bx2) / 2^B,  gy = (d2 by1 - d1 by2) / 2^B   (d1 = A1 - A0, d2 = A2 - A0)
+ * Each basis value is clamped so that d * basis (|d| <= 2^30) fits 63 bits: only slivers thinner
+ * than a pixel reach the clamp, and their values are clamped to range on output anyway. */
+#define BASIS_BITS 30
+#define BASIS_LIMIT ((int64_t)1 << 32)
+typedef struct basis {
+    int64_t bx1, bx2, by1, by2;
+    int32_t i_ref, r_ref;
+    int64_t dx, dy;   /* centre of the reference pixel minus vertex 0, sub-pixels */
+} basis;
 
-static void plane_setup(plane *p, const lux__rtri *t, int64_t a0, int64_t a1, int64_t a2, int64_t area2,
-                        int32_t i_ref, int32_t r_ref)
+static int64_t basis_term(int64_t delta, int64_t area2)
+{
+    int64_t b = div_round(delta * ((int64_t)LUX__SUB << BASIS_BITS), area2);
+    return b > BASIS_LIMIT ? BASIS_LIMIT : b < -BASIS_LIMIT ? -BASIS_LIMIT : b;
+}
+
+static void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
 {
     const lux__rvert *v = t->v;
+    /* deltas up to 2^23 sub-pixels: delta * 2^38 < 2^61 */
+    b->bx1 = basis_term((int64_t)v[2].y - v[0].y, area2);
+    b->bx2 = basis_term((int64_t)v[1].y - v[0].y, area2);
+    b->by1 = basis_term((int64_t)v[1].x - v[0].x, area2);
+    b->by2 = basis_term((int64_t)v[2].x - v[0].x, area2);
+    b->i_ref = (int32_t)floor_div(v[0].x, LUX__SUB);
+    b->r_ref = (int32_t)floor_div(v[0].y, LUX__SUB);
+    b->dx = (int64_t)b->i_ref * LUX__SUB + HALF - v[0].x;
+    b->dy = (int64_t)b->r_ref * LUX__SUB + HALF - v[0].y;
+}
+
+static void plane_setup(plane *p, const basis *b, int64_t a0, int64_t a1, int64_t a2)
+{
     int64_t d1 = a1 - a0, d2 = a2 - a0;
-    int64_t nx = d1 * (v[2].y - v[0].y) - d2 * (v[1].y - v[0].y);
-    int64_t ny = d2 * (v[1].x - v[0].x) - d1 * (v[2].x - v[0].x);
-    int64_t gx = div_round(nx * LUX__SUB, area2), gy = div_round(ny * LUX__SUB, area2);
-    if (gx > G_LIMIT) gx = G_LIMIT; else if (gx < -G_LIMIT) gx = -G_LIMIT;
-    if (gy > G_LIMIT) gy = G_LIMIT; else if (gy < -G_LIMIT) gy = -G_LIMIT;
-    int64_t dx = (int64_t)i_ref * LUX__SUB + HALF - v[0].x, dy = (int64_t)r_ref * LUX__SUB + HALF - v[0].y;
-    p->ref = a0 + div_round(gx * dx + gy * dy, LUX__SUB);
-    p->gx = gx;
-    p->gy = gy;
+    if (d1 == 0 && d2 == 0) { p->ref = a0; p->gx = p->gy = 0; return; }
+    const int64_t half = (int64_t)1 << (BASIS_BITS - 1), one = (int64_t)1 << BASIS_BITS;
+    p->gx = floor_div(d1 * b->bx1 - d2 * b->bx2 + half, one);
+    p->gy = floor_div(d2 * b->by1 - d1 * b->by2 + half, one);
+    p->ref = a0 + floor_div(p->gx * b->dx + p->gy * b->dy + HALF, LUX__SUB);
 }
 
 static inline uint32_t plane_at(const plane *p, int32_t di, int32_t dr)
@@ -167,7 +192,7 @@ typedef struct span_ctx {
     int64_t c0[4], dc1[4], dc2[4];
 } span_ctx;
 
-static void span(const span_ctx *s, int row, int x0, int x1)
+static inline void span_fmt(const span_ctx *s, int row, int x0, int x1, const lux_format format)
 {
     const lux__target *t = s->t;
     uint8_t *crow = t->color + (size_t)(row - t->buf_y0) * (size_t)t->color_stride;
@@ -211,12 +236,55 @@ static void span(const span_ctx *s, int row, int x0, int x1)
             } else {
                 for (int k = 0; k < 4; k++) l[k] = level_of(c[k]);
             }
-            lux__put_pixel(s->format, crow, x, l[0], l[1], l[2], l[3], s->dither, row);
+            lux__put_pixel(format, crow, x, l[0], l[1], l[2], l[3], s->dither, row);
         }
     next:
         z += gz;
         for (int k = 0; k < 4; k++) c[k] += gc[k];
         if (s->perspective) { q += gq; p1 += gp1; p2 += gp2; }
+    }
+}
+
+/* One copy of the span loop per pixel format, so the format's packing is inlined, not switched. */
+static void span(const span_ctx *s, int row, int x0, int x1)
+{
+    switch (s->format) {
+    case LUX_RGB888: span_fmt(s, row, x0, x1, LUX_RGB888); break;
+    case LUX_RGB565: span_fmt(s, row, x0, x1, LUX_RGB565); break;
+    case LUX_RGB565BE: span_fmt(s, row, x0, x1, LUX_RGB565BE); break;
+    case LUX_RGB332: span_fmt(s, row, x0, x1, LUX_RGB332); break;
+    case LUX_GRAY8: span_fmt(s, row, x0, x1, LUX_GRAY8); break;
+    case LUX_MONO1: span_fmt(s, row, x0, x1, LUX_MONO1); break;
+    default: span_fmt(s, row, x0, x1, LUX_RGBA8888); break;
+    }
+}
+
+/* Narrow triangles (most of a dense mesh): the edge functions tested at every pixel of the bounding
+ * box cost less than the divisions of the row stepper, and give the same coverage (the same
+ * inequalities on the same integers). A row's covered pixels are contiguous (convexity). */
+#define SMALL_WIDTH 8
+static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, int y0, int y1)
+{
+    int64_t a[3], rowk[3];
+    for (int k = 0; k < 3; k++) {
+        const lux__rvert *vi = &t->v[k], *vj = &t->v[(k + 1) % 3];
+        int64_t ea = (int64_t)vi->y - vj->y, eb = (int64_t)vj->x - vi->x;
+        int64_t bias = (ea > 0 || (ea == 0 && eb > 0)) ? 0 : 1;
+        a[k] = ea * LUX__SUB;
+        rowk[k] = ea * ((int64_t)x0 * LUX__SUB + HALF - vi->x) + eb * ((int64_t)y0 * LUX__SUB + HALF - vi->y) - bias;
+    }
+    int64_t bstep[3];
+    for (int k = 0; k < 3; k++) bstep[k] = ((int64_t)t->v[(k + 1) % 3].x - t->v[k].x) * LUX__SUB;
+    for (int row = y0; row < y1; row++) {
+        int64_t e0 = rowk[0], e1 = rowk[1], e2 = rowk[2];
+        int lo = -1, hi = -1;
+        for (int x = x0; x < x1; x++) {
+            if ((e0 | e1 | e2) >= 0) { if (lo < 0) lo = x; hi = x + 1; }
+            else if (lo >= 0) break;
+            e0 += a[0]; e1 += a[1]; e2 += a[2];
+        }
+        if (lo >= 0) span(s, row, lo, hi);
+        for (int k = 0; k < 3; k++) rowk[k] += bstep[k];
     }
 }
 
@@ -237,24 +305,18 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     s.test = (t->flags & LUX__R_DEPTH_TEST) != 0;
     s.write = (t->flags & LUX__R_DEPTH_WRITE) != 0;
     s.dither = (t->flags & LUX__R_DITHER) != 0;
-    s.i_ref = (int32_t)floor_div(t->v[0].x, LUX__SUB);
-    s.r_ref = (int32_t)floor_div(t->v[0].y, LUX__SUB);
-    plane_setup(&s.z, t, t->v[0].z, t->v[1].z, t->v[2].z, area2, s.i_ref, s.r_ref);
+    basis b;
+    basis_setup(&b, t, area2);
+    s.i_ref = b.i_ref;
+    s.r_ref = b.r_ref;
+    plane_setup(&s.z, &b, t->v[0].z, t->v[1].z, t->v[2].z);
 
-    /* perspective-correct unless the affine error stays under 1/32 of a level (see lux.h) */
-    uint32_t qmin = t->v[0].q;
-    for (int i = 1; i < 3; i++) if (t->v[i].q < qmin) qmin = t->v[i].q;
-    int64_t range = 0;
-    for (int k = 0; k < 4; k++) {
-        int64_t lo = t->v[0].c[k], hi = lo;
-        for (int i = 1; i < 3; i++) { if (t->v[i].c[k] < lo) lo = t->v[i].c[k]; if (t->v[i].c[k] > hi) hi = t->v[i].c[k]; }
-        if (hi - lo > range) range = hi - lo;
-    }
-    s.perspective = !(t->flags & LUX__R_AFFINE) && range * (int64_t)(LUX__Q_ONE - qmin) >= (int64_t)qmin * 32;
+    /* the pipeline decided per triangle whether perspective correction changes anything */
+    s.perspective = !(t->flags & LUX__R_AFFINE);
     if (s.perspective) {
-        plane_setup(&s.q, t, t->v[0].q, t->v[1].q, t->v[2].q, area2, s.i_ref, s.r_ref);
-        plane_setup(&s.p1, t, 0, t->v[1].q, 0, area2, s.i_ref, s.r_ref);
-        plane_setup(&s.p2, t, 0, 0, t->v[2].q, area2, s.i_ref, s.r_ref);
+        plane_setup(&s.q, &b, t->v[0].q, t->v[1].q, t->v[2].q);
+        plane_setup(&s.p1, &b, 0, t->v[1].q, 0);
+        plane_setup(&s.p2, &b, 0, 0, t->v[2].q);
         for (int k = 0; k < 4; k++) {
             s.c0[k] = (int64_t)t->v[0].c[k] << 8;
             s.dc1[k] = ((int64_t)t->v[1].c[k] << 8) - s.c0[k];
@@ -263,10 +325,14 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
         memset(s.c, 0, sizeof s.c);
     } else {
         for (int k = 0; k < 4; k++)
-            plane_setup(&s.c[k], t, (int64_t)t->v[0].c[k] << 8, (int64_t)t->v[1].c[k] << 8,
-                        (int64_t)t->v[2].c[k] << 8, area2, s.i_ref, s.r_ref);
+            plane_setup(&s.c[k], &b, (int64_t)t->v[0].c[k] << 8, (int64_t)t->v[1].c[k] << 8,
+                        (int64_t)t->v[2].c[k] << 8);
     }
 
+    if (x1 - x0 <= SMALL_WIDTH) {
+        small_rows(&s, t, x0, x1, y0, y1);
+        return;
+    }
     edge e[3];
     edge_setup(&e[0], &t->v[0], &t->v[1], y0);
     edge_setup(&e[1], &t->v[1], &t->v[2], y0);
@@ -286,21 +352,35 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
 void lux__raster_clear(const lux__target *t, const lux__rtri *clear)
 {
     int x0 = t->x0, x1 = t->x1;
+    if (t->y0 >= t->y1 || x0 >= x1) return;
+    /* the first row pixel by pixel, the others copied from it: clears are whole rows, so even
+     * the bits of MONO1 line up (x0 is 0, or a multiple of 8 for narrower targets) */
+    size_t bits = (size_t)lux_format_bits(t->format);
+    size_t c0 = (size_t)x0 * bits / 8u, c1 = ((size_t)x1 * bits + 7u) / 8u;
+    int mono_partial = t->format == LUX_MONO1 && (x0 % 8 != 0);
+    size_t zb = t->depth_format == LUX_DEPTH16 ? 2u : 4u;
     for (int row = t->y0; row < t->y1; row++) {
         if (clear->flags & LUX__R_CLEAR_COLOR) {
             uint8_t *crow = t->color + (size_t)(row - t->buf_y0) * (size_t)t->color_stride;
-            const uint16_t *c = clear->v[0].c;
-            for (int x = x0; x < x1; x++)
-                lux__put_pixel(t->format, crow, x, c[0], c[1], c[2], c[3], 0, row);
+            if (row == t->y0 || mono_partial) {
+                const uint16_t *c = clear->v[0].c;
+                for (int x = x0; x < x1; x++) lux__put_pixel(t->format, crow, x, c[0], c[1], c[2], c[3], 0, row);
+            } else {
+                memcpy(crow + c0, t->color + (size_t)(t->y0 - t->buf_y0) * (size_t)t->color_stride + c0, c1 - c0);
+            }
         }
         if ((clear->flags & LUX__R_CLEAR_DEPTH) && t->depth) {
             uint8_t *drow = t->depth + (size_t)(row - t->buf_y0) * (size_t)t->depth_stride;
-            uint32_t z = clear->v[0].z;
-            if (t->depth_format == LUX_DEPTH16) {
+            if (row == t->y0) {
+                uint32_t z = clear->v[0].z;
                 uint16_t z16 = (uint16_t)depth16_of(z);
-                for (int x = x0; x < x1; x++) memcpy(drow + 2 * x, &z16, 2);
+                for (int x = x0; x < x1; x++) {
+                    if (zb == 2) memcpy(drow + 2 * x, &z16, 2);
+                    else memcpy(drow + 4 * x, &z, 4);
+                }
             } else {
-                for (int x = x0; x < x1; x++) memcpy(drow + 4 * x, &z, 4);
+                memcpy(drow + zb * (size_t)x0, t->depth + (size_t)(t->y0 - t->buf_y0) * (size_t)t->depth_stride + zb * (size_t)x0,
+                       zb * (size_t)(x1 - x0));
             }
         }
     }
