@@ -113,10 +113,84 @@ static void test_sink_lux_matches_replay(void **state)
     }
 }
 
+/* A job runner that runs the jobs in reverse order: a different order than the one-thread loop, so
+ * any dependence on job order shows up as different bytes. */
+static void run_reversed(void *runner, lux_job_fn fn, void *arg, int count)
+{
+    (void)runner;
+    for (int i = count - 1; i >= 0; i--) fn(arg, i);
+}
+
+static uint8_t batch_work[1 << 21];
+
+/* Like target_new, with work memory (lit-once arrays), a numeric type, flat or smooth shading,
+ * and optionally the deferred mode of a two-thread runner. */
+static target *target_work(lux_numeric numeric, int flat, int threads)
+{
+    lux_desc desc;
+    const float pos[4] = {1, 2, 3, 0};
+    target *t = calloc(1, sizeof *t);
+    assert_non_null(t);
+    t->mem = malloc(lux_context_size());
+    assert_non_null(t->mem);
+    memset(&desc, 0, sizeof desc);
+    desc.width = W;
+    desc.height = H;
+    desc.color = t->color;
+    desc.depth = t->depth;
+    desc.numeric = numeric;
+    desc.work = batch_work;
+    desc.work_size = sizeof batch_work;
+    if (threads > 1) { desc.jobs.run = run_reversed; desc.jobs.threads = threads; }
+    assert_int_equal(lux_init(&t->ctx, t->mem, lux_context_size(), &desc), LUX_OK);
+    lux_clear(t->ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
+    lux_enable(t->ctx, LUX_DEPTH_TEST);
+    lux_enable(t->ctx, LUX_CULL_FACE);
+    lux_enable(t->ctx, LUX_LIGHTING);
+    lux_enable(t->ctx, LUX_LIGHT0);
+    if (flat) lux_shade_model(t->ctx, LUX_FLAT);
+    lux_lightfv(t->ctx, LUX_LIGHT0, LUX_POSITION, pos);
+    lux_matrix_mode(t->ctx, LUX_PROJECTION);
+    lux_orthof(t->ctx, -1.2f, 1.2f, -1, 1, -2, 2);
+    lux_matrix_mode(t->ctx, LUX_MODELVIEW);
+    lux_rotatef(t->ctx, 30, 1, 1, 0);
+    return t;
+}
+
+/* The batching sink (merged vertices, multi-draw, parallel assembly) gives the bytes of the
+ * immediate-mode sink, for both numerics, smooth and flat, one thread and a two-thread runner. */
+static void test_batch_matches_immediate(void **state)
+{
+    (void)state;
+    for (int numeric = LUX_FLOAT; numeric <= LUX_FIXED; numeric++)
+        for (int flat = 0; flat < 2; flat++)
+            for (int threads = 1; threads <= 2; threads++)
+                for (int shape = 0; shape < 4; shape++) {
+                    target *a = target_work((lux_numeric)numeric, flat, 1), *b = target_work((lux_numeric)numeric, flat, threads);
+                    lux_shape_sink s = lux_shape_sink_lux(a->ctx);
+                    draw(&s, shape);
+                    lux_shape_batch *batch = lux_shape_batch_create(b->ctx);
+                    assert_non_null(batch);
+                    lux_shape_sink bs = lux_shape_sink_batch(batch);
+                    draw(&bs, shape);
+                    assert_int_equal(lux_shape_batch_draw(batch), 0);
+                    lux_shape_batch_destroy(batch);
+                    assert_int_equal(lux_finish(a->ctx), LUX_OK);
+                    assert_int_equal(lux_finish(b->ctx), LUX_OK);
+                    assert_int_equal(lux_get_error(b->ctx), LUX_NO_ERROR);
+                    size_t drawn = 0;
+                    for (int i = 0; i < W * H; i++) drawn += memcmp(b->color + 4 * i, "\0\0\0", 3) != 0;
+                    assert_true(drawn > W * H / 8);
+                    assert_memory_equal(a->color, b->color, sizeof a->color);
+                    free(a->mem); free(a); free(b->mem); free(b);
+                }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sink_lux_matches_replay),
+        cmocka_unit_test(test_batch_matches_immediate),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -55,6 +55,18 @@ typedef struct lux_shape_sink {
  * only part of the library that needs liblux). */
 lux_shape_sink lux_shape_sink_lux(lux_context *ctx);
 
+/* A sink that collects whole shapes (vertices shared by strips are merged) and draws them with one
+ * lux_multi_draw_elements per primitive type, so every vertex is transformed and lit once and the
+ * work is split over the context's job runner. Same bytes as lux_shape_sink_lux. Draws leave the
+ * vertex and normal arrays disabled and the colour array disabled; buffers come from malloc. */
+typedef struct lux_shape_batch lux_shape_batch;
+lux_shape_batch *lux_shape_batch_create(lux_context *ctx);   /* NULL when out of memory */
+lux_shape_sink lux_shape_sink_batch(lux_shape_batch *b);
+/* Draw what was collected and empty the batch: 0, or -1 when memory ran out while collecting
+ * (then nothing was drawn). */
+int lux_shape_batch_draw(lux_shape_batch *b);
+void lux_shape_batch_destroy(lux_shape_batch *b);
+
 /* Sphere centred at the origin; slices around the z axis, stacks from +z to -z; normals radial. */
 int lux_shape_sphere(const lux_shape_sink *s, float radius, int slices, int stacks);
 /* Cube centred at the origin, edge `size`, faces parallel to the axes. */

@@ -392,6 +392,10 @@ void lux_color_pointer(lux_context *ctx, int size, lux_enum type, int stride, co
 void lux_draw_arrays(lux_context *ctx, lux_enum mode, int first, int count);
 /* type: LUX_UNSIGNED_BYTE, LUX_UNSIGNED_SHORT or LUX_UNSIGNED_INT */
 void lux_draw_elements(lux_context *ctx, lux_enum mode, int count, lux_enum type, const void *indices);
+/* glMultiDrawElements (GL 1.4): drawcount index lists of one primitive type drawn as one batch, so
+ * a mesh made of many strips is transformed and lit once per vertex and assembled in parallel. */
+void lux_multi_draw_elements(lux_context *ctx, lux_enum mode, const int *counts, lux_enum type,
+                             const void *const *indices, int drawcount);
 
 /* ---------------------------------------------------------------------------------------------
  * Inspection: the colour the lighting stage gives a vertex at `position` (object space) with

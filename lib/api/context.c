@@ -377,15 +377,16 @@ void lux_color_pointer(lux_context *ctx, int size, lux_enum type, int stride, co
     set_pointer(&ctx->array[2], size, type, stride, p);
 }
 
-static void draw(lux_context *ctx, lux_enum mode, int first, int count, lux_enum type, const void *indices)
+static void draw(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
+                 const void *const *lists, int drawcount)
 {
     for (int i = 0; i < 3; i++)
         if (ctx->array[i].enabled && !ctx->array[i].pointer) { lux__error(ctx, LUX_INVALID_OPERATION); return; }
-    if (!ctx->array[0].enabled || count == 0) return; /* GL: nothing is drawn without vertices */
+    if (!ctx->array[0].enabled || drawcount == 0) return; /* GL: nothing is drawn without vertices */
 #ifndef LUX_NO_FLOAT
-    if (!lux__is_fixed(ctx)) { lux__draw_f(ctx, mode, first, count, type, indices); return; }
+    if (!lux__is_fixed(ctx)) { lux__draw_f(ctx, mode, first, counts, type, lists, drawcount); return; }
 #endif
-    lux__draw_x(ctx, mode, first, count, type, indices);
+    lux__draw_x(ctx, mode, first, counts, type, lists, drawcount);
 }
 
 void lux_draw_arrays(lux_context *ctx, lux_enum mode, int first, int count)
@@ -393,17 +394,29 @@ void lux_draw_arrays(lux_context *ctx, lux_enum mode, int first, int count)
     LUX__OUTSIDE_BEGIN(ctx);
     if (!valid_mode(mode)) { lux__error(ctx, LUX_INVALID_ENUM); return; }
     if (count < 0 || first < 0 || first > INT32_MAX - count) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    draw(ctx, mode, first, count, 0, NULL);
+    if (count > 0) draw(ctx, mode, first, &count, 0, NULL, 1);
+}
+
+static int valid_index_type(lux_enum type)
+{
+    return type == LUX_UNSIGNED_BYTE || type == LUX_UNSIGNED_SHORT || type == LUX_UNSIGNED_INT;
 }
 
 void lux_draw_elements(lux_context *ctx, lux_enum mode, int count, lux_enum type, const void *indices)
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    if (!valid_mode(mode)) { lux__error(ctx, LUX_INVALID_ENUM); return; }
-    if (type != LUX_UNSIGNED_BYTE && type != LUX_UNSIGNED_SHORT && type != LUX_UNSIGNED_INT) {
-        lux__error(ctx, LUX_INVALID_ENUM);
-        return;
-    }
+    if (!valid_mode(mode) || !valid_index_type(type)) { lux__error(ctx, LUX_INVALID_ENUM); return; }
     if (count < 0 || (count > 0 && !indices)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    draw(ctx, mode, 0, count, type, indices);
+    if (count > 0) draw(ctx, mode, 0, &count, type, &indices, 1);
+}
+
+void lux_multi_draw_elements(lux_context *ctx, lux_enum mode, const int *counts, lux_enum type,
+                             const void *const *indices, int drawcount)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (!valid_mode(mode) || !valid_index_type(type)) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    if (drawcount < 0 || (drawcount > 0 && (!counts || !indices))) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    for (int d = 0; d < drawcount; d++)
+        if (counts[d] < 0 || (counts[d] > 0 && !indices[d])) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    draw(ctx, mode, 0, counts, type, indices, drawcount);
 }

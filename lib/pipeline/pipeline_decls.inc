@@ -24,5 +24,6 @@ void TAG(lux__clear_depth)(lux_context *ctx, SCALAR d);
 void TAG(lux__normal)(lux_context *ctx, const SCALAR n[3]);
 void TAG(lux__color)(lux_context *ctx, const SCALAR c[4]);
 void TAG(lux__vertex)(lux_context *ctx, const SCALAR v[4]);
-void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, int count, lux_enum type, const void *indices);
+void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
+                    const void *const *lists, int drawcount);
 void TAG(lux__lit_color)(lux_context *ctx, const SCALAR pos[4], const SCALAR n[3], SCALAR front[4], SCALAR back[4]);

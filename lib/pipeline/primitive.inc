@@ -360,12 +360,15 @@ static int32_t TAG(index_at)(lux_enum type, const void *indices, int first, int 
     return (int32_t)(((const uint32_t *)indices)[k] & 0x7fffffffu);
 }
 
-/* A draw whose vertices are lit once into borrowed work memory, then assembled by index. */
+/* A draw whose vertices are lit once into borrowed work memory, then assembled by index. A draw is
+ * one or more index lists of one primitive type (lux_multi_draw_elements); triangles are numbered
+ * across the lists, and each job assembles a contiguous range of those numbers. */
 typedef struct TAG(draw_job) {
     lux_context *ctx;
     lux_enum mode, type;
-    const void *indices;
-    int first, count, lo, nverts, ntris, parts;
+    const int *counts;
+    const void *const *lists;     /* NULL: one list of consecutive vertices from `first` */
+    int drawcount, first, lo, nverts, ntris, parts;
     TAG(lux__lit_vertex) *lit;
     lux__sink part[LUX__MAX_PARTS];
 } TAG(draw_job);
@@ -383,37 +386,50 @@ static void TAG(assemble_job)(void *arg, int part)
     TAG(draw_job) *j = (TAG(draw_job) *)arg;
     int per = (j->ntris + j->parts - 1) / j->parts;
     int a = part * per, b = a + per < j->ntris ? a + per : j->ntris;
-    for (int k = a; k < b; k++) {
-        int p[4];
-        if (!TAG(prim_triangle)(j->mode, j->count, k, p)) break;
-        const TAG(lux__lit_vertex) *v[4];
-        for (int i = 0; i < 4; i++) v[i] = &j->lit[TAG(index_at)(j->type, j->indices, j->first, p[i]) - j->lo];
-        TAG(triangle)(j->ctx, &j->part[part], v[0], v[1], v[2], v[3]);
+    int base = 0; /* number of the first triangle of list d */
+    for (int d = 0; d < j->drawcount && base < b; d++) {
+        int n = TAG(prim_triangles)(j->mode, j->counts[d]);
+        const void *ix = j->lists ? j->lists[d] : NULL;
+        int k0 = a > base ? a - base : 0, k1 = b - base < n ? b - base : n;
+        for (int k = k0; k < k1; k++) {
+            int p[4];
+            if (!TAG(prim_triangle)(j->mode, j->counts[d], k, p)) break;
+            const TAG(lux__lit_vertex) *v[4];
+            for (int i = 0; i < 4; i++) v[i] = &j->lit[TAG(index_at)(j->type, ix, j->first, p[i]) - j->lo];
+            TAG(triangle)(j->ctx, &j->part[part], v[0], v[1], v[2], v[3]);
+        }
+        base += n;
     }
 }
 
-static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, int count, lux_enum type,
-                              const void *indices)
+static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
+                              const void *const *lists, int drawcount)
 {
     int32_t lo = INT32_MAX, hi = -1;
-    for (int k = 0; k < count; k++) {
-        int32_t i = TAG(index_at)(type, indices, first, k);
-        if (i < lo) lo = i;
-        if (i > hi) hi = i;
+    int64_t ntris = 0;
+    for (int d = 0; d < drawcount; d++) {
+        const void *ix = lists ? lists[d] : NULL;
+        for (int k = 0; k < counts[d]; k++) {
+            int32_t i = TAG(index_at)(type, ix, first, k);
+            if (i < lo) lo = i;
+            if (i > hi) hi = i;
+        }
+        ntris += TAG(prim_triangles)(mode, counts[d]);
     }
-    if (hi < lo) return 1;
+    if (hi < lo || ntris == 0) return 1;
+    if (ntris > INT32_MAX) return 0;
     size_t nverts = (size_t)(hi - lo) + 1;
     if (nverts > (size_t)INT32_MAX / sizeof(TAG(lux__lit_vertex))) return 0;
     TAG(draw_job) j;
     j.lit = (TAG(lux__lit_vertex) *)lux__work_borrow(ctx, nverts * sizeof(TAG(lux__lit_vertex)));
     if (!j.lit) return 0;
-    j.ctx = ctx; j.mode = mode; j.type = type; j.indices = indices; j.first = first; j.count = count;
-    j.lo = lo; j.nverts = (int)nverts; j.ntris = TAG(prim_triangles)(mode, count);
+    j.ctx = ctx; j.mode = mode; j.type = type; j.counts = counts; j.lists = lists; j.drawcount = drawcount;
+    j.first = first; j.lo = lo; j.nverts = (int)nverts; j.ntris = (int)ntris;
     int threads = lux__threads(ctx);
     /* enough work per job to pay for handing it out */
     j.parts = threads > 1 && j.nverts >= 1024 ? (threads * 4 < LUX__MAX_PARTS ? threads * 4 : LUX__MAX_PARTS) : 1;
     lux__run_jobs(ctx, TAG(light_job), &j, j.parts);
-    j.parts = threads > 1 && ctx->deferred && j.ntris >= 1024 ? j.parts : 1;
+    j.parts = threads > 1 && ctx->deferred && j.ntris >= 1024 ? (threads * 4 < LUX__MAX_PARTS ? threads * 4 : LUX__MAX_PARTS) : 1;
     if (j.parts == 1) {
         j.part[0] = ctx->sink;
         TAG(assemble_job)(&j, 0);
@@ -449,30 +465,35 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, int co
     return 1;
 }
 
-/* Arguments are checked by the entry point (api/context.c). */
-void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, int count, lux_enum type, const void *indices)
+/* Arguments are checked by the entry points (api/context.c). lists == NULL: one list of `counts[0]`
+ * consecutive vertices from `first` (draw_arrays). */
+void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
+                    const void *const *lists, int drawcount)
 {
     if (ctx->dirty) TAG(validate)(ctx);
-    if (TAG(draw_lit_once)(ctx, mode, first, count, type, indices)) return;
+    if (TAG(draw_lit_once)(ctx, mode, first, counts, type, lists, drawcount)) return;
     /* no work memory for the whole vertex range: stream through a small vertex cache */
     TAG(lux__state) *st = ST(ctx);
-    ctx->prim_mode = mode;
-    ctx->prim_count = 0;
-    for (int32_t i = 0; i < LUX__VCACHE_SIZE; i++) st->cache_tag[i] = -1;
-    for (int k = 0; k < count; k++) {
-        int32_t idx = TAG(index_at)(type, indices, first, k);
-        if (!indices) {
-            TAG(lux__lit_vertex) lv;
-            TAG(array_vertex)(ctx, idx, &lv);
-            TAG(assemble)(ctx, &lv);
-            continue;
+    for (int d = 0; d < drawcount; d++) {
+        const void *ix = lists ? lists[d] : NULL;
+        ctx->prim_mode = mode;
+        ctx->prim_count = 0;
+        for (int32_t i = 0; i < LUX__VCACHE_SIZE; i++) st->cache_tag[i] = -1;
+        for (int k = 0; k < counts[d]; k++) {
+            int32_t idx = TAG(index_at)(type, ix, first, k);
+            if (!ix) {
+                TAG(lux__lit_vertex) lv;
+                TAG(array_vertex)(ctx, idx, &lv);
+                TAG(assemble)(ctx, &lv);
+                continue;
+            }
+            int slot = idx & (LUX__VCACHE_SIZE - 1);
+            if (st->cache_tag[slot] != idx) {
+                TAG(array_vertex)(ctx, idx, &st->cache[slot]);
+                st->cache_tag[slot] = idx;
+            }
+            TAG(assemble)(ctx, &st->cache[slot]);
         }
-        int slot = idx & (LUX__VCACHE_SIZE - 1);
-        if (st->cache_tag[slot] != idx) {
-            TAG(array_vertex)(ctx, idx, &st->cache[slot]);
-            st->cache_tag[slot] = idx;
-        }
-        TAG(assemble)(ctx, &st->cache[slot]);
     }
     ctx->prim_mode = 0;
     ctx->prim_count = 0;

@@ -27,8 +27,15 @@ static inline unsigned lux__luma(unsigned r, unsigned g, unsigned b)
     return (77u * r + 150u * g + 29u * b + 128u) >> 8;
 }
 
+/* The span loops need the packing inlined with the format a constant (one copy per format). */
+#if defined(__GNUC__) || defined(__clang__)
+#define LUX__ALWAYS_INLINE static inline __attribute__((always_inline))
+#else
+#define LUX__ALWAYS_INLINE static inline
+#endif
+
 /* Write pixel x of a row (8-bit channels). */
-static inline void lux__put_pixel(lux_format f, uint8_t *row, int x, unsigned r, unsigned g, unsigned b,
+LUX__ALWAYS_INLINE void lux__put_pixel(lux_format f, uint8_t *row, int x, unsigned r, unsigned g, unsigned b,
                                   unsigned a, int dither, int y)
 {
     unsigned v;

@@ -42,11 +42,13 @@ int lux__raster_bbox(lux__rtri *t)
         if (t->v[i].y < ymin) ymin = t->v[i].y;
         if (t->v[i].y > ymax) ymax = t->v[i].y;
     }
-    /* pixel i is a candidate when its centre i*SUB + HALF lies in [min, max] */
-    int64_t x0 = floor_div((int64_t)xmin - HALF + LUX__SUB - 1, LUX__SUB);
-    int64_t x1 = floor_div((int64_t)xmax - HALF, LUX__SUB) + 1;
-    int64_t y0 = floor_div((int64_t)ymin - HALF + LUX__SUB - 1, LUX__SUB);
-    int64_t y1 = floor_div((int64_t)ymax - HALF, LUX__SUB) + 1;
+    /* pixel i is a candidate when its centre i*SUB + HALF lies in [min, max]; window coordinates
+     * are within +-2^23 sub-pixels (pipeline's clamp), so a bias of 2^24 makes the floors shifts */
+    const int64_t bias = (int64_t)1 << 24, bias_px = bias / LUX__SUB;
+    int64_t x0 = (((int64_t)xmin + bias - HALF + LUX__SUB - 1) >> LUX_SUBPIXEL_BITS) - bias_px;
+    int64_t x1 = (((int64_t)xmax + bias - HALF) >> LUX_SUBPIXEL_BITS) - bias_px + 1;
+    int64_t y0 = (((int64_t)ymin + bias - HALF + LUX__SUB - 1) >> LUX_SUBPIXEL_BITS) - bias_px;
+    int64_t y1 = (((int64_t)ymax + bias - HALF) >> LUX_SUBPIXEL_BITS) - bias_px + 1;
 #define CLAMP(v) ((v) < 0 ? 0 : (v) > LUX_MAX_SIZE ? LUX_MAX_SIZE : (v))
     t->bbox[0] = (int16_t)CLAMP(x0); t->bbox[1] = (int16_t)CLAMP(y0);
     t->bbox[2] = (int16_t)CLAMP(x1); t->bbox[3] = (int16_t)CLAMP(y1);
@@ -141,9 +143,11 @@ static void plane_setup(plane *p, const basis *b, int64_t a0, int64_t a1, int64_
     p->ref = a0 + floor_div(p->gx * b->dx + p->gy * b->dy + HALF, LUX__SUB);
 }
 
+/* The plane's value modulo 2^32 (see the top of this file): 32-bit products only, because the exact
+ * value reduced modulo 2^32 is the sum of the reduced terms. */
 static inline uint32_t plane_at(const plane *p, int32_t di, int32_t dr)
 {
-    return (uint32_t)(p->ref + p->gx * di + p->gy * dr); /* modulo 2^32: see the top of this file */
+    return (uint32_t)p->ref + (uint32_t)p->gx * (uint32_t)di + (uint32_t)p->gy * (uint32_t)dr;
 }
 
 static inline int depth_pass(unsigned func, uint32_t z, uint32_t stored)
@@ -164,8 +168,8 @@ static inline int depth_pass(unsigned func, uint32_t z, uint32_t stored)
 static inline unsigned level_of(uint32_t v)
 {
     int32_t s = (int32_t)v;
-    if (s <= 0) return 0;
-    if (s >= (255 << 16)) return 255;
+    s = s < 0 ? 0 : s;
+    s = s > (255 << 16) ? (255 << 16) : s;
     return ((unsigned)s + 0x8000u) >> 16;
 }
 
@@ -192,56 +196,55 @@ typedef struct span_ctx {
     int64_t c0[4], dc1[4], dc2[4];
 } span_ctx;
 
-static inline void span_fmt(const span_ctx *s, int row, int x0, int x1, const lux_format format)
+/* Depth test and write at pixel x; returns whether the fragment survives. */
+LUX__ALWAYS_INLINE int depth_stage(const span_ctx *s, uint8_t *drow, int x, uint32_t z, int d16)
+{
+    uint32_t zz = depth_of(z);
+    if (d16) {
+        uint16_t stored;
+        uint32_t z16 = depth16_of(zz);
+        memcpy(&stored, drow + 2 * x, 2);
+        if (!depth_pass(s->func, z16, stored)) return 0;
+        if (s->write) { uint16_t w16 = (uint16_t)z16; memcpy(drow + 2 * x, &w16, 2); }
+    } else {
+        uint32_t stored;
+        memcpy(&stored, drow + 4 * x, 4);
+        if (!depth_pass(s->func, zz, stored)) return 0;
+        if (s->write) memcpy(drow + 4 * x, &zz, 4);
+    }
+    return 1;
+}
+
+LUX__ALWAYS_INLINE void span_fmt(const span_ctx *s, int row, int x0, int x1, const lux_format format)
 {
     const lux__target *t = s->t;
     uint8_t *crow = t->color + (size_t)(row - t->buf_y0) * (size_t)t->color_stride;
-    uint8_t *drow = t->depth ? t->depth + (size_t)(row - t->buf_y0) * (size_t)t->depth_stride : NULL;
+    uint8_t *drow = (t->depth && s->test) ? t->depth + (size_t)(row - t->buf_y0) * (size_t)t->depth_stride : NULL;
+    int d16 = t->depth_format == LUX_DEPTH16;
     int32_t di = x0 - s->i_ref, dr = row - s->r_ref;
     uint32_t z = plane_at(&s->z, di, dr), gz = (uint32_t)s->z.gx;
-    uint32_t c[4], gc[4];
-    for (int k = 0; k < 4; k++) { c[k] = plane_at(&s->c[k], di, dr); gc[k] = (uint32_t)s->c[k].gx; }
-    uint32_t q = 0, p1 = 0, p2 = 0, gq = 0, gp1 = 0, gp2 = 0;
-    if (s->perspective) {
-        q = plane_at(&s->q, di, dr); p1 = plane_at(&s->p1, di, dr); p2 = plane_at(&s->p2, di, dr);
-        gq = (uint32_t)s->q.gx; gp1 = (uint32_t)s->p1.gx; gp2 = (uint32_t)s->p2.gx;
+    if (!s->perspective) {
+        uint32_t c0 = plane_at(&s->c[0], di, dr), c1 = plane_at(&s->c[1], di, dr);
+        uint32_t c2 = plane_at(&s->c[2], di, dr), c3 = plane_at(&s->c[3], di, dr);
+        uint32_t g0 = (uint32_t)s->c[0].gx, g1 = (uint32_t)s->c[1].gx, g2 = (uint32_t)s->c[2].gx, g3 = (uint32_t)s->c[3].gx;
+        for (int x = x0; x < x1; x++, z += gz, c0 += g0, c1 += g1, c2 += g2, c3 += g3) {
+            if (drow && !depth_stage(s, drow, x, z, d16)) continue;
+            lux__put_pixel(format, crow, x, level_of(c0), level_of(c1), level_of(c2), level_of(c3), s->dither, row);
+        }
+        return;
     }
-    int d16 = t->depth_format == LUX_DEPTH16;
-    for (int x = x0; x < x1; x++) {
-        if (drow && s->test) {
-            uint32_t zz = depth_of(z);
-            int pass;
-            if (d16) {
-                uint16_t stored;
-                uint32_t z16 = depth16_of(zz);
-                memcpy(&stored, drow + 2 * x, 2);
-                pass = depth_pass(s->func, z16, stored);
-                if (pass && s->write) { uint16_t w16 = (uint16_t)z16; memcpy(drow + 2 * x, &w16, 2); }
-            } else {
-                uint32_t stored;
-                memcpy(&stored, drow + 4 * x, 4);
-                pass = depth_pass(s->func, zz, stored);
-                if (pass && s->write) memcpy(drow + 4 * x, &zz, 4);
-            }
-            if (!pass) goto next;
-        }
-        {
-            unsigned l[4];
-            if (s->perspective) {
-                int32_t qs = (int32_t)q;
-                int64_t qq = qs > 0 ? qs : 1;
-                int64_t w1 = ((int64_t)(int32_t)p1 << 16) / qq, w2 = ((int64_t)(int32_t)p2 << 16) / qq;
-                for (int k = 0; k < 4; k++)
-                    l[k] = level_of((uint32_t)(s->c0[k] + ((w1 * s->dc1[k] + w2 * s->dc2[k]) >> 16)));
-            } else {
-                for (int k = 0; k < 4; k++) l[k] = level_of(c[k]);
-            }
-            lux__put_pixel(format, crow, x, l[0], l[1], l[2], l[3], s->dither, row);
-        }
-    next:
-        z += gz;
-        for (int k = 0; k < 4; k++) c[k] += gc[k];
-        if (s->perspective) { q += gq; p1 += gp1; p2 += gp2; }
+    uint32_t q = plane_at(&s->q, di, dr), p1 = plane_at(&s->p1, di, dr), p2 = plane_at(&s->p2, di, dr);
+    uint32_t gq = (uint32_t)s->q.gx, gp1 = (uint32_t)s->p1.gx, gp2 = (uint32_t)s->p2.gx;
+    for (int x = x0; x < x1; x++, z += gz, q += gq, p1 += gp1, p2 += gp2) {
+        if (drow && !depth_stage(s, drow, x, z, d16)) continue;
+        /* perspective-correct weights of vertices 1 and 2, 16 fraction bits (GL 1.5, 3.5.1) */
+        int32_t qs = (int32_t)q;
+        int64_t qq = qs > 0 ? qs : 1;
+        int64_t w1 = ((int64_t)(int32_t)p1 << 16) / qq, w2 = ((int64_t)(int32_t)p2 << 16) / qq;
+        unsigned l[4];
+        for (int k = 0; k < 4; k++)
+            l[k] = level_of((uint32_t)(s->c0[k] + ((w1 * s->dc1[k] + w2 * s->dc2[k]) / 65536)));
+        lux__put_pixel(format, crow, x, l[0], l[1], l[2], l[3], s->dither, row);
     }
 }
 
