@@ -229,7 +229,8 @@ typedef enum lux_format {
     LUX_RGB565,             /* uint16_t in native byte order: R in bits 15..11, G 10..5, B 4..0 */
     LUX_RGB565BE,           /* the same 16 bits, big-endian (high byte first), as SPI displays take it */
     LUX_RGB332,             /* one byte: R in bits 7..5, G 4..2, B 1..0 */
-    LUX_GRAY8,              /* one byte of luma, round(0.299 R + 0.587 G + 0.114 B) (Rec. 601) */
+    LUX_GRAY8,              /* one byte of luma, round(0.299 R + 0.587 G + 0.114 B) (Rec. 601, the
+                               weights in 16 fraction bits) */
     LUX_MONO1,              /* one bit a pixel, 1 = luma >= 128, most significant bit leftmost */
     LUX_FORMAT_COUNT
 } lux_format;
@@ -282,9 +283,16 @@ typedef struct lux_desc {
 /* Bytes of context storage lux_init needs (a compile-time upper bound is LUX_CONTEXT_SIZE_MAX). */
 size_t lux_context_size(void);
 #define LUX_CONTEXT_SIZE_MAX 16384
-/* Bytes of desc.work that record a frame of up to `triangles` visible (post-clip) triangles, for
- * `threads` threads: 64 * triangles + 4 * triangles * ceil(threads > 1 ? tiles : 1) + 256. */
+/* Bytes of desc.work for the deferred modes to record a frame of up to `triangles` post-clip
+ * triangles and clears: LUX_RECORD_BYTES * triangles + 16. With threads, lux_finish also borrows
+ * 4 bytes per record and tile it touches for binning (if they do not fit it scans instead). */
+#define LUX_RECORD_BYTES 84
 size_t lux_work_size(const lux_desc *desc, size_t triangles);
+/* Bytes an array draw of `vertices` vertices (its index range) borrows from the end of desc.work
+ * while it runs, to transform and light each vertex once: LUX_LIT_VERTEX_BYTES * vertices + 8.
+ * Without that room the draw still works, through a 32-entry vertex cache in the context. */
+#define LUX_LIT_VERTEX_BYTES 84
+size_t lux_draw_work_size(const lux_desc *desc, size_t vertices);
 /* Bytes of colour and depth buffer a desc needs (a band's worth when band_rows > 0). */
 size_t lux_color_buffer_size(const lux_desc *desc);
 size_t lux_depth_buffer_size(const lux_desc *desc);

@@ -3,6 +3,11 @@
 #include "lux_internal.h"
 
 typedef char lux__context_fits[(sizeof(struct lux_context) <= LUX_CONTEXT_SIZE_MAX) ? 1 : -1];
+typedef char lux__record_bytes[(sizeof(lux__rtri) == LUX_RECORD_BYTES) ? 1 : -1];
+typedef char lux__lit_vertex_bytes[(sizeof(lux__lit_vertex_x) == LUX_LIT_VERTEX_BYTES) ? 1 : -1];
+#ifndef LUX_NO_FLOAT
+typedef char lux__lit_vertex_f_bytes[(sizeof(lux__lit_vertex_f) == LUX_LIT_VERTEX_BYTES) ? 1 : -1];
+#endif
 
 size_t lux_context_size(void) { return sizeof(struct lux_context); }
 
@@ -11,6 +16,13 @@ size_t lux_work_size(const lux_desc *desc, size_t triangles)
     (void)desc; /* the record size is the same for every configuration */
     if (triangles > (SIZE_MAX - 16) / sizeof(lux__rtri)) return SIZE_MAX;
     return triangles * sizeof(lux__rtri) + 16; /* 16: room to align the start */
+}
+
+size_t lux_draw_work_size(const lux_desc *desc, size_t vertices)
+{
+    (void)desc;
+    if (vertices > (SIZE_MAX - 8) / LUX_LIT_VERTEX_BYTES) return SIZE_MAX;
+    return vertices * LUX_LIT_VERTEX_BYTES + 8;
 }
 
 static int rows_of(const lux_desc *d) { return d->band_rows > 0 ? d->band_rows : d->height; }

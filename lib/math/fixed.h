@@ -59,6 +59,19 @@ void lux__fx_sincos_deg(lux_fixed degrees, lux_fixed *s, lux_fixed *c);
 lux_fixed lux__fx_length3(lux_fixed x, lux_fixed y, lux_fixed z);
 /* Scale (x, y, z) to unit length in place; returns 0 (leaves it) for the zero vector. */
 int lux__fx_normalize3(lux_fixed v[3]);
+/* 1/k for k > 0 with 30 fraction bits (lux__fx_mul_hi applies it): attenuation of far lights keeps
+ * its relative precision. k <= 0 gives 1. */
+static inline int64_t lux__fx_recip_hi(lux_fixed k)
+{
+    if (k <= 0) return (int64_t)1 << 30;
+    return (((int64_t)1 << 46) + k / 2) / k;
+}
+/* a * r for r from lux__fx_recip_hi, rounded, saturated. */
+static inline lux_fixed lux__fx_mul_hi(lux_fixed a, int64_t r)
+{
+    if (r <= ((int64_t)1 << 32)) return lux__fx_sat64(((int64_t)a * r + ((int64_t)1 << 29)) >> 30);
+    return lux__fx_sat64((((int64_t)a * (r >> 16)) + ((int64_t)1 << 13)) >> 14); /* k < 1/4: r large */
+}
 /* (a * b) / c with a 64-bit intermediate, rounded, saturated. */
 lux_fixed lux__fx_muldiv(lux_fixed a, lux_fixed b, lux_fixed c);
 

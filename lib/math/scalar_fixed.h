@@ -20,6 +20,10 @@
 #define S_SQRT(a) lux__fx_sqrt(a)
 #define S_LENGTH3(x, y, z) lux__fx_length3(x, y, z)
 #define S_POW(x, s) lux__fx_pow(x, s)
+/* 1/k kept with 30 fraction bits: an S15.16 1/k would keep only 6 bits of 1/10000 */
+#define S_RECIP_HI(k) lux__fx_recip_hi(k)
+#define S_MUL_HI(a, r) lux__fx_mul_hi(a, r)
+typedef int64_t lux__recip_x;
 #define S_ABS(a) ((a) < 0 ? -(a) : (a))
 #define S_FINITE(a) ((void)(a), 1)
 #define S_FROM_FIXED(x) (x)

@@ -22,6 +22,9 @@
 #define S_SQRT(a) sqrtf(a)
 #define S_LENGTH3(x, y, z) sqrtf((x) * (x) + (y) * (y) + (z) * (z))
 #define S_POW(x, s) lux__powf_spec(x, s)
+#define S_RECIP_HI(k) (1.0f / (k))             /* a reciprocal kept for S_MUL_HI */
+#define S_MUL_HI(a, r) ((a) * (r))
+typedef float lux__recip_f;
 #define S_ABS(a) fabsf(a)
 #define S_FINITE(a) (isfinite(a))
 #define S_FROM_FIXED(x) ((float)(x) * (1.0f / 65536.0f))
@@ -38,9 +41,20 @@ static inline int TAG(lux__normalize3)(float v[3])
     return 1;
 }
 
+/* Exact at multiples of 90 degrees (cos 90 must be 0, not 6e-17: a spot cutoff of 90 includes the
+ * vertices at 90 degrees, as the fixed pipeline's exact reduction does). */
 static inline void TAG(lux__sincos_deg)(float deg, float *s, float *c)
 {
-    double r = fmod((double)deg, 360.0) * (3.14159265358979323846 / 180.0);
+    double d = fmod((double)deg, 360.0);
+    if (d < 0) d += 360.0;
+    if (d == 0.0 || d == 90.0 || d == 180.0 || d == 270.0) {
+        int q = (int)(d / 90.0);
+        static const float sn[4] = {0, 1, 0, -1}, cs[4] = {1, 0, -1, 0};
+        *s = sn[q];
+        *c = cs[q];
+        return;
+    }
+    double r = d * (3.14159265358979323846 / 180.0);
     *s = (float)sin(r);
     *c = (float)cos(r);
 }

@@ -98,7 +98,9 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[4], const
     for (int i = 0; on; i++, on >>= 1) {
         if (!(on & 1u)) continue;
         const TAG(lux__light_params) *L = &st->light[i];
-        SCALAR vp[3], h[3], scale = S_ONE;
+        SCALAR vp[3], h[3], scale = S_ONE; /* spot factor */
+        TAG(lux__recip) att = S_RECIP_HI(S_ONE);
+        int attenuated = 0;
         int have_h = 0;
         if (L->position[3] == S_ZERO) {
             memcpy(vp, L->_vp_unit, sizeof vp);
@@ -110,7 +112,7 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[4], const
             else { vp[0] = vp[1] = S_ZERO; vp[2] = S_ONE; }
             if (L->attenuation[1] != S_ZERO || L->attenuation[2] != S_ZERO || L->attenuation[0] != S_ONE) {
                 SCALAR k = L->attenuation[0] + S_MUL(L->attenuation[1], d) + S_MUL(S_MUL(L->attenuation[2], d), d);
-                scale = k > S_ZERO ? S_DIV(S_ONE, k) : S_ONE; /* k = 0 (all zero): GL leaves it undefined */
+                if (k > S_ZERO) { att = S_RECIP_HI(k); attenuated = 1; } /* k = 0: GL leaves it undefined */
             }
         }
         if (L->spot_cutoff != S_INT(180)) {
@@ -154,7 +156,10 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[4], const
                     t[k] = t[k] + S_MUL(nl, S_MUL(fm[f].diffuse[k], L->diffuse[k])) +
                            S_MUL(spec, S_MUL(fm[f].specular[k], L->specular[k]));
             }
-            for (int k = 0; k < 3; k++) acc[f][k] = acc[f][k] + S_MUL(scale, t[k]);
+            for (int k = 0; k < 3; k++) {
+                SCALAR c = S_MUL(scale, t[k]);
+                acc[f][k] = acc[f][k] + (attenuated ? S_MUL_HI(c, att) : c);
+            }
         }
     }
     for (int f = 0; f < faces; f++) {

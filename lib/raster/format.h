@@ -21,10 +21,11 @@ static inline unsigned lux__dither(unsigned c, unsigned m, unsigned t)
     return (c * m * 32u + (2u * t + 1u) * 255u) / 8160u;
 }
 
-/* Rec. 601 luma with weights summing to 256: round(0.299 R + 0.587 G + 0.114 B) */
+/* Rec. 601 luma round(0.299 R + 0.587 G + 0.114 B), the weights in 16 fraction bits (they sum to
+ * 65536, so white stays 255) */
 static inline unsigned lux__luma(unsigned r, unsigned g, unsigned b)
 {
-    return (77u * r + 150u * g + 29u * b + 128u) >> 8;
+    return (19595u * r + 38470u * g + 7471u * b + 32768u) >> 16;
 }
 
 /* The span loops need the packing inlined with the format a constant (one copy per format). */

@@ -1,0 +1,381 @@
+/* Band and tile rendering (issue 6): one scene rendered into the whole frame (immediate mode) and
+ * again band by band (desc.band_rows 16, 7, 1, with desc.work of lux_work_size bytes) or tile by
+ * tile on a job runner, assembled from the flush callbacks, must give the same bytes. For both
+ * numerics and for several formats. Also the memory figures and the work-overflow report. */
+#include "util.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define BW 40
+#define BH 37 /* not a multiple of any band height tried: the last band is short */
+
+static union {
+    uint64_t a;
+    unsigned char b[LUX_CONTEXT_SIZE_MAX];
+} mem;
+
+typedef struct assembly {
+    unsigned char frame[BH * BW * 4];
+    int stride;
+    int rows_seen[BH];
+    int calls, bad_band;
+    lux_format format;
+    int band_rows;
+    char why[160];
+} assembly;
+
+static void flush_cb(void *user, const lux_band *band)
+{
+    assembly *a = user;
+    int r;
+    a->calls++;
+    if (band->width != BW || band->format != a->format || band->rows < 1 || band->y < 0 ||
+        band->y + band->rows > BH || (a->band_rows > 0 && band->rows > a->band_rows) || band->color == NULL ||
+        band->color_stride < a->stride) {
+        if (!a->bad_band)
+            snprintf(a->why, sizeof a->why, "band y %d rows %d width %d format %d stride %d", band->y, band->rows,
+                     band->width, (int)band->format, band->color_stride);
+        a->bad_band = 1;
+        return;
+    }
+    for (r = 0; r < band->rows; r++) {
+        memcpy(a->frame + (size_t)(band->y + r) * (size_t)a->stride,
+               (const unsigned char *)band->color + (size_t)r * (size_t)band->color_stride, (size_t)a->stride);
+        a->rows_seen[band->y + r]++;
+    }
+}
+
+/* The scene: a clear, a lit and depth-tested mesh crossing every band boundary, a triangle
+ * clipped by the near plane, flat and smooth parts, two lights with specular. */
+static int scene(lux_context *ctx)
+{
+    const float l0[4] = {1, 1, 2, 0}, l1[4] = {-2, 0.5f, -1, 1}, red[4] = {1, 0.3f, 0.2f, 1},
+                spec[4] = {0.8f, 0.8f, 0.8f, 1};
+    int i, j, tris = 0;
+    lux_viewport(ctx, 0, 0, BW, BH);
+    lux_matrix_mode(ctx, LUX_PROJECTION);
+    lux_load_identity(ctx);
+    lux_perspectivef(ctx, 50, (float)BW / BH, 0.5f, 20);
+    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    lux_load_identity(ctx);
+    lux_clear_color(ctx, 0.1f, 0.2f, 0.3f, 1);
+    lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
+    lux_enable(ctx, LUX_DEPTH_TEST);
+    lux_enable(ctx, LUX_LIGHTING);
+    lux_enable(ctx, LUX_LIGHT0);
+    lux_enable(ctx, (lux_enum)(LUX_LIGHT0 + 1));
+    lux_lightfv(ctx, LUX_LIGHT0, LUX_POSITION, l0);
+    lux_lightfv(ctx, (lux_enum)(LUX_LIGHT0 + 1), LUX_POSITION, l1);
+    lux_lightfv(ctx, (lux_enum)(LUX_LIGHT0 + 1), LUX_DIFFUSE, red);
+    lux_lightfv(ctx, (lux_enum)(LUX_LIGHT0 + 1), LUX_SPECULAR, red);
+    lux_materialfv(ctx, LUX_FRONT_AND_BACK, LUX_SPECULAR, spec);
+    lux_materialf(ctx, LUX_FRONT_AND_BACK, LUX_SHININESS, 30);
+    lux_enable(ctx, LUX_COLOR_MATERIAL);
+    lux_translatef(ctx, 0, 0, -4);
+    lux_rotatef(ctx, 25, 1, 0.5f, 0);
+    /* a bumpy sheet, 6 x 6 quads as strips */
+    for (j = 0; j < 6; j++) {
+        lux_begin(ctx, LUX_TRIANGLE_STRIP);
+        for (i = 0; i <= 6; i++) {
+            int k;
+            for (k = 0; k < 2; k++) {
+                double x = -1.5 + 0.5 * i, y = -1.5 + 0.5 * (j + k), z = 0.3 * sin(2 * x) * cos(2 * y);
+                lux_color4f(ctx, (float)(0.5 + 0.5 * sin(x)), (float)(0.5 + 0.4 * cos(y)), 0.6f, 1);
+                lux_normal3f(ctx, (float)(-0.6 * cos(2 * x) * cos(2 * y)), (float)(0.6 * sin(2 * x) * sin(2 * y)), 1);
+                lux_vertex3f(ctx, (float)x, (float)y, (float)z);
+            }
+        }
+        lux_end(ctx);
+        tris += 12;
+    }
+    /* an interpenetrating flat-shaded fan */
+    lux_shade_model(ctx, LUX_FLAT);
+    lux_begin(ctx, LUX_TRIANGLE_FAN);
+    lux_normal3f(ctx, 0, 0, 1);
+    for (i = 0; i < 7; i++) {
+        double a = i * 0.9;
+        lux_color4f(ctx, (float)(i & 1), (float)((i >> 1) & 1), (float)((i >> 2) & 1), 1);
+        lux_vertex3f(ctx, i ? (float)(1.2 * cos(a)) : 0, i ? (float)(1.2 * sin(a)) : 0, i ? -0.2f : 0.4f);
+    }
+    lux_end(ctx);
+    tris += 5;
+    lux_shade_model(ctx, LUX_SMOOTH);
+    /* a triangle reaching behind the eye (clipped by the near plane) */
+    lux_load_identity(ctx);
+    lux_begin(ctx, LUX_TRIANGLES);
+    lux_normal3f(ctx, 0, 1, 0);
+    lux_color4f(ctx, 0.9f, 0.9f, 0.1f, 1);
+    lux_vertex3f(ctx, -3, -1.2f, -6);
+    lux_vertex3f(ctx, 3, -1.2f, -6);
+    lux_vertex3f(ctx, 0.5f, -1.2f, 3);
+    lux_end(ctx);
+    tris += 3; /* clipping may split it */
+    return tris;
+}
+
+static lux_desc base_desc(lux_format f, void *color, void *depth, assembly *a)
+{
+    lux_desc d;
+    memset(&d, 0, sizeof d);
+    d.width = BW;
+    d.height = BH;
+    d.numeric = tu_numeric;
+    d.format = f;
+    d.color = color;
+    d.depth = depth;
+    d.depth_format = LUX_DEPTH32;
+    d.flush = flush_cb;
+    d.user = a;
+    return d;
+}
+
+static unsigned char full_color[BH * BW * 4];
+static uint32_t full_depth[BH * BW];
+static assembly asm_full, asm_band;
+
+static void render_full(lux_format f)
+{
+    lux_desc d = base_desc(f, full_color, full_depth, &asm_full);
+    lux_context *ctx = NULL;
+    lux_status st;
+    memset(&asm_full, 0, sizeof asm_full);
+    asm_full.format = f;
+    asm_full.stride = (int)lux_format_row_bytes(f, BW);
+    memset(full_color, 0x5A, sizeof full_color);
+    assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+    scene(ctx);
+    st = lux_finish(ctx);
+    assert_int_equal(st, LUX_OK);
+    assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+    /* immediate mode: flush is called once, with the whole frame */
+    if (asm_full.calls != 1 || asm_full.bad_band)
+        fail_msg("immediate mode flush: %d calls%s%s", asm_full.calls, asm_full.bad_band ? ", bad band: " : "",
+                 asm_full.why);
+    assert_memory_equal(asm_full.frame, full_color, (size_t)asm_full.stride * BH);
+}
+
+static void jobs_serial_reversed(void *runner, lux_job_fn fn, void *arg, int count)
+{
+    int i;
+    (void)runner;
+    for (i = count - 1; i >= 0; i--)
+        fn(arg, i);
+}
+
+/* Render in bands of `rows` (or tiles on `threads` > 1 jobs) and compare with the full frame. */
+static void render_banded(lux_format f, int rows, int threads)
+{
+    size_t stride = lux_format_row_bytes(f, BW), work_size, cbytes, dbytes;
+    lux_desc d = base_desc(f, NULL, NULL, &asm_band);
+    lux_context *ctx = NULL;
+    void *color, *depth, *work;
+    lux_status st;
+    int y, tris;
+    d.band_rows = rows;
+    if (threads > 1) {
+        d.jobs.run = jobs_serial_reversed;
+        d.jobs.threads = threads;
+    }
+    cbytes = lux_color_buffer_size(&d);
+    dbytes = lux_depth_buffer_size(&d);
+    if (rows > 0) {
+        assert_int_equal(cbytes, stride * (size_t)rows);
+        assert_int_equal(dbytes, (size_t)BW * 4 * (size_t)rows);
+    } else {
+        assert_int_equal(cbytes, stride * BH);
+    }
+    color = malloc(cbytes);
+    depth = malloc(dbytes);
+    work_size = lux_work_size(&d, 128);
+    work = malloc(work_size);
+    assert_non_null(color);
+    assert_non_null(depth);
+    assert_non_null(work);
+    memset(color, 0x5A, cbytes);
+    d.color = color;
+    d.depth = depth;
+    d.work = work;
+    d.work_size = work_size;
+    memset(&asm_band, 0, sizeof asm_band);
+    asm_band.format = f;
+    asm_band.stride = (int)stride;
+    asm_band.band_rows = rows;
+    st = lux_init(&ctx, mem.b, sizeof mem.b, &d);
+    if (st != LUX_OK)
+        fail_msg("lux_init with band_rows %d, threads %d: %s", rows, threads, lux_status_string(st));
+    tris = scene(ctx);
+    assert_true(tris < 128);
+    st = lux_finish(ctx);
+    assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+    if (st != LUX_OK)
+        fail_msg("lux_finish with band_rows %d, threads %d: %s", rows, threads, lux_status_string(st));
+    if (asm_band.bad_band)
+        fail_msg("band_rows %d: a bad band: %s", rows, asm_band.why);
+    if (rows > 0 && asm_band.calls != (BH + rows - 1) / rows)
+        fail_msg("band_rows %d: %d flush calls, expected %d", rows, asm_band.calls, (BH + rows - 1) / rows);
+    for (y = 0; y < BH; y++)
+        if (asm_band.rows_seen[y] != 1)
+            fail_msg("band_rows %d, threads %d: row %d flushed %d times", rows, threads, y, asm_band.rows_seen[y]);
+    for (y = 0; y < BH; y++) {
+        size_t off = (size_t)y * stride, x;
+        for (x = 0; x < stride; x++)
+            if (asm_band.frame[off + x] != full_color[off + x])
+                fail_msg("%s, %s, band_rows %d, threads %d: row %d byte %zu = 0x%02x, the full frame has 0x%02x",
+                         lux_format_name(f), tu_numeric_label(), rows, threads, y, x, asm_band.frame[off + x],
+                         full_color[off + x]);
+    }
+    free(color);
+    free(depth);
+    free(work);
+}
+
+static void test_bands_identical(void **state)
+{
+    static const lux_format fmts[] = {LUX_RGBA8888, LUX_RGB565, LUX_RGB565BE, LUX_MONO1};
+    static const int rows[] = {16, 7, 1, BH};
+    size_t f, r;
+    (void)state;
+    for (f = 0; f < sizeof fmts / sizeof fmts[0]; f++) {
+        int nonbg = 0, i;
+        render_full(fmts[f]);
+        /* the scene shows something other than the clear colour */
+        for (i = 1; i < asm_full.stride * BH; i++)
+            nonbg += full_color[i] != full_color[i % asm_full.stride];
+        assert_true(nonbg > 0);
+        for (r = 0; r < sizeof rows / sizeof rows[0]; r++)
+            render_banded(fmts[f], rows[r], 1);
+    }
+}
+
+static void test_tiles_identical(void **state)
+{
+    (void)state;
+    render_full(LUX_RGBA8888);
+    render_banded(LUX_RGBA8888, 0, 4);
+    render_banded(LUX_RGBA8888, 0, 3);
+    render_full(LUX_RGB565);
+    render_banded(LUX_RGB565, 0, 4);
+    render_banded(LUX_RGB565, 16, 2);
+}
+
+static void test_dithered_bands_identical(void **state)
+{
+    /* the ordered dither pattern follows the screen position, not the band's */
+    static unsigned char c1[BH * BW * 2];
+    size_t stride = lux_format_row_bytes(LUX_RGB565, BW);
+    lux_desc d;
+    lux_context *ctx = NULL;
+    void *work;
+    static unsigned char band[7 * BW * 2];
+    static uint32_t depth[7 * BW];
+    (void)state;
+    d = base_desc(LUX_RGB565, full_color, full_depth, &asm_full);
+    memset(&asm_full, 0, sizeof asm_full);
+    asm_full.format = LUX_RGB565;
+    asm_full.stride = (int)stride;
+    assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+    lux_enable(ctx, LUX_DITHER);
+    scene(ctx);
+    lux_finish(ctx);
+    memcpy(c1, full_color, stride * BH);
+    d = base_desc(LUX_RGB565, band, depth, &asm_band);
+    d.band_rows = 7;
+    d.work_size = lux_work_size(&d, 128);
+    work = malloc(d.work_size);
+    assert_non_null(work);
+    d.work = work;
+    memset(&asm_band, 0, sizeof asm_band);
+    asm_band.format = LUX_RGB565;
+    asm_band.stride = (int)stride;
+    asm_band.band_rows = 7;
+    assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+    lux_enable(ctx, LUX_DITHER);
+    scene(ctx);
+    assert_int_equal(lux_finish(ctx), LUX_OK);
+    free(work);
+    if (memcmp(asm_band.frame, c1, stride * BH))
+        fail_msg("dithered RGB565 in bands of 7 differs from the full frame [%s]", tu_numeric_label());
+}
+
+/* The figures documented in <lux/lux.h>: lux_work_size = 64 t + 4 t ceil(threads > 1 ? tiles : 1)
+ * + 256; colour and depth buffers hold band_rows rows. */
+static void test_memory_figures(void **state)
+{
+    lux_desc d;
+    (void)state;
+    memset(&d, 0, sizeof d);
+    d.width = BW;
+    d.height = BH;
+    d.numeric = tu_numeric;
+    d.band_rows = 16;
+    d.format = LUX_RGB565;
+    assert_int_equal(lux_color_buffer_size(&d), 16 * BW * 2);
+    d.depth_format = LUX_DEPTH16;
+    assert_int_equal(lux_depth_buffer_size(&d), 16 * BW * 2);
+    d.depth_format = LUX_DEPTH32;
+    assert_int_equal(lux_depth_buffer_size(&d), 16 * BW * 4);
+    d.format = LUX_MONO1;
+    assert_int_equal(lux_color_buffer_size(&d), 16 * 5);
+    d.band_rows = 0;
+    assert_int_equal(lux_color_buffer_size(&d), BH * 5);
+    /* the documented formula: LUX_RECORD_BYTES t + 16 */
+    d.band_rows = 16;
+    {
+        size_t t;
+        for (t = 0; t <= 100; t += 10)
+            if (lux_work_size(&d, t) != LUX_RECORD_BYTES * t + 16)
+                fail_msg("lux_work_size(band_rows 16, one thread, %zu triangles) = %zu; <lux/lux.h> documents "
+                         "LUX_RECORD_BYTES t + 16 = %zu", t, lux_work_size(&d, t), (size_t)LUX_RECORD_BYTES * t + 16);
+    }
+}
+
+static void test_work_overflow(void **state)
+{
+    lux_desc d;
+    lux_context *ctx = NULL;
+    static unsigned char band[16 * BW * 4];
+    static uint32_t depth[16 * BW];
+    void *work;
+    (void)state;
+    /* too little work: lux_init refuses a missing work area; lux_finish reports an overflow */
+    d = base_desc(LUX_RGBA8888, band, depth, &asm_band);
+    d.band_rows = 16;
+    memset(&asm_band, 0, sizeof asm_band);
+    asm_band.format = LUX_RGBA8888;
+    asm_band.stride = BW * 4;
+    asm_band.band_rows = 16;
+    assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_ERR_WORK);
+    d.work_size = lux_work_size(&d, 4);
+    work = malloc(d.work_size);
+    assert_non_null(work);
+    d.work = work;
+    assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+    scene(ctx);
+    assert_int_equal(lux_finish(ctx), LUX_ERR_WORK);
+    /* the next frame starts afresh and fits */
+    lux_clear(ctx, LUX_COLOR_BUFFER_BIT);
+    assert_int_equal(lux_finish(ctx), LUX_OK);
+    free(work);
+}
+
+#define T(f) cmocka_unit_test(f)
+static const struct CMUnitTest tests[] = {
+    T(test_bands_identical),
+    T(test_tiles_identical),
+    T(test_dithered_bands_identical),
+    T(test_memory_figures),
+    T(test_work_overflow),
+};
+
+int main(void)
+{
+    int failed = 0;
+    tu_set_numeric(LUX_FLOAT);
+    failed += cmocka_run_group_tests_name("bands (float context)", tests, NULL, NULL);
+    tu_set_numeric(LUX_FIXED);
+    failed += cmocka_run_group_tests_name("bands (fixed context)", tests, NULL, NULL);
+    return failed ? 1 : 0;
+}
