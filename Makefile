@@ -70,7 +70,12 @@ include $(sort $(wildcard mk/*.mk))
 
 tools: $(TOOLS)
 
-test: $(LIB) $(TESTS) $(CHECKS)
+# `make test` first installs the Debian packages (as root), then builds and runs every test in a
+# second make, so nothing is compiled before its headers are installed.
+test:
+	$(Q)sh tools/install-deps
+	$(Q)$(MAKE) --no-print-directory test-all
+test-all: $(LIB) $(TESTS) $(CHECKS)
 	@echo "make test: all tests passed"
 
 install: $(LIB) $(SHLIB) $(BUILD)/lux.pc $(TOOLS)
@@ -84,5 +89,5 @@ install: $(LIB) $(SHLIB) $(BUILD)/lux.pc $(TOOLS)
 clean:
 	rm -rf $(BUILD)
 
-.PHONY: all tools test install clean deps $(TESTS) $(CHECKS)
+.PHONY: all tools test test-all install clean deps $(TESTS) $(CHECKS)
 .DELETE_ON_ERROR:

@@ -61,7 +61,9 @@ $(BUILD)/examples/classic_gl: $(BUILD)/examples/classic_gl.o $(EXTRA_GL_LIB) $(E
 TOOLS += $(BUILD)/bin/lux-demo
 
 # `make demo`: install what is missing (as root), build, and render demo.png in the top folder.
-demo: deps $(BUILD)/bin/lux-demo
+demo:
+	$(Q)sh tools/install-deps
+	$(Q)$(MAKE) --no-print-directory $(BUILD)/bin/lux-demo
 	$(Q)$(BUILD)/bin/lux-demo -o demo.png
 
 # `make classic-gl`: the GL 1.x example, rendering classic_gl.png in the top folder.
