@@ -53,10 +53,10 @@ lux_fixed lux__fx_sqrt(lux_fixed a)
 lux_fixed lux__fx_rsqrt(lux_fixed a)
 {
     if (a <= 0) return LUX__FX_MAX;
-    /* 1/sqrt(a/2^16) * 2^16 = 2^24 / sqrt(a): compute sqrt(a * 2^32) = sqrt(a) * 2^16 for precision */
-    uint64_t s = isqrt64((uint64_t)a << 32); /* sqrt(a) in units of 2^-16 */
+    /* 1/sqrt(a/2^16) * 2^16 = 2^24 / sqrt(a) = 2^40 / s with s = sqrt(a * 2^32) = sqrt(a) 2^16 */
+    uint64_t s = isqrt64((uint64_t)a << 32);
     if (s == 0) return LUX__FX_MAX;
-    uint64_t q = (((uint64_t)1 << 48) + s / 2) / s; /* 2^(16+16+16)/ (sqrt(a)*2^16) */
+    uint64_t q = (((uint64_t)1 << 40) + s / 2) / s;
     return q > INT32_MAX ? LUX__FX_MAX : (lux_fixed)q;
 }
 
@@ -80,30 +80,36 @@ int lux__fx_normalize3(lux_fixed v[3])
     return 1;
 }
 
-/* log2(x) for x in (0, 1] S15.16, as Q2.30 in an int64 (<= 0). */
+/* log2(x) for x > 0 S15.16, as Q2.30 in an int64 (-16 * 2^30 .. 15 * 2^30). */
 static int64_t log2_q30(lux_fixed x)
 {
     uint32_t m = (uint32_t)x;
-    int e = 0;
-    while (m < 0x10000u) { m <<= 1; e++; } /* m in [2^16, 2^17): x = m 2^-16 2^-e */
+    int e = 0; /* x = m 2^-16 2^-e with m in [2^16, 2^17) */
+    while (m < 0x10000u) { m <<= 1; e++; }
+    while (m >= 0x20000u) { m >>= 1; e--; }
     uint32_t t = m - 0x10000u;
     uint32_t i = t >> 8, f = t & 0xffu;
     uint32_t lo = lux__log2_table[i], hi = lux__log2_table[i + 1];
     int64_t l = (int64_t)lo + (((int64_t)(hi - lo) * f + 128) >> 8);
-    return l - ((int64_t)e << 30);
+    return l - (int64_t)e * ((int64_t)1 << 30);
 }
 
-/* 2^y for y <= 0 in Q2.30 (int64), as S15.16. */
-static lux_fixed exp2_neg_q30(int64_t y)
+/* 2^y for y in Q2.30 (int64), as S15.16, saturated. */
+static lux_fixed exp2_q30(int64_t y)
 {
+    if (y >= (int64_t)15 << 30) return LUX__FX_MAX;
     int64_t ny = -y;
-    int64_t n = ny >> 30;
+    int64_t n = ny >= 0 ? ny >> 30 : -((-ny + ((1 << 30) - 1)) >> 30); /* floor(ny / 2^30) */
     if (n >= 17) return 0; /* below half an ulp of S15.16 */
-    uint32_t f = (uint32_t)(ny & ((1 << 30) - 1));
+    uint32_t f = (uint32_t)(ny - n * ((int64_t)1 << 30)); /* 2^-ny = 2^-n 2^-f, f in [0, 1) */
     uint32_t i = f >> 22, fr = (f >> 14) & 0xffu;
     uint32_t a = lux__exp2_table[i], b = lux__exp2_table[i + 1];
     uint64_t v = (uint64_t)a - (((uint64_t)(a - b) * fr + 128) >> 8); /* 2^-f in Q1.31 */
     int sh = 15 + (int)n;
+    if (sh <= 0) {
+        uint64_t r = v << -sh;
+        return r > INT32_MAX ? LUX__FX_MAX : (lux_fixed)r;
+    }
     return (lux_fixed)((v + ((uint64_t)1 << (sh - 1))) >> sh);
 }
 
@@ -111,10 +117,11 @@ lux_fixed lux__fx_pow(lux_fixed x, lux_fixed s)
 {
     if (s <= 0) return LUX_FIXED_ONE; /* x^0 = 1, including 0^0 as GL */
     if (x <= 0) return 0;
-    if (x >= LUX_FIXED_ONE) return LUX_FIXED_ONE;
-    int64_t l = log2_q30(x);          /* >= -16 * 2^30 */
-    int64_t y = (l * s) >> 16;        /* |l * s| < 2^34 * 2^23 = 2^57: fits */
-    return exp2_neg_q30(y);
+    if (x == LUX_FIXED_ONE) return LUX_FIXED_ONE;
+    /* x > 1 happens: GL lights unnormalised normals as they are, and (n.h)^s grows past 1 */
+    int64_t l = log2_q30(x);          /* |l| <= 16 * 2^30 */
+    int64_t y = (l * s) / 65536;      /* |l * s| < 2^34 * 2^23 = 2^57: fits */
+    return exp2_q30(y);
 }
 
 /* sin and cos of x radians, x in [0, pi/4], Q2.30, by their Taylor series (error < 1e-9). */

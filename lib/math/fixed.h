@@ -50,8 +50,8 @@ lux_fixed lux__fx_div(lux_fixed a, lux_fixed b);
 lux_fixed lux__fx_sqrt(lux_fixed a);
 /* 1 / sqrt(a) for a > 0 (LUX__FX_MAX for a <= 0). */
 lux_fixed lux__fx_rsqrt(lux_fixed a);
-/* x^s for x in [0, 1] and s in [0, 128] (x outside [0, 1] is clamped; 0^0 = 1, as GL). Computed as
- * 2^(s log2 x) with 257-entry tables interpolated linearly: measured largest error 3e-5 (tests). */
+/* x^s for x >= 0 and s in [0, 128] (x <= 0 gives 0, 0^0 = 1 as GL; results past S15.16 saturate).
+ * Computed as 2^(s log2 x) with 257-entry tables interpolated linearly (error measured by tests). */
 lux_fixed lux__fx_pow(lux_fixed x, lux_fixed s);
 /* sin and cos of an angle in degrees (any value; reduced modulo 360 exactly). */
 void lux__fx_sincos_deg(lux_fixed degrees, lux_fixed *s, lux_fixed *c);
