@@ -50,7 +50,7 @@ static void test_sqrt_rsqrt_length(void **state)
     check_close("length", to_d(lux__fx_length3(LUX_FX(3.0), LUX_FX(4.0), LUX_FX(12.0))), 13.0, 1.0 / 65536);
     lux_fixed big = lux__fx_length3(INT32_MAX, INT32_MAX, 0);
     assert_int_equal(big, INT32_MAX); /* sqrt(2) * 32768 saturates, it does not wrap */
-    check_close("length", to_d(lux__fx_length3(LUX_FX(20000.0), LUX_FX(-20000.0), 0)), 28284.2712, 1.0 / 32768);
+    check_close("length", to_d(lux__fx_length3(LUX_FX(20000.0), LUX_FX(-20000.0), 0)), sqrt(8e8), 1.0 / 32768);
     lux_fixed v[3] = {LUX_FX(0.001), LUX_FX(0.002), LUX_FX(-0.002)};
     assert_true(lux__fx_normalize3(v));
     check_close("unit x", to_d(v[0]), 1.0 / 3, 2e-4);
