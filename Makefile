@@ -58,7 +58,7 @@ $(SHLIB): $(CORE_OBJ)
 	@$(if $(Q),echo "  LD      $@")
 	$(Q)$(CC) -shared -o $@ $^ $(LIBM)
 
-$(BUILD)/lux.pc: Makefile
+$(BUILD)/lux.pc: FORCE
 	@mkdir -p $(dir $@)
 	$(Q)printf 'prefix=%s\nlibdir=$${prefix}/lib\nincludedir=$${prefix}/include\n\nName: lux\nDescription: OpenGL 1.x fixed-function lighting pipeline in float and fixed point\nVersion: %s\nLibs: -L$${libdir} -llux -lm\nCflags: -I$${includedir}\n' '$(PREFIX)' '$(VERSION)' > $@
 
@@ -89,5 +89,6 @@ install: $(LIB) $(SHLIB) $(BUILD)/lux.pc $(TOOLS)
 clean:
 	rm -rf $(BUILD)
 
-.PHONY: all tools test test-all install clean deps $(TESTS) $(CHECKS)
+.PHONY: all tools test test-all install clean deps FORCE $(TESTS) $(CHECKS)
+FORCE:
 .DELETE_ON_ERROR:

@@ -90,8 +90,8 @@ lux_status lux_init(lux_context **out, void *mem, size_t mem_size, const lux_des
         d.depth = NULL;
         d.depth_stride = 0;
     }
-    if (d.band_rows < 0 || d.band_rows > d.height) return LUX_ERR_ARGUMENT;
-    if (d.band_rows == d.height) d.band_rows = 0;
+    if (d.band_rows < 0) return LUX_ERR_ARGUMENT;
+    if (d.band_rows >= d.height) d.band_rows = 0; /* one band holds the whole frame */
     if (d.jobs.threads < 0 || (d.jobs.threads > 1 && !d.jobs.run)) return LUX_ERR_ARGUMENT;
     if (d.jobs.threads == 0) d.jobs.threads = 1;
 

@@ -74,9 +74,26 @@ lux_fixed lux__fx_length3(lux_fixed x, lux_fixed y, lux_fixed z)
 
 int lux__fx_normalize3(lux_fixed v[3])
 {
-    lux_fixed len = lux__fx_length3(v[0], v[1], v[2]);
-    if (len == 0) return 0;
-    for (int i = 0; i < 3; i++) v[i] = lux__fx_div(v[i], len);
+    /* scale the vector up until its largest component has 30 bits, so a short vector (a normal
+     * under a small scale) keeps its direction to 2^-30, not to one part in its few raw units */
+    int64_t w[3] = {v[0], v[1], v[2]};
+    int64_t m = 0;
+    for (int i = 0; i < 3; i++) { int64_t a = w[i] < 0 ? -w[i] : w[i]; if (a > m) m = a; }
+    if (m == 0) return 0;
+    int k = 0;
+    while ((m << k) < ((int64_t)1 << 29)) k++;
+    while ((m >> -k) >= ((int64_t)1 << 30)) k--;
+    uint64_t ssum = 0;
+    for (int i = 0; i < 3; i++) {
+        w[i] = k >= 0 ? w[i] * ((int64_t)1 << k) : w[i] / ((int64_t)1 << -k);
+        ssum += (uint64_t)(w[i] * w[i]); /* 3 * 2^60 < 2^62 */
+    }
+    int64_t r = (int64_t)isqrt64(ssum);
+    if (r == 0) return 0;
+    for (int i = 0; i < 3; i++) {
+        int64_t n = w[i] * 65536, q = (n >= 0 ? n + r / 2 : n - r / 2) / r;
+        v[i] = (lux_fixed)q;
+    }
     return 1;
 }
 

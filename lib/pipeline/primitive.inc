@@ -66,7 +66,7 @@ static void TAG(project)(const lux_context *ctx, const SCALAR c[4], lux__rvert *
     int64_t fh = (int64_t)ctx->desc.height * LUX__SUB;
 #if S_IS_FIXED
     int64_t x = (int64_t)c[0] * sx / c[3], y = (int64_t)c[1] * sy / c[3];
-    int64_t z = ((int64_t)c[2] << 29) / c[3];
+    int64_t z = (int64_t)c[2] * (1 << 29) / c[3];
 #else
     double iw = 1.0 / (double)c[3];
     int64_t x = (int64_t)llrint((double)c[0] * iw * (double)sx), y = (int64_t)llrint((double)c[1] * iw * (double)sy);

@@ -240,7 +240,7 @@ LUX__ALWAYS_INLINE void span_fmt(const span_ctx *s, int row, int x0, int x1, con
         /* perspective-correct weights of vertices 1 and 2, 16 fraction bits (GL 1.5, 3.5.1) */
         int32_t qs = (int32_t)q;
         int64_t qq = qs > 0 ? qs : 1;
-        int64_t w1 = ((int64_t)(int32_t)p1 << 16) / qq, w2 = ((int64_t)(int32_t)p2 << 16) / qq;
+        int64_t w1 = (int64_t)(int32_t)p1 * 65536 / qq, w2 = (int64_t)(int32_t)p2 * 65536 / qq;
         unsigned l[4];
         for (int k = 0; k < 4; k++)
             l[k] = level_of((uint32_t)(s->c0[k] + ((w1 * s->dc1[k] + w2 * s->dc2[k]) / 65536)));
