@@ -1,0 +1,910 @@
+// lux_obj: OBJ/MTL loading through tinyobjloader, behind the C interface of lux_obj.h.
+//
+// Loading is two passes over the file held in memory:
+//   1. our own check of every line tinyobjloader would act on (`v`, `vn`, `vt`, `f`, recognised
+//      exactly as tinyobjloader recognises them), so that every refusal carries its line number and
+//      nothing malformed reaches tinyobjloader: it silently reads a bad number as 0, checks only the
+//      largest index (not negative ones), and its quad triangulation indexes positions unchecked;
+//   2. tinyobjloader's LoadObj (triangulation off: we split faces as fans ourselves), with an MTL
+//      reader that resolves `mtllib` beside the OBJ; its result is bounds-checked again anyway.
+// Every C++ exception (std::bad_alloc on a huge file) is caught at the C boundary.
+
+#include "obj/lux_obj.h"
+
+#include <tiny_obj_loader.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <new>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace {
+
+struct LoadError {
+    size_t line;  // 0: no line
+    std::string message;
+};
+
+void set_err(char *err, size_t err_size, const std::string &name, const LoadError &e)
+{
+    if (!err || err_size == 0)
+        return;
+    if (e.line)
+        std::snprintf(err, err_size, "%s:%zu: %s", name.c_str(), e.line, e.message.c_str());
+    else
+        std::snprintf(err, err_size, "%s: %s", name.c_str(), e.message.c_str());
+}
+
+bool is_space(char c) { return c == ' ' || c == '\t'; }
+bool is_delim(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+// A token for messages: at most 32 bytes, non-printable bytes as '?'.
+std::string quote(const char *p, size_t n)
+{
+    std::string s = "'";
+    for (size_t i = 0; i < n && i < 32; i++)
+        s += (p[i] >= 0x20 && p[i] < 0x7f) ? p[i] : '?';
+    if (n > 32)
+        s += "...";
+    return s + "'";
+}
+
+// Strict decimal: [+-] digits [. digits] [(e|E) [+-] digits], at least one mantissa digit.
+bool parse_number(const char *p, size_t n, float *out, std::string *why)
+{
+    size_t i = 0, digits = 0;
+    if (i < n && (p[i] == '+' || p[i] == '-'))
+        i++;
+    while (i < n && p[i] >= '0' && p[i] <= '9')
+        i++, digits++;
+    if (i < n && p[i] == '.') {
+        i++;
+        while (i < n && p[i] >= '0' && p[i] <= '9')
+            i++, digits++;
+    }
+    if (digits && i < n && (p[i] == 'e' || p[i] == 'E')) {
+        size_t e = 0;
+        i++;
+        if (i < n && (p[i] == '+' || p[i] == '-'))
+            i++;
+        while (i < n && p[i] >= '0' && p[i] <= '9')
+            i++, e++;
+        if (!e)
+            digits = 0;
+    }
+    if (!digits || i != n || n > 64) {
+        *why = "bad number " + quote(p, n);
+        return false;
+    }
+    char buf[72];
+    std::memcpy(buf, p, n);
+    buf[n] = '\0';
+    double v = std::strtod(buf, nullptr);
+    if (!(std::fabs(v) <= FLT_MAX)) {
+        *why = "number out of range " + quote(p, n);
+        return false;
+    }
+    *out = static_cast<float>(v);
+    return true;
+}
+
+// An OBJ index: a non-zero decimal integer; resolved to 0-based against `defined` (relative) or
+// `total` (absolute). Returns false with a reason.
+bool parse_index(const char *p, size_t n, long defined, long total, const char *what,
+                 const char *plural, std::string *why)
+{
+    size_t i = 0;
+    bool neg = false;
+    if (i < n && (p[i] == '+' || p[i] == '-'))
+        neg = p[i++] == '-';
+    if (i == n) {
+        *why = std::string("bad ") + what + " index " + quote(p, n);
+        return false;
+    }
+    long v = 0;
+    for (; i < n; i++) {
+        if (p[i] < '0' || p[i] > '9') {
+            *why = std::string("bad ") + what + " index " + quote(p, n);
+            return false;
+        }
+        if (v <= LUX_OBJ_MAX_COUNT)
+            v = v * 10 + (p[i] - '0');
+    }
+    if (v == 0) {
+        *why = std::string(what) + " index 0 (OBJ indices start at 1)";
+        return false;
+    }
+    if (neg ? v > defined : v > total) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%s index %s out of range (%ld %s defined%s)", what,
+                      quote(p, n).c_str(), neg ? defined : total, plural,
+                      neg ? " before this line" : "");
+        *why = buf;
+        return false;
+    }
+    return true;
+}
+
+struct Line {
+    const char *p;  // after leading blanks
+    size_t n;
+    size_t no;
+};
+
+// Lines as tinyobjloader's safeGetline splits them: "\n", "\r\n" or "\r".
+template <class F> bool for_each_line(const char *data, size_t size, F f)
+{
+    size_t i = 0, no = 0;
+    while (i < size) {
+        size_t s = i;
+        while (i < size && data[i] != '\n' && data[i] != '\r')
+            i++;
+        size_t e = i;
+        if (i < size) {
+            if (data[i] == '\r' && i + 1 < size && data[i + 1] == '\n')
+                i++;
+            i++;
+        }
+        no++;
+        while (s < e && is_space(data[s]))
+            s++;
+        Line line = {data + s, e - s, no};
+        if (!f(line))
+            return false;
+    }
+    return true;
+}
+
+enum Kind { K_OTHER, K_V, K_VN, K_VT, K_F };
+
+Kind kind_of(const Line &l)
+{
+    const char *t = l.p;
+    size_t n = l.n;
+    if (n >= 2 && t[0] == 'v' && is_space(t[1]))
+        return K_V;
+    if (n >= 3 && t[0] == 'v' && t[1] == 'n' && is_space(t[2]))
+        return K_VN;
+    if (n >= 3 && t[0] == 'v' && t[1] == 't' && is_space(t[2]))
+        return K_VT;
+    if (n >= 2 && t[0] == 'f' && is_space(t[1]))
+        return K_F;
+    return K_OTHER;
+}
+
+// Split [p, p+n) into tokens separated by blanks and '\r'.
+void tokens(const char *p, size_t n, std::vector<std::pair<const char *, size_t> > *out)
+{
+    out->clear();
+    size_t i = 0;
+    while (i < n) {
+        while (i < n && is_delim(p[i]))
+            i++;
+        size_t s = i;
+        while (i < n && !is_delim(p[i]))
+            i++;
+        if (i > s)
+            out->push_back(std::make_pair(p + s, i - s));
+    }
+}
+
+// Pass 1: check every line tinyobjloader acts on. Counts of the file in *nv, *nvn, *ntri.
+bool check_text(const char *data, size_t size, long *nv, long *nvn, long *ntri, LoadError *e)
+{
+    long v = 0, vn = 0, vt = 0;
+    bool ok = for_each_line(data, size, [&](const Line &l) {
+        switch (kind_of(l)) {
+        case K_V: v++; break;
+        case K_VN: vn++; break;
+        case K_VT: vt++; break;
+        default: break;
+        }
+        return true;
+    });
+    (void)ok;
+    if (v > LUX_OBJ_MAX_COUNT || vn > LUX_OBJ_MAX_COUNT || vt > LUX_OBJ_MAX_COUNT) {
+        e->line = 0;
+        e->message = "too many vertices (limit " + std::to_string(LUX_OBJ_MAX_COUNT) + ")";
+        return false;
+    }
+    long cv = 0, cvn = 0, cvt = 0, tris = 0;
+    std::vector<std::pair<const char *, size_t> > tok;
+    std::string why;
+    ok = for_each_line(data, size, [&](const Line &l) {
+        Kind k = kind_of(l);
+        if (k == K_OTHER)
+            return true;
+        if (k == K_VT) {
+            cvt++;
+            return true;
+        }
+        size_t skip = (k == K_VN) ? 3 : 2;
+        tokens(l.p + skip, l.n - skip, &tok);
+        e->line = l.no;
+        if (k == K_V || k == K_VN) {
+            size_t lo = 3, hi = (k == K_V) ? 7 : 3;
+            if (tok.size() < lo || tok.size() > hi) {
+                e->message = (k == K_V) ? "'v' needs 3 numbers (x y z, then w or r g b at most)"
+                                        : "'vn' needs 3 numbers";
+                return false;
+            }
+            for (size_t i = 0; i < tok.size(); i++) {
+                float f;
+                if (!parse_number(tok[i].first, tok[i].second, &f, &why)) {
+                    e->message = why;
+                    return false;
+                }
+            }
+            (k == K_V ? cv : cvn)++;
+            return true;
+        }
+        // a face
+        if (tok.size() < 3 || tok.size() > 255) {
+            e->message = tok.size() < 3 ? "face with fewer than 3 vertices"
+                                        : "face with more than 255 vertices (tinyobjloader's limit)";
+            return false;
+        }
+        for (size_t i = 0; i < tok.size(); i++) {
+            const char *p = tok[i].first;
+            size_t n = tok[i].second;
+            if (std::count(p, p + n, '/') > 2) {
+                e->message = "bad face corner " + quote(p, n);
+                return false;
+            }
+            const char *s1 = static_cast<const char *>(std::memchr(p, '/', n));
+            size_t n0 = s1 ? static_cast<size_t>(s1 - p) : n;
+            if (!parse_index(p, n0, cv, v, "vertex", "vertices", &why)) {
+                e->message = why;
+                return false;
+            }
+            if (!s1)
+                continue;
+            const char *q = s1 + 1;
+            size_t rest = n - n0 - 1;
+            const char *s2 = static_cast<const char *>(std::memchr(q, '/', rest));
+            size_t n1 = s2 ? static_cast<size_t>(s2 - q) : rest;
+            if (n1 == 0 && !s2) {
+                e->message = "bad face corner " + quote(p, n);
+                return false;
+            }
+            if (n1 > 0 && !parse_index(q, n1, cvt, vt, "texture coordinate", "texture coordinates", &why)) {
+                e->message = why;
+                return false;
+            }
+            if (s2) {
+                const char *r = s2 + 1;
+                size_t n2 = rest - n1 - 1;
+                if (n2 == 0 || std::memchr(r, '/', n2)) {
+                    e->message = "bad face corner " + quote(p, n);
+                    return false;
+                }
+                if (!parse_index(r, n2, cvn, vn, "normal", "normals", &why)) {
+                    e->message = why;
+                    return false;
+                }
+            }
+        }
+        tris += static_cast<long>(tok.size()) - 2;
+        if (tris > LUX_OBJ_MAX_COUNT) {
+            e->message = "too many triangles (limit " + std::to_string(LUX_OBJ_MAX_COUNT) + ")";
+            return false;
+        }
+        return true;
+    });
+    if (!ok)
+        return false;
+    if (tris == 0) {
+        e->line = 0;
+        e->message = "no faces to draw (points and lines are not drawn)";
+        return false;
+    }
+    *nv = v;
+    *nvn = vn;
+    *ntri = tris;
+    return true;
+}
+
+bool read_file(const std::string &path, std::string *out, LoadError *e)
+{
+    FILE *f = std::fopen(path.c_str(), "rb");
+    if (!f) {
+        e->line = 0;
+        e->message = std::string("cannot open: ") + std::strerror(errno);
+        return false;
+    }
+    out->clear();
+    char buf[65536];
+    size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
+        if (out->size() + n > LUX_OBJ_MAX_FILE_SIZE) {
+            std::fclose(f);
+            e->line = 0;
+            e->message = "file larger than 1 GiB";
+            return false;
+        }
+        out->append(buf, n);
+    }
+    bool bad = std::ferror(f) != 0;
+    int code = errno;
+    std::fclose(f);
+    if (bad) {
+        e->line = 0;
+        e->message = std::string("read error: ") + std::strerror(code);
+        return false;
+    }
+    return true;
+}
+
+// Text check shared by OBJ and MTL: no UTF-16, no NUL; a UTF-8 BOM is skipped (*skip = 3).
+bool check_encoding(const std::string &s, size_t *skip, LoadError *e)
+{
+    *skip = 0;
+    const unsigned char *u = reinterpret_cast<const unsigned char *>(s.data());
+    if (s.size() >= 2 && ((u[0] == 0xFE && u[1] == 0xFF) || (u[0] == 0xFF && u[1] == 0xFE))) {
+        e->line = 1;
+        e->message = "UTF-16 text (save the file as UTF-8 or ASCII)";
+        return false;
+    }
+    if (s.size() >= 3 && u[0] == 0xEF && u[1] == 0xBB && u[2] == 0xBF)
+        *skip = 3;
+    const void *nul = std::memchr(s.data(), '\0', s.size());
+    if (nul) {
+        size_t at = static_cast<size_t>(static_cast<const char *>(nul) - s.data()), line = 1;
+        for (size_t i = 0; i < at; i++)
+            if (s[i] == '\n' || (s[i] == '\r' && (i + 1 >= s.size() || s[i + 1] != '\n')))
+                line++;
+        e->line = line;
+        e->message = (s.size() >= 2 && (u[0] == 0 || u[1] == 0))
+                         ? "UTF-16 text (save the file as UTF-8 or ASCII)"
+                         : "binary data (NUL byte): not an OBJ text file";
+        return false;
+    }
+    return true;
+}
+
+std::string dir_of(const std::string &path)
+{
+    size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? std::string(".") : path.substr(0, slash == 0 ? 1 : slash);
+}
+
+// `mtllib` files relative to the OBJ's folder (tinyobjloader's own reader splits its search path
+// at ':' and would misread such folder names).
+class MtlReader : public tinyobj::MaterialReader {
+  public:
+    explicit MtlReader(const std::string &dir) : dir_(dir) {}
+    bool operator()(const std::string &id, std::vector<tinyobj::material_t> *materials,
+                    std::map<std::string, int> *map, std::string *warn,
+                    std::string *err) override
+    {
+        std::string path = (!id.empty() && id[0] == '/') ? id : dir_ + "/" + id;
+        std::string text;
+        LoadError e;
+        size_t skip = 0;
+        if (!read_file(path, &text, &e) || !check_encoding(text, &skip, &e)) {
+            if (warn)
+                *warn += path + ": " + e.message + " (materials not loaded)\n";
+            return false;
+        }
+        std::istringstream in(text.substr(skip));
+        tinyobj::LoadMtl(map, materials, &in, warn, err);
+        return true;
+    }
+
+  private:
+    std::string dir_;
+};
+
+// "line 12" in a tinyobjloader message, or 0.
+size_t line_in(const std::string &msg)
+{
+    size_t at = msg.find("line ");
+    return at == std::string::npos ? 0 : std::strtoul(msg.c_str() + at + 5, nullptr, 10);
+}
+
+std::string first_line(const std::string &s)
+{
+    size_t e = s.find('\n');
+    return e == std::string::npos ? s : s.substr(0, e);
+}
+
+template <class T> T *c_alloc(size_t n)
+{
+    void *p = std::calloc(n ? n : 1, sizeof(T));
+    if (!p)
+        throw std::bad_alloc();
+    return static_cast<T *>(p);
+}
+
+void copy4(float dst[4], const tinyobj::real_t src[3], float alpha)
+{
+    dst[0] = src[0];
+    dst[1] = src[1];
+    dst[2] = src[2];
+    dst[3] = alpha;
+}
+
+bool finite4(const float v[4])
+{
+    return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
+}
+
+int load(const char *data, size_t size, const std::string &name, const char *mtl_dir,
+         lux_obj_mesh **out, char *err, size_t err_size)
+{
+    LoadError e;
+    e.line = 0;
+    std::string text(data, size);
+    size_t skip = 0;
+    long nv = 0, nvn = 0, ntri = 0;
+    if (!check_encoding(text, &skip, &e) ||
+        !check_text(text.data() + skip, text.size() - skip, &nv, &nvn, &ntri, &e)) {
+        set_err(err, err_size, name, e);
+        return -1;
+    }
+
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warn, terr;
+    std::istringstream in(text.substr(skip));
+    text.clear();
+    MtlReader mtl(mtl_dir ? mtl_dir : "");
+    std::istringstream empty_mtl("");
+    tinyobj::MaterialStreamReader no_mtl(empty_mtl);
+    bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &terr, &in,
+                               mtl_dir ? static_cast<tinyobj::MaterialReader *>(&mtl) : &no_mtl,
+                               false, false);
+    if (!ok) {
+        e.line = line_in(terr);
+        e.message = "tinyobjloader: " + first_line(terr);
+        set_err(err, err_size, name, e);
+        return -1;
+    }
+    const long apos = static_cast<long>(attrib.vertices.size() / 3);
+    const long anrm = static_cast<long>(attrib.normals.size() / 3);
+    if (apos != nv || anrm != nvn) {
+        e.message = "internal: tinyobjloader read a different vertex count";
+        set_err(err, err_size, name, e);
+        return -1;
+    }
+    for (size_t i = 0; i < attrib.vertices.size(); i++)
+        if (!std::isfinite(attrib.vertices[i]) ||
+            (i < attrib.normals.size() && !std::isfinite(attrib.normals[i]))) {
+            e.message = "a coordinate is not a finite number";
+            set_err(err, err_size, name, e);
+            return -1;
+        }
+
+    lux_obj_mesh *m = c_alloc<lux_obj_mesh>(1);
+    struct Guard {
+        lux_obj_mesh *m;
+        ~Guard() { lux_obj_free(m); }
+    } guard = {m};
+
+    // materials
+    m->material_count = static_cast<int>(materials.size());
+    m->materials = c_alloc<lux_obj_material>(materials.size());
+    for (size_t i = 0; i < materials.size(); i++) {
+        const tinyobj::material_t &s = materials[i];
+        lux_obj_material *d = &m->materials[i];
+        std::snprintf(d->name, sizeof d->name, "%s", s.name.c_str());
+        copy4(d->ambient, s.ambient, 1.0f);
+        copy4(d->diffuse, s.diffuse, s.dissolve);
+        copy4(d->specular, s.specular, 1.0f);
+        copy4(d->emission, s.emission, 1.0f);
+        float ns = s.shininess;
+        if (!finite4(d->ambient) || !finite4(d->diffuse) || !finite4(d->specular) ||
+            !finite4(d->emission) || !std::isfinite(ns)) {
+            e.message = "material '" + s.name + "': a value is not a finite number";
+            set_err(err, err_size, name, e);
+            return -1;
+        }
+        d->shininess = ns < 0 ? 0 : ns > 128 ? 128 : ns;
+    }
+
+    // faces: one vertex per distinct (position, normal) pair; fans
+    m->indices = c_alloc<uint32_t>(3 * static_cast<size_t>(ntri));
+    m->triangle_material = c_alloc<int>(static_cast<size_t>(ntri));
+    m->triangle_normals = c_alloc<unsigned char>(static_cast<size_t>(ntri));
+    std::unordered_map<uint64_t, uint32_t> ids;
+    std::vector<int> vpos, vnrm;
+    bool any_normals = false;
+    long t = 0;
+    for (size_t s = 0; s < shapes.size(); s++) {
+        const tinyobj::mesh_t &mesh = shapes[s].mesh;
+        size_t base = 0;
+        for (size_t f = 0; f < mesh.num_face_vertices.size(); f++) {
+            size_t n = mesh.num_face_vertices[f];
+            if (base + n > mesh.indices.size() || n < 3) {
+                e.message = "internal: tinyobjloader face list is inconsistent";
+                set_err(err, err_size, name, e);
+                return -1;
+            }
+            uint32_t corner[255];
+            bool normal[255];
+            for (size_t k = 0; k < n; k++) {
+                const tinyobj::index_t &ix = mesh.indices[base + k];
+                if (ix.vertex_index < 0 || ix.vertex_index >= apos || ix.normal_index < -1 ||
+                    ix.normal_index >= anrm) {
+                    e.message = "internal: tinyobjloader index out of range";
+                    set_err(err, err_size, name, e);
+                    return -1;
+                }
+                uint64_t key = (static_cast<uint64_t>(ix.vertex_index) << 32) |
+                               static_cast<uint32_t>(ix.normal_index + 1);
+                auto it = ids.find(key);
+                if (it == ids.end()) {
+                    it = ids.emplace(key, static_cast<uint32_t>(vpos.size())).first;
+                    vpos.push_back(ix.vertex_index);
+                    vnrm.push_back(ix.normal_index);
+                }
+                corner[k] = it->second;
+                normal[k] = ix.normal_index >= 0;
+            }
+            int mat = f < mesh.material_ids.size() ? mesh.material_ids[f] : -1;
+            if (mat < 0 || mat >= m->material_count)
+                mat = -1;
+            for (size_t k = 1; k + 1 < n; k++) {
+                if (t >= ntri) {
+                    e.message = "internal: tinyobjloader read more faces";
+                    set_err(err, err_size, name, e);
+                    return -1;
+                }
+                m->indices[3 * t] = corner[0];
+                m->indices[3 * t + 1] = corner[k];
+                m->indices[3 * t + 2] = corner[k + 1];
+                m->triangle_material[t] = mat;
+                m->triangle_normals[t] = normal[0] && normal[k] && normal[k + 1];
+                any_normals |= m->triangle_normals[t] != 0;
+                t++;
+            }
+            base += n;
+        }
+    }
+    if (t != ntri) {
+        e.message = "internal: tinyobjloader read fewer faces";
+        set_err(err, err_size, name, e);
+        return -1;
+    }
+    m->triangle_count = static_cast<int>(ntri);
+    m->vertex_count = static_cast<int>(vpos.size());
+    m->positions = c_alloc<float>(3 * vpos.size());
+    m->vertex_position = c_alloc<int>(vpos.size());
+    if (any_normals)
+        m->normals = c_alloc<float>(3 * vpos.size());
+    for (int k = 0; k < 3; k++) {
+        m->bounds_min[k] = FLT_MAX;
+        m->bounds_max[k] = -FLT_MAX;
+    }
+    for (size_t i = 0; i < vpos.size(); i++) {
+        m->vertex_position[i] = vpos[i];
+        for (int k = 0; k < 3; k++) {
+            float x = attrib.vertices[3 * static_cast<size_t>(vpos[i]) + static_cast<size_t>(k)];
+            m->positions[3 * i + static_cast<size_t>(k)] = x;
+            if (x < m->bounds_min[k])
+                m->bounds_min[k] = x;
+            if (x > m->bounds_max[k])
+                m->bounds_max[k] = x;
+            if (any_normals)
+                m->normals[3 * i + static_cast<size_t>(k)] =
+                    vnrm[i] >= 0
+                        ? attrib.normals[3 * static_cast<size_t>(vnrm[i]) + static_cast<size_t>(k)]
+                        : 0.0f;
+        }
+    }
+    m->position_count = static_cast<int>(nv);
+    m->normal_count = static_cast<int>(nvn);
+    m->warnings = c_alloc<char>(warn.size() + 1);
+    std::memcpy(m->warnings, warn.c_str(), warn.size() + 1);
+    guard.m = nullptr;
+    *out = m;
+    return 0;
+}
+
+struct NormalKey {
+    int pos;
+    uint32_t x, y, z;
+    bool operator==(const NormalKey &o) const
+    {
+        return pos == o.pos && x == o.x && y == o.y && z == o.z;
+    }
+};
+struct NormalKeyHash {
+    size_t operator()(const NormalKey &k) const
+    {
+        uint64_t h = 1469598103934665603ull;
+        uint32_t w[4] = {static_cast<uint32_t>(k.pos), k.x, k.y, k.z};
+        for (int i = 0; i < 4; i++)
+            h = (h ^ w[i]) * 1099511628211ull;
+        return static_cast<size_t>(h);
+    }
+};
+
+uint32_t bits(float f)
+{
+    uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+int smooth(lux_obj_mesh *m, float crease, char *err, size_t err_size)
+{
+    const size_t T = static_cast<size_t>(m->triangle_count);
+    const size_t P = static_cast<size_t>(m->position_count);
+    std::vector<double> fn(3 * T);
+    for (size_t t = 0; t < T; t++) {
+        const float *a = m->positions + 3 * m->indices[3 * t];
+        const float *b = m->positions + 3 * m->indices[3 * t + 1];
+        const float *c = m->positions + 3 * m->indices[3 * t + 2];
+        double u[3] = {double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2]};
+        double v[3] = {double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2]};
+        fn[3 * t] = u[1] * v[2] - u[2] * v[1];
+        fn[3 * t + 1] = u[2] * v[0] - u[0] * v[2];
+        fn[3 * t + 2] = u[0] * v[1] - u[1] * v[0];
+    }
+    // triangles around each OBJ position (compressed rows)
+    std::vector<uint32_t> start(P + 1, 0), around(3 * T);
+    for (size_t i = 0; i < 3 * T; i++)
+        start[static_cast<size_t>(m->vertex_position[m->indices[i]]) + 1]++;
+    for (size_t p = 0; p < P; p++)
+        start[p + 1] += start[p];
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (size_t i = 0; i < 3 * T; i++)
+        around[fill[static_cast<size_t>(m->vertex_position[m->indices[i]])]++] =
+            static_cast<uint32_t>(i / 3);
+
+    const bool all = crease >= 180.0f;
+    const double cosc = std::cos(double(crease < 0 ? 0 : crease) * 3.14159265358979323846 / 180.0);
+    std::vector<float> pos(m->positions, m->positions + 3 * static_cast<size_t>(m->vertex_count));
+    std::vector<float> nrm(3 * static_cast<size_t>(m->vertex_count), 0.0f);
+    if (m->normals)
+        nrm.assign(m->normals, m->normals + 3 * static_cast<size_t>(m->vertex_count));
+    std::vector<int> vp(m->vertex_position, m->vertex_position + m->vertex_count);
+    std::unordered_map<NormalKey, uint32_t, NormalKeyHash> ids;
+    std::vector<uint32_t> idx(m->indices, m->indices + 3 * T);
+    for (size_t t = 0; t < T; t++) {
+        if (m->triangle_normals[t])
+            continue;
+        const double *ft = &fn[3 * t];
+        double lt = std::sqrt(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]);
+        for (int c = 0; c < 3; c++) {
+            uint32_t vtx = m->indices[3 * t + static_cast<size_t>(c)];
+            int p = m->vertex_position[vtx];
+            double s[3] = {0, 0, 0};
+            for (uint32_t k = start[static_cast<size_t>(p)]; k < start[static_cast<size_t>(p) + 1]; k++) {
+                const double *fu = &fn[3 * around[k]];
+                if (!all) {
+                    double lu = std::sqrt(fu[0] * fu[0] + fu[1] * fu[1] + fu[2] * fu[2]);
+                    double d = ft[0] * fu[0] + ft[1] * fu[1] + ft[2] * fu[2];
+                    if (around[k] != t && d < cosc * lt * lu)
+                        continue;
+                }
+                s[0] += fu[0], s[1] += fu[1], s[2] += fu[2];
+            }
+            double l = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+            if (!(l > 0) || !std::isfinite(l)) {
+                s[0] = ft[0], s[1] = ft[1], s[2] = ft[2], l = lt;
+                if (!(l > 0) || !std::isfinite(l))
+                    s[0] = 0, s[1] = 0, s[2] = 1, l = 1;
+            }
+            float n[3] = {float(s[0] / l), float(s[1] / l), float(s[2] / l)};
+            NormalKey key = {p, bits(n[0]), bits(n[1]), bits(n[2])};
+            auto it = ids.find(key);
+            if (it == ids.end()) {
+                if (pos.size() / 3 >= static_cast<size_t>(LUX_OBJ_MAX_COUNT)) {
+                    if (err && err_size)
+                        std::snprintf(err, err_size, "smooth normals: more than %d vertices",
+                                      LUX_OBJ_MAX_COUNT);
+                    return -1;
+                }
+                it = ids.emplace(key, static_cast<uint32_t>(pos.size() / 3)).first;
+                for (int k = 0; k < 3; k++) {
+                    pos.push_back(m->positions[3 * vtx + static_cast<uint32_t>(k)]);
+                    nrm.push_back(n[k]);
+                }
+                vp.push_back(p);
+            }
+            idx[3 * t + static_cast<size_t>(c)] = it->second;
+        }
+    }
+    // commit (all allocations first, so a failure leaves the mesh as it was)
+    size_t nvtx = pos.size() / 3;
+    float *np = c_alloc<float>(pos.size());
+    float *nn = static_cast<float *>(std::calloc(nrm.size() ? nrm.size() : 1, sizeof(float)));
+    int *nvp = static_cast<int *>(std::calloc(nvtx ? nvtx : 1, sizeof(int)));
+    if (!nn || !nvp) {
+        std::free(np);
+        std::free(nn);
+        std::free(nvp);
+        throw std::bad_alloc();
+    }
+    std::memcpy(np, pos.data(), pos.size() * sizeof(float));
+    std::memcpy(nn, nrm.data(), nrm.size() * sizeof(float));
+    std::memcpy(nvp, vp.data(), vp.size() * sizeof(int));
+    std::memcpy(m->indices, idx.data(), idx.size() * sizeof(uint32_t));
+    std::free(m->positions);
+    std::free(m->normals);
+    std::free(m->vertex_position);
+    m->positions = np;
+    m->normals = nn;
+    m->vertex_position = nvp;
+    m->vertex_count = static_cast<int>(nvtx);
+    std::memset(m->triangle_normals, 1, T);
+    return 0;
+}
+
+void set_material(lux_context *ctx, const lux_obj_material *mat)
+{
+    lux_materialfv(ctx, LUX_FRONT_AND_BACK, LUX_AMBIENT, mat->ambient);
+    lux_materialfv(ctx, LUX_FRONT_AND_BACK, LUX_DIFFUSE, mat->diffuse);
+    lux_materialfv(ctx, LUX_FRONT_AND_BACK, LUX_SPECULAR, mat->specular);
+    lux_materialfv(ctx, LUX_FRONT_AND_BACK, LUX_EMISSION, mat->emission);
+    lux_materialf(ctx, LUX_FRONT_AND_BACK, LUX_SHININESS, mat->shininess);
+}
+
+struct SavedMaterial {
+    float c[2][4][4];
+    float shininess[2];
+};
+
+const lux_enum material_colors[4] = {LUX_AMBIENT, LUX_DIFFUSE, LUX_SPECULAR, LUX_EMISSION};
+
+void save_material(lux_context *ctx, SavedMaterial *s)
+{
+    const lux_enum faces[2] = {LUX_FRONT, LUX_BACK};
+    for (int f = 0; f < 2; f++) {
+        for (int k = 0; k < 4; k++)
+            lux_get_materialfv(ctx, faces[f], material_colors[k], s->c[f][k]);
+        lux_get_materialfv(ctx, faces[f], LUX_SHININESS, &s->shininess[f]);
+    }
+}
+
+void restore_material(lux_context *ctx, const SavedMaterial *s)
+{
+    const lux_enum faces[2] = {LUX_FRONT, LUX_BACK};
+    for (int f = 0; f < 2; f++) {
+        for (int k = 0; k < 4; k++)
+            lux_materialfv(ctx, faces[f], material_colors[k], s->c[f][k]);
+        lux_materialf(ctx, faces[f], LUX_SHININESS, s->shininess[f]);
+    }
+}
+
+}  // namespace
+
+extern "C" {
+
+int lux_obj_load(const char *path, lux_obj_mesh **mesh, char *err, size_t err_size)
+{
+    if (mesh)
+        *mesh = nullptr;
+    if (!path || !mesh) {
+        if (err && err_size)
+            std::snprintf(err, err_size, "lux_obj_load: null argument");
+        return -1;
+    }
+    try {
+        std::string text;
+        LoadError e;
+        if (!read_file(path, &text, &e)) {
+            set_err(err, err_size, path, e);
+            return -1;
+        }
+        return load(text.data(), text.size(), path, dir_of(path).c_str(), mesh, err, err_size);
+    } catch (const std::exception &x) {
+        if (err && err_size)
+            std::snprintf(err, err_size, "%s: out of memory (%s)", path, x.what());
+        return -1;
+    }
+}
+
+int lux_obj_load_memory(const char *data, size_t size, const char *name, const char *mtl_dir,
+                        lux_obj_mesh **mesh, char *err, size_t err_size)
+{
+    if (mesh)
+        *mesh = nullptr;
+    if ((!data && size) || !mesh) {
+        if (err && err_size)
+            std::snprintf(err, err_size, "lux_obj_load_memory: null argument");
+        return -1;
+    }
+    if (!name)
+        name = "(memory)";
+    try {
+        return load(data ? data : "", size, name, mtl_dir, mesh, err, err_size);
+    } catch (const std::exception &x) {
+        if (err && err_size)
+            std::snprintf(err, err_size, "%s: out of memory (%s)", name, x.what());
+        return -1;
+    }
+}
+
+void lux_obj_free(lux_obj_mesh *mesh)
+{
+    if (!mesh)
+        return;
+    std::free(mesh->positions);
+    std::free(mesh->normals);
+    std::free(mesh->indices);
+    std::free(mesh->triangle_material);
+    std::free(mesh->triangle_normals);
+    std::free(mesh->materials);
+    std::free(mesh->warnings);
+    std::free(mesh->vertex_position);
+    std::free(mesh);
+}
+
+int lux_obj_smooth_normals(lux_obj_mesh *mesh, float crease_degrees, char *err, size_t err_size)
+{
+    if (!mesh || std::isnan(crease_degrees)) {
+        if (err && err_size)
+            std::snprintf(err, err_size, "lux_obj_smooth_normals: %s",
+                          mesh ? "crease angle is not a number" : "null mesh");
+        return -1;
+    }
+    try {
+        return smooth(mesh, crease_degrees, err, err_size);
+    } catch (const std::exception &) {
+        if (err && err_size)
+            std::snprintf(err, err_size, "smooth normals: out of memory");
+        return -1;
+    }
+}
+
+void lux_obj_draw(lux_context *ctx, const lux_obj_mesh *mesh, unsigned flags)
+{
+    if (!ctx || !mesh || mesh->triangle_count <= 0)
+        return;
+    const bool mtl = (flags & LUX_OBJ_MTL) && mesh->material_count > 0;
+    SavedMaterial saved;
+    if (mtl)
+        save_material(ctx, &saved);
+    lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, mesh->positions);
+    lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
+    if (mesh->normals)
+        lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, mesh->normals);
+    int current = -1;  // the material set now: -1 = the caller's
+    int normals_on = 0;
+    int t = 0;
+    while (t < mesh->triangle_count) {
+        int mat = mesh->triangle_material[t];
+        unsigned char nk = mesh->triangle_normals[t];
+        int end = t + 1;
+        while (end < mesh->triangle_count && mesh->triangle_normals[end] == nk &&
+               (!mtl || mesh->triangle_material[end] == mat))
+            end++;
+        if (mtl && mat != current) {
+            if (mat >= 0)
+                set_material(ctx, &mesh->materials[mat]);
+            else
+                restore_material(ctx, &saved);
+            current = mat;
+        }
+        if (nk && !normals_on) {
+            lux_enable_client_state(ctx, LUX_NORMAL_ARRAY);
+            normals_on = 1;
+        } else if (!nk && normals_on) {
+            lux_disable_client_state(ctx, LUX_NORMAL_ARRAY);
+            normals_on = 0;
+        }
+        lux_draw_elements(ctx, LUX_TRIANGLES, 3 * (end - t), LUX_UNSIGNED_INT,
+                          mesh->indices + 3 * static_cast<size_t>(t));
+        t = end;
+    }
+    lux_disable_client_state(ctx, LUX_NORMAL_ARRAY);
+    lux_disable_client_state(ctx, LUX_VERTEX_ARRAY);
+    if (mtl && current != -1)
+        restore_material(ctx, &saved);
+}
+
+}  // extern "C"

@@ -1,0 +1,196 @@
+/* lux_threads: a persistent pthreads pool behind the core's lux_jobs interface (see lux/threads.h).
+ *
+ * One mutex guards the batch: fn, arg, count, the next index to hand out and how many calls have
+ * returned. Workers sleep on `work` until a batch has unclaimed indices (or the pool shuts down);
+ * the caller takes jobs too, then sleeps on `done` until every call of the batch has returned. A
+ * worker reads fn and arg under the mutex together with its index, so a late worker can never run a
+ * finished batch's function: once `next` reaches `count` it only goes back to sleep.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include "lux/threads.h"
+
+#include <errno.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+struct lux_thread_pool {
+    int threads;              /* the caller included */
+    int started;              /* workers actually running */
+    pthread_t *workers;
+    pthread_mutex_t lock;     /* guards everything below */
+    pthread_mutex_t run_lock; /* serialises lux_thread_pool_run callers */
+    pthread_cond_t work;      /* a batch has unclaimed jobs, or shutdown */
+    pthread_cond_t done;      /* the batch's last call returned */
+    lux_job_fn fn;
+    void *arg;
+    int count;
+    int next;
+    int finished;
+    int shutdown;
+};
+
+static void set_err(char *err, size_t err_size, const char *msg, int code)
+{
+    if (err && err_size > 0) {
+        if (code)
+            snprintf(err, err_size, "%s: %s", msg, strerror(code));
+        else
+            snprintf(err, err_size, "%s", msg);
+    }
+}
+
+int lux_thread_cpu_count(void)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    if (n < 1)
+        return 1;
+    if (n > LUX_THREADS_MAX)
+        return LUX_THREADS_MAX;
+    return (int)n;
+}
+
+/* Claim and run jobs of the current batch until none is left unclaimed. Called with the lock held;
+ * returns with it held. */
+static void take_jobs(lux_thread_pool *pool)
+{
+    while (pool->next < pool->count) {
+        int index = pool->next++;
+        lux_job_fn fn = pool->fn;
+        void *arg = pool->arg;
+        pthread_mutex_unlock(&pool->lock);
+        fn(arg, index);
+        pthread_mutex_lock(&pool->lock);
+        if (++pool->finished == pool->count)
+            pthread_cond_signal(&pool->done);
+    }
+}
+
+static void *worker_main(void *p)
+{
+    lux_thread_pool *pool = (lux_thread_pool *)p;
+    pthread_mutex_lock(&pool->lock);
+    for (;;) {
+        while (!pool->shutdown && pool->next >= pool->count)
+            pthread_cond_wait(&pool->work, &pool->lock);
+        if (pool->shutdown)
+            break;
+        take_jobs(pool);
+    }
+    pthread_mutex_unlock(&pool->lock);
+    return NULL;
+}
+
+static void stop_workers(lux_thread_pool *pool)
+{
+    int i;
+    pthread_mutex_lock(&pool->lock);
+    pool->shutdown = 1;
+    pthread_cond_broadcast(&pool->work);
+    pthread_mutex_unlock(&pool->lock);
+    for (i = 0; i < pool->started; i++)
+        pthread_join(pool->workers[i], NULL);
+    pool->started = 0;
+}
+
+lux_thread_pool *lux_thread_pool_create(int threads, char *err, size_t err_size)
+{
+    lux_thread_pool *pool;
+    int i, rc;
+
+    if (threads == 0)
+        threads = lux_thread_cpu_count();
+    if (threads < 1 || threads > LUX_THREADS_MAX) {
+        char msg[96];
+        snprintf(msg, sizeof msg, "thread count %d outside 1..%d", threads, LUX_THREADS_MAX);
+        set_err(err, err_size, msg, 0);
+        return NULL;
+    }
+    pool = (lux_thread_pool *)calloc(1, sizeof *pool);
+    if (!pool) {
+        set_err(err, err_size, "thread pool", ENOMEM);
+        return NULL;
+    }
+    pool->threads = threads;
+    if (threads > 1) {
+        pool->workers = (pthread_t *)calloc((size_t)(threads - 1), sizeof *pool->workers);
+        if (!pool->workers) {
+            free(pool);
+            set_err(err, err_size, "thread pool", ENOMEM);
+            return NULL;
+        }
+    }
+    pthread_mutex_init(&pool->lock, NULL);
+    pthread_mutex_init(&pool->run_lock, NULL);
+    pthread_cond_init(&pool->work, NULL);
+    pthread_cond_init(&pool->done, NULL);
+    for (i = 0; i < threads - 1; i++) {
+        rc = pthread_create(&pool->workers[i], NULL, worker_main, pool);
+        if (rc != 0) {
+            stop_workers(pool);
+            lux_thread_pool_destroy(pool);
+            set_err(err, err_size, "cannot start a worker thread", rc);
+            return NULL;
+        }
+        pool->started++;
+    }
+    return pool;
+}
+
+void lux_thread_pool_destroy(lux_thread_pool *pool)
+{
+    if (!pool)
+        return;
+    stop_workers(pool);
+    pthread_cond_destroy(&pool->done);
+    pthread_cond_destroy(&pool->work);
+    pthread_mutex_destroy(&pool->run_lock);
+    pthread_mutex_destroy(&pool->lock);
+    free(pool->workers);
+    free(pool);
+}
+
+int lux_thread_pool_threads(const lux_thread_pool *pool)
+{
+    return pool ? pool->threads : 1;
+}
+
+void lux_thread_pool_run(void *runner, lux_job_fn fn, void *arg, int count)
+{
+    lux_thread_pool *pool = (lux_thread_pool *)runner;
+    int i;
+
+    if (!fn || count <= 0)
+        return;
+    if (!pool || pool->started == 0 || count == 1) {
+        for (i = 0; i < count; i++)
+            fn(arg, i);
+        return;
+    }
+    pthread_mutex_lock(&pool->run_lock);
+    pthread_mutex_lock(&pool->lock);
+    pool->fn = fn;
+    pool->arg = arg;
+    pool->finished = 0;
+    pool->next = 0;
+    pool->count = count;
+    pthread_cond_broadcast(&pool->work);
+    take_jobs(pool);
+    while (pool->finished < pool->count)
+        pthread_cond_wait(&pool->done, &pool->lock);
+    pool->fn = NULL;
+    pool->arg = NULL;
+    pthread_mutex_unlock(&pool->lock);
+    pthread_mutex_unlock(&pool->run_lock);
+}
+
+lux_jobs lux_thread_pool_jobs(lux_thread_pool *pool)
+{
+    lux_jobs jobs;
+    jobs.run = lux_thread_pool_run;
+    jobs.runner = pool;
+    jobs.threads = lux_thread_pool_threads(pool);
+    return jobs;
+}

@@ -1,0 +1,56 @@
+/* lux_threads: a pthreads job runner for lux_desc.jobs (outside the core: needs pthreads).
+ *
+ *   lux_thread_pool *pool = lux_thread_pool_create(0, err, sizeof err);   // 0: one per online CPU
+ *   desc.jobs = lux_thread_pool_jobs(pool);
+ *   ... lux_init, render many frames ...
+ *   lux_thread_pool_destroy(pool);
+ *
+ * A pool of N threads is the calling thread plus N - 1 workers, created once by
+ * lux_thread_pool_create and kept waiting on a condition variable between runs: no thread is created
+ * per frame or per run. lux_thread_pool_run(pool, fn, arg, count) calls fn(arg, i) exactly once for
+ * every i in 0..count-1, on the caller and the workers, and returns when all calls have returned.
+ * Jobs are handed out one index at a time in increasing order, so long and short jobs balance.
+ *
+ * Rules: a job must not call lux_thread_pool_run on its own pool (the pool is not re-entrant).
+ * Runs from several threads on one pool are serialised. Link with liblux_threads.a and -pthread.
+ */
+#ifndef LUX_THREADS_H
+#define LUX_THREADS_H
+
+#include <stddef.h>
+
+#include "lux/lux.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The most threads a pool has (the caller included). */
+#define LUX_THREADS_MAX 256
+
+typedef struct lux_thread_pool lux_thread_pool;
+
+/* Online CPUs (sysconf(_SC_NPROCESSORS_ONLN)), at least 1, at most LUX_THREADS_MAX. */
+int lux_thread_cpu_count(void);
+
+/* A pool of `threads` threads (1..LUX_THREADS_MAX; 0 = lux_thread_cpu_count()). A pool of 1 runs
+ * every job on the caller and starts no thread. NULL and a message in err (may be NULL) when the
+ * count is out of range or the system refuses memory or threads. */
+lux_thread_pool *lux_thread_pool_create(int threads, char *err, size_t err_size);
+
+/* Stop and join the workers and free the pool. NULL is ignored. Not while a run is in progress. */
+void lux_thread_pool_destroy(lux_thread_pool *pool);
+
+/* How many threads the pool runs at once (the caller included). */
+int lux_thread_pool_threads(const lux_thread_pool *pool);
+
+/* The lux_jobs run function: `runner` is a lux_thread_pool. count <= 0 does nothing. */
+void lux_thread_pool_run(void *runner, lux_job_fn fn, void *arg, int count);
+
+/* A lux_jobs for desc.jobs: { lux_thread_pool_run, pool, lux_thread_pool_threads(pool) }. */
+lux_jobs lux_thread_pool_jobs(lux_thread_pool *pool);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* LUX_THREADS_H */

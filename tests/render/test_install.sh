@@ -1,0 +1,72 @@
+#!/bin/sh
+# `make install` into a temporary PREFIX, then a program built only from what was installed
+# (pkg-config lux through PKG_CONFIG_PATH) links and runs, and the installed lux-render works.
+# Env: MAKE, CC, LUX_TEST_TMPDIR. The build goes to a scratch BUILD folder (so a lux.pc generated
+# earlier for another PREFIX cannot be installed), and only lux-render is installed as a tool
+# (TOOLS=...), so that other parts' half-written tools do not decide this test.
+MAKE=${MAKE:-make}
+CC=${CC:-cc}
+T=$(mktemp -d "${LUX_TEST_TMPDIR:-/tmp}/install-XXXXXX") || exit 1
+P=$T/prefix
+fail() { echo "test_install: FAIL: $*" >&2; rm -rf "$T"; exit 1; }
+
+$MAKE --no-print-directory install BUILD="$T/build" PREFIX="$P" TOOLS="$T/build/bin/lux-render" \
+    >"$T/log" 2>&1 ||
+    { cat "$T/log" >&2; fail "make install"; }
+for f in include/lux/lux.h include/lux/threads.h include/lux/png.h lib/liblux.a lib/liblux.so \
+         lib/pkgconfig/lux.pc bin/lux-render; do
+    [ -e "$P/$f" ] || fail "$f not installed"
+done
+grep -qx "prefix=$P" "$P/lib/pkgconfig/lux.pc" || fail "lux.pc does not name prefix $P: $(head -1 "$P/lib/pkgconfig/lux.pc")"
+
+export PKG_CONFIG_PATH="$P/lib/pkgconfig"
+[ "$(pkg-config --modversion lux)" = "$(sed -n 's/^#define LUX_VERSION "\(.*\)"/\1/p' include/lux/lux.h)" ] ||
+    fail "pkg-config --modversion lux: $(pkg-config --modversion lux 2>&1)"
+
+cat >"$T/prog.c" <<'EOF'
+#include <lux/lux.h>
+#include <stdio.h>
+#include <string.h>
+int main(void)
+{
+    static union { unsigned char bytes[LUX_CONTEXT_SIZE_MAX]; double align; } mem;
+    unsigned char color[4 * 4 * 4];
+    unsigned int depth[4 * 4];
+    lux_desc d;
+    lux_context *ctx;
+    memset(&d, 0, sizeof d);
+    d.width = d.height = 4;
+    d.color = color;
+    d.depth = depth;
+    if (lux_init(&ctx, mem.bytes, sizeof mem.bytes, &d) != LUX_OK)
+        return 1;
+    lux_clear_color(ctx, 1, 0, 0, 1);
+    lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
+    lux_color4f(ctx, 0, 1, 0, 1);
+    lux_begin(ctx, LUX_TRIANGLES);
+    lux_vertex3f(ctx, -1, -1, 0);
+    lux_vertex3f(ctx, 3, -1, 0);
+    lux_vertex3f(ctx, -1, 3, 0);
+    lux_end(ctx);
+    lux_finish(ctx);
+    printf("%s %u %u %u\n", LUX_VERSION, color[0], color[1], color[2]);
+    return 0;
+}
+EOF
+# shared (the default when both are installed) and static
+$CC -std=c99 -o "$T/prog" "$T/prog.c" $(pkg-config --cflags --libs lux) >"$T/log" 2>&1 ||
+    { cat "$T/log" >&2; fail "building against the installed lux.pc"; }
+out=$(LD_LIBRARY_PATH="$P/lib" "$T/prog") || fail "the program did not run"
+[ "$out" = "$(pkg-config --modversion lux) 0 255 0" ] || fail "the program printed '$out'"
+$CC -std=c99 -o "$T/prog-static" "$T/prog.c" $(pkg-config --cflags lux) "$P/lib/liblux.a" -lm >"$T/log" 2>&1 ||
+    { cat "$T/log" >&2; fail "static link"; }
+[ "$("$T/prog-static")" = "$out" ] || fail "the static program differs"
+
+# the installed renderer
+printf 'size 8 8\ncolor 0 0 1\nbegin quads\nvertex -1 -1 0\nvertex 1 -1 0\nvertex 1 1 0\nvertex -1 1 0\nend\n' >"$T/s.scene"
+"$P/bin/lux-render" "$T/s.scene" -o "$T/s.png" >"$T/log" 2>&1 || { cat "$T/log" >&2; fail "installed lux-render"; }
+[ -s "$T/s.png" ] || fail "installed lux-render wrote nothing"
+"$P/bin/lux-render" --version | grep -q "^lux-render " || fail "installed lux-render --version"
+
+rm -rf "$T"
+echo "test_install: make install, pkg-config lux, shared and static builds and lux-render all work"

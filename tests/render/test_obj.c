@@ -1,0 +1,509 @@
+/* lux_obj: loading (counts, fans, vertex sharing, materials), every refusal with its line, smooth
+ * normals (area weights, crease angle), the real models of assimp-testmodels, and drawing through
+ * lux (colours where expected, the material restored). */
+#define _POSIX_C_SOURCE 200809L
+#include <dirent.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "obj/lux_obj.h"
+
+#define BUNNY "examples/scenes/bunny.obj" /* a copy of ../shared/data/bunny.obj */
+#define ASSIMP_OBJ "/usr/share/assimp/models/OBJ"
+#define ASSIMP_INVALID "/usr/share/assimp/models/invalid"
+
+static char tmpdir[512];
+
+static const char *tmp_path(const char *name)
+{
+    static char path[1024];
+    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+    return path;
+}
+
+static void write_file(const char *name, const char *text, size_t size)
+{
+    FILE *f = fopen(tmp_path(name), "wb");
+    assert_non_null(f);
+    assert_int_equal(fwrite(text, 1, size, f), size);
+    fclose(f);
+}
+
+static lux_obj_mesh *load_text(const char *text)
+{
+    lux_obj_mesh *m = NULL;
+    char err[512];
+    if (lux_obj_load_memory(text, strlen(text), "t.obj", NULL, &m, err, sizeof err) != 0)
+        fail_msg("unexpected refusal: %s", err);
+    return m;
+}
+
+/* The text must be refused with exactly "t.obj:LINE: ..." containing `want`. */
+static void expect_refusal(const char *text, size_t size, int line, const char *want)
+{
+    lux_obj_mesh *m = (lux_obj_mesh *)1;
+    char err[512], prefix[32];
+    memset(err, 0, sizeof err);
+    assert_int_equal(lux_obj_load_memory(text, size, "t.obj", NULL, &m, err, sizeof err), -1);
+    assert_null(m);
+    if (line > 0)
+        snprintf(prefix, sizeof prefix, "t.obj:%d: ", line);
+    else
+        snprintf(prefix, sizeof prefix, "t.obj: ");
+    if (strncmp(err, prefix, strlen(prefix)) != 0 || !strstr(err, want))
+        fail_msg("message '%s', expected '%s...%s'", err, prefix, want);
+}
+
+#define TRI "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+
+/* ---- loading -------------------------------------------------------------------------------- */
+
+static void test_bunny(void **state)
+{
+    lux_obj_mesh *m = NULL;
+    char err[512];
+    int i;
+    (void)state;
+    if (lux_obj_load(BUNNY, &m, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    assert_int_equal(m->triangle_count, 3674);
+    assert_int_equal(m->position_count, 1839);
+    assert_int_equal(m->vertex_count, 1839); /* v//v: one vertex per position */
+    assert_non_null(m->normals);
+    for (i = 0; i < m->triangle_count; i++) {
+        assert_int_equal(m->triangle_normals[i], 1);
+        assert_int_equal(m->triangle_material[i], -1);
+    }
+    for (i = 0; i < 3 * m->triangle_count; i++)
+        assert_true(m->indices[i] < (uint32_t)m->vertex_count);
+    assert_true(fabsf(m->bounds_min[1] - -0.003149f) < 1e-5f);
+    assert_true(fabsf(m->bounds_max[1] - 9.654748f) < 1e-5f);
+    lux_obj_free(m);
+}
+
+static void test_fans_and_sharing(void **state)
+{
+    lux_obj_mesh *m;
+    (void)state;
+    /* a pentagon: 3 triangles (0,1,2) (0,2,3) (0,3,4) */
+    m = load_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0.5 2 0\nv 0 1 0\nf 1 2 3 4 5\n");
+    assert_int_equal(m->triangle_count, 3);
+    assert_int_equal(m->vertex_count, 5);
+    assert_null(m->normals);
+    {
+        static const uint32_t want[9] = {0, 1, 2, 0, 2, 3, 0, 3, 4};
+        assert_memory_equal(m->indices, want, sizeof want);
+    }
+    lux_obj_free(m);
+
+    /* the same position with two normals is two vertices; negative indices are relative */
+    m = load_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 1\nvn 0 0 -1\n"
+                  "f 1//1 2//1 3//1\nf -4//-1 -1//-1 -2//-1\n");
+    assert_int_equal(m->triangle_count, 2);
+    assert_int_equal(m->vertex_count, 6);
+    assert_non_null(m->normals);
+    assert_float_equal(m->normals[3 * m->indices[3] + 2], -1.0f, 0);
+    assert_float_equal(m->positions[3 * m->indices[4] + 0], 1.0f, 0); /* -1 = the 4th position */
+    assert_float_equal(m->positions[3 * m->indices[4] + 1], 1.0f, 0);
+    lux_obj_free(m);
+
+    /* forward references are allowed (the whole file defines the range), v/vt/vn parsed */
+    m = load_text("vt 0 0\nf 1/1/1 2/1/1 3/1/1\n" TRI "vn 0 0 1\n");
+    assert_int_equal(m->triangle_count, 1);
+    assert_int_equal(m->triangle_normals[0], 1);
+    lux_obj_free(m);
+
+    /* a face with and one without normals */
+    m = load_text(TRI "vn 0 0 1\nf 1//1 2//1 3//1\nf 1 2 3\n");
+    assert_int_equal(m->triangle_normals[0], 1);
+    assert_int_equal(m->triangle_normals[1], 0);
+    lux_obj_free(m);
+
+    /* CR LF, a UTF-8 byte-order mark, comments, tabs, and w after x y z */
+    m = load_text("\xEF\xBB\xBF# c\r\nv\t0 0 0 1\r\nv 1 0 0\r\nv 0 1 0\r\n\r\nf 1 2 3\r\n");
+    assert_int_equal(m->triangle_count, 1);
+    lux_obj_free(m);
+}
+
+static void test_refusals(void **state)
+{
+    char face[4096], nul[] = TRI "f 1 2 3\nv 0\0 0 0\n";
+    size_t n;
+    int i;
+    (void)state;
+    expect_refusal("v 1 2\n", 6, 1, "'v' needs 3 numbers");
+    expect_refusal("v 1 2 3\nvn 0 1\n", 15, 2, "'vn' needs 3 numbers");
+    expect_refusal(TRI "v nan 0 0\n", strlen(TRI) + 10, 4, "bad number 'nan'");
+    expect_refusal(TRI "v inf 0 0\n", strlen(TRI) + 10, 4, "bad number 'inf'");
+    expect_refusal("v 1 2 3.1+e2\n", 13, 1, "bad number '3.1+e2'");
+    expect_refusal("v 0x10 0 0\n", 11, 1, "bad number");
+    expect_refusal("v 1e39 0 0\n", 11, 1, "number out of range");
+    expect_refusal(TRI "f 1 2 4\n", strlen(TRI) + 8, 4, "vertex index '4' out of range");
+    expect_refusal(TRI "f -1 -2 -4\n", strlen(TRI) + 11, 4, "before this line");
+    expect_refusal(TRI "f 0 1 2\n", strlen(TRI) + 8, 4, "index 0");
+    expect_refusal(TRI "f 1 2\n", strlen(TRI) + 6, 4, "fewer than 3");
+    expect_refusal(TRI "f 1 2 x\n", strlen(TRI) + 8, 4, "bad vertex index 'x'");
+    expect_refusal(TRI "f 1/q 2 3\n", strlen(TRI) + 10, 4, "bad texture coordinate index");
+    expect_refusal(TRI "f 1//2 2//2 3//2\n", strlen(TRI) + 17, 4, "normal index '2' out of range");
+    expect_refusal(TRI "f 1// 2 3\n", strlen(TRI) + 10, 4, "bad face corner");
+    expect_refusal(TRI "f 1/1/1/1 2 3\n", strlen(TRI) + 14, 4, "bad face corner '1/1/1/1'");
+    expect_refusal(TRI "f 99999999999999999999 2 3\n", strlen(TRI) + 27, 4, "out of range");
+    n = (size_t)snprintf(face, sizeof face, TRI "f");
+    for (i = 0; i < 256; i++)
+        n += (size_t)snprintf(face + n, sizeof face - n, " %d", 1 + i % 3);
+    face[n++] = '\n';
+    expect_refusal(face, n, 4, "more than 255 vertices");
+    expect_refusal(nul, sizeof nul - 1, 5, "binary data");
+    expect_refusal("\xFF\xFEv\0 \0", 6, 1, "UTF-16");
+    expect_refusal("", 0, 0, "no faces");
+    expect_refusal(TRI "l 1 2\np 3\n", strlen(TRI) + 10, 0, "no faces");
+    expect_refusal("\r\n\rv 1 2\n", 9, 3, "'v' needs 3 numbers"); /* a lone CR ends a line too */
+}
+
+static void test_missing_file(void **state)
+{
+    lux_obj_mesh *m = (lux_obj_mesh *)1;
+    char err[512];
+    (void)state;
+    assert_int_equal(lux_obj_load("/nonexistent/x.obj", &m, err, sizeof err), -1);
+    assert_null(m);
+    assert_string_equal(err, "/nonexistent/x.obj: cannot open: No such file or directory");
+    assert_int_equal(lux_obj_load(NULL, &m, err, sizeof err), -1);
+    assert_int_equal(lux_obj_load(BUNNY, NULL, NULL, 0), -1);
+    /* a directory */
+    assert_int_equal(lux_obj_load("/usr", &m, err, sizeof err), -1);
+    assert_null(m);
+}
+
+static void test_materials(void **state)
+{
+    lux_obj_mesh *m = NULL;
+    char err[512];
+    const char *obj = "mtllib quad.mtl\n" TRI "v 1 1 0\n"
+                      "usemtl red\nf 1 2 3\nusemtl glass\nf 2 4 3\nusemtl nothing\nf 1 2 4\n";
+    const char *mtl = "newmtl red\nKa 0.1 0.2 0.3\nKd 0.9 0 0\nKs 0.5 0.5 0.5\nKe 0 0 0.25\n"
+                      "Ns 500\n\nnewmtl glass\nKd 0 0 1\nd 0.5\nNs 10\n";
+    (void)state;
+    write_file("quad.obj", obj, strlen(obj));
+    write_file("quad.mtl", mtl, strlen(mtl));
+    if (lux_obj_load(tmp_path("quad.obj"), &m, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    assert_int_equal(m->material_count, 2);
+    assert_string_equal(m->materials[0].name, "red");
+    assert_float_equal(m->materials[0].ambient[2], 0.3f, 1e-6f);
+    assert_float_equal(m->materials[0].diffuse[0], 0.9f, 1e-6f);
+    assert_float_equal(m->materials[0].diffuse[3], 1.0f, 0);
+    assert_float_equal(m->materials[0].specular[1], 0.5f, 1e-6f);
+    assert_float_equal(m->materials[0].emission[2], 0.25f, 1e-6f);
+    assert_float_equal(m->materials[0].shininess, 128.0f, 0); /* Ns 500 clamped to GL's range */
+    assert_float_equal(m->materials[1].diffuse[3], 0.5f, 1e-6f);
+    assert_float_equal(m->materials[1].shininess, 10.0f, 0);
+    assert_int_equal(m->triangle_material[0], 0);
+    assert_int_equal(m->triangle_material[1], 1);
+    assert_int_equal(m->triangle_material[2], -1);
+    assert_non_null(strstr(m->warnings, "nothing"));
+    lux_obj_free(m);
+
+    /* a missing MTL file is a warning, not an error */
+    write_file("nomtl.obj", "mtllib gone.mtl\nusemtl red\n" TRI "f 1 2 3\n",
+               strlen("mtllib gone.mtl\nusemtl red\n" TRI "f 1 2 3\n"));
+    if (lux_obj_load(tmp_path("nomtl.obj"), &m, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    assert_int_equal(m->material_count, 0);
+    assert_int_equal(m->triangle_material[0], -1);
+    assert_non_null(strstr(m->warnings, "gone.mtl"));
+    lux_obj_free(m);
+}
+
+/* ---- smooth normals ------------------------------------------------------------------------- */
+
+static const char *cube_text =
+    "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
+    "f 5 6 7 8\nf 2 1 4 3\nf 1 5 8 4\nf 6 2 3 7\nf 8 7 3 4\nf 1 2 6 5\n";
+
+static void test_smooth_normals(void **state)
+{
+    lux_obj_mesh *m;
+    char err[256];
+    int i;
+    (void)state;
+    /* crease 180: every corner at a position gets the same normal (the area-weighted sum of all
+     * triangles there), pointing out into the position's octant */
+    m = load_text(cube_text);
+    assert_int_equal(lux_obj_smooth_normals(m, 180, err, sizeof err), 0);
+    for (i = 0; i < m->triangle_count; i++)
+        assert_int_equal(m->triangle_normals[i], 1);
+    {
+        uint32_t first[8];
+        for (i = 0; i < 8; i++)
+            first[i] = UINT32_MAX;
+        for (i = 0; i < 3 * m->triangle_count; i++) {
+            uint32_t v = m->indices[i];
+            const float *p = m->positions + 3 * v, *n = m->normals + 3 * v;
+            int k, pos = m->vertex_position[v];
+            assert_float_equal(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 1.0f, 1e-6f);
+            for (k = 0; k < 3; k++)
+                assert_true(n[k] * p[k] > 0.3f);
+            if (first[pos] == UINT32_MAX)
+                first[pos] = v;
+            assert_int_equal(first[pos], v); /* one vertex per position */
+        }
+    }
+    lux_obj_free(m);
+
+    /* crease 60: the faces meet at 90 degrees, so every corner keeps its face's normal */
+    m = load_text(cube_text);
+    assert_int_equal(lux_obj_smooth_normals(m, 60, err, sizeof err), 0);
+    for (i = 0; i < 3 * m->triangle_count; i += 3) {
+        const float *n = m->normals + 3 * m->indices[i];
+        assert_float_equal(fabsf(n[0]) + fabsf(n[1]) + fabsf(n[2]), 1.0f, 1e-6f);
+        assert_memory_equal(n, m->normals + 3 * m->indices[i + 1], 3 * sizeof(float));
+    }
+    lux_obj_free(m);
+
+    /* area weighting: at the shared corner (0,0,0) a triangle of area 2 facing +z and one of
+     * area 0.5 facing +x give (0.5, 0, 2) normalised */
+    m = load_text("v 0 0 0\nv 2 0 0\nv 0 2 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 4 5\n");
+    assert_int_equal(lux_obj_smooth_normals(m, 180, err, sizeof err), 0);
+    {
+        const float *n = m->normals + 3 * m->indices[0];
+        float l = sqrtf(0.25f + 4.0f);
+        assert_float_equal(n[0], 0.5f / l, 1e-6f);
+        assert_float_equal(n[1], 0.0f, 1e-6f);
+        assert_float_equal(n[2], 2.0f / l, 1e-6f);
+    }
+    lux_obj_free(m);
+
+    /* normals from the file are kept; a degenerate face gets (0, 0, 1) */
+    m = load_text(TRI "vn 1 0 0\nf 1//1 2//1 3//1\nf 1 1 1\n");
+    assert_int_equal(lux_obj_smooth_normals(m, 180, err, sizeof err), 0);
+    assert_float_equal(m->normals[3 * m->indices[0]], 1.0f, 0);
+    assert_float_equal(m->normals[3 * m->indices[3] + 2], 1.0f, 0);
+    assert_int_equal(lux_obj_smooth_normals(m, NAN, err, sizeof err), -1);
+    lux_obj_free(m);
+}
+
+/* ---- the real models ------------------------------------------------------------------------ */
+
+/* Every OBJ of a folder is loaded or refused with a message naming it; loaded meshes are sane. */
+static int load_folder(const char *dir, int *loaded, int *refused)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    if (!d)
+        return -1;
+    while ((e = readdir(d)) != NULL) {
+        char path[1024], err[1024];
+        lux_obj_mesh *m = NULL;
+        size_t n = strlen(e->d_name);
+        int i;
+        if (n < 4 || strcmp(e->d_name + n - 4, ".obj") != 0)
+            continue;
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        err[0] = '\0';
+        if (lux_obj_load(path, &m, err, sizeof err) != 0) {
+            assert_null(m);
+            assert_int_equal(strncmp(err, path, strlen(path)), 0);
+            assert_null(strchr(err, '\n'));
+            print_message("    refused %s\n", err);
+            ++*refused;
+            continue;
+        }
+        assert_true(m->triangle_count > 0);
+        for (i = 0; i < 3 * m->triangle_count; i++)
+            assert_true(m->indices[i] < (uint32_t)m->vertex_count);
+        for (i = 0; i < m->triangle_count; i++)
+            assert_true(m->triangle_material[i] >= -1 &&
+                        m->triangle_material[i] < m->material_count);
+        for (i = 0; i < 3 * m->vertex_count; i++)
+            assert_true(isfinite(m->positions[i]));
+        assert_int_equal(lux_obj_smooth_normals(m, 60, err, sizeof err), 0);
+        print_message("    loaded  %s: %d triangles, %d materials\n", path, m->triangle_count,
+                      m->material_count);
+        ++*loaded;
+        lux_obj_free(m);
+    }
+    closedir(d);
+    return 0;
+}
+
+static void test_assimp_models(void **state)
+{
+    int loaded = 0, refused = 0;
+    (void)state;
+    if (load_folder(ASSIMP_OBJ, &loaded, &refused) != 0 ||
+        load_folder(ASSIMP_INVALID, &loaded, &refused) != 0) {
+        print_message("assimp-testmodels not installed: skipped\n");
+        skip();
+    }
+    /* the real models load (spider, Wuson, regr01 ...); the broken ones are refused */
+    assert_true(loaded >= 15);
+    assert_true(refused >= 4); /* empty.obj, malformed.obj, malformed2.obj, box_UTF16BE.obj */
+}
+
+static void test_assimp_specific(void **state)
+{
+    lux_obj_mesh *m = NULL;
+    char err[1024];
+    (void)state;
+    if (access(ASSIMP_OBJ "/spider.obj", R_OK) != 0)
+        skip();
+    assert_int_equal(lux_obj_load(ASSIMP_INVALID "/malformed.obj", &m, err, sizeof err), -1);
+    assert_non_null(strstr(err, "malformed.obj:23: vertex index '12' out of range (8 vertices defined)"));
+    assert_int_equal(lux_obj_load(ASSIMP_INVALID "/empty.obj", &m, err, sizeof err), -1);
+    assert_non_null(strstr(err, "no faces"));
+    assert_int_equal(lux_obj_load(ASSIMP_OBJ "/box_UTF16BE.obj", &m, err, sizeof err), -1);
+    assert_non_null(strstr(err, "UTF-16"));
+    if (lux_obj_load(ASSIMP_OBJ "/spider.obj", &m, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    assert_int_equal(m->position_count, 762);
+    assert_true(m->material_count >= 4);
+    assert_non_null(m->normals);
+    lux_obj_free(m);
+    /* its 4 KB line is a face of 936 corners: more than tinyobjloader can hold */
+    assert_int_equal(lux_obj_load(ASSIMP_OBJ "/box_longline.obj", &m, err, sizeof err), -1);
+    assert_non_null(strstr(err, "box_longline.obj:24: face with more than 255 vertices"));
+}
+
+/* ---- drawing -------------------------------------------------------------------------------- */
+
+#define W 16
+#define H 16
+
+typedef struct target {
+    uint64_t mem[LUX_CONTEXT_SIZE_MAX / 8];
+    uint8_t color[W * H * 4];
+    uint32_t depth[W * H];
+    lux_context *ctx;
+} target;
+
+static void init_target(target *t)
+{
+    lux_desc d;
+    memset(&d, 0, sizeof d);
+    d.width = W;
+    d.height = H;
+    d.color = t->color;
+    d.depth = t->depth;
+    assert_int_equal(lux_init(&t->ctx, t->mem, sizeof t->mem, &d), LUX_OK);
+    lux_clear_color(t->ctx, 0, 0, 0, 1);
+    lux_clear(t->ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
+}
+
+static const uint8_t *pixel(const target *t, int x, int y_from_top)
+{
+    return t->color + 4 * (y_from_top * W + x);
+}
+
+/* A square covering the whole viewport, two triangles, no normals, materials from MTL text. */
+static void test_draw(void **state)
+{
+    static target t;
+    lux_obj_mesh *m = NULL;
+    char err[512];
+    float before[4], after[4], spec[4];
+    const char *obj = "mtllib sq.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                      "usemtl green\nf 1 2 3\nusemtl none\nf 1 3 4\n";
+    const char *mtl = "newmtl green\nKa 0 0 0\nKd 0 1 0\nKs 0 0 0\n";
+    (void)state;
+    write_file("sq.obj", obj, strlen(obj));
+    write_file("sq.mtl", mtl, strlen(mtl));
+    if (lux_obj_load(tmp_path("sq.obj"), &m, err, sizeof err) != 0)
+        fail_msg("%s", err);
+
+    /* unlit: the current colour everywhere */
+    init_target(&t);
+    lux_color4f(t.ctx, 1, 0, 0, 1);
+    lux_obj_draw(t.ctx, m, LUX_OBJ_MTL);
+    lux_finish(t.ctx);
+    assert_int_equal(lux_get_error(t.ctx), LUX_NO_ERROR);
+    assert_int_equal(pixel(&t, 12, 12)[0], 255); /* lower right: triangle 1 */
+    assert_int_equal(pixel(&t, 3, 3)[0], 255);   /* upper left: triangle 2 */
+
+    /* lit, light along the current normal (0,0,1): triangle 1 green from its MTL, triangle 2 the
+     * current material's diffuse (0.8 grey by GL's default) */
+    init_target(&t);
+    lux_enable(t.ctx, LUX_LIGHTING);
+    lux_enable(t.ctx, LUX_LIGHT0);
+    {
+        static const float zero[4] = {0, 0, 0, 1};
+        lux_light_modelfv(t.ctx, LUX_LIGHT_MODEL_AMBIENT, zero);
+    }
+    lux_get_materialfv(t.ctx, LUX_FRONT, LUX_DIFFUSE, before);
+    lux_get_materialfv(t.ctx, LUX_FRONT, LUX_SPECULAR, spec);
+    lux_obj_draw(t.ctx, m, LUX_OBJ_MTL);
+    lux_finish(t.ctx);
+    assert_int_equal(lux_get_error(t.ctx), LUX_NO_ERROR);
+    {
+        const uint8_t *a = pixel(&t, 12, 12), *b = pixel(&t, 3, 3);
+        assert_int_equal(a[0], 0);
+        assert_int_equal(a[1], 255);
+        assert_int_equal(a[2], 0);
+        assert_int_equal(b[0], 204);
+        assert_int_equal(b[1], 204);
+        assert_int_equal(b[2], 204);
+    }
+    lux_get_materialfv(t.ctx, LUX_FRONT, LUX_DIFFUSE, after);
+    assert_memory_equal(before, after, sizeof before); /* restored */
+
+    /* without LUX_OBJ_MTL every face has the current material */
+    init_target(&t);
+    lux_enable(t.ctx, LUX_LIGHTING);
+    lux_enable(t.ctx, LUX_LIGHT0);
+    lux_obj_draw(t.ctx, m, 0);
+    lux_finish(t.ctx);
+    assert_memory_equal(pixel(&t, 12, 12), pixel(&t, 3, 3), 4);
+    lux_obj_free(m);
+}
+
+/* Normals from the file are used: a face whose normal faces away from the light is dark. */
+static void test_draw_normals(void **state)
+{
+    static target t;
+    lux_obj_mesh *m = load_text("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 1\nvn 0 0 -1\n"
+                                "f 1//1 2//1 3//1\nf 1//2 3//2 4//2\n");
+    static const float zero[4] = {0, 0, 0, 1};
+    (void)state;
+    init_target(&t);
+    lux_enable(t.ctx, LUX_LIGHTING);
+    lux_enable(t.ctx, LUX_LIGHT0);
+    lux_light_modelfv(t.ctx, LUX_LIGHT_MODEL_AMBIENT, zero);
+    lux_obj_draw(t.ctx, m, 0);
+    lux_finish(t.ctx);
+    assert_int_equal(pixel(&t, 12, 12)[0], 204);
+    assert_int_equal(pixel(&t, 3, 3)[0], 0);
+    lux_obj_free(m);
+}
+
+int main(void)
+{
+    const char *base = getenv("LUX_TEST_TMPDIR");
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bunny),
+        cmocka_unit_test(test_fans_and_sharing),
+        cmocka_unit_test(test_refusals),
+        cmocka_unit_test(test_missing_file),
+        cmocka_unit_test(test_materials),
+        cmocka_unit_test(test_smooth_normals),
+        cmocka_unit_test(test_assimp_models),
+        cmocka_unit_test(test_assimp_specific),
+        cmocka_unit_test(test_draw),
+        cmocka_unit_test(test_draw_normals),
+    };
+    snprintf(tmpdir, sizeof tmpdir, "%s/obj-XXXXXX", base ? base : "/tmp");
+    if (!mkdtemp(tmpdir)) {
+        perror(tmpdir);
+        return 1;
+    }
+    return cmocka_run_group_tests_name("lux_obj", tests, NULL, NULL);
+}
