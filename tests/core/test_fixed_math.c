@@ -53,7 +53,12 @@ static void test_sqrt_rsqrt_length(void **state)
     check_close("length", to_d(lux__fx_length3(LUX_FX(20000.0), LUX_FX(-20000.0), 0)), sqrt(8e8), 1.0 / 32768);
     lux_fixed v[3] = {LUX_FX(0.001), LUX_FX(0.002), LUX_FX(-0.002)};
     assert_true(lux__fx_normalize3(v));
-    check_close("unit x", to_d(v[0]), 1.0 / 3, 2e-4);
+    /* against the direction of the rounded input (66, 131, -131) raw units */
+    check_close("unit x", to_d(v[0]), 66.0 / sqrt(66.0 * 66 + 131.0 * 131 * 2), 2.0 / 65536);
+    check_close("unit z", to_d(v[2]), -131.0 / sqrt(66.0 * 66 + 131.0 * 131 * 2), 2.0 / 65536);
+    lux_fixed u[3] = {INT32_MAX, INT32_MAX, -INT32_MAX}; /* the largest vector: no overflow */
+    assert_true(lux__fx_normalize3(u));
+    check_close("unit big", to_d(u[0]), 1.0 / sqrt(3.0), 2.0 / 65536);
     lux_fixed z[3] = {0, 0, 0};
     assert_false(lux__fx_normalize3(z));
 }
