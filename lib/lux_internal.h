@@ -3,7 +3,7 @@
 #define LUX_INTERNAL_H
 #include <stddef.h>
 #include <stdint.h>
-#include <string.h>
+#include "lux_mem.h"
 #include "lux/lux.h"
 #include "raster/raster.h"
 

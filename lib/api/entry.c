@@ -49,7 +49,7 @@ static int material_count(lux_enum p)
 #define DISPATCH_X(ctx, n, src, call_f, call_x) do { \
         if (IS_FLOAT(ctx)) { float f_[16] = {0}; to_f((src), f_, (n)); call_f; } else { call_x; } } while (0)
 #else
-#define DISPATCH_X(ctx, n, src, call_f, call_x) do { call_x; } while (0)
+#define DISPATCH_X(ctx, n, src, call_f, call_x) do { (void)(src); call_x; } while (0)
 #endif
 
 void lux_clear_colorx(lux_context *ctx, lux_fixed r, lux_fixed g, lux_fixed b, lux_fixed a)

@@ -1,5 +1,5 @@
 /* Pixel format facts and the expansion of any format to RGBA8888 (for PNG output and tests). */
-#include <string.h>
+#include "lux_mem.h"
 #include "raster/format.h"
 
 static const struct { const char *name; int bits; } formats[LUX_FORMAT_COUNT] = {

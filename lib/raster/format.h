@@ -2,7 +2,7 @@
 #ifndef LUX_RASTER_FORMAT_H
 #define LUX_RASTER_FORMAT_H
 #include <stdint.h>
-#include <string.h>
+#include "lux_mem.h"
 #include "lux/lux.h"
 
 extern const uint8_t lux__quant1[256], lux__quant2[256], lux__quant3[256], lux__quant5[256], lux__quant6[256];

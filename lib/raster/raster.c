@@ -17,7 +17,7 @@
  *     A_ref + Gx (i - i_ref) + Gy (r - r_ref)
  * with (i_ref, r_ref) the pixel holding vertex 0. Stepping it by Gx along a span is exact integer
  * arithmetic (modulo 2^32), so it equals the direct evaluation wherever a span starts. */
-#include <string.h>
+#include "lux_mem.h"
 #include "raster/raster.h"
 #include "raster/format.h"
 
@@ -190,6 +190,8 @@ typedef struct span_ctx {
     lux_format format;
     unsigned func;
     int test, write, dither, perspective;
+    int fast;             /* RGBA8888, 32-bit depth LESS or LEQUAL written (or no test), affine */
+    int in_range;         /* every colour stays inside (0, 255) levels: no clamp needed */
     int32_t i_ref, r_ref;
     plane z, c[4];        /* affine: colour planes in 2^-16 level */
     plane q, p1, p2;      /* perspective: sum of weights, weights of vertices 1 and 2 */
@@ -248,9 +250,45 @@ LUX__ALWAYS_INLINE void span_fmt(const span_ctx *s, int row, int x0, int x1, con
     }
 }
 
+/* The common case in a loop of its own: RGBA8888, 32-bit depth LESS or LEQUAL and written (or
+ * no depth test), affine colours; `clamp` is a constant, 0 when the triangle's colours cannot
+ * leave the levels 0..255 (then clamping would change nothing). */
+LUX__ALWAYS_INLINE void span_rgba_z32(const span_ctx *s, int row, int x0, int x1, const int clamp)
+{
+    const lux__target *t = s->t;
+    uint8_t *crow = t->color + (size_t)(row - t->buf_y0) * (size_t)t->color_stride + 4 * (size_t)x0;
+    uint32_t *zrow = NULL;
+    int32_t di = x0 - s->i_ref, dr = row - s->r_ref;
+    uint32_t z = plane_at(&s->z, di, dr), gz = (uint32_t)s->z.gx;
+    uint32_t c0 = plane_at(&s->c[0], di, dr), c1 = plane_at(&s->c[1], di, dr);
+    uint32_t c2 = plane_at(&s->c[2], di, dr), c3 = plane_at(&s->c[3], di, dr);
+    uint32_t g0 = (uint32_t)s->c[0].gx, g1 = (uint32_t)s->c[1].gx, g2 = (uint32_t)s->c[2].gx, g3 = (uint32_t)s->c[3].gx;
+    const uint32_t le = s->func == 3; /* LEQUAL: z <= stored, i.e. z < stored + 1 */
+    if (t->depth && s->test) zrow = (uint32_t *)(void *)(t->depth + (size_t)(row - t->buf_y0) * (size_t)t->depth_stride) + x0;
+    for (int n = x1 - x0, i = 0; i < n; i++, z += gz, c0 += g0, c1 += g1, c2 += g2, c3 += g3, crow += 4) {
+        if (zrow) {
+            uint32_t zz = clamp ? depth_of(z) : z;
+            if (!(zz < zrow[i] + le)) continue;
+            zrow[i] = zz;
+        }
+        if (clamp) {
+            crow[0] = (uint8_t)level_of(c0); crow[1] = (uint8_t)level_of(c1);
+            crow[2] = (uint8_t)level_of(c2); crow[3] = (uint8_t)level_of(c3);
+        } else {
+            crow[0] = (uint8_t)((c0 + 0x8000u) >> 16); crow[1] = (uint8_t)((c1 + 0x8000u) >> 16);
+            crow[2] = (uint8_t)((c2 + 0x8000u) >> 16); crow[3] = (uint8_t)((c3 + 0x8000u) >> 16);
+        }
+    }
+}
+
 /* One copy of the span loop per pixel format, so the format's packing is inlined, not switched. */
 static void span(const span_ctx *s, int row, int x0, int x1)
 {
+    if (s->fast) {
+        if (s->in_range) span_rgba_z32(s, row, x0, x1, 0);
+        else span_rgba_z32(s, row, x0, x1, 1);
+        return;
+    }
     switch (s->format) {
     case LUX_RGB888: span_fmt(s, row, x0, x1, LUX_RGB888); break;
     case LUX_RGB565: span_fmt(s, row, x0, x1, LUX_RGB565); break;
@@ -316,6 +354,17 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
 
     /* the pipeline decided per triangle whether perspective correction changes anything */
     s.perspective = !(t->flags & LUX__R_AFFINE);
+    s.fast = s.format == LUX_RGBA8888 && !s.perspective && !s.dither &&
+             (!s.test || !target->depth || (target->depth_format == LUX_DEPTH32 && s.write && (s.func == 1 || s.func == 3)));
+    /* inside the triangle a plane's value lies between its vertex values, off by the rounding of
+     * its gradients: at most (|di| + |dr| + 1) / 2 units of 2^-16 level, under 1/4 level on an
+     * 8192-pixel screen; a margin of one level (and depth away from 0 and 1) keeps it in range */
+    s.in_range = 1;
+    for (int k = 0; k < 4; k++)
+        for (int i = 0; i < 3; i++)
+            if (t->v[i].c[k] < 256 || t->v[i].c[k] > LUX__C_MAX - 256) s.in_range = 0;
+    for (int i = 0; i < 3; i++)
+        if (t->v[i].z < (1u << 20) || t->v[i].z > LUX__Z_ONE - (1u << 20)) s.in_range = 0;
     if (s.perspective) {
         plane_setup(&s.q, &b, t->v[0].q, t->v[1].q, t->v[2].q);
         plane_setup(&s.p1, &b, 0, t->v[1].q, 0);
