@@ -1,0 +1,368 @@
+#!/bin/sh
+# report.sh BUILD OUTPUT.md: measure the cross builds (`make cross-report` builds everything first)
+# and write the embedded report: code size per target and per feature, RAM, stack depth, exact
+# instruction counts on the Cortex-M0+ (QEMU + embedded/insn-count.c) and an RP2040 estimate.
+set -e
+build=$1
+outfile=$2
+dir=$(dirname "$0")
+arm=${ARM_PREFIX:-arm-none-eabi-}
+rv=${RV_PREFIX:-riscv64-unknown-elf-}
+plugin=$build/embedded/insn-count.so
+work=$build/report
+mkdir -p "$work"
+targets="cortex-m0plus cortex-m3 cortex-m4f rv32imc"
+machine() { case $1 in cortex-m4f) echo mps2-an386;; rv32*) echo virt;; *) echo mps2-an385;; esac; }
+prefix() { case $1 in rv32*) echo "$rv";; *) echo "$arm";; esac; }
+
+# hex / decimal helpers in awk (mawk has no strtonum)
+HEXFN='function hex(s,  i, c, v) { v = 0; s = tolower(s); sub(/^0x/, "", s);
+  for (i = 1; i <= length(s); i++) { c = index("0123456789abcdef", substr(s, i, 1)) - 1; v = v * 16 + c }
+  return v }'
+
+# --- instruction counts -----------------------------------------------------------------------
+# count ELF OUT: run under QEMU with the plugin; OUT.txt = firmware output, OUT.cnt = plugin output
+count() {
+  elf=$1; base=$2; t=$3
+  p=$(prefix "$t")
+  args=${4:+,profile=$4,cycles=m0plus}
+  for m in begin end pause resume; do
+    a=$("${p}nm" "$elf" | awk -v s="fw_mark_$m" '$3 == s { print $1 }')
+    if [ -n "$a" ]; then args="$args,$m=0x$a"
+    elif [ $m = begin ] || [ $m = end ]; then echo "report.sh: fw_mark_$m not found in $elf" >&2; exit 1; fi
+  done
+  sh "$dir/run-qemu.sh" "$(machine "$t")" "$elf" "$plugin$args,out=$base.cnt" >"$base.txt" ||
+    { cat "$base.txt" >&2; echo "report.sh: $elf failed under QEMU" >&2; exit 1; }
+}
+for t in $targets; do
+  prof=; [ "$t" = cortex-m0plus ] && prof=$work/profile-m0.txt
+  count "$build/$t/fw-scene.elf" "$work/scene-$t" "$t" $prof
+done
+count "$build/cortex-m0plus/fw-bench.elf" "$work/bench-m0" cortex-m0plus
+frame_m0=$(awk '$1 == "window" { print $2; exit }' "$work/scene-cortex-m0plus.cnt")
+cycles_m0=$(awk '$1 == "cycles" { print $2; exit }' "$work/scene-cortex-m0plus.cnt")
+field() { sed -n "s/.* $1=\([0-9a-f]*\).*/\1/p" "$2"; }
+context=$(field context "$work/scene-cortex-m0plus.txt")
+worksz=$(field work "$work/scene-cortex-m0plus.txt")
+stack_meas=$(field stack "$work/scene-cortex-m0plus.txt")
+checksum=$(field checksum "$work/scene-cortex-m0plus.txt")
+"$build/embedded/fw-scene-worksearch" >"$work/worksearch.txt" || { cat "$work/worksearch.txt" >&2; exit 1; }
+visible=$(field visible_triangles "$work/worksearch.txt")
+work_min=$(field work_min "$work/worksearch.txt")
+host_sum=$("$build/bin/fw-scene-host" | sed -n 's/.*checksum=\([0-9a-f]*\).*/\1/p')
+for t in $targets; do
+  got=$(field checksum "$work/scene-$t.txt")
+  [ -n "$host_sum" ] && [ "$got" = "$host_sum" ] ||
+    { echo "report.sh: $t checksum '$got' != host '$host_sum' (make test-cross first)" >&2; exit 1; }
+done
+grep -q 'fw-bench: done' "$work/bench-m0.txt" || { cat "$work/bench-m0.txt" >&2; echo "report.sh: fw-bench failed" >&2; exit 1; }
+# pair "bench NAME COUNT" lines with "window N" lines, in order
+grep '^bench ' "$work/bench-m0.txt" | awk '{ print $2, $3 }' >"$work/bench-labels"
+awk '$1 == "window" { print $2 }' "$work/bench-m0.cnt" >"$work/bench-windows"
+paste -d ' ' "$work/bench-labels" "$work/bench-windows" >"$work/bench-pairs"
+[ "$(wc -l <"$work/bench-labels")" = "$(wc -l <"$work/bench-windows")" ] ||
+  { echo "report.sh: bench labels and counting windows differ in number" >&2; exit 1; }
+# NAME COUNT1 W1 COUNT2 W2 -> per-unit cost
+per_unit() {
+  awk -v n="$1" '$1 == n { c[++k] = $2; w[k] = $3 } END { if (k != 2) { print "?"; exit }
+    printf "%.0f", (w[2] - w[1]) / (c[2] - c[1]) }' "$work/bench-pairs"
+}
+
+# --- sizes ------------------------------------------------------------------------------------
+# object -> feature (its directory under lib/)
+: >"$work/features"
+for f in $(ls lib/*.c lib/*/*.c 2>/dev/null); do
+  d=$(dirname "$f"); feat=${d#lib}; feat=${feat#/}; [ -n "$feat" ] || feat=core
+  echo "$(basename "$f" .c).o $feat $f" >>"$work/features"
+done
+# text (T t R r) and data+bss (D d B b) bytes of sized symbols per source file of lib/ (from the
+# debug line of each symbol; symbols without one are given to their object's .c file)
+src_sizes() {
+  "$(prefix cortex-m0plus)nm" -l -S "$1" | awk "$HEXFN"'
+    FNR == NR { src[$1] = $3; next }
+    /^[^ ]+\.o:$/ { obj = $1; sub(/:$/, "", obj); next }
+    NF >= 4 && $3 ~ /^[TtRrDdBb]$/ {
+      f = (NF >= 5) ? $NF : ((obj in src) ? src[obj] : "")
+      if (f !~ /(^|\/)lib\//) next
+      sub(/:[0-9]+$/, "", f); sub(/.*\/lib\//, "lib/", f); sub(/^\.?\/?lib\//, "lib/", f)
+      if ($3 ~ /[TtRr]/) t[f] += hex($2); else d[f] += hex($2); seen[f] = 1 }
+    END { for (f in seen) print f, t[f] + 0, d[f] + 0 }' "$work/features" - | sort
+}
+archive_totals() { # target -> "text data bss"
+  "$(prefix "$1")size" -t "$build/$1/liblux.a" | awk '/\(TOTALS\)/ { print $1, $2, $3 }'
+}
+# linked sizes of liblux.a members in a map file: "object text data bss"
+map_objects() {
+  awk "$HEXFN"'
+    /^Linker script and memory map/ { go = 1; next }
+    !go { next }
+    function add(sec, size, file,   o) {
+      if (file !~ /liblux\.a\(/) return
+      o = file; sub(/.*liblux\.a\(/, "", o); sub(/\)$/, "", o)
+      if (sec ~ /^\.(text|rodata|srodata|ARM\.exidx)/) text[o] += hex(size)
+      else if (sec ~ /^\.(data|sdata)/) data[o] += hex(size)
+      else if (sec ~ /^(\.bss|\.sbss|COMMON)/) bss[o] += hex(size)
+      seen[o] = 1
+    }
+    /^ [.A-Z]/ && !/^ \*/ { if (NF >= 4 && $2 ~ /^0x/) add($1, $3, $4); else if (NF == 1) pend = $1; next }
+    pend != "" && /^ +0x[0-9a-f]+ +0x[0-9a-f]+ / { add(pend, $2, $3); pend = ""; next }
+    { pend = "" }
+    END { for (o in seen) print o, text[o] + 0, data[o] + 0, bss[o] + 0 }' "$1" | sort
+}
+elf_totals() { "$(prefix "$1")size" "$2" | awk 'NR == 2 { print $1, $2, $3 }'; }
+
+for t in $targets; do
+  map_objects "$build/$t/fw-scene.map" >"$work/linked-$t"
+done
+"${arm}size" "$build/cortex-m0plus/liblux.a" | awk 'NR > 1 { print $6, $1, $2, $3 }' | sort >"$work/archive-m0"
+
+set -- $(archive_totals cortex-m0plus); m0_text=$1
+m0_linked=$(awk '{ s += $2 } END { print s + 0 }' "$work/linked-cortex-m0plus")
+core_limit=16384
+
+# --- stack -------------------------------------------------------------------------------------
+cifiles=$(find "$build/cortex-m0plus/lib" -name '*.ci' 2>/dev/null | sort)
+if [ -n "$cifiles" ]; then
+  awk -f "$dir/stack-depth.awk" $cifiles >"$work/stack"
+else
+  echo "depth ?" >"$work/stack"
+fi
+sget() { sed -n "s/^$1 //p" "$work/stack"; }
+
+# --- write -------------------------------------------------------------------------------------
+vertex_row() { # label name1 name8
+  printf '| %s | %s | %s |\n' "$1" "$(per_unit "$2")" "$(per_unit "$3")"
+}
+pix=$(per_unit pixel-affine)
+pixp=$(per_unit pixel-perspective)
+fps=$(awk -v f="$frame_m0" 'BEGIN { printf "%.1f", 133e6 / f }')
+fps_cyc=$(awk -v f="$cycles_m0" 'BEGIN { printf "%.1f", 133e6 / f }')
+cpi=$(awk -v c="$cycles_m0" -v f="$frame_m0" 'BEGIN { printf "%.2f", c / f }')
+mips_frame=$(awk -v f="$frame_m0" 'BEGIN { printf "%.2f", f / 1e6 }')
+met() { [ "$1" -le "$2" ] && echo "**met**" || echo "**not met**"; }
+# the per-frame cost without vertices: the unlit line's intercept at 0 vertices
+empty_frame=$(awk '$1 == "vertex-unlit" { c[++k] = $2; w[k] = $3 } END { if (k != 2) { print "?"; exit }
+  printf "%.0f", w[1] - c[1] * (w[2] - w[1]) / (c[2] - c[1]) }' "$work/bench-pairs")
+
+tmp=$outfile.tmp
+{
+cat <<EOF
+# lux on microcontrollers: sizes, memory and instruction counts
+
+Generated by \`make cross-report\` ($(date -u +%Y-%m-%d)); every number below is measured by that
+target, nothing is typed in by hand. The core is built with \`-DLUX_NO_FLOAT -Os -ffreestanding
+-fno-tree-loop-distribute-patterns -ffunction-sections -fdata-sections\` by
+$("${arm}gcc" --version | head -1) and $("${rv}gcc" --version | head -1); \`make cross\` proves
+every archive free of soft-float helpers, FPU instructions (M4F) and libc calls other than
+memset/memcpy/memmove, and \`make test-cross\` runs the bunny firmware (\`embedded/fw_scene.c\`) under
+QEMU on every target: all checksums equal the host's (\`$host_sum\`, also checked by this report).
+
+## Code size
+
+Archive: every object of \`build/<target>/liblux.a\` (all of the fixed-point core). Linked: the part
+of the core that the bunny firmware keeps after \`--gc-sections\` (from its map file). Bytes.
+
+| target | archive text | archive data | archive bss | linked core text | linked core data+bss | whole firmware text / data / bss |
+|---|---:|---:|---:|---:|---:|---|
+EOF
+for t in $targets; do
+  set -- $(archive_totals "$t")
+  lt=$(awk '{ s += $2 } END { print s + 0 }' "$work/linked-$t")
+  ld=$(awk '{ s += $3 + $4 } END { print s + 0 }' "$work/linked-$t")
+  set -- "$@" $(elf_totals "$t" "$build/$t/fw-scene.elf")
+  printf '| %s | %s | %s | %s | %s | %s | %s / %s / %s |\n' "$t" "$1" "$2" "$3" "$lt" "$ld" "$4" "$5" "$6"
+done
+cat <<EOF
+
+Target of issue 5, the full lighting core in at most 16 KB (16384 bytes) of text on Cortex-M0+ at
+-Os: the whole archive has $m0_text bytes of text: $(met "$m0_text" $core_limit); the part the bunny
+firmware links has $m0_linked bytes. (The firmware's own bss is dominated by its buffers, below.)
+
+### Per source file (Cortex-M0+)
+
+Sized symbols (functions, tables) by the source file their debug information names, so the
+templates (\`lib/pipeline/*.inc\`: lighting, primitives, state) count apart from the file that
+instantiates them. Archive: every function; linked: what the bunny firmware keeps.
+
+| source | archive text | linked text | archive data+bss |
+|---|---:|---:|---:|
+$(src_sizes "$build/cortex-m0plus/liblux.a" >"$work/src-archive"; src_sizes "$build/cortex-m0plus/fw-scene.elf" >"$work/src-linked"
+  awk 'FNR == NR { lt[$1] = $2; next } { printf "| %s | %d | %d | %d |\n", $1, $2, lt[$1], $3; ta += $2; tl += lt[$1] }
+       END { printf "| (sum of sized symbols) | %d | %d | |\n", ta, tl }' "$work/src-linked" "$work/src-archive")
+
+String literals and other unnamed constants are in the archive totals above but in no row here.
+
+### Per directory of lib/ (Cortex-M0+), whole objects
+
+| feature (lib/...) | archive text | linked text | data | bss |
+|---|---:|---:|---:|---:|
+EOF
+awk 'FNR == NR { feat[$1] = $2; next }
+     FILENAME ~ /archive/ { f = ($1 in feat) ? feat[$1] : "?"; at[f] += $2; d[f] += $3; b[f] += $4; seen[f] = 1; next }
+     { f = ($1 in feat) ? feat[$1] : "?"; lt[f] += $2 }
+     END { for (f in seen) printf "| %s | %d | %d | %d | %d |\n", f, at[f], lt[f], d[f], b[f] }' \
+  "$work/features" "$work/archive-m0" "$work/linked-cortex-m0plus" | sort
+cat <<EOF
+
+<details><summary>Per object (Cortex-M0+)</summary>
+
+| object | feature | archive text | linked text |
+|---|---|---:|---:|
+EOF
+awk 'FNR == NR { feat[$1] = $2; next }
+     FILENAME ~ /archive/ { at[$1] = $2; seen[$1] = 1; next }
+     { lt[$1] = $2 }
+     END { for (o in seen) printf "| %s | %s | %d | %d |\n", o, (o in feat) ? feat[o] : "?", at[o], lt[o] }' \
+  "$work/features" "$work/archive-m0" "$work/linked-cortex-m0plus" | sort
+cat <<EOF
+
+</details>
+
+<details><summary>Largest 20 functions and tables (Cortex-M0+ archive)</summary>
+
+| symbol | object | bytes |
+|---|---|---:|
+$("${arm}nm" -A -S --size-sort "$build/cortex-m0plus/liblux.a" | awk "$HEXFN"'NF == 4 { n = split($1, q, ":"); print hex($2), q[n - 1], $4 }' | sort -n | tail -20 | sort -rn | awk '{ printf "| %s | %s | %d |\n", $3, $2, $1 }')
+
+</details>
+
+## RAM
+
+| what | bytes |
+|---|---:|
+| context, \`lux_context_size()\` (Cortex-M0+; compile-time bound \`LUX_CONTEXT_SIZE_MAX\` = 16384) | $context |
+| deferred-mode work area for the bunny, \`lux_work_size(desc, 3674)\` | $worksz |
+| colour band, 320 x 12 RGB565 | 7680 |
+| depth band, 320 x 12 x 16 bits | 7680 |
+| stack used by the bunny firmware (painted at reset, measured after the frame) | $stack_meas |
+
+The firmware sizes the work area for every triangle of the mesh (3674), which is safe for any view.
+The deferred mode records only the triangles left after culling and clipping: for this view
+$visible of them, so $work_min bytes suffice (found by \`fw-scene-worksearch\`, the smallest size
+that renders the same checksum). Total for this view with the smallest work area: context + work +
+bands + measured stack = $(( ${context:-0} + ${work_min:-0} + 15360 + ${stack_meas:-0} )) bytes, against the RP2040's 264 KB
+(270336 bytes) of SRAM.
+
+## Stack depth (static, Cortex-M0+)
+
+From \`-fstack-usage\` and \`-fcallgraph-info=su\` (\`embedded/stack-depth.awk\`): frame sizes summed along
+the deepest call chain from a public entry point. Indirect calls are bounded by the deepest function
+that could be a pointer target (one nobody calls directly), iterated; the application's flush
+callback comes on top of this.
+
+- worst case: **$(sget depth) bytes**, from \`$(sget root)\`
+- chain: $(sget chain)
+- bound used for an indirect call: $(sget indirect_bound) bytes; unbounded (recursion through pointers possible): $(sget unbounded)
+- direct recursion: $(sget recursion); dynamic (unbounded) frames: $(sget dynamic)
+- largest single frame: $(sget max_frame)
+- functions called but not defined in the core (libgcc, memset...): $(sget external)
+
+## Instructions (exact, counted by QEMU)
+
+Counts of executed instructions from \`embedded/insn-count.c\`, a TCG plugin that adds one per
+instruction; Armv6-M code (\`-mcpu=cortex-m0plus\`) runs on QEMU's Cortex-M3 board, which executes
+the same instructions (an M3 runs Armv6-M code unchanged). Instructions, not cycles. The counting
+windows leave out the test's own FNV-1a hashing in the flush callback (a real driver would start a
+DMA transfer there).
+
+### The bunny, 320x240 RGB565, bands of 12 rows, two lights with specular
+
+| target | instructions per frame |
+|---|---:|
+EOF
+for t in $targets; do
+  printf '| %s | %s |\n' "$t" "$(awk '$1 == "window" { print $2; exit }' "$work/scene-$t.cnt")"
+done
+cat <<EOF
+
+Target of issue 5, at most 3.5 million Cortex-M0 instructions per frame: $frame_m0: $(met "$frame_m0" 3500000).
+
+Where the bunny frame's Cortex-M0+ instructions go (flat profile of the counting window by the
+plugin's \`profile=\` option: instructions executed inside each function, callees not included;
+\`__aeabi_*\`, \`__*di3\`, \`__clz*\` and \`__gnu_*\` are libgcc's integer helpers: the M0 has no 64-bit
+multiply or any divide instruction):
+
+| function | instructions | share |
+|---|---:|---:|
+$(head -25 "$work/profile-m0.txt" | awk -v t="$frame_m0" '{ printf "| %s | %s | %.1f%% |\n", $2, $1, 100 * $1 / t }')
+
+### Per lit vertex and per shaded pixel (Cortex-M0+)
+
+From \`embedded/fw_bench.c\`: the same frame at two sizes, the difference divided by the difference
+in vertices or pixels (so per-frame costs cancel). Vertices are drawn with \`lux_draw_arrays\` as
+degenerate triangles, so they are transformed, lit and assembled but draw no pixel. Directional:
+infinite viewer, diffuse and specular. Spot: positional lights with a spot cone (exponent 8),
+linear and quadratic attenuation, local viewer.
+
+| per vertex | 1 light | 8 lights |
+|---|---:|---:|
+$(vertex_row "directional" vertex-1-directional vertex-8-directional)
+$(vertex_row "positional spot, attenuated, local viewer" vertex-1-spot vertex-8-spot)
+
+Unlit (transform and assembly only): $(per_unit vertex-unlit) instructions per vertex. What a frame
+costs before any vertex or pixel (clearing colour and depth of 20 bands of 320x12, band bookkeeping;
+the intercept of the unlit line): $empty_frame instructions, $(awk -v e="$empty_frame" 'BEGIN { printf "%.1f", e / 76800 }') per pixel of the screen.
+
+Per shaded pixel (Gouraud quad, 16-bit depth test and write, RGB565, no lighting per pixel: lux
+lights vertices), pixels counted in the framebuffer:
+
+| per pixel | instructions |
+|---|---:|
+| screen-aligned quad, constant w (affine interpolation) | **$pix** |
+| quad turned 60 degrees under perspective (perspective-correct interpolation) | **$pixp** |
+
+<details><summary>Raw counting windows</summary>
+
+| experiment | vertices or pixels | instructions |
+|---|---:|---:|
+$(awk '{ printf "| %s | %s | %s |\n", $1, $2, $3 }' "$work/bench-pairs")
+
+</details>
+
+## Frames per second on an RP2040 (estimate)
+
+Cortex-M0+ at 133 MHz, assuming one instruction per cycle (an assumption, not a measurement: most
+M0+ instructions take one cycle, but loads, stores, taken branches and calls take two or more, so real
+frames are slower than this), one core, code running from RAM or XIP cache hits, the display transfer
+done by DMA in parallel:
+
+- bunny frame: $mips_frame million instructions, so about **$fps frames/s**;
+- the same frame with each instruction weighted by its Cortex-M0+ cycle count (the plugin's
+  \`cycles=m0plus\` model: the timings of the Cortex-M0+ Technical Reference Manual with the
+  single-cycle multiplier and zero-wait-state memory, taken branches seen as executed):
+  $cycles_m0 cycles ($cpi cycles per instruction), so about **$fps_cyc frames/s**;
+- a scene of V lit vertices with L directional lights and P shaded pixels costs roughly
+  V x (per-vertex cost for L) + P x $pix (affine) or $pixp (perspective-correct) instructions, plus
+  about $empty_frame per frame.
+
+libgcc's integer division is used as is; the RP2040's hardware divider (which the Pico SDK
+substitutes for \`__aeabi_idiv\`) would make divisions cheaper than counted here.
+
+## Using lux in a firmware project
+
+CMake (Pico SDK, ESP-IDF components, Zephyr modules, plain CMake), tested by \`make test-cmake\`
+with \`embedded/cmake-consumer/CMakeLists.txt\`:
+
+\`\`\`cmake
+set(LUX_NO_FLOAT ON CACHE BOOL "" FORCE)   # fixed point only, for chips without an FPU
+add_subdirectory(lux)
+target_link_libraries(my_firmware PRIVATE lux)
+\`\`\`
+
+Cross-compiling the library alone: \`cmake -S lux -B build -DCMAKE_TOOLCHAIN_FILE=lux/embedded/arm-none-eabi.cmake
+-DCMAKE_BUILD_TYPE=MinSizeRel -DLUX_NO_FLOAT=ON\` (\`-DLUX_ARM_FLAGS="-mcpu=cortex-m4 -mthumb
+-mfpu=fpv4-sp-d16 -mfloat-abi=hard"\` for another core). Other definitions pass through with
+\`-DLUX_DEFINES="NAME=VALUE;..."\`.
+
+PlatformIO: put lux in the project's \`lib/\` folder (its \`library.json\` builds \`lib/\` with
+\`include/\` public), and add \`build_flags = -DLUX_NO_FLOAT\` to \`platformio.ini\` for the
+fixed-point-only build.
+
+A typical configuration, the one measured above (Cortex-M0+, fixed point, 320x240 RGB565 in bands
+of 12 rows, 16-bit depth, two lights): $m0_linked bytes of lux code; RAM: $context bytes of context,
+15360 bytes of band buffers and the work area, $work_min bytes for the bunny's $visible visible
+triangles (\`lux_work_size()\` gives it for any count), plus about $stack_meas bytes of stack.
+EOF
+} >"$tmp"
+mv "$tmp" "$outfile"
+echo "report.sh: wrote $outfile (bunny: $frame_m0 M0+ instructions/frame, ~$fps frames/s at 133 MHz)"

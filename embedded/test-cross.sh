@@ -1,0 +1,40 @@
+#!/bin/sh
+# test-cross.sh BUILD "TARGETS" "TARGET=MACHINE ...": the bunny firmware's framebuffer checksum on
+# every emulated target must equal the host build's (and the host LUX_NO_FLOAT build's).
+build=$1
+targets=$2
+machines=$3
+dir=$(dirname "$0")
+
+checksum() { sed -n 's/.*checksum=\([0-9a-f]\{16\}\).*/\1/p' "$1"; }
+
+out=$build/test-cross
+mkdir -p "$out"
+"$build/bin/fw-scene-host" >"$out/host.txt" || { cat "$out/host.txt"; echo "test-cross: FAILED: fw-scene-host" >&2; exit 1; }
+ref=$(checksum "$out/host.txt")
+[ -n "$ref" ] || { cat "$out/host.txt"; echo "test-cross: FAILED: no checksum from fw-scene-host" >&2; exit 1; }
+echo "test-cross: host          $(cat "$out/host.txt")"
+"$build/host-nofloat/fw-scene" >"$out/host-nofloat.txt" || { cat "$out/host-nofloat.txt"; echo "test-cross: FAILED: host LUX_NO_FLOAT build" >&2; exit 1; }
+fail=0
+if [ "$(checksum "$out/host-nofloat.txt")" != "$ref" ]; then
+  echo "test-cross: FAILED: host LUX_NO_FLOAT checksum $(checksum "$out/host-nofloat.txt") != $ref" >&2
+  fail=1
+fi
+for t in $targets; do
+  m=$(printf '%s\n' $machines | sed -n "s/^$t=//p")
+  if sh "$dir/run-qemu.sh" "$m" "$build/$t/fw-scene.elf" >"$out/$t.txt" 2>"$out/$t.err"; then
+    got=$(checksum "$out/$t.txt")
+    printf 'test-cross: %-13s %s (qemu -M %s)\n' "$t" "$(cat "$out/$t.txt")" "$m"
+    if [ "$got" != "$ref" ]; then
+      echo "test-cross: FAILED: $t checksum '$got' != host $ref" >&2
+      fail=1
+    fi
+  else
+    rc=$?
+    cat "$out/$t.txt" "$out/$t.err" >&2
+    echo "test-cross: FAILED: $t firmware exited with $rc under qemu -M $m" >&2
+    fail=1
+  fi
+done
+[ $fail = 0 ] && echo "test-cross: every target's checksum equals the host's ($ref)"
+exit $fail
