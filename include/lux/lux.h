@@ -63,7 +63,7 @@
  *   Pixel centres at +0.5, 8 bits of sub-pixel precision, the top-left fill rule: triangles sharing an
  *   edge touch each pixel exactly once. Colours are interpolated perspective-correct (GL's rule); a
  *   triangle whose perspective error would stay under 1/8 of a colour level is interpolated affinely
- *   (the same result, cheaper). LUX_AFFINE forces affine interpolation everywhere.
+ *   (cheaper, and within rounding of the exact result). LUX_AFFINE forces affine interpolation.
  */
 #ifndef LUX_LUX_H
 #define LUX_LUX_H
@@ -88,6 +88,12 @@ extern "C" {
 #define LUX_MAX_PROJECTION_STACK_DEPTH 2
 #define LUX_MAX_SIZE 8192          /* largest width or height, in pixels */
 #define LUX_SUBPIXEL_BITS 8        /* window coordinates are snapped to 1/256 pixel */
+/* Build option: the pixel formats compiled in, a bit mask of 1 << lux_format (default all). A
+ * firmware that drives one RGB565 display builds with -DLUX_FORMATS=0x08 to save code; lux_init
+ * refuses the others with LUX_ERR_UNSUPPORTED. */
+#ifndef LUX_FORMATS
+#define LUX_FORMATS 0xFFu
+#endif
 
 /* ---------------------------------------------------------------------------------------------
  * Fixed point: S15.16, as OpenGL ES 1.1's GLfixed
@@ -269,7 +275,8 @@ typedef struct lux_desc {
     void *color;            /* required: the colour buffer (the whole frame, or one band) */
     int color_stride;       /* default: the packed row size of the format */
     lux_depth_format depth_format; /* default LUX_DEPTH32 */
-    void *depth;            /* required unless depth_format is LUX_DEPTH_NONE (same rows as color) */
+    void *depth;            /* required unless depth_format is LUX_DEPTH_NONE (same rows as color);
+                               aligned to its element size, as are depth_stride's rows */
     int depth_stride;       /* default: packed */
     int band_rows;          /* default 0: color and depth hold the whole frame; else they hold this
                                many rows and lux_finish renders band by band */

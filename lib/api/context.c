@@ -74,6 +74,7 @@ lux_status lux_init(lux_context **out, void *mem, size_t mem_size, const lux_des
 #endif
     if (d.format == LUX_FORMAT_DEFAULT) d.format = LUX_RGBA8888;
     if ((unsigned)d.format >= LUX_FORMAT_COUNT) return LUX_ERR_ARGUMENT;
+    if (!((LUX_FORMATS >> d.format) & 1u)) return LUX_ERR_UNSUPPORTED;
     if (d.depth_format == LUX_DEPTH_DEFAULT) d.depth_format = LUX_DEPTH32;
     if (d.depth_format != LUX_DEPTH_NONE && d.depth_format != LUX_DEPTH16 && d.depth_format != LUX_DEPTH32)
         return LUX_ERR_ARGUMENT;
@@ -86,6 +87,8 @@ lux_status lux_init(lux_context **out, void *mem, size_t mem_size, const lux_des
         int zrow = (d.depth_format == LUX_DEPTH16 ? 2 : 4) * d.width;
         if (d.depth_stride == 0) d.depth_stride = zrow;
         if (d.depth_stride < zrow) return LUX_ERR_ARGUMENT;
+        unsigned zalign = d.depth_format == LUX_DEPTH16 ? 2u : 4u; /* the rasteriser reads words */
+        if (((uintptr_t)d.depth & (zalign - 1u)) || ((unsigned)d.depth_stride & (zalign - 1u))) return LUX_ERR_ARGUMENT;
     } else {
         d.depth = NULL;
         d.depth_stride = 0;

@@ -88,11 +88,14 @@ int lux__fx_normalize3(lux_fixed v[3])
         w[i] = k >= 0 ? w[i] * ((int64_t)1 << k) : w[i] / ((int64_t)1 << -k);
         ssum += (uint64_t)(w[i] * w[i]); /* 3 * 2^60 < 2^62 */
     }
-    int64_t r = (int64_t)isqrt64(ssum);
+    int64_t r = (int64_t)isqrt64(ssum); /* in [2^29, 2^31) */
     if (r == 0) return 0;
+    /* one division for the three components (Cortex-M0 has no divider); |w| <= r, so
+     * |w * inv| <= 2^62 + r fits */
+    int64_t inv = (((int64_t)1 << 62) + r / 2) / r;
     for (int i = 0; i < 3; i++) {
-        int64_t n = w[i] * 65536, q = (n >= 0 ? n + r / 2 : n - r / 2) / r;
-        v[i] = (lux_fixed)q;
+        int64_t p = w[i] * inv; /* the unit component times 2^62 */
+        v[i] = (lux_fixed)((p + ((int64_t)1 << 45)) / ((int64_t)1 << 46));
     }
     return 1;
 }

@@ -100,8 +100,9 @@ static void TAG(finish_vertex)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
 }
 
 /* Perspective weights w_min / w of one triangle, in units of 2^-30, or the affine flag when
- * perspective correction would change no colour by 1/32 of a level: the affine error is about
- * (colour range) (w_max / w_min - 1) / 4. */
+ * perspective correction would change no colour by 1/8 of a level: the affine error is about
+ * (colour range) (w_max / w_min - 1) / 4, and range is in 1/256 level, so the test is
+ * range (w_max - w_min) < 128 w_min. */
 static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, uint32_t flags)
 {
     int32_t range = 0;
@@ -114,9 +115,9 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
     SCALAR wmin = w0 < w1 ? (w0 < w2 ? w0 : w2) : (w1 < w2 ? w1 : w2);
     SCALAR wmax = w0 > w1 ? (w0 > w2 ? w0 : w2) : (w1 > w2 ? w1 : w2);
 #if S_IS_FIXED
-    int affine = (int64_t)range * (wmax - wmin) < (int64_t)wmin * 32;
+    int affine = (int64_t)range * (wmax - wmin) < (int64_t)wmin * 128;
 #else
-    int affine = (double)range * (double)(wmax - wmin) < (double)wmin * 32.0;
+    int affine = (double)range * (double)(wmax - wmin) < (double)wmin * 128.0;
 #endif
     if (affine || (flags & LUX__R_AFFINE)) {
         for (int i = 0; i < 3; i++) t->v[i].q = LUX__Q_ONE;

@@ -250,53 +250,82 @@ LUX__ALWAYS_INLINE void span_fmt(const span_ctx *s, int row, int x0, int x1, con
     }
 }
 
-/* The common case in a loop of its own: RGBA8888, 32-bit depth LESS or LEQUAL and written (or
- * no depth test), affine colours; `clamp` is a constant, 0 when the triangle's colours cannot
- * leave the levels 0..255 (then clamping would change nothing). */
-LUX__ALWAYS_INLINE void span_rgba_z32(const span_ctx *s, int row, int x0, int x1, const int clamp)
+/* The common cases in loops of their own: RGBA8888 or RGB565 (either byte order), 16- or 32-bit
+ * depth LESS or LEQUAL and written (or no depth test), affine colours. `clamp` is 0 when the
+ * triangle's colours and depth cannot leave their range (then clamping changes nothing). The depth
+ * buffer is accessed as aligned words (lux_init checks the alignment). */
+LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, const int clamp,
+                                  const lux_format format, const int d16)
 {
     const lux__target *t = s->t;
-    uint8_t *crow = t->color + (size_t)(row - t->buf_y0) * (size_t)t->color_stride + 4 * (size_t)x0;
-    uint32_t *zrow = NULL;
+    uint8_t *crow = t->color + (size_t)(row - t->buf_y0) * (size_t)t->color_stride;
+    uint8_t *zbase = (t->depth && s->test) ? t->depth + (size_t)(row - t->buf_y0) * (size_t)t->depth_stride : NULL;
+    uint32_t *z32 = (uint32_t *)(void *)zbase;
+    uint16_t *z16 = (uint16_t *)(void *)zbase;
     int32_t di = x0 - s->i_ref, dr = row - s->r_ref;
     uint32_t z = plane_at(&s->z, di, dr), gz = (uint32_t)s->z.gx;
     uint32_t c0 = plane_at(&s->c[0], di, dr), c1 = plane_at(&s->c[1], di, dr);
     uint32_t c2 = plane_at(&s->c[2], di, dr), c3 = plane_at(&s->c[3], di, dr);
     uint32_t g0 = (uint32_t)s->c[0].gx, g1 = (uint32_t)s->c[1].gx, g2 = (uint32_t)s->c[2].gx, g3 = (uint32_t)s->c[3].gx;
     const uint32_t le = s->func == 3; /* LEQUAL: z <= stored, i.e. z < stored + 1 */
-    if (t->depth && s->test) zrow = (uint32_t *)(void *)(t->depth + (size_t)(row - t->buf_y0) * (size_t)t->depth_stride) + x0;
-    for (int n = x1 - x0, i = 0; i < n; i++, z += gz, c0 += g0, c1 += g1, c2 += g2, c3 += g3, crow += 4) {
-        if (zrow) {
+    for (int x = x0; x < x1; x++, z += gz, c0 += g0, c1 += g1, c2 += g2, c3 += g3) {
+        if (zbase) {
             uint32_t zz = clamp ? depth_of(z) : z;
-            if (!(zz < zrow[i] + le)) continue;
-            zrow[i] = zz;
+            if (d16) {
+                uint32_t zs = depth16_of(zz);
+                if (!(zs < (uint32_t)z16[x] + le)) continue;
+                z16[x] = (uint16_t)zs;
+            } else {
+                if (!(zz < z32[x] + le)) continue;
+                z32[x] = zz;
+            }
         }
-        if (clamp) {
-            crow[0] = (uint8_t)level_of(c0); crow[1] = (uint8_t)level_of(c1);
-            crow[2] = (uint8_t)level_of(c2); crow[3] = (uint8_t)level_of(c3);
+        unsigned r, g, b, a;
+        if (clamp) { r = level_of(c0); g = level_of(c1); b = level_of(c2); a = level_of(c3); }
+        else { r = (c0 + 0x8000u) >> 16; g = (c1 + 0x8000u) >> 16; b = (c2 + 0x8000u) >> 16; a = (c3 + 0x8000u) >> 16; }
+        if (format == LUX_RGBA8888) {
+            uint8_t *p = crow + 4 * x;
+            p[0] = (uint8_t)r; p[1] = (uint8_t)g; p[2] = (uint8_t)b; p[3] = (uint8_t)a;
         } else {
-            crow[0] = (uint8_t)((c0 + 0x8000u) >> 16); crow[1] = (uint8_t)((c1 + 0x8000u) >> 16);
-            crow[2] = (uint8_t)((c2 + 0x8000u) >> 16); crow[3] = (uint8_t)((c3 + 0x8000u) >> 16);
+            unsigned v = ((unsigned)lux__quant5[r] << 11) | ((unsigned)lux__quant6[g] << 5) | lux__quant5[b];
+            uint8_t *p = crow + 2 * x;
+            if (format == LUX_RGB565BE) { p[0] = (uint8_t)(v >> 8); p[1] = (uint8_t)v; }
+            else { uint16_t h = (uint16_t)v; memcpy(p, &h, 2); }
         }
     }
 }
 
-/* One copy of the span loop per pixel format, so the format's packing is inlined, not switched. */
+#define LUX__HAS_FORMAT(f) ((LUX_FORMATS >> (f)) & 1u)
+
+static void span_fast_dispatch(const span_ctx *s, int row, int x0, int x1)
+{
+    int d16 = s->t->depth_format == LUX_DEPTH16;
+#define FAST(F)                                                                       \
+    do {                                                                              \
+        if (s->in_range) { if (d16) span_fast(s, row, x0, x1, 0, F, 1); else span_fast(s, row, x0, x1, 0, F, 0); } \
+        else { if (d16) span_fast(s, row, x0, x1, 1, F, 1); else span_fast(s, row, x0, x1, 1, F, 0); } \
+    } while (0)
+    switch (s->format) {
+    case LUX_RGB565: if (LUX__HAS_FORMAT(LUX_RGB565)) FAST(LUX_RGB565); break;
+    case LUX_RGB565BE: if (LUX__HAS_FORMAT(LUX_RGB565BE)) FAST(LUX_RGB565BE); break;
+    default: if (LUX__HAS_FORMAT(LUX_RGBA8888)) FAST(LUX_RGBA8888); break;
+    }
+#undef FAST
+}
+
+/* One copy of the span loop per pixel format compiled in (LUX_FORMATS: the conditions are constant,
+ * so the compiler drops the others), so the format's packing is inlined, not switched. */
 static void span(const span_ctx *s, int row, int x0, int x1)
 {
-    if (s->fast) {
-        if (s->in_range) span_rgba_z32(s, row, x0, x1, 0);
-        else span_rgba_z32(s, row, x0, x1, 1);
-        return;
-    }
+    if (s->fast) { span_fast_dispatch(s, row, x0, x1); return; }
     switch (s->format) {
-    case LUX_RGB888: span_fmt(s, row, x0, x1, LUX_RGB888); break;
-    case LUX_RGB565: span_fmt(s, row, x0, x1, LUX_RGB565); break;
-    case LUX_RGB565BE: span_fmt(s, row, x0, x1, LUX_RGB565BE); break;
-    case LUX_RGB332: span_fmt(s, row, x0, x1, LUX_RGB332); break;
-    case LUX_GRAY8: span_fmt(s, row, x0, x1, LUX_GRAY8); break;
-    case LUX_MONO1: span_fmt(s, row, x0, x1, LUX_MONO1); break;
-    default: span_fmt(s, row, x0, x1, LUX_RGBA8888); break;
+    case LUX_RGB888: if (LUX__HAS_FORMAT(LUX_RGB888)) span_fmt(s, row, x0, x1, LUX_RGB888); break;
+    case LUX_RGB565: if (LUX__HAS_FORMAT(LUX_RGB565)) span_fmt(s, row, x0, x1, LUX_RGB565); break;
+    case LUX_RGB565BE: if (LUX__HAS_FORMAT(LUX_RGB565BE)) span_fmt(s, row, x0, x1, LUX_RGB565BE); break;
+    case LUX_RGB332: if (LUX__HAS_FORMAT(LUX_RGB332)) span_fmt(s, row, x0, x1, LUX_RGB332); break;
+    case LUX_GRAY8: if (LUX__HAS_FORMAT(LUX_GRAY8)) span_fmt(s, row, x0, x1, LUX_GRAY8); break;
+    case LUX_MONO1: if (LUX__HAS_FORMAT(LUX_MONO1)) span_fmt(s, row, x0, x1, LUX_MONO1); break;
+    default: if (LUX__HAS_FORMAT(LUX_RGBA8888)) span_fmt(s, row, x0, x1, LUX_RGBA8888); break;
     }
 }
 
@@ -354,8 +383,8 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
 
     /* the pipeline decided per triangle whether perspective correction changes anything */
     s.perspective = !(t->flags & LUX__R_AFFINE);
-    s.fast = s.format == LUX_RGBA8888 && !s.perspective && !s.dither &&
-             (!s.test || !target->depth || (target->depth_format == LUX_DEPTH32 && s.write && (s.func == 1 || s.func == 3)));
+    s.fast = (s.format == LUX_RGBA8888 || s.format == LUX_RGB565 || s.format == LUX_RGB565BE) && !s.perspective &&
+             !s.dither && (!s.test || !target->depth || (s.write && (s.func == 1 || s.func == 3)));
     /* inside the triangle a plane's value lies between its vertex values, off by the rounding of
      * its gradients: at most (|di| + |dr| + 1) / 2 units of 2^-16 level, under 1/4 level on an
      * 8192-pixel screen; a margin of one level (and depth away from 0 and 1) keeps it in range */
