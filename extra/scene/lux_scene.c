@@ -994,6 +994,15 @@ int lux_scene_check(const lux_scene *s, int frame, char *err, size_t err_size)
     return 0;
 }
 
+/* A shape's division count as a long for the estimate: NaN, negative and huge values cannot be
+ * converted as they are (undefined behaviour); the checker refuses them anyway. */
+static long count_of(float v)
+{
+    if (!(v >= 0.0f)) return 0;
+    if (v > 1e6f) return 1000000L;
+    return (long)v;
+}
+
 long lux_scene_triangles(const lux_scene *s, int frame)
 {
     long total = 0;
@@ -1002,8 +1011,8 @@ long lux_scene_triangles(const lux_scene *s, int frame)
         return 0;
     for (k = 0; k < s->count; k++) {
         const cmd *c = &s->cmds[k];
-        long a = c->n > 0 ? (long)val(c, 0, frame) : 0, b = c->n > 1 ? (long)val(c, 1, frame) : 0;
-        long x = c->n > 2 ? (long)val(c, 2, frame) : 0, y = c->n > 3 ? (long)val(c, 3, frame) : 0;
+        long a = c->n > 0 ? count_of(val(c, 0, frame)) : 0, b = c->n > 1 ? count_of(val(c, 1, frame)) : 0;
+        long x = c->n > 2 ? count_of(val(c, 2, frame)) : 0, y = c->n > 3 ? count_of(val(c, 3, frame)) : 0;
         (void)a;
         switch (c->op) {
         case OP_BEGIN: total += c->tris; break;

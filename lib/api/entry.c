@@ -9,10 +9,11 @@
 static void to_f(const lux_fixed *s, float *d, int n) { for (int i = 0; i < n; i++) d[i] = lux__fixed_to_float(s[i]); }
 static void to_x(const float *s, lux_fixed *d, int n) { for (int i = 0; i < n; i++) d[i] = lux__float_to_fixed(s[i]); }
 #define IS_FLOAT(ctx) (!lux__is_fixed(ctx))
-/* NaN would convert to a fixed 0 and pass the range checks: reject it before converting */
+/* NaN would convert to a fixed 0 and pass the range checks, and a value beyond S15.16 would
+ * saturate into range: state-setting float calls on a fixed context refuse both */
 static int finite_all(const float *v, int n)
 {
-    for (int i = 0; i < n; i++) if (!isfinite(v[i])) return 0;
+    for (int i = 0; i < n; i++) if (!isfinite(v[i]) || v[i] > 32767.0f || v[i] < -32767.0f) return 0;
     return 1;
 }
 #define REJECT_NONFINITE(ctx, v, n) do { if (!IS_FLOAT(ctx) && !finite_all((v), (n))) { \
@@ -306,6 +307,7 @@ void lux_load_matrixf(lux_context *ctx, const float m[16])
 {
     LUX__CHECK(ctx);
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    REJECT_NONFINITE(ctx, m, 16);
     DISPATCH_F(ctx, 16, m, lux__load_matrix_f(ctx, m), lux__load_matrix_x(ctx, x_));
 }
 
@@ -313,6 +315,7 @@ void lux_mult_matrixf(lux_context *ctx, const float m[16])
 {
     LUX__CHECK(ctx);
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    REJECT_NONFINITE(ctx, m, 16);
     DISPATCH_F(ctx, 16, m, lux__mult_matrix_f(ctx, m), lux__mult_matrix_x(ctx, x_));
 }
 
@@ -320,6 +323,7 @@ void lux_translatef(lux_context *ctx, float x, float y, float z)
 {
     LUX__CHECK(ctx);
     float v[3] = {x, y, z};
+    REJECT_NONFINITE(ctx, v, 3);
     DISPATCH_F(ctx, 3, v, lux__translate_f(ctx, x, y, z), lux__translate_x(ctx, x_[0], x_[1], x_[2]));
 }
 
@@ -327,6 +331,7 @@ void lux_rotatef(lux_context *ctx, float deg, float x, float y, float z)
 {
     LUX__CHECK(ctx);
     float v[4] = {deg, x, y, z};
+    REJECT_NONFINITE(ctx, v, 4);
     DISPATCH_F(ctx, 4, v, lux__rotate_f(ctx, deg, x, y, z), lux__rotate_x(ctx, x_[0], x_[1], x_[2], x_[3]));
 }
 
@@ -334,6 +339,7 @@ void lux_scalef(lux_context *ctx, float x, float y, float z)
 {
     LUX__CHECK(ctx);
     float v[3] = {x, y, z};
+    REJECT_NONFINITE(ctx, v, 3);
     DISPATCH_F(ctx, 3, v, lux__scale_f(ctx, x, y, z), lux__scale_x(ctx, x_[0], x_[1], x_[2]));
 }
 
@@ -341,6 +347,7 @@ void lux_frustumf(lux_context *ctx, float l, float r, float b, float t, float n,
 {
     LUX__CHECK(ctx);
     float v[6] = {l, r, b, t, n, f};
+    REJECT_NONFINITE(ctx, v, 6);
     DISPATCH_F(ctx, 6, v, lux__frustum_f(ctx, v), lux__frustum_x(ctx, x_));
 }
 
@@ -348,6 +355,7 @@ void lux_orthof(lux_context *ctx, float l, float r, float b, float t, float n, f
 {
     LUX__CHECK(ctx);
     float v[6] = {l, r, b, t, n, f};
+    REJECT_NONFINITE(ctx, v, 6);
     DISPATCH_F(ctx, 6, v, lux__ortho_f(ctx, v), lux__ortho_x(ctx, x_));
 }
 
@@ -355,6 +363,7 @@ void lux_perspectivef(lux_context *ctx, float fovy, float aspect, float zn, floa
 {
     LUX__CHECK(ctx);
     float v[4] = {fovy, aspect, zn, zf};
+    REJECT_NONFINITE(ctx, v, 4);
     DISPATCH_F(ctx, 4, v, lux__perspective_f(ctx, fovy, aspect, zn, zf), lux__perspective_x(ctx, x_[0], x_[1], x_[2], x_[3]));
 }
 
@@ -363,6 +372,7 @@ void lux_look_atf(lux_context *ctx, float ex, float ey, float ez, float cx, floa
 {
     LUX__CHECK(ctx);
     float v[9] = {ex, ey, ez, cx, cy, cz, ux, uy, uz};
+    REJECT_NONFINITE(ctx, v, 9);
     DISPATCH_F(ctx, 9, v, lux__look_at_f(ctx, v), lux__look_at_x(ctx, x_));
 }
 

@@ -80,9 +80,9 @@ int lux__fx_normalize3(lux_fixed v[3])
     int64_t m = 0;
     for (int i = 0; i < 3; i++) { int64_t a = w[i] < 0 ? -w[i] : w[i]; if (a > m) m = a; }
     if (m == 0) return 0;
-    int k = 0;
+    int k = 0; /* m * 2^k in [2^29, 2^30); m < 2^31 */
     while ((m << k) < ((int64_t)1 << 29)) k++;
-    while ((m >> -k) >= ((int64_t)1 << 30)) k--;
+    if ((m >> 30) != 0) k = -1;
     uint64_t ssum = 0;
     for (int i = 0; i < 3; i++) {
         w[i] = k >= 0 ? w[i] * ((int64_t)1 << k) : w[i] / ((int64_t)1 << -k);

@@ -72,6 +72,17 @@ static inline lux_fixed lux__fx_mul_hi(lux_fixed a, int64_t r)
     if (r <= ((int64_t)1 << 32)) return lux__fx_sat64(((int64_t)a * r + ((int64_t)1 << 29)) >> 30);
     return lux__fx_sat64((((int64_t)a * (r >> 16)) + ((int64_t)1 << 13)) >> 14); /* k < 1/4: r large */
 }
+/* Clipping's parameter d_in / (d_in - d_out) in Q2.30 for d_in >= 0 > d_out, and a + t (b - a)
+ * with it: S15.16 would keep 16 bits of t, an error of 0.5 for coordinates near 32767. */
+static inline int64_t lux__fx_ratio(lux_fixed din, lux_fixed dout)
+{
+    int64_t d = (int64_t)din - dout;
+    return d > 0 ? ((int64_t)din * ((int64_t)1 << 30)) / d : 0;
+}
+static inline lux_fixed lux__fx_lerp(lux_fixed a, lux_fixed b, int64_t t)
+{
+    return lux__fx_sat64((int64_t)a + ((int64_t)b - a) * t / ((int64_t)1 << 30));
+}
 /* (a * b) / c with a 64-bit intermediate, rounded, saturated. */
 lux_fixed lux__fx_muldiv(lux_fixed a, lux_fixed b, lux_fixed c);
 

@@ -24,6 +24,10 @@
 #define S_RECIP_HI(k) lux__fx_recip_hi(k)
 #define S_MUL_HI(a, r) lux__fx_mul_hi(a, r)
 typedef int64_t lux__recip_x;
+/* clipping: t = d_in / (d_in - d_out) in Q2.30 (d_in >= 0 > d_out, so 0 <= t < 1) */
+typedef int64_t lux__ratio_x;
+#define S_RATIO(din, dout) lux__fx_ratio(din, dout)
+#define S_LERP(a, b, t) lux__fx_lerp(a, b, t)
 #define S_ABS(a) ((a) < 0 ? -(a) : (a))
 #define S_FINITE(a) ((void)(a), 1)
 #define S_FROM_FIXED(x) (x)

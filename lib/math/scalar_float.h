@@ -25,6 +25,10 @@
 #define S_RECIP_HI(k) (1.0f / (k))             /* a reciprocal kept for S_MUL_HI */
 #define S_MUL_HI(a, r) ((a) * (r))
 typedef float lux__recip_f;
+/* clipping: t = d_in / (d_in - d_out) and a + t (b - a), in double */
+typedef double lux__ratio_f;
+#define S_RATIO(din, dout) ((double)(din) / ((double)(din) - (double)(dout)))
+#define S_LERP(a, b, t) ((float)((double)(a) + (t) * ((double)(b) - (double)(a))))
 #define S_ABS(a) fabsf(a)
 #define S_FINITE(a) (isfinite(a))
 #define S_FROM_FIXED(x) ((float)(x) * (1.0f / 65536.0f))

@@ -21,16 +21,23 @@ static uint32_t TAG(outcode)(const SCALAR c[4])
 }
 
 /* The point of edge in -> out on plane p; always interpolated from the inside vertex so that two
- * triangles sharing the edge get the very same point (no cracks along clipped edges). */
+ * triangles sharing the edge get the very same point (no cracks along clipped edges), with the
+ * parameter and the interpolation in extra precision (double; Q30 for fixed point) and, in float,
+ * the new point put exactly on the plane: a triangle with vertices at 1e30 still clips to the
+ * screen. */
 static void TAG(intersect)(const TAG(lux__lit_vertex) *in, const TAG(lux__lit_vertex) *out, int p,
                            TAG(lux__lit_vertex) *res)
 {
     SCALAR di = TAG(plane_dist)(in->clip, p), dout = TAG(plane_dist)(out->clip, p);
-    SCALAR t = S_DIV(di, di - dout);
-    for (int k = 0; k < 4; k++) res->clip[k] = in->clip[k] + S_MUL(t, out->clip[k] - in->clip[k]);
+    TAG(lux__ratio) t = S_RATIO(di, dout);
+    for (int k = 0; k < 4; k++) res->clip[k] = S_LERP(in->clip[k], out->clip[k], t);
     for (int f = 0; f < 2; f++)
-        for (int k = 0; k < 4; k++)
-            res->color[f][k] = in->color[f][k] + S_MUL(t, out->color[f][k] - in->color[f][k]);
+        for (int k = 0; k < 4; k++) res->color[f][k] = S_LERP(in->color[f][k], out->color[f][k], t);
+#if !S_IS_FIXED
+    /* float coordinates can be 1e30 away; fixed ones are bounded and their Q30 interpolation
+     * already lands within an ulp, where moving it could give a collinear triangle some area */
+    res->clip[p >> 1] = (p & 1) ? res->clip[3] : -res->clip[3];
+#endif
 }
 
 static int TAG(clip_polygon)(TAG(lux__lit_vertex) *poly, int n, uint32_t planes, TAG(lux__lit_vertex) *tmp)
@@ -133,6 +140,23 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
     return flags;
 }
 
+/* A triangle whose height is under one sub-pixel unit: degenerate at the precision of the snap.
+ * Collinear vertices (zero area in object space, where GL draws nothing) snap independently and
+ * may gain such a sliver of area, which would then hold the pixel centres on their line. */
+static int TAG(sliver)(const lux__rtri *t)
+{
+    int64_t a2 = lux__area2(&t->v[0], &t->v[1], &t->v[2]), len = 0;
+    if (a2 <= 0) return 1;
+    for (int i = 0; i < 3; i++) {
+        const lux__rvert *p = &t->v[i], *q = &t->v[(i + 1) % 3];
+        int64_t dx = (int64_t)q->x - p->x, dy = (int64_t)q->y - p->y;
+        dx = dx < 0 ? -dx : dx; dy = dy < 0 ? -dy : dy;
+        if (dx > len) len = dx;
+        if (dy > len) len = dy;
+    }
+    return a2 < len; /* height = a2 / |longest edge| <= a2 / len */
+}
+
 /* Facing, culling and colour choice of a projected polygon, then its fan of triangles to the frame.
  * front16/back16 give each vertex's snapped colours. */
 static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, lux__rvert *rv, const uint16_t (*back16)[4], const SCALAR *w, int n)
@@ -153,7 +177,7 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, lux__rvert *rv,
         int i1 = i, i2 = i + 1;
         if (area < 0) { i1 = i + 1; i2 = i; }
         t.v[0] = rv[0]; t.v[1] = rv[i1]; t.v[2] = rv[i2];
-        if (lux__area2(&t.v[0], &t.v[1], &t.v[2]) <= 0) continue; /* a degenerate piece of the fan */
+        if (TAG(sliver)(&t)) continue; /* degenerate, or thinner than the snapping's precision */
         t.flags = TAG(set_weights)(&t, w[0], w[i1], w[i2], flags);
         lux__frame_emit(ctx, sink, &t);
     }
