@@ -113,6 +113,8 @@ static inline void lux__error(lux_context *ctx, lux_enum e)
 
 /* frame.c: a finished triangle or a clear goes to the frame (raster now, or record into sink). */
 void lux__frame_emit(lux_context *ctx, lux__sink *sink, const lux__rtri *t);
+/* frame.c: a per-pixel shaded triangle and its varyings (two records, or none when only one fits). */
+void lux__frame_emit_phong(lux_context *ctx, lux__sink *sink, const lux__rtri *t, const lux__varyings *v);
 /* frame.c: borrow `bytes` (aligned to 8) from the end of the work memory for the current draw, or
  * NULL when they do not fit beside the records; lux__work_return gives them back. */
 void *lux__work_borrow(lux_context *ctx, size_t bytes);

@@ -166,6 +166,11 @@ typedef unsigned int lux_bitfield;
 #define LUX_CCW 0x0901
 #define LUX_FLAT 0x1D00
 #define LUX_SMOOTH 0x1D01
+/* lux extension for lux_shade_model: per-pixel (Phong) shading, the lighting equation evaluated at
+ * every pixel from the interpolated eye position and normal (renormalised), float and fixed.
+ * Immediate mode only: in the deferred modes (bands, threads) it shades as LUX_SMOOTH, because
+ * pixels are shaded at lux_finish, when the lighting state may have changed. */
+#define LUX_PHONG 0x10003
 #define LUX_NEVER 0x0200
 #define LUX_LESS 0x0201
 #define LUX_EQUAL 0x0202
@@ -298,7 +303,7 @@ size_t lux_work_size(const lux_desc *desc, size_t triangles);
 /* Bytes an array draw of `vertices` vertices (its index range) borrows from the end of desc.work
  * while it runs, to transform and light each vertex once: LUX_LIT_VERTEX_BYTES * vertices + 8.
  * Without that room the draw still works, through a 32-entry vertex cache in the context. */
-#define LUX_LIT_VERTEX_BYTES 84
+#define LUX_LIT_VERTEX_BYTES 108
 size_t lux_draw_work_size(const lux_desc *desc, size_t vertices);
 /* Bytes of colour and depth buffer a desc needs (a band's worth when band_rows > 0). */
 size_t lux_color_buffer_size(const lux_desc *desc);
@@ -358,7 +363,7 @@ void lux_get_matrixx(lux_context *ctx, lux_enum which, lux_fixed m[16]);
 void lux_enable(lux_context *ctx, lux_enum cap);
 void lux_disable(lux_context *ctx, lux_enum cap);
 int lux_is_enabled(lux_context *ctx, lux_enum cap);
-void lux_shade_model(lux_context *ctx, lux_enum mode);   /* LUX_SMOOTH (default) or LUX_FLAT */
+void lux_shade_model(lux_context *ctx, lux_enum mode);   /* LUX_SMOOTH (default), LUX_FLAT, LUX_PHONG */
 void lux_front_face(lux_context *ctx, lux_enum mode);    /* LUX_CCW (default) or LUX_CW */
 void lux_cull_face(lux_context *ctx, lux_enum mode);     /* LUX_BACK (default), LUX_FRONT, LUX_FRONT_AND_BACK */
 void lux_depth_func(lux_context *ctx, lux_enum func);    /* LUX_LESS (default) ... LUX_ALWAYS */

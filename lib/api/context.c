@@ -120,6 +120,12 @@ lux_status lux_init(lux_context **out, void *mem, size_t mem_size, const lux_des
     t->x1 = d.width;
     t->y1 = d.height;
     t->format = d.format;
+    t->shade_user = ctx;
+#ifndef LUX_NO_FLOAT
+    t->shade = d.numeric == LUX_FLOAT ? lux__shade_pixel_f : lux__shade_pixel_x;
+#else
+    t->shade = lux__shade_pixel_x;
+#endif
     t->depth_format = d.depth_format;
 
     ctx->matrix_mode = LUX_MODELVIEW;
@@ -238,7 +244,7 @@ int lux_is_enabled(lux_context *ctx, lux_enum cap)
 void lux_shade_model(lux_context *ctx, lux_enum mode)
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    if (mode != LUX_FLAT && mode != LUX_SMOOTH) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    if (mode != LUX_FLAT && mode != LUX_SMOOTH && mode != LUX_PHONG) { lux__error(ctx, LUX_INVALID_ENUM); return; }
     ctx->shade_model = mode;
 }
 

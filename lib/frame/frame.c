@@ -60,6 +60,27 @@ void lux__frame_emit(lux_context *ctx, lux__sink *sink, const lux__rtri *t)
     else sink->overflow = 1;
 }
 
+typedef char lux__varyings_fit[(sizeof(lux__varyings) <= sizeof(lux__rtri)) ? 1 : -1];
+
+void lux__frame_emit_phong(lux_context *ctx, lux__sink *sink, const lux__rtri *t, const lux__varyings *v)
+{
+    lux__rtri r[2];
+    r[0] = *t;
+    if (!lux__raster_bbox(&r[0])) return;
+    memset(&r[1], 0, sizeof r[1]);
+    memcpy(&r[1], v, sizeof *v);
+    if (!ctx->deferred) { /* per-pixel shading is immediate mode only (lux.h) */
+        lux__raster_triangle(&ctx->full, r);
+        return;
+    }
+    if (sink->count + 2 <= sink->cap) {
+        sink->rec[sink->count++] = r[0];
+        sink->rec[sink->count++] = r[1];
+    } else {
+        sink->overflow = 1;
+    }
+}
+
 static void replay_rect(const lux_context *ctx, const lux__target *target)
 {
     for (size_t i = 0; i < ctx->sink.count; i++) {

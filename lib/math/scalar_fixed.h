@@ -30,6 +30,7 @@ typedef int64_t lux__ratio_x;
 #define S_LERP(a, b, t) lux__fx_lerp(a, b, t)
 #define S_ABS(a) ((a) < 0 ? -(a) : (a))
 #define S_FINITE(a) ((void)(a), 1)
+#define S_TO_FIXED_SAT(s) (s)
 #define S_FROM_FIXED(x) (x)
 #define S_FROM_FLOAT_T(f) lux__float_to_fixed(f)
 #define S_TO_UNIT_INT(s, k) ((int32_t)(((int64_t)(s) * (k) + 0x8000) >> 16))

@@ -31,6 +31,7 @@ typedef double lux__ratio_f;
 #define S_LERP(a, b, t) ((float)((double)(a) + (t) * ((double)(b) - (double)(a))))
 #define S_ABS(a) fabsf(a)
 #define S_FINITE(a) (isfinite(a))
+#define S_TO_FIXED_SAT(s) lux__float_to_fixed(s)
 #define S_FROM_FIXED(x) ((float)(x) * (1.0f / 65536.0f))
 #define S_FROM_FLOAT_T(f) (f)
 /* Round a value in [0, 1] to an integer in [0, k]; the argument is clamped first. */

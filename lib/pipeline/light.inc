@@ -72,9 +72,9 @@ static void TAG(face_material_for)(const lux_context *ctx, int face, const SCALA
     }
 }
 
-/* Light one vertex: eye-space position `eye` (w = 1 after the modelview, or as given), unit (or as
+/* Light one vertex: eye-space position `eye` (Cartesian: divided by w), unit (or as
  * GL leaves it) eye-space normal n, vertex colour vc. Writes front (and back when two-sided). */
-static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[4], const SCALAR n[3], const SCALAR *vc,
+static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const SCALAR n[3], const SCALAR *vc,
                               SCALAR out[2][4])
 {
     const TAG(lux__state) *st = &ctx->s.TAG(sel);
@@ -169,29 +169,45 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[4], const
     if (faces == 1) memcpy(out[1], out[0], sizeof(SCALAR) * 4);
 }
 
-/* Transform and light one vertex (object position p, normal, colour) into a lit vertex. */
-static void TAG(process_vertex)(const lux_context *ctx, const SCALAR p[4], const SCALAR *normal, const SCALAR *vc,
-                                TAG(lux__lit_vertex) *out)
+/* Per-pixel shading is on: the vertex stage only transforms, the raster lights each pixel. */
+static int TAG(per_pixel)(const lux_context *ctx)
+{
+    return ctx->shade_model == LUX_PHONG && (ctx->enabled & LUX__EN_LIGHTING) && !ctx->deferred;
+}
+
+/* Eye position (divided by w, GL's V in Cartesian form) and the eye normal as GL's normal stage
+ * leaves it (normalised or rescaled when asked). */
+static void TAG(eye_and_normal)(const lux_context *ctx, const SCALAR eye4[4], const SCALAR *normal, SCALAR eye[3],
+                                SCALAR n[3])
 {
     const TAG(lux__state) *st = &ctx->s.TAG(sel);
-    SCALAR eye[4];
-    TAG(mat_apply4)(st->modelview[ctx->mv_top], p, eye);
-    TAG(mat_apply4)(st->projection[ctx->proj_top], eye, out->clip);
-    if (!(ctx->enabled & LUX__EN_LIGHTING)) {
-        for (int k = 0; k < 4; k++) out->color[0][k] = out->color[1][k] = vc[k];
-        return;
-    }
     const SCALAR *N = st->_normal_matrix;
-    SCALAR n[3];
     for (int r = 0; r < 3; r++) n[r] = S_DOT3(N[r * 3], normal[0], N[r * 3 + 1], normal[1], N[r * 3 + 2], normal[2]);
     if (ctx->enabled & LUX__EN_NORMALIZE) {
         (void)TAG(lux__normalize3)(n);
     } else if (ctx->enabled & LUX__EN_RESCALE) {
         for (int k = 0; k < 3; k++) n[k] = S_MUL(n[k], st->_rescale);
     }
-    /* lighting uses the eye position divided by w (GL's V in Cartesian form) */
-    if (eye[3] != S_ONE && eye[3] != S_ZERO)
-        for (int k = 0; k < 3; k++) eye[k] = S_DIV(eye[k], eye[3]);
+    for (int k = 0; k < 3; k++)
+        eye[k] = (eye4[3] != S_ONE && eye4[3] != S_ZERO) ? S_DIV(eye4[k], eye4[3]) : eye4[k];
+}
+
+/* Transform and light one vertex (object position p, normal, colour) into a lit vertex. */
+static void TAG(process_vertex)(const lux_context *ctx, const SCALAR p[4], const SCALAR *normal, const SCALAR *vc,
+                                TAG(lux__lit_vertex) *out)
+{
+    const TAG(lux__state) *st = &ctx->s.TAG(sel);
+    SCALAR eye4[4];
+    TAG(mat_apply4)(st->modelview[ctx->mv_top], p, eye4);
+    TAG(mat_apply4)(st->projection[ctx->proj_top], eye4, out->clip);
+    if (!(ctx->enabled & LUX__EN_LIGHTING) || TAG(per_pixel)(ctx)) {
+        /* unlit, or lit per pixel: the vertex carries its colour (colour material's input) */
+        for (int k = 0; k < 4; k++) out->color[0][k] = out->color[1][k] = vc[k];
+        if (TAG(per_pixel)(ctx)) TAG(eye_and_normal)(ctx, eye4, normal, out->eye, out->normal);
+        return;
+    }
+    SCALAR eye[3], n[3];
+    TAG(eye_and_normal)(ctx, eye4, normal, eye, n);
     TAG(light_vertex)(ctx, eye, n, vc, out->color);
 }
 
@@ -200,8 +216,34 @@ void TAG(lux__lit_color)(lux_context *ctx, const SCALAR pos[4], const SCALAR n[3
     LUX__CHECK(ctx);
     if (!pos || !n) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     if (ctx->dirty) TAG(validate)(ctx);
-    TAG(lux__lit_vertex) v;
-    TAG(process_vertex)(ctx, pos, n, ST(ctx)->current_color, &v);
-    if (front) memcpy(front, v.color[0], sizeof(SCALAR) * 4);
-    if (back) memcpy(back, v.color[1], sizeof(SCALAR) * 4);
+    const TAG(lux__state) *st = &ctx->s.TAG(sel);
+    SCALAR out[2][4];
+    if (!(ctx->enabled & LUX__EN_LIGHTING)) {
+        for (int k = 0; k < 4; k++) out[0][k] = out[1][k] = st->current_color[k];
+    } else {
+        SCALAR eye4[4], eye[3], nn[3];
+        TAG(mat_apply4)(st->modelview[ctx->mv_top], pos, eye4);
+        TAG(eye_and_normal)(ctx, eye4, n, eye, nn);
+        TAG(light_vertex)(ctx, eye, nn, st->current_color, out);
+    }
+    if (front) memcpy(front, out[0], sizeof(SCALAR) * 4);
+    if (back) memcpy(back, out[1], sizeof(SCALAR) * 4);
+}
+
+/* The raster's per-pixel shading (lux__shade_fn): the lighting equation at the interpolated eye
+ * position and normal (renormalised: interpolation shortens it), with the interpolated vertex
+ * colour as colour material's input. */
+void TAG(lux__shade_pixel)(const void *user, const int32_t var[LUX__VARYINGS], const int64_t color[4], int back,
+                           unsigned out[4])
+{
+    const lux_context *ctx = (const lux_context *)user;
+    SCALAR eye[3], n[3], vc[4], lit[2][4];
+    for (int k = 0; k < 3; k++) { eye[k] = S_FROM_FIXED(var[k]); n[k] = S_FROM_FIXED(var[3 + k]); }
+    (void)TAG(lux__normalize3)(n);
+    for (int k = 0; k < 4; k++) {
+        int64_t c = color[k] < 0 ? 0 : color[k] > ((int64_t)255 << 16) ? ((int64_t)255 << 16) : color[k];
+        vc[k] = S_FROM_FIXED((lux_fixed)(c / 255)); /* level * 2^16 / 255 = S15.16 of the colour */
+    }
+    TAG(light_vertex)(ctx, eye, n, vc, lit);
+    for (int k = 0; k < 4; k++) out[k] = (unsigned)S_TO_UNIT_INT(TAG(clamp01)(lit[back ? 1 : 0][k]), 255);
 }

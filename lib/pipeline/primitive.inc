@@ -33,6 +33,10 @@ static void TAG(intersect)(const TAG(lux__lit_vertex) *in, const TAG(lux__lit_ve
     for (int k = 0; k < 4; k++) res->clip[k] = S_LERP(in->clip[k], out->clip[k], t);
     for (int f = 0; f < 2; f++)
         for (int k = 0; k < 4; k++) res->color[f][k] = S_LERP(in->color[f][k], out->color[f][k], t);
+    for (int k = 0; k < 3; k++) {
+        res->eye[k] = S_LERP(in->eye[k], out->eye[k], t);
+        res->normal[k] = S_LERP(in->normal[k], out->normal[k], t);
+    }
 #if !S_IS_FIXED
     /* float coordinates can be 1e30 away; fixed ones are bounded and their Q30 interpolation
      * already lands within an ulp, where moving it could give a collinear triangle some area */
@@ -159,7 +163,14 @@ static int TAG(sliver)(const lux__rtri *t)
 
 /* Facing, culling and colour choice of a projected polygon, then its fan of triangles to the frame.
  * front16/back16 give each vertex's snapped colours. */
-static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, lux__rvert *rv, const uint16_t (*back16)[4], const SCALAR *w, int n)
+/* A vertex's varyings for per-pixel shading, as S15.16 integers (the raster interpolates them). */
+static void TAG(varyings_of)(const TAG(lux__lit_vertex) *v, int32_t out[LUX__VARYINGS])
+{
+    for (int k = 0; k < 3; k++) { out[k] = S_TO_FIXED_SAT(v->eye[k]); out[3 + k] = S_TO_FIXED_SAT(v->normal[k]); }
+}
+
+static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, lux__rvert *rv, const uint16_t (*back16)[4], const SCALAR *w, int n,
+                              const int32_t (*var)[LUX__VARYINGS])
 {
     int64_t area = 0;
     for (int i = 1; i + 1 < n; i++) area += lux__area2(&rv[0], &rv[i], &rv[i + 1]);
@@ -172,6 +183,7 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, lux__rvert *rv,
         for (int i = 0; i < n; i++) memcpy(rv[i].c, back16[i], sizeof rv[i].c);
     uint32_t flags = lux__frame_flags(ctx);
     if (ctx->shade_model == LUX_FLAT) flags |= LUX__R_AFFINE;
+    if (var) flags |= LUX__R_PHONG | (front ? 0u : LUX__R_BACK);
     for (int i = 1; i + 1 < n; i++) {
         lux__rtri t;
         int i1 = i, i2 = i + 1;
@@ -179,7 +191,15 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, lux__rvert *rv,
         t.v[0] = rv[0]; t.v[1] = rv[i1]; t.v[2] = rv[i2];
         if (TAG(sliver)(&t)) continue; /* degenerate, or thinner than the snapping's precision */
         t.flags = TAG(set_weights)(&t, w[0], w[i1], w[i2], flags);
-        lux__frame_emit(ctx, sink, &t);
+        if (!var) {
+            lux__frame_emit(ctx, sink, &t);
+            continue;
+        }
+        lux__varyings vy;
+        memcpy(vy.v[0], var[0], sizeof vy.v[0]);
+        memcpy(vy.v[1], var[i1], sizeof vy.v[1]);
+        memcpy(vy.v[2], var[i2], sizeof vy.v[2]);
+        lux__frame_emit_phong(ctx, sink, &t, &vy);
     }
 }
 
@@ -194,6 +214,8 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
     lux__rvert rv[LUX__MAX_CLIP_VERTS];
     uint16_t back16[LUX__MAX_CLIP_VERTS][4];
     SCALAR w[LUX__MAX_CLIP_VERTS];
+    int32_t var[LUX__MAX_CLIP_VERTS][LUX__VARYINGS];
+    int phong = TAG(per_pixel)(ctx) && !flat;
     if (!(oa | ob | oc)) {
         /* inside the view volume: the vertices are projected already */
         const TAG(lux__lit_vertex) *in[3] = {a, b, c};
@@ -202,8 +224,9 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
             memcpy(back16[i], in[i]->back16, sizeof back16[i]);
             w[i] = in[i]->clip[3];
             if (flat) { memcpy(rv[i].c, provoking->win.c, sizeof rv[i].c); memcpy(back16[i], provoking->back16, sizeof back16[i]); }
+            if (phong) TAG(varyings_of)(in[i], var[i]);
         }
-        TAG(emit_polygon)(ctx, sink, rv, (const uint16_t (*)[4])back16, w, 3);
+        TAG(emit_polygon)(ctx, sink, rv, (const uint16_t (*)[4])back16, w, 3, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL);
         return;
     }
     if ((oa | ob | oc) & (1u << 6)) return; /* a vertex at the eye point itself */
@@ -226,8 +249,9 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
         TAG(set_rcolor)(&bk, poly[i].color[1]);
         memcpy(back16[i], bk.c, sizeof back16[i]);
         w[i] = poly[i].clip[3];
+        if (phong) TAG(varyings_of)(&poly[i], var[i]);
     }
-    TAG(emit_polygon)(ctx, sink, rv, (const uint16_t (*)[4])back16, w, n);
+    TAG(emit_polygon)(ctx, sink, rv, (const uint16_t (*)[4])back16, w, n, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL);
 }
 
 /* Feed the n-th vertex (0-based) of the current primitive; emits the triangles it completes. */

@@ -26,6 +26,7 @@ typedef struct TAG(lux__material_params) {
 typedef struct TAG(lux__lit_vertex) {
     SCALAR clip[4];
     SCALAR color[2][4];
+    SCALAR eye[3], normal[3]; /* per-pixel shading only: eye position and normal, interpolated */
     uint32_t outcode;
     lux__rvert win;        /* window x, y, z and the front colour; valid when outcode == 0 */
     uint16_t back16[4];    /* the back colour, snapped */

@@ -100,13 +100,15 @@ typedef struct plane {
     int64_t ref, gx, gy;
 } plane;
 
-/* The gradients of every attribute of a triangle are combinations of four numbers that depend on
- * its shape alone, so a triangle costs four divisions however many attributes it has:
+/* The gradients of the colours of a triangle are combinations of four numbers that depend on its
+ * shape alone, so its four colour planes cost four divisions in all:
  *   gx = (d1 bx1 - d2 bx2) / 2^B,  gy = (d2 by1 - d1 by2) / 2^B   (d1 = A1 - A0, d2 = A2 - A0)
- * Each basis value is clamped so that d * basis (|d| <= 2^30) fits 63 bits: only slivers thinner
- * than a pixel reach the clamp, and their values are clamped to range on output anyway. */
+ * Colour deltas are below 2^24 (255 levels in 2^-16), so a basis value up to 2^38 keeps d * basis in
+ * 63 bits; only slivers far thinner than a pixel reach that clamp (their colours are clamped to
+ * range on output). Depth and perspective weights (deltas up to 2^30) take the exact division of
+ * plane_setup_exact instead. */
 #define BASIS_BITS 30
-#define BASIS_LIMIT ((int64_t)1 << 32)
+#define BASIS_LIMIT ((int64_t)1 << 38)
 typedef struct basis {
     int64_t bx1, bx2, by1, by2;
     int32_t i_ref, r_ref;
@@ -131,6 +133,23 @@ static void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
     b->r_ref = (int32_t)floor_div(v[0].y, LUX__SUB);
     b->dx = (int64_t)b->i_ref * LUX__SUB + HALF - v[0].x;
     b->dy = (int64_t)b->r_ref * LUX__SUB + HALF - v[0].y;
+}
+
+/* A plane through values up to 2^30 (depth, perspective weights) by its own two divisions:
+ * d (2^30) times a coordinate difference (2^23) times SUB (2^8) stays below 2^62. */
+static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int64_t area2, int64_t a0, int64_t a1, int64_t a2)
+{
+    const lux__rvert *v = t->v;
+    int64_t d1 = a1 - a0, d2 = a2 - a0;
+    if (d1 == 0 && d2 == 0) { p->ref = a0; p->gx = p->gy = 0; return; }
+    int64_t nx = d1 * (v[2].y - v[0].y) - d2 * (v[1].y - v[0].y);
+    int64_t ny = d2 * (v[1].x - v[0].x) - d1 * (v[2].x - v[0].x);
+    const int64_t limit = (int64_t)1 << 40; /* |gradient| bound: keeps gx * dx in 64 bits */
+    p->gx = div_round(nx * LUX__SUB, area2);
+    p->gy = div_round(ny * LUX__SUB, area2);
+    p->gx = p->gx > limit ? limit : p->gx < -limit ? -limit : p->gx;
+    p->gy = p->gy > limit ? limit : p->gy < -limit ? -limit : p->gy;
+    p->ref = a0 + floor_div(p->gx * b->dx + p->gy * b->dy + HALF, LUX__SUB);
 }
 
 static void plane_setup(plane *p, const basis *b, int64_t a0, int64_t a1, int64_t a2)
@@ -250,6 +269,39 @@ LUX__ALWAYS_INLINE void span_fmt(const span_ctx *s, int row, int x0, int x1, con
     }
 }
 
+/* Per-pixel shading: perspective-correct barycentric weights of vertices 1 and 2 (16 fraction bits;
+ * for an affine triangle the weights are the screen-space ones), the varyings and the vertex colour
+ * interpolated with them, the pipeline's shade function for the colour. Depth is tested first, so
+ * hidden pixels cost no lighting. */
+static void span_phong(const span_ctx *s, const lux__varyings *vy, int back, int row, int x0, int x1)
+{
+    const lux__target *t = s->t;
+    uint8_t *crow = t->color + (size_t)(row - t->buf_y0) * (size_t)t->color_stride;
+    uint8_t *drow = (t->depth && s->test) ? t->depth + (size_t)(row - t->buf_y0) * (size_t)t->depth_stride : NULL;
+    int d16 = t->depth_format == LUX_DEPTH16;
+    int32_t di = x0 - s->i_ref, dr = row - s->r_ref;
+    uint32_t z = plane_at(&s->z, di, dr), gz = (uint32_t)s->z.gx;
+    uint32_t q = plane_at(&s->q, di, dr), p1 = plane_at(&s->p1, di, dr), p2 = plane_at(&s->p2, di, dr);
+    uint32_t gq = (uint32_t)s->q.gx, gp1 = (uint32_t)s->p1.gx, gp2 = (uint32_t)s->p2.gx;
+    for (int x = x0; x < x1; x++, z += gz, q += gq, p1 += gp1, p2 += gp2) {
+        if (drow && !depth_stage(s, drow, x, z, d16)) continue;
+        int32_t qs = (int32_t)q;
+        int64_t qq = qs > 0 ? qs : 1;
+        int64_t w1 = (int64_t)(int32_t)p1 * 65536 / qq, w2 = (int64_t)(int32_t)p2 * 65536 / qq;
+        int32_t var[LUX__VARYINGS];
+        for (int k = 0; k < LUX__VARYINGS; k++) {
+            int64_t a = vy->v[0][k], d1 = (int64_t)vy->v[1][k] - a, d2 = (int64_t)vy->v[2][k] - a;
+            int64_t v = a + (w1 * d1 + w2 * d2) / 65536;
+            var[k] = (int32_t)(v > INT32_MAX ? INT32_MAX : v < -INT32_MAX ? -INT32_MAX : v);
+        }
+        int64_t col[4];
+        for (int k = 0; k < 4; k++) col[k] = s->c0[k] + (w1 * s->dc1[k] + w2 * s->dc2[k]) / 65536;
+        unsigned l[4];
+        t->shade(t->shade_user, var, col, back, l);
+        lux__put_pixel(s->format, crow, x, l[0], l[1], l[2], l[3], s->dither, row);
+    }
+}
+
 /* The common cases in loops of their own: RGBA8888 or RGB565 (either byte order), 16- or 32-bit
  * depth LESS or LEQUAL and written (or no depth test), affine colours. `clamp` is 0 when the
  * triangle's colours and depth cannot leave their range (then clamping changes nothing). The depth
@@ -358,6 +410,34 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
     }
 }
 
+/* The rows of a per-pixel shaded triangle (rare, and costly per pixel anyway: one loop for all). */
+static void phong_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, int y0, int y1)
+{
+    lux__varyings vy;
+    memcpy(&vy, &t[1], sizeof vy);
+    int back = (t->flags & LUX__R_BACK) != 0;
+    int64_t a[3], rowk[3], bstep[3];
+    for (int k = 0; k < 3; k++) {
+        const lux__rvert *vi = &t->v[k], *vj = &t->v[(k + 1) % 3];
+        int64_t ea = (int64_t)vi->y - vj->y, eb = (int64_t)vj->x - vi->x;
+        int64_t bias = (ea > 0 || (ea == 0 && eb > 0)) ? 0 : 1;
+        a[k] = ea * LUX__SUB;
+        bstep[k] = eb * LUX__SUB;
+        rowk[k] = ea * ((int64_t)x0 * LUX__SUB + HALF - vi->x) + eb * ((int64_t)y0 * LUX__SUB + HALF - vi->y) - bias;
+    }
+    for (int row = y0; row < y1; row++) {
+        int64_t e0 = rowk[0], e1 = rowk[1], e2 = rowk[2];
+        int lo = -1, hi = -1;
+        for (int x = x0; x < x1; x++) {
+            if ((e0 | e1 | e2) >= 0) { if (lo < 0) lo = x; hi = x + 1; }
+            else if (lo >= 0) break;
+            e0 += a[0]; e1 += a[1]; e2 += a[2];
+        }
+        if (lo >= 0) span_phong(s, &vy, back, row, lo, hi);
+        for (int k = 0; k < 3; k++) rowk[k] += bstep[k];
+    }
+}
+
 void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
 {
     int64_t area2 = lux__area2(&t->v[0], &t->v[1], &t->v[2]);
@@ -379,10 +459,10 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     basis_setup(&b, t, area2);
     s.i_ref = b.i_ref;
     s.r_ref = b.r_ref;
-    plane_setup(&s.z, &b, t->v[0].z, t->v[1].z, t->v[2].z);
+    plane_setup_exact(&s.z, t, &b, area2, t->v[0].z, t->v[1].z, t->v[2].z);
 
     /* the pipeline decided per triangle whether perspective correction changes anything */
-    s.perspective = !(t->flags & LUX__R_AFFINE);
+    s.perspective = !(t->flags & LUX__R_AFFINE) || (t->flags & LUX__R_PHONG);
     s.fast = (s.format == LUX_RGBA8888 || s.format == LUX_RGB565 || s.format == LUX_RGB565BE) && !s.perspective &&
              !s.dither && (!s.test || !target->depth || (s.write && (s.func == 1 || s.func == 3)));
     /* inside the triangle a plane's value lies between its vertex values, off by the rounding of
@@ -395,9 +475,9 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     for (int i = 0; i < 3; i++)
         if (t->v[i].z < (1u << 20) || t->v[i].z > LUX__Z_ONE - (1u << 20)) s.in_range = 0;
     if (s.perspective) {
-        plane_setup(&s.q, &b, t->v[0].q, t->v[1].q, t->v[2].q);
-        plane_setup(&s.p1, &b, 0, t->v[1].q, 0);
-        plane_setup(&s.p2, &b, 0, 0, t->v[2].q);
+        plane_setup_exact(&s.q, t, &b, area2, t->v[0].q, t->v[1].q, t->v[2].q);
+        plane_setup_exact(&s.p1, t, &b, area2, 0, t->v[1].q, 0);
+        plane_setup_exact(&s.p2, t, &b, area2, 0, 0, t->v[2].q);
         for (int k = 0; k < 4; k++) {
             s.c0[k] = (int64_t)t->v[0].c[k] << 8;
             s.dc1[k] = ((int64_t)t->v[1].c[k] << 8) - s.c0[k];
@@ -410,6 +490,10 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
                         (int64_t)t->v[2].c[k] << 8);
     }
 
+    if (t->flags & LUX__R_PHONG) {
+        phong_rows(&s, t, x0, x1, y0, y1);
+        return;
+    }
     if (x1 - x0 <= SMALL_WIDTH) {
         small_rows(&s, t, x0, x1, y0, y1);
         return;

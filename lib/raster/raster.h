@@ -29,6 +29,8 @@ typedef struct lux__rvert {
 #define LUX__R_AFFINE 0x08u
 #define LUX__R_CLEAR_COLOR 0x10u   /* a clear, not a triangle: colour in v[0].c (8-bit), depth v[0].z */
 #define LUX__R_CLEAR_DEPTH 0x20u
+#define LUX__R_PHONG 0x40u         /* per-pixel shading: the next record holds the varyings */
+#define LUX__R_BACK 0x80u          /* per-pixel shading of a back face */
 #define LUX__R_FUNC_SHIFT 8        /* depth function - LUX_NEVER, 3 bits */
 
 typedef struct lux__rtri {
@@ -38,6 +40,16 @@ typedef struct lux__rtri {
 } lux__rtri;
 
 /* Where the rasteriser may write: a rectangle of the frame and the buffers holding it. */
+/* Per-pixel shading: the varyings a Phong triangle's companion record holds, per vertex: eye-space
+ * position and normal as S15.16. The pipeline's shade function turns interpolated varyings and
+ * the interpolated vertex colour (units of 2^-16 level) into RGBA levels. */
+#define LUX__VARYINGS 6
+typedef struct lux__varyings {
+    int32_t v[3][LUX__VARYINGS];
+} lux__varyings;
+typedef void (*lux__shade_fn)(const void *user, const int32_t var[LUX__VARYINGS], const int64_t color[4],
+                              int back, unsigned out[4]);
+
 typedef struct lux__target {
     uint8_t *color;        /* pixel (x, buf_y0) of the frame is at color + row 0 */
     int color_stride;
@@ -47,10 +59,13 @@ typedef struct lux__target {
     int x0, y0, x1, y1;    /* the rectangle (frame pixels, exclusive ends) this call may touch */
     lux_format format;
     lux_depth_format depth_format;
+    lux__shade_fn shade;   /* per-pixel shading (LUX__R_PHONG records) */
+    const void *shade_user;
 } lux__target;
 
 /* Compute bbox (clamped to 0..LUX_MAX_SIZE) of a triangle record; returns 0 if it covers nothing. */
 int lux__raster_bbox(lux__rtri *t);
+/* t[0]; for a LUX__R_PHONG record also t[1], its varyings (a lux__varyings in the record's bytes) */
 void lux__raster_triangle(const lux__target *target, const lux__rtri *t);
 void lux__raster_clear(const lux__target *target, const lux__rtri *clear);
 /* Twice the signed area in the y-down window, in square sub-pixels. */
