@@ -237,23 +237,27 @@ static void test_print_format(void **state)
     memcpy(b, a, sizeof a);
     b[9] = (uint8_t)(b[9] + 3);
     lux_imgdiff_result r = compare(a, b, W, H);
+    /* the test image's channels are steep gradients: a 3-level change sits inside the range of the
+     * pixels around it, so it counts as an edge difference, not an interior one */
     expect_printed(&r, 0,
                    "pixels: 16\nidentical: 93.7500\nwithin1: 93.7500\nwithin2: 93.7500\n"
-                   "within4: 100.0000\nmax_diff: 3\npsnr: 55.40\ncoverage_mismatch: 0\n"
+                   "within4: 100.0000\nmax_diff: 3\nmax_diff_interior: 0\nbeyond4_at_edges: 0\npsnr: 55.40\ncoverage_mismatch: 0\n"
                    "coverage_mismatch_pct: 0.0000\n");
     expect_printed(&r, 1,
                    "{\n  \"pixels\": 16,\n  \"identical\": 93.7500,\n  \"within1\": 93.7500,\n"
                    "  \"within2\": 93.7500,\n  \"within4\": 100.0000,\n  \"max_diff\": 3,\n"
+                   "  \"max_diff_interior\": 0,\n  \"beyond4_at_edges\": 0,\n"
                    "  \"psnr\": 55.40,\n  \"coverage_mismatch\": 0,\n"
                    "  \"coverage_mismatch_pct\": 0.0000\n}\n");
     r = compare(a, a, W, H);
     expect_printed(&r, 0,
                    "pixels: 16\nidentical: 100.0000\nwithin1: 100.0000\nwithin2: 100.0000\n"
-                   "within4: 100.0000\nmax_diff: 0\npsnr: inf\ncoverage_mismatch: 0\n"
+                   "within4: 100.0000\nmax_diff: 0\nmax_diff_interior: 0\nbeyond4_at_edges: 0\npsnr: inf\ncoverage_mismatch: 0\n"
                    "coverage_mismatch_pct: 0.0000\n");
     expect_printed(&r, 1,
                    "{\n  \"pixels\": 16,\n  \"identical\": 100.0000,\n  \"within1\": 100.0000,\n"
                    "  \"within2\": 100.0000,\n  \"within4\": 100.0000,\n  \"max_diff\": 0,\n"
+                   "  \"max_diff_interior\": 0,\n  \"beyond4_at_edges\": 0,\n"
                    "  \"psnr\": null,\n  \"coverage_mismatch\": 0,\n"
                    "  \"coverage_mismatch_pct\": 0.0000\n}\n");
 
@@ -262,6 +266,39 @@ static void test_print_format(void **state)
     assert_int_equal(lux_imgdiff_ppm_up(1, 10000000), 1);
     assert_int_equal(lux_imgdiff_ppm_up(0, 10000000), 0);
     assert_int_equal(lux_imgdiff_ppm_down(3, 4), 750000);
+}
+
+/* max_diff_interior: an edge moved by one pixel (what a sub-pixel shift of a triangle edge does)
+ * is excused, a wrong colour inside a flat or smooth area is not. */
+static void test_edges_and_interior(void **state)
+{
+    (void)state;
+    enum { EW = 12, EH = 8 };
+    static uint8_t a[EW * EH * 4], b[EW * EH * 4];
+    for (int y = 0; y < EH; y++)
+        for (int x = 0; x < EW; x++) {
+            uint8_t *p = a + 4 * (y * EW + x), *q = b + 4 * (y * EW + x);
+            /* a: a dark area left of column 6, a bright one right of it; b: the edge at column 7 */
+            uint8_t va = x < 6 ? 20 : 200, vb = x < 7 ? 20 : 200;
+            p[0] = p[1] = p[2] = va; q[0] = q[1] = q[2] = vb;
+            p[3] = q[3] = 255;
+        }
+    lux_imgdiff_result r = compare(a, b, EW, EH);
+    assert_int_equal(r.max_diff, 180);
+    assert_int_equal(r.max_diff_interior, 0);
+    assert_int_equal(r.beyond4_at_edges, EH);
+    /* a wrong pixel in the middle of the bright area: not explained by any neighbour */
+    b[4 * (3 * EW + 10) + 1] = 190;
+    r = compare(a, b, EW, EH);
+    assert_int_equal(r.max_diff_interior, 10);
+    /* the same error next to the edge but outside the colours around it is not excused either */
+    b[4 * (3 * EW + 10) + 1] = 200;
+    b[4 * (4 * EW + 7)] = 100; /* on the edge, red 100: between 20 and 200, so explained */
+    r = compare(a, b, EW, EH);
+    assert_int_equal(r.max_diff_interior, 0);
+    b[4 * (6 * EW + 10) + 2] = 240; /* inside the bright area, brighter than anything near it */
+    r = compare(a, b, EW, EH);
+    assert_int_equal(r.max_diff_interior, 40);
 }
 
 static void test_parse_rgb(void **state)
@@ -512,6 +549,7 @@ int main(void)
         cmocka_unit_test(test_coverage_mismatch),
         cmocka_unit_test(test_heatmap),
         cmocka_unit_test(test_print_format),
+        cmocka_unit_test(test_edges_and_interior),
         cmocka_unit_test(test_parse_rgb),
         cmocka_unit_test(test_bad_arguments),
         cmocka_unit_test_setup_teardown(test_compare_files, setup_dir, teardown_dir),

@@ -7,6 +7,33 @@
 
 #include "lux/png.h"
 
+/* Whether pixel (x, y) of `img` is what a sub-pixel shift of `other` could give there: every channel
+ * lies within 4 levels of the range `other` takes over the 8 pixels around (x, y), and that range
+ * is not flat (it spans an edge or a steep gradient). The usual neighbourhood tolerance of image
+ * comparisons: a triangle edge or silhouette placed a fraction of a pixel apart moves whole pixels
+ * between triangles, but never outside the colours next to them. */
+static int neighbourhood_explains(const uint8_t *img, const uint8_t *other, int width, int height, int x, int y)
+{
+    const uint8_t *p = img + 4 * ((size_t)y * (size_t)width + (size_t)x);
+    int lo[4] = {255, 255, 255, 255}, hi[4] = {0, 0, 0, 0};
+    for (int dy = -1; dy <= 1; dy++)
+        for (int dx = -1; dx <= 1; dx++) {
+            int nx = x + dx, ny = y + dy;
+            if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+            const uint8_t *q = other + 4 * ((size_t)ny * (size_t)width + (size_t)nx);
+            for (int c = 0; c < 4; c++) {
+                if (q[c] < lo[c]) lo[c] = q[c];
+                if (q[c] > hi[c]) hi[c] = q[c];
+            }
+        }
+    int steep = 0;
+    for (int c = 0; c < 4; c++) {
+        if (p[c] < lo[c] - 4 || p[c] > hi[c] + 4) return 0;
+        if (hi[c] - lo[c] > 4) steep = 1;
+    }
+    return steep;
+}
+
 int lux_imgdiff_compare(const uint8_t *a, const uint8_t *b, int width, int height,
                         const uint8_t background[3], uint8_t *heatmap, lux_imgdiff_result *result)
 {
@@ -35,6 +62,12 @@ int lux_imgdiff_compare(const uint8_t *a, const uint8_t *b, int width, int heigh
         r.within4 += d <= 4;
         if (d > r.max_diff)
             r.max_diff = d;
+        if (d > 4 || d > r.max_diff_interior) {
+            int x = (int)(i % (uint64_t)width), y = (int)(i / (uint64_t)width);
+            int edge = neighbourhood_explains(a, b, width, height, x, y) || neighbourhood_explains(b, a, width, height, x, y);
+            if (!edge && d > r.max_diff_interior) r.max_diff_interior = d;
+            if (edge && d > 4) r.beyond4_at_edges++;
+        }
         int covered_a = pa[0] != bg[0] || pa[1] != bg[1] || pa[2] != bg[2];
         int covered_b = pb[0] != bg[0] || pb[1] != bg[1] || pb[2] != bg[2];
         int mismatch = covered_a != covered_b;
@@ -167,6 +200,11 @@ void lux_imgdiff_print(FILE *out, const lux_imgdiff_result *r, int json)
     print_pct(out, json, "within2", lux_imgdiff_ppm_down(r->within2, r->pixels), 0);
     print_pct(out, json, "within4", lux_imgdiff_ppm_down(r->within4, r->pixels), 0);
     print_kv(out, json, "max_diff", max_diff, 0);
+    char mdi[16], b4e[32];
+    snprintf(mdi, sizeof mdi, "%d", r->max_diff_interior);
+    snprintf(b4e, sizeof b4e, "%llu", (unsigned long long)r->beyond4_at_edges);
+    print_kv(out, json, "max_diff_interior", mdi, 0);
+    print_kv(out, json, "beyond4_at_edges", b4e, 0);
     print_kv(out, json, "psnr", psnr, 0);
     print_kv(out, json, "coverage_mismatch", coverage, 0);
     print_pct(out, json, "coverage_mismatch_pct",

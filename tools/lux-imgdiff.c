@@ -15,9 +15,13 @@
 
 static const char usage[] =
     "usage: lux-imgdiff A.png B.png [--heatmap OUT.png] [--background R,G,B] [--json]\n"
-    "                   [--min-within1 PCT] [--max-diff N] [--max-coverage-pct PCT]\n"
+    "                   [--min-within1 PCT] [--max-diff N] [--max-diff-interior N]\n"
+    "                   [--max-coverage-pct PCT]\n"
     "Prints pixels, identical, within1, within2, within4 (% of pixels whose every channel R,G,B,A\n"
-    "differs by at most 0, 1, 2, 4 levels), max_diff, psnr (dB over RGB, inf when identical),\n"
+    "differs by at most 0, 1, 2, 4 levels), max_diff, max_diff_interior (over the pixels that a\n"
+    "sub-pixel shift cannot explain: outside the other image's range over the 3x3 pixels around\n"
+    "them, or where that range is flat), beyond4_at_edges (pixels beyond 4 explained so),\n"
+    "psnr (dB over RGB, inf when identical),\n"
     "coverage_mismatch and coverage_mismatch_pct (pixels that differ from the background colour,\n"
     "default 0,0,0, in exactly one image). --heatmap: black = same, blue..red for 1..255 levels,\n"
     "magenta = coverage mismatch. Exit 0 when compared, 1 when a threshold is missed, 2 on error.\n";
@@ -40,7 +44,7 @@ int main(int argc, char **argv)
     const char *heatmap_path = NULL;
     uint8_t background[3] = {0, 0, 0};
     int json = 0, npaths = 0;
-    double min_within1 = -1, max_diff = -1, max_coverage_pct = -1;
+    double min_within1 = -1, max_diff = -1, max_diff_interior = -1, max_coverage_pct = -1;
 
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
@@ -65,6 +69,8 @@ int main(int argc, char **argv)
                 bad = parse_number(value, 0, 100, &min_within1);
             else if (!strcmp(arg, "--max-diff"))
                 bad = parse_number(value, 0, 255, &max_diff);
+            else if (!strcmp(arg, "--max-diff-interior"))
+                bad = parse_number(value, 0, 255, &max_diff_interior);
             else if (!strcmp(arg, "--max-coverage-pct"))
                 bad = parse_number(value, 0, 100, &max_coverage_pct);
             else {
@@ -74,7 +80,7 @@ int main(int argc, char **argv)
             if (bad) {
                 fprintf(stderr, "lux-imgdiff: bad value for %s: '%s' (%s)\n", arg, value,
                         !strcmp(arg, "--background")     ? "want R,G,B with each 0..255"
-                        : !strcmp(arg, "--max-diff")     ? "want 0..255"
+                        : !strncmp(arg, "--max-diff", 10) ? "want 0..255"
                                                          : "want a percentage 0..100");
                 return EXIT_ERROR;
             }
@@ -124,6 +130,11 @@ int main(int argc, char **argv)
     if (max_diff >= 0 && r.max_diff > max_diff) {
         fprintf(stderr, "lux-imgdiff: %s vs %s: max_diff %d is over --max-diff %g\n", paths[0],
                 paths[1], r.max_diff, max_diff);
+        status = EXIT_THRESHOLD;
+    }
+    if (max_diff_interior >= 0 && r.max_diff_interior > max_diff_interior) {
+        fprintf(stderr, "lux-imgdiff: %s vs %s: max_diff_interior %d is over --max-diff-interior %g\n",
+                paths[0], paths[1], r.max_diff_interior, max_diff_interior);
         status = EXIT_THRESHOLD;
     }
     if (max_coverage_pct >= 0 && (double)r.coverage_mismatch * 100.0 > max_coverage_pct * pixels) {
