@@ -419,9 +419,22 @@ static void test_phong_blinn(void **state)
 /* ---------------------------------------------------------------------------------------------
  * flat_gouraud: few colours (one a facet) against many
  * ------------------------------------------------------------------------------------------- */
+/* The highlight of a panel: the brightest luma and how many pixels are brighter than 200. */
+static void shading_highlight(const image *im, int x0, double *peak, int *bright)
+{
+    *peak = 0;
+    *bright = 0;
+    for (int j = 0; j < FLAT_PANEL; j++)
+        for (int i = x0; i < x0 + FLAT_PANEL; i++) {
+            double l = luma_of(at(im, i, j));
+            if (l > *peak) *peak = l;
+            *bright += l > 200;
+        }
+}
+
 static void test_flat_gouraud(void **state)
 {
-    image im = load("flat_gouraud", 2 * FLAT_PANEL, FLAT_PANEL + LESSON_CAPTION_H);
+    image im = load("flat_gouraud", 3 * FLAT_PANEL, FLAT_PANEL + LESSON_CAPTION_H);
     const int flat = distinct_colours(&im, 0, 0, FLAT_PANEL, FLAT_PANEL);
     const int smooth = distinct_colours(&im, FLAT_PANEL, 0, FLAT_PANEL, FLAT_PANEL);
     (void)state;
@@ -429,7 +442,19 @@ static void test_flat_gouraud(void **state)
     /* 12 x 8 sphere: 168 triangles, about half visible */
     EXPECT(flat > 20 && flat <= 168, "flat: %d colours", flat);
     EXPECT(smooth > 2000, "Gouraud: only %d colours", smooth);
-    expect_captions(&im, 2, FLAT_PANEL, FLAT_PANEL);
+    /* Phong: lit per pixel, the highlight is where the true sphere has it, round and whole; on
+     * 12 x 8 facets Gouraud only has it where a vertex happens to be, smeared over the triangles */
+    const int phong = distinct_colours(&im, 2 * FLAT_PANEL, 0, FLAT_PANEL, FLAT_PANEL);
+    double pk_g, pk_p;
+    int br_g, br_p;
+    shading_highlight(&im, FLAT_PANEL, &pk_g, &br_g);
+    shading_highlight(&im, 2 * FLAT_PANEL, &pk_p, &br_p);
+    print_message("Phong: %d colours, highlight peak %.1f over %d pixels (Gouraud %.1f over %d)\n", phong, pk_p,
+                  br_p, pk_g, br_g);
+    EXPECT(phong > 2000, "Phong: only %d colours", phong);
+    EXPECT(pk_p >= pk_g, "Phong's highlight peak %.1f is below Gouraud's %.1f", pk_p, pk_g);
+    EXPECT(br_p > 2 * br_g, "Phong's highlight (%d pixels over 200) is not larger than Gouraud's (%d)", br_p, br_g);
+    expect_captions(&im, 3, FLAT_PANEL, FLAT_PANEL);
     free(im.p);
 }
 

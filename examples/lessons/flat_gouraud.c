@@ -1,9 +1,12 @@
-/* Lesson: flat versus Gouraud shading on the same low-polygon sphere (12 slices, 8 stacks).
+/* Lesson: flat, Gouraud and Phong shading on the same low-polygon sphere (12 slices, 8 stacks).
  *
  * Both are lit per vertex with the sphere's true normals (radially out). Flat shading
  * (lux_shade_model LUX_FLAT) paints each triangle in one colour, its last vertex's, so the facets
  * show; Gouraud shading (LUX_SMOOTH, GL's default) interpolates the vertex colours across each
  * triangle (Henri Gouraud, 1971), so the sphere looks round although its outline stays polygonal.
+ * Phong shading (LUX_PHONG, lux's extension: Bui Tuong Phong, 1973) interpolates the normals
+ * instead and evaluates the lighting equation at every pixel, so the highlight is round and sits
+ * where the true surface would put it, not only where a vertex happens to be.
  */
 #include "lesson.h"
 #include "shapes/lux_shapes.h"
@@ -34,16 +37,18 @@ static int sphere(lesson_image *img, lux_enum model, int x)
 
 static int render(lesson_image *img)
 {
-    if (sphere(img, LUX_FLAT, 0) != 0 || sphere(img, LUX_SMOOTH, FLAT_PANEL) != 0)
+    if (sphere(img, LUX_FLAT, 0) != 0 || sphere(img, LUX_SMOOTH, FLAT_PANEL) != 0 ||
+        sphere(img, LUX_PHONG, 2 * FLAT_PANEL) != 0)
         return -1;
     lesson_caption(img, 0, FLAT_PANEL, FLAT_PANEL, "FLAT: ONE COLOUR A FACET");
     lesson_caption(img, FLAT_PANEL, FLAT_PANEL, FLAT_PANEL, "GOURAUD: COLOURS INTERPOLATED");
+    lesson_caption(img, 2 * FLAT_PANEL, FLAT_PANEL, FLAT_PANEL, "PHONG: LIT AT EVERY PIXEL");
     return 0;
 }
 
 int main(int argc, char **argv)
 {
     return lesson_main(argc, argv, "flat_gouraud",
-                       "flat and Gouraud shading of a low-polygon sphere",
-                       2 * FLAT_PANEL, FLAT_PANEL + LESSON_CAPTION_H, render);
+                       "flat, Gouraud and Phong shading of a low-polygon sphere",
+                       3 * FLAT_PANEL, FLAT_PANEL + LESSON_CAPTION_H, render);
 }

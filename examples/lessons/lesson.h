@@ -61,7 +61,7 @@
 #define MAT_PANEL 180        /* materials: 3 panels of 180 x 180 */
 #define PHONG_PW 240         /* phong_blinn: 2 panels of 240 x 200 */
 #define PHONG_PH 200
-#define FLAT_PANEL 200       /* flat_gouraud: 2 panels of 200 x 200 */
+#define FLAT_PANEL 200       /* flat_gouraud: 3 panels of 200 x 200 */
 #define NORMALS_PANEL 160    /* normals: 4 panels of 160 x 160 */
 #define LIGHTS_PW 200        /* light_types: 3 panels of 200 x 160 */
 #define LIGHTS_PH 160
