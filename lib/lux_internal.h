@@ -116,8 +116,9 @@ void lux__frame_emit(lux_context *ctx, lux__sink *sink, const lux__rtri *t);
 /* frame.c: a per-pixel shaded triangle and its varyings (two records, or none when only one fits). */
 void lux__frame_emit_phong(lux_context *ctx, lux__sink *sink, const lux__rtri *t, const lux__varyings *v);
 /* frame.c: borrow `bytes` (aligned to 8) from the end of the work memory for the current draw, or
- * NULL when they do not fit beside the records; lux__work_return gives them back. */
-void *lux__work_borrow(lux_context *ctx, size_t bytes);
+ * NULL when they do not fit beside the records and room for `records` more (the most the borrower
+ * will record); lux__work_return gives them back. */
+void *lux__work_borrow(lux_context *ctx, size_t bytes, size_t records);
 void lux__work_return(lux_context *ctx);
 /* frame.c: run fn(arg, i) for i < count on the caller's job runner (or in this thread). */
 void lux__run_jobs(const lux_context *ctx, lux_job_fn fn, void *arg, int count);

@@ -28,7 +28,9 @@ CROSS_PREFIX_cortex-m4f    := $(ARM_PREFIX)
 CROSS_PREFIX_rv32imc       := $(RV_PREFIX)
 CROSS_ARCH_cortex-m0plus := -mcpu=cortex-m0plus -mthumb
 CROSS_ARCH_cortex-m3     := -mcpu=cortex-m3 -mthumb
-CROSS_ARCH_cortex-m4f    := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+# -mgeneral-regs-only: at -Os GCC spills integer registers into the FPU's (vstr d8 ...) when it
+# has one; the core never needs floating point, so on an M4F it is kept out of the FPU entirely.
+CROSS_ARCH_cortex-m4f    := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mgeneral-regs-only
 CROSS_ARCH_rv32imc       := -march=rv32imc -mabi=ilp32
 # QEMU board per target (ARMv6-M code runs on the Cortex-M3 board: exact M0 instruction counts).
 CROSS_MACHINE_cortex-m0plus := mps2-an385

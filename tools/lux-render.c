@@ -288,7 +288,9 @@ static int size_buffers(renderer *r, int width, int height)
 
 static int grow_work(renderer *r, const lux_desc *d, size_t triangles)
 {
-    size_t need = lux_work_size(d, triangles);
+    /* records for every triangle, and room for an array draw of as many vertices as three a
+     * triangle to be lit once per vertex (a mesh has fewer: it shares them) */
+    size_t need = lux_work_size(d, triangles) + lux_draw_work_size(d, 3 * triangles);
     void *w;
     if (need <= r->work_size && r->work)
         return 0;

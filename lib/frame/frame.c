@@ -16,10 +16,13 @@ uint32_t lux__frame_flags(const lux_context *ctx)
     return f;
 }
 
-void *lux__work_borrow(lux_context *ctx, size_t bytes)
+void *lux__work_borrow(lux_context *ctx, size_t bytes, size_t records)
 {
     if (!ctx->work) return NULL;
-    uint8_t *used = ctx->deferred ? (uint8_t *)(ctx->sink.rec + ctx->sink.count + 1) : ctx->work;
+    /* in deferred mode the records the borrower may still produce must fit in front of it */
+    size_t keep = ctx->deferred ? ctx->sink.count + 1 + records : 0;
+    if (keep > (size_t)(ctx->work_end - ctx->work) / sizeof(lux__rtri)) return NULL;
+    uint8_t *used = ctx->deferred ? (uint8_t *)(ctx->sink.rec + keep) : ctx->work;
     if (bytes > (size_t)(ctx->work_end - used)) return NULL;
     uint8_t *p = (uint8_t *)((uintptr_t)(ctx->work_end - bytes) & ~(uintptr_t)7u);
     if (p < used) return NULL;
@@ -134,7 +137,7 @@ static void bin_records(lux_context *ctx, tile_bins *b, int tiles)
         total += (size_t)(z - a + 1);
     }
     if (total > UINT32_MAX) return;
-    uint32_t *entry = (uint32_t *)lux__work_borrow(ctx, total * sizeof(uint32_t));
+    uint32_t *entry = (uint32_t *)lux__work_borrow(ctx, total * sizeof(uint32_t), 0);
     if (!entry) return;
     for (int k = 0; k < tiles; k++) b->start[k + 1] += b->start[k];
     uint32_t fill[LUX_MAX_SIZE / LUX__TILE_ROWS + 2];

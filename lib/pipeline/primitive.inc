@@ -26,14 +26,14 @@ static uint32_t TAG(outcode)(const SCALAR c[4])
  * the new point put exactly on the plane: a triangle with vertices at 1e30 still clips to the
  * screen. */
 static void TAG(intersect)(const TAG(lux__lit_vertex) *in, const TAG(lux__lit_vertex) *out, int p,
-                           TAG(lux__lit_vertex) *res)
+                           TAG(lux__lit_vertex) *res, int varyings)
 {
     SCALAR di = TAG(plane_dist)(in->clip, p), dout = TAG(plane_dist)(out->clip, p);
     TAG(lux__ratio) t = S_RATIO(di, dout);
     for (int k = 0; k < 4; k++) res->clip[k] = S_LERP(in->clip[k], out->clip[k], t);
     for (int f = 0; f < 2; f++)
         for (int k = 0; k < 4; k++) res->color[f][k] = S_LERP(in->color[f][k], out->color[f][k], t);
-    for (int k = 0; k < 3; k++) {
+    for (int k = 0; k < 3 && varyings; k++) { /* set only for per-pixel shading */
         res->eye[k] = S_LERP(in->eye[k], out->eye[k], t);
         res->normal[k] = S_LERP(in->normal[k], out->normal[k], t);
     }
@@ -44,7 +44,8 @@ static void TAG(intersect)(const TAG(lux__lit_vertex) *in, const TAG(lux__lit_ve
 #endif
 }
 
-static int TAG(clip_polygon)(TAG(lux__lit_vertex) *poly, int n, uint32_t planes, TAG(lux__lit_vertex) *tmp)
+static int TAG(clip_polygon)(TAG(lux__lit_vertex) *poly, int n, uint32_t planes, TAG(lux__lit_vertex) *tmp,
+                             int varyings)
 {
     TAG(lux__lit_vertex) *src = poly, *dst = tmp;
     for (int p = 0; p < 6 && n >= 3; p++) {
@@ -55,8 +56,8 @@ static int TAG(clip_polygon)(TAG(lux__lit_vertex) *poly, int n, uint32_t planes,
             int ain = TAG(plane_dist)(a->clip, p) >= S_ZERO, bin = TAG(plane_dist)(b->clip, p) >= S_ZERO;
             if (ain) dst[m++] = *a;
             if (ain != bin) {
-                if (ain) TAG(intersect)(a, b, p, &dst[m]);
-                else TAG(intersect)(b, a, p, &dst[m]);
+                if (ain) TAG(intersect)(a, b, p, &dst[m], varyings);
+                else TAG(intersect)(b, a, p, &dst[m], varyings);
                 m++;
             }
         }
@@ -239,7 +240,7 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
         for (int k = 0; k < 4; k++)
             if (!S_FINITE(poly[i].clip[k])) return; /* NaN or infinite geometry is dropped */
 #endif
-    int n = TAG(clip_polygon)(poly, 3, oa | ob | oc, tmp);
+    int n = TAG(clip_polygon)(poly, 3, oa | ob | oc, tmp, phong);
     if (n < 3) return;
     for (int i = 0; i < n; i++) {
         if (!(poly[i].clip[3] > S_ZERO)) return;
@@ -470,7 +471,9 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
     size_t nverts = (size_t)(hi - lo) + 1;
     if (nverts > (size_t)INT32_MAX / sizeof(TAG(lux__lit_vertex))) return 0;
     TAG(draw_job) j;
-    j.lit = (TAG(lux__lit_vertex) *)lux__work_borrow(ctx, nverts * sizeof(TAG(lux__lit_vertex)));
+    /* room for a record per triangle stays in front of the borrowed vertices (clipping into fans
+     * may need more: then lux_finish reports LUX_ERR_WORK, as it would without the borrowing) */
+    j.lit = (TAG(lux__lit_vertex) *)lux__work_borrow(ctx, nverts * sizeof(TAG(lux__lit_vertex)), (size_t)ntris);
     if (!j.lit) return 0;
     j.ctx = ctx; j.mode = mode; j.type = type; j.counts = counts; j.lists = lists; j.drawcount = drawcount;
     j.first = first; j.lo = lo; j.nverts = (int)nverts; j.ntris = (int)ntris;
