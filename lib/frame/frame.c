@@ -55,6 +55,8 @@ void lux__frame_emit(lux_context *ctx, lux__sink *sink, const lux__rtri *t)
     lux__rtri r = *t;
     int is_clear = (r.flags & (LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH)) != 0;
     if (!is_clear && !lux__raster_bbox(&r)) return;
+    /* a viewport may lie outside the frame: what falls outside is not recorded at all */
+    if (!is_clear && (r.bbox[0] >= ctx->desc.width || r.bbox[1] >= ctx->desc.height)) return;
     if (!ctx->deferred) {
         replay(&ctx->full, &r);
         return;
@@ -69,7 +71,7 @@ void lux__frame_emit_phong(lux_context *ctx, lux__sink *sink, const lux__rtri *t
 {
     lux__rtri r[2];
     r[0] = *t;
-    if (!lux__raster_bbox(&r[0])) return;
+    if (!lux__raster_bbox(&r[0]) || r[0].bbox[0] >= ctx->desc.width || r[0].bbox[1] >= ctx->desc.height) return;
     memset(&r[1], 0, sizeof r[1]);
     memcpy(&r[1], v, sizeof *v);
     if (!ctx->deferred) { /* per-pixel shading is immediate mode only (lux.h) */
@@ -122,6 +124,15 @@ static void tile_job(void *arg, int index)
 
 static int is_clear(const lux__rtri *t) { return (t->flags & (LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH)) != 0; }
 
+/* The tiles a record touches, first and last (last < first: none). */
+static void tile_span(const lux__rtri *r, int tiles, int *first, int *last)
+{
+    if (is_clear(r)) { *first = 0; *last = tiles - 1; return; }
+    *first = r->bbox[1] / LUX__TILE_ROWS;
+    *last = (r->bbox[3] - 1) / LUX__TILE_ROWS;
+    if (*last > tiles - 1) *last = tiles - 1;
+}
+
 static void bin_records(lux_context *ctx, tile_bins *b, int tiles)
 {
     b->ctx = ctx;
@@ -130,11 +141,10 @@ static void bin_records(lux_context *ctx, tile_bins *b, int tiles)
     size_t total = 0;
     for (size_t i = 0; i < ctx->sink.count; i++) {
         const lux__rtri *r = &ctx->sink.rec[i];
-        int a = is_clear(r) ? 0 : r->bbox[1] / LUX__TILE_ROWS;
-        int z = is_clear(r) ? tiles - 1 : (r->bbox[3] - 1) / LUX__TILE_ROWS;
-        if (z > tiles - 1) z = tiles - 1;
+        int a, z;
+        tile_span(r, tiles, &a, &z);
         for (int k = a; k <= z; k++) b->start[k + 1]++;
-        total += (size_t)(z - a + 1);
+        if (z >= a) total += (size_t)(z - a + 1);
     }
     if (total > UINT32_MAX) return;
     uint32_t *entry = (uint32_t *)lux__work_borrow(ctx, total * sizeof(uint32_t), 0);
@@ -144,9 +154,8 @@ static void bin_records(lux_context *ctx, tile_bins *b, int tiles)
     memcpy(fill, b->start, sizeof(uint32_t) * (size_t)(tiles + 1));
     for (size_t i = 0; i < ctx->sink.count; i++) {
         const lux__rtri *r = &ctx->sink.rec[i];
-        int a = is_clear(r) ? 0 : r->bbox[1] / LUX__TILE_ROWS;
-        int z = is_clear(r) ? tiles - 1 : (r->bbox[3] - 1) / LUX__TILE_ROWS;
-        if (z > tiles - 1) z = tiles - 1;
+        int a, z;
+        tile_span(r, tiles, &a, &z);
         for (int k = a; k <= z; k++) entry[fill[k]++] = (uint32_t)i;
     }
     b->entry = entry;

@@ -29,19 +29,22 @@ static inline lux_fixed lux__fx_mul(lux_fixed a, lux_fixed b)
     return lux__fx_sat64((p + 0x8000) >> 16);
 }
 
-/* Sum of three products with one rounding (dot products keep their low bits). */
+/* Sum of three (four) products with one rounding (dot products keep their low bits). Each product
+ * is taken down 2 bits first, so four of the largest (2^62 each) cannot overflow 64 bits; the 2
+ * bits are 2^14 times finer than the result's last bit. (>> on a negative value is arithmetic, as
+ * every compiler lux supports does it: gcc, clang, arm-none-eabi, riscv.) */
 static inline lux_fixed lux__fx_dot3(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
                                      lux_fixed b2)
 {
-    int64_t p = (int64_t)a0 * b0 + (int64_t)a1 * b1 + (int64_t)a2 * b2;
-    return lux__fx_sat64((p + 0x8000) >> 16);
+    int64_t p = ((int64_t)a0 * b0 >> 2) + ((int64_t)a1 * b1 >> 2) + ((int64_t)a2 * b2 >> 2);
+    return lux__fx_sat64((p + 0x2000) >> 14);
 }
 
 static inline lux_fixed lux__fx_dot4(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
                                      lux_fixed b2, lux_fixed a3, lux_fixed b3)
 {
-    int64_t p = (int64_t)a0 * b0 + (int64_t)a1 * b1 + (int64_t)a2 * b2 + (int64_t)a3 * b3;
-    return lux__fx_sat64((p + 0x8000) >> 16);
+    int64_t p = ((int64_t)a0 * b0 >> 2) + ((int64_t)a1 * b1 >> 2) + ((int64_t)a2 * b2 >> 2) + ((int64_t)a3 * b3 >> 2);
+    return lux__fx_sat64((p + 0x2000) >> 14);
 }
 
 /* a / b, rounded to nearest, saturated; b == 0 gives the saturated sign of a (0/0 gives 0). */

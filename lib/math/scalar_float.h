@@ -14,6 +14,8 @@
 #define S_INT(i) ((float)(i))
 #define S_ZERO 0.0f
 #define S_ONE 1.0f
+#define S_ADD(a, b) ((a) + (b))
+#define S_SUB(a, b) ((a) - (b))
 #define S_MUL(a, b) ((a) * (b))
 #define S_DIV(a, b) ((a) / (b))
 #define S_MULDIV(a, b, c) ((a) * (b) / (c))

@@ -11,15 +11,15 @@ static void TAG(validate)(lux_context *ctx)
         /* a[r][c] = m[c*4+r]; N = inverse transpose = cofactor matrix / determinant */
 #define A(r, c) m[(c) * 4 + (r)]
         SCALAR cof[9];
-        cof[0] = S_MUL(A(1, 1), A(2, 2)) - S_MUL(A(1, 2), A(2, 1));
-        cof[1] = S_MUL(A(1, 2), A(2, 0)) - S_MUL(A(1, 0), A(2, 2));
-        cof[2] = S_MUL(A(1, 0), A(2, 1)) - S_MUL(A(1, 1), A(2, 0));
-        cof[3] = S_MUL(A(0, 2), A(2, 1)) - S_MUL(A(0, 1), A(2, 2));
-        cof[4] = S_MUL(A(0, 0), A(2, 2)) - S_MUL(A(0, 2), A(2, 0));
-        cof[5] = S_MUL(A(0, 1), A(2, 0)) - S_MUL(A(0, 0), A(2, 1));
-        cof[6] = S_MUL(A(0, 1), A(1, 2)) - S_MUL(A(0, 2), A(1, 1));
-        cof[7] = S_MUL(A(0, 2), A(1, 0)) - S_MUL(A(0, 0), A(1, 2));
-        cof[8] = S_MUL(A(0, 0), A(1, 1)) - S_MUL(A(0, 1), A(1, 0));
+        cof[0] = S_SUB(S_MUL(A(1, 1), A(2, 2)), S_MUL(A(1, 2), A(2, 1)));
+        cof[1] = S_SUB(S_MUL(A(1, 2), A(2, 0)), S_MUL(A(1, 0), A(2, 2)));
+        cof[2] = S_SUB(S_MUL(A(1, 0), A(2, 1)), S_MUL(A(1, 1), A(2, 0)));
+        cof[3] = S_SUB(S_MUL(A(0, 2), A(2, 1)), S_MUL(A(0, 1), A(2, 2)));
+        cof[4] = S_SUB(S_MUL(A(0, 0), A(2, 2)), S_MUL(A(0, 2), A(2, 0)));
+        cof[5] = S_SUB(S_MUL(A(0, 1), A(2, 0)), S_MUL(A(0, 0), A(2, 1)));
+        cof[6] = S_SUB(S_MUL(A(0, 1), A(1, 2)), S_MUL(A(0, 2), A(1, 1)));
+        cof[7] = S_SUB(S_MUL(A(0, 2), A(1, 0)), S_MUL(A(0, 0), A(1, 2)));
+        cof[8] = S_SUB(S_MUL(A(0, 0), A(1, 1)), S_MUL(A(0, 1), A(1, 0)));
         SCALAR det = S_DOT3(A(0, 0), cof[0], A(0, 1), cof[1], A(0, 2), cof[2]);
 #undef A
         for (int i = 0; i < 9; i++) st->_normal_matrix[i] = det != S_ZERO ? S_DIV(cof[i], det) : cof[i];
@@ -84,7 +84,7 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
     for (int f = 0; f < faces; f++) {
         TAG(face_material_for)(ctx, f, vc, &fm[f]);
         for (int k = 0; k < 3; k++)
-            acc[f][k] = fm[f].emission[k] + S_MUL(fm[f].ambient[k], st->model_ambient[k]);
+            acc[f][k] = S_ADD(fm[f].emission[k], S_MUL(fm[f].ambient[k], st->model_ambient[k]));
     }
     /* unit vector from the vertex to the eye, for the local viewer (the eye is at the origin) */
     SCALAR to_eye[3] = {S_ZERO, S_ZERO, S_ONE};
@@ -106,12 +106,12 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
             memcpy(vp, L->_vp_unit, sizeof vp);
             if (!ctx->local_viewer) { memcpy(h, L->_h_infinite, sizeof h); have_h = 1; }
         } else {
-            vp[0] = L->_point[0] - eye[0]; vp[1] = L->_point[1] - eye[1]; vp[2] = L->_point[2] - eye[2];
+            vp[0] = S_SUB(L->_point[0], eye[0]); vp[1] = S_SUB(L->_point[1], eye[1]); vp[2] = S_SUB(L->_point[2], eye[2]);
             SCALAR d = S_LENGTH3(vp[0], vp[1], vp[2]);
             if (d > S_ZERO) { for (int k = 0; k < 3; k++) vp[k] = S_DIV(vp[k], d); }
             else { vp[0] = vp[1] = S_ZERO; vp[2] = S_ONE; }
             if (L->attenuation[1] != S_ZERO || L->attenuation[2] != S_ZERO || L->attenuation[0] != S_ONE) {
-                SCALAR k = L->attenuation[0] + S_MUL(L->attenuation[1], d) + S_MUL(S_MUL(L->attenuation[2], d), d);
+                SCALAR k = S_ADD(S_ADD(L->attenuation[0], S_MUL(L->attenuation[1], d)), S_MUL(S_MUL(L->attenuation[2], d), d));
                 if (k > S_ZERO) { att = S_RECIP_HI(k); attenuated = 1; } /* k = 0: GL leaves it undefined */
             }
         }
@@ -125,12 +125,12 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
         SCALAR rv = S_ZERO, ndoth = S_ZERO;
         if (ctx->enabled & LUX__EN_PHONG) {
             /* the course notes' Phong: r = 2 (n.l) n - l against the view vector */
-            SCALAR two_nl = ndotl + ndotl;
-            SCALAR r[3] = {S_MUL(two_nl, n[0]) - vp[0], S_MUL(two_nl, n[1]) - vp[1], S_MUL(two_nl, n[2]) - vp[2]};
+            SCALAR two_nl = S_ADD(ndotl, ndotl);
+            SCALAR r[3] = {S_SUB(S_MUL(two_nl, n[0]), vp[0]), S_SUB(S_MUL(two_nl, n[1]), vp[1]), S_SUB(S_MUL(two_nl, n[2]), vp[2])};
             rv = S_DOT3(r[0], to_eye[0], r[1], to_eye[1], r[2], to_eye[2]);
         } else {
             if (!have_h) {
-                h[0] = vp[0] + to_eye[0]; h[1] = vp[1] + to_eye[1]; h[2] = vp[2] + to_eye[2];
+                h[0] = S_ADD(vp[0], to_eye[0]); h[1] = S_ADD(vp[1], to_eye[1]); h[2] = S_ADD(vp[2], to_eye[2]);
                 if (!TAG(lux__normalize3)(h)) { h[0] = h[1] = S_ZERO; h[2] = S_ONE; }
             }
             ndoth = S_DOT3(n[0], h[0], n[1], h[1], n[2], h[2]);
@@ -144,8 +144,8 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
             if (nl > S_ZERO) {
                 SCALAR spec;
                 if (ctx->enabled & LUX__EN_PHONG) {
-                    SCALAR two_nl = nl + nl, nn[3] = {f ? -n[0] : n[0], f ? -n[1] : n[1], f ? -n[2] : n[2]};
-                    SCALAR r[3] = {S_MUL(two_nl, nn[0]) - vp[0], S_MUL(two_nl, nn[1]) - vp[1], S_MUL(two_nl, nn[2]) - vp[2]};
+                    SCALAR two_nl = S_ADD(nl, nl), nn[3] = {f ? -n[0] : n[0], f ? -n[1] : n[1], f ? -n[2] : n[2]};
+                    SCALAR r[3] = {S_SUB(S_MUL(two_nl, nn[0]), vp[0]), S_SUB(S_MUL(two_nl, nn[1]), vp[1]), S_SUB(S_MUL(two_nl, nn[2]), vp[2])};
                     SCALAR x = f ? S_DOT3(r[0], to_eye[0], r[1], to_eye[1], r[2], to_eye[2]) : rv;
                     spec = S_POW(x > S_ZERO ? x : S_ZERO, fm[f].shininess);
                 } else {
@@ -153,12 +153,12 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
                     spec = S_POW(x > S_ZERO ? x : S_ZERO, fm[f].shininess);
                 }
                 for (int k = 0; k < 3; k++)
-                    t[k] = t[k] + S_MUL(nl, S_MUL(fm[f].diffuse[k], L->diffuse[k])) +
-                           S_MUL(spec, S_MUL(fm[f].specular[k], L->specular[k]));
+                    t[k] = S_ADD(S_ADD(t[k], S_MUL(nl, S_MUL(fm[f].diffuse[k], L->diffuse[k]))),
+                                 S_MUL(spec, S_MUL(fm[f].specular[k], L->specular[k])));
             }
             for (int k = 0; k < 3; k++) {
                 SCALAR c = S_MUL(scale, t[k]);
-                acc[f][k] = acc[f][k] + (attenuated ? S_MUL_HI(c, att) : c);
+                acc[f][k] = S_ADD(acc[f][k], attenuated ? S_MUL_HI(c, att) : c);
             }
         }
     }

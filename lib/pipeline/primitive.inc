@@ -3,13 +3,15 @@
  * facing, culling and two-sided colour selection, then hand-over to the frame (lux__frame_emit).
  * Inputs: SCALAR, TAG, S_*; state.inc and light.inc included before. */
 
-#define LUX__MAX_CLIP_VERTS 9 /* a triangle clipped by 6 planes gains at most one vertex per plane */
+/* A convex polygon gains at most one vertex per plane (3 + 6); the buffers hold more, and a polygon
+ * that would outgrow them (only rounding at extreme coordinates makes one non-convex) is dropped. */
+#define LUX__MAX_CLIP_VERTS 12
 
 /* Signed distance of v to clip plane i (inside >= 0): w + x, w - x, w + y, w - y, w + z, w - z. */
 static SCALAR TAG(plane_dist)(const SCALAR c[4], int plane)
 {
     SCALAR a = c[plane >> 1];
-    return (plane & 1) ? c[3] - a : c[3] + a;
+    return (plane & 1) ? S_SUB(c[3], a) : S_ADD(c[3], a);
 }
 
 static uint32_t TAG(outcode)(const SCALAR c[4])
@@ -54,6 +56,7 @@ static int TAG(clip_polygon)(TAG(lux__lit_vertex) *poly, int n, uint32_t planes,
         for (int i = 0; i < n; i++) {
             const TAG(lux__lit_vertex) *a = &src[i], *b = &src[(i + 1) % n];
             int ain = TAG(plane_dist)(a->clip, p) >= S_ZERO, bin = TAG(plane_dist)(b->clip, p) >= S_ZERO;
+            if (m + 2 > LUX__MAX_CLIP_VERTS) return 0;
             if (ain) dst[m++] = *a;
             if (ain != bin) {
                 if (ain) TAG(intersect)(a, b, p, &dst[m], varyings);

@@ -156,14 +156,14 @@ void TAG(lux__frustum)(lux_context *ctx, const SCALAR p[6])
         return;
     }
     SCALAR m[16] = {0};
-    SCALAR n2 = n + n;
-    m[0] = S_DIV(n2, r - l);
-    m[5] = S_DIV(n2, t - b);
-    m[8] = S_DIV(r + l, r - l);
-    m[9] = S_DIV(t + b, t - b);
-    m[10] = S_DIV(f + n, n - f);
+    SCALAR n2 = S_ADD(n, n), rl = S_SUB(r, l), tb = S_SUB(t, b), nf = S_SUB(n, f);
+    m[0] = S_DIV(n2, rl);
+    m[5] = S_DIV(n2, tb);
+    m[8] = S_DIV(S_ADD(r, l), rl);
+    m[9] = S_DIV(S_ADD(t, b), tb);
+    m[10] = S_DIV(S_ADD(f, n), nf);
     m[11] = -S_ONE;
-    m[14] = S_MULDIV(n2, f, n - f);
+    m[14] = S_MULDIV(n2, f, nf);
     TAG(post_multiply)(ctx, m);
 }
 
@@ -174,13 +174,13 @@ void TAG(lux__ortho)(lux_context *ctx, const SCALAR p[6])
     if (!TAG(all_finite)(p, 6) || l == r || b == t || n == f) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     SCALAR m[16];
     TAG(set_identity)(m);
-    SCALAR two = S_INT(2);
-    m[0] = S_DIV(two, r - l);
-    m[5] = S_DIV(two, t - b);
-    m[10] = S_DIV(-two, f - n);
-    m[12] = -S_DIV(r + l, r - l);
-    m[13] = -S_DIV(t + b, t - b);
-    m[14] = -S_DIV(f + n, f - n);
+    SCALAR two = S_INT(2), rl = S_SUB(r, l), tb = S_SUB(t, b), fn = S_SUB(f, n);
+    m[0] = S_DIV(two, rl);
+    m[5] = S_DIV(two, tb);
+    m[10] = S_DIV(-two, fn);
+    m[12] = -S_DIV(S_ADD(r, l), rl);
+    m[13] = -S_DIV(S_ADD(t, b), tb);
+    m[14] = -S_DIV(S_ADD(f, n), fn);
     TAG(post_multiply)(ctx, m);
 }
 
@@ -200,9 +200,9 @@ void TAG(lux__perspective)(lux_context *ctx, SCALAR fovy, SCALAR aspect, SCALAR 
     SCALAR m[16] = {0};
     m[0] = S_DIV(cot, aspect);
     m[5] = cot;
-    m[10] = S_DIV(zf + zn, zn - zf);
+    m[10] = S_DIV(S_ADD(zf, zn), S_SUB(zn, zf));
     m[11] = -S_ONE;
-    m[14] = S_MULDIV(zf + zf, zn, zn - zf);
+    m[14] = S_MULDIV(S_ADD(zf, zf), zn, S_SUB(zn, zf));
     TAG(post_multiply)(ctx, m);
 }
 
@@ -218,7 +218,7 @@ void TAG(lux__look_at)(lux_context *ctx, const SCALAR p[9])
 {
     LUX__OUTSIDE_BEGIN(ctx);
     if (!TAG(all_finite)(p, 9)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    SCALAR f[3] = {p[3] - p[0], p[4] - p[1], p[5] - p[2]};
+    SCALAR f[3] = {S_SUB(p[3], p[0]), S_SUB(p[4], p[1]), S_SUB(p[5], p[2])};
     SCALAR up[3] = {p[6], p[7], p[8]};
     SCALAR s[3], u[3];
     if (!TAG(lux__normalize3)(f) || !TAG(lux__normalize3)(up)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
