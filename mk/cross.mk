@@ -28,9 +28,11 @@ CROSS_PREFIX_cortex-m4f    := $(ARM_PREFIX)
 CROSS_PREFIX_rv32imc       := $(RV_PREFIX)
 CROSS_ARCH_cortex-m0plus := -mcpu=cortex-m0plus -mthumb
 CROSS_ARCH_cortex-m3     := -mcpu=cortex-m3 -mthumb
-# -mgeneral-regs-only: at -Os GCC spills integer registers into the FPU's (vstr d8 ...) when it
-# has one; the core never needs floating point, so on an M4F it is kept out of the FPU entirely.
-CROSS_ARCH_cortex-m4f    := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mgeneral-regs-only
+CROSS_ARCH_cortex-m4f    := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+# The library's own extra flags: at -Os GCC spills integer registers into the FPU's (vstr d8 ...)
+# when it has one; the core never needs floating point, so on an M4F it stays out of the FPU.
+# (Not for the negative controls, which must be able to hold float code.)
+CROSS_LIBARCH_cortex-m4f := -mgeneral-regs-only
 CROSS_ARCH_rv32imc       := -march=rv32imc -mabi=ilp32
 # QEMU board per target (ARMv6-M code runs on the Cortex-M3 board: exact M0 instruction counts).
 CROSS_MACHINE_cortex-m0plus := mps2-an385
@@ -63,12 +65,12 @@ CROSS_FAMILY_$(1) := $(if $(filter rv32%,$(1)),rv32imc,arm)
 $(BUILD)/$(1)/lib/%.o: lib/%.c $(CROSS_HDRS)
 	@mkdir -p $$(dir $$@)
 	@$$(if $$(Q),echo "  CC      $$@")
-	$$(Q)$$(CROSS_PREFIX_$(1))gcc $$(CROSS_ARCH_$(1)) $$(CROSS_CFLAGS) $$(CROSS_LIB_INC) -c $$< -o $$@
+	$$(Q)$$(CROSS_PREFIX_$(1))gcc $$(CROSS_ARCH_$(1)) $$(CROSS_LIBARCH_$(1)) $$(CROSS_CFLAGS) $$(CROSS_LIB_INC) -c $$< -o $$@
 
 $(BUILD)/$(1)/embedded/%.o: embedded/%.c embedded/fw.h embedded/fw_mesh.h include/lux/lux.h
 	@mkdir -p $$(dir $$@)
 	@$$(if $$(Q),echo "  CC      $$@")
-	$$(Q)$$(CROSS_PREFIX_$(1))gcc $$(CROSS_ARCH_$(1)) $$(CROSS_CFLAGS) $$(CROSS_FW_INC) -c $$< -o $$@
+	$$(Q)$$(CROSS_PREFIX_$(1))gcc $$(CROSS_ARCH_$(1)) $$(CROSS_LIBARCH_$(1)) $$(CROSS_CFLAGS) $$(CROSS_FW_INC) -c $$< -o $$@
 
 $(BUILD)/$(1)/embedded/bunny_mesh.o: $(BUILD)/embedded/bunny_mesh.c embedded/fw_mesh.h
 	@mkdir -p $$(dir $$@)

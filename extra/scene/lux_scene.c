@@ -137,6 +137,7 @@ struct lux_scene {
     lux_obj_mesh **meshes;
     int mesh_count;
     int size_cmd;           /* index of the `size` command, or -1 */
+    lux_shape_batch **shapes; /* per command: a shape built once (no `frame` in its arguments) */
 };
 
 /* ------------------------------------------------------------------------------------------- */
@@ -817,6 +818,9 @@ void lux_scene_free(lux_scene *s)
     for (i = 0; i < s->mesh_count; i++)
         lux_obj_free(s->meshes[i]);
     free(s->meshes);
+    if (s->shapes)
+        for (i = 0; i < s->count; i++) lux_shape_batch_destroy(s->shapes[i]);
+    free(s->shapes);
     free(s->cmds);
     free(s->name);
     free(s);
@@ -1068,6 +1072,34 @@ static void color4(float out[4], const cmd *c, int first, int frame)
     out[3] = c->n > first + 3 ? val(c, first + 3, frame) : 1.0f;
 }
 
+/* A shape whose arguments do not use `frame` is built once, kept in the scene and drawn from there
+ * every frame. Returns 1 when it drew (or failed: *rc) that way, 0 to build it as usual. */
+static int cached_shape(const lux_scene *s, int k, const cmd *c, lux_context *ctx, float normal[3], int *rc)
+{
+    if (c->frame_mask || !s->shapes) return 0;
+    lux_shape_batch *b = s->shapes[k];
+    if (!b) {
+        lux_shape_batch *nb = lux_shape_batch_create(ctx);
+        if (!nb) return 0;
+        lux_shape_sink sink = lux_shape_sink_batch(nb);
+        const float *v = c->v;
+        switch (c->op) {
+        case OP_SPHERE: *rc = lux_shape_sphere(&sink, v[0], (int)v[1], (int)v[2]); break;
+        case OP_CUBE: *rc = lux_shape_cube(&sink, v[0]); break;
+        case OP_CONE: *rc = lux_shape_cone(&sink, v[0], v[1], (int)v[2], (int)v[3]); break;
+        case OP_CYLINDER: *rc = lux_shape_cylinder(&sink, v[0], v[1], (int)v[2], (int)v[3]); break;
+        case OP_TORUS: *rc = lux_shape_torus(&sink, v[0], v[1], (int)v[2], (int)v[3]); break;
+        default: *rc = lux_shape_teapot(&sink, v[0], (int)v[1]); break;
+        }
+        if (*rc != 0) { lux_shape_batch_destroy(nb); return 0; } /* let the usual path report it */
+        s->shapes[k] = b = nb;
+    }
+    *rc = lux_shape_batch_draw_kept(b, ctx);
+    lux_shape_batch_last_normal(b, normal);
+    lux_normal3f(ctx, normal[0], normal[1], normal[2]);
+    return 1;
+}
+
 /* Shapes are collected whole by a batching sink and drawn as one multi-draw (each vertex lit once,
  * in parallel on the context's job runner); the bytes are those of immediate mode. */
 static int render(const lux_scene *s, lux_context *ctx, int frame, char *err, size_t err_size,
@@ -1086,6 +1118,9 @@ static int render(const lux_scene *s, lux_context *ctx, int frame, char *err, si
     }
     desc = lux_get_desc(ctx);
     track.lux = batch ? lux_shape_sink_batch(batch) : lux_shape_sink_lux(ctx);
+    /* the shape cache is the scene's own memory, not its contents: renders of one scene are
+     * sequential (lux-render, the tests), so filling it here is safe */
+    if (batch && !s->shapes && s->count > 0) ((lux_scene *)s)->shapes = calloc((size_t)s->count, sizeof *s->shapes);
     sink.user = &track;
     sink.begin = ts_begin;
     sink.normal = ts_normal;
@@ -1197,6 +1232,9 @@ static int render(const lux_scene *s, lux_context *ctx, int frame, char *err, si
             lux_color4f(ctx, color[0], color[1], color[2], color[3]);
             lux_normal3f(ctx, normal[0], normal[1], normal[2]);
             break;
+        case OP_SPHERE: case OP_CUBE: case OP_CONE: case OP_CYLINDER: case OP_TORUS: case OP_TEAPOT:
+            if (cached_shape(s, k, c, ctx, normal, &rc)) break;
+            switch (c->op) {
         case OP_SPHERE: rc = lux_shape_sphere(&sink, v[0], (int)v[1], (int)v[2]); break;
         case OP_CUBE: rc = lux_shape_cube(&sink, v[0]); break;
         case OP_CONE: rc = lux_shape_cone(&sink, v[0], v[1], (int)v[2], (int)v[3]); break;
@@ -1204,8 +1242,11 @@ static int render(const lux_scene *s, lux_context *ctx, int frame, char *err, si
         case OP_TORUS: rc = lux_shape_torus(&sink, v[0], v[1], (int)v[2], (int)v[3]); break;
         case OP_TEAPOT: rc = lux_shape_teapot(&sink, v[0], (int)v[1]); break;
         default: break;
+            }
+            break;
+        default: break;
         }
-        if (c->op >= OP_SPHERE && c->op <= OP_TEAPOT) {
+        if (c->op >= OP_SPHERE && c->op <= OP_TEAPOT && !(s->shapes && s->shapes[k])) {
             normal[0] = track.normal[0], normal[1] = track.normal[1], normal[2] = track.normal[2];
             if (batch) {
                 if (rc == 0 && lux_shape_batch_draw(batch) != 0) {

@@ -66,6 +66,11 @@ lux_shape_sink lux_shape_sink_batch(lux_shape_batch *b);
  * (then nothing was drawn). */
 int lux_shape_batch_draw(lux_shape_batch *b);
 void lux_shape_batch_destroy(lux_shape_batch *b);
+/* Draw what was collected into ctx and keep it, so a shape built once draws every frame (its
+ * tessellation and merging are half the cost of a dense shape): 0, or -1 as lux_shape_batch_draw. */
+int lux_shape_batch_draw_kept(lux_shape_batch *b, lux_context *ctx);
+/* The last normal the collected shape sent (what the current normal is after it in immediate mode). */
+void lux_shape_batch_last_normal(const lux_shape_batch *b, float normal[3]);
 
 /* Sphere centred at the origin; slices around the z axis, stacks from +z to -z; normals radial. */
 int lux_shape_sphere(const lux_shape_sink *s, float radius, int slices, int stacks);

@@ -168,12 +168,10 @@ lux_shape_sink lux_shape_sink_batch(lux_shape_batch *b)
     return s;
 }
 
-int lux_shape_batch_draw(lux_shape_batch *b)
+static int batch_draw_into(lux_shape_batch *b, lux_context *ctx)
 {
-    if (!b) return -1;
     int ok = !b->failed;
     if (ok && b->nprim) {
-        lux_context *ctx = b->ctx;
         int *counts = (int *)malloc(b->nprim * sizeof(int));
         const void **lists = (const void **)malloc(b->nprim * sizeof(void *));
         if (!counts || !lists) ok = 0;
@@ -201,10 +199,27 @@ int lux_shape_batch_draw(lux_shape_batch *b)
         free(counts);
         free(lists);
     }
+    return ok ? 0 : -1;
+}
+
+int lux_shape_batch_draw(lux_shape_batch *b)
+{
+    if (!b) return -1;
+    int rc = batch_draw_into(b, b->ctx);
     b->nverts = b->nindex = b->nprim = 0;
     if (b->hash) memset(b->hash, 0, b->cap_hash * sizeof *b->hash);
     b->failed = 0;
-    return ok ? 0 : -1;
+    return rc;
+}
+
+int lux_shape_batch_draw_kept(lux_shape_batch *b, lux_context *ctx)
+{
+    return b ? batch_draw_into(b, ctx) : -1;
+}
+
+void lux_shape_batch_last_normal(const lux_shape_batch *b, float normal[3])
+{
+    if (b && normal) memcpy(normal, b->normal, sizeof b->normal);
 }
 
 void lux_shape_batch_destroy(lux_shape_batch *b)

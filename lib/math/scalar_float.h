@@ -39,13 +39,20 @@ typedef double lux__ratio_f;
 /* Round a value in [0, 1] to an integer in [0, k]; the argument is clamped first. */
 #define S_TO_UNIT_INT(s, k) ((int32_t)((s) * (float)(k) + 0.5f))
 
-/* Scaled by the largest component first, so 1e30 or 1e-30 components normalise as well as 1. */
+/* Unit length in place; 0 (and v unchanged) for a zero or non-finite vector. Components so large or
+ * small that their squares would overflow or vanish (1e30, 1e-30) are scaled first. */
 static inline int TAG(lux__normalize3)(float v[3])
 {
+    float len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    if (len2 > 1e-30f && len2 < 1e30f) {
+        float inv = 1.0f / sqrtf(len2);
+        v[0] *= inv; v[1] *= inv; v[2] *= inv;
+        return 1;
+    }
     float m = fabsf(v[0]) > fabsf(v[1]) ? fabsf(v[0]) : fabsf(v[1]);
     m = fabsf(v[2]) > m ? fabsf(v[2]) : m;
     if (!(m > 0.0f) || !isfinite(m)) return 0;
-    float x = v[0] / m, y = v[1] / m, z = v[2] / m;
+    float im = 1.0f / m, x = v[0] * im, y = v[1] * im, z = v[2] * im;
     float inv = 1.0f / sqrtf(x * x + y * y + z * z);
     v[0] = x * inv; v[1] = y * inv; v[2] = z * inv;
     return 1;
