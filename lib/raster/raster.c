@@ -469,9 +469,12 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
      * its gradients: at most (|di| + |dr| + 1) / 2 units of 2^-16 level, under 1/4 level on an
      * 8192-pixel screen; a margin of one level (and depth away from 0 and 1) keeps it in range */
     s.in_range = 1;
-    for (int k = 0; k < 4; k++)
+    for (int k = 0; k < 4; k++) {
+        /* a channel equal at the three vertices has no gradient: exact, whatever its value */
+        if (t->v[0].c[k] == t->v[1].c[k] && t->v[0].c[k] == t->v[2].c[k]) continue;
         for (int i = 0; i < 3; i++)
             if (t->v[i].c[k] < 256 || t->v[i].c[k] > LUX__C_MAX - 256) s.in_range = 0;
+    }
     for (int i = 0; i < 3; i++)
         if (t->v[i].z < (1u << 20) || t->v[i].z > LUX__Z_ONE - (1u << 20)) s.in_range = 0;
     if (s.perspective) {
