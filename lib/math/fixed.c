@@ -23,18 +23,17 @@ lux_fixed lux__fx_muldiv(lux_fixed a, lux_fixed b, lux_fixed c)
     return lux__fx_sat64(n / c);
 }
 
-/* Integer square root of a 64-bit value, bit by bit (no divide, no multiply: cheap on Cortex-M0). */
+/* Integer square root of a 64-bit value, bit by bit (no divide, no multiply: cheap on Cortex-M0),
+ * without a data-dependent branch in the loop (half of its branches mispredicted). */
 static uint32_t isqrt64(uint64_t v)
 {
     uint64_t root = 0, bit = (uint64_t)1 << 62;
     while (bit > v) bit >>= 2;
     while (bit) {
-        if (v >= root + bit) {
-            v -= root + bit;
-            root = (root >> 1) + bit;
-        } else {
-            root >>= 1;
-        }
+        uint64_t t = root + bit;
+        uint64_t take = (uint64_t)0 - (uint64_t)(v >= t); /* all ones when the bit is in the root */
+        v -= t & take;
+        root = (root >> 1) + (bit & take);
         bit >>= 2;
     }
     return (uint32_t)root;

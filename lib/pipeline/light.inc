@@ -108,7 +108,10 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
         } else {
             vp[0] = S_SUB(L->_point[0], eye[0]); vp[1] = S_SUB(L->_point[1], eye[1]); vp[2] = S_SUB(L->_point[2], eye[2]);
             SCALAR d = S_LENGTH3(vp[0], vp[1], vp[2]);
-            if (d > S_ZERO) { for (int k = 0; k < 3; k++) vp[k] = S_DIV(vp[k], d); }
+            if (d > S_ZERO) { /* one reciprocal for the three components */
+                TAG(lux__recip) inv_d = S_RECIP_HI(d);
+                for (int k = 0; k < 3; k++) vp[k] = S_MUL_HI(vp[k], inv_d);
+            }
             else { vp[0] = vp[1] = S_ZERO; vp[2] = S_ONE; }
             if (L->attenuation[1] != S_ZERO || L->attenuation[2] != S_ZERO || L->attenuation[0] != S_ONE) {
                 SCALAR k = S_ADD(S_ADD(L->attenuation[0], S_MUL(L->attenuation[1], d)), S_MUL(S_MUL(L->attenuation[2], d), d));
