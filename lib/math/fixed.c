@@ -23,17 +23,28 @@ lux_fixed lux__fx_muldiv(lux_fixed a, lux_fixed b, lux_fixed c)
     return lux__fx_sat64(n / c);
 }
 
-/* Integer square root of a 64-bit value, bit by bit (no divide, no multiply: cheap on Cortex-M0),
- * without a data-dependent branch in the loop (half of its branches mispredicted). */
+/* Integer square root of a 64-bit value, bit by bit (no divide, no multiply: cheap on Cortex-M0).
+ * Microcontroller cores have no branch predictor, so there the plain branch is cheapest; elsewhere
+ * the bit is selected with masks (the branch mispredicts half the time). Same result either way. */
+#if (defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M') || defined(__riscv)
+#define LUX__ISQRT_BRANCHES 1
+#else
+#define LUX__ISQRT_BRANCHES 0
+#endif
 static uint32_t isqrt64(uint64_t v)
 {
     uint64_t root = 0, bit = (uint64_t)1 << 62;
     while (bit > v) bit >>= 2;
     while (bit) {
         uint64_t t = root + bit;
+#if LUX__ISQRT_BRANCHES
+        if (v >= t) { v -= t; root = (root >> 1) + bit; }
+        else root >>= 1;
+#else
         uint64_t take = (uint64_t)0 - (uint64_t)(v >= t); /* all ones when the bit is in the root */
         v -= t & take;
         root = (root >> 1) + (bit & take);
+#endif
         bit >>= 2;
     }
     return (uint32_t)root;

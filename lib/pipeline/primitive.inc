@@ -336,7 +336,7 @@ static void TAG(fetch)(const lux__array *a, int32_t i, int n, SCALAR *out)
             memcpy(&x, p + 4 * k, 4);
             out[k] = S_FROM_FIXED(x);
         } else if (a->type == LUX_UNSIGNED_BYTE) {
-            out[k] = S_DIV(S_INT(p[k]), S_INT(255));
+            out[k] = S_FROM_FIXED((lux_fixed)((p[k] * 65536 + 127) / 255)); /* as lux_color4ub */
 #ifndef LUX_NO_FLOAT
         } else {
             float f;

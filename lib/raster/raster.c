@@ -215,7 +215,31 @@ typedef struct span_ctx {
     plane z, c[4];        /* affine: colour planes in 2^-16 level */
     plane q, p1, p2;      /* perspective: sum of weights, weights of vertices 1 and 2 */
     int64_t c0[4], dc1[4], dc2[4];
+    int32_t c032[4], dc132[4], dc232[4]; /* colour and deltas in 1/256 level, for persp_color */
 } span_ctx;
+
+/* Perspective-correct weights of vertices 1 and 2 at a pixel (GL 1.5, section 3.5.1): p / q with
+ * 14 fraction bits, in 32-bit arithmetic (a Cortex-M0 has neither a 64-bit multiply nor a divide):
+ * q and p (at most 2^30, p <= q) are taken down to 16 bits first, a relative error of 2^-15. */
+#define PERSP_ONE (1 << 14)
+static inline void persp_weights(uint32_t q, uint32_t p1, uint32_t p2, int32_t *w1, int32_t *w2)
+{
+    int32_t qs = (int32_t)q, a = (int32_t)p1, b = (int32_t)p2;
+    uint32_t q16 = qs > (1 << 14) ? (uint32_t)qs >> 14 : 1u;
+    uint32_t a16 = a > 0 ? (uint32_t)a >> 14 : 0u, b16 = b > 0 ? (uint32_t)b >> 14 : 0u;
+    uint32_t x = (a16 << 14) / q16, y = (b16 << 14) / q16; /* a16, b16 <= 2^16 + 1 */
+    *w1 = (int32_t)(x > PERSP_ONE ? PERSP_ONE : x);
+    *w2 = (int32_t)(y > PERSP_ONE ? PERSP_ONE : y);
+}
+
+/* c0 + w1 d1 + w2 d2 for colours in 1/256 level (|d| < 2^16, w <= 2^14: each product fits 31 bits),
+ * returned in the 2^-16 level of the affine planes */
+static inline uint32_t persp_color(int32_t c0, int32_t d1, int32_t d2, int32_t w1, int32_t w2)
+{
+    /* one rounding at the end: two 32-bit products summed in 64 bits (an add, even on an M0) */
+    int64_t v = (int64_t)c0 * PERSP_ONE + (int32_t)(w1 * d1) + (int64_t)(int32_t)(w2 * d2);
+    return (uint32_t)(int32_t)((v + (1 << 5)) / (1 << 6)); /* 2^14 / 2^8: to 2^-16 level */
+}
 
 /* Depth test and write at pixel x; returns whether the fragment survives. */
 LUX__ALWAYS_INLINE int depth_stage(const span_ctx *s, uint8_t *drow, int x, uint32_t z, int d16)
@@ -258,13 +282,11 @@ LUX__ALWAYS_INLINE void span_fmt(const span_ctx *s, int row, int x0, int x1, con
     uint32_t gq = (uint32_t)s->q.gx, gp1 = (uint32_t)s->p1.gx, gp2 = (uint32_t)s->p2.gx;
     for (int x = x0; x < x1; x++, z += gz, q += gq, p1 += gp1, p2 += gp2) {
         if (drow && !depth_stage(s, drow, x, z, d16)) continue;
-        /* perspective-correct weights of vertices 1 and 2, 16 fraction bits (GL 1.5, 3.5.1) */
-        int32_t qs = (int32_t)q;
-        int64_t qq = qs > 0 ? qs : 1;
-        int64_t w1 = (int64_t)(int32_t)p1 * 65536 / qq, w2 = (int64_t)(int32_t)p2 * 65536 / qq;
+        int32_t w1, w2;
+        persp_weights(q, p1, p2, &w1, &w2);
         unsigned l[4];
         for (int k = 0; k < 4; k++)
-            l[k] = level_of((uint32_t)(s->c0[k] + ((w1 * s->dc1[k] + w2 * s->dc2[k]) / 65536)));
+            l[k] = level_of(persp_color(s->c032[k], s->dc132[k], s->dc232[k], w1, w2));
         lux__put_pixel(format, crow, x, l[0], l[1], l[2], l[3], s->dither, row);
     }
 }
@@ -485,6 +507,9 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
             s.c0[k] = (int64_t)t->v[0].c[k] << 8;
             s.dc1[k] = ((int64_t)t->v[1].c[k] << 8) - s.c0[k];
             s.dc2[k] = ((int64_t)t->v[2].c[k] << 8) - s.c0[k];
+            s.c032[k] = t->v[0].c[k];
+            s.dc132[k] = (int32_t)t->v[1].c[k] - (int32_t)t->v[0].c[k];
+            s.dc232[k] = (int32_t)t->v[2].c[k] - (int32_t)t->v[0].c[k];
         }
         memset(s.c, 0, sizeof s.c);
     } else {
