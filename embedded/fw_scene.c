@@ -23,7 +23,7 @@
  * issue 6; 20 bands a frame. */
 #define FW_BAND_ROWS 12
 /* Deferred-mode storage: lux_work_size() for every triangle of the mesh, checked at run time. */
-#define FW_WORK_BYTES (384u * 1024u)
+#define FW_WORK_BYTES (640u * 1024u)
 
 static union { uint64_t align; unsigned char bytes[LUX_CONTEXT_SIZE_MAX]; } fw_context_mem;
 static union { uint64_t align; unsigned char bytes[FW_WORK_BYTES]; } fw_work;
@@ -207,11 +207,14 @@ int main(void)
     lux_enum error;
     size_t need;
 
-    /* Work area for every triangle of the mesh: enough whatever the view. */
+    /* Work area for every triangle of the mesh (enough whatever the view), and room for the draw
+     * to light each of the mesh's vertices once (lux_draw_work_size); without that room lux still
+     * draws, through a small vertex cache, lighting shared vertices more than once. */
     sizing.width = FW_WIDTH;
     sizing.height = FW_HEIGHT;
     sizing.band_rows = FW_BAND_ROWS;
-    need = lux_work_size(&sizing, (size_t)fw_mesh_triangle_count);
+    need = lux_work_size(&sizing, (size_t)fw_mesh_triangle_count) +
+           lux_draw_work_size(&sizing, (size_t)fw_mesh_vertex_count);
     if (fw_scene_setup(&ctx, &hash, need) != 0)
         return 1;
     status = fw_scene_frame(ctx);

@@ -231,15 +231,18 @@ $("${arm}nm" -A -S --size-sort "$build/cortex-m0plus/liblux.a" | awk "$HEXFN"'NF
 | what | bytes |
 |---|---:|
 | context, \`lux_context_size()\` (Cortex-M0+; compile-time bound \`LUX_CONTEXT_SIZE_MAX\` = 16384) | $context |
-| deferred-mode work area for the bunny, \`lux_work_size(desc, 3674)\` | $worksz |
+| work area for the bunny: \`lux_work_size(desc, 3674)\` records + \`lux_draw_work_size(desc, 1839)\` to light each vertex once | $worksz |
 | colour band, 320 x 12 RGB565 | 7680 |
 | depth band, 320 x 12 x 16 bits | 7680 |
 | stack used by the bunny firmware (painted at reset, measured after the frame) | $stack_meas |
 
-The firmware sizes the work area for every triangle of the mesh (3674), which is safe for any view.
-The deferred mode records only the triangles left after culling and clipping: for this view
-$visible of them, so $work_min bytes suffice (found by \`fw-scene-worksearch\`, the smallest size
-that renders the same checksum). Total for this view with the smallest work area: context + work +
+The firmware sizes the work area for every triangle of the mesh (3674), which is safe for any view,
+plus room to light each of the 1839 vertices once; the instruction counts below are for that
+configuration. The deferred mode records only the triangles left after culling and clipping: for
+this view $visible of them, so $work_min bytes suffice (found by \`fw-scene-worksearch\`, the
+smallest size that renders the same checksum; with it the draw has no room to light each vertex
+once and goes through the vertex cache instead, the same bytes for about twice the instructions).
+Total for this view with the smallest work area: context + work +
 bands + measured stack = $(( ${context:-0} + ${work_min:-0} + 15360 + ${stack_meas:-0} )) bytes, against the RP2040's 264 KB
 (270336 bytes) of SRAM.
 

@@ -527,13 +527,31 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
 {
     if (ctx->dirty) TAG(validate)(ctx);
     if (TAG(draw_lit_once)(ctx, mode, first, counts, type, lists, drawcount)) return;
-    /* no work memory for the whole vertex range: stream through a small vertex cache */
+    /* no work memory for the whole vertex range: stream through a direct-mapped vertex cache, the
+     * largest power of two (up to 4096 vertices) that the spare work memory holds beside the
+     * records, else the context's own 32 entries */
     TAG(lux__state) *st = ST(ctx);
+    TAG(lux__lit_vertex) *cache = st->cache;
+    int32_t *tags = st->cache_tag;
+    int32_t mask = LUX__VCACHE_SIZE - 1;
+    int64_t ntris = 0;
+    for (int d = 0; d < drawcount; d++) ntris += TAG(prim_triangles)(mode, counts[d]);
+    for (int32_t size = 4096; size > LUX__VCACHE_SIZE; size /= 2) {
+        size_t bytes = (size_t)size * (sizeof(TAG(lux__lit_vertex)) + sizeof(int32_t));
+        uint8_t *mem = (uint8_t *)lux__work_borrow(ctx, bytes, (size_t)ntris);
+        if (mem) {
+            cache = (TAG(lux__lit_vertex) *)(void *)mem;
+            tags = (int32_t *)(void *)(mem + (size_t)size * sizeof(TAG(lux__lit_vertex)));
+            mask = size - 1;
+            break;
+        }
+    }
+    int borrowed = cache != st->cache;
     for (int d = 0; d < drawcount; d++) {
         const void *ix = lists ? lists[d] : NULL;
         ctx->prim_mode = mode;
         ctx->prim_count = 0;
-        for (int32_t i = 0; i < LUX__VCACHE_SIZE; i++) st->cache_tag[i] = -1;
+        for (int32_t i = 0; i <= mask; i++) tags[i] = -1;
         for (int k = 0; k < counts[d]; k++) {
             int32_t idx = TAG(index_at)(type, ix, first, k);
             if (!ix) {
@@ -542,14 +560,15 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
                 TAG(assemble)(ctx, &lv);
                 continue;
             }
-            int slot = idx & (LUX__VCACHE_SIZE - 1);
-            if (st->cache_tag[slot] != idx) {
-                TAG(array_vertex)(ctx, idx, &st->cache[slot]);
-                st->cache_tag[slot] = idx;
+            int32_t slot = idx & mask;
+            if (tags[slot] != idx) {
+                TAG(array_vertex)(ctx, idx, &cache[slot]);
+                tags[slot] = idx;
             }
-            TAG(assemble)(ctx, &st->cache[slot]);
+            TAG(assemble)(ctx, &cache[slot]);
         }
     }
+    if (borrowed) lux__work_return(ctx);
     ctx->prim_mode = 0;
     ctx->prim_count = 0;
 }
