@@ -74,7 +74,7 @@ echo
 awk -F'\t' 'NR > 1 && $2 != "floor" && ($10 == "FAIL" || $10 == "error") {
         n++
         if ($3 == "hand-computed") printf "- %s, %s: the hand-computed values (see below)\n", $1, $2
-        else printf "- %s, %s against Mesa %s: %s%% within 1, max diff %s, %s pixels covered by one image only\n", $1, $2, $3, $4, $6, $8
+        else printf "- %s, %s against %s%s: %s%% within 1, max diff %s, %s pixels covered by one image only\n", $1, $2, ($3 == "lux-float" ? "" : "Mesa "), $3, $4, $6, $8
     }
     END { if (!n) print "None." }' "$results"
 echo
@@ -91,6 +91,7 @@ awk -F'\t' 'NR > 1 && $2 != "floor" {
         cov = ($8 == "-") ? "-" : sprintf("%s (%s%%)", $8, $9)
         ref = $3
         if (ref == "llvmpipe" || ref == "softpipe") ref = "Mesa " ref
+        if (ref == "lux-float") ref = "lux float (issue 5)"
         printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, ref, $4, $6, cov, st
     }' "$results"
 echo

@@ -123,6 +123,17 @@ if [ "${1:-}" = "--one" ]; then
             printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$p" "$d" "$1" "$2" "$3" "$4" \
                 "$5" "$6" "$st" >> "$tsv"
         done
+        # issue 5: the fixed-point pipeline against the float one, at the fixed thresholds
+        if [ $p = fixed ]; then
+            if [ $ok_fixed = 1 ] && [ $ok_float = 1 ]; then
+                set -- $(diff_line "$o-fixed.png" "$o-float.png" "$o-fixed-float-heat.png" $FIXED_THRESH)
+                if [ "$7" = 0 ]; then st=pass; elif [ "$7" = 1 ]; then st=FAIL; else st=error; fi
+                printf '%s\tfixed\tlux-float\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$1" "$2" "$3" "$4" \
+                    "$5" "$6" "$st" >> "$tsv"
+            else
+                printf '%s\tfixed\tlux-float\t-\t-\t-\t-\t-\t-\terror\n' "$name" >> "$tsv"
+            fi
+        fi
         # hand-computed values, where the scene has them
         probes=$(sed -n 's/^# probe: *//p' "$scene")
         if [ -n "$probes" ]; then
