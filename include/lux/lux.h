@@ -34,6 +34,22 @@
  *   entry); fixed entry points (`...x`, `...xv`, OpenGL ES 1.1 Common-Lite style) take S15.16
  *   lux_fixed. Building with LUX_NO_FLOAT removes the float pipeline and every float entry point.
  *
+ * FIXED-POINT RANGES (a fixed context; every product, quotient and sum saturates, none wraps)
+ *   - values: S15.16, -32767.99998 .. 32767.99998, resolution 1/65536;
+ *   - object, eye and clip coordinates, matrix entries, light positions: within that range after
+ *     every transform (beyond it they saturate: the geometry is clamped, not drawn correctly);
+ *   - light distances: up to 32767; attenuation 1/(k0 + k1 d + k2 d^2) keeps 30 fraction bits of
+ *     1/k, and k saturates at 32767;
+ *   - colours of lights and materials: the whole range (negative lights too); results clamped;
+ *   - normals: any length (NORMALIZE keeps 30 bits of direction for very short ones);
+ *   - shininess and spot exponent 0..128, spot cutoff 0..90 or 180, attenuations >= 0: outside,
+ *     LUX_INVALID_VALUE and no change;
+ *   - float calls on a fixed context: NaN, infinities and values beyond the range are refused with
+ *     LUX_INVALID_VALUE for matrices, lights and materials; colours, normals and vertices saturate.
+ *   Internally: unit vectors and colours S15.16, dot products with one rounding of a 64-bit sum,
+ *   x^s by 257-entry log2/exp2 tables (error measured in tests/core/test_fixed_math.c), window
+ *   coordinates 1/256 pixel, depth 2^-30.
+ *
  * THE LIGHTING EQUATION (OpenGL 1.5 specification, section 2.14.1), evaluated per vertex:
  *
  *   colour = e_m + a_m * a_s                                  emission + global ambient
