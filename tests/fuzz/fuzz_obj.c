@@ -16,11 +16,20 @@
 
 static char dir[64];
 
+static void remove_dir(void)
+{
+    char path[128];
+    snprintf(path, sizeof path, "%s/a.mtl", dir);
+    remove(path);
+    rmdir(dir);
+}
+
 static void make_dir(void)
 {
     if (dir[0]) return;
     snprintf(dir, sizeof dir, "/tmp/lux-fuzz-obj-XXXXXX");
     if (!mkdtemp(dir)) { snprintf(dir, sizeof dir, "/tmp"); return; }
+    atexit(remove_dir);
     char path[128];
     snprintf(path, sizeof path, "%s/a.mtl", dir);
     FILE *f = fopen(path, "wb");

@@ -29,11 +29,20 @@ static void write_file(const char *name, const char *text)
     fclose(f);
 }
 
+static void remove_base_dir(void)
+{
+    static const char *const names[] = {"tri.obj", "quad.obj", "quad.mtl"};
+    char path[128];
+    for (int i = 0; i < 3; i++) { snprintf(path, sizeof path, "%s/%s", base_dir, names[i]); remove(path); }
+    rmdir(base_dir);
+}
+
 static void make_base_dir(void)
 {
     if (base_dir[0]) return;
     snprintf(base_dir, sizeof base_dir, "/tmp/lux-fuzz-scene-XXXXXX");
     if (!mkdtemp(base_dir)) { snprintf(base_dir, sizeof base_dir, "."); return; }
+    atexit(remove_base_dir);
     write_file("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n");
     write_file("quad.obj", "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nusemtl red\nf 1 2 3 4\n");
     write_file("quad.mtl", "newmtl red\nKa 0.1 0 0\nKd 1 0 0\nKs 1 1 1\nNs 50\n");
