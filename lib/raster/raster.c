@@ -409,6 +409,11 @@ static void span(const span_ctx *s, int row, int x0, int x1)
 #define SMALL_WIDTH 8
 static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, int y0, int y1)
 {
+    /* per-pixel shading walks its (rare) triangles this way whatever their width; its varyings
+     * are in the record after t */
+    lux__varyings vy;
+    int phong = (t->flags & LUX__R_PHONG) != 0, back = (t->flags & LUX__R_BACK) != 0;
+    if (phong) memcpy(&vy, &t[1], sizeof vy);
     int64_t a[3], rowk[3];
     for (int k = 0; k < 3; k++) {
         const lux__rvert *vi = &t->v[k], *vj = &t->v[(k + 1) % 3];
@@ -427,35 +432,10 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
             else if (lo >= 0) break;
             e0 += a[0]; e1 += a[1]; e2 += a[2];
         }
-        if (lo >= 0) span(s, row, lo, hi);
-        for (int k = 0; k < 3; k++) rowk[k] += bstep[k];
-    }
-}
-
-/* The rows of a per-pixel shaded triangle (rare, and costly per pixel anyway: one loop for all). */
-static void phong_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, int y0, int y1)
-{
-    lux__varyings vy;
-    memcpy(&vy, &t[1], sizeof vy);
-    int back = (t->flags & LUX__R_BACK) != 0;
-    int64_t a[3], rowk[3], bstep[3];
-    for (int k = 0; k < 3; k++) {
-        const lux__rvert *vi = &t->v[k], *vj = &t->v[(k + 1) % 3];
-        int64_t ea = (int64_t)vi->y - vj->y, eb = (int64_t)vj->x - vi->x;
-        int64_t bias = (ea > 0 || (ea == 0 && eb > 0)) ? 0 : 1;
-        a[k] = ea * LUX__SUB;
-        bstep[k] = eb * LUX__SUB;
-        rowk[k] = ea * ((int64_t)x0 * LUX__SUB + HALF - vi->x) + eb * ((int64_t)y0 * LUX__SUB + HALF - vi->y) - bias;
-    }
-    for (int row = y0; row < y1; row++) {
-        int64_t e0 = rowk[0], e1 = rowk[1], e2 = rowk[2];
-        int lo = -1, hi = -1;
-        for (int x = x0; x < x1; x++) {
-            if ((e0 | e1 | e2) >= 0) { if (lo < 0) lo = x; hi = x + 1; }
-            else if (lo >= 0) break;
-            e0 += a[0]; e1 += a[1]; e2 += a[2];
+        if (lo >= 0) {
+            if (phong) span_phong(s, &vy, back, row, lo, hi);
+            else span(s, row, lo, hi);
         }
-        if (lo >= 0) span_phong(s, &vy, back, row, lo, hi);
         for (int k = 0; k < 3; k++) rowk[k] += bstep[k];
     }
 }
@@ -518,11 +498,7 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
                         (int64_t)t->v[2].c[k] << 8);
     }
 
-    if (t->flags & LUX__R_PHONG) {
-        phong_rows(&s, t, x0, x1, y0, y1);
-        return;
-    }
-    if (x1 - x0 <= SMALL_WIDTH) {
+    if (x1 - x0 <= SMALL_WIDTH || (t->flags & LUX__R_PHONG)) {
         small_rows(&s, t, x0, x1, y0, y1);
         return;
     }
