@@ -225,6 +225,7 @@ static void set_cap(lux_context *ctx, lux_enum cap, int on)
     if (!bit) { lux__error(ctx, LUX_INVALID_ENUM); return; }
     ctx->enabled = on ? (ctx->enabled | bit) : (ctx->enabled & ~bit);
     if (on && bit == LUX__EN_COLOR_MATERIAL) track_color(ctx);
+    if (bit == LUX__EN_COLOR_MATERIAL) ctx->dirty |= LUX__DIRTY_LIGHTS; /* material x light products */
 }
 
 void lux_enable(lux_context *ctx, lux_enum cap) { set_cap(ctx, cap, 1); }

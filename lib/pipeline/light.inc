@@ -45,6 +45,13 @@ static void TAG(validate)(lux_context *ctx)
                 if (!TAG(lux__normalize3)(h)) { h[0] = h[1] = S_ZERO; h[2] = S_ONE; }
                 memcpy(L->_h_infinite, h, sizeof h);
             }
+            for (int f = 0; f < 2; f++)
+                for (int k = 0; k < 3; k++) {
+                    const TAG(lux__material_params) *M = &st->material[f];
+                    L->_prod[f][0][k] = S_MUL(M->ambient[k], L->ambient[k]);
+                    L->_prod[f][1][k] = S_MUL(M->diffuse[k], L->diffuse[k]);
+                    L->_prod[f][2][k] = S_MUL(M->specular[k], L->specular[k]);
+                }
         }
     }
     ctx->dirty = 0;
@@ -94,6 +101,7 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
             if (!TAG(lux__normalize3)(to_eye)) { to_eye[0] = to_eye[1] = S_ZERO; to_eye[2] = S_ONE; }
         }
     }
+    const int cm = (ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0;
     uint32_t on = ctx->lights_on;
     for (int i = 0; on; i++, on >>= 1) {
         if (!(on & 1u)) continue;
@@ -126,7 +134,10 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
         }
         SCALAR ndotl = S_DOT3(n[0], vp[0], n[1], vp[1], n[2], vp[2]);
         SCALAR rv = S_ZERO, ndoth = S_ZERO;
-        if (ctx->enabled & LUX__EN_PHONG) {
+        /* a face the light does not reach (n.L <= 0 for it) has no diffuse or specular term */
+        int reached = ndotl > S_ZERO || (faces == 2 && ndotl < S_ZERO);
+        if (!reached) {
+        } else if (ctx->enabled & LUX__EN_PHONG) {
             /* the course notes' Phong: r = 2 (n.l) n - l against the view vector */
             SCALAR two_nl = S_ADD(ndotl, ndotl);
             SCALAR r[3] = {S_SUB(S_MUL(two_nl, n[0]), vp[0]), S_SUB(S_MUL(two_nl, n[1]), vp[1]), S_SUB(S_MUL(two_nl, n[2]), vp[2])};
@@ -143,7 +154,21 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
              * variant is recomputed from -n, which gives -(2(n.l)n) - l, i.e. r.v with -n */
             SCALAR nl = f ? -ndotl : ndotl;
             SCALAR t[3];
-            for (int k = 0; k < 3; k++) t[k] = S_MUL(fm[f].ambient[k], L->ambient[k]);
+            /* material x light colours: precomputed per state change unless colour material
+             * replaces a material colour per vertex */
+            SCALAR pa[3], pd[3], ps[3];
+            if (cm) {
+                for (int k = 0; k < 3; k++) {
+                    pa[k] = S_MUL(fm[f].ambient[k], L->ambient[k]);
+                    pd[k] = S_MUL(fm[f].diffuse[k], L->diffuse[k]);
+                    ps[k] = S_MUL(fm[f].specular[k], L->specular[k]);
+                }
+            } else {
+                memcpy(pa, L->_prod[f][0], sizeof pa);
+                memcpy(pd, L->_prod[f][1], sizeof pd);
+                memcpy(ps, L->_prod[f][2], sizeof ps);
+            }
+            for (int k = 0; k < 3; k++) t[k] = pa[k];
             if (nl > S_ZERO) {
                 SCALAR spec;
                 if (ctx->enabled & LUX__EN_PHONG) {
@@ -156,8 +181,7 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
                     spec = S_POW(x > S_ZERO ? x : S_ZERO, fm[f].shininess);
                 }
                 for (int k = 0; k < 3; k++)
-                    t[k] = S_ADD(S_ADD(t[k], S_MUL(nl, S_MUL(fm[f].diffuse[k], L->diffuse[k]))),
-                                 S_MUL(spec, S_MUL(fm[f].specular[k], L->specular[k])));
+                    t[k] = S_ADD(S_ADD(t[k], S_MUL(nl, pd[k])), S_MUL(spec, ps[k]));
             }
             for (int k = 0; k < 3; k++) {
                 SCALAR c = S_MUL(scale, t[k]);

@@ -367,6 +367,7 @@ void TAG(lux__material)(lux_context *ctx, lux_enum face, lux_enum pname, const S
         default: M->shininess = p[0]; break;
         }
     }
+    ctx->dirty |= LUX__DIRTY_LIGHTS; /* the material x light products */
 }
 
 void TAG(lux__get_material)(lux_context *ctx, lux_enum face, lux_enum pname, SCALAR *p)
@@ -401,6 +402,8 @@ void TAG(lux__track_color)(lux_context *ctx)
         default: TAG(copy4)(M->ambient, c); TAG(copy4)(M->diffuse, c); break;
         }
     }
+    /* no dirty bit: with colour material on, lighting multiplies the colours itself; turning it
+     * off marks the products stale (api/context.c) */
 }
 
 /* ---- clear values and current vertex attributes ---- */

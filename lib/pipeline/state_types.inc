@@ -13,6 +13,8 @@ typedef struct TAG(lux__light_params) {
     SCALAR _point[3];            /* positional light: position / w */
     SCALAR _vp_unit[3];          /* directional light: unit vector towards it */
     SCALAR _h_infinite[3];       /* directional light, infinite viewer: unit half vector */
+    SCALAR _prod[2][3][3];       /* per face: material x light ambient, diffuse, specular (valid
+                                    while colour material is off) */
 } TAG(lux__light_params);
 
 typedef struct TAG(lux__material_params) {
