@@ -83,7 +83,9 @@ $(BUILD)/tests/render/test_threads: tests/render/test_threads.c $(RENDER_THREADS
 	$(Q)$(CC) $(RENDER_TEST_CFLAGS) -o $@ $< $(RENDER_THREADS_LIB) $(RENDER_CMOCKA_LIBS) -pthread
 
 # Unit tests, then the command line (tests/render/test_cli.sh: options, errors, every example
-# scene, every assimp model), then make install into a temporary PREFIX and a pkg-config build.
+# scene, every assimp model), then make install into a temporary PREFIX and a pkg-config build
+# (RENDER_SKIP_INSTALL=1 leaves that out: the sanitized rebuild of test-sanitize, whose library a
+# plain pkg-config build could not link).
 test-render: $(RENDER_TEST_BIN) $(RENDER_BIN)
 	@rm -rf $(RENDER_TEST_TMP) && mkdir -p $(RENDER_TEST_TMP)
 	$(Q)failed=""; for t in $(RENDER_TEST_BIN); do \
@@ -91,7 +93,9 @@ test-render: $(RENDER_TEST_BIN) $(RENDER_BIN)
 	done; \
 	LUX_RENDER=$(RENDER_BIN) LUX_TEST_TMPDIR=$(RENDER_TEST_TMP) sh tests/render/test_cli.sh \
 	  || failed="$$failed test_cli.sh"; \
-	MAKE="$(MAKE)" LUX_TEST_TMPDIR=$(RENDER_TEST_TMP) CC="$(CC)" sh tests/render/test_install.sh \
-	  || failed="$$failed test_install.sh"; \
+	if [ "$(RENDER_SKIP_INSTALL)" != 1 ]; then \
+	  MAKE="$(MAKE)" LUX_TEST_TMPDIR=$(RENDER_TEST_TMP) CC="$(CC)" sh tests/render/test_install.sh \
+	    || failed="$$failed test_install.sh"; \
+	fi; \
 	if [ -n "$$failed" ]; then echo "test-render: FAILED:$$failed" >&2; exit 1; fi; \
 	echo "test-render: all render tests passed"

@@ -108,13 +108,16 @@ SAN_CXXFLAGS := $(SAN_FLAGS) -fno-sanitize=vptr
 SAN_ENV := ASAN_OPTIONS=detect_leaks=1:exitcode=86:strict_string_checks=1:detect_stack_use_after_return=1 \
         UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86
 # test-core only if the core tests' fragment is there
-SAN_TESTS := test-robust test-robust-files test-fuzz-replay $(if $(wildcard mk/coretests.mk),test-core)
+SAN_TESTS := test-robust test-robust-files test-fuzz-replay $(if $(wildcard mk/coretests.mk),test-core) \
+        $(if $(wildcard mk/render.mk),test-render) $(if $(wildcard mk/png.mk),test-png test-imgdiff) \
+        $(if $(wildcard mk/extra.mk),test-shapes test-shapes-lux test-color test-glheader) \
+        $(if $(wildcard mk/gallery.mk),test-gallery) $(if $(wildcard mk/display.mk),test-display-bands)
 
 # The sub-make builds everything (core included) again into $(SAN_BUILD); CFLAGS reaches every
 # compile and link line of the fragments used, so no separate LDFLAGS is needed.
 test-sanitize:
 	$(Q)$(SAN_ENV) $(MAKE) -k --no-print-directory BUILD=$(SAN_BUILD) CC=$(ROBUST_CC_CLANG) \
-	  CXX=$(ROBUST_CXX_CLANG) CFLAGS='$(SAN_FLAGS)' CXXFLAGS='$(SAN_CXXFLAGS)' $(SAN_TESTS)
+	  CXX=$(ROBUST_CXX_CLANG) CFLAGS='$(SAN_FLAGS)' CXXFLAGS='$(SAN_CXXFLAGS)' RENDER_SKIP_INSTALL=1 $(SAN_TESTS)
 	@echo "test-sanitize: $(SAN_TESTS) clean under ASan and UBSan"
 
 # The same with UndefinedBehaviorSanitizer reporting and going on: one run lists every distinct
