@@ -578,8 +578,7 @@ static void test_transforms(void **state)
     static const char *const views[] = {
         /* a 2x2 square seen so that it covers the middle half of the frame */
         "matrix_mode projection\nperspective 90 1 0.5 10\nmatrix_mode modelview\ntranslate 0 0 -2\n",
-        "matrix_mode projection\nfrustum -0.5 0.5 -0.5 0.5 0.5 10\nmatrix_mode modelview\n"
-        "lookat 0 0 2 0 0 0 0 1 0\n",
+        "matrix_mode projection\nfrustum -0.5 0.5 -0.5 0.5 0.5 10\nmatrix_mode modelview\nlookat 0 0 2 0 0 0 0 1 0\n",
         "matrix_mode projection\northo -2 2 -2 2 -1 1\nmatrix_mode modelview\n",
         "scale 0.5 0.5 0.5\n",
         "push\nscale 9 9 9\npop\nscale 0.25 0.5 1\nscale 2 1 1\n",
