@@ -258,51 +258,73 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
     TAG(emit_polygon)(ctx, sink, rv, (const uint16_t (*)[4])back16, w, n, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL);
 }
 
-/* Feed the n-th vertex (0-based) of the current primitive; emits the triangles it completes. */
+/* The triangle k of a primitive of `count` vertices, as positions in the vertex list (GL's rules;
+ * see lux.h): 0 when k is past the end. Index-based, so any range of triangles can be assembled on
+ * its own (and in parallel). */
+static int TAG(prim_triangle)(lux_enum mode, int count, int k, int p[4])
+{
+    switch (mode) {
+    case LUX_TRIANGLES:
+        if (k >= count / 3) return 0;
+        p[0] = 3 * k; p[1] = 3 * k + 1; p[2] = 3 * k + 2; p[3] = p[2];
+        return 1;
+    case LUX_TRIANGLE_STRIP:
+        if (k >= count - 2) return 0;
+        p[0] = (k & 1) ? k + 1 : k; p[1] = (k & 1) ? k : k + 1; p[2] = k + 2; p[3] = k + 2;
+        return 1;
+    case LUX_TRIANGLE_FAN: case LUX_POLYGON:
+        if (k >= count - 2) return 0;
+        p[0] = 0; p[1] = k + 1; p[2] = k + 2; p[3] = mode == LUX_POLYGON ? 0 : k + 2;
+        return 1;
+    case LUX_QUADS: {
+        if (k >= (count / 4) * 2) return 0;
+        int b = 4 * (k / 2);
+        p[0] = b; p[1] = (k & 1) ? b + 2 : b + 1; p[2] = (k & 1) ? b + 3 : b + 2; p[3] = b + 3;
+        return 1;
+    }
+    case LUX_QUAD_STRIP: {
+        if (count < 4 || k >= ((count - 2) / 2) * 2) return 0;
+        int b = 2 * (k / 2);
+        p[0] = b; p[1] = (k & 1) ? b + 3 : b + 1; p[2] = (k & 1) ? b + 2 : b + 3; p[3] = b + 3;
+        return 1;
+    }
+    default:
+        return 0;
+    }
+}
+
+static int TAG(prim_triangles)(lux_enum mode, int count)
+{
+    switch (mode) {
+    case LUX_TRIANGLES: return count / 3;
+    case LUX_QUADS: return (count / 4) * 2;
+    case LUX_QUAD_STRIP: return count < 4 ? 0 : ((count - 2) / 2) * 2;
+    default: return count > 2 ? count - 2 : 0;
+    }
+}
+
+/* Feed the n-th vertex (0-based) of the current primitive and emit the triangles it completes,
+ * by the same rules as the array path (prim_triangle): the last four vertices are kept by position
+ * modulo 4, and the first apart (fans and polygons keep using it). */
 static void TAG(assemble)(lux_context *ctx, const TAG(lux__lit_vertex) *v)
 {
     TAG(lux__lit_vertex) *s = ST(ctx)->prim;
-    uint32_t n = ctx->prim_count++;
+    int n = (int)ctx->prim_count++;
+    s[n % 4] = *v;
+    if (n == 0) s[4] = *v;
+    int k0, k1; /* the triangles whose last vertex is n */
     switch (ctx->prim_mode) {
-    case LUX_TRIANGLES:
-        s[n % 3] = *v;
-        if (n % 3 == 2) TAG(triangle)(ctx, &ctx->sink, &s[0], &s[1], &s[2], &s[2]);
-        break;
-    case LUX_TRIANGLE_STRIP:
-        s[n % 3] = *v;
-        if (n >= 2) {
-            const TAG(lux__lit_vertex) *a = &s[(n - 2) % 3], *b = &s[(n - 1) % 3], *c = &s[n % 3];
-            if ((n - 2) % 2 == 0) TAG(triangle)(ctx, &ctx->sink, a, b, c, c);
-            else TAG(triangle)(ctx, &ctx->sink, b, a, c, c);
-        }
-        break;
-    case LUX_TRIANGLE_FAN:
-    case LUX_POLYGON:
-        if (n == 0) { s[0] = *v; break; }
-        s[1 + n % 2] = *v;
-        if (n >= 2) {
-            const TAG(lux__lit_vertex) *prev = &s[1 + (n - 1) % 2], *cur = &s[1 + n % 2];
-            TAG(triangle)(ctx, &ctx->sink, &s[0], prev, cur, ctx->prim_mode == LUX_POLYGON ? &s[0] : cur);
-        }
-        break;
-    case LUX_QUADS:
-        s[n % 4] = *v;
-        if (n % 4 == 3) {
-            TAG(triangle)(ctx, &ctx->sink, &s[0], &s[1], &s[2], &s[3]);
-            TAG(triangle)(ctx, &ctx->sink, &s[0], &s[2], &s[3], &s[3]);
-        }
-        break;
-    case LUX_QUAD_STRIP:
-        s[n % 4] = *v;
-        if (n >= 3 && (n % 2) == 1) {
-            /* quad i = (n-3)/2: v2i, v2i+1, v2i+2, v2i+3 */
-            const TAG(lux__lit_vertex) *A = &s[(n - 3) % 4], *B = &s[(n - 2) % 4], *C = &s[(n - 1) % 4], *D = &s[n % 4];
-            TAG(triangle)(ctx, &ctx->sink, A, B, D, D);
-            TAG(triangle)(ctx, &ctx->sink, A, D, C, D);
-        }
-        break;
-    default:
-        break;
+    case LUX_TRIANGLES: if (n % 3 != 2) return; k0 = k1 = n / 3; break;
+    case LUX_QUADS: if (n % 4 != 3) return; k0 = 2 * (n / 4); k1 = k0 + 1; break;
+    case LUX_QUAD_STRIP: if (n < 3 || n % 2 == 0) return; k0 = n - 3; k1 = n - 2; break;
+    default: if (n < 2) return; k0 = k1 = n - 2; break; /* strip, fan, polygon */
+    }
+    for (int k = k0; k <= k1; k++) {
+        int p[4];
+        if (!TAG(prim_triangle)(ctx->prim_mode, n + 1, k, p)) continue;
+        const TAG(lux__lit_vertex) *t[4];
+        for (int i = 0; i < 4; i++) t[i] = p[i] == 0 ? &s[4] : &s[p[i] % 4];
+        TAG(triangle)(ctx, &ctx->sink, t[0], t[1], t[2], t[3]);
     }
 }
 
@@ -310,7 +332,7 @@ void TAG(lux__vertex)(lux_context *ctx, const SCALAR v[4])
 {
     LUX__CHECK(ctx);
     if (!ctx->prim_mode) { lux__error(ctx, LUX_INVALID_OPERATION); return; }
-    if (ctx->prim_count == UINT32_MAX) { lux__error(ctx, LUX_INVALID_OPERATION); return; }
+    if (ctx->prim_count >= (uint32_t)INT32_MAX - 4) { lux__error(ctx, LUX_INVALID_OPERATION); return; }
     if (ctx->dirty) TAG(validate)(ctx);
     TAG(lux__lit_vertex) lv;
     TAG(process_vertex)(ctx, v, ST(ctx)->current_normal, ST(ctx)->current_color, &lv);
@@ -358,51 +380,6 @@ static void TAG(array_vertex)(lux_context *ctx, int32_t i, TAG(lux__lit_vertex) 
     if (ctx->array[2].enabled) { col[3] = S_ONE; TAG(fetch)(&ctx->array[2], i, 4, col); pc = col; }
     TAG(process_vertex)(ctx, p, pn, pc, out);
     TAG(finish_vertex)(ctx, out);
-}
-
-/* The triangle k of a primitive of `count` vertices, as positions in the vertex list (GL's rules;
- * see lux.h): 0 when k is past the end. Index-based, so any range of triangles can be assembled on
- * its own (and in parallel). */
-static int TAG(prim_triangle)(lux_enum mode, int count, int k, int p[4])
-{
-    switch (mode) {
-    case LUX_TRIANGLES:
-        if (k >= count / 3) return 0;
-        p[0] = 3 * k; p[1] = 3 * k + 1; p[2] = 3 * k + 2; p[3] = p[2];
-        return 1;
-    case LUX_TRIANGLE_STRIP:
-        if (k >= count - 2) return 0;
-        p[0] = (k & 1) ? k + 1 : k; p[1] = (k & 1) ? k : k + 1; p[2] = k + 2; p[3] = k + 2;
-        return 1;
-    case LUX_TRIANGLE_FAN: case LUX_POLYGON:
-        if (k >= count - 2) return 0;
-        p[0] = 0; p[1] = k + 1; p[2] = k + 2; p[3] = mode == LUX_POLYGON ? 0 : k + 2;
-        return 1;
-    case LUX_QUADS: {
-        if (k >= (count / 4) * 2) return 0;
-        int b = 4 * (k / 2);
-        p[0] = b; p[1] = (k & 1) ? b + 2 : b + 1; p[2] = (k & 1) ? b + 3 : b + 2; p[3] = b + 3;
-        return 1;
-    }
-    case LUX_QUAD_STRIP: {
-        if (count < 4 || k >= ((count - 2) / 2) * 2) return 0;
-        int b = 2 * (k / 2);
-        p[0] = b; p[1] = (k & 1) ? b + 3 : b + 1; p[2] = (k & 1) ? b + 2 : b + 3; p[3] = b + 3;
-        return 1;
-    }
-    default:
-        return 0;
-    }
-}
-
-static int TAG(prim_triangles)(lux_enum mode, int count)
-{
-    switch (mode) {
-    case LUX_TRIANGLES: return count / 3;
-    case LUX_QUADS: return (count / 4) * 2;
-    case LUX_QUAD_STRIP: return count < 4 ? 0 : ((count - 2) / 2) * 2;
-    default: return count > 2 ? count - 2 : 0;
-    }
 }
 
 static int32_t TAG(index_at)(lux_enum type, const void *indices, int first, int k)

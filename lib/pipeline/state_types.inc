@@ -44,7 +44,7 @@ typedef struct TAG(lux__state) {
     SCALAR current_normal[3];
     SCALAR _normal_matrix[9];         /* inverse transpose of the modelview's upper 3x3, row-major */
     SCALAR _rescale;                  /* GL_RESCALE_NORMAL's factor */
-    TAG(lux__lit_vertex) prim[4];         /* begin/end: the vertices a primitive still needs */
+    TAG(lux__lit_vertex) prim[5];         /* begin/end: the last four vertices and the first */
     TAG(lux__lit_vertex) cache[LUX__VCACHE_SIZE]; /* draw_elements: post-transform vertex cache */
     int32_t cache_tag[LUX__VCACHE_SIZE];
 } TAG(lux__state);
