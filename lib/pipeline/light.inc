@@ -95,11 +95,9 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
     }
     /* unit vector from the vertex to the eye, for the local viewer (the eye is at the origin) */
     SCALAR to_eye[3] = {S_ZERO, S_ZERO, S_ONE};
-    if (ctx->local_viewer || (ctx->enabled & LUX__EN_PHONG)) {
-        if (ctx->local_viewer) {
-            to_eye[0] = -eye[0]; to_eye[1] = -eye[1]; to_eye[2] = -eye[2];
-            if (!TAG(lux__normalize3)(to_eye)) { to_eye[0] = to_eye[1] = S_ZERO; to_eye[2] = S_ONE; }
-        }
+    if (ctx->local_viewer) {
+        to_eye[0] = -eye[0]; to_eye[1] = -eye[1]; to_eye[2] = -eye[2];
+        if (!TAG(lux__normalize3)(to_eye)) { to_eye[0] = to_eye[1] = S_ZERO; to_eye[2] = S_ONE; }
     }
     const int cm = (ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0;
     uint32_t on = ctx->lights_on;
@@ -133,16 +131,10 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
             scale = S_MUL(scale, S_POW(c > S_ZERO ? c : S_ZERO, L->spot_exponent));
         }
         SCALAR ndotl = S_DOT3(n[0], vp[0], n[1], vp[1], n[2], vp[2]);
-        SCALAR rv = S_ZERO, ndoth = S_ZERO;
+        SCALAR ndoth = S_ZERO;
         /* a face the light does not reach (n.L <= 0 for it) has no diffuse or specular term */
         int reached = ndotl > S_ZERO || (faces == 2 && ndotl < S_ZERO);
-        if (!reached) {
-        } else if (ctx->enabled & LUX__EN_PHONG) {
-            /* the course notes' Phong: r = 2 (n.l) n - l against the view vector */
-            SCALAR two_nl = S_ADD(ndotl, ndotl);
-            SCALAR r[3] = {S_SUB(S_MUL(two_nl, n[0]), vp[0]), S_SUB(S_MUL(two_nl, n[1]), vp[1]), S_SUB(S_MUL(two_nl, n[2]), vp[2])};
-            rv = S_DOT3(r[0], to_eye[0], r[1], to_eye[1], r[2], to_eye[2]);
-        } else {
+        if (reached && !(ctx->enabled & LUX__EN_PHONG)) {
             if (!have_h) {
                 h[0] = S_ADD(vp[0], to_eye[0]); h[1] = S_ADD(vp[1], to_eye[1]); h[2] = S_ADD(vp[2], to_eye[2]);
                 if (!TAG(lux__normalize3)(h)) { h[0] = h[1] = S_ZERO; h[2] = S_ONE; }
@@ -150,8 +142,7 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
             ndoth = S_DOT3(n[0], h[0], n[1], h[1], n[2], h[2]);
         }
         for (int f = 0; f < faces; f++) {
-            /* the back face sees the negated normal: n.L and n.h change sign; r.v for the Phong
-             * variant is recomputed from -n, which gives -(2(n.l)n) - l, i.e. r.v with -n */
+            /* the back face sees the negated normal: n.L and n.h change sign */
             SCALAR nl = f ? -ndotl : ndotl;
             SCALAR t[3];
             /* material x light colours: precomputed per state change unless colour material
@@ -172,9 +163,11 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
             if (nl > S_ZERO) {
                 SCALAR spec;
                 if (ctx->enabled & LUX__EN_PHONG) {
+                    /* the course notes' Phong: r = 2 (n.l) n - l against the view vector, with
+                     * this face's normal */
                     SCALAR two_nl = S_ADD(nl, nl), nn[3] = {f ? -n[0] : n[0], f ? -n[1] : n[1], f ? -n[2] : n[2]};
                     SCALAR r[3] = {S_SUB(S_MUL(two_nl, nn[0]), vp[0]), S_SUB(S_MUL(two_nl, nn[1]), vp[1]), S_SUB(S_MUL(two_nl, nn[2]), vp[2])};
-                    SCALAR x = f ? S_DOT3(r[0], to_eye[0], r[1], to_eye[1], r[2], to_eye[2]) : rv;
+                    SCALAR x = S_DOT3(r[0], to_eye[0], r[1], to_eye[1], r[2], to_eye[2]);
                     spec = S_POW(x > S_ZERO ? x : S_ZERO, fm[f].shininess);
                 } else {
                     SCALAR x = f ? -ndoth : ndoth;
