@@ -50,40 +50,46 @@ static void replay(const lux__target *target, const lux__rtri *t)
     else lux__raster_triangle(target, t);
 }
 
+typedef char lux__varyings_fit[(sizeof(lux__varyings) <= sizeof(lux__rtri)) ? 1 : -1];
+
+/* Whether a triangle record touches the frame (computing its bounding box): a viewport may lie
+ * outside the frame, and what falls outside is not recorded at all. */
+static int in_frame(const lux_context *ctx, lux__rtri *r)
+{
+    return lux__raster_bbox(r) && r->bbox[0] < ctx->desc.width && r->bbox[1] < ctx->desc.height;
+}
+
+/* n records that go together (a triangle and, for per-pixel shading, its varyings): rasterised now,
+ * or recorded whole or not at all. */
+static void emit(lux_context *ctx, lux__sink *sink, const lux__rtri *r, size_t n)
+{
+    if (!ctx->deferred) {
+        replay(&ctx->full, r);
+        return;
+    }
+    if (sink->count + n <= sink->cap) {
+        memcpy(sink->rec + sink->count, r, n * sizeof *r);
+        sink->count += n;
+    } else {
+        sink->overflow = 1;
+    }
+}
+
 void lux__frame_emit(lux_context *ctx, lux__sink *sink, const lux__rtri *t)
 {
     lux__rtri r = *t;
-    int is_clear = (r.flags & (LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH)) != 0;
-    if (!is_clear && !lux__raster_bbox(&r)) return;
-    /* a viewport may lie outside the frame: what falls outside is not recorded at all */
-    if (!is_clear && (r.bbox[0] >= ctx->desc.width || r.bbox[1] >= ctx->desc.height)) return;
-    if (!ctx->deferred) {
-        replay(&ctx->full, &r);
-        return;
-    }
-    if (sink->count < sink->cap) sink->rec[sink->count++] = r;
-    else sink->overflow = 1;
+    if (!(r.flags & (LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH)) && !in_frame(ctx, &r)) return;
+    emit(ctx, sink, &r, 1);
 }
-
-typedef char lux__varyings_fit[(sizeof(lux__varyings) <= sizeof(lux__rtri)) ? 1 : -1];
 
 void lux__frame_emit_phong(lux_context *ctx, lux__sink *sink, const lux__rtri *t, const lux__varyings *v)
 {
     lux__rtri r[2];
     r[0] = *t;
-    if (!lux__raster_bbox(&r[0]) || r[0].bbox[0] >= ctx->desc.width || r[0].bbox[1] >= ctx->desc.height) return;
+    if (!in_frame(ctx, &r[0])) return;
     memset(&r[1], 0, sizeof r[1]);
     memcpy(&r[1], v, sizeof *v);
-    if (!ctx->deferred) { /* per-pixel shading is immediate mode only (lux.h) */
-        lux__raster_triangle(&ctx->full, r);
-        return;
-    }
-    if (sink->count + 2 <= sink->cap) {
-        sink->rec[sink->count++] = r[0];
-        sink->rec[sink->count++] = r[1];
-    } else {
-        sink->overflow = 1;
-    }
+    emit(ctx, sink, r, 2); /* only immediate mode shades per pixel (lux.h), but records stay whole */
 }
 
 static void replay_rect(const lux_context *ctx, const lux__target *target)

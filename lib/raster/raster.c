@@ -56,6 +56,18 @@ int lux__raster_bbox(lux__rtri *t)
     return t->bbox[2] > t->bbox[0] && t->bbox[3] > t->bbox[1];
 }
 
+/* The edge function of the edge from vi to vj, E = a (x - xi) + b (y - yi), and the top-left rule's
+ * bias: 0 for a left (a > 0) or top (a == 0, b > 0) edge, whose pixel centres on the edge are in,
+ * else 1 (E >= 1 there). Evaluated at the centre of pixel (x0, y0): E + (pixel steps) below. */
+static void edge_coeffs(const lux__rvert *vi, const lux__rvert *vj, int x0, int y0, int64_t *a, int64_t *b,
+                        int64_t *k)
+{
+    *a = (int64_t)vi->y - vj->y;
+    *b = (int64_t)vj->x - vi->x;
+    int64_t bias = (*a > 0 || (*a == 0 && *b > 0)) ? 0 : 1;
+    *k = *a * ((int64_t)x0 * LUX__SUB + HALF - vi->x) + *b * ((int64_t)y0 * LUX__SUB + HALF - vi->y) - bias;
+}
+
 /* One edge's bound on the covered columns, stepped row by row: q = ceil(N / D). */
 typedef struct edge {
     int kind;          /* +1 lower bound (left edge), -1 upper bound, 0 horizontal */
@@ -66,10 +78,9 @@ typedef struct edge {
 
 static void edge_setup(edge *e, const lux__rvert *vi, const lux__rvert *vj, int row)
 {
-    int64_t a = (int64_t)vi->y - vj->y, b = (int64_t)vj->x - vi->x;
-    int64_t bias = (a > 0 || (a == 0 && b > 0)) ? 0 : 1;
     /* K(row) = E at column 0 of the row: the pixel centre x = HALF */
-    int64_t k = a * (HALF - vi->x) + b * ((int64_t)row * LUX__SUB + HALF - vi->y) - bias;
+    int64_t a, b, k;
+    edge_coeffs(vi, vj, 0, row, &a, &b, &k);
     int64_t kstep = b * LUX__SUB;
     if (a == 0) {
         e->kind = 0; e->k = k; e->kstep = kstep;
@@ -414,16 +425,13 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
     lux__varyings vy;
     int phong = (t->flags & LUX__R_PHONG) != 0, back = (t->flags & LUX__R_BACK) != 0;
     if (phong) memcpy(&vy, &t[1], sizeof vy);
-    int64_t a[3], rowk[3];
+    int64_t a[3], rowk[3], bstep[3];
     for (int k = 0; k < 3; k++) {
-        const lux__rvert *vi = &t->v[k], *vj = &t->v[(k + 1) % 3];
-        int64_t ea = (int64_t)vi->y - vj->y, eb = (int64_t)vj->x - vi->x;
-        int64_t bias = (ea > 0 || (ea == 0 && eb > 0)) ? 0 : 1;
+        int64_t ea, eb;
+        edge_coeffs(&t->v[k], &t->v[(k + 1) % 3], x0, y0, &ea, &eb, &rowk[k]);
         a[k] = ea * LUX__SUB;
-        rowk[k] = ea * ((int64_t)x0 * LUX__SUB + HALF - vi->x) + eb * ((int64_t)y0 * LUX__SUB + HALF - vi->y) - bias;
+        bstep[k] = eb * LUX__SUB;
     }
-    int64_t bstep[3];
-    for (int k = 0; k < 3; k++) bstep[k] = ((int64_t)t->v[(k + 1) % 3].x - t->v[k].x) * LUX__SUB;
     for (int row = y0; row < y1; row++) {
         int64_t e0 = rowk[0], e1 = rowk[1], e2 = rowk[2];
         int lo = -1, hi = -1;
