@@ -190,6 +190,16 @@ static void nums(const scene *s, cmd *c, char **tok, int first, int count)
     c->nargs += count;
 }
 
+/* An R G B [A] colour from tok[first..]: three or four numbers, alpha 1 when left out. */
+static void color_args(const scene *s, int line, cmd *c, char **tok, int ntok, int first, const char *what)
+{
+    if (ntok - first != 3 && ntok - first != 4)
+        fail_at(s, line, "%s takes R G B [A]", what);
+    nums(s, c, tok, first, ntok - first);
+    if (c->nargs == 3)
+        c->a[c->nargs++].value = 1.0f;
+}
+
 static void want(const scene *s, int line, const char *name, int ntok, int lo, int hi)
 {
     int n = ntok - 1;
@@ -277,11 +287,7 @@ static void parse_line(scene *s, int line, char **tok, int ntok)
         c.op = OP_LIGHT;
         c.e1 = GL_LIGHT0 + (GLenum)idx.value;
         if (lookup(w_light_colors, tok[2], &c.e2)) {
-            if (ntok != 6 && ntok != 7)
-                fail_at(s, line, "light %s takes R G B [A]", tok[2]);
-            nums(s, &c, tok, 3, ntok - 3);
-            if (c.nargs == 3)
-                c.a[c.nargs++].value = 1.0f;
+            color_args(s, line, &c, tok, ntok, 3, "light colour");
         } else if (strcmp(tok[2], "position") == 0) {
             c.e2 = GL_POSITION;
             if (ntok != 7)
@@ -305,11 +311,7 @@ static void parse_line(scene *s, int line, char **tok, int ntok)
         c.op = OP_LIGHT_MODEL;
         if (strcmp(tok[1], "ambient") == 0) {
             c.e1 = GL_LIGHT_MODEL_AMBIENT;
-            if (ntok != 5 && ntok != 6)
-                fail_at(s, line, "light_model ambient takes R G B [A]");
-            nums(s, &c, tok, 2, ntok - 2);
-            if (c.nargs == 3)
-                c.a[c.nargs++].value = 1.0f;
+            color_args(s, line, &c, tok, ntok, 2, "light_model ambient");
         } else if (strcmp(tok[1], "local_viewer") == 0 || strcmp(tok[1], "two_side") == 0) {
             c.e1 = tok[1][0] == 'l' ? GL_LIGHT_MODEL_LOCAL_VIEWER : GL_LIGHT_MODEL_TWO_SIDE;
             if (ntok != 3)
@@ -327,11 +329,7 @@ static void parse_line(scene *s, int line, char **tok, int ntok)
         c.op = OP_MATERIAL;
         enum_arg(s, line, w_faces, tok[1], &c.e1, "face");
         if (lookup(w_material_colors, tok[2], &c.e2)) {
-            if (ntok != 6 && ntok != 7)
-                fail_at(s, line, "material %s takes R G B [A]", tok[2]);
-            nums(s, &c, tok, 3, ntok - 3);
-            if (c.nargs == 3)
-                c.a[c.nargs++].value = 1.0f;
+            color_args(s, line, &c, tok, ntok, 3, "material colour");
         } else if (strcmp(tok[2], "shininess") == 0) {
             c.e2 = GL_SHININESS;
             if (ntok != 4)
