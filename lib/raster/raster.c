@@ -20,6 +20,7 @@
 #include "lux_mem.h"
 #include "raster/raster.h"
 #include "raster/format.h"
+#include "raster/span_simd.h"
 
 #define HALF (LUX__SUB / 2)
 
@@ -348,6 +349,15 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
     uint32_t *z32 = (uint32_t *)(void *)zbase;
     uint16_t *z16 = (uint16_t *)(void *)zbase;
     int32_t di = x0 - s->i_ref, dr = row - s->r_ref;
+    if (format == LUX_RGBA8888 && !d16) { /* whole blocks of pixels by the host's vector unit */
+        lux__span_rgba v;
+        v.color = crow; v.depth = z32; v.x0 = x0; v.x1 = x1;
+        v.z = plane_at(&s->z, di, dr); v.gz = (uint32_t)s->z.gx;
+        for (int k = 0; k < 4; k++) { v.c[k] = plane_at(&s->c[k], di, dr); v.g[k] = (uint32_t)s->c[k].gx; }
+        v.le = s->func == 3; v.clamp = clamp;
+        int done = lux__span_rgba_simd(&v);
+        x0 += done; di += done;
+    }
     uint32_t z = plane_at(&s->z, di, dr), gz = (uint32_t)s->z.gx;
     uint32_t c0 = plane_at(&s->c[0], di, dr), c1 = plane_at(&s->c[1], di, dr);
     uint32_t c2 = plane_at(&s->c[2], di, dr), c3 = plane_at(&s->c[3], di, dr);

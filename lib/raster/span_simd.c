@@ -1,0 +1,49 @@
+/* Vectorised spans (see span_simd.h). GNU C vector extensions, so the same source builds with gcc
+ * and clang: on x86-64 an AVX2 copy (8 pixels a step, chosen at run time by the CPU's features)
+ * and a baseline SSE2 copy (4 pixels), on AArch64 a NEON copy; everywhere else, and with
+ * LUX_NO_SIMD, no vector code at all. */
+#include "lux_mem.h"
+#include "raster/raster.h"
+#include "raster/span_simd.h"
+
+#if defined(__GNUC__) && !defined(LUX_NO_SIMD) && defined(__BYTE_ORDER__) && \
+    __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ && (defined(__x86_64__) || defined(__aarch64__))
+#define LUX__SPAN_SIMD 1
+
+#define W 4
+#define FN span_w4
+#define ATTR
+#include "raster/span_simd.inc"
+#undef W
+#undef FN
+#undef ATTR
+
+#if defined(__x86_64__)
+#define W 8
+#define FN span_avx2
+#define ATTR __attribute__((target("avx2")))
+#include "raster/span_simd.inc"
+#undef W
+#undef FN
+#undef ATTR
+#endif
+#endif
+
+int lux__span_rgba_simd_lanes(const lux__span_rgba *s, int lanes)
+{
+#ifdef LUX__SPAN_SIMD
+#if defined(__x86_64__)
+    if (lanes == 8 && __builtin_cpu_supports("avx2")) return span_avx2(s);
+#endif
+    if (lanes == 4) return span_w4(s);
+#endif
+    (void)s; (void)lanes;
+    return 0;
+}
+
+int lux__span_rgba_simd(const lux__span_rgba *s)
+{
+    if (s->x1 - s->x0 < 8) return 0; /* short spans: the scalar loop is as fast */
+    int done = lux__span_rgba_simd_lanes(s, 8);
+    return done ? done : lux__span_rgba_simd_lanes(s, 4);
+}
