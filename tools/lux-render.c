@@ -288,9 +288,10 @@ static int size_buffers(renderer *r, int width, int height)
 
 static int grow_work(renderer *r, const lux_desc *d, size_t triangles)
 {
-    /* records for every triangle, and room for an array draw of as many vertices as three a
-     * triangle to be lit once per vertex (a mesh has fewer: it shares them) */
-    size_t need = lux_work_size(d, triangles) + lux_draw_work_size(d, 3 * triangles);
+    /* records for every triangle (deferred mode only: immediate mode draws them at once), and
+     * room for an array draw of as many vertices as three a triangle to be lit once per vertex
+     * (a mesh has fewer: it shares them); without it vertices go through the small vertex cache */
+    size_t need = (deferred(d) ? lux_work_size(d, triangles) : 0) + lux_draw_work_size(d, 3 * triangles);
     void *w;
     if (need <= r->work_size && r->work)
         return 0;
@@ -328,12 +329,10 @@ static int render_frame(renderer *r, int frame)
         fill_desc(r, &d);
         d.color = d.band_rows > 0 ? r->band_color : (void *)r->image;
         d.depth = r->depth;
-        if (deferred(&d)) {
-            if (grow_work(r, &d, r->work_triangles) != 0)
-                return -1;
-            d.work = r->work;
-            d.work_size = r->work_size;
-        }
+        if (grow_work(r, &d, r->work_triangles) != 0)
+            return -1;
+        d.work = r->work;
+        d.work_size = r->work_size;
         st = lux_init(&ctx, r->ctx_mem, lux_context_size(), &d);
         if (st != LUX_OK) {
             snprintf(r->err, sizeof r->err, "lux_init: %s%s", lux_status_string(st),
