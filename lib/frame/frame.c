@@ -1,7 +1,8 @@
 /* The frame: where finished triangles and clears go. Immediate mode rasterises them at once into the
  * whole frame; deferred mode records them (desc.work) and lux_finish replays the records band by band
  * (small RAM: one band of colour and depth at a time) or tile by tile on the caller's job runner
- * (threads: each tile is owned by one job, so no pixel is ever shared). */
+ * (threads: each tile is owned by one job, so no pixel is ever shared), each band or tile reading
+ * only the records binned to it. */
 #include "lux_internal.h"
 
 uint32_t lux__frame_flags(const lux_context *ctx)
@@ -92,79 +93,106 @@ void lux__frame_emit_phong(lux_context *ctx, lux__sink *sink, const lux__rtri *t
     emit(ctx, sink, r, 2); /* only immediate mode shades per pixel (lux.h), but records stay whole */
 }
 
+static int is_clear(const lux__rtri *t) { return (t->flags & (LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH)) != 0; }
+
 static void replay_rect(const lux_context *ctx, const lux__target *target)
 {
     for (size_t i = 0; i < ctx->sink.count; i++) {
         const lux__rtri *t = &ctx->sink.rec[i];
-        if (!(t->flags & (LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH)) &&
-            (t->bbox[1] >= target->y1 || t->bbox[3] <= target->y0 || t->bbox[0] >= target->x1 ||
-             t->bbox[2] <= target->x0))
+        if (!is_clear(t) && (t->bbox[1] >= target->y1 || t->bbox[3] <= target->y0 || t->bbox[0] >= target->x1 ||
+                             t->bbox[2] <= target->x0))
             continue;
         replay(target, t);
     }
 }
 
-/* Tiles are bands of LUX__TILE_ROWS rows; each record is listed in the bins of the tiles its bounding
- * box touches (clears in all), in recording order, so a tile job reads only its own triangles. */
-typedef struct tile_bins {
+/* Tiles (threads) and bands are bins of `rows` rows; each record is listed in the bins its bounding
+ * box touches (clears in all), in recording order, so a bin reads only its own triangles. The bins
+ * live in borrowed work memory, 4 bytes per bin and per record in a bin; without the room every
+ * bin scans all records (the same pixels, more time). */
+typedef struct bins {
     const lux_context *ctx;
-    const uint32_t *entry;       /* NULL: no memory for bins, every tile scans all records */
-    uint32_t start[LUX_MAX_SIZE / LUX__TILE_ROWS + 2];
-} tile_bins;
+    uint32_t m;                  /* row / rows = (row * m) >> shift for rows 0..LUX_MAX_SIZE */
+    int shift, count;
+    const uint32_t *start;       /* bin i lists entry[start[i]] .. entry[start[i + 1] - 1] */
+    const uint32_t *entry;       /* NULL: no memory for bins */
+} bins;
 
-static void tile_rows(const lux_context *ctx, int index, int *y0, int *y1)
+/* The bins a record touches, first and last (last < first: none). */
+static void bin_span(const bins *b, const lux__rtri *r, int *first, int *last)
 {
-    *y0 = index * LUX__TILE_ROWS;
-    *y1 = *y0 + LUX__TILE_ROWS < ctx->desc.height ? *y0 + LUX__TILE_ROWS : ctx->desc.height;
+    if (is_clear(r)) { *first = 0; *last = b->count - 1; return; }
+    *first = (int)(((uint32_t)r->bbox[1] * b->m) >> b->shift);
+    *last = (int)(((uint32_t)(r->bbox[3] - 1) * b->m) >> b->shift);
+    if (*last > b->count - 1) *last = b->count - 1;
+}
+
+static void bin_records(lux_context *ctx, bins *b, int rows, int count)
+{
+    /* a division per record is a library call on a Cortex-M0: with 2^c >= rows and shift = c + 14,
+     * m = ceil(2^shift / rows) divides every row y <= 2^13 exactly (y (m rows - 2^shift) < 2^shift)
+     * and y m stays below 2^29 */
+    int c = 0;
+    while ((1 << c) < rows) c++;
+    b->ctx = ctx;
+    b->shift = c + 14;
+    b->m = (((uint32_t)1 << b->shift) + (uint32_t)rows - 1u) / (uint32_t)rows;
+    b->count = count;
+    b->start = b->entry = NULL;
+    size_t total = (size_t)count + 2u;
+    for (size_t i = 0; i < ctx->sink.count; i++) {
+        int a, z;
+        bin_span(b, &ctx->sink.rec[i], &a, &z);
+        if (z >= a) total += (size_t)(z - a + 1);
+    }
+    if (total > UINT32_MAX / 4u) return;
+    uint32_t *start = (uint32_t *)lux__work_borrow(ctx, total * sizeof(uint32_t), 0);
+    if (!start) return;
+    uint32_t *entry = start + count + 2;
+    /* counts of bin k in start[k + 2]; after the sums start[k + 1] is where bin k begins, the
+     * cursor that filling moves on to where bin k + 1 begins */
+    memset(start, 0, sizeof(uint32_t) * (size_t)(count + 2));
+    for (size_t i = 0; i < ctx->sink.count; i++) {
+        int a, z;
+        bin_span(b, &ctx->sink.rec[i], &a, &z);
+        for (int k = a; k <= z; k++) start[k + 2]++;
+    }
+    for (int k = 1; k < count + 2; k++) start[k] += start[k - 1];
+    for (size_t i = 0; i < ctx->sink.count; i++) {
+        int a, z;
+        bin_span(b, &ctx->sink.rec[i], &a, &z);
+        for (int k = a; k <= z; k++) entry[start[k + 1]++] = (uint32_t)i;
+    }
+    b->start = start;
+    b->entry = entry;
+}
+
+/* Replay bin `index` into its target, in recording order. */
+static void replay_bin(const bins *b, const lux__target *t, int index)
+{
+    const lux_context *ctx = b->ctx;
+    if (!b->entry) { replay_rect(ctx, t); return; }
+    for (uint32_t i = b->start[index]; i < b->start[index + 1]; i++) replay(t, &ctx->sink.rec[b->entry[i]]);
 }
 
 static void tile_job(void *arg, int index)
 {
-    const tile_bins *b = (const tile_bins *)arg;
-    const lux_context *ctx = b->ctx;
-    lux__target t = ctx->full;
-    tile_rows(ctx, index, &t.y0, &t.y1);
-    if (!b->entry) { replay_rect(ctx, &t); return; }
-    for (uint32_t i = b->start[index]; i < b->start[index + 1]; i++) replay(&t, &ctx->sink.rec[b->entry[i]]);
+    const bins *b = (const bins *)arg;
+    lux__target t = b->ctx->full;
+    t.y0 = index * LUX__TILE_ROWS;
+    t.y1 = t.y0 + LUX__TILE_ROWS < b->ctx->desc.height ? t.y0 + LUX__TILE_ROWS : b->ctx->desc.height;
+    replay_bin(b, &t, index);
 }
 
-static int is_clear(const lux__rtri *t) { return (t->flags & (LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH)) != 0; }
-
-/* The tiles a record touches, first and last (last < first: none). */
-static void tile_span(const lux__rtri *r, int tiles, int *first, int *last)
+/* Whether the first record a bin replays clears the colour and the depth of the whole target */
+static int starts_with_clear(const bins *b, int index)
 {
-    if (is_clear(r)) { *first = 0; *last = tiles - 1; return; }
-    *first = r->bbox[1] / LUX__TILE_ROWS;
-    *last = (r->bbox[3] - 1) / LUX__TILE_ROWS;
-    if (*last > tiles - 1) *last = tiles - 1;
-}
-
-static void bin_records(lux_context *ctx, tile_bins *b, int tiles)
-{
-    b->ctx = ctx;
-    b->entry = NULL;
-    memset(b->start, 0, sizeof b->start);
-    size_t total = 0;
-    for (size_t i = 0; i < ctx->sink.count; i++) {
-        const lux__rtri *r = &ctx->sink.rec[i];
-        int a, z;
-        tile_span(r, tiles, &a, &z);
-        for (int k = a; k <= z; k++) b->start[k + 1]++;
-        if (z >= a) total += (size_t)(z - a + 1);
-    }
-    if (total > UINT32_MAX) return;
-    uint32_t *entry = (uint32_t *)lux__work_borrow(ctx, total * sizeof(uint32_t), 0);
-    if (!entry) return;
-    for (int k = 0; k < tiles; k++) b->start[k + 1] += b->start[k];
-    uint32_t fill[LUX_MAX_SIZE / LUX__TILE_ROWS + 2];
-    memcpy(fill, b->start, sizeof(uint32_t) * (size_t)(tiles + 1));
-    for (size_t i = 0; i < ctx->sink.count; i++) {
-        const lux__rtri *r = &ctx->sink.rec[i];
-        int a, z;
-        tile_span(r, tiles, &a, &z);
-        for (int k = a; k <= z; k++) entry[fill[k]++] = (uint32_t)i;
-    }
-    b->entry = entry;
+    const lux__sink *k = &b->ctx->sink;
+    const lux__rtri *first = NULL;
+    if (!b->entry) first = k->count ? &k->rec[0] : NULL;
+    else if (b->start[index] < b->start[index + 1]) first = &k->rec[b->entry[b->start[index]]];
+    const uint32_t both = LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH;
+    return first && (first->flags & both) == both;
 }
 
 static void flush(const lux_context *ctx, int y, int rows, const uint8_t *color)
@@ -190,25 +218,31 @@ lux_status lux_finish(lux_context *ctx)
         return LUX_OK;
     }
     if (d->band_rows > 0) {
-        for (int y = 0; y < d->height; y += d->band_rows) {
+        int count = (d->height + d->band_rows - 1) / d->band_rows;
+        bins b;
+        bin_records(ctx, &b, d->band_rows, count);
+        for (int k = 0; k < count; k++) {
             lux__target t = ctx->full;
-            t.buf_y0 = y;
-            t.y0 = y;
-            t.y1 = y + d->band_rows < d->height ? y + d->band_rows : d->height;
-            /* a band starts as GL's initial frame: black, depth 1, whatever the last band left */
-            lux__rtri init;
-            memset(&init, 0, sizeof init);
-            init.flags = LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH;
-            init.v[0].z = LUX__Z_ONE;
-            lux__raster_clear(&t, &init);
-            replay_rect(ctx, &t);
-            flush(ctx, y, t.y1 - y, t.color);
+            t.buf_y0 = t.y0 = k * d->band_rows;
+            t.y1 = t.y0 + d->band_rows < d->height ? t.y0 + d->band_rows : d->height;
+            /* a band starts as GL's initial frame, black with depth 1, whatever the last band left,
+             * unless its first record is a clear of both anyway (clears cover the whole band) */
+            if (!starts_with_clear(&b, k)) {
+                lux__rtri init;
+                memset(&init, 0, sizeof init);
+                init.flags = LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH;
+                init.v[0].z = LUX__Z_ONE;
+                lux__raster_clear(&t, &init);
+            }
+            replay_bin(&b, &t, k);
+            flush(ctx, t.y0, t.y1 - t.y0, t.color);
         }
+        lux__work_return(ctx);
     } else {
         int tiles = (d->height + LUX__TILE_ROWS - 1) / LUX__TILE_ROWS;
-        tile_bins bins;
-        bin_records(ctx, &bins, tiles);
-        lux__run_jobs(ctx, tile_job, &bins, tiles);
+        bins b;
+        bin_records(ctx, &b, LUX__TILE_ROWS, tiles);
+        lux__run_jobs(ctx, tile_job, &b, tiles);
         lux__work_return(ctx);
         flush(ctx, 0, d->height, ctx->full.color);
     }

@@ -35,6 +35,19 @@ static inline unsigned lux__luma(unsigned r, unsigned g, unsigned b)
 #define LUX__ALWAYS_INLINE static inline
 #endif
 
+/* A 16-bit pixel, big-endian or in native order, by byte stores: the colour buffer need not be
+ * aligned, and a 2-byte memcpy is a library call on a Cortex-M0. */
+LUX__ALWAYS_INLINE void lux__store565(uint8_t *p, unsigned v, int big_endian)
+{
+#if defined(__BYTE_ORDER__) && defined(__ORDER_BIG_ENDIAN__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    big_endian = 1; /* native order is big-endian */
+#elif !(defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__)
+    if (!big_endian) { uint16_t h = (uint16_t)v; memcpy(p, &h, 2); return; } /* unknown order */
+#endif
+    if (big_endian) { p[0] = (uint8_t)(v >> 8); p[1] = (uint8_t)v; }
+    else { p[0] = (uint8_t)v; p[1] = (uint8_t)(v >> 8); }
+}
+
 /* Write pixel x of a row (8-bit channels). */
 LUX__ALWAYS_INLINE void lux__put_pixel(lux_format f, uint8_t *row, int x, unsigned r, unsigned g, unsigned b,
                                   unsigned a, int dither, int y)
@@ -52,8 +65,7 @@ LUX__ALWAYS_INLINE void lux__put_pixel(lux_format f, uint8_t *row, int x, unsign
         } else {
             v = ((unsigned)lux__quant5[r] << 11) | ((unsigned)lux__quant6[g] << 5) | lux__quant5[b];
         }
-        if (f == LUX_RGB565BE) { row[2 * x] = (uint8_t)(v >> 8); row[2 * x + 1] = (uint8_t)v; }
-        else { uint16_t h = (uint16_t)v; memcpy(row + 2 * x, &h, 2); }
+        lux__store565(row + 2 * x, v, f == LUX_RGB565BE);
         break;
     case LUX_RGB332:
         if (dither) {

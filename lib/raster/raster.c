@@ -176,7 +176,7 @@ static void plane_setup(plane *p, const basis *b, int64_t a0, int64_t a1, int64_
 
 /* The plane's value modulo 2^32 (see the top of this file): 32-bit products only, because the exact
  * value reduced modulo 2^32 is the sum of the reduced terms. */
-static inline uint32_t plane_at(const plane *p, int32_t di, int32_t dr)
+LUX__ALWAYS_INLINE uint32_t plane_at(const plane *p, int32_t di, int32_t dr)
 {
     return (uint32_t)p->ref + (uint32_t)p->gx * (uint32_t)di + (uint32_t)p->gy * (uint32_t)dr;
 }
@@ -196,15 +196,13 @@ static inline int depth_pass(unsigned func, uint32_t z, uint32_t stored)
 }
 
 /* 8-bit level of an interpolated colour (units of 2^-16 level, modulo 2^32), rounded, clamped. */
-static inline unsigned level_of(uint32_t v)
+LUX__ALWAYS_INLINE unsigned level_of(uint32_t v)
 {
-    int32_t s = (int32_t)v;
-    s = s < 0 ? 0 : s;
-    s = s > (255 << 16) ? (255 << 16) : s;
-    return ((unsigned)s + 0x8000u) >> 16;
+    if (v > (255u << 16)) v = (int32_t)v < 0 ? 0u : (255u << 16); /* one compare when in range */
+    return (v + 0x8000u) >> 16;
 }
 
-static inline uint32_t depth_of(uint32_t v)
+LUX__ALWAYS_INLINE uint32_t depth_of(uint32_t v)
 {
     int32_t s = (int32_t)v;
     return s <= 0 ? 0u : (uint32_t)s >= LUX__Z_ONE ? LUX__Z_ONE : (uint32_t)s;
@@ -257,17 +255,15 @@ static inline uint32_t persp_color(int32_t c0, int32_t d1, int32_t d2, int32_t w
 LUX__ALWAYS_INLINE int depth_stage(const span_ctx *s, uint8_t *drow, int x, uint32_t z, int d16)
 {
     uint32_t zz = depth_of(z);
-    if (d16) {
-        uint16_t stored;
+    if (d16) { /* aligned (lux_init checks): plain loads and stores, not 2-byte memcpy calls */
+        uint16_t *p = (uint16_t *)(void *)drow + x;
         uint32_t z16 = depth16_of(zz);
-        memcpy(&stored, drow + 2 * x, 2);
-        if (!depth_pass(s->func, z16, stored)) return 0;
-        if (s->write) { uint16_t w16 = (uint16_t)z16; memcpy(drow + 2 * x, &w16, 2); }
+        if (!depth_pass(s->func, z16, *p)) return 0;
+        if (s->write) *p = (uint16_t)z16;
     } else {
-        uint32_t stored;
-        memcpy(&stored, drow + 4 * x, 4);
-        if (!depth_pass(s->func, zz, stored)) return 0;
-        if (s->write) memcpy(drow + 4 * x, &zz, 4);
+        uint32_t *p = (uint32_t *)(void *)drow + x;
+        if (!depth_pass(s->func, zz, *p)) return 0;
+        if (s->write) *p = zz;
     }
     return 1;
 }
@@ -384,8 +380,7 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
         } else {
             unsigned v = ((unsigned)lux__quant5[r] << 11) | ((unsigned)lux__quant6[g] << 5) | lux__quant5[b];
             uint8_t *p = crow + 2 * x;
-            if (format == LUX_RGB565BE) { p[0] = (uint8_t)(v >> 8); p[1] = (uint8_t)v; }
-            else { uint16_t h = (uint16_t)v; memcpy(p, &h, 2); }
+            lux__store565(p, v, format == LUX_RGB565BE);
         }
     }
 }
@@ -536,39 +531,55 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     }
 }
 
+/* A clear writes a 12-byte pattern (whole pixels of 1, 2, 3 or 4 bytes) as aligned words: no
+ * pixel packing and no byte loop per pixel. */
+typedef union pattern {
+    uint32_t w[3];
+    uint16_t h[6];
+    uint8_t b[12];
+} pattern;
+
+static void fill_pattern(uint8_t *d, size_t n, const pattern *pat)
+{
+    unsigned k = 0; /* d[i] = pat->b[i mod 12], k = i mod 12 */
+    for (; n > 0u && ((uintptr_t)d & 3u) != 0u; n--, k++) *d++ = pat->b[k];
+    pattern r;
+    for (unsigned j = 0; j < 12u; j++) r.b[j] = pat->b[k + j < 12u ? k + j : k + j - 12u];
+    uint32_t *w = (uint32_t *)(void *)d;
+    for (; n >= 12u; n -= 12u, w += 3) { w[0] = r.w[0]; w[1] = r.w[1]; w[2] = r.w[2]; }
+    d = (uint8_t *)w;
+    for (unsigned j = 0; j < n; j++) d[j] = r.b[j];
+}
+
 void lux__raster_clear(const lux__target *t, const lux__rtri *clear)
 {
     int x0 = t->x0, x1 = t->x1;
     if (t->y0 >= t->y1 || x0 >= x1) return;
-    /* the first row pixel by pixel, the others copied from it: clears are whole rows, so even
-     * the bits of MONO1 line up (x0 is 0, or a multiple of 8 for narrower targets) */
     size_t bits = (size_t)lux_format_bits(t->format);
     size_t c0 = (size_t)x0 * bits / 8u, c1 = ((size_t)x1 * bits + 7u) / 8u;
-    int mono_partial = t->format == LUX_MONO1 && (x0 % 8 != 0);
+    pattern cp, zp;
+    const uint16_t *c = clear->v[0].c;
+    /* MONO1 packs 8 pixels a byte: its first row pixel by pixel, the others copied from it (x0 is
+     * 0, or a multiple of 8 for narrower targets, so whole bytes line up) */
+    int mono = t->format == LUX_MONO1, mono_partial = mono && (x0 % 8 != 0);
+    if (!mono)
+        for (int k = 0; k < (int)(96u / bits); k++) lux__put_pixel(t->format, cp.b, k, c[0], c[1], c[2], c[3], 0, 0);
     size_t zb = t->depth_format == LUX_DEPTH16 ? 2u : 4u;
+    for (int k = 0; k < 6; k++) zp.h[k] = (uint16_t)depth16_of(clear->v[0].z);
+    if (zb == 4u) zp.w[0] = zp.w[1] = zp.w[2] = clear->v[0].z;
     for (int row = t->y0; row < t->y1; row++) {
         if (clear->flags & LUX__R_CLEAR_COLOR) {
             uint8_t *crow = t->color + (size_t)(row - t->buf_y0) * (size_t)t->color_stride;
-            if (row == t->y0 || mono_partial) {
-                const uint16_t *c = clear->v[0].c;
+            if (!mono) {
+                fill_pattern(crow + c0, c1 - c0, &cp);
+            } else if (row == t->y0 || mono_partial) {
                 for (int x = x0; x < x1; x++) lux__put_pixel(t->format, crow, x, c[0], c[1], c[2], c[3], 0, row);
             } else {
                 memcpy(crow + c0, t->color + (size_t)(t->y0 - t->buf_y0) * (size_t)t->color_stride + c0, c1 - c0);
             }
         }
-        if ((clear->flags & LUX__R_CLEAR_DEPTH) && t->depth) {
-            uint8_t *drow = t->depth + (size_t)(row - t->buf_y0) * (size_t)t->depth_stride;
-            if (row == t->y0) {
-                uint32_t z = clear->v[0].z;
-                uint16_t z16 = (uint16_t)depth16_of(z);
-                for (int x = x0; x < x1; x++) {
-                    if (zb == 2) memcpy(drow + 2 * x, &z16, 2);
-                    else memcpy(drow + 4 * x, &z, 4);
-                }
-            } else {
-                memcpy(drow + zb * (size_t)x0, t->depth + (size_t)(t->y0 - t->buf_y0) * (size_t)t->depth_stride + zb * (size_t)x0,
-                       zb * (size_t)(x1 - x0));
-            }
-        }
+        if ((clear->flags & LUX__R_CLEAR_DEPTH) && t->depth)
+            fill_pattern(t->depth + (size_t)(row - t->buf_y0) * (size_t)t->depth_stride + zb * (size_t)x0,
+                         zb * (size_t)(x1 - x0), &zp);
     }
 }
