@@ -22,29 +22,147 @@ static inline lux_fixed lux__fx_sat64(int64_t v)
     return (lux_fixed)v;
 }
 
+/* Exact 32 x 32 -> 64-bit products. Armv6-M (Cortex-M0, M0+) and Armv8-M baseline multiply only
+ * 32 x 32 -> 32, so gcc turns (int64_t)a * b into a call of libgcc's 64 x 64 __aeabi_lmul; four
+ * 16 x 16 products give the very same bits inline. The _halves forms are compiled everywhere so
+ * the host tests can check them against the plain 64-bit product. */
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+#define LUX__MUL_HALVES 1
+#else
+#define LUX__MUL_HALVES 0
+#endif
+
+static inline uint64_t lux__mulu32_halves(uint32_t a, uint32_t b)
+{
+    uint32_t ah = a >> 16, al = a & 0xffffu, bh = b >> 16, bl = b & 0xffffu;
+    uint64_t mid = (uint64_t)(ah * bl) + al * bh; /* each under 2^32, the sum under 2^33 */
+    return ((uint64_t)(ah * bh) << 32) + (mid << 16) + al * bl;
+}
+/* a signed times b unsigned: ah (signed, |ah| <= 2^15) times a 16-bit half fits an int32 */
+static inline int64_t lux__mulsu32_halves(int32_t a, uint32_t b)
+{
+    int32_t ah = a >> 16;
+    uint32_t al = (uint32_t)a & 0xffffu, bh = b >> 16, bl = b & 0xffffu;
+    int64_t mid = (int64_t)(ah * (int32_t)bl) + (int64_t)(al * bh); /* al * bh < 2^32, unsigned */
+    return (int64_t)(ah * (int32_t)bh) * 4294967296 + mid * 65536 + (int64_t)(al * bl);
+}
+static inline int64_t lux__muls32_halves(int32_t a, int32_t b)
+{
+    int32_t ah = a >> 16, bh = b >> 16;
+    uint32_t al = (uint32_t)a & 0xffffu, bl = (uint32_t)b & 0xffffu;
+    int64_t mid = (int64_t)(ah * (int32_t)bl) + (int32_t)al * bh;
+    return (int64_t)(ah * bh) * 4294967296 + mid * 65536 + (int64_t)(al * bl);
+}
+static inline uint64_t lux__mulu32(uint32_t a, uint32_t b)
+{
+#if LUX__MUL_HALVES
+    return lux__mulu32_halves(a, b);
+#else
+    return (uint64_t)a * b;
+#endif
+}
+static inline int64_t lux__mulsu32(int32_t a, uint32_t b)
+{
+#if LUX__MUL_HALVES
+    return lux__mulsu32_halves(a, b);
+#else
+    return (int64_t)a * b;
+#endif
+}
+static inline int64_t lux__muls32(int32_t a, int32_t b)
+{
+#if LUX__MUL_HALVES
+    return lux__muls32_halves(a, b);
+#else
+    return (int64_t)a * b;
+#endif
+}
+
+/* Sums of products kept split as a b = (H 2^16 + M) 2^16 + L (H = ah bh, M = ah bl + al bh,
+ * L = al bl): a rounding shift by 16 or more of the sum then needs no 64-bit shift of the whole,
+ * since only L has bits below 2^16. Always inlined: the sums stay in registers. */
+static inline __attribute__((always_inline)) void lux__prods_add(int64_t *hm, uint32_t *l, int32_t a, int32_t b,
+                                                                 int lshift)
+{
+    int32_t ah = a >> 16, bh = b >> 16;
+    uint32_t al = (uint32_t)a & 0xffffu, bl = (uint32_t)b & 0xffffu;
+    *hm += (int64_t)(ah * bh) * 65536 + (ah * (int32_t)bl) + ((int32_t)al * bh);
+    *l += (al * bl) >> lshift;
+}
+
 /* a * b, rounded, saturated. */
+static inline lux_fixed lux__fx_mul_halves(lux_fixed a, lux_fixed b)
+{
+    /* (a b + 2^15) >> 16 = H 2^16 + M + ((L + 2^15) >> 16) exactly; L + 2^15 < 2^32 */
+    int64_t hm = 0;
+    uint32_t l = 0;
+    lux__prods_add(&hm, &l, a, b, 0);
+    return lux__fx_sat64(hm + ((l + 0x8000u) >> 16));
+}
 static inline lux_fixed lux__fx_mul(lux_fixed a, lux_fixed b)
 {
+#if LUX__MUL_HALVES
+    return lux__fx_mul_halves(a, b);
+#else
     int64_t p = (int64_t)a * b;
     return lux__fx_sat64((p + 0x8000) >> 16);
+#endif
 }
 
 /* Sum of three (four) products with one rounding (dot products keep their low bits). Each product
  * is taken down 2 bits first, so four of the largest (2^62 each) cannot overflow 64 bits; the 2
  * bits are 2^14 times finer than the result's last bit. (>> on a negative value is arithmetic, as
- * every compiler lux supports does it: gcc, clang, arm-none-eabi, riscv.) */
+ * every compiler lux supports does it: gcc, clang, arm-none-eabi, riscv.) Split form: each
+ * product >> 2 is H 2^30 + M 2^14 + (L >> 2), and four L >> 2 plus 2^13 stay under 2^32. */
+static inline lux_fixed lux__fx_dot3_halves(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
+                                            lux_fixed b2)
+{
+    int64_t hm = 0;
+    uint32_t l = 0;
+    lux__prods_add(&hm, &l, a0, b0, 2);
+    lux__prods_add(&hm, &l, a1, b1, 2);
+    lux__prods_add(&hm, &l, a2, b2, 2);
+    return lux__fx_sat64(hm + ((l + 0x2000u) >> 14));
+}
+static inline lux_fixed lux__fx_dot4_halves(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
+                                            lux_fixed b2, lux_fixed a3, lux_fixed b3)
+{
+    int64_t hm = 0;
+    uint32_t l = 0;
+    lux__prods_add(&hm, &l, a0, b0, 2);
+    lux__prods_add(&hm, &l, a1, b1, 2);
+    lux__prods_add(&hm, &l, a2, b2, 2);
+    lux__prods_add(&hm, &l, a3, b3, 2);
+    return lux__fx_sat64(hm + ((l + 0x2000u) >> 14));
+}
 static inline lux_fixed lux__fx_dot3(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
                                      lux_fixed b2)
 {
+#if LUX__MUL_HALVES
+    return lux__fx_dot3_halves(a0, b0, a1, b1, a2, b2);
+#else
     int64_t p = ((int64_t)a0 * b0 >> 2) + ((int64_t)a1 * b1 >> 2) + ((int64_t)a2 * b2 >> 2);
     return lux__fx_sat64((p + 0x2000) >> 14);
+#endif
 }
 
 static inline lux_fixed lux__fx_dot4(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
                                      lux_fixed b2, lux_fixed a3, lux_fixed b3)
 {
+#if LUX__MUL_HALVES
+    return lux__fx_dot4_halves(a0, b0, a1, b1, a2, b2, a3, b3);
+#else
     int64_t p = ((int64_t)a0 * b0 >> 2) + ((int64_t)a1 * b1 >> 2) + ((int64_t)a2 * b2 >> 2) + ((int64_t)a3 * b3 >> 2);
     return lux__fx_sat64((p + 0x2000) >> 14);
+#endif
+}
+
+/* round(s * k / 2^16) for the raster's colour levels: s in [0, 1] and k under 2^16 (every use)
+ * keep s k + 2^15 under 2^32; anything else takes the exact product. */
+static inline int32_t lux__fx_to_unit_int(lux_fixed s, int32_t k)
+{
+    if ((uint32_t)s <= 0x10000u && (uint32_t)k < 0x10000u) return (int32_t)(((uint32_t)s * (uint32_t)k + 0x8000u) >> 16);
+    return (int32_t)((lux__muls32(s, k) + 0x8000) >> 16);
 }
 
 /* a / b, rounded to nearest, saturated; b == 0 gives the saturated sign of a (0/0 gives 0). */
@@ -72,8 +190,14 @@ static inline int64_t lux__fx_recip_hi(lux_fixed k)
 /* a * r for r from lux__fx_recip_hi, rounded, saturated. */
 static inline lux_fixed lux__fx_mul_hi(lux_fixed a, int64_t r)
 {
-    if (r <= ((int64_t)1 << 32)) return lux__fx_sat64(((int64_t)a * r + ((int64_t)1 << 29)) >> 30);
-    return lux__fx_sat64((((int64_t)a * (r >> 16)) + ((int64_t)1 << 13)) >> 14); /* k < 1/4: r large */
+    if (r <= ((int64_t)1 << 32)) {
+        /* r in [0, 2^32]: a signed 32 x unsigned 32 product, plus a 2^32 when r is 2^32 */
+        int64_t p = r >= 0 ? lux__mulsu32(a, (uint32_t)r) + (r >> 32 ? (int64_t)a * 4294967296 : 0) : (int64_t)a * r;
+        return lux__fx_sat64((p + ((int64_t)1 << 29)) >> 30);
+    }
+    if (r < ((int64_t)1 << 47)) /* k < 1/4: r large; r >> 16 < 2^31 */
+        return lux__fx_sat64((lux__muls32(a, (int32_t)(r >> 16)) + ((int64_t)1 << 13)) >> 14);
+    return lux__fx_sat64((((int64_t)a * (r >> 16)) + ((int64_t)1 << 13)) >> 14);
 }
 /* Clipping's parameter d_in / (d_in - d_out) in Q2.30 for d_in >= 0 > d_out, and a + t (b - a)
  * with it: S15.16 would keep 16 bits of t, an error of 0.5 for coordinates near 32767. */

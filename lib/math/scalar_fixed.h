@@ -36,7 +36,7 @@ typedef int64_t lux__ratio_x;
 #define S_TO_FIXED_SAT(s) (s)
 #define S_FROM_FIXED(x) (x)
 #define S_FROM_FLOAT_T(f) lux__float_to_fixed(f)
-#define S_TO_UNIT_INT(s, k) ((int32_t)(((int64_t)(s) * (k) + 0x8000) >> 16))
+#define S_TO_UNIT_INT(s, k) lux__fx_to_unit_int(s, k)
 
 static inline int TAG(lux__normalize3)(lux_fixed v[3]) { return lux__fx_normalize3(v); }
 static inline void TAG(lux__sincos_deg)(lux_fixed deg, lux_fixed *s, lux_fixed *c)

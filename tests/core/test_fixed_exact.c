@@ -1,0 +1,125 @@
+/* The Cortex-M0 formulations of lib/math (products from 16-bit halves, 64/32 division by a
+ * reciprocal, the square root by an inverse square root estimate) against the plain 64-bit
+ * formulas they replace: they must give the very same bits, over edge values and a large
+ * pseudo-random sample. The _halves forms are the ones Armv6-M builds use; the host compiles them
+ * too so this test runs them. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include "math/fixed.h"
+
+/* splitmix64 (Steele, Lea, Flood: "Fast splittable pseudorandom number generators", 2014) */
+static uint64_t rng_state = 0x5eed1e55c0ffee01ull;
+static uint64_t rnd64(void)
+{
+    uint64_t z = (rng_state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+}
+/* values of every magnitude: a random word shifted down a random amount, random sign */
+static int32_t rnd32(void)
+{
+    uint64_t r = rnd64();
+    uint32_t v = (uint32_t)r >> ((r >> 32) % 32);
+    return (r >> 40) & 1 ? -(int32_t)(v >> 1) - (int32_t)((r >> 41) & 1) : (int32_t)(v >> 1);
+}
+static const int32_t edges[] = {
+    0, 1, -1, 2, -2, 3, 0x7fff, 0x8000, 0x8001, 0xffff, 0x10000, 0x10001, -0x7fff, -0x8000, -0x8001,
+    -0xffff, -0x10000, -0x10001, 0x7fffffff, -0x7fffffff, (int32_t)0x80000000, 0x7fff0000, 0x7fff8000,
+    0x40000000, -0x40000000, 0x12345678, -0x12345678, 0x0000ff00, 0x00ff00ff, (int32_t)0xb5050000 /* 46341 << 16 */, 181 * 65536,
+};
+#define NEDGES (sizeof edges / sizeof edges[0])
+#define SAMPLES 2000000
+
+static lux_fixed ref_mul(lux_fixed a, lux_fixed b) { return lux__fx_sat64(((int64_t)a * b + 0x8000) >> 16); }
+static lux_fixed ref_dot4(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2, lux_fixed b2,
+                          lux_fixed a3, lux_fixed b3)
+{
+    int64_t p = ((int64_t)a0 * b0 >> 2) + ((int64_t)a1 * b1 >> 2) + ((int64_t)a2 * b2 >> 2) + ((int64_t)a3 * b3 >> 2);
+    return lux__fx_sat64((p + 0x2000) >> 14);
+}
+static lux_fixed ref_mul_hi(lux_fixed a, int64_t r)
+{
+    if (r <= ((int64_t)1 << 32)) return lux__fx_sat64(((int64_t)a * r + ((int64_t)1 << 29)) >> 30);
+    return lux__fx_sat64((((int64_t)a * (r >> 16)) + ((int64_t)1 << 13)) >> 14);
+}
+
+static void check_products(int32_t a, int32_t b)
+{
+    uint32_t ua = (uint32_t)a, ub = (uint32_t)b;
+    if (lux__mulu32_halves(ua, ub) != (uint64_t)ua * ub) fail_msg("mulu32 %08x %08x", ua, ub);
+    if (lux__mulsu32_halves(a, ub) != (int64_t)a * ub) fail_msg("mulsu32 %d %u", a, ub);
+    if (lux__muls32_halves(a, b) != (int64_t)a * b) fail_msg("muls32 %d %d", a, b);
+    if (lux__fx_mul_halves(a, b) != ref_mul(a, b)) fail_msg("fx_mul %d %d", a, b);
+    if (lux__fx_mul(a, b) != ref_mul(a, b)) fail_msg("fx_mul %d %d", a, b);
+}
+
+static void test_products(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < NEDGES; i++)
+        for (size_t j = 0; j < NEDGES; j++) check_products(edges[i], edges[j]);
+    for (long n = 0; n < SAMPLES; n++) check_products(rnd32(), rnd32());
+}
+
+static void check_dots(const int32_t v[8])
+{
+    lux_fixed want3 = ref_dot4(v[0], v[1], v[2], v[3], v[4], v[5], 0, 0);
+    lux_fixed want4 = ref_dot4(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]);
+    if (lux__fx_dot3_halves(v[0], v[1], v[2], v[3], v[4], v[5]) != want3) fail_msg("dot3 %d %d %d %d %d %d", v[0], v[1], v[2], v[3], v[4], v[5]);
+    if (lux__fx_dot3(v[0], v[1], v[2], v[3], v[4], v[5]) != want3) fail_msg("dot3");
+    if (lux__fx_dot4_halves(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]) != want4) fail_msg("dot4 %d %d %d %d", v[0], v[1], v[6], v[7]);
+    if (lux__fx_dot4(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]) != want4) fail_msg("dot4");
+}
+
+static void test_dots(void **state)
+{
+    (void)state;
+    int32_t v[8];
+    for (size_t i = 0; i < NEDGES; i++) /* the same edge value everywhere, and mixed with signs */
+        for (size_t j = 0; j < NEDGES; j++) {
+            for (int k = 0; k < 8; k++) v[k] = (k & 1) ? edges[j] : (k & 2) ? (int32_t)(0u - (uint32_t)edges[i]) : edges[i];
+            check_dots(v);
+        }
+    for (long n = 0; n < SAMPLES / 2; n++) {
+        for (int k = 0; k < 8; k++) v[k] = rnd32();
+        check_dots(v);
+    }
+}
+
+static void check_small(int32_t a, int64_t r, int32_t k)
+{
+    if (lux__fx_mul_hi(a, r) != ref_mul_hi(a, r)) fail_msg("mul_hi %d %lld", a, (long long)r);
+    int32_t want = (int32_t)(((int64_t)a * k + 0x8000) >> 16);
+    if (lux__fx_to_unit_int(a, k) != want) fail_msg("to_unit_int %d %d", a, k);
+}
+
+static void test_mul_hi_unit(void **state)
+{
+    (void)state;
+    static const int64_t rs[] = {0, 1, 2, (int64_t)1 << 30, ((int64_t)1 << 32) - 1, (int64_t)1 << 32,
+                                 ((int64_t)1 << 32) + 1, (int64_t)1 << 40, (int64_t)1 << 46};
+    for (size_t i = 0; i < NEDGES; i++) {
+        for (size_t j = 0; j < sizeof rs / sizeof rs[0]; j++) check_small(edges[i], rs[j], 255);
+        for (size_t j = 0; j < NEDGES; j++) check_small(edges[i], lux__fx_recip_hi(edges[j]), edges[j]);
+    }
+    for (long n = 0; n < SAMPLES; n++) {
+        int32_t a = rnd32(), k = rnd32();
+        check_small(a, lux__fx_recip_hi(k), k);
+        check_small((int32_t)(rnd64() % 0x10001), (int64_t)((rnd64() >> (rnd64() % 64)) % (((uint64_t)1 << 46) + 1)) /* the range of recip_hi */, (int32_t)(rnd64() % 0x10000));
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_products),
+        cmocka_unit_test(test_dots),
+        cmocka_unit_test(test_mul_hi_unit),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
