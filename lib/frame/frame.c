@@ -112,6 +112,7 @@ static void replay_rect(const lux_context *ctx, const lux__target *target)
  * bin scans all records (the same pixels, more time). */
 typedef struct bins {
     const lux_context *ctx;
+    int rows;                    /* rows of a bin (the last one may be shorter) */
     uint32_t m;                  /* row / rows = (row * m) >> shift for rows 0..LUX_MAX_SIZE */
     int shift, count;
     const uint32_t *start;       /* bin i lists entry[start[i]] .. entry[start[i + 1] - 1] */
@@ -135,6 +136,7 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
     int c = 0;
     while ((1 << c) < rows) c++;
     b->ctx = ctx;
+    b->rows = rows;
     b->shift = c + 14;
     b->m = (((uint32_t)1 << b->shift) + (uint32_t)rows - 1u) / (uint32_t)rows;
     b->count = count;
@@ -179,9 +181,22 @@ static void tile_job(void *arg, int index)
 {
     const bins *b = (const bins *)arg;
     lux__target t = b->ctx->full;
-    t.y0 = index * LUX__TILE_ROWS;
-    t.y1 = t.y0 + LUX__TILE_ROWS < b->ctx->desc.height ? t.y0 + LUX__TILE_ROWS : b->ctx->desc.height;
+    t.y0 = index * b->rows;
+    t.y1 = t.y0 + b->rows < b->ctx->desc.height ? t.y0 + b->rows : b->ctx->desc.height;
     replay_bin(b, &t, index);
+}
+
+/* Rows of a tile for this frame: about LUX__TILE_ROWS, but as many tiles as a whole number per
+ * thread, so that when every tile costs the same (a full-screen fill) no thread waits for the last
+ * one: 480 rows on 2 threads are 16 tiles of 30 rows (8 each), where 15 of 32 would leave one
+ * thread 8 and the other 7 (at most 15 / 8 = 1.875 times one thread). The runner hands tiles out
+ * as threads free up, so uneven tiles balance on their own. */
+static int tile_rows(int height, int threads)
+{
+    int tiles = (height + LUX__TILE_ROWS - 1) / LUX__TILE_ROWS;
+    tiles = (tiles + threads - 1) / threads * threads;
+    int rows = (height + tiles - 1) / tiles;
+    return rows < LUX__TILE_ROWS_MIN ? LUX__TILE_ROWS_MIN : rows;
 }
 
 /* Whether the first record a bin replays clears the colour and the depth of the whole target */
@@ -239,9 +254,10 @@ lux_status lux_finish(lux_context *ctx)
         }
         lux__work_return(ctx);
     } else {
-        int tiles = (d->height + LUX__TILE_ROWS - 1) / LUX__TILE_ROWS;
+        int rows = tile_rows(d->height, lux__threads(ctx));
+        int tiles = (d->height + rows - 1) / rows;
         bins b;
-        bin_records(ctx, &b, LUX__TILE_ROWS, tiles);
+        bin_records(ctx, &b, rows, tiles);
         lux__run_jobs(ctx, tile_job, &b, tiles);
         lux__work_return(ctx);
         flush(ctx, 0, d->height, ctx->full.color);

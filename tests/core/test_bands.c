@@ -300,6 +300,54 @@ static void test_dithered_bands_identical(void **state)
         fail_msg("dithered RGB565 in bands of 7 differs from the full frame [%s]", tu_numeric_label());
 }
 
+/* A runner that records how many tile jobs lux_finish asks for, then runs them in order. */
+static int jobs_seen;
+static void jobs_counting(void *runner, lux_job_fn fn, void *arg, int count)
+{
+    int i;
+    (void)runner;
+    jobs_seen = count;
+    for (i = 0; i < count; i++)
+        fn(arg, i);
+}
+
+/* Tiles divide among the threads: when every tile costs the same (a full-screen fill), no thread
+ * is left one tile behind. 480 rows in tiles of 32 would be 15, 8 for one thread and 7 for the
+ * other on 2 threads. Tiles stay at most 32 rows tall, so there are never fewer than before. */
+static void test_tiles_divide_among_threads(void **state)
+{
+    static const int heights[] = {480, 240, 100, 1080, 37};
+    static const int threads[] = {2, 3, 4};
+    static uint32_t color[1080 * 4], depth[1080 * 4];
+    size_t h, t;
+    (void)state;
+    for (h = 0; h < sizeof heights / sizeof heights[0]; h++)
+        for (t = 0; t < sizeof threads / sizeof threads[0]; t++) {
+            lux_desc d = base_desc(LUX_RGBA8888, color, depth, NULL);
+            lux_context *ctx = NULL;
+            void *work;
+            int min_tiles = (heights[h] + 31) / 32;
+            d.width = 4;
+            d.height = heights[h];
+            d.flush = NULL;
+            d.jobs.run = jobs_counting;
+            d.jobs.threads = threads[t];
+            d.work_size = lux_work_size(&d, 16);
+            work = malloc(d.work_size);
+            assert_non_null(work);
+            d.work = work;
+            assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+            lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
+            jobs_seen = 0;
+            assert_int_equal(lux_finish(ctx), LUX_OK);
+            free(work);
+            /* frames of fewer rows than 16 per thread cannot divide (tiles have at least 16) */
+            if (jobs_seen < min_tiles || (heights[h] >= 16 * threads[t] && jobs_seen % threads[t] != 0))
+                fail_msg("%d rows on %d threads: %d tile jobs (a multiple of %d, at least %d expected)",
+                         heights[h], threads[t], jobs_seen, threads[t], min_tiles);
+        }
+}
+
 /* The figures documented in <lux/lux.h>: lux_work_size = 64 t + 4 t ceil(threads > 1 ? tiles : 1)
  * + 256; colour and depth buffers hold band_rows rows. */
 static void test_memory_figures(void **state)
@@ -365,6 +413,7 @@ static void test_work_overflow(void **state)
 static const struct CMUnitTest tests[] = {
     T(test_bands_identical),
     T(test_tiles_identical),
+    T(test_tiles_divide_among_threads),
     T(test_dithered_bands_identical),
     T(test_memory_figures),
     T(test_work_overflow),
