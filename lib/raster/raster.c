@@ -225,30 +225,37 @@ typedef struct span_ctx {
     plane z, c[4];        /* affine: colour planes in 2^-16 level */
     plane q, p1, p2;      /* perspective: sum of weights, weights of vertices 1 and 2 */
     int64_t c0[4], dc1[4], dc2[4];
-    int32_t c032[4], dc132[4], dc232[4]; /* colour and deltas in 1/256 level, for persp_color */
+    int32_t pbase[4], pd1[4], pd2[4]; /* perspective: persp_level's base and colour deltas */
 } span_ctx;
 
 /* Perspective-correct weights of vertices 1 and 2 at a pixel (GL 1.5, section 3.5.1): p / q with
  * 14 fraction bits, in 32-bit arithmetic (a Cortex-M0 has neither a 64-bit multiply nor a divide):
- * q and p (at most 2^30, p <= q) are taken down to 16 bits first, a relative error of 2^-15. */
+ * q and p (at most 2^30, p <= q) are taken down to 16 bits first, a relative error of 2^-15. One
+ * reciprocal r = 2^30 / q serves both weights (one division a pixel, not two); r and p r / 2^16
+ * are rounded, so a weight is within one unit of p 2^14 / q. The weights are kept convex (w1 + w2 <= 1, so w0 >= 0): the
+ * colour is then a weighted mean of the vertex colours, in range without a clamp. */
 #define PERSP_ONE (1 << 14)
-static inline void persp_weights(uint32_t q, uint32_t p1, uint32_t p2, int32_t *w1, int32_t *w2)
+LUX__ALWAYS_INLINE void persp_weights(uint32_t q, uint32_t p1, uint32_t p2, int32_t *w1, int32_t *w2)
 {
     int32_t qs = (int32_t)q, a = (int32_t)p1, b = (int32_t)p2;
-    uint32_t q16 = qs > (1 << 14) ? (uint32_t)qs >> 14 : 1u;
+    uint32_t q16 = qs > (1 << 14) ? (uint32_t)qs >> 14 : 1u; /* 1 .. 2^17 */
     uint32_t a16 = a > 0 ? (uint32_t)a >> 14 : 0u, b16 = b > 0 ? (uint32_t)b >> 14 : 0u;
-    uint32_t x = (a16 << 14) / q16, y = (b16 << 14) / q16; /* a16, b16 <= 2^16 + 1 */
-    *w1 = (int32_t)(x > PERSP_ONE ? PERSP_ONE : x);
-    *w2 = (int32_t)(y > PERSP_ONE ? PERSP_ONE : y);
+    a16 = a16 < q16 ? a16 : q16; /* p <= q inside the triangle; rounding must not pass it */
+    b16 = b16 < q16 ? b16 : q16;
+    uint32_t r = (((uint32_t)1 << 30) + (q16 >> 1)) / q16; /* rounded, as the weights */
+    /* a16 r <= q16 r <= 2^30 + 2^16: no overflow, and x, y <= 2^14 + 1 */
+    uint32_t x = (a16 * r + (1u << 15)) >> 16, y = (b16 * r + (1u << 15)) >> 16;
+    x = x < PERSP_ONE ? x : PERSP_ONE;
+    *w1 = (int32_t)x;
+    *w2 = (int32_t)(y < PERSP_ONE - x ? y : PERSP_ONE - x);
 }
 
-/* c0 + w1 d1 + w2 d2 for colours in 1/256 level (|d| < 2^16, w <= 2^14: each product fits 31 bits),
- * returned in the 2^-16 level of the affine planes */
-static inline uint32_t persp_color(int32_t c0, int32_t d1, int32_t d2, int32_t w1, int32_t w2)
+/* The 8-bit level of c0 + w1 d1 + w2 d2 for colours in 1/256 level, rounded: `base` is
+ * c0 2^14 + 2^21 (the rounding), per triangle. With convex weights every partial sum is a mean of
+ * colours up to 255 x 256, times 2^14: below 2^31, no overflow and no clamp. */
+LUX__ALWAYS_INLINE unsigned persp_level(int32_t base, int32_t d1, int32_t d2, int32_t w1, int32_t w2)
 {
-    /* one rounding at the end: two 32-bit products summed in 64 bits (an add, even on an M0) */
-    int64_t v = (int64_t)c0 * PERSP_ONE + (int32_t)(w1 * d1) + (int64_t)(int32_t)(w2 * d2);
-    return (uint32_t)(int32_t)((v + (1 << 5)) / (1 << 6)); /* 2^14 / 2^8: to 2^-16 level */
+    return (unsigned)((base + w1 * d1 + w2 * d2) >> 22);
 }
 
 /* Depth test and write at pixel x; returns whether the fragment survives. */
@@ -293,8 +300,7 @@ LUX__ALWAYS_INLINE void span_fmt(const span_ctx *s, int row, int x0, int x1, con
         int32_t w1, w2;
         persp_weights(q, p1, p2, &w1, &w2);
         unsigned l[4];
-        for (int k = 0; k < 4; k++)
-            l[k] = level_of(persp_color(s->c032[k], s->dc132[k], s->dc232[k], w1, w2));
+        for (int k = 0; k < 4; k++) l[k] = persp_level(s->pbase[k], s->pd1[k], s->pd2[k], w1, w2);
         lux__put_pixel(format, crow, x, l[0], l[1], l[2], l[3], s->dither, row);
     }
 }
@@ -333,11 +339,12 @@ static void span_phong(const span_ctx *s, const lux__varyings *vy, int back, int
 }
 
 /* The common cases in loops of their own: RGBA8888 or RGB565 (either byte order), 16- or 32-bit
- * depth LESS or LEQUAL and written (or no depth test), affine colours. `clamp` is 0 when the
+ * depth LESS or LEQUAL and written (or no depth test), affine or (`persp`) perspective-correct
+ * colours; spans too short for a vector block skip its set-up. `clamp` is 0 when the
  * triangle's colours and depth cannot leave their range (then clamping changes nothing). The depth
  * buffer is accessed as aligned words (lux_init checks the alignment). */
 LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, const int clamp,
-                                  const lux_format format, const int d16)
+                                  const lux_format format, const int d16, const int persp)
 {
     const lux__target *t = s->t;
     uint8_t *crow = t->color + (size_t)(row - t->buf_y0) * (size_t)t->color_stride;
@@ -345,7 +352,7 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
     uint32_t *z32 = (uint32_t *)(void *)zbase;
     uint16_t *z16 = (uint16_t *)(void *)zbase;
     int32_t di = x0 - s->i_ref, dr = row - s->r_ref;
-    if (format == LUX_RGBA8888 && !d16) { /* whole blocks of pixels by the host's vector unit */
+    if (format == LUX_RGBA8888 && !d16 && !persp && x1 - x0 >= 8) { /* blocks of pixels by the host's vector unit */
         lux__span_rgba v;
         v.color = crow; v.depth = z32; v.x0 = x0; v.x1 = x1;
         v.z = plane_at(&s->z, di, dr); v.gz = (uint32_t)s->z.gx;
@@ -359,7 +366,12 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
     uint32_t c2 = plane_at(&s->c[2], di, dr), c3 = plane_at(&s->c[3], di, dr);
     uint32_t g0 = (uint32_t)s->c[0].gx, g1 = (uint32_t)s->c[1].gx, g2 = (uint32_t)s->c[2].gx, g3 = (uint32_t)s->c[3].gx;
     const uint32_t le = s->func == 3; /* LEQUAL: z <= stored, i.e. z < stored + 1 */
-    for (int x = x0; x < x1; x++, z += gz, c0 += g0, c1 += g1, c2 += g2, c3 += g3) {
+    uint32_t q = 0, p1 = 0, p2 = 0, gq = 0, gp1 = 0, gp2 = 0;
+    if (persp) {
+        q = plane_at(&s->q, di, dr); p1 = plane_at(&s->p1, di, dr); p2 = plane_at(&s->p2, di, dr);
+        gq = (uint32_t)s->q.gx; gp1 = (uint32_t)s->p1.gx; gp2 = (uint32_t)s->p2.gx;
+    }
+    for (int x = x0; x < x1; x++, z += gz, c0 += g0, c1 += g1, c2 += g2, c3 += g3, q += gq, p1 += gp1, p2 += gp2) {
         if (zbase) {
             uint32_t zz = clamp ? depth_of(z) : z;
             if (d16) {
@@ -372,7 +384,14 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
             }
         }
         unsigned r, g, b, a;
-        if (clamp) { r = level_of(c0); g = level_of(c1); b = level_of(c2); a = level_of(c3); }
+        if (persp) {
+            int32_t w1, w2;
+            persp_weights(q, p1, p2, &w1, &w2);
+            r = persp_level(s->pbase[0], s->pd1[0], s->pd2[0], w1, w2);
+            g = persp_level(s->pbase[1], s->pd1[1], s->pd2[1], w1, w2);
+            b = persp_level(s->pbase[2], s->pd1[2], s->pd2[2], w1, w2);
+            a = persp_level(s->pbase[3], s->pd1[3], s->pd2[3], w1, w2);
+        } else if (clamp) { r = level_of(c0); g = level_of(c1); b = level_of(c2); a = level_of(c3); }
         else { r = (c0 + 0x8000u) >> 16; g = (c1 + 0x8000u) >> 16; b = (c2 + 0x8000u) >> 16; a = (c3 + 0x8000u) >> 16; }
         if (format == LUX_RGBA8888) {
             uint8_t *p = crow + 4 * x;
@@ -390,10 +409,12 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
 static void span_fast_dispatch(const span_ctx *s, int row, int x0, int x1)
 {
     int d16 = s->t->depth_format == LUX_DEPTH16;
+    /* perspective colours need no clamp (persp_level), so only depth is clamped there */
 #define FAST(F)                                                                       \
     do {                                                                              \
-        if (s->in_range) { if (d16) span_fast(s, row, x0, x1, 0, F, 1); else span_fast(s, row, x0, x1, 0, F, 0); } \
-        else { if (d16) span_fast(s, row, x0, x1, 1, F, 1); else span_fast(s, row, x0, x1, 1, F, 0); } \
+        if (s->perspective) { if (d16) span_fast(s, row, x0, x1, 1, F, 1, 1); else span_fast(s, row, x0, x1, 1, F, 0, 1); } \
+        else if (s->in_range) { if (d16) span_fast(s, row, x0, x1, 0, F, 1, 0); else span_fast(s, row, x0, x1, 0, F, 0, 0); } \
+        else { if (d16) span_fast(s, row, x0, x1, 1, F, 1, 0); else span_fast(s, row, x0, x1, 1, F, 0, 0); } \
     } while (0)
     switch (s->format) {
     case LUX_RGB565: if (LUX__HAS_FORMAT(LUX_RGB565)) FAST(LUX_RGB565); break;
@@ -478,8 +499,8 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
 
     /* the pipeline decided per triangle whether perspective correction changes anything */
     s.perspective = !(t->flags & LUX__R_AFFINE) || (t->flags & LUX__R_PHONG);
-    s.fast = (s.format == LUX_RGBA8888 || s.format == LUX_RGB565 || s.format == LUX_RGB565BE) && !s.perspective &&
-             !s.dither && (!s.test || !target->depth || (s.write && (s.func == 1 || s.func == 3)));
+    s.fast = (s.format == LUX_RGBA8888 || s.format == LUX_RGB565 || s.format == LUX_RGB565BE) &&
+             !(t->flags & LUX__R_PHONG) && !s.dither && (!s.test || !target->depth || (s.write && (s.func == 1 || s.func == 3)));
     /* inside the triangle a plane's value lies between its vertex values, off by the rounding of
      * its gradients: at most (|di| + |dr| + 1) / 2 units of 2^-16 level, under 1/4 level on an
      * 8192-pixel screen; a margin of one level (and depth away from 0 and 1) keeps it in range */
@@ -500,9 +521,9 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
             s.c0[k] = (int64_t)t->v[0].c[k] << 8;
             s.dc1[k] = ((int64_t)t->v[1].c[k] << 8) - s.c0[k];
             s.dc2[k] = ((int64_t)t->v[2].c[k] << 8) - s.c0[k];
-            s.c032[k] = t->v[0].c[k];
-            s.dc132[k] = (int32_t)t->v[1].c[k] - (int32_t)t->v[0].c[k];
-            s.dc232[k] = (int32_t)t->v[2].c[k] - (int32_t)t->v[0].c[k];
+            s.pbase[k] = ((int32_t)t->v[0].c[k] << 14) + (1 << 21);
+            s.pd1[k] = (int32_t)t->v[1].c[k] - (int32_t)t->v[0].c[k];
+            s.pd2[k] = (int32_t)t->v[2].c[k] - (int32_t)t->v[0].c[k];
         }
         memset(s.c, 0, sizeof s.c);
     } else {
