@@ -71,25 +71,20 @@ static void edge_coeffs(const lux__rvert *vi, const lux__rvert *vj, int x0, int 
 
 /* One edge's bound on the covered columns, stepped row by row: q = ceil(N / D). */
 typedef struct edge {
-    int kind;          /* +1 lower bound (left edge), -1 upper bound, 0 horizontal */
     int64_t q, rem, d; /* N = q d - rem, 0 <= rem < d */
     int64_t sq, sr;    /* per-row step of N: S = sq d + sr, 0 <= sr < d */
-    int64_t k, kstep;  /* horizontal edges: K itself and its per-row step */
 } edge;
 
+/* Sets up a sloped edge (vi->y != vj->y) at `row`: a lower bound on the columns for a left edge
+ * (vi->y > vj->y), an upper bound otherwise. */
 static void edge_setup(edge *e, const lux__rvert *vi, const lux__rvert *vj, int row)
 {
     /* K(row) = E at column 0 of the row: the pixel centre x = HALF */
     int64_t a, b, k;
     edge_coeffs(vi, vj, 0, row, &a, &b, &k);
     int64_t kstep = b * LUX__SUB;
-    if (a == 0) {
-        e->kind = 0; e->k = k; e->kstep = kstep;
-        return;
-    }
     /* a > 0: E = a SUB i + K >= 0  <=>  i >= ceil(-K / (a SUB)) */
     /* a < 0: i <= floor(K / (|a| SUB)) = -ceil(-K / (|a| SUB))      */
-    e->kind = a > 0 ? 1 : -1;
     e->d = (a > 0 ? a : -a) * LUX__SUB;
     int64_t n = -k, s = -kstep;
     int64_t q = -floor_div(-n, e->d); /* ceil(n / d) */
@@ -99,12 +94,24 @@ static void edge_setup(edge *e, const lux__rvert *vi, const lux__rvert *vj, int 
     e->sr = s - e->sq * e->d;
 }
 
-static void edge_step(edge *e)
+/* An edge that bounds nothing (q far outside any frame, never stepping) for a side of the
+ * triangle that has one sloped edge only. */
+static void edge_none(edge *e)
 {
-    if (e->kind == 0) { e->k += e->kstep; return; }
+    e->q = -((int64_t)1 << 40);
+    e->rem = e->sq = e->sr = 0;
+    e->d = 1;
+}
+
+/* The next row, without a branch: which way the remainder goes is as good as random, and a
+ * mispredicted branch per edge and row cost more than the arithmetic. */
+LUX__ALWAYS_INLINE void edge_step(edge *e)
+{
     e->q += e->sq;
     e->rem -= e->sr;
-    if (e->rem < 0) { e->rem += e->d; e->q++; }
+    int64_t borrow = -(int64_t)(e->rem < 0); /* all ones when the remainder went negative */
+    e->rem += e->d & borrow;
+    e->q -= borrow;
 }
 
 /* A plane over the pixel grid: value at pixel (i, r) = ref + gx (i - i_ref) + gy (r - r_ref). */
@@ -458,20 +465,39 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
         a[k] = ea * LUX__SUB;
         bstep[k] = eb * LUX__SUB;
     }
-    for (int row = y0; row < y1; row++) {
-        int64_t e0 = rowk[0], e1 = rowk[1], e2 = rowk[2];
-        int lo = -1, hi = -1;
-        for (int x = x0; x < x1; x++) {
-            if ((e0 | e1 | e2) >= 0) { if (lo < 0) lo = x; hi = x + 1; }
-            else if (lo >= 0) break;
-            e0 += a[0]; e1 += a[1]; e2 += a[2];
-        }
-        if (lo >= 0) {
-            if (phong) span_phong(s, &vy, back, row, lo, hi);
-            else span(s, row, lo, hi);
-        }
-        for (int k = 0; k < 3; k++) rowk[k] += bstep[k];
-    }
+    /* the first and last covered pixels of a row by selects, not branches (where a span starts
+     * and ends is what a branch predictor cannot guess) */
+#define SMALL_ROWS(T)                                                                     \
+    do {                                                                                  \
+        T k0 = (T)rowk[0], k1 = (T)rowk[1], k2 = (T)rowk[2];                              \
+        const T a0 = (T)a[0], a1 = (T)a[1], a2 = (T)a[2];                                 \
+        const T b0 = (T)bstep[0], b1 = (T)bstep[1], b2 = (T)bstep[2];                     \
+        for (int row = y0; row < y1; row++, k0 += b0, k1 += b1, k2 += b2) {               \
+            T e0 = k0, e1 = k1, e2 = k2;                                                  \
+            int lo = x1, hi = x0;                                                         \
+            for (int x = x0; x < x1; x++, e0 += a0, e1 += a1, e2 += a2) {                 \
+                int in = (e0 | e1 | e2) >= 0;                                             \
+                lo = in && x < lo ? x : lo;                                               \
+                hi = in ? x + 1 : hi;                                                     \
+            }                                                                             \
+            if (lo < hi) {                                                                \
+                if (phong) span_phong(s, &vy, back, row, lo, hi);                         \
+                else span(s, row, lo, hi);                                                \
+            }                                                                             \
+        }                                                                                 \
+    } while (0)
+    /* In a box of up to 32 x 32 pixels (a tile or band has at most 32 rows) with |E| < 2^29 at
+     * its corner and steps below 2^24, every edge value stays below 2^29 + 2 x 2^24 x 32 < 2^31:
+     * 32-bit arithmetic, half the work on a 32-bit core and fewer registers everywhere. Checked
+     * without a product (a 64-bit multiply is a library call on a Cortex-M0). */
+    int fits = x1 - x0 <= 32 && y1 - y0 <= 32;
+    const int64_t big = (int64_t)1 << 29, step = (int64_t)1 << 24;
+    for (int k = 0; k < 3; k++)
+        fits &= rowk[k] < big && rowk[k] > -big && a[k] < step && a[k] > -step && bstep[k] < step &&
+                bstep[k] > -step;
+    if (fits) SMALL_ROWS(int32_t);
+    else SMALL_ROWS(int64_t);
+#undef SMALL_ROWS
 }
 
 void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
@@ -536,19 +562,46 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
         small_rows(&s, t, x0, x1, y0, y1);
         return;
     }
-    edge e[3];
-    edge_setup(&e[0], &t->v[0], &t->v[1], y0);
-    edge_setup(&e[1], &t->v[1], &t->v[2], y0);
-    edge_setup(&e[2], &t->v[2], &t->v[0], y0);
+    /* Wide triangles: left edges bound the span below, right edges above; a horizontal edge (the
+     * top or bottom of the triangle) can only exclude whole rows at that end of the box, so it
+     * trims the rows instead and the row loop keeps two left and two right bounds (one repeated
+     * when there is only one), without a branch on the kind of edge. */
+    const lux__rvert *v = t->v;
+    for (int k = 0; k < 3; k++) {
+        const lux__rvert *vi = &v[k], *vj = &v[(k + 1) % 3];
+        if (vi->y != vj->y) continue;
+        int64_t ea, eb, kk;
+        edge_coeffs(vi, vj, 0, y0, &ea, &eb, &kk);
+        int64_t kstep = eb * LUX__SUB;
+        /* K grows downwards (a top edge): leading rows with K < 0 are outside; else (a bottom
+         * edge) trailing ones */
+        if (kstep > 0) {
+            for (; y0 < y1 && kk < 0; y0++) kk += kstep;
+        } else {
+            int64_t klast = kk + kstep * (y1 - 1 - y0);
+            for (; y1 > y0 && klast < 0; y1--) klast -= kstep;
+        }
+    }
+    if (y0 >= y1) return;
+    edge left[2], right[2];
+    int nl = 0, nr = 0;
+    for (int k = 0; k < 3; k++) {
+        const lux__rvert *vi = &v[k], *vj = &v[(k + 1) % 3];
+        if (vi->y == vj->y) continue;
+        edge_setup(vi->y > vj->y ? &left[nl++] : &right[nr++], vi, vj, y0); /* a = yi - yj > 0: left */
+    }
+    if (nl == 0 || nr == 0) return; /* not a triangle of positive area */
+    if (nl == 1) edge_none(&left[1]);
+    if (nr == 1) edge_none(&right[1]);
     for (int row = y0; row < y1; row++) {
         int64_t lo = x0, hi = x1;
-        for (int k = 0; k < 3; k++) {
-            if (e[k].kind > 0) { if (e[k].q > lo) lo = e[k].q; }
-            else if (e[k].kind < 0) { if (1 - e[k].q < hi) hi = 1 - e[k].q; }
-            else if (e[k].k < 0) hi = lo; /* outside a horizontal edge: the whole row */
-        }
+        lo = left[0].q > lo ? left[0].q : lo;
+        lo = left[1].q > lo ? left[1].q : lo;
+        hi = 1 - right[0].q < hi ? 1 - right[0].q : hi;
+        hi = 1 - right[1].q < hi ? 1 - right[1].q : hi;
         if (lo < hi) span(&s, row, (int)lo, (int)hi);
-        for (int k = 0; k < 3; k++) edge_step(&e[k]);
+        edge_step(&left[0]); edge_step(&left[1]);
+        edge_step(&right[0]); edge_step(&right[1]);
     }
 }
 
@@ -567,7 +620,15 @@ static void fill_pattern(uint8_t *d, size_t n, const pattern *pat)
     pattern r;
     for (unsigned j = 0; j < 12u; j++) r.b[j] = pat->b[k + j < 12u ? k + j : k + j - 12u];
     uint32_t *w = (uint32_t *)(void *)d;
-    for (; n >= 12u; n -= 12u, w += 3) { w[0] = r.w[0]; w[1] = r.w[1]; w[2] = r.w[2]; }
+    if (r.w[0] == r.w[1] && r.w[0] == r.w[2]) {
+        /* a pattern of 4 bytes (RGBA8888, 32-bit depth) or 2 (RGB565, 16-bit depth): one word,
+         * four stores a step, which a host compiler merges into vector stores */
+        const uint32_t v = r.w[0];
+        for (; n >= 16u; n -= 16u, w += 4) { w[0] = v; w[1] = v; w[2] = v; w[3] = v; }
+        for (; n >= 4u; n -= 4u) *w++ = v;
+    } else {
+        for (; n >= 12u; n -= 12u, w += 3) { w[0] = r.w[0]; w[1] = r.w[1]; w[2] = r.w[2]; }
+    }
     d = (uint8_t *)w;
     for (unsigned j = 0; j < n; j++) d[j] = r.b[j];
 }
