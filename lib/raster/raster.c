@@ -29,6 +29,16 @@ static int64_t floor_div(int64_t n, int64_t d) /* d > 0 */
     return n >= 0 ? n / d : -((-n + d - 1) / d);
 }
 
+/* floor_div in 32 bits when |n| and d are at most 2^30 (the same quotient): a 64-bit division is a
+ * long library call on a 32-bit core (a Cortex-M0 has no divider at all). */
+static int64_t floor_div_small(int64_t n, int64_t d) /* d > 0 */
+{
+    const int64_t m = (int64_t)1 << 30;
+    if (n > m || n < -m || d > m) return floor_div(n, d);
+    uint32_t un = (uint32_t)(n >= 0 ? n : -n), ud = (uint32_t)d;
+    return n >= 0 ? (int64_t)(un / ud) : -(int64_t)((un + ud - 1u) / ud); /* un + ud < 2^31 */
+}
+
 static int64_t div_round(int64_t n, int64_t d) /* d > 0 */
 {
     return n >= 0 ? (n + d / 2) / d : -((-n + d / 2) / d);
@@ -76,21 +86,22 @@ typedef struct edge {
 } edge;
 
 /* Sets up a sloped edge (vi->y != vj->y) at `row`: a lower bound on the columns for a left edge
- * (vi->y > vj->y), an upper bound otherwise. */
-static void edge_setup(edge *e, const lux__rvert *vi, const lux__rvert *vj, int row)
+ * (vi->y > vj->y), an upper bound otherwise. Columns are counted from x0 (the box's first), so the
+ * quotients of a small triangle are small numbers, divided in 32 bits. */
+static void edge_setup(edge *e, const lux__rvert *vi, const lux__rvert *vj, int x0, int row)
 {
-    /* K(row) = E at column 0 of the row: the pixel centre x = HALF */
+    /* K(row) = E at column x0 of the row; column x0 + i has E = a SUB i + K */
     int64_t a, b, k;
-    edge_coeffs(vi, vj, 0, row, &a, &b, &k);
+    edge_coeffs(vi, vj, x0, row, &a, &b, &k);
     int64_t kstep = b * LUX__SUB;
     /* a > 0: E = a SUB i + K >= 0  <=>  i >= ceil(-K / (a SUB)) */
     /* a < 0: i <= floor(K / (|a| SUB)) = -ceil(-K / (|a| SUB))      */
     e->d = (a > 0 ? a : -a) * LUX__SUB;
     int64_t n = -k, s = -kstep;
-    int64_t q = -floor_div(-n, e->d); /* ceil(n / d) */
-    e->q = q;
+    int64_t q = -floor_div_small(-n, e->d); /* ceil(n / d) */
     e->rem = q * e->d - n;
-    e->sq = floor_div(s, e->d);
+    e->q = q + (a > 0 ? x0 : -x0); /* lower bounds are x0 + q, upper ones x0 - q (see the row loop) */
+    e->sq = floor_div_small(s, e->d);
     e->sr = s - e->sq * e->d;
 }
 
@@ -155,7 +166,8 @@ static void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
 }
 
 /* A plane through values up to 2^30 (depth, perspective weights) by its own two divisions:
- * d (2^30) times a coordinate difference (2^23) times SUB (2^8) stays below 2^62. */
+ * d (2^30) times a coordinate difference (2^23) times SUB (2^8) stays below 2^62. Only for slivers
+ * (see basis_small): the others take the basis too. */
 static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int64_t area2, int64_t a0, int64_t a1, int64_t a2)
 {
     const lux__rvert *v = t->v;
@@ -169,6 +181,17 @@ static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int6
     p->gx = p->gx > limit ? limit : p->gx < -limit ? -limit : p->gx;
     p->gy = p->gy > limit ? limit : p->gy < -limit ? -limit : p->gy;
     p->ref = a0 + floor_div(p->gx * b->dx + p->gy * b->dy + HALF, LUX__SUB);
+}
+
+/* Whether every basis value is below 2^31, so that deltas up to 2^30 (depth, perspective weights)
+ * times the basis stay in 63 bits: the triangle is more than about half a pixel thick. Then those
+ * planes need no division of their own; their gradients are off by at most 1.5 units instead of
+ * 0.5 (2^-30 of the depth range per pixel). */
+static int basis_small(const basis *b)
+{
+    const int64_t m = (int64_t)1 << 31;
+    return b->bx1 < m && b->bx1 > -m && b->bx2 < m && b->bx2 > -m && b->by1 < m && b->by1 > -m && b->by2 < m &&
+           b->by2 > -m;
 }
 
 static void plane_setup(plane *p, const basis *b, int64_t a0, int64_t a1, int64_t a2)
@@ -521,7 +544,10 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     basis_setup(&b, t, area2);
     s.i_ref = b.i_ref;
     s.r_ref = b.r_ref;
-    plane_setup_exact(&s.z, t, &b, area2, t->v[0].z, t->v[1].z, t->v[2].z);
+    const int small = basis_small(&b);
+#define PLANE_WIDE(p, a0, a1, a2) \
+    (small ? plane_setup(p, &b, a0, a1, a2) : plane_setup_exact(p, t, &b, area2, a0, a1, a2))
+    PLANE_WIDE(&s.z, t->v[0].z, t->v[1].z, t->v[2].z);
 
     /* the pipeline decided per triangle whether perspective correction changes anything */
     s.perspective = !(t->flags & LUX__R_AFFINE) || (t->flags & LUX__R_PHONG);
@@ -540,9 +566,9 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     for (int i = 0; i < 3; i++)
         if (t->v[i].z < (1u << 20) || t->v[i].z > LUX__Z_ONE - (1u << 20)) s.in_range = 0;
     if (s.perspective) {
-        plane_setup_exact(&s.q, t, &b, area2, t->v[0].q, t->v[1].q, t->v[2].q);
-        plane_setup_exact(&s.p1, t, &b, area2, 0, t->v[1].q, 0);
-        plane_setup_exact(&s.p2, t, &b, area2, 0, 0, t->v[2].q);
+        PLANE_WIDE(&s.q, t->v[0].q, t->v[1].q, t->v[2].q);
+        PLANE_WIDE(&s.p1, 0, t->v[1].q, 0);
+        PLANE_WIDE(&s.p2, 0, 0, t->v[2].q);
         for (int k = 0; k < 4; k++) {
             s.c0[k] = (int64_t)t->v[0].c[k] << 8;
             s.dc1[k] = ((int64_t)t->v[1].c[k] << 8) - s.c0[k];
@@ -557,6 +583,7 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
             plane_setup(&s.c[k], &b, (int64_t)t->v[0].c[k] << 8, (int64_t)t->v[1].c[k] << 8,
                         (int64_t)t->v[2].c[k] << 8);
     }
+#undef PLANE_WIDE
 
     if (x1 - x0 <= SMALL_WIDTH || (t->flags & LUX__R_PHONG)) {
         small_rows(&s, t, x0, x1, y0, y1);
@@ -588,7 +615,7 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     for (int k = 0; k < 3; k++) {
         const lux__rvert *vi = &v[k], *vj = &v[(k + 1) % 3];
         if (vi->y == vj->y) continue;
-        edge_setup(vi->y > vj->y ? &left[nl++] : &right[nr++], vi, vj, y0); /* a = yi - yj > 0: left */
+        edge_setup(vi->y > vj->y ? &left[nl++] : &right[nr++], vi, vj, x0, y0); /* a = yi - yj > 0: left */
     }
     if (nl == 0 || nr == 0) return; /* not a triangle of positive area */
     if (nl == 1) edge_none(&left[1]);
