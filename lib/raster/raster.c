@@ -472,8 +472,15 @@ static void span(const span_ctx *s, int row, int x0, int x1)
 
 /* Narrow triangles (most of a dense mesh): the edge functions tested at every pixel of the bounding
  * box cost less than the divisions of the row stepper, and give the same coverage (the same
- * inequalities on the same integers). A row's covered pixels are contiguous (convexity). */
+ * inequalities on the same integers). A row's covered pixels are contiguous (convexity). Where
+ * the row stepper's 64-bit arithmetic is native it wins from 5 pixels (S1 at 640x480: 5% faster
+ * than from 9); a 32-bit core pays double for it (Cortex-M0+ bunny: 2.6% more with 5). The
+ * coverage is the same either way, so this changes no byte. */
+#if UINTPTR_MAX > 0xffffffffu
+#define SMALL_WIDTH 4
+#else
 #define SMALL_WIDTH 8
+#endif
 static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, int y0, int y1)
 {
     /* per-pixel shading walks its (rare) triangles this way whatever their width; its varyings
