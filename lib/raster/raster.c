@@ -145,20 +145,58 @@ typedef struct basis {
     int64_t dx, dy;   /* centre of the reference pixel minus vertex 0, sub-pixels */
 } basis;
 
-static int64_t basis_term(int64_t delta, int64_t area2)
+/* Bits of x > 0 (floor(log2 x) + 1). */
+static int bit_length(uint64_t x)
 {
-    int64_t b = div_round(delta * ((int64_t)LUX__SUB << BASIS_BITS), area2);
-    return b > BASIS_LIMIT ? BASIS_LIMIT : b < -BASIS_LIMIT ? -BASIS_LIMIT : b;
+#if defined(__GNUC__)
+    return 64 - __builtin_clzll(x);
+#else
+    int n = 0;
+    while (x) { n++; x >>= 1; }
+    return n;
+#endif
+}
+
+/* The basis is delta 2^38 / area2 for four coordinate deltas: one reciprocal of the area serves
+ * all four (one division, not four; a 64-bit division is a long library call on a 32-bit core).
+ * The area is scaled to 32 significant bits, A = area2 2^-sh in [2^31, 2^32), and R = 2^63 / A
+ * (floor, in (2^31, 2^32]), so delta 2^38 / area2 = delta R / 2^(25 + sh), with |delta| < 2^24:
+ * the product stays below 2^56. A and R are each within 2^-31 of exact, so a basis value is
+ * within 2^-30 of it relatively, plus the final rounding: under 2 units below 2^31 (depth and
+ * perspective planes), where the exact division was within 0.5. */
+typedef struct recip {
+    uint64_t r;
+    int shift;        /* basis = delta r / 2^shift, rounded */
+} recip;
+
+static void recip_setup(recip *rc, int64_t area2) /* area2 > 0 */
+{
+    int sh = bit_length((uint64_t)area2) - 32;
+    uint32_t a = (uint32_t)(sh >= 0 ? (uint64_t)area2 >> sh : (uint64_t)area2 << -sh);
+    rc->r = ((uint64_t)1 << 63) / a;
+    rc->shift = 25 + sh;
+}
+
+static int64_t basis_term(int64_t delta, const recip *rc)
+{
+    if (delta == 0) return 0;
+    uint64_t m = (uint64_t)(delta < 0 ? -delta : delta) * rc->r; /* < 2^24 2^32 */
+    /* shift is 25 + sh >= -6 (area2 >= 1) and <= 41 (area2 < 2^48); m 2^6 < 2^62 */
+    uint64_t u = rc->shift > 0 ? (m + ((uint64_t)1 << (rc->shift - 1))) >> rc->shift : m << -rc->shift;
+    int64_t b = u > (uint64_t)BASIS_LIMIT ? BASIS_LIMIT : (int64_t)u;
+    return delta < 0 ? -b : b;
 }
 
 static void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
 {
     const lux__rvert *v = t->v;
-    /* deltas up to 2^23 sub-pixels: delta * 2^38 < 2^61 */
-    b->bx1 = basis_term((int64_t)v[2].y - v[0].y, area2);
-    b->bx2 = basis_term((int64_t)v[1].y - v[0].y, area2);
-    b->by1 = basis_term((int64_t)v[1].x - v[0].x, area2);
-    b->by2 = basis_term((int64_t)v[2].x - v[0].x, area2);
+    recip rc;
+    recip_setup(&rc, area2);
+    /* deltas up to 2^24 sub-pixels (coordinates within +-2^23) */
+    b->bx1 = basis_term((int64_t)v[2].y - v[0].y, &rc);
+    b->bx2 = basis_term((int64_t)v[1].y - v[0].y, &rc);
+    b->by1 = basis_term((int64_t)v[1].x - v[0].x, &rc);
+    b->by2 = basis_term((int64_t)v[2].x - v[0].x, &rc);
     b->i_ref = (int32_t)floor_div(v[0].x, LUX__SUB);
     b->r_ref = (int32_t)floor_div(v[0].y, LUX__SUB);
     b->dx = (int64_t)b->i_ref * LUX__SUB + HALF - v[0].x;
