@@ -130,13 +130,13 @@ typedef struct plane {
     int64_t ref, gx, gy;
 } plane;
 
-/* The gradients of the colours of a triangle are combinations of four numbers that depend on its
- * shape alone, so its four colour planes cost four divisions in all:
+/* The gradients of the planes of a triangle are combinations of four numbers that depend on its
+ * shape alone (one reciprocal of its area, basis_setup), so its planes need no division:
  *   gx = (d1 bx1 - d2 bx2) / 2^B,  gy = (d2 by1 - d1 by2) / 2^B   (d1 = A1 - A0, d2 = A2 - A0)
  * Colour deltas are below 2^24 (255 levels in 2^-16), so a basis value up to 2^38 keeps d * basis in
  * 63 bits; only slivers far thinner than a pixel reach that clamp (their colours are clamped to
- * range on output). Depth and perspective weights (deltas up to 2^30) take the exact division of
- * plane_setup_exact instead. */
+ * range on output). Depth and perspective weights (deltas up to 2^30) use the basis when it is
+ * below 2^31 (basis_small), else the exact division of plane_setup_exact. */
 #define BASIS_BITS 30
 #define BASIS_LIMIT ((int64_t)1 << 38)
 typedef struct basis {
