@@ -294,6 +294,7 @@ typedef struct span_ctx {
     plane q, p1, p2;      /* perspective: sum of weights, weights of vertices 1 and 2 */
     int64_t c0[4], dc1[4], dc2[4];
     int32_t pbase[4], pd1[4], pd2[4]; /* perspective: persp_level's base and colour deltas */
+    void (*draw)(const struct span_ctx *s, int row, int x0, int x1); /* span_choose's pick */
 } span_ctx;
 
 /* Perspective-correct weights of vertices 1 and 2 at a pixel (GL 1.5, section 3.5.1): p / q with
@@ -474,29 +475,28 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
 
 #define LUX__HAS_FORMAT(f) ((LUX_FORMATS >> (f)) & 1u)
 
-static void span_fast_dispatch(const span_ctx *s, int row, int x0, int x1)
-{
-    int d16 = s->t->depth_format == LUX_DEPTH16;
-    /* perspective colours need no clamp (persp_level), so only depth is clamped there */
-#define FAST(F)                                                                       \
-    do {                                                                              \
-        if (s->perspective) { if (d16) span_fast(s, row, x0, x1, 1, F, 1, 1); else span_fast(s, row, x0, x1, 1, F, 0, 1); } \
-        else if (s->in_range) { if (d16) span_fast(s, row, x0, x1, 0, F, 1, 0); else span_fast(s, row, x0, x1, 0, F, 0, 0); } \
-        else { if (d16) span_fast(s, row, x0, x1, 1, F, 1, 0); else span_fast(s, row, x0, x1, 1, F, 0, 0); } \
-    } while (0)
-    switch (s->format) {
-    case LUX_RGB565: if (LUX__HAS_FORMAT(LUX_RGB565)) FAST(LUX_RGB565); break;
-    case LUX_RGB565BE: if (LUX__HAS_FORMAT(LUX_RGB565BE)) FAST(LUX_RGB565BE); break;
-    default: if (LUX__HAS_FORMAT(LUX_RGBA8888)) FAST(LUX_RGBA8888); break;
-    }
-#undef FAST
-}
+/* The fast loops as functions of their own, one chosen per triangle (span_choose): a span then
+ * costs one indirect call instead of a chain of tests on the format, the depth size, the
+ * perspective and the range (Mesa's lesson: choose paths when state changes, not per span). */
+#define FAST_SPAN(name, clamp, F, d16, persp) \
+    static void name(const span_ctx *s, int row, int x0, int x1) { span_fast(s, row, x0, x1, clamp, F, d16, persp); }
+/* perspective colours need no clamp (persp_level), so only depth is clamped there */
+#define FAST_SPANS(tag, F)                                                                   \
+    FAST_SPAN(fast_##tag##_persp32, 1, F, 0, 1) FAST_SPAN(fast_##tag##_persp16, 1, F, 1, 1) \
+    FAST_SPAN(fast_##tag##_exact32, 0, F, 0, 0) FAST_SPAN(fast_##tag##_exact16, 0, F, 1, 0) \
+    FAST_SPAN(fast_##tag##_clamp32, 1, F, 0, 0) FAST_SPAN(fast_##tag##_clamp16, 1, F, 1, 0)
+FAST_SPANS(rgba, LUX_RGBA8888)
+FAST_SPANS(rgb565, LUX_RGB565)
+FAST_SPANS(rgb565be, LUX_RGB565BE)
+#undef FAST_SPANS
+#undef FAST_SPAN
+
+static void span_none(const span_ctx *s, int row, int x0, int x1) { (void)s; (void)row; (void)x0; (void)x1; }
 
 /* One copy of the span loop per pixel format compiled in (LUX_FORMATS: the conditions are constant,
  * so the compiler drops the others), so the format's packing is inlined, not switched. */
 static void span(const span_ctx *s, int row, int x0, int x1)
 {
-    if (s->fast) { span_fast_dispatch(s, row, x0, x1); return; }
     switch (s->format) {
     case LUX_RGB888: if (LUX__HAS_FORMAT(LUX_RGB888)) span_fmt(s, row, x0, x1, LUX_RGB888); break;
     case LUX_RGB565: if (LUX__HAS_FORMAT(LUX_RGB565)) span_fmt(s, row, x0, x1, LUX_RGB565); break;
@@ -506,6 +506,27 @@ static void span(const span_ctx *s, int row, int x0, int x1)
     case LUX_MONO1: if (LUX__HAS_FORMAT(LUX_MONO1)) span_fmt(s, row, x0, x1, LUX_MONO1); break;
     default: if (LUX__HAS_FORMAT(LUX_RGBA8888)) span_fmt(s, row, x0, x1, LUX_RGBA8888); break;
     }
+}
+
+typedef void (*span_fn)(const span_ctx *s, int row, int x0, int x1);
+
+/* The span function of a triangle: a fast loop, or the general one. A format that is not compiled
+ * in draws nothing, as in span. */
+static span_fn span_choose(const span_ctx *s)
+{
+    if (!s->fast) return span;
+    int d16 = s->t->depth_format == LUX_DEPTH16;
+#define PICK(tag)                                                                            \
+    return s->perspective ? (d16 ? fast_##tag##_persp16 : fast_##tag##_persp32)              \
+           : s->in_range  ? (d16 ? fast_##tag##_exact16 : fast_##tag##_exact32)              \
+                          : (d16 ? fast_##tag##_clamp16 : fast_##tag##_clamp32)
+    switch (s->format) {
+    case LUX_RGB565: if (LUX__HAS_FORMAT(LUX_RGB565)) PICK(rgb565); break;
+    case LUX_RGB565BE: if (LUX__HAS_FORMAT(LUX_RGB565BE)) PICK(rgb565be); break;
+    default: if (LUX__HAS_FORMAT(LUX_RGBA8888)) PICK(rgba); break;
+    }
+#undef PICK
+    return span_none;
 }
 
 /* Narrow triangles (most of a dense mesh): the edge functions tested at every pixel of the bounding
@@ -550,7 +571,7 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
             }                                                                             \
             if (lo < hi) {                                                                \
                 if (phong) span_phong(s, &vy, back, row, lo, hi);                         \
-                else span(s, row, lo, hi);                                                \
+                else s->draw(s, row, lo, hi);                                             \
             }                                                                             \
         }                                                                                 \
     } while (0)
@@ -630,6 +651,7 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     }
 #undef PLANE_WIDE
 
+    s.draw = span_choose(&s);
     if (x1 - x0 <= SMALL_WIDTH || (t->flags & LUX__R_PHONG)) {
         small_rows(&s, t, x0, x1, y0, y1);
         return;
@@ -671,7 +693,7 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
         lo = left[1].q > lo ? left[1].q : lo;
         hi = 1 - right[0].q < hi ? 1 - right[0].q : hi;
         hi = 1 - right[1].q < hi ? 1 - right[1].q : hi;
-        if (lo < hi) span(&s, row, (int)lo, (int)hi);
+        if (lo < hi) s.draw(&s, row, (int)lo, (int)hi);
         edge_step(&left[0]); edge_step(&left[1]);
         edge_step(&right[0]); edge_step(&right[1]);
     }
