@@ -550,7 +550,7 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
     int64_t a[3], rowk[3], bstep[3];
     for (int k = 0; k < 3; k++) {
         int64_t ea, eb;
-        edge_coeffs(&t->v[k], &t->v[(k + 1) % 3], x0, y0, &ea, &eb, &rowk[k]);
+        edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea, &eb, &rowk[k]);
         a[k] = ea * LUX__SUB;
         bstep[k] = eb * LUX__SUB;
     }
@@ -662,7 +662,7 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
      * when there is only one), without a branch on the kind of edge. */
     const lux__rvert *v = t->v;
     for (int k = 0; k < 3; k++) {
-        const lux__rvert *vi = &v[k], *vj = &v[(k + 1) % 3];
+        const lux__rvert *vi = &v[k], *vj = &v[k == 2 ? 0 : k + 1]; /* no modulo: a library call on a Cortex-M0 */
         if (vi->y != vj->y) continue;
         int64_t ea, eb, kk;
         edge_coeffs(vi, vj, 0, y0, &ea, &eb, &kk);
@@ -680,7 +680,7 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     edge left[2], right[2];
     int nl = 0, nr = 0;
     for (int k = 0; k < 3; k++) {
-        const lux__rvert *vi = &v[k], *vj = &v[(k + 1) % 3];
+        const lux__rvert *vi = &v[k], *vj = &v[k == 2 ? 0 : k + 1]; /* no modulo: a library call on a Cortex-M0 */
         if (vi->y == vj->y) continue;
         edge_setup(vi->y > vj->y ? &left[nl++] : &right[nr++], vi, vj, x0, y0); /* a = yi - yj > 0: left */
     }
