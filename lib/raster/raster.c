@@ -29,6 +29,16 @@ static int64_t floor_div(int64_t n, int64_t d) /* d > 0 */
     return n >= 0 ? n / d : -((-n + d - 1) / d);
 }
 
+/* floor_div in 32 bits when |n| and d are at most 2^30 (the same quotient): a 64-bit division is a
+ * long library call on a 32-bit core (a Cortex-M0 has no divider at all). */
+static int64_t floor_div_small(int64_t n, int64_t d) /* d > 0 */
+{
+    const int64_t m = (int64_t)1 << 30;
+    if (n > m || n < -m || d > m) return floor_div(n, d);
+    uint32_t un = (uint32_t)(n >= 0 ? n : -n), ud = (uint32_t)d;
+    return n >= 0 ? (int64_t)(un / ud) : -(int64_t)((un + ud - 1u) / ud); /* un + ud < 2^31 */
+}
+
 static int64_t div_round(int64_t n, int64_t d) /* d > 0 */
 {
     return n >= 0 ? (n + d / 2) / d : -((-n + d / 2) / d);
@@ -71,40 +81,48 @@ static void edge_coeffs(const lux__rvert *vi, const lux__rvert *vj, int x0, int 
 
 /* One edge's bound on the covered columns, stepped row by row: q = ceil(N / D). */
 typedef struct edge {
-    int kind;          /* +1 lower bound (left edge), -1 upper bound, 0 horizontal */
     int64_t q, rem, d; /* N = q d - rem, 0 <= rem < d */
     int64_t sq, sr;    /* per-row step of N: S = sq d + sr, 0 <= sr < d */
-    int64_t k, kstep;  /* horizontal edges: K itself and its per-row step */
 } edge;
 
-static void edge_setup(edge *e, const lux__rvert *vi, const lux__rvert *vj, int row)
+/* Sets up a sloped edge (vi->y != vj->y) at `row`: a lower bound on the columns for a left edge
+ * (vi->y > vj->y), an upper bound otherwise. Columns are counted from x0 (the box's first), so the
+ * quotients of a small triangle are small numbers, divided in 32 bits. */
+static void edge_setup(edge *e, const lux__rvert *vi, const lux__rvert *vj, int x0, int row)
 {
-    /* K(row) = E at column 0 of the row: the pixel centre x = HALF */
+    /* K(row) = E at column x0 of the row; column x0 + i has E = a SUB i + K */
     int64_t a, b, k;
-    edge_coeffs(vi, vj, 0, row, &a, &b, &k);
+    edge_coeffs(vi, vj, x0, row, &a, &b, &k);
     int64_t kstep = b * LUX__SUB;
-    if (a == 0) {
-        e->kind = 0; e->k = k; e->kstep = kstep;
-        return;
-    }
     /* a > 0: E = a SUB i + K >= 0  <=>  i >= ceil(-K / (a SUB)) */
     /* a < 0: i <= floor(K / (|a| SUB)) = -ceil(-K / (|a| SUB))      */
-    e->kind = a > 0 ? 1 : -1;
     e->d = (a > 0 ? a : -a) * LUX__SUB;
     int64_t n = -k, s = -kstep;
-    int64_t q = -floor_div(-n, e->d); /* ceil(n / d) */
-    e->q = q;
+    int64_t q = -floor_div_small(-n, e->d); /* ceil(n / d) */
     e->rem = q * e->d - n;
-    e->sq = floor_div(s, e->d);
+    e->q = q + (a > 0 ? x0 : -x0); /* lower bounds are x0 + q, upper ones x0 - q (see the row loop) */
+    e->sq = floor_div_small(s, e->d);
     e->sr = s - e->sq * e->d;
 }
 
-static void edge_step(edge *e)
+/* An edge that bounds nothing (q far outside any frame, never stepping) for a side of the
+ * triangle that has one sloped edge only. */
+static void edge_none(edge *e)
 {
-    if (e->kind == 0) { e->k += e->kstep; return; }
+    e->q = -((int64_t)1 << 40);
+    e->rem = e->sq = e->sr = 0;
+    e->d = 1;
+}
+
+/* The next row, without a branch: which way the remainder goes is as good as random, and a
+ * mispredicted branch per edge and row cost more than the arithmetic. */
+LUX__ALWAYS_INLINE void edge_step(edge *e)
+{
     e->q += e->sq;
     e->rem -= e->sr;
-    if (e->rem < 0) { e->rem += e->d; e->q++; }
+    int64_t borrow = -(int64_t)(e->rem < 0); /* all ones when the remainder went negative */
+    e->rem += e->d & borrow;
+    e->q -= borrow;
 }
 
 /* A plane over the pixel grid: value at pixel (i, r) = ref + gx (i - i_ref) + gy (r - r_ref). */
@@ -112,13 +130,13 @@ typedef struct plane {
     int64_t ref, gx, gy;
 } plane;
 
-/* The gradients of the colours of a triangle are combinations of four numbers that depend on its
- * shape alone, so its four colour planes cost four divisions in all:
+/* The gradients of the planes of a triangle are combinations of four numbers that depend on its
+ * shape alone (one reciprocal of its area, basis_setup), so its planes need no division:
  *   gx = (d1 bx1 - d2 bx2) / 2^B,  gy = (d2 by1 - d1 by2) / 2^B   (d1 = A1 - A0, d2 = A2 - A0)
  * Colour deltas are below 2^24 (255 levels in 2^-16), so a basis value up to 2^38 keeps d * basis in
  * 63 bits; only slivers far thinner than a pixel reach that clamp (their colours are clamped to
- * range on output). Depth and perspective weights (deltas up to 2^30) take the exact division of
- * plane_setup_exact instead. */
+ * range on output). Depth and perspective weights (deltas up to 2^30) use the basis when it is
+ * below 2^31 (basis_small), else the exact division of plane_setup_exact. */
 #define BASIS_BITS 30
 #define BASIS_LIMIT ((int64_t)1 << 38)
 typedef struct basis {
@@ -127,20 +145,58 @@ typedef struct basis {
     int64_t dx, dy;   /* centre of the reference pixel minus vertex 0, sub-pixels */
 } basis;
 
-static int64_t basis_term(int64_t delta, int64_t area2)
+/* Bits of x > 0 (floor(log2 x) + 1). */
+static int bit_length(uint64_t x)
 {
-    int64_t b = div_round(delta * ((int64_t)LUX__SUB << BASIS_BITS), area2);
-    return b > BASIS_LIMIT ? BASIS_LIMIT : b < -BASIS_LIMIT ? -BASIS_LIMIT : b;
+#if defined(__GNUC__)
+    return 64 - __builtin_clzll(x);
+#else
+    int n = 0;
+    while (x) { n++; x >>= 1; }
+    return n;
+#endif
+}
+
+/* The basis is delta 2^38 / area2 for four coordinate deltas: one reciprocal of the area serves
+ * all four (one division, not four; a 64-bit division is a long library call on a 32-bit core).
+ * The area is scaled to 32 significant bits, A = area2 2^-sh in [2^31, 2^32), and R = 2^63 / A
+ * (floor, in (2^31, 2^32]), so delta 2^38 / area2 = delta R / 2^(25 + sh), with |delta| < 2^24:
+ * the product stays below 2^56. A and R are each within 2^-31 of exact, so a basis value is
+ * within 2^-30 of it relatively, plus the final rounding: under 2 units below 2^31 (depth and
+ * perspective planes), where the exact division was within 0.5. */
+typedef struct recip {
+    uint64_t r;
+    int shift;        /* basis = delta r / 2^shift, rounded */
+} recip;
+
+static void recip_setup(recip *rc, int64_t area2) /* area2 > 0 */
+{
+    int sh = bit_length((uint64_t)area2) - 32;
+    uint32_t a = (uint32_t)(sh >= 0 ? (uint64_t)area2 >> sh : (uint64_t)area2 << -sh);
+    rc->r = ((uint64_t)1 << 63) / a;
+    rc->shift = 25 + sh;
+}
+
+static int64_t basis_term(int64_t delta, const recip *rc)
+{
+    if (delta == 0) return 0;
+    uint64_t m = (uint64_t)(delta < 0 ? -delta : delta) * rc->r; /* < 2^24 2^32 */
+    /* shift is 25 + sh >= -6 (area2 >= 1) and <= 41 (area2 < 2^48); m 2^6 < 2^62 */
+    uint64_t u = rc->shift > 0 ? (m + ((uint64_t)1 << (rc->shift - 1))) >> rc->shift : m << -rc->shift;
+    int64_t b = u > (uint64_t)BASIS_LIMIT ? BASIS_LIMIT : (int64_t)u;
+    return delta < 0 ? -b : b;
 }
 
 static void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
 {
     const lux__rvert *v = t->v;
-    /* deltas up to 2^23 sub-pixels: delta * 2^38 < 2^61 */
-    b->bx1 = basis_term((int64_t)v[2].y - v[0].y, area2);
-    b->bx2 = basis_term((int64_t)v[1].y - v[0].y, area2);
-    b->by1 = basis_term((int64_t)v[1].x - v[0].x, area2);
-    b->by2 = basis_term((int64_t)v[2].x - v[0].x, area2);
+    recip rc;
+    recip_setup(&rc, area2);
+    /* deltas up to 2^24 sub-pixels (coordinates within +-2^23) */
+    b->bx1 = basis_term((int64_t)v[2].y - v[0].y, &rc);
+    b->bx2 = basis_term((int64_t)v[1].y - v[0].y, &rc);
+    b->by1 = basis_term((int64_t)v[1].x - v[0].x, &rc);
+    b->by2 = basis_term((int64_t)v[2].x - v[0].x, &rc);
     b->i_ref = (int32_t)floor_div(v[0].x, LUX__SUB);
     b->r_ref = (int32_t)floor_div(v[0].y, LUX__SUB);
     b->dx = (int64_t)b->i_ref * LUX__SUB + HALF - v[0].x;
@@ -148,7 +204,8 @@ static void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
 }
 
 /* A plane through values up to 2^30 (depth, perspective weights) by its own two divisions:
- * d (2^30) times a coordinate difference (2^23) times SUB (2^8) stays below 2^62. */
+ * d (2^30) times a coordinate difference (2^23) times SUB (2^8) stays below 2^62. Only for slivers
+ * (see basis_small): the others take the basis too. */
 static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int64_t area2, int64_t a0, int64_t a1, int64_t a2)
 {
     const lux__rvert *v = t->v;
@@ -162,6 +219,17 @@ static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int6
     p->gx = p->gx > limit ? limit : p->gx < -limit ? -limit : p->gx;
     p->gy = p->gy > limit ? limit : p->gy < -limit ? -limit : p->gy;
     p->ref = a0 + floor_div(p->gx * b->dx + p->gy * b->dy + HALF, LUX__SUB);
+}
+
+/* Whether every basis value is below 2^31, so that deltas up to 2^30 (depth, perspective weights)
+ * times the basis stay in 63 bits: the triangle is more than about half a pixel thick. Then those
+ * planes need no division of their own; their gradients are off by at most 1.5 units instead of
+ * 0.5 (2^-30 of the depth range per pixel). */
+static int basis_small(const basis *b)
+{
+    const int64_t m = (int64_t)1 << 31;
+    return b->bx1 < m && b->bx1 > -m && b->bx2 < m && b->bx2 > -m && b->by1 < m && b->by1 > -m && b->by2 < m &&
+           b->by2 > -m;
 }
 
 static void plane_setup(plane *p, const basis *b, int64_t a0, int64_t a1, int64_t a2)
@@ -225,30 +293,38 @@ typedef struct span_ctx {
     plane z, c[4];        /* affine: colour planes in 2^-16 level */
     plane q, p1, p2;      /* perspective: sum of weights, weights of vertices 1 and 2 */
     int64_t c0[4], dc1[4], dc2[4];
-    int32_t c032[4], dc132[4], dc232[4]; /* colour and deltas in 1/256 level, for persp_color */
+    int32_t pbase[4], pd1[4], pd2[4]; /* perspective: persp_level's base and colour deltas */
+    void (*draw)(const struct span_ctx *s, int row, int x0, int x1); /* span_choose's pick */
 } span_ctx;
 
 /* Perspective-correct weights of vertices 1 and 2 at a pixel (GL 1.5, section 3.5.1): p / q with
  * 14 fraction bits, in 32-bit arithmetic (a Cortex-M0 has neither a 64-bit multiply nor a divide):
- * q and p (at most 2^30, p <= q) are taken down to 16 bits first, a relative error of 2^-15. */
+ * q and p (at most 2^30, p <= q) are taken down to 16 bits first, a relative error of 2^-15. One
+ * reciprocal r = 2^30 / q serves both weights (one division a pixel, not two); r and p r / 2^16
+ * are rounded, so a weight is within one unit of p 2^14 / q. The weights are kept convex (w1 + w2 <= 1, so w0 >= 0): the
+ * colour is then a weighted mean of the vertex colours, in range without a clamp. */
 #define PERSP_ONE (1 << 14)
-static inline void persp_weights(uint32_t q, uint32_t p1, uint32_t p2, int32_t *w1, int32_t *w2)
+LUX__ALWAYS_INLINE void persp_weights(uint32_t q, uint32_t p1, uint32_t p2, int32_t *w1, int32_t *w2)
 {
     int32_t qs = (int32_t)q, a = (int32_t)p1, b = (int32_t)p2;
-    uint32_t q16 = qs > (1 << 14) ? (uint32_t)qs >> 14 : 1u;
+    uint32_t q16 = qs > (1 << 14) ? (uint32_t)qs >> 14 : 1u; /* 1 .. 2^17 */
     uint32_t a16 = a > 0 ? (uint32_t)a >> 14 : 0u, b16 = b > 0 ? (uint32_t)b >> 14 : 0u;
-    uint32_t x = (a16 << 14) / q16, y = (b16 << 14) / q16; /* a16, b16 <= 2^16 + 1 */
-    *w1 = (int32_t)(x > PERSP_ONE ? PERSP_ONE : x);
-    *w2 = (int32_t)(y > PERSP_ONE ? PERSP_ONE : y);
+    a16 = a16 < q16 ? a16 : q16; /* p <= q inside the triangle; rounding must not pass it */
+    b16 = b16 < q16 ? b16 : q16;
+    uint32_t r = (((uint32_t)1 << 30) + (q16 >> 1)) / q16; /* rounded, as the weights */
+    /* a16 r <= q16 r <= 2^30 + 2^16: no overflow, and x, y <= 2^14 + 1 */
+    uint32_t x = (a16 * r + (1u << 15)) >> 16, y = (b16 * r + (1u << 15)) >> 16;
+    x = x < PERSP_ONE ? x : PERSP_ONE;
+    *w1 = (int32_t)x;
+    *w2 = (int32_t)(y < PERSP_ONE - x ? y : PERSP_ONE - x);
 }
 
-/* c0 + w1 d1 + w2 d2 for colours in 1/256 level (|d| < 2^16, w <= 2^14: each product fits 31 bits),
- * returned in the 2^-16 level of the affine planes */
-static inline uint32_t persp_color(int32_t c0, int32_t d1, int32_t d2, int32_t w1, int32_t w2)
+/* The 8-bit level of c0 + w1 d1 + w2 d2 for colours in 1/256 level, rounded: `base` is
+ * c0 2^14 + 2^21 (the rounding), per triangle. With convex weights every partial sum is a mean of
+ * colours up to 255 x 256, times 2^14: below 2^31, no overflow and no clamp. */
+LUX__ALWAYS_INLINE unsigned persp_level(int32_t base, int32_t d1, int32_t d2, int32_t w1, int32_t w2)
 {
-    /* one rounding at the end: two 32-bit products summed in 64 bits (an add, even on an M0) */
-    int64_t v = (int64_t)c0 * PERSP_ONE + (int32_t)(w1 * d1) + (int64_t)(int32_t)(w2 * d2);
-    return (uint32_t)(int32_t)((v + (1 << 5)) / (1 << 6)); /* 2^14 / 2^8: to 2^-16 level */
+    return (unsigned)((base + w1 * d1 + w2 * d2) >> 22);
 }
 
 /* Depth test and write at pixel x; returns whether the fragment survives. */
@@ -293,8 +369,7 @@ LUX__ALWAYS_INLINE void span_fmt(const span_ctx *s, int row, int x0, int x1, con
         int32_t w1, w2;
         persp_weights(q, p1, p2, &w1, &w2);
         unsigned l[4];
-        for (int k = 0; k < 4; k++)
-            l[k] = level_of(persp_color(s->c032[k], s->dc132[k], s->dc232[k], w1, w2));
+        for (int k = 0; k < 4; k++) l[k] = persp_level(s->pbase[k], s->pd1[k], s->pd2[k], w1, w2);
         lux__put_pixel(format, crow, x, l[0], l[1], l[2], l[3], s->dither, row);
     }
 }
@@ -333,11 +408,12 @@ static void span_phong(const span_ctx *s, const lux__varyings *vy, int back, int
 }
 
 /* The common cases in loops of their own: RGBA8888 or RGB565 (either byte order), 16- or 32-bit
- * depth LESS or LEQUAL and written (or no depth test), affine colours. `clamp` is 0 when the
+ * depth LESS or LEQUAL and written (or no depth test), affine or (`persp`) perspective-correct
+ * colours; spans too short for a vector block skip its set-up. `clamp` is 0 when the
  * triangle's colours and depth cannot leave their range (then clamping changes nothing). The depth
  * buffer is accessed as aligned words (lux_init checks the alignment). */
 LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, const int clamp,
-                                  const lux_format format, const int d16)
+                                  const lux_format format, const int d16, const int persp)
 {
     const lux__target *t = s->t;
     uint8_t *crow = t->color + (size_t)(row - t->buf_y0) * (size_t)t->color_stride;
@@ -345,7 +421,7 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
     uint32_t *z32 = (uint32_t *)(void *)zbase;
     uint16_t *z16 = (uint16_t *)(void *)zbase;
     int32_t di = x0 - s->i_ref, dr = row - s->r_ref;
-    if (format == LUX_RGBA8888 && !d16) { /* whole blocks of pixels by the host's vector unit */
+    if (format == LUX_RGBA8888 && !d16 && !persp && x1 - x0 >= 8) { /* blocks of pixels by the host's vector unit */
         lux__span_rgba v;
         v.color = crow; v.depth = z32; v.x0 = x0; v.x1 = x1;
         v.z = plane_at(&s->z, di, dr); v.gz = (uint32_t)s->z.gx;
@@ -359,7 +435,12 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
     uint32_t c2 = plane_at(&s->c[2], di, dr), c3 = plane_at(&s->c[3], di, dr);
     uint32_t g0 = (uint32_t)s->c[0].gx, g1 = (uint32_t)s->c[1].gx, g2 = (uint32_t)s->c[2].gx, g3 = (uint32_t)s->c[3].gx;
     const uint32_t le = s->func == 3; /* LEQUAL: z <= stored, i.e. z < stored + 1 */
-    for (int x = x0; x < x1; x++, z += gz, c0 += g0, c1 += g1, c2 += g2, c3 += g3) {
+    uint32_t q = 0, p1 = 0, p2 = 0, gq = 0, gp1 = 0, gp2 = 0;
+    if (persp) {
+        q = plane_at(&s->q, di, dr); p1 = plane_at(&s->p1, di, dr); p2 = plane_at(&s->p2, di, dr);
+        gq = (uint32_t)s->q.gx; gp1 = (uint32_t)s->p1.gx; gp2 = (uint32_t)s->p2.gx;
+    }
+    for (int x = x0; x < x1; x++, z += gz, c0 += g0, c1 += g1, c2 += g2, c3 += g3, q += gq, p1 += gp1, p2 += gp2) {
         if (zbase) {
             uint32_t zz = clamp ? depth_of(z) : z;
             if (d16) {
@@ -372,7 +453,14 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
             }
         }
         unsigned r, g, b, a;
-        if (clamp) { r = level_of(c0); g = level_of(c1); b = level_of(c2); a = level_of(c3); }
+        if (persp) {
+            int32_t w1, w2;
+            persp_weights(q, p1, p2, &w1, &w2);
+            r = persp_level(s->pbase[0], s->pd1[0], s->pd2[0], w1, w2);
+            g = persp_level(s->pbase[1], s->pd1[1], s->pd2[1], w1, w2);
+            b = persp_level(s->pbase[2], s->pd1[2], s->pd2[2], w1, w2);
+            a = persp_level(s->pbase[3], s->pd1[3], s->pd2[3], w1, w2);
+        } else if (clamp) { r = level_of(c0); g = level_of(c1); b = level_of(c2); a = level_of(c3); }
         else { r = (c0 + 0x8000u) >> 16; g = (c1 + 0x8000u) >> 16; b = (c2 + 0x8000u) >> 16; a = (c3 + 0x8000u) >> 16; }
         if (format == LUX_RGBA8888) {
             uint8_t *p = crow + 4 * x;
@@ -387,27 +475,28 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
 
 #define LUX__HAS_FORMAT(f) ((LUX_FORMATS >> (f)) & 1u)
 
-static void span_fast_dispatch(const span_ctx *s, int row, int x0, int x1)
-{
-    int d16 = s->t->depth_format == LUX_DEPTH16;
-#define FAST(F)                                                                       \
-    do {                                                                              \
-        if (s->in_range) { if (d16) span_fast(s, row, x0, x1, 0, F, 1); else span_fast(s, row, x0, x1, 0, F, 0); } \
-        else { if (d16) span_fast(s, row, x0, x1, 1, F, 1); else span_fast(s, row, x0, x1, 1, F, 0); } \
-    } while (0)
-    switch (s->format) {
-    case LUX_RGB565: if (LUX__HAS_FORMAT(LUX_RGB565)) FAST(LUX_RGB565); break;
-    case LUX_RGB565BE: if (LUX__HAS_FORMAT(LUX_RGB565BE)) FAST(LUX_RGB565BE); break;
-    default: if (LUX__HAS_FORMAT(LUX_RGBA8888)) FAST(LUX_RGBA8888); break;
-    }
-#undef FAST
-}
+/* The fast loops as functions of their own, one chosen per triangle (span_choose): a span then
+ * costs one indirect call instead of a chain of tests on the format, the depth size, the
+ * perspective and the range (Mesa's lesson: choose paths when state changes, not per span). */
+#define FAST_SPAN(name, clamp, F, d16, persp) \
+    static void name(const span_ctx *s, int row, int x0, int x1) { span_fast(s, row, x0, x1, clamp, F, d16, persp); }
+/* perspective colours need no clamp (persp_level), so only depth is clamped there */
+#define FAST_SPANS(tag, F)                                                                   \
+    FAST_SPAN(fast_##tag##_persp32, 1, F, 0, 1) FAST_SPAN(fast_##tag##_persp16, 1, F, 1, 1) \
+    FAST_SPAN(fast_##tag##_exact32, 0, F, 0, 0) FAST_SPAN(fast_##tag##_exact16, 0, F, 1, 0) \
+    FAST_SPAN(fast_##tag##_clamp32, 1, F, 0, 0) FAST_SPAN(fast_##tag##_clamp16, 1, F, 1, 0)
+FAST_SPANS(rgba, LUX_RGBA8888)
+FAST_SPANS(rgb565, LUX_RGB565)
+FAST_SPANS(rgb565be, LUX_RGB565BE)
+#undef FAST_SPANS
+#undef FAST_SPAN
+
+static void span_none(const span_ctx *s, int row, int x0, int x1) { (void)s; (void)row; (void)x0; (void)x1; }
 
 /* One copy of the span loop per pixel format compiled in (LUX_FORMATS: the conditions are constant,
  * so the compiler drops the others), so the format's packing is inlined, not switched. */
 static void span(const span_ctx *s, int row, int x0, int x1)
 {
-    if (s->fast) { span_fast_dispatch(s, row, x0, x1); return; }
     switch (s->format) {
     case LUX_RGB888: if (LUX__HAS_FORMAT(LUX_RGB888)) span_fmt(s, row, x0, x1, LUX_RGB888); break;
     case LUX_RGB565: if (LUX__HAS_FORMAT(LUX_RGB565)) span_fmt(s, row, x0, x1, LUX_RGB565); break;
@@ -419,10 +508,38 @@ static void span(const span_ctx *s, int row, int x0, int x1)
     }
 }
 
+typedef void (*span_fn)(const span_ctx *s, int row, int x0, int x1);
+
+/* The span function of a triangle: a fast loop, or the general one. A format that is not compiled
+ * in draws nothing, as in span. */
+static span_fn span_choose(const span_ctx *s)
+{
+    if (!s->fast) return span;
+    int d16 = s->t->depth_format == LUX_DEPTH16;
+#define PICK(tag)                                                                            \
+    return s->perspective ? (d16 ? fast_##tag##_persp16 : fast_##tag##_persp32)              \
+           : s->in_range  ? (d16 ? fast_##tag##_exact16 : fast_##tag##_exact32)              \
+                          : (d16 ? fast_##tag##_clamp16 : fast_##tag##_clamp32)
+    switch (s->format) {
+    case LUX_RGB565: if (LUX__HAS_FORMAT(LUX_RGB565)) PICK(rgb565); break;
+    case LUX_RGB565BE: if (LUX__HAS_FORMAT(LUX_RGB565BE)) PICK(rgb565be); break;
+    default: if (LUX__HAS_FORMAT(LUX_RGBA8888)) PICK(rgba); break;
+    }
+#undef PICK
+    return span_none;
+}
+
 /* Narrow triangles (most of a dense mesh): the edge functions tested at every pixel of the bounding
  * box cost less than the divisions of the row stepper, and give the same coverage (the same
- * inequalities on the same integers). A row's covered pixels are contiguous (convexity). */
+ * inequalities on the same integers). A row's covered pixels are contiguous (convexity). Where
+ * the row stepper's 64-bit arithmetic is native it wins from 5 pixels (S1 at 640x480: 5% faster
+ * than from 9); a 32-bit core pays double for it (Cortex-M0+ bunny: 2.6% more with 5). The
+ * coverage is the same either way, so this changes no byte. */
+#if UINTPTR_MAX > 0xffffffffu
+#define SMALL_WIDTH 4
+#else
 #define SMALL_WIDTH 8
+#endif
 static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, int y0, int y1)
 {
     /* per-pixel shading walks its (rare) triangles this way whatever their width; its varyings
@@ -433,24 +550,43 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
     int64_t a[3], rowk[3], bstep[3];
     for (int k = 0; k < 3; k++) {
         int64_t ea, eb;
-        edge_coeffs(&t->v[k], &t->v[(k + 1) % 3], x0, y0, &ea, &eb, &rowk[k]);
+        edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea, &eb, &rowk[k]);
         a[k] = ea * LUX__SUB;
         bstep[k] = eb * LUX__SUB;
     }
-    for (int row = y0; row < y1; row++) {
-        int64_t e0 = rowk[0], e1 = rowk[1], e2 = rowk[2];
-        int lo = -1, hi = -1;
-        for (int x = x0; x < x1; x++) {
-            if ((e0 | e1 | e2) >= 0) { if (lo < 0) lo = x; hi = x + 1; }
-            else if (lo >= 0) break;
-            e0 += a[0]; e1 += a[1]; e2 += a[2];
-        }
-        if (lo >= 0) {
-            if (phong) span_phong(s, &vy, back, row, lo, hi);
-            else span(s, row, lo, hi);
-        }
-        for (int k = 0; k < 3; k++) rowk[k] += bstep[k];
-    }
+    /* the first and last covered pixels of a row by selects, not branches (where a span starts
+     * and ends is what a branch predictor cannot guess) */
+#define SMALL_ROWS(T)                                                                     \
+    do {                                                                                  \
+        T k0 = (T)rowk[0], k1 = (T)rowk[1], k2 = (T)rowk[2];                              \
+        const T a0 = (T)a[0], a1 = (T)a[1], a2 = (T)a[2];                                 \
+        const T b0 = (T)bstep[0], b1 = (T)bstep[1], b2 = (T)bstep[2];                     \
+        for (int row = y0; row < y1; row++, k0 += b0, k1 += b1, k2 += b2) {               \
+            T e0 = k0, e1 = k1, e2 = k2;                                                  \
+            int lo = x1, hi = x0;                                                         \
+            for (int x = x0; x < x1; x++, e0 += a0, e1 += a1, e2 += a2) {                 \
+                int in = (e0 | e1 | e2) >= 0;                                             \
+                lo = in && x < lo ? x : lo;                                               \
+                hi = in ? x + 1 : hi;                                                     \
+            }                                                                             \
+            if (lo < hi) {                                                                \
+                if (phong) span_phong(s, &vy, back, row, lo, hi);                         \
+                else s->draw(s, row, lo, hi);                                             \
+            }                                                                             \
+        }                                                                                 \
+    } while (0)
+    /* In a box of up to 32 x 32 pixels (a tile or band has at most 32 rows) with |E| < 2^29 at
+     * its corner and steps below 2^24, every edge value stays below 2^29 + 2 x 2^24 x 32 < 2^31:
+     * 32-bit arithmetic, half the work on a 32-bit core and fewer registers everywhere. Checked
+     * without a product (a 64-bit multiply is a library call on a Cortex-M0). */
+    int fits = x1 - x0 <= 32 && y1 - y0 <= 32;
+    const int64_t big = (int64_t)1 << 29, step = (int64_t)1 << 24;
+    for (int k = 0; k < 3; k++)
+        fits &= rowk[k] < big && rowk[k] > -big && a[k] < step && a[k] > -step && bstep[k] < step &&
+                bstep[k] > -step;
+    if (fits) SMALL_ROWS(int32_t);
+    else SMALL_ROWS(int64_t);
+#undef SMALL_ROWS
 }
 
 void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
@@ -474,12 +610,15 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     basis_setup(&b, t, area2);
     s.i_ref = b.i_ref;
     s.r_ref = b.r_ref;
-    plane_setup_exact(&s.z, t, &b, area2, t->v[0].z, t->v[1].z, t->v[2].z);
+    const int small = basis_small(&b);
+#define PLANE_WIDE(p, a0, a1, a2) \
+    (small ? plane_setup(p, &b, a0, a1, a2) : plane_setup_exact(p, t, &b, area2, a0, a1, a2))
+    PLANE_WIDE(&s.z, t->v[0].z, t->v[1].z, t->v[2].z);
 
     /* the pipeline decided per triangle whether perspective correction changes anything */
     s.perspective = !(t->flags & LUX__R_AFFINE) || (t->flags & LUX__R_PHONG);
-    s.fast = (s.format == LUX_RGBA8888 || s.format == LUX_RGB565 || s.format == LUX_RGB565BE) && !s.perspective &&
-             !s.dither && (!s.test || !target->depth || (s.write && (s.func == 1 || s.func == 3)));
+    s.fast = (s.format == LUX_RGBA8888 || s.format == LUX_RGB565 || s.format == LUX_RGB565BE) &&
+             !(t->flags & LUX__R_PHONG) && !s.dither && (!s.test || !target->depth || (s.write && (s.func == 1 || s.func == 3)));
     /* inside the triangle a plane's value lies between its vertex values, off by the rounding of
      * its gradients: at most (|di| + |dr| + 1) / 2 units of 2^-16 level, under 1/4 level on an
      * 8192-pixel screen; a margin of one level (and depth away from 0 and 1) keeps it in range */
@@ -493,16 +632,16 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     for (int i = 0; i < 3; i++)
         if (t->v[i].z < (1u << 20) || t->v[i].z > LUX__Z_ONE - (1u << 20)) s.in_range = 0;
     if (s.perspective) {
-        plane_setup_exact(&s.q, t, &b, area2, t->v[0].q, t->v[1].q, t->v[2].q);
-        plane_setup_exact(&s.p1, t, &b, area2, 0, t->v[1].q, 0);
-        plane_setup_exact(&s.p2, t, &b, area2, 0, 0, t->v[2].q);
+        PLANE_WIDE(&s.q, t->v[0].q, t->v[1].q, t->v[2].q);
+        PLANE_WIDE(&s.p1, 0, t->v[1].q, 0);
+        PLANE_WIDE(&s.p2, 0, 0, t->v[2].q);
         for (int k = 0; k < 4; k++) {
             s.c0[k] = (int64_t)t->v[0].c[k] << 8;
             s.dc1[k] = ((int64_t)t->v[1].c[k] << 8) - s.c0[k];
             s.dc2[k] = ((int64_t)t->v[2].c[k] << 8) - s.c0[k];
-            s.c032[k] = t->v[0].c[k];
-            s.dc132[k] = (int32_t)t->v[1].c[k] - (int32_t)t->v[0].c[k];
-            s.dc232[k] = (int32_t)t->v[2].c[k] - (int32_t)t->v[0].c[k];
+            s.pbase[k] = ((int32_t)t->v[0].c[k] << 14) + (1 << 21);
+            s.pd1[k] = (int32_t)t->v[1].c[k] - (int32_t)t->v[0].c[k];
+            s.pd2[k] = (int32_t)t->v[2].c[k] - (int32_t)t->v[0].c[k];
         }
         memset(s.c, 0, sizeof s.c);
     } else {
@@ -510,24 +649,53 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
             plane_setup(&s.c[k], &b, (int64_t)t->v[0].c[k] << 8, (int64_t)t->v[1].c[k] << 8,
                         (int64_t)t->v[2].c[k] << 8);
     }
+#undef PLANE_WIDE
 
+    s.draw = span_choose(&s);
     if (x1 - x0 <= SMALL_WIDTH || (t->flags & LUX__R_PHONG)) {
         small_rows(&s, t, x0, x1, y0, y1);
         return;
     }
-    edge e[3];
-    edge_setup(&e[0], &t->v[0], &t->v[1], y0);
-    edge_setup(&e[1], &t->v[1], &t->v[2], y0);
-    edge_setup(&e[2], &t->v[2], &t->v[0], y0);
+    /* Wide triangles: left edges bound the span below, right edges above; a horizontal edge (the
+     * top or bottom of the triangle) can only exclude whole rows at that end of the box, so it
+     * trims the rows instead and the row loop keeps two left and two right bounds (one repeated
+     * when there is only one), without a branch on the kind of edge. */
+    const lux__rvert *v = t->v;
+    for (int k = 0; k < 3; k++) {
+        const lux__rvert *vi = &v[k], *vj = &v[k == 2 ? 0 : k + 1]; /* no modulo: a library call on a Cortex-M0 */
+        if (vi->y != vj->y) continue;
+        int64_t ea, eb, kk;
+        edge_coeffs(vi, vj, 0, y0, &ea, &eb, &kk);
+        int64_t kstep = eb * LUX__SUB;
+        /* K grows downwards (a top edge): leading rows with K < 0 are outside; else (a bottom
+         * edge) trailing ones */
+        if (kstep > 0) {
+            for (; y0 < y1 && kk < 0; y0++) kk += kstep;
+        } else {
+            int64_t klast = kk + kstep * (y1 - 1 - y0);
+            for (; y1 > y0 && klast < 0; y1--) klast -= kstep;
+        }
+    }
+    if (y0 >= y1) return;
+    edge left[2], right[2];
+    int nl = 0, nr = 0;
+    for (int k = 0; k < 3; k++) {
+        const lux__rvert *vi = &v[k], *vj = &v[k == 2 ? 0 : k + 1]; /* no modulo: a library call on a Cortex-M0 */
+        if (vi->y == vj->y) continue;
+        edge_setup(vi->y > vj->y ? &left[nl++] : &right[nr++], vi, vj, x0, y0); /* a = yi - yj > 0: left */
+    }
+    if (nl == 0 || nr == 0) return; /* not a triangle of positive area */
+    if (nl == 1) edge_none(&left[1]);
+    if (nr == 1) edge_none(&right[1]);
     for (int row = y0; row < y1; row++) {
         int64_t lo = x0, hi = x1;
-        for (int k = 0; k < 3; k++) {
-            if (e[k].kind > 0) { if (e[k].q > lo) lo = e[k].q; }
-            else if (e[k].kind < 0) { if (1 - e[k].q < hi) hi = 1 - e[k].q; }
-            else if (e[k].k < 0) hi = lo; /* outside a horizontal edge: the whole row */
-        }
-        if (lo < hi) span(&s, row, (int)lo, (int)hi);
-        for (int k = 0; k < 3; k++) edge_step(&e[k]);
+        lo = left[0].q > lo ? left[0].q : lo;
+        lo = left[1].q > lo ? left[1].q : lo;
+        hi = 1 - right[0].q < hi ? 1 - right[0].q : hi;
+        hi = 1 - right[1].q < hi ? 1 - right[1].q : hi;
+        if (lo < hi) s.draw(&s, row, (int)lo, (int)hi);
+        edge_step(&left[0]); edge_step(&left[1]);
+        edge_step(&right[0]); edge_step(&right[1]);
     }
 }
 
@@ -546,7 +714,15 @@ static void fill_pattern(uint8_t *d, size_t n, const pattern *pat)
     pattern r;
     for (unsigned j = 0; j < 12u; j++) r.b[j] = pat->b[k + j < 12u ? k + j : k + j - 12u];
     uint32_t *w = (uint32_t *)(void *)d;
-    for (; n >= 12u; n -= 12u, w += 3) { w[0] = r.w[0]; w[1] = r.w[1]; w[2] = r.w[2]; }
+    if (r.w[0] == r.w[1] && r.w[0] == r.w[2]) {
+        /* a pattern of 4 bytes (RGBA8888, 32-bit depth) or 2 (RGB565, 16-bit depth): one word,
+         * four stores a step, which a host compiler merges into vector stores */
+        const uint32_t v = r.w[0];
+        for (; n >= 16u; n -= 16u, w += 4) { w[0] = v; w[1] = v; w[2] = v; w[3] = v; }
+        for (; n >= 4u; n -= 4u) *w++ = v;
+    } else {
+        for (; n >= 12u; n -= 12u, w += 3) { w[0] = r.w[0]; w[1] = r.w[1]; w[2] = r.w[2]; }
+    }
     d = (uint8_t *)w;
     for (unsigned j = 0; j < n; j++) d[j] = r.b[j];
 }
