@@ -2,6 +2,71 @@
  * build with LUX_NO_FLOAT for a chip without an FPU, and the cross build proves it. */
 #include "math/fixed.h"
 
+/* high word of a b (32 x 32 -> 64) from 16-bit halves, all in 32-bit words */
+static uint32_t umulhi32(uint32_t a, uint32_t b)
+{
+    uint32_t ah = a >> 16, al = a & 0xffffu, bh = b >> 16, bl = b & 0xffffu;
+    uint32_t lh = al * bh, hl = ah * bl;
+    uint32_t mid = ((al * bl) >> 16) + (lh & 0xffffu) + (hl & 0xffffu); /* < 3 * 2^16 */
+    return ah * bh + (lh >> 16) + (hl >> 16) + (mid >> 16);
+}
+
+void lux__divisor_init(lux__divisor *dv, uint32_t d)
+{
+    int sh = lux__clz32(d);
+    uint32_t dn = d << sh;
+    /* f ~ 2^32 (2^32 / dn - 1) = v, from the minimax line 1/x ~ 48/17 - 32/17 x on [1/2, 1]
+     * (relative error 1/17), then Newton's x' = x (2 - D x) as f' = f + e + f e with
+     * e = 1 - D (1 + f): the error squares each step (1/17, 1/289, 2^-16, 2^-32), from below
+     * after the first. 32/17 dn = 2 dn - 2/17 dn. Words modulo 2^32; f is clamped to [0, 2^32). */
+    int64_t f = (int64_t)7832051890 - 2 * (int64_t)dn + umulhi32(dn, 505290270u);
+    for (int i = 0; i < 3; i++) {
+        uint32_t fw = f < 0 ? 0 : f > (int64_t)UINT32_MAX ? UINT32_MAX : (uint32_t)f;
+        int32_t e = (int32_t)(0u - dn - umulhi32(dn, fw)); /* |e| < 2^28 */
+        uint32_t ef = umulhi32(e < 0 ? (uint32_t)0 - (uint32_t)e : (uint32_t)e, fw); /* |e| f, truncated */
+        f = (int64_t)fw + e + (e < 0 ? -(int64_t)ef : (int64_t)ef);
+    }
+    /* exact: the remainder 2^64 - 1 - (2^32 + v) dn must lie in [0, dn) */
+    uint32_t v = f < 0 ? 0 : f > (int64_t)UINT32_MAX ? UINT32_MAX : (uint32_t)f;
+    int64_t rem = (int64_t)(~(uint64_t)0 - ((uint64_t)dn << 32) - lux__mulu32(v, dn));
+    while (rem < 0) { v--; rem += dn; }
+    while (rem >= (int64_t)dn) { v++; rem -= dn; }
+    dv->dn = dn;
+    dv->v = v;
+    dv->shift = sh;
+}
+
+uint64_t lux__udiv64_by(uint64_t n, const lux__divisor *dv, uint32_t *rem)
+{
+    int sh = dv->shift;
+    uint32_t hi = (uint32_t)(n >> 32), lo = (uint32_t)n;
+    /* n << sh as three words n2 n1 n0; n2 < 2^sh <= dn */
+    uint32_t n2 = sh ? hi >> (32 - sh) : 0;
+    uint32_t n1 = sh ? (hi << sh) | (lo >> (32 - sh)) : hi;
+    uint32_t n0 = lo << sh;
+    uint32_t r, qh = 0, ql;
+    if (n2 == 0 && n1 < dv->dn) r = n1; /* a quotient under 2^32: one step */
+    else qh = lux__div_2by1(dv, n2, n1, &r);
+    ql = lux__div_2by1(dv, r, n0, &r);
+    if (rem) *rem = r >> sh;
+    return ((uint64_t)qh << 32) | ql;
+}
+
+uint64_t lux__udiv64_32_recip(uint64_t n, uint32_t d)
+{
+    lux__divisor dv;
+    lux__divisor_init(&dv, d);
+    return lux__udiv64_by(n, &dv, 0);
+}
+
+int64_t lux__sdiv64_32_recip(int64_t n, int32_t d)
+{
+    lux__divisor dv;
+    lux__divisor_init(&dv, d < 0 ? (uint32_t)0 - (uint32_t)d : (uint32_t)d);
+    uint64_t q = (uint64_t)lux__sdiv64_by(n, &dv);
+    return (int64_t)(d < 0 ? (uint64_t)0 - q : q);
+}
+
 lux_fixed lux__fx_div(lux_fixed a, lux_fixed b)
 {
     if (b == 0) return a > 0 ? LUX__FX_MAX : a < 0 ? LUX__FX_MIN : 0;
@@ -86,25 +151,27 @@ int lux__fx_normalize3(lux_fixed v[3])
 {
     /* scale the vector up until its largest component has 30 bits, so a short vector (a normal
      * under a small scale) keeps its direction to 2^-30, not to one part in its few raw units */
-    int64_t w[3] = {v[0], v[1], v[2]};
-    int64_t m = 0;
-    for (int i = 0; i < 3; i++) { int64_t a = w[i] < 0 ? -w[i] : w[i]; if (a > m) m = a; }
+    uint32_t m = 0;
+    for (int i = 0; i < 3; i++) { uint32_t a = v[i] < 0 ? (uint32_t)0 - (uint32_t)v[i] : (uint32_t)v[i]; if (a > m) m = a; }
     if (m == 0) return 0;
-    int k = 0; /* m * 2^k in [2^29, 2^30); m < 2^31 */
-    while ((m << k) < ((int64_t)1 << 29)) k++;
-    if ((m >> 30) != 0) k = -1;
+    int k = lux__clz32(m) - 2; /* m * 2^k in [2^29, 2^30); m <= 2^31, and k = -1 from 2^30 on */
+    if (k < -1) k = -1;
+    int32_t w[3];
     uint64_t ssum = 0;
     for (int i = 0; i < 3; i++) {
-        w[i] = k >= 0 ? w[i] * ((int64_t)1 << k) : w[i] / ((int64_t)1 << -k);
-        ssum += (uint64_t)(w[i] * w[i]); /* 3 * 2^60 < 2^62 */
+        w[i] = k >= 0 ? (int32_t)((uint32_t)v[i] << k) : (int32_t)((int64_t)v[i] / 2); /* |w| <= 2^30 */
+        ssum += (uint64_t)lux__muls32(w[i], w[i]); /* 3 * 2^60 < 2^62 */
     }
     int64_t r = (int64_t)isqrt64(ssum); /* in [2^29, 2^31) */
     if (r == 0) return 0;
     /* one division for the three components (Cortex-M0 has no divider); |w| <= r, so
      * |w * inv| <= 2^62 + r fits */
-    int64_t inv = (((int64_t)1 << 62) + r / 2) / r;
+    uint64_t inv = lux__udiv64_32(((uint64_t)1 << 62) + (uint64_t)(r / 2), (uint32_t)r); /* <= 2^33 */
+    uint32_t inv_lo = (uint32_t)inv, inv_hi = (uint32_t)(inv >> 32);
     for (int i = 0; i < 3; i++) {
-        int64_t p = w[i] * inv; /* the unit component times 2^62 */
+        /* the unit component times 2^62: w inv as w inv_lo + w inv_hi 2^32, inv_hi <= 2 */
+        int64_t hi = inv_hi == 0 ? 0 : inv_hi == 1 ? (int64_t)w[i] : 2 * (int64_t)w[i];
+        int64_t p = lux__mulsu32(w[i], inv_lo) + hi * 4294967296;
         v[i] = (lux_fixed)((p + ((int64_t)1 << 45)) / ((int64_t)1 << 46));
     }
     return 1;

@@ -26,34 +26,42 @@ static inline lux_fixed lux__fx_sat64(int64_t v)
  * 32 x 32 -> 32, so gcc turns (int64_t)a * b into a call of libgcc's 64 x 64 __aeabi_lmul; four
  * 16 x 16 products give the very same bits inline. The _halves forms are compiled everywhere so
  * the host tests can check them against the plain 64-bit product. */
+/* gcc at -Os keeps the split products out of line (a call and the 64-bit sum through memory per
+ * product); forced inline they stay in registers. */
+#if defined(__GNUC__)
+#define LUX__INLINE __attribute__((always_inline))
+#else
+#define LUX__INLINE
+#endif
+
 #if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
 #define LUX__MUL_HALVES 1
 #else
 #define LUX__MUL_HALVES 0
 #endif
 
-static inline uint64_t lux__mulu32_halves(uint32_t a, uint32_t b)
+static inline LUX__INLINE uint64_t lux__mulu32_halves(uint32_t a, uint32_t b)
 {
     uint32_t ah = a >> 16, al = a & 0xffffu, bh = b >> 16, bl = b & 0xffffu;
     uint64_t mid = (uint64_t)(ah * bl) + al * bh; /* each under 2^32, the sum under 2^33 */
     return ((uint64_t)(ah * bh) << 32) + (mid << 16) + al * bl;
 }
 /* a signed times b unsigned: ah (signed, |ah| <= 2^15) times a 16-bit half fits an int32 */
-static inline int64_t lux__mulsu32_halves(int32_t a, uint32_t b)
+static inline LUX__INLINE int64_t lux__mulsu32_halves(int32_t a, uint32_t b)
 {
     int32_t ah = a >> 16;
     uint32_t al = (uint32_t)a & 0xffffu, bh = b >> 16, bl = b & 0xffffu;
     int64_t mid = (int64_t)(ah * (int32_t)bl) + (int64_t)(al * bh); /* al * bh < 2^32, unsigned */
     return (int64_t)(ah * (int32_t)bh) * 4294967296 + mid * 65536 + (int64_t)(al * bl);
 }
-static inline int64_t lux__muls32_halves(int32_t a, int32_t b)
+static inline LUX__INLINE int64_t lux__muls32_halves(int32_t a, int32_t b)
 {
     int32_t ah = a >> 16, bh = b >> 16;
     uint32_t al = (uint32_t)a & 0xffffu, bl = (uint32_t)b & 0xffffu;
     int64_t mid = (int64_t)(ah * (int32_t)bl) + (int32_t)al * bh;
     return (int64_t)(ah * bh) * 4294967296 + mid * 65536 + (int64_t)(al * bl);
 }
-static inline uint64_t lux__mulu32(uint32_t a, uint32_t b)
+static inline LUX__INLINE uint64_t lux__mulu32(uint32_t a, uint32_t b)
 {
 #if LUX__MUL_HALVES
     return lux__mulu32_halves(a, b);
@@ -61,7 +69,7 @@ static inline uint64_t lux__mulu32(uint32_t a, uint32_t b)
     return (uint64_t)a * b;
 #endif
 }
-static inline int64_t lux__mulsu32(int32_t a, uint32_t b)
+static inline LUX__INLINE int64_t lux__mulsu32(int32_t a, uint32_t b)
 {
 #if LUX__MUL_HALVES
     return lux__mulsu32_halves(a, b);
@@ -69,7 +77,7 @@ static inline int64_t lux__mulsu32(int32_t a, uint32_t b)
     return (int64_t)a * b;
 #endif
 }
-static inline int64_t lux__muls32(int32_t a, int32_t b)
+static inline LUX__INLINE int64_t lux__muls32(int32_t a, int32_t b)
 {
 #if LUX__MUL_HALVES
     return lux__muls32_halves(a, b);
@@ -78,10 +86,87 @@ static inline int64_t lux__muls32(int32_t a, int32_t b)
 #endif
 }
 
+/* Leading zeros of x != 0. Armv6-M has no CLZ instruction (gcc calls libgcc's __clzsi2): a binary
+ * search of five steps is cheaper than the call. */
+static inline LUX__INLINE int lux__clz32_search(uint32_t x)
+{
+    int n = 0;
+    if (x < 0x10000u) { n += 16; x <<= 16; }
+    if (x < 0x1000000u) { n += 8; x <<= 8; }
+    if (x < 0x10000000u) { n += 4; x <<= 4; }
+    if (x < 0x40000000u) { n += 2; x <<= 2; }
+    if (x < 0x80000000u) n += 1;
+    return n;
+}
+static inline LUX__INLINE int lux__clz32(uint32_t x)
+{
+#if defined(__GNUC__) && !LUX__MUL_HALVES
+    return __builtin_clz(x);
+#else
+    return lux__clz32_search(x);
+#endif
+}
+
+/* 64-bit quotients by 32-bit divisors through a reciprocal (Moller and Granlund, "Improved
+ * division by invariant integers", IEEE Trans. Computers 60(2), 2011): a 32-bit core has no 64-bit
+ * divider, and libgcc's __divdi3 costs about a thousand Cortex-M0 instructions; this is one
+ * reciprocal (three Newton steps) and two multiply-and-correct steps, the same bits. Compiled
+ * everywhere (the host tests compare them with the plain division); 32-bit targets use them. */
+#if UINTPTR_MAX <= 0xffffffffu
+#define LUX__DIV_RECIP 1
+#else
+#define LUX__DIV_RECIP 0
+#endif
+#ifndef LUX__DIV_RECIP_ONE
+#define LUX__DIV_RECIP_ONE 0
+#endif
+/* A divisor d > 0 made ready: dn = d << shift has its top bit set, v = floor((2^64 - 1) / dn) - 2^32. */
+typedef struct lux__divisor {
+    uint32_t dn, v;
+    int shift;
+} lux__divisor;
+void lux__divisor_init(lux__divisor *dv, uint32_t d);
+/* (u1 2^32 + u0) / dn for u1 < dn: the quotient, and the remainder in *r (the paper's Algorithm 4) */
+static inline LUX__INLINE uint32_t lux__div_2by1(const lux__divisor *dv, uint32_t u1, uint32_t u0, uint32_t *r)
+{
+    uint64_t q = lux__mulu32(dv->v, u1) + ((uint64_t)(u1 + 1) << 32) + u0; /* modulo 2^64 */
+    uint32_t q1 = (uint32_t)(q >> 32), q0 = (uint32_t)q;
+    uint32_t rem = u0 - q1 * dv->dn;
+    if (rem > q0) { q1--; rem += dv->dn; }
+    if (rem >= dv->dn) { q1++; rem -= dv->dn; }
+    *r = rem;
+    return q1;
+}
+/* floor(n / d) for the divisor d of dv; the remainder in *rem when rem is not NULL */
+uint64_t lux__udiv64_by(uint64_t n, const lux__divisor *dv, uint32_t *rem);
+/* n / d for d > 0, truncated toward zero as C's division, and the plain forms of both */
+static inline int64_t lux__sdiv64_by(int64_t n, const lux__divisor *dv)
+{
+    uint64_t q = lux__udiv64_by(n < 0 ? (uint64_t)0 - (uint64_t)n : (uint64_t)n, dv, 0);
+    return (int64_t)(n < 0 ? (uint64_t)0 - q : q); /* modulo 2^64, as gcc and clang convert */
+}
+uint64_t lux__udiv64_32_recip(uint64_t n, uint32_t d);
+int64_t lux__sdiv64_32_recip(int64_t n, int32_t d);
+static inline uint64_t lux__udiv64_32(uint64_t n, uint32_t d)
+{
+#if LUX__DIV_RECIP
+    if (LUX__DIV_RECIP_ONE) return lux__udiv64_32_recip(n, d);
+#endif
+    return n / d;
+}
+/* n / d for d != 0 (not INT32_MIN), truncated toward zero */
+static inline int64_t lux__sdiv64_32(int64_t n, int32_t d)
+{
+#if LUX__DIV_RECIP
+    if (LUX__DIV_RECIP_ONE) return lux__sdiv64_32_recip(n, d);
+#endif
+    return n / d;
+}
+
 /* Sums of products kept split as a b = (H 2^16 + M) 2^16 + L (H = ah bh, M = ah bl + al bh,
  * L = al bl): a rounding shift by 16 or more of the sum then needs no 64-bit shift of the whole,
  * since only L has bits below 2^16. Always inlined: the sums stay in registers. */
-static inline __attribute__((always_inline)) void lux__prods_add(int64_t *hm, uint32_t *l, int32_t a, int32_t b,
+static inline LUX__INLINE void lux__prods_add(int64_t *hm, uint32_t *l, int32_t a, int32_t b,
                                                                  int lshift)
 {
     int32_t ah = a >> 16, bh = b >> 16;
@@ -185,7 +270,7 @@ int lux__fx_normalize3(lux_fixed v[3]);
 static inline int64_t lux__fx_recip_hi(lux_fixed k)
 {
     if (k <= 0) return (int64_t)1 << 30;
-    return (((int64_t)1 << 46) + k / 2) / k;
+    return (int64_t)lux__udiv64_32(((uint64_t)1 << 46) + (uint32_t)(k / 2), (uint32_t)k);
 }
 /* a * r for r from lux__fx_recip_hi, rounded, saturated. */
 static inline lux_fixed lux__fx_mul_hi(lux_fixed a, int64_t r)

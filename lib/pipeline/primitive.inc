@@ -80,8 +80,12 @@ static void TAG(project)(const lux_context *ctx, const SCALAR c[4], lux__rvert *
     int64_t oy = (int64_t)vp[1] * LUX__SUB + sy; /* GL window y, from the bottom */
     int64_t fh = (int64_t)ctx->desc.height * LUX__SUB;
 #if S_IS_FIXED
-    int64_t x = (int64_t)c[0] * sx / c[3], y = (int64_t)c[1] * sy / c[3];
-    int64_t z = (int64_t)c[2] * (1 << 29) / c[3];
+    /* one reciprocal of w for the three quotients (w > 0; sx, sy < 2^31) */
+    lux__divisor dw;
+    lux__divisor_init(&dw, (uint32_t)c[3]);
+    int64_t x = lux__sdiv64_by(lux__muls32(c[0], (int32_t)sx), &dw);
+    int64_t y = lux__sdiv64_by(lux__muls32(c[1], (int32_t)sy), &dw);
+    int64_t z = lux__sdiv64_by((int64_t)c[2] * (1 << 29), &dw);
 #else
     double iw = 1.0 / (double)c[3];
     int64_t x = (int64_t)llrint((double)c[0] * iw * (double)sx), y = (int64_t)llrint((double)c[1] * iw * (double)sy);
@@ -130,7 +134,7 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
     SCALAR wmin = w0 < w1 ? (w0 < w2 ? w0 : w2) : (w1 < w2 ? w1 : w2);
     SCALAR wmax = w0 > w1 ? (w0 > w2 ? w0 : w2) : (w1 > w2 ? w1 : w2);
 #if S_IS_FIXED
-    int affine = (int64_t)range * (wmax - wmin) < (int64_t)wmin * 128;
+    int affine = lux__muls32(range, wmax - wmin) < (int64_t)wmin * 128;
 #else
     int affine = (double)range * (double)(wmax - wmin) < (double)wmin * 128.0;
 #endif
@@ -140,7 +144,7 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
     }
     for (int i = 0; i < 3; i++) {
 #if S_IS_FIXED
-        t->v[i].q = (uint32_t)(((int64_t)wmin << 30) / w[i]);
+        t->v[i].q = (uint32_t)lux__udiv64_32((uint64_t)wmin << 30, (uint32_t)w[i]); /* w > 0 */
 #else
         t->v[i].q = (uint32_t)llrint((double)wmin / (double)w[i] * (double)LUX__Q_ONE);
 #endif

@@ -114,12 +114,106 @@ static void test_mul_hi_unit(void **state)
     }
 }
 
+static void check_div(uint64_t n, uint32_t d)
+{
+    if (d == 0) return;
+    lux__divisor dv;
+    lux__divisor_init(&dv, d);
+    uint32_t r;
+    uint64_t q = lux__udiv64_by(n, &dv, &r);
+    if (q != n / d || r != n % d) fail_msg("udiv64 %llu / %u", (unsigned long long)n, d);
+    if (lux__udiv64_32_recip(n, d) != n / d) fail_msg("udiv64_32 %llu / %u", (unsigned long long)n, d);
+    int64_t sn = (int64_t)n;
+    if (sn != INT64_MIN) {
+        if (lux__sdiv64_by(sn, &dv) != sn / (int64_t)d) fail_msg("sdiv64_by %lld / %u", (long long)sn, d);
+        int32_t sd = (int32_t)d;
+        if (sd != -1 && lux__sdiv64_32_recip(sn, sd) != sn / sd) fail_msg("sdiv64_32 %lld / %d", (long long)sn, sd);
+    }
+}
+
+static void test_div(void **state)
+{
+    (void)state;
+    for (int b = 0; b < 32; b++)
+        for (uint32_t low = 0; low < 64; low++) {
+            uint32_t x = ((uint32_t)1 << b) | (low & (((uint32_t)1 << b) - 1)) | (b >= 6 ? (uint32_t)rnd64() & (((uint32_t)1 << b) - 1) : 0);
+            if (lux__clz32_search(x) != 31 - b) fail_msg("clz32 %08x", x);
+        }
+    static const uint64_t ns[] = {0, 1, 2, 0x7fffffff, 0x80000000u, 0xffffffffu, 0x100000000ull, 0x1ffffffffull,
+                                  0x7fffffffffffffffull, 0x8000000000000000ull, 0xffffffffffffffffull,
+                                  (uint64_t)1 << 46, ((uint64_t)1 << 62) + 1, 0xfffffffe00000001ull};
+    for (size_t i = 0; i < sizeof ns / sizeof ns[0]; i++)
+        for (size_t j = 0; j < NEDGES; j++) check_div(ns[i], (uint32_t)edges[j]);
+    for (uint32_t d = 1; d < 70000; d++) check_div(rnd64() >> (rnd64() % 64), d);
+    for (int sh = 0; sh < 32; sh++)
+        for (uint32_t k = 0; k < 3; k++) { /* around each power of two, where the reciprocal is steepest */
+            check_div(~(uint64_t)0, ((uint32_t)1 << sh) + k);
+            check_div(~(uint64_t)0, ((uint32_t)1 << sh) - k);
+        }
+    for (long n = 0; n < SAMPLES; n++) {
+        uint64_t r = rnd64();
+        check_div(rnd64() >> (r % 64), (uint32_t)rnd64() >> ((r >> 8) % 32));
+    }
+}
+
+/* the 64-bit formulation lux__fx_normalize3 had before its 32-bit products (the reference) */
+static uint32_t ref_isqrt(uint64_t v)
+{
+    uint64_t root = 0, bit = (uint64_t)1 << 62;
+    while (bit > v) bit >>= 2;
+    for (; bit; bit >>= 2) {
+        if (v >= root + bit) { v -= root + bit; root = (root >> 1) + bit; }
+        else root >>= 1;
+    }
+    return (uint32_t)root;
+}
+static int ref_normalize3(lux_fixed v[3])
+{
+    int64_t w[3] = {v[0], v[1], v[2]}, m = 0;
+    for (int i = 0; i < 3; i++) { int64_t a = w[i] < 0 ? -w[i] : w[i]; if (a > m) m = a; }
+    if (m == 0) return 0;
+    int k = 0;
+    while ((m << k) < ((int64_t)1 << 29)) k++;
+    if ((m >> 30) != 0) k = -1;
+    uint64_t ssum = 0;
+    for (int i = 0; i < 3; i++) {
+        w[i] = k >= 0 ? w[i] * ((int64_t)1 << k) : w[i] / ((int64_t)1 << -k);
+        ssum += (uint64_t)(w[i] * w[i]);
+    }
+    int64_t r = (int64_t)ref_isqrt(ssum);
+    if (r == 0) return 0;
+    int64_t inv = (((int64_t)1 << 62) + r / 2) / r;
+    for (int i = 0; i < 3; i++) v[i] = (lux_fixed)((w[i] * inv + ((int64_t)1 << 45)) / ((int64_t)1 << 46));
+    return 1;
+}
+static void check_normalize(int32_t x, int32_t y, int32_t z)
+{
+    lux_fixed a[3] = {x, y, z}, b[3] = {x, y, z};
+    int ra = lux__fx_normalize3(a), rb = ref_normalize3(b);
+    if (ra != rb || a[0] != b[0] || a[1] != b[1] || a[2] != b[2]) fail_msg("normalize3 %d %d %d", x, y, z);
+}
+
+static void test_normalize(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < NEDGES; i++)
+        for (size_t j = 0; j < NEDGES; j++)
+            for (size_t k = 0; k < NEDGES; k += 3) check_normalize(edges[i], edges[j], edges[k]);
+    for (long n = 0; n < SAMPLES / 4; n++) {
+        int32_t x = rnd32(), y = rnd32(), z = rnd32();
+        check_normalize(x, y, z);
+        check_normalize(x >> (n % 31), y >> (n % 29), z >> (n % 23)); /* components of unlike sizes */
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_products),
         cmocka_unit_test(test_dots),
         cmocka_unit_test(test_mul_hi_unit),
+        cmocka_unit_test(test_div),
+        cmocka_unit_test(test_normalize),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
