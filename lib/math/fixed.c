@@ -88,6 +88,38 @@ lux_fixed lux__fx_muldiv(lux_fixed a, lux_fixed b, lux_fixed c)
     return lux__fx_sat64(n / c);
 }
 
+/* one row of lux__fx_mat4_apply_halves with every operand under 2^27: the split of
+ * lux__fx_dot4_halves, each product >> 2 as H 2^30 + M 2^14 + (L >> 2), in 32-bit sums */
+static inline int mat4_row_small(const lux_fixed *m, const int32_t vs[8], lux_fixed *out)
+{
+    int32_t h = 0, mid = 0;
+    uint32_t l = 0;
+#define LUX__ROW_TERM(j)                                                                \
+    {                                                                                   \
+        int32_t a = m[4 * (j)], ah = a >> 16, al = (int32_t)((uint32_t)a & 0xffffu); \
+        int32_t bh = vs[2 * (j)], bl = vs[2 * (j) + 1];                                 \
+        h += ah * bh;                                                                   \
+        mid += ah * bl + al * bh;                                                       \
+        l += ((uint32_t)al * (uint32_t)bl) >> 2;                                        \
+    }
+    LUX__ROW_TERM(0) LUX__ROW_TERM(1) LUX__ROW_TERM(2) LUX__ROW_TERM(3)
+#undef LUX__ROW_TERM
+    if (!LUX__FX_SPLIT_FITS(h)) return 0;
+    *out = h * 65536 + mid + (int32_t)((l + 0x2000u) >> 14);
+    return 1;
+}
+
+void lux__fx_mat4_apply_halves(const lux_fixed m[16], const lux_fixed v[4], lux_fixed out[4])
+{
+    uint32_t any = LUX__FX_SMALL(v[0]) | LUX__FX_SMALL(v[1]) | LUX__FX_SMALL(v[2]) | LUX__FX_SMALL(v[3]);
+    for (int i = 0; i < 16; i++) any |= LUX__FX_SMALL(m[i]);
+    int32_t vs[8]; /* the halves of v: high (signed), low */
+    for (int j = 0; j < 4; j++) { vs[2 * j] = v[j] >> 16; vs[2 * j + 1] = (int32_t)((uint32_t)v[j] & 0xffffu); }
+    for (int r = 0; r < 4; r++)
+        if (!LUX__FX_SMALL_ALL(any) || !mat4_row_small(m + r, vs, &out[r]))
+            out[r] = lux__fx_dot4_halves(m[r], v[0], m[4 + r], v[1], m[8 + r], v[2], m[12 + r], v[3]);
+}
+
 /* Integer square root of a 64-bit value, bit by bit (no divide, no multiply: cheap on Cortex-M0).
  * Microcontroller cores have no branch predictor, so there the plain branch is cheapest; elsewhere
  * the bit is selected with masks (the branch mispredicts half the time). Same result either way. */

@@ -175,10 +175,33 @@ static inline LUX__INLINE void lux__prods_add(int64_t *hm, uint32_t *l, int32_t 
     *l += (al * bl) >> lshift;
 }
 
+/* The same split in 32-bit words when every operand is under 2^27 in magnitude (S15.16 values
+ * under 2048, as a vertex and its matrices usually are): |ah| <= 2^11, so each M is under 2^28 and
+ * four of them under 2^30; H sums stay under 2^24. LUX__FX_SMALL(x) is under 2^28 exactly then, so
+ * one test of the operands' OR covers them all. */
+#define LUX__FX_SMALL(x) ((uint32_t)(x) + 0x8000000u)
+#define LUX__FX_SMALL_ALL(u) ((u) < 0x10000000u)
+static inline LUX__INLINE void lux__prods_add32(int32_t *h, int32_t *m, uint32_t *l, int32_t a, int32_t b, int lshift)
+{
+    int32_t ah = a >> 16, bh = b >> 16;
+    int32_t al = (int32_t)((uint32_t)a & 0xffffu), bl = (int32_t)((uint32_t)b & 0xffffu);
+    *h += ah * bh;
+    *m += ah * bl + al * bh;
+    *l += ((uint32_t)al * (uint32_t)bl) >> lshift;
+}
+/* h 2^16 + m + low when that cannot leave (-2^31, 2^31): |h| < 2^14, |m| < 2^30, low < 2^18 */
+#define LUX__FX_SPLIT_FITS(h) ((uint32_t)(h) + 0x4000u < 0x8000u)
+
 /* a * b, rounded, saturated. */
 static inline lux_fixed lux__fx_mul_halves(lux_fixed a, lux_fixed b)
 {
     /* (a b + 2^15) >> 16 = H 2^16 + M + ((L + 2^15) >> 16) exactly; L + 2^15 < 2^32 */
+    if (LUX__FX_SMALL_ALL(LUX__FX_SMALL(a) | LUX__FX_SMALL(b))) {
+        int32_t h = 0, m = 0;
+        uint32_t l = 0;
+        lux__prods_add32(&h, &m, &l, a, b, 0);
+        if (LUX__FX_SPLIT_FITS(h)) return h * 65536 + m + (int32_t)((l + 0x8000u) >> 16);
+    }
     int64_t hm = 0;
     uint32_t l = 0;
     lux__prods_add(&hm, &l, a, b, 0);
@@ -202,6 +225,15 @@ static inline lux_fixed lux__fx_mul(lux_fixed a, lux_fixed b)
 static inline lux_fixed lux__fx_dot3_halves(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
                                             lux_fixed b2)
 {
+    if (LUX__FX_SMALL_ALL(LUX__FX_SMALL(a0) | LUX__FX_SMALL(b0) | LUX__FX_SMALL(a1) | LUX__FX_SMALL(b1) |
+                          LUX__FX_SMALL(a2) | LUX__FX_SMALL(b2))) {
+        int32_t h = 0, m = 0;
+        uint32_t l = 0;
+        lux__prods_add32(&h, &m, &l, a0, b0, 2);
+        lux__prods_add32(&h, &m, &l, a1, b1, 2);
+        lux__prods_add32(&h, &m, &l, a2, b2, 2);
+        if (LUX__FX_SPLIT_FITS(h)) return h * 65536 + m + (int32_t)((l + 0x2000u) >> 14);
+    }
     int64_t hm = 0;
     uint32_t l = 0;
     lux__prods_add(&hm, &l, a0, b0, 2);
@@ -212,6 +244,16 @@ static inline lux_fixed lux__fx_dot3_halves(lux_fixed a0, lux_fixed b0, lux_fixe
 static inline lux_fixed lux__fx_dot4_halves(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
                                             lux_fixed b2, lux_fixed a3, lux_fixed b3)
 {
+    if (LUX__FX_SMALL_ALL(LUX__FX_SMALL(a0) | LUX__FX_SMALL(b0) | LUX__FX_SMALL(a1) | LUX__FX_SMALL(b1) |
+                          LUX__FX_SMALL(a2) | LUX__FX_SMALL(b2) | LUX__FX_SMALL(a3) | LUX__FX_SMALL(b3))) {
+        int32_t h = 0, m = 0;
+        uint32_t l = 0;
+        lux__prods_add32(&h, &m, &l, a0, b0, 2);
+        lux__prods_add32(&h, &m, &l, a1, b1, 2);
+        lux__prods_add32(&h, &m, &l, a2, b2, 2);
+        lux__prods_add32(&h, &m, &l, a3, b3, 2);
+        if (LUX__FX_SPLIT_FITS(h)) return h * 65536 + m + (int32_t)((l + 0x2000u) >> 14);
+    }
     int64_t hm = 0;
     uint32_t l = 0;
     lux__prods_add(&hm, &l, a0, b0, 2);
@@ -239,6 +281,20 @@ static inline lux_fixed lux__fx_dot4(lux_fixed a0, lux_fixed b0, lux_fixed a1, l
 #else
     int64_t p = ((int64_t)a0 * b0 >> 2) + ((int64_t)a1 * b1 >> 2) + ((int64_t)a2 * b2 >> 2) + ((int64_t)a3 * b3 >> 2);
     return lux__fx_sat64((p + 0x2000) >> 14);
+#endif
+}
+
+/* out = m v for a column-major 4x4 m: out[r] = lux__fx_dot4 of row r with v, the same bits. The
+ * _halves form shares the split of v between the rows and, when every operand is under 2^27 (see
+ * LUX__FX_SMALL), sums the split products of a row in three 32-bit words: a Cortex-M0 then makes
+ * a vertex's transform in a few hundred instructions, not eight calls with 64-bit sums. */
+void lux__fx_mat4_apply_halves(const lux_fixed m[16], const lux_fixed v[4], lux_fixed out[4]);
+static inline void lux__fx_mat4_apply(const lux_fixed m[16], const lux_fixed v[4], lux_fixed out[4])
+{
+#if LUX__MUL_HALVES
+    lux__fx_mat4_apply_halves(m, v, out);
+#else
+    for (int r = 0; r < 4; r++) out[r] = lux__fx_dot4(m[r], v[0], m[4 + r], v[1], m[8 + r], v[2], m[12 + r], v[3]);
 #endif
 }
 

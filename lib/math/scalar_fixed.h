@@ -20,6 +20,7 @@
 #define S_MULDIV(a, b, c) lux__fx_muldiv(a, b, c)
 #define S_DOT3(a0, b0, a1, b1, a2, b2) lux__fx_dot3(a0, b0, a1, b1, a2, b2)
 #define S_DOT4(a0, b0, a1, b1, a2, b2, a3, b3) lux__fx_dot4(a0, b0, a1, b1, a2, b2, a3, b3)
+#define S_MAT4_APPLY(m, v, out) lux__fx_mat4_apply(m, v, out) /* out[r] = S_DOT4 of row r and v */
 #define S_SQRT(a) lux__fx_sqrt(a)
 #define S_LENGTH3(x, y, z) lux__fx_length3(x, y, z)
 #define S_POW(x, s) lux__fx_pow(x, s)

@@ -21,6 +21,11 @@
 #define S_MULDIV(a, b, c) ((a) * (b) / (c))
 #define S_DOT3(a0, b0, a1, b1, a2, b2) ((a0) * (b0) + (a1) * (b1) + (a2) * (b2))
 #define S_DOT4(a0, b0, a1, b1, a2, b2, a3, b3) ((a0) * (b0) + (a1) * (b1) + (a2) * (b2) + (a3) * (b3))
+#define S_MAT4_APPLY(m, v, out)                                                                             \
+    do {                                                                                                     \
+        for (int r_ = 0; r_ < 4; r_++)                                                                       \
+            (out)[r_] = S_DOT4((m)[r_], (v)[0], (m)[4 + r_], (v)[1], (m)[8 + r_], (v)[2], (m)[12 + r_], (v)[3]); \
+    } while (0)
 #define S_SQRT(a) sqrtf(a)
 #define S_LENGTH3(x, y, z) sqrtf((x) * (x) + (y) * (y) + (z) * (z))
 #define S_POW(x, s) lux__powf_spec(x, s)

@@ -99,9 +99,9 @@ static void TAG(project)(const lux_context *ctx, const SCALAR c[4], lux__rvert *
     rv->z = (uint32_t)(wz < 0 ? 0 : wz > (int64_t)LUX__Z_ONE ? LUX__Z_ONE : wz);
 }
 
-static void TAG(set_rcolor)(lux__rvert *rv, const SCALAR c[4])
+static void TAG(set_rcolor)(uint16_t out[4], const SCALAR c[4])
 {
-    for (int k = 0; k < 4; k++) rv->c[k] = (uint16_t)S_TO_UNIT_INT(TAG(clamp01)(c[k]), LUX__C_MAX);
+    for (int k = 0; k < 4; k++) out[k] = (uint16_t)S_TO_UNIT_INT(TAG(clamp01)(c[k]), LUX__C_MAX);
 }
 
 /* Snap a lit vertex for the triangles that will share it: outcode, and inside the view volume its
@@ -112,10 +112,8 @@ static void TAG(finish_vertex)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
     if (v->outcode) return;
     if (!(v->clip[3] > S_ZERO)) { v->outcode = 1u << 6; return; } /* w = 0: the eye point itself */
     TAG(project)(ctx, v->clip, &v->win);
-    TAG(set_rcolor)(&v->win, v->color[0]);
-    lux__rvert b;
-    TAG(set_rcolor)(&b, v->color[1]);
-    memcpy(v->back16, b.c, sizeof v->back16);
+    TAG(set_rcolor)(v->win.c, v->color[0]);
+    TAG(set_rcolor)(v->back16, v->color[1]);
 }
 
 /* Perspective weights w_min / w of one triangle, in units of 2^-30, or the affine flag when
@@ -152,15 +150,27 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
     return flags;
 }
 
+/* Twice the signed area of (a, b, c) in the y-down window, as lux__area2: the clamped coordinates
+ * (|x|, |y| <= 2^23 * 4) make each difference fit 32 bits, so the products take 32 x 32 halves. */
+static int64_t TAG(area2)(const lux__rvert *a, const lux__rvert *b, const lux__rvert *c)
+{
+#if S_IS_FIXED
+    return lux__muls32(b->x - a->x, c->y - a->y) - lux__muls32(c->x - a->x, b->y - a->y);
+#else
+    return lux__area2(a, b, c);
+#endif
+}
+
 /* A triangle whose height is under one sub-pixel unit: degenerate at the precision of the snap.
  * Collinear vertices (zero area in object space, where GL draws nothing) snap independently and
- * may gain such a sliver of area, which would then hold the pixel centres on their line. */
-static int TAG(sliver)(const lux__rtri *t)
+ * may gain such a sliver of area, which would then hold the pixel centres on their line. a2 is
+ * its doubled area. */
+static int TAG(sliver)(const lux__rtri *t, int64_t a2)
 {
-    int64_t a2 = lux__area2(&t->v[0], &t->v[1], &t->v[2]), len = 0;
+    int64_t len = 0;
     if (a2 <= 0) return 1;
     for (int i = 0; i < 3; i++) {
-        const lux__rvert *p = &t->v[i], *q = &t->v[(i + 1) % 3];
+        const lux__rvert *p = &t->v[i], *q = &t->v[i == 2 ? 0 : i + 1];
         int64_t dx = (int64_t)q->x - p->x, dy = (int64_t)q->y - p->y;
         dx = dx < 0 ? -dx : dx; dy = dy < 0 ? -dy : dy;
         if (dx > len) len = dx;
@@ -169,26 +179,34 @@ static int TAG(sliver)(const lux__rtri *t)
     return a2 < len; /* height = a2 / |longest edge| <= a2 / len */
 }
 
-/* Facing, culling and colour choice of a projected polygon, then its fan of triangles to the frame.
- * front16/back16 give each vertex's snapped colours. */
 /* A vertex's varyings for per-pixel shading, as S15.16 integers (the raster interpolates them). */
 static void TAG(varyings_of)(const TAG(lux__lit_vertex) *v, int32_t out[LUX__VARYINGS])
 {
     for (int k = 0; k < 3; k++) { out[k] = S_TO_FIXED_SAT(v->eye[k]); out[3 + k] = S_TO_FIXED_SAT(v->normal[k]); }
 }
 
-static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, lux__rvert *rv, const uint16_t (*back16)[4], const SCALAR *w, int n,
-                              const int32_t (*var)[LUX__VARYINGS])
+/* A snapped vertex into a record with colour c, field by field (a struct copy is a byte-wise
+ * memcpy call on a Cortex-M0; q is set later by set_weights) */
+static void TAG(put_rvert)(lux__rvert *d, const lux__rvert *s, const uint16_t c[4])
 {
-    int64_t area = 0;
-    for (int i = 1; i + 1 < n; i++) area += lux__area2(&rv[0], &rv[i], &rv[i + 1]);
+    d->x = s->x; d->y = s->y; d->z = s->z;
+    d->c[0] = c[0]; d->c[1] = c[1]; d->c[2] = c[2]; d->c[3] = c[3];
+}
+
+/* Facing, culling and colour choice of a projected polygon (pointers to its snapped vertices),
+ * then its fan of triangles to the frame. back16 gives each vertex's snapped back colour;
+ * flat != NULL: the provoking vertex's front and back colours for every vertex. */
+static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rvert *const *rv, const uint16_t *const *back16,
+                              const uint16_t *const *flat, const SCALAR *w, int n, const int32_t (*var)[LUX__VARYINGS])
+{
+    int64_t area = 0, a2[LUX__MAX_CLIP_VERTS];
+    for (int i = 1; i + 1 < n; i++) area += a2[i] = TAG(area2)(rv[0], rv[i], rv[i + 1]);
     if (area == 0) return;
     /* window y runs down here, so a counter-clockwise triangle in GL's window has negative area */
     int ccw = area < 0;
     int front = (ctx->front_face == LUX_CCW) ? ccw : !ccw;
     if ((ctx->enabled & LUX__EN_CULL_FACE) && (ctx->cull_mode == LUX_BACK ? !front : front)) return;
-    if (ctx->two_side && (ctx->enabled & LUX__EN_LIGHTING) && !front)
-        for (int i = 0; i < n; i++) memcpy(rv[i].c, back16[i], sizeof rv[i].c);
+    int back = ctx->two_side && (ctx->enabled & LUX__EN_LIGHTING) && !front;
     uint32_t flags = lux__frame_flags(ctx);
     if (ctx->shade_model == LUX_FLAT) flags |= LUX__R_AFFINE;
     if (var) flags |= LUX__R_PHONG | (front ? 0u : LUX__R_BACK);
@@ -196,8 +214,14 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, lux__rvert *rv,
         lux__rtri t;
         int i1 = i, i2 = i + 1;
         if (area < 0) { i1 = i + 1; i2 = i; }
-        t.v[0] = rv[0]; t.v[1] = rv[i1]; t.v[2] = rv[i2];
-        if (TAG(sliver)(&t)) continue; /* degenerate, or thinner than the snapping's precision */
+        const int idx[3] = {0, i1, i2};
+        for (int k = 0; k < 3; k++) {
+            const lux__rvert *v = rv[idx[k]];
+            const uint16_t *c = flat ? flat[back] : back ? back16[idx[k]] : v->c;
+            TAG(put_rvert)(&t.v[k], v, c);
+        }
+        /* the fan triangle's own area: that of (0, i, i + 1), turned positive with the order */
+        if (TAG(sliver)(&t, area < 0 ? -a2[i] : a2[i])) continue; /* degenerate, or thinner than the snapping's precision */
         t.flags = TAG(set_weights)(&t, w[0], w[i1], w[i2], flags);
         if (!var) {
             lux__frame_emit(ctx, sink, &t);
@@ -219,25 +243,28 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
     uint32_t oa = a->outcode, ob = b->outcode, oc = c->outcode;
     if (oa & ob & oc) return; /* all outside one plane */
     int flat = ctx->shade_model == LUX_FLAT;
-    lux__rvert rv[LUX__MAX_CLIP_VERTS];
-    uint16_t back16[LUX__MAX_CLIP_VERTS][4];
+    const lux__rvert *rvp[LUX__MAX_CLIP_VERTS];
+    const uint16_t *backp[LUX__MAX_CLIP_VERTS];
     SCALAR w[LUX__MAX_CLIP_VERTS];
-    int32_t var[LUX__MAX_CLIP_VERTS][LUX__VARYINGS];
     int phong = TAG(per_pixel)(ctx) && !flat;
     if (!(oa | ob | oc)) {
         /* inside the view volume: the vertices are projected already */
         const TAG(lux__lit_vertex) *in[3] = {a, b, c};
+        int32_t var[3][LUX__VARYINGS];
         for (int i = 0; i < 3; i++) {
-            rv[i] = in[i]->win;
-            memcpy(back16[i], in[i]->back16, sizeof back16[i]);
+            rvp[i] = &in[i]->win;
+            backp[i] = in[i]->back16;
             w[i] = in[i]->clip[3];
-            if (flat) { memcpy(rv[i].c, provoking->win.c, sizeof rv[i].c); memcpy(back16[i], provoking->back16, sizeof back16[i]); }
             if (phong) TAG(varyings_of)(in[i], var[i]);
         }
-        TAG(emit_polygon)(ctx, sink, rv, (const uint16_t (*)[4])back16, w, 3, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL);
+        const uint16_t *flatc[2] = {provoking->win.c, provoking->back16};
+        TAG(emit_polygon)(ctx, sink, rvp, backp, flat ? flatc : NULL, w, 3, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL);
         return;
     }
     if ((oa | ob | oc) & (1u << 6)) return; /* a vertex at the eye point itself */
+    lux__rvert rv[LUX__MAX_CLIP_VERTS];
+    uint16_t back16[LUX__MAX_CLIP_VERTS][4];
+    int32_t var[LUX__MAX_CLIP_VERTS][LUX__VARYINGS];
     TAG(lux__lit_vertex) poly[LUX__MAX_CLIP_VERTS], tmp[LUX__MAX_CLIP_VERTS];
     poly[0] = *a; poly[1] = *b; poly[2] = *c;
     if (flat)
@@ -252,14 +279,14 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
     for (int i = 0; i < n; i++) {
         if (!(poly[i].clip[3] > S_ZERO)) return;
         TAG(project)(ctx, poly[i].clip, &rv[i]);
-        TAG(set_rcolor)(&rv[i], poly[i].color[0]);
-        lux__rvert bk;
-        TAG(set_rcolor)(&bk, poly[i].color[1]);
-        memcpy(back16[i], bk.c, sizeof back16[i]);
+        TAG(set_rcolor)(rv[i].c, poly[i].color[0]);
+        TAG(set_rcolor)(back16[i], poly[i].color[1]);
         w[i] = poly[i].clip[3];
         if (phong) TAG(varyings_of)(&poly[i], var[i]);
+        rvp[i] = &rv[i];
+        backp[i] = back16[i];
     }
-    TAG(emit_polygon)(ctx, sink, rv, (const uint16_t (*)[4])back16, w, n, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL);
+    TAG(emit_polygon)(ctx, sink, rvp, backp, NULL, w, n, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL);
 }
 
 /* The triangle k of a primitive of `count` vertices, as positions in the vertex list (GL's rules;
@@ -359,7 +386,8 @@ static void TAG(fetch)(const lux__array *a, int32_t i, int n, SCALAR *out)
     for (int k = 0; k < n && k < a->size; k++) {
         if (a->type == LUX_FIXED_TYPE) {
             lux_fixed x;
-            memcpy(&x, p + 4 * k, 4);
+            if (((uintptr_t)p & 3u) == 0) x = ((const lux_fixed *)(const void *)p)[k]; /* no memcpy call per value */
+            else memcpy(&x, p + 4 * k, 4);
             out[k] = S_FROM_FIXED(x);
         } else if (a->type == LUX_UNSIGNED_BYTE) {
             out[k] = S_FROM_FIXED((lux_fixed)((p[k] * 65536 + 127) / 255)); /* as lux_color4ub */

@@ -36,8 +36,7 @@ static void TAG(mat_mul)(SCALAR out[16], const SCALAR a[16], const SCALAR b[16])
 /* out = m * v for a 4-vector */
 static void TAG(mat_apply4)(const SCALAR m[16], const SCALAR v[4], SCALAR out[4])
 {
-    for (int r = 0; r < 4; r++)
-        out[r] = S_DOT4(m[r], v[0], m[4 + r], v[1], m[8 + r], v[2], m[12 + r], v[3]);
+    S_MAT4_APPLY(m, v, out);
 }
 
 static int TAG(all_finite)(const SCALAR *v, int n)
