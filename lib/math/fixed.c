@@ -120,39 +120,47 @@ void lux__fx_mat4_apply_halves(const lux_fixed m[16], const lux_fixed v[4], lux_
             out[r] = lux__fx_dot4_halves(m[r], v[0], m[4 + r], v[1], m[8 + r], v[2], m[12 + r], v[3]);
 }
 
-/* Integer square root of a 64-bit value, bit by bit (no divide, no multiply: cheap on Cortex-M0).
- * Microcontroller cores have no branch predictor, so there the plain branch is cheapest; elsewhere
- * the bit is selected with masks (the branch mispredicts half the time). Same result either way. */
-#if (defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M') || defined(__riscv)
-#define LUX__ISQRT_BRANCHES 1
-#else
-#define LUX__ISQRT_BRANCHES 0
-#endif
-static uint32_t isqrt64(uint64_t v)
+/* floor(sqrt(x)), bit by bit in 32-bit words (16 steps of a compare and a subtract) */
+static uint32_t isqrt32(uint32_t x)
 {
-    uint64_t root = 0, bit = (uint64_t)1 << 62;
-    while (bit > v) bit >>= 2;
+    uint32_t root = 0, bit = (uint32_t)1 << 30;
+    while (bit > x) bit >>= 2;
     while (bit) {
-        uint64_t t = root + bit;
-#if LUX__ISQRT_BRANCHES
-        if (v >= t) { v -= t; root = (root >> 1) + bit; }
+        uint32_t t = root + bit;
+        if (x >= t) { x -= t; root = (root >> 1) + bit; }
         else root >>= 1;
-#else
-        uint64_t take = (uint64_t)0 - (uint64_t)(v >= t); /* all ones when the bit is in the root */
-        v -= t & take;
-        root = (root >> 1) + (bit & take);
-#endif
         bit >>= 2;
     }
-    return (uint32_t)root;
+    return root;
 }
 
+/* floor(sqrt(v)) of a 64-bit value. v is scaled by 4^k into [2^62, 2^64) (the root scales by 2^k,
+ * and flooring twice is flooring once); the top word's root r0 (16 bits, exact) is refined by one
+ * Newton step a' = (a + v / a) / 2 from a = r0 2^16 <= sqrt(v): a' lies in [sqrt(v), sqrt(v) + 1)
+ * since a is within 2^16 of the root (the error after the step is (sqrt(v) - a)^2 / 2a < 1), so
+ * floor(a') is the root or one above it, which one exact square decides. The step's quotient
+ * (v - a^2) / 2a is a 32-bit division: v - a^2 = rem 2^32 + lo with rem <= 2 r0. */
+uint32_t lux__isqrt64(uint64_t v)
+{
+    if (v == 0) return 0;
+    uint32_t hi = (uint32_t)(v >> 32);
+    int lz = hi ? lux__clz32(hi) : 32 + lux__clz32((uint32_t)v);
+    int k = lz / 2;
+    uint64_t vn = v << (2 * k);
+    uint32_t x = (uint32_t)(vn >> 32), lo = (uint32_t)vn;
+    uint32_t r0 = isqrt32(x); /* in [2^15, 2^16) */
+    uint32_t rem = x - r0 * r0;
+    uint64_t r = ((uint64_t)r0 << 16) + (((rem << 15) + (lo >> 17)) / r0); /* floor(a'), <= 2^32 */
+    if (r > UINT32_MAX) r = UINT32_MAX;
+    if (lux__mulu32((uint32_t)r, (uint32_t)r) > vn) r--;
+    return (uint32_t)r >> k;
+}
 lux_fixed lux__fx_sqrt(lux_fixed a)
 {
     if (a <= 0) return 0;
     /* sqrt(a / 2^16) * 2^16 = sqrt(a * 2^16); +1/2 ulp by rounding the radicand's root */
-    uint64_t r = isqrt64((uint64_t)a << 16);
-    uint64_t rr = r * r + r; /* (r + 1/2)^2 - 1/4: round to nearest */
+    uint64_t r = lux__isqrt64((uint64_t)a << 16);
+    uint64_t rr = lux__mulu32((uint32_t)r, (uint32_t)r) + r; /* (r + 1/2)^2 - 1/4: round to nearest */
     if (((uint64_t)a << 16) > rr) r++;
     return (lux_fixed)r;
 }
@@ -161,7 +169,7 @@ lux_fixed lux__fx_rsqrt(lux_fixed a)
 {
     if (a <= 0) return LUX__FX_MAX;
     /* 1/sqrt(a/2^16) * 2^16 = 2^24 / sqrt(a) = 2^40 / s with s = sqrt(a * 2^32) = sqrt(a) 2^16 */
-    uint64_t s = isqrt64((uint64_t)a << 32);
+    uint64_t s = lux__isqrt64((uint64_t)a << 32);
     if (s == 0) return LUX__FX_MAX;
     uint64_t q = (((uint64_t)1 << 40) + s / 2) / s;
     return q > INT32_MAX ? LUX__FX_MAX : (lux_fixed)q;
@@ -173,9 +181,10 @@ lux_fixed lux__fx_length3(lux_fixed x, lux_fixed y, lux_fixed z)
     uint64_t ax = (uint64_t)(x < 0 ? -(int64_t)x : x);
     uint64_t ay = (uint64_t)(y < 0 ? -(int64_t)y : y);
     uint64_t az = (uint64_t)(z < 0 ? -(int64_t)z : z);
-    uint64_t s = ax * ax + ay * ay + az * az; /* units 2^-32 */
-    uint64_t r = isqrt64(s);                  /* units 2^-16 */
-    if (r * r + r < s) r++;
+    uint64_t s = lux__mulu32((uint32_t)ax, (uint32_t)ax) + lux__mulu32((uint32_t)ay, (uint32_t)ay) +
+                 lux__mulu32((uint32_t)az, (uint32_t)az); /* units 2^-32 */
+    uint64_t r = lux__isqrt64(s);                          /* units 2^-16 */
+    if (lux__mulu32((uint32_t)r, (uint32_t)r) + r < s) r++;
     return r > INT32_MAX ? LUX__FX_MAX : (lux_fixed)r;
 }
 
@@ -194,7 +203,7 @@ int lux__fx_normalize3(lux_fixed v[3])
         w[i] = k >= 0 ? (int32_t)((uint32_t)v[i] << k) : (int32_t)((int64_t)v[i] / 2); /* |w| <= 2^30 */
         ssum += (uint64_t)lux__muls32(w[i], w[i]); /* 3 * 2^60 < 2^62 */
     }
-    int64_t r = (int64_t)isqrt64(ssum); /* in [2^29, 2^31) */
+    int64_t r = (int64_t)lux__isqrt64(ssum); /* in [2^29, 2^31) */
     if (r == 0) return 0;
     /* one division for the three components (Cortex-M0 has no divider); |w| <= r, so
      * |w * inv| <= 2^62 + r fits */

@@ -308,6 +308,8 @@ static inline int32_t lux__fx_to_unit_int(lux_fixed s, int32_t k)
 
 /* a / b, rounded to nearest, saturated; b == 0 gives the saturated sign of a (0/0 gives 0). */
 lux_fixed lux__fx_div(lux_fixed a, lux_fixed b);
+/* floor(sqrt(v)), exact. */
+uint32_t lux__isqrt64(uint64_t v);
 /* sqrt(a) for a >= 0 (0 for a <= 0). */
 lux_fixed lux__fx_sqrt(lux_fixed a);
 /* 1 / sqrt(a) for a > 0 (LUX__FX_MAX for a <= 0). */

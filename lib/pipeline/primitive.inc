@@ -71,7 +71,9 @@ static int TAG(clip_polygon)(TAG(lux__lit_vertex) *poly, int n, uint32_t planes,
     return n;
 }
 
-/* Window x, y (1/256 pixel, y down) and depth (2^-30) of a clip-space point with w > 0. */
+/* Window x, y (1/256 pixel, y down) and depth (2^-30) of a clip-space point with w > 0. In fixed
+ * point q holds the reciprocal of w (lux__divisor's v) until set_weights replaces it by the
+ * perspective weight, which then divides by it. */
 static void TAG(project)(const lux_context *ctx, const SCALAR c[4], lux__rvert *rv)
 {
     const int *vp = ctx->viewport;
@@ -86,10 +88,12 @@ static void TAG(project)(const lux_context *ctx, const SCALAR c[4], lux__rvert *
     int64_t x = lux__sdiv64_by(lux__muls32(c[0], (int32_t)sx), &dw);
     int64_t y = lux__sdiv64_by(lux__muls32(c[1], (int32_t)sy), &dw);
     int64_t z = lux__sdiv64_by((int64_t)c[2] * (1 << 29), &dw);
+    rv->q = dw.v;
 #else
     double iw = 1.0 / (double)c[3];
     int64_t x = (int64_t)llrint((double)c[0] * iw * (double)sx), y = (int64_t)llrint((double)c[1] * iw * (double)sy);
     int64_t z = (int64_t)llrint((double)c[2] * iw * (double)(1 << 29));
+    rv->q = 0;
 #endif
     int64_t wx = ox + x, wy = fh - (oy + y), wz = z + (1 << 29);
     /* clipping bounds these to the viewport; the clamps only absorb rounding and huge viewports */
@@ -120,7 +124,7 @@ static void TAG(finish_vertex)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
  * perspective correction would change no colour by 1/8 of a level: the affine error is about
  * (colour range) (w_max / w_min - 1) / 4, and range is in 1/256 level, so the test is
  * range (w_max - w_min) < 128 w_min. */
-static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, uint32_t flags)
+static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, const uint32_t recip[3], uint32_t flags)
 {
     int32_t range = 0;
     for (int k = 0; k < 4; k++) {
@@ -142,8 +146,14 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
     }
     for (int i = 0; i < 3; i++) {
 #if S_IS_FIXED
-        t->v[i].q = (uint32_t)lux__udiv64_32((uint64_t)wmin << 30, (uint32_t)w[i]); /* w > 0 */
+        /* wmin 2^30 / w (w > 0) by project's reciprocal of w; the quotient is at most 2^30 */
+        lux__divisor dw;
+        dw.shift = lux__clz32((uint32_t)w[i]);
+        dw.dn = (uint32_t)w[i] << dw.shift;
+        dw.v = recip[i];
+        t->v[i].q = w[i] == wmin ? LUX__Q_ONE : (uint32_t)lux__udiv64_by((uint64_t)wmin << 30, &dw, 0);
 #else
+        (void)recip;
         t->v[i].q = (uint32_t)llrint((double)wmin / (double)w[i] * (double)LUX__Q_ONE);
 #endif
     }
@@ -222,7 +232,8 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
         }
         /* the fan triangle's own area: that of (0, i, i + 1), turned positive with the order */
         if (TAG(sliver)(&t, area < 0 ? -a2[i] : a2[i])) continue; /* degenerate, or thinner than the snapping's precision */
-        t.flags = TAG(set_weights)(&t, w[0], w[i1], w[i2], flags);
+        const uint32_t recip[3] = {rv[0]->q, rv[i1]->q, rv[i2]->q};
+        t.flags = TAG(set_weights)(&t, w[0], w[i1], w[i2], recip, flags);
         if (!var) {
             lux__frame_emit(ctx, sink, &t);
             continue;
@@ -296,7 +307,7 @@ static int TAG(prim_triangle)(lux_enum mode, int count, int k, int p[4])
 {
     switch (mode) {
     case LUX_TRIANGLES:
-        if (k >= count / 3) return 0;
+        if ((int64_t)3 * k + 2 >= count) return 0; /* k >= count / 3, without a division per triangle */
         p[0] = 3 * k; p[1] = 3 * k + 1; p[2] = 3 * k + 2; p[3] = p[2];
         return 1;
     case LUX_TRIANGLE_STRIP:

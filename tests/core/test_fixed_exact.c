@@ -184,6 +184,33 @@ static uint32_t ref_isqrt(uint64_t v)
     }
     return (uint32_t)root;
 }
+static void check_isqrt(uint64_t v)
+{
+    if (lux__isqrt64(v) != ref_isqrt(v)) fail_msg("isqrt64 %llu", (unsigned long long)v);
+}
+
+static void test_isqrt(void **state)
+{
+    (void)state;
+    for (uint64_t v = 0; v < 100000; v++) check_isqrt(v);
+    for (int b = 0; b < 64; b++) { /* around every power of two and every square near it */
+        uint64_t p = (uint64_t)1 << b;
+        for (uint64_t d = 0; d < 4; d++) { check_isqrt(p + d); check_isqrt(p - d); }
+        uint64_t r = ref_isqrt(p);
+        for (uint64_t d = 0; d < 3; d++) { check_isqrt((r + d) * (r + d)); check_isqrt((r + d) * (r + d) - 1); }
+    }
+    check_isqrt(~(uint64_t)0);
+    check_isqrt(0xfffffffe00000001ull); /* (2^32 - 1)^2 */
+    check_isqrt(0xfffffffe00000000ull);
+    for (long n = 0; n < SAMPLES; n++) {
+        uint64_t v = rnd64() >> (rnd64() % 64);
+        check_isqrt(v);
+        uint64_t r = ref_isqrt(v);
+        check_isqrt(r * r);
+        check_isqrt(r * r + 2 * r); /* the largest value with root r */
+    }
+}
+
 static int ref_normalize3(lux_fixed v[3])
 {
     int64_t w[3] = {v[0], v[1], v[2]}, m = 0;
@@ -230,6 +257,7 @@ int main(void)
         cmocka_unit_test(test_dots),
         cmocka_unit_test(test_mul_hi_unit),
         cmocka_unit_test(test_div),
+        cmocka_unit_test(test_isqrt),
         cmocka_unit_test(test_normalize),
         cmocka_unit_test(test_mat4_apply),
     };
