@@ -117,6 +117,9 @@ static inline LUX__INLINE int lux__clz32(uint32_t x)
 #else
 #define LUX__DIV_RECIP 0
 #endif
+/* A single quotient by a fresh divisor: libgcc's __udivmoddi4 measured cheaper on the Cortex-M0
+ * bunny than a reciprocal made for one use (59.24 M against 59.56 M instructions per frame), so
+ * the reciprocal serves only divisors used more than once (projection, perspective weights). */
 #ifndef LUX__DIV_RECIP_ONE
 #define LUX__DIV_RECIP_ONE 0
 #endif
