@@ -93,7 +93,6 @@ static void TAG(project)(const lux_context *ctx, const SCALAR c[4], lux__rvert *
     double iw = 1.0 / (double)c[3];
     int64_t x = (int64_t)llrint((double)c[0] * iw * (double)sx), y = (int64_t)llrint((double)c[1] * iw * (double)sy);
     int64_t z = (int64_t)llrint((double)c[2] * iw * (double)(1 << 29));
-    rv->q = 0;
 #endif
     int64_t wx = ox + x, wy = fh - (oy + y), wz = z + (1 << 29);
     /* clipping bounds these to the viewport; the clamps only absorb rounding and huge viewports */
@@ -124,7 +123,7 @@ static void TAG(finish_vertex)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
  * perspective correction would change no colour by 1/8 of a level: the affine error is about
  * (colour range) (w_max / w_min - 1) / 4, and range is in 1/256 level, so the test is
  * range (w_max - w_min) < 128 w_min. */
-static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, const uint32_t recip[3], uint32_t flags)
+static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, uint32_t flags)
 {
     int32_t range = 0;
     for (int k = 0; k < 4; k++) {
@@ -150,10 +149,9 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
         lux__divisor dw;
         dw.shift = lux__clz32((uint32_t)w[i]);
         dw.dn = (uint32_t)w[i] << dw.shift;
-        dw.v = recip[i];
+        dw.v = t->v[i].q; /* project's reciprocal of w, carried by the record's vertex */
         t->v[i].q = w[i] == wmin ? LUX__Q_ONE : (uint32_t)lux__udiv64_by((uint64_t)wmin << 30, &dw, 0);
 #else
-        (void)recip;
         t->v[i].q = (uint32_t)llrint((double)wmin / (double)w[i] * (double)LUX__Q_ONE);
 #endif
     }
@@ -173,11 +171,10 @@ static int64_t TAG(area2)(const lux__rvert *a, const lux__rvert *b, const lux__r
 
 /* A triangle whose height is under one sub-pixel unit: degenerate at the precision of the snap.
  * Collinear vertices (zero area in object space, where GL draws nothing) snap independently and
- * may gain such a sliver of area, which would then hold the pixel centres on their line. a2 is
- * its doubled area. */
-static int TAG(sliver)(const lux__rtri *t, int64_t a2)
+ * may gain such a sliver of area, which would then hold the pixel centres on their line. */
+static int TAG(sliver)(const lux__rtri *t)
 {
-    int64_t len = 0;
+    int64_t a2 = TAG(area2)(&t->v[0], &t->v[1], &t->v[2]), len = 0;
     if (a2 <= 0) return 1;
     for (int i = 0; i < 3; i++) {
         const lux__rvert *p = &t->v[i], *q = &t->v[i == 2 ? 0 : i + 1];
@@ -195,12 +192,17 @@ static void TAG(varyings_of)(const TAG(lux__lit_vertex) *v, int32_t out[LUX__VAR
     for (int k = 0; k < 3; k++) { out[k] = S_TO_FIXED_SAT(v->eye[k]); out[3 + k] = S_TO_FIXED_SAT(v->normal[k]); }
 }
 
-/* A snapped vertex into a record with colour c, field by field (a struct copy is a byte-wise
- * memcpy call on a Cortex-M0; q is set later by set_weights) */
+/* A snapped vertex into a record with colour c (on a Cortex-M0 field by field: a struct copy is a
+ * memcpy call there); q carries project's reciprocal of w to set_weights */
 static void TAG(put_rvert)(lux__rvert *d, const lux__rvert *s, const uint16_t c[4])
 {
-    d->x = s->x; d->y = s->y; d->z = s->z;
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+    d->x = s->x; d->y = s->y; d->z = s->z; d->q = s->q;
     d->c[0] = c[0]; d->c[1] = c[1]; d->c[2] = c[2]; d->c[3] = c[3];
+#else
+    *d = *s; /* a few moves elsewhere */
+    if (c != s->c) memcpy(d->c, c, sizeof d->c);
+#endif
 }
 
 /* Facing, culling and colour choice of a projected polygon (pointers to its snapped vertices),
@@ -209,8 +211,8 @@ static void TAG(put_rvert)(lux__rvert *d, const lux__rvert *s, const uint16_t c[
 static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rvert *const *rv, const uint16_t *const *back16,
                               const uint16_t *const *flat, const SCALAR *w, int n, const int32_t (*var)[LUX__VARYINGS])
 {
-    int64_t area = 0, a2[LUX__MAX_CLIP_VERTS];
-    for (int i = 1; i + 1 < n; i++) area += a2[i] = TAG(area2)(rv[0], rv[i], rv[i + 1]);
+    int64_t area = 0;
+    for (int i = 1; i + 1 < n; i++) area += TAG(area2)(rv[0], rv[i], rv[i + 1]);
     if (area == 0) return;
     /* window y runs down here, so a counter-clockwise triangle in GL's window has negative area */
     int ccw = area < 0;
@@ -224,16 +226,11 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
         lux__rtri t;
         int i1 = i, i2 = i + 1;
         if (area < 0) { i1 = i + 1; i2 = i; }
-        const int idx[3] = {0, i1, i2};
-        for (int k = 0; k < 3; k++) {
-            const lux__rvert *v = rv[idx[k]];
-            const uint16_t *c = flat ? flat[back] : back ? back16[idx[k]] : v->c;
-            TAG(put_rvert)(&t.v[k], v, c);
-        }
-        /* the fan triangle's own area: that of (0, i, i + 1), turned positive with the order */
-        if (TAG(sliver)(&t, area < 0 ? -a2[i] : a2[i])) continue; /* degenerate, or thinner than the snapping's precision */
-        const uint32_t recip[3] = {rv[0]->q, rv[i1]->q, rv[i2]->q};
-        t.flags = TAG(set_weights)(&t, w[0], w[i1], w[i2], recip, flags);
+        TAG(put_rvert)(&t.v[0], rv[0], flat ? flat[back] : back ? back16[0] : rv[0]->c);
+        TAG(put_rvert)(&t.v[1], rv[i1], flat ? flat[back] : back ? back16[i1] : rv[i1]->c);
+        TAG(put_rvert)(&t.v[2], rv[i2], flat ? flat[back] : back ? back16[i2] : rv[i2]->c);
+        if (TAG(sliver)(&t)) continue; /* degenerate, or thinner than the snapping's precision */
+        t.flags = TAG(set_weights)(&t, w[0], w[i1], w[i2], flags);
         if (!var) {
             lux__frame_emit(ctx, sink, &t);
             continue;
