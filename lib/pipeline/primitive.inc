@@ -17,8 +17,17 @@ static SCALAR TAG(plane_dist)(const SCALAR c[4], int plane)
 static uint32_t TAG(outcode)(const SCALAR c[4])
 {
     uint32_t code = 0;
+#if S_IS_FIXED
+    /* the exact sums' signs, which plane_dist's saturated sums keep, without six calls */
+    int64_t w = c[3];
+    for (int k = 0; k < 3; k++) {
+        if (w + c[k] < 0) code |= 1u << (2 * k);
+        if (w - c[k] < 0) code |= 2u << (2 * k);
+    }
+#else
     for (int p = 0; p < 6; p++)
         if (!(TAG(plane_dist)(c, p) >= S_ZERO)) code |= 1u << p; /* NaN counts as outside */
+#endif
     return code;
 }
 
