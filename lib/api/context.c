@@ -21,8 +21,10 @@ size_t lux_work_size(const lux_desc *desc, size_t triangles)
 size_t lux_draw_work_size(const lux_desc *desc, size_t vertices)
 {
     (void)desc;
-    if (vertices > (SIZE_MAX - 8) / LUX_LIT_VERTEX_BYTES) return SIZE_MAX;
-    return vertices * LUX_LIT_VERTEX_BYTES + 8;
+    /* + 8: alignment; + two records: the borrowing keeps one record spare in front of the vertices
+     * (lux__work_borrow), and a frame's clear takes one that a count of triangles leaves out */
+    if (vertices > (SIZE_MAX - 8 - 2 * sizeof(lux__rtri)) / LUX_LIT_VERTEX_BYTES) return SIZE_MAX;
+    return vertices * LUX_LIT_VERTEX_BYTES + 8 + 2 * sizeof(lux__rtri);
 }
 
 static int rows_of(const lux_desc *d) { return d->band_rows > 0 ? d->band_rows : d->height; }
