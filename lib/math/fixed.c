@@ -124,11 +124,14 @@ static inline int mat4_row_small(const lux_fixed *m, const int32_t vs[8], lux_fi
     uint32_t l = 0;
 #define LUX__ROW_TERM(j)                                                                \
     {                                                                                   \
-        int32_t a = m[4 * (j)], ah = a >> 16, al = (int32_t)((uint32_t)a & 0xffffu); \
-        int32_t bh = vs[2 * (j)], bl = vs[2 * (j) + 1];                                 \
-        h += ah * bh;                                                                   \
-        mid += ah * bl + al * bh;                                                       \
-        l += ((uint32_t)al * (uint32_t)bl) >> 2;                                        \
+        int32_t a = m[4 * (j)];                                                         \
+        if (a != 0) { /* projections and rigid motions are mostly zeros */              \
+            int32_t ah = a >> 16, al = (int32_t)((uint32_t)a & 0xffffu);                \
+            int32_t bh = vs[2 * (j)], bl = vs[2 * (j) + 1];                             \
+            h += ah * bh;                                                               \
+            mid += ah * bl + al * bh;                                                   \
+            l += ((uint32_t)al * (uint32_t)bl) >> 2;                                    \
+        }                                                                               \
     }
     LUX__ROW_TERM(0) LUX__ROW_TERM(1) LUX__ROW_TERM(2) LUX__ROW_TERM(3)
 #undef LUX__ROW_TERM
@@ -137,15 +140,23 @@ static inline int mat4_row_small(const lux_fixed *m, const int32_t vs[8], lux_fi
     return 1;
 }
 
+#if defined(__GNUC__)
+__attribute__((noinline)) /* apart, so the common path keeps its registers */
+#endif
+static lux_fixed mat4_row_general(const lux_fixed *m, const lux_fixed v[4])
+{
+    return lux__fx_dot4_halves(m[0], v[0], m[4], v[1], m[8], v[2], m[12], v[3]);
+}
+
 void lux__fx_mat4_apply_halves(const lux_fixed m[16], const lux_fixed v[4], lux_fixed out[4])
 {
     uint32_t any = LUX__FX_SMALL(v[0]) | LUX__FX_SMALL(v[1]) | LUX__FX_SMALL(v[2]) | LUX__FX_SMALL(v[3]);
     for (int i = 0; i < 16; i++) any |= LUX__FX_SMALL(m[i]);
     int32_t vs[8]; /* the halves of v: high (signed), low */
     for (int j = 0; j < 4; j++) { vs[2 * j] = v[j] >> 16; vs[2 * j + 1] = (int32_t)((uint32_t)v[j] & 0xffffu); }
+    int small = LUX__FX_SMALL_ALL(any);
     for (int r = 0; r < 4; r++)
-        if (!LUX__FX_SMALL_ALL(any) || !mat4_row_small(m + r, vs, &out[r]))
-            out[r] = lux__fx_dot4_halves(m[r], v[0], m[4 + r], v[1], m[8 + r], v[2], m[12 + r], v[3]);
+        if (!small || !mat4_row_small(m + r, vs, &out[r])) out[r] = mat4_row_general(m + r, v);
 }
 
 /* floor(sqrt(x)), bit by bit in 32-bit words (16 steps of a compare and a subtract) */

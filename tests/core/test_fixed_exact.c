@@ -166,6 +166,7 @@ static void test_mat4_apply(void **state)
         for (int i = 0; i < 4; i++) v[i] = small ? rnd32() >> 5 : rnd32();
         size_t pick = (size_t)n >> 4;
         if (small == 2) { if (n & 8) m[pick % 16] = edges[pick % NEDGES]; else v[pick % 4] = edges[pick % NEDGES]; }
+        if (n & 16) { m[(pick * 7) % 16] = 0; m[(pick * 3) % 16] = 0; m[(pick * 5) % 16] = 0; } /* zeros are skipped */
         lux__fx_mat4_apply_halves(m, v, out);
         for (int r = 0; r < 4; r++)
             if (out[r] != ref_dot4(m[r], v[0], m[4 + r], v[1], m[8 + r], v[2], m[12 + r], v[3]))
