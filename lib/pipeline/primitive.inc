@@ -252,6 +252,9 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
     }
 }
 
+static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
+                                  const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking, uint32_t planes, int phong);
+
 /* A triangle of lit vertices, with the provoking vertex's colours for flat shading. */
 static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
                           const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking)
@@ -260,11 +263,11 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
     uint32_t oa = a->outcode, ob = b->outcode, oc = c->outcode;
     if (oa & ob & oc) return; /* all outside one plane */
     int flat = ctx->shade_model == LUX_FLAT;
-    const lux__rvert *rvp[LUX__MAX_CLIP_VERTS];
-    const uint16_t *backp[LUX__MAX_CLIP_VERTS];
-    SCALAR w[LUX__MAX_CLIP_VERTS];
     int phong = TAG(per_pixel)(ctx) && !flat;
     if (!(oa | ob | oc)) {
+        const lux__rvert *rvp[3];
+        const uint16_t *backp[3];
+        SCALAR w[3];
         /* inside the view volume: the vertices are projected already */
         const TAG(lux__lit_vertex) *in[3] = {a, b, c};
         int32_t var[3][LUX__VARYINGS];
@@ -279,6 +282,21 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
         return;
     }
     if ((oa | ob | oc) & (1u << 6)) return; /* a vertex at the eye point itself */
+    TAG(triangle_clipped)(ctx, sink, a, b, c, provoking, oa | ob | oc, phong);
+}
+
+/* A triangle crossing the view volume's boundary: clipped, projected, emitted. Apart from
+ * triangle(), so the common unclipped path does not carry its 3 KB of clip buffers. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
+                                  const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking, uint32_t planes, int phong)
+{
+    int flat = ctx->shade_model == LUX_FLAT;
+    const lux__rvert *rvp[LUX__MAX_CLIP_VERTS];
+    const uint16_t *backp[LUX__MAX_CLIP_VERTS];
+    SCALAR w[LUX__MAX_CLIP_VERTS];
     lux__rvert rv[LUX__MAX_CLIP_VERTS];
     uint16_t back16[LUX__MAX_CLIP_VERTS][4];
     int32_t var[LUX__MAX_CLIP_VERTS][LUX__VARYINGS];
@@ -291,7 +309,7 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
         for (int k = 0; k < 4; k++)
             if (!S_FINITE(poly[i].clip[k])) return; /* NaN or infinite geometry is dropped */
 #endif
-    int n = TAG(clip_polygon)(poly, 3, oa | ob | oc, tmp, phong);
+    int n = TAG(clip_polygon)(poly, 3, planes, tmp, phong);
     if (n < 3) return;
     for (int i = 0; i < n; i++) {
         if (!(poly[i].clip[3] > S_ZERO)) return;
