@@ -2,6 +2,99 @@
  * build with LUX_NO_FLOAT for a chip without an FPU, and the cross build proves it. */
 #include "math/fixed.h"
 
+/* high word of a b (32 x 32 -> 64) from 16-bit halves, all in 32-bit words */
+static uint32_t umulhi32(uint32_t a, uint32_t b)
+{
+    uint32_t ah = a >> 16, al = a & 0xffffu, bh = b >> 16, bl = b & 0xffffu;
+    uint32_t lh = al * bh, hl = ah * bl;
+    uint32_t mid = ((al * bl) >> 16) + (lh & 0xffffu) + (hl & 0xffffu); /* < 3 * 2^16 */
+    return ah * bh + (lh >> 16) + (hl >> 16) + (mid >> 16);
+}
+
+/* floor(2^16 * 512 / (257 + i)) - 2^16: 2^16 (1 / D - 1) at the top of D's interval
+ * [(256 + i) / 512, (257 + i) / 512), so never above it, and within 2^-8 of it (generated; the
+ * formula is the whole definition) */
+static const uint16_t recip_table[256] = {
+    65025, 64519, 64017, 63519, 63025, 62534, 62047, 61564, 61084, 60608, 60136, 59667,
+    59201, 58739, 58281, 57825, 57374, 56925, 56480, 56038, 55599, 55163, 54730, 54301,
+    53874, 53451, 53030, 52613, 52198, 51787, 51378, 50972, 50569, 50168, 49771, 49376,
+    48984, 48594, 48207, 47823, 47441, 47062, 46686, 46312, 45940, 45571, 45204, 44840,
+    44478, 44119, 43761, 43406, 43054, 42704, 42356, 42010, 41666, 41325, 40986, 40648,
+    40313, 39981, 39650, 39321, 38994, 38670, 38347, 38027, 37708, 37391, 37076, 36764,
+    36453, 36144, 35836, 35531, 35228, 34926, 34626, 34328, 34032, 33737, 33444, 33153,
+    32864, 32576, 32290, 32005, 31723, 31442, 31162, 30884, 30608, 30333, 30060, 29789,
+    29519, 29250, 28983, 28718, 28454, 28191, 27930, 27670, 27412, 27155, 26900, 26646,
+    26393, 26142, 25892, 25644, 25397, 25151, 24907, 24664, 24422, 24181, 23942, 23704,
+    23467, 23232, 22998, 22765, 22533, 22302, 22073, 21845, 21618, 21392, 21167, 20944,
+    20722, 20501, 20280, 20062, 19844, 19627, 19411, 19197, 18983, 18771, 18560, 18350,
+    18140, 17932, 17725, 17519, 17314, 17110, 16907, 16705, 16504, 16304, 16104, 15906,
+    15709, 15513, 15318, 15123, 14930, 14737, 14546, 14355, 14165, 13976, 13788, 13601,
+    13415, 13230, 13045, 12862, 12679, 12497, 12316, 12136, 11956, 11778, 11600, 11423,
+    11247, 11072, 10897, 10724, 10551, 10379, 10207, 10037, 9867, 9698, 9529, 9362,
+    9195, 9029, 8864, 8699, 8535, 8372, 8210, 8048, 7887, 7726, 7567, 7408,
+    7250, 7092, 6935, 6779, 6624, 6469, 6315, 6161, 6008, 5856, 5704, 5553,
+    5403, 5253, 5104, 4956, 4808, 4661, 4515, 4369, 4223, 4079, 3934, 3791,
+    3648, 3506, 3364, 3223, 3082, 2942, 2802, 2664, 2525, 2387, 2250, 2114,
+    1977, 1842, 1707, 1572, 1438, 1305, 1172, 1040, 908, 777, 646, 516,
+    386, 257, 128, 0,
+};
+
+void lux__divisor_init(lux__divisor *dv, uint32_t d)
+{
+    int sh = lux__clz32(d);
+    uint32_t dn = d << sh;
+    uint32_t v = UINT32_MAX; /* dn = 2^31: 2^64 / dn - 2^32 is 2^32 itself, v one below */
+    if (dn != 0x80000000u) {
+        /* f ~ 2^32 (2^32 / dn - 1) from below: the table's 8 bits, then Newton's x' = x (2 - D x)
+         * as f' = f + e + f e with e = 1 - D (1 + f) >= 0: the error squares each step (2^-8,
+         * 2^-16, 2^-32) and stays below, so every word is unsigned and nothing overflows */
+        uint32_t f = (uint32_t)recip_table[(dn >> 23) & 0xffu] << 16;
+        for (int i = 0; i < 2; i++) {
+            uint32_t e = 0u - dn - umulhi32(dn, f);
+            f += e + umulhi32(e, f);
+        }
+        v = f;
+    }
+    /* exact: the remainder 2^64 - 1 - (2^32 + v) dn must lie in [0, dn) */
+    int64_t rem = (int64_t)(~(uint64_t)0 - ((uint64_t)dn << 32) - lux__mulu32(v, dn));
+    while (rem < 0) { v--; rem += dn; }
+    while (rem >= (int64_t)dn) { v++; rem -= dn; }
+    dv->dn = dn;
+    dv->v = v;
+    dv->shift = sh;
+}
+
+uint64_t lux__udiv64_by(uint64_t n, const lux__divisor *dv, uint32_t *rem)
+{
+    int sh = dv->shift;
+    uint32_t hi = (uint32_t)(n >> 32), lo = (uint32_t)n;
+    /* n << sh as three words n2 n1 n0; n2 < 2^sh <= dn */
+    uint32_t n2 = sh ? hi >> (32 - sh) : 0;
+    uint32_t n1 = sh ? (hi << sh) | (lo >> (32 - sh)) : hi;
+    uint32_t n0 = lo << sh;
+    uint32_t r, qh = 0, ql;
+    if (n2 == 0 && n1 < dv->dn) r = n1; /* a quotient under 2^32: one step */
+    else qh = lux__div_2by1(dv, n2, n1, &r);
+    ql = lux__div_2by1(dv, r, n0, &r);
+    if (rem) *rem = r >> sh;
+    return ((uint64_t)qh << 32) | ql;
+}
+
+uint64_t lux__udiv64_32_recip(uint64_t n, uint32_t d)
+{
+    lux__divisor dv;
+    lux__divisor_init(&dv, d);
+    return lux__udiv64_by(n, &dv, 0);
+}
+
+int64_t lux__sdiv64_32_recip(int64_t n, int32_t d)
+{
+    lux__divisor dv;
+    lux__divisor_init(&dv, d < 0 ? (uint32_t)0 - (uint32_t)d : (uint32_t)d);
+    uint64_t q = (uint64_t)lux__sdiv64_by(n, &dv);
+    return (int64_t)(d < 0 ? (uint64_t)0 - q : q);
+}
+
 lux_fixed lux__fx_div(lux_fixed a, lux_fixed b)
 {
     if (b == 0) return a > 0 ? LUX__FX_MAX : a < 0 ? LUX__FX_MIN : 0;
@@ -23,39 +116,90 @@ lux_fixed lux__fx_muldiv(lux_fixed a, lux_fixed b, lux_fixed c)
     return lux__fx_sat64(n / c);
 }
 
-/* Integer square root of a 64-bit value, bit by bit (no divide, no multiply: cheap on Cortex-M0).
- * Microcontroller cores have no branch predictor, so there the plain branch is cheapest; elsewhere
- * the bit is selected with masks (the branch mispredicts half the time). Same result either way. */
-#if (defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M') || defined(__riscv)
-#define LUX__ISQRT_BRANCHES 1
-#else
-#define LUX__ISQRT_BRANCHES 0
-#endif
-static uint32_t isqrt64(uint64_t v)
+/* one row of lux__fx_mat4_apply_halves with every operand under 2^27: the split of
+ * lux__fx_dot4_halves, each product >> 2 as H 2^30 + M 2^14 + (L >> 2), in 32-bit sums */
+static inline int mat4_row_small(const lux_fixed *m, const int32_t vs[8], lux_fixed *out)
 {
-    uint64_t root = 0, bit = (uint64_t)1 << 62;
-    while (bit > v) bit >>= 2;
-    while (bit) {
-        uint64_t t = root + bit;
-#if LUX__ISQRT_BRANCHES
-        if (v >= t) { v -= t; root = (root >> 1) + bit; }
-        else root >>= 1;
-#else
-        uint64_t take = (uint64_t)0 - (uint64_t)(v >= t); /* all ones when the bit is in the root */
-        v -= t & take;
-        root = (root >> 1) + (bit & take);
-#endif
-        bit >>= 2;
+    int32_t h = 0, mid = 0;
+    uint32_t l = 0;
+#define LUX__ROW_TERM(j)                                                                \
+    {                                                                                   \
+        int32_t a = m[4 * (j)];                                                         \
+        if (a != 0) { /* projections and rigid motions are mostly zeros */              \
+            int32_t ah = a >> 16, al = (int32_t)((uint32_t)a & 0xffffu);                \
+            int32_t bh = vs[2 * (j)], bl = vs[2 * (j) + 1];                             \
+            h += ah * bh;                                                               \
+            mid += ah * bl + al * bh;                                                   \
+            l += ((uint32_t)al * (uint32_t)bl) >> 2;                                    \
+        }                                                                               \
     }
-    return (uint32_t)root;
+    LUX__ROW_TERM(0) LUX__ROW_TERM(1) LUX__ROW_TERM(2) LUX__ROW_TERM(3)
+#undef LUX__ROW_TERM
+    if (!LUX__FX_SPLIT_FITS(h)) return 0;
+    *out = h * 65536 + mid + (int32_t)((l + 0x2000u) >> 14);
+    return 1;
 }
 
+#if defined(__GNUC__)
+__attribute__((noinline)) /* apart, so the common path keeps its registers */
+#endif
+static lux_fixed mat4_row_general(const lux_fixed *m, const lux_fixed v[4])
+{
+    return lux__fx_dot4_halves(m[0], v[0], m[4], v[1], m[8], v[2], m[12], v[3]);
+}
+
+void lux__fx_mat4_apply_halves(const lux_fixed m[16], const lux_fixed v[4], lux_fixed out[4])
+{
+    uint32_t any = LUX__FX_SMALL(v[0]) | LUX__FX_SMALL(v[1]) | LUX__FX_SMALL(v[2]) | LUX__FX_SMALL(v[3]);
+    for (int i = 0; i < 16; i++) any |= LUX__FX_SMALL(m[i]);
+    int32_t vs[8]; /* the halves of v: high (signed), low */
+    for (int j = 0; j < 4; j++) { vs[2 * j] = v[j] >> 16; vs[2 * j + 1] = (int32_t)((uint32_t)v[j] & 0xffffu); }
+    int small = LUX__FX_SMALL_ALL(any);
+    for (int r = 0; r < 4; r++)
+        if (!small || !mat4_row_small(m + r, vs, &out[r])) out[r] = mat4_row_general(m + r, v);
+}
+
+/* floor(sqrt(x)), bit by bit in 32-bit words (16 steps of a compare and a subtract) */
+static uint32_t isqrt32(uint32_t x)
+{
+    uint32_t root = 0, bit = (uint32_t)1 << 30;
+    while (bit > x) bit >>= 2;
+    while (bit) {
+        uint32_t t = root + bit;
+        if (x >= t) { x -= t; root = (root >> 1) + bit; }
+        else root >>= 1;
+        bit >>= 2;
+    }
+    return root;
+}
+
+/* floor(sqrt(v)) of a 64-bit value. v is scaled by 4^k into [2^62, 2^64) (the root scales by 2^k,
+ * and flooring twice is flooring once); the top word's root r0 (16 bits, exact) is refined by one
+ * Newton step a' = (a + v / a) / 2 from a = r0 2^16 <= sqrt(v): a' lies in [sqrt(v), sqrt(v) + 1)
+ * since a is within 2^16 of the root (the error after the step is (sqrt(v) - a)^2 / 2a < 1), so
+ * floor(a') is the root or one above it, which one exact square decides. The step's quotient
+ * (v - a^2) / 2a is a 32-bit division: v - a^2 = rem 2^32 + lo with rem <= 2 r0. */
+uint32_t lux__isqrt64(uint64_t v)
+{
+    if (v == 0) return 0;
+    uint32_t hi = (uint32_t)(v >> 32);
+    int lz = hi ? lux__clz32(hi) : 32 + lux__clz32((uint32_t)v);
+    int k = lz / 2;
+    uint64_t vn = v << (2 * k);
+    uint32_t x = (uint32_t)(vn >> 32), lo = (uint32_t)vn;
+    uint32_t r0 = isqrt32(x); /* in [2^15, 2^16) */
+    uint32_t rem = x - r0 * r0;
+    uint64_t r = ((uint64_t)r0 << 16) + (((rem << 15) + (lo >> 17)) / r0); /* floor(a'), <= 2^32 */
+    if (r > UINT32_MAX) r = UINT32_MAX;
+    if (lux__mulu32((uint32_t)r, (uint32_t)r) > vn) r--;
+    return (uint32_t)r >> k;
+}
 lux_fixed lux__fx_sqrt(lux_fixed a)
 {
     if (a <= 0) return 0;
     /* sqrt(a / 2^16) * 2^16 = sqrt(a * 2^16); +1/2 ulp by rounding the radicand's root */
-    uint64_t r = isqrt64((uint64_t)a << 16);
-    uint64_t rr = r * r + r; /* (r + 1/2)^2 - 1/4: round to nearest */
+    uint64_t r = lux__isqrt64((uint64_t)a << 16);
+    uint64_t rr = lux__mulu32((uint32_t)r, (uint32_t)r) + r; /* (r + 1/2)^2 - 1/4: round to nearest */
     if (((uint64_t)a << 16) > rr) r++;
     return (lux_fixed)r;
 }
@@ -64,7 +208,7 @@ lux_fixed lux__fx_rsqrt(lux_fixed a)
 {
     if (a <= 0) return LUX__FX_MAX;
     /* 1/sqrt(a/2^16) * 2^16 = 2^24 / sqrt(a) = 2^40 / s with s = sqrt(a * 2^32) = sqrt(a) 2^16 */
-    uint64_t s = isqrt64((uint64_t)a << 32);
+    uint64_t s = lux__isqrt64((uint64_t)a << 32);
     if (s == 0) return LUX__FX_MAX;
     uint64_t q = (((uint64_t)1 << 40) + s / 2) / s;
     return q > INT32_MAX ? LUX__FX_MAX : (lux_fixed)q;
@@ -76,9 +220,10 @@ lux_fixed lux__fx_length3(lux_fixed x, lux_fixed y, lux_fixed z)
     uint64_t ax = (uint64_t)(x < 0 ? -(int64_t)x : x);
     uint64_t ay = (uint64_t)(y < 0 ? -(int64_t)y : y);
     uint64_t az = (uint64_t)(z < 0 ? -(int64_t)z : z);
-    uint64_t s = ax * ax + ay * ay + az * az; /* units 2^-32 */
-    uint64_t r = isqrt64(s);                  /* units 2^-16 */
-    if (r * r + r < s) r++;
+    uint64_t s = lux__mulu32((uint32_t)ax, (uint32_t)ax) + lux__mulu32((uint32_t)ay, (uint32_t)ay) +
+                 lux__mulu32((uint32_t)az, (uint32_t)az); /* units 2^-32 */
+    uint64_t r = lux__isqrt64(s);                          /* units 2^-16 */
+    if (lux__mulu32((uint32_t)r, (uint32_t)r) + r < s) r++;
     return r > INT32_MAX ? LUX__FX_MAX : (lux_fixed)r;
 }
 
@@ -86,25 +231,27 @@ int lux__fx_normalize3(lux_fixed v[3])
 {
     /* scale the vector up until its largest component has 30 bits, so a short vector (a normal
      * under a small scale) keeps its direction to 2^-30, not to one part in its few raw units */
-    int64_t w[3] = {v[0], v[1], v[2]};
-    int64_t m = 0;
-    for (int i = 0; i < 3; i++) { int64_t a = w[i] < 0 ? -w[i] : w[i]; if (a > m) m = a; }
+    uint32_t m = 0;
+    for (int i = 0; i < 3; i++) { uint32_t a = v[i] < 0 ? (uint32_t)0 - (uint32_t)v[i] : (uint32_t)v[i]; if (a > m) m = a; }
     if (m == 0) return 0;
-    int k = 0; /* m * 2^k in [2^29, 2^30); m < 2^31 */
-    while ((m << k) < ((int64_t)1 << 29)) k++;
-    if ((m >> 30) != 0) k = -1;
+    int k = lux__clz32(m) - 2; /* m * 2^k in [2^29, 2^30); m <= 2^31, and k = -1 from 2^30 on */
+    if (k < -1) k = -1;
+    int32_t w[3];
     uint64_t ssum = 0;
     for (int i = 0; i < 3; i++) {
-        w[i] = k >= 0 ? w[i] * ((int64_t)1 << k) : w[i] / ((int64_t)1 << -k);
-        ssum += (uint64_t)(w[i] * w[i]); /* 3 * 2^60 < 2^62 */
+        w[i] = k >= 0 ? (int32_t)((uint32_t)v[i] << k) : (int32_t)((int64_t)v[i] / 2); /* |w| <= 2^30 */
+        ssum += (uint64_t)lux__muls32(w[i], w[i]); /* 3 * 2^60 < 2^62 */
     }
-    int64_t r = (int64_t)isqrt64(ssum); /* in [2^29, 2^31) */
+    int64_t r = (int64_t)lux__isqrt64(ssum); /* in [2^29, 2^31) */
     if (r == 0) return 0;
     /* one division for the three components (Cortex-M0 has no divider); |w| <= r, so
      * |w * inv| <= 2^62 + r fits */
-    int64_t inv = (((int64_t)1 << 62) + r / 2) / r;
+    uint64_t inv = lux__udiv64_32(((uint64_t)1 << 62) + (uint64_t)(r / 2), (uint32_t)r); /* <= 2^33 */
+    uint32_t inv_lo = (uint32_t)inv, inv_hi = (uint32_t)(inv >> 32);
     for (int i = 0; i < 3; i++) {
-        int64_t p = w[i] * inv; /* the unit component times 2^62 */
+        /* the unit component times 2^62: w inv as w inv_lo + w inv_hi 2^32, inv_hi <= 2 */
+        int64_t hi = inv_hi == 0 ? 0 : inv_hi == 1 ? (int64_t)w[i] : 2 * (int64_t)w[i];
+        int64_t p = lux__mulsu32(w[i], inv_lo) + hi * 4294967296;
         v[i] = (lux_fixed)((p + ((int64_t)1 << 45)) / ((int64_t)1 << 46));
     }
     return 1;

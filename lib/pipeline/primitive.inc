@@ -17,8 +17,17 @@ static SCALAR TAG(plane_dist)(const SCALAR c[4], int plane)
 static uint32_t TAG(outcode)(const SCALAR c[4])
 {
     uint32_t code = 0;
+#if S_IS_FIXED
+    /* the exact sums' signs, which plane_dist's saturated sums keep, without six calls */
+    int64_t w = c[3];
+    for (int k = 0; k < 3; k++) {
+        if (w + c[k] < 0) code |= 1u << (2 * k);
+        if (w - c[k] < 0) code |= 2u << (2 * k);
+    }
+#else
     for (int p = 0; p < 6; p++)
         if (!(TAG(plane_dist)(c, p) >= S_ZERO)) code |= 1u << p; /* NaN counts as outside */
+#endif
     return code;
 }
 
@@ -71,7 +80,9 @@ static int TAG(clip_polygon)(TAG(lux__lit_vertex) *poly, int n, uint32_t planes,
     return n;
 }
 
-/* Window x, y (1/256 pixel, y down) and depth (2^-30) of a clip-space point with w > 0. */
+/* Window x, y (1/256 pixel, y down) and depth (2^-30) of a clip-space point with w > 0. In fixed
+ * point q holds the reciprocal of w (lux__divisor's v) until set_weights replaces it by the
+ * perspective weight, which then divides by it. */
 static void TAG(project)(const lux_context *ctx, const SCALAR c[4], lux__rvert *rv)
 {
     const int *vp = ctx->viewport;
@@ -80,8 +91,13 @@ static void TAG(project)(const lux_context *ctx, const SCALAR c[4], lux__rvert *
     int64_t oy = (int64_t)vp[1] * LUX__SUB + sy; /* GL window y, from the bottom */
     int64_t fh = (int64_t)ctx->desc.height * LUX__SUB;
 #if S_IS_FIXED
-    int64_t x = (int64_t)c[0] * sx / c[3], y = (int64_t)c[1] * sy / c[3];
-    int64_t z = (int64_t)c[2] * (1 << 29) / c[3];
+    /* one reciprocal of w for the three quotients (w > 0; sx, sy < 2^31) */
+    lux__divisor dw;
+    lux__divisor_init(&dw, (uint32_t)c[3]);
+    int64_t x = lux__sdiv64_by(lux__muls32(c[0], (int32_t)sx), &dw);
+    int64_t y = lux__sdiv64_by(lux__muls32(c[1], (int32_t)sy), &dw);
+    int64_t z = lux__sdiv64_by((int64_t)c[2] * (1 << 29), &dw);
+    rv->q = dw.v;
 #else
     double iw = 1.0 / (double)c[3];
     int64_t x = (int64_t)llrint((double)c[0] * iw * (double)sx), y = (int64_t)llrint((double)c[1] * iw * (double)sy);
@@ -95,9 +111,9 @@ static void TAG(project)(const lux_context *ctx, const SCALAR c[4], lux__rvert *
     rv->z = (uint32_t)(wz < 0 ? 0 : wz > (int64_t)LUX__Z_ONE ? LUX__Z_ONE : wz);
 }
 
-static void TAG(set_rcolor)(lux__rvert *rv, const SCALAR c[4])
+static void TAG(set_rcolor)(uint16_t out[4], const SCALAR c[4])
 {
-    for (int k = 0; k < 4; k++) rv->c[k] = (uint16_t)S_TO_UNIT_INT(TAG(clamp01)(c[k]), LUX__C_MAX);
+    for (int k = 0; k < 4; k++) out[k] = (uint16_t)S_TO_UNIT_INT(TAG(clamp01)(c[k]), LUX__C_MAX);
 }
 
 /* Snap a lit vertex for the triangles that will share it: outcode, and inside the view volume its
@@ -108,10 +124,8 @@ static void TAG(finish_vertex)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
     if (v->outcode) return;
     if (!(v->clip[3] > S_ZERO)) { v->outcode = 1u << 6; return; } /* w = 0: the eye point itself */
     TAG(project)(ctx, v->clip, &v->win);
-    TAG(set_rcolor)(&v->win, v->color[0]);
-    lux__rvert b;
-    TAG(set_rcolor)(&b, v->color[1]);
-    memcpy(v->back16, b.c, sizeof v->back16);
+    TAG(set_rcolor)(v->win.c, v->color[0]);
+    TAG(set_rcolor)(v->back16, v->color[1]);
 }
 
 /* Perspective weights w_min / w of one triangle, in units of 2^-30, or the affine flag when
@@ -130,7 +144,7 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
     SCALAR wmin = w0 < w1 ? (w0 < w2 ? w0 : w2) : (w1 < w2 ? w1 : w2);
     SCALAR wmax = w0 > w1 ? (w0 > w2 ? w0 : w2) : (w1 > w2 ? w1 : w2);
 #if S_IS_FIXED
-    int affine = (int64_t)range * (wmax - wmin) < (int64_t)wmin * 128;
+    int affine = lux__muls32(range, wmax - wmin) < (int64_t)wmin * 128;
 #else
     int affine = (double)range * (double)(wmax - wmin) < (double)wmin * 128.0;
 #endif
@@ -140,7 +154,12 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
     }
     for (int i = 0; i < 3; i++) {
 #if S_IS_FIXED
-        t->v[i].q = (uint32_t)(((int64_t)wmin << 30) / w[i]);
+        /* wmin 2^30 / w (w > 0) by project's reciprocal of w; the quotient is at most 2^30 */
+        lux__divisor dw;
+        dw.shift = lux__clz32((uint32_t)w[i]);
+        dw.dn = (uint32_t)w[i] << dw.shift;
+        dw.v = t->v[i].q; /* project's reciprocal of w, carried by the record's vertex */
+        t->v[i].q = w[i] == wmin ? LUX__Q_ONE : (uint32_t)lux__udiv64_by((uint64_t)wmin << 30, &dw, 0);
 #else
         t->v[i].q = (uint32_t)llrint((double)wmin / (double)w[i] * (double)LUX__Q_ONE);
 #endif
@@ -148,15 +167,26 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
     return flags;
 }
 
+/* Twice the signed area of (a, b, c) in the y-down window, as lux__area2: the clamped coordinates
+ * (|x|, |y| <= 2^23 * 4) make each difference fit 32 bits, so the products take 32 x 32 halves. */
+static int64_t TAG(area2)(const lux__rvert *a, const lux__rvert *b, const lux__rvert *c)
+{
+#if S_IS_FIXED
+    return lux__muls32(b->x - a->x, c->y - a->y) - lux__muls32(c->x - a->x, b->y - a->y);
+#else
+    return lux__area2(a, b, c);
+#endif
+}
+
 /* A triangle whose height is under one sub-pixel unit: degenerate at the precision of the snap.
  * Collinear vertices (zero area in object space, where GL draws nothing) snap independently and
  * may gain such a sliver of area, which would then hold the pixel centres on their line. */
 static int TAG(sliver)(const lux__rtri *t)
 {
-    int64_t a2 = lux__area2(&t->v[0], &t->v[1], &t->v[2]), len = 0;
+    int64_t a2 = TAG(area2)(&t->v[0], &t->v[1], &t->v[2]), len = 0;
     if (a2 <= 0) return 1;
     for (int i = 0; i < 3; i++) {
-        const lux__rvert *p = &t->v[i], *q = &t->v[(i + 1) % 3];
+        const lux__rvert *p = &t->v[i], *q = &t->v[i == 2 ? 0 : i + 1];
         int64_t dx = (int64_t)q->x - p->x, dy = (int64_t)q->y - p->y;
         dx = dx < 0 ? -dx : dx; dy = dy < 0 ? -dy : dy;
         if (dx > len) len = dx;
@@ -165,26 +195,39 @@ static int TAG(sliver)(const lux__rtri *t)
     return a2 < len; /* height = a2 / |longest edge| <= a2 / len */
 }
 
-/* Facing, culling and colour choice of a projected polygon, then its fan of triangles to the frame.
- * front16/back16 give each vertex's snapped colours. */
 /* A vertex's varyings for per-pixel shading, as S15.16 integers (the raster interpolates them). */
 static void TAG(varyings_of)(const TAG(lux__lit_vertex) *v, int32_t out[LUX__VARYINGS])
 {
     for (int k = 0; k < 3; k++) { out[k] = S_TO_FIXED_SAT(v->eye[k]); out[3 + k] = S_TO_FIXED_SAT(v->normal[k]); }
 }
 
-static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, lux__rvert *rv, const uint16_t (*back16)[4], const SCALAR *w, int n,
-                              const int32_t (*var)[LUX__VARYINGS])
+/* A snapped vertex into a record with colour c (on a Cortex-M0 field by field: a struct copy is a
+ * memcpy call there); q carries project's reciprocal of w to set_weights */
+static void TAG(put_rvert)(lux__rvert *d, const lux__rvert *s, const uint16_t c[4])
+{
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+    d->x = s->x; d->y = s->y; d->z = s->z; d->q = s->q;
+    d->c[0] = c[0]; d->c[1] = c[1]; d->c[2] = c[2]; d->c[3] = c[3];
+#else
+    *d = *s; /* a few moves elsewhere */
+    if (c != s->c) memcpy(d->c, c, sizeof d->c);
+#endif
+}
+
+/* Facing, culling and colour choice of a projected polygon (pointers to its snapped vertices),
+ * then its fan of triangles to the frame. back16 gives each vertex's snapped back colour;
+ * flat != NULL: the provoking vertex's front and back colours for every vertex. */
+static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rvert *const *rv, const uint16_t *const *back16,
+                              const uint16_t *const *flat, const SCALAR *w, int n, const int32_t (*var)[LUX__VARYINGS])
 {
     int64_t area = 0;
-    for (int i = 1; i + 1 < n; i++) area += lux__area2(&rv[0], &rv[i], &rv[i + 1]);
+    for (int i = 1; i + 1 < n; i++) area += TAG(area2)(rv[0], rv[i], rv[i + 1]);
     if (area == 0) return;
     /* window y runs down here, so a counter-clockwise triangle in GL's window has negative area */
     int ccw = area < 0;
     int front = (ctx->front_face == LUX_CCW) ? ccw : !ccw;
     if ((ctx->enabled & LUX__EN_CULL_FACE) && (ctx->cull_mode == LUX_BACK ? !front : front)) return;
-    if (ctx->two_side && (ctx->enabled & LUX__EN_LIGHTING) && !front)
-        for (int i = 0; i < n; i++) memcpy(rv[i].c, back16[i], sizeof rv[i].c);
+    int back = ctx->two_side && (ctx->enabled & LUX__EN_LIGHTING) && !front;
     uint32_t flags = lux__frame_flags(ctx);
     if (ctx->shade_model == LUX_FLAT) flags |= LUX__R_AFFINE;
     if (var) flags |= LUX__R_PHONG | (front ? 0u : LUX__R_BACK);
@@ -192,7 +235,9 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, lux__rvert *rv,
         lux__rtri t;
         int i1 = i, i2 = i + 1;
         if (area < 0) { i1 = i + 1; i2 = i; }
-        t.v[0] = rv[0]; t.v[1] = rv[i1]; t.v[2] = rv[i2];
+        TAG(put_rvert)(&t.v[0], rv[0], flat ? flat[back] : back ? back16[0] : rv[0]->c);
+        TAG(put_rvert)(&t.v[1], rv[i1], flat ? flat[back] : back ? back16[i1] : rv[i1]->c);
+        TAG(put_rvert)(&t.v[2], rv[i2], flat ? flat[back] : back ? back16[i2] : rv[i2]->c);
         if (TAG(sliver)(&t)) continue; /* degenerate, or thinner than the snapping's precision */
         t.flags = TAG(set_weights)(&t, w[0], w[i1], w[i2], flags);
         if (!var) {
@@ -207,6 +252,9 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, lux__rvert *rv,
     }
 }
 
+static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
+                                  const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking, uint32_t planes, int phong);
+
 /* A triangle of lit vertices, with the provoking vertex's colours for flat shading. */
 static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
                           const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking)
@@ -215,25 +263,43 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
     uint32_t oa = a->outcode, ob = b->outcode, oc = c->outcode;
     if (oa & ob & oc) return; /* all outside one plane */
     int flat = ctx->shade_model == LUX_FLAT;
-    lux__rvert rv[LUX__MAX_CLIP_VERTS];
-    uint16_t back16[LUX__MAX_CLIP_VERTS][4];
-    SCALAR w[LUX__MAX_CLIP_VERTS];
-    int32_t var[LUX__MAX_CLIP_VERTS][LUX__VARYINGS];
     int phong = TAG(per_pixel)(ctx) && !flat;
     if (!(oa | ob | oc)) {
+        const lux__rvert *rvp[3];
+        const uint16_t *backp[3];
+        SCALAR w[3];
         /* inside the view volume: the vertices are projected already */
         const TAG(lux__lit_vertex) *in[3] = {a, b, c};
+        int32_t var[3][LUX__VARYINGS];
         for (int i = 0; i < 3; i++) {
-            rv[i] = in[i]->win;
-            memcpy(back16[i], in[i]->back16, sizeof back16[i]);
+            rvp[i] = &in[i]->win;
+            backp[i] = in[i]->back16;
             w[i] = in[i]->clip[3];
-            if (flat) { memcpy(rv[i].c, provoking->win.c, sizeof rv[i].c); memcpy(back16[i], provoking->back16, sizeof back16[i]); }
             if (phong) TAG(varyings_of)(in[i], var[i]);
         }
-        TAG(emit_polygon)(ctx, sink, rv, (const uint16_t (*)[4])back16, w, 3, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL);
+        const uint16_t *flatc[2] = {provoking->win.c, provoking->back16};
+        TAG(emit_polygon)(ctx, sink, rvp, backp, flat ? flatc : NULL, w, 3, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL);
         return;
     }
     if ((oa | ob | oc) & (1u << 6)) return; /* a vertex at the eye point itself */
+    TAG(triangle_clipped)(ctx, sink, a, b, c, provoking, oa | ob | oc, phong);
+}
+
+/* A triangle crossing the view volume's boundary: clipped, projected, emitted. Apart from
+ * triangle(), so the common unclipped path does not carry its 3 KB of clip buffers. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
+                                  const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking, uint32_t planes, int phong)
+{
+    int flat = ctx->shade_model == LUX_FLAT;
+    const lux__rvert *rvp[LUX__MAX_CLIP_VERTS];
+    const uint16_t *backp[LUX__MAX_CLIP_VERTS];
+    SCALAR w[LUX__MAX_CLIP_VERTS];
+    lux__rvert rv[LUX__MAX_CLIP_VERTS];
+    uint16_t back16[LUX__MAX_CLIP_VERTS][4];
+    int32_t var[LUX__MAX_CLIP_VERTS][LUX__VARYINGS];
     TAG(lux__lit_vertex) poly[LUX__MAX_CLIP_VERTS], tmp[LUX__MAX_CLIP_VERTS];
     poly[0] = *a; poly[1] = *b; poly[2] = *c;
     if (flat)
@@ -243,19 +309,19 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
         for (int k = 0; k < 4; k++)
             if (!S_FINITE(poly[i].clip[k])) return; /* NaN or infinite geometry is dropped */
 #endif
-    int n = TAG(clip_polygon)(poly, 3, oa | ob | oc, tmp, phong);
+    int n = TAG(clip_polygon)(poly, 3, planes, tmp, phong);
     if (n < 3) return;
     for (int i = 0; i < n; i++) {
         if (!(poly[i].clip[3] > S_ZERO)) return;
         TAG(project)(ctx, poly[i].clip, &rv[i]);
-        TAG(set_rcolor)(&rv[i], poly[i].color[0]);
-        lux__rvert bk;
-        TAG(set_rcolor)(&bk, poly[i].color[1]);
-        memcpy(back16[i], bk.c, sizeof back16[i]);
+        TAG(set_rcolor)(rv[i].c, poly[i].color[0]);
+        TAG(set_rcolor)(back16[i], poly[i].color[1]);
         w[i] = poly[i].clip[3];
         if (phong) TAG(varyings_of)(&poly[i], var[i]);
+        rvp[i] = &rv[i];
+        backp[i] = back16[i];
     }
-    TAG(emit_polygon)(ctx, sink, rv, (const uint16_t (*)[4])back16, w, n, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL);
+    TAG(emit_polygon)(ctx, sink, rvp, backp, NULL, w, n, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL);
 }
 
 /* The triangle k of a primitive of `count` vertices, as positions in the vertex list (GL's rules;
@@ -265,7 +331,7 @@ static int TAG(prim_triangle)(lux_enum mode, int count, int k, int p[4])
 {
     switch (mode) {
     case LUX_TRIANGLES:
-        if (k >= count / 3) return 0;
+        if ((int64_t)3 * k + 2 >= count) return 0; /* k >= count / 3, without a division per triangle */
         p[0] = 3 * k; p[1] = 3 * k + 1; p[2] = 3 * k + 2; p[3] = p[2];
         return 1;
     case LUX_TRIANGLE_STRIP:
@@ -355,7 +421,8 @@ static void TAG(fetch)(const lux__array *a, int32_t i, int n, SCALAR *out)
     for (int k = 0; k < n && k < a->size; k++) {
         if (a->type == LUX_FIXED_TYPE) {
             lux_fixed x;
-            memcpy(&x, p + 4 * k, 4);
+            if (((uintptr_t)p & 3u) == 0) x = ((const lux_fixed *)(const void *)p)[k]; /* no memcpy call per value */
+            else memcpy(&x, p + 4 * k, 4);
             out[k] = S_FROM_FIXED(x);
         } else if (a->type == LUX_UNSIGNED_BYTE) {
             out[k] = S_FROM_FIXED((lux_fixed)((p[k] * 65536 + 127) / 255)); /* as lux_color4ub */
