@@ -2,6 +2,194 @@
  * section 2.14.1; written out once in include/lux/lux.h). Inputs: SCALAR, TAG, S_* (scalar_*.h),
  * and state.inc included before (ST, mat_apply4, clamp01). */
 
+/* ---- scalar helpers of the lighting loop ---- */
+
+#if S_IS_FIXED
+/* 1/sqrt(M) for M = (32 + i + 1/2) / 128 (the middle of each 128th of [1/4, 1)), Q1.15:
+ * round(32768 / sqrt((32 + i + 0.5) / 128)). A seed within 0.8% for two Newton steps. */
+static const uint16_t lux__light_rsqrt_seed[96] = {
+    65030, 64052, 63117, 62222, 61363, 60540, 59748, 58987, 58254, 57548, 56867, 56210,
+    55574, 54960, 54366, 53791, 53233, 52693, 52169, 51660, 51165, 50685, 50218, 49763,
+    49321, 48890, 48470, 48061, 47663, 47273, 46894, 46523, 46161, 45807, 45462, 45124,
+    44793, 44470, 44153, 43843, 43540, 43243, 42951, 42666, 42386, 42112, 41843, 41579,
+    41320, 41065, 40816, 40571, 40330, 40093, 39861, 39632, 39408, 39187, 38970, 38756,
+    38546, 38340, 38136, 37936, 37739, 37545, 37354, 37166, 36980, 36798, 36618, 36441,
+    36266, 36093, 35924, 35756, 35591, 35428, 35267, 35109, 34953, 34798, 34646, 34496,
+    34347, 34201, 34056, 33913, 33772, 33633, 33496, 33360, 33225, 33093, 32962, 32832,
+};
+
+/* For q > 0 in units of 2^-32 (a sum of squares of S15.16 values): 2^46 / sqrt(q), which is
+ * 1 / sqrt(q 2^-32) as a lux__recip (30 fraction bits, applied by S_MUL_HI), and, when len is not
+ * NULL, sqrt(q) as S15.16 (saturated). Relative error about 2^-26: a seed from a table and two
+ * Newton steps y' = y (3 - M y^2) / 2 in 32-bit products, no division and no bit-by-bit root (the
+ * Cortex-M0 has neither a divider nor a 64-bit multiply). */
+static int64_t lux__light_rsqrt(uint64_t q, lux_fixed *len)
+{
+    int j = 0; /* q = m 4^j, m in [2^30, 2^32) */
+    while (q >> 32) { q >>= 2; j++; }
+    uint32_t m = (uint32_t)q;
+    while (m < 0x40000000u) { m <<= 2; j--; }
+    uint32_t y = (uint32_t)lux__light_rsqrt_seed[(m >> 25) - 32] << 15; /* Q2.30 */
+    for (int it = 0; it < 2; it++) {
+        uint32_t t = (uint32_t)(lux__mulu32(m, y) >> 32);  /* m y 2^-32 ~ sqrt(M), Q2.30 */
+        uint32_t u = (uint32_t)(lux__mulu32(t, y) >> 30);  /* M y^2 ~ 1, Q2.30 */
+        y = (uint32_t)(lux__mulu32(y, 0xc0000000u - u) >> 31);
+    }
+    if (len) {
+        uint32_t t = (uint32_t)(lux__mulu32(m, y) >> 32); /* sqrt(m 2^-32) in Q2.30 */
+        int sh = 14 - j;                                  /* sqrt(q) = t 2^(j - 14) */
+        if (sh > 0) *len = (lux_fixed)((t + (1u << (sh - 1))) >> sh);
+        else *len = (t >> (31 + sh)) ? LUX__FX_MAX : (lux_fixed)(t << -sh);
+    }
+    if (j > 0) return (int64_t)((y + (1u << (j - 1))) >> j);
+    return (int64_t)y << -j;
+}
+
+static uint64_t lux__light_sumsq(lux_fixed x, lux_fixed y, lux_fixed z)
+{
+    uint32_t ax = x < 0 ? 0u - (uint32_t)x : (uint32_t)x, ay = y < 0 ? 0u - (uint32_t)y : (uint32_t)y;
+    uint32_t az = z < 0 ? 0u - (uint32_t)z : (uint32_t)z;
+    return lux__mulu32(ax, ax) + lux__mulu32(ay, ay) + lux__mulu32(az, az); /* < 3 2^62 */
+}
+#endif
+
+/* |(x, y, z)| and its reciprocal (*inv, for S_MUL_HI); 0 (and *inv unset) for a zero vector. */
+static inline SCALAR TAG(length_recip)(SCALAR x, SCALAR y, SCALAR z, TAG(lux__recip) *inv)
+{
+#if S_IS_FIXED
+    uint64_t q = lux__light_sumsq(x, y, z);
+    if (!q) return 0;
+    lux_fixed len;
+    *inv = lux__light_rsqrt(q, &len);
+    return len;
+#else
+    float q = x * x + y * y + z * z;
+    if (q > 1e-30f && q < 1e30f) {
+        float d = sqrtf(q);
+        *inv = 1.0f / d;
+        return d;
+    }
+    float v[3] = {x, y, z}; /* squares that overflow or vanish: scaled first */
+    float m = fabsf(x) > fabsf(y) ? fabsf(x) : fabsf(y);
+    m = fabsf(z) > m ? fabsf(z) : m;
+    if (!(m > 0.0f) || !isfinite(m)) return 0.0f;
+    for (int k = 0; k < 3; k++) v[k] /= m;
+    float d = m * sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    *inv = 1.0f / d;
+    return d;
+#endif
+}
+
+/* 1/k for k > 0, for S_MUL_HI. */
+static inline TAG(lux__recip) TAG(recip)(SCALAR k)
+{
+#if S_IS_FIXED
+    return lux__light_rsqrt(lux__mulu32((uint32_t)k, (uint32_t)k), NULL);
+#else
+    return 1.0f / k;
+#endif
+}
+
+/* v to unit length in place; 0 (v unchanged) for the zero vector. */
+static inline int TAG(unit3)(SCALAR v[3])
+{
+#if S_IS_FIXED
+    TAG(lux__recip) inv;
+    if (!TAG(length_recip)(v[0], v[1], v[2], &inv)) return 0;
+    for (int k = 0; k < 3; k++) v[k] = S_MUL_HI(v[k], inv);
+    return 1;
+#else
+    return TAG(lux__normalize3)(v);
+#endif
+}
+
+/* ---- powers x^s (specular and spot), evaluated the way chosen when s was set ---- */
+
+#if S_IS_FIXED
+/* Quadratic interpolation through the table values at x0 + (i, i+1, i+2) 2^shift (Newton's forward
+ * differences): error under 4e-5 for every s in [2, 128] with 256 steps over [x0, 1]. */
+static lux_fixed lux__light_pow_table(const TAG(lux__power) *p, const lux_fixed *table, lux_fixed x)
+{
+    int k = p->shift;
+    uint32_t dx = (uint32_t)(x - p->x0);
+    uint32_t i = dx >> k;
+    int32_t f = (int32_t)(dx & ((1u << k) - 1u));
+    const lux_fixed *t = table + i;
+    if (k == 0) return t[0];
+    int32_t d1 = t[1] - t[0], d2 = t[2] - 2 * t[1] + t[0];
+    /* u (u - 1) / 2 d2 = u ((u - 1) d2 / 2) with u = f 2^-k (arithmetic shifts, as fixed.h) */
+    int32_t c = d1 + (((f - (1 << k)) * d2) >> (k + 1));
+    return t[0] + ((f * c + (1 << (k - 1))) >> k);
+}
+#endif
+
+/* Chooses how x^s is evaluated; for a shininess (table != NULL: face's table of index `face`)
+ * the fixed pipeline fills a table. */
+static void TAG(power_setup)(TAG(lux__power) *p, SCALAR s, SCALAR *table, int face)
+{
+    p->s = s;
+    p->table = face;
+    if (!(s > S_ZERO)) { p->mode = LUX__POW_ONE; return; }
+    if (s == S_ONE) { p->mode = LUX__POW_LINEAR; return; }
+#if S_IS_FIXED
+    if (table && s >= S_INT(2)) {
+        /* the finest step 2^k whose 256 steps below 1 reach an x0 with x0^s <= 2^-16 */
+        int k = 0;
+        while (k < 8 && lux__fx_pow(LUX_FIXED_ONE - (LUX__SHINE_STEPS << k), s) > 1) k++;
+        p->shift = k;
+        p->x0 = LUX_FIXED_ONE - (LUX__SHINE_STEPS << k);
+        for (int i = 0; i < LUX__SHINE_STEPS + 2; i++) table[i] = lux__fx_pow(p->x0 + (i << k), s);
+        p->mode = LUX__POW_TABLE;
+        return;
+    }
+#else
+    (void)table;
+#endif
+    for (int n = 2; n <= 128; n++)
+        if (s == S_INT(n)) { p->mode = LUX__POW_SQUARING; p->n = n; return; }
+    p->mode = LUX__POW_GENERAL;
+}
+
+/* x^s for x >= 0 (x <= 0 gives 0, except 0^0 = 1), as S_POW(x, s) to within its rounding. */
+static inline SCALAR TAG(power)(const TAG(lux__power) *p, const SCALAR *table, SCALAR x)
+{
+    if (p->mode == LUX__POW_ONE) return S_ONE;
+    if (!(x > S_ZERO)) return S_ZERO;
+    switch (p->mode) {
+    case LUX__POW_LINEAR: return x;
+#if S_IS_FIXED
+    case LUX__POW_TABLE:
+        if (x >= LUX_FIXED_ONE) break; /* (n.h)^s past 1: unnormalised normals */
+        return x <= p->x0 ? 0 : lux__light_pow_table(p, table, x);
+    case LUX__POW_SQUARING: {
+        if (x > LUX_FIXED_ONE) break;
+        uint32_t b = (uint32_t)x << 14, r = 1u << 30; /* Q2.30: 30 bits kept through the squarings */
+        for (uint32_t n = (uint32_t)p->n;;) {
+            if (n & 1u) r = (uint32_t)((lux__mulu32(r, b) + (1u << 29)) >> 30);
+            n >>= 1;
+            if (!n) break;
+            b = (uint32_t)((lux__mulu32(b, b) + (1u << 29)) >> 30);
+        }
+        return (lux_fixed)((r + (1u << 13)) >> 14);
+    }
+#else
+    (void)table;
+    case LUX__POW_SQUARING: {
+        float r = 1.0f, b = x;
+        for (int n = p->n;;) {
+            if (n & 1) r *= b;
+            n >>= 1;
+            if (!n) break;
+            b *= b;
+        }
+        return r;
+    }
+#endif
+    default: break;
+    }
+    return S_POW(x, p->s);
+}
+
 /* Derived state: recomputed only when the state it comes from changed (ctx->dirty). */
 static void TAG(validate)(lux_context *ctx)
 {
@@ -29,6 +217,16 @@ static void TAG(validate)(lux_context *ctx)
         st->_rescale = len > S_ZERO ? S_DIV(S_ONE, len) : S_ONE;
     }
     if (ctx->dirty & LUX__DIRTY_LIGHTS) {
+        for (int f = 0; f < 2; f++) {
+            const TAG(lux__material_params) *M = &st->material[f];
+            for (int k = 0; k < 3; k++) st->_base[f][k] = S_ADD(M->emission[k], S_MUL(M->ambient[k], st->model_ambient[k]));
+            /* the shininess table is rebuilt only when the shininess changed; the back face shares
+             * the front's when both are the same */
+            TAG(lux__power) *P = &st->_shine[f];
+            if (f == 1 && M->shininess == st->_shine[0].s) *P = st->_shine[0];
+            else if (P->s != M->shininess || P->table != f)
+                TAG(power_setup)(P, M->shininess, st->_shine_table[f], f);
+        }
         for (int i = 0; i < LUX_MAX_LIGHTS; i++) {
             TAG(lux__light_params) *L = &st->light[i];
             memcpy(L->_spot_unit, L->spot_direction, sizeof L->_spot_unit);
@@ -36,14 +234,24 @@ static void TAG(validate)(lux_context *ctx)
             SCALAR s, c;
             TAG(lux__sincos_deg)(L->spot_cutoff, &s, &c);
             L->_cos_cutoff = c;
+            uint32_t kind = 0;
             if (L->position[3] != S_ZERO) {
                 for (int k = 0; k < 3; k++) L->_point[k] = S_DIV(L->position[k], L->position[3]);
+                if (L->attenuation[1] != S_ZERO || L->attenuation[2] != S_ZERO || L->attenuation[0] != S_ONE)
+                    kind |= LUX__LIGHT_ATTENUATED;
             } else {
+                kind |= LUX__LIGHT_DIRECTIONAL;
                 memcpy(L->_vp_unit, L->position, sizeof L->_vp_unit);
                 if (!TAG(lux__normalize3)(L->_vp_unit)) { L->_vp_unit[0] = L->_vp_unit[1] = S_ZERO; L->_vp_unit[2] = S_ONE; }
                 SCALAR h[3] = {L->_vp_unit[0], L->_vp_unit[1], L->_vp_unit[2] + S_ONE};
                 if (!TAG(lux__normalize3)(h)) { h[0] = h[1] = S_ZERO; h[2] = S_ONE; }
                 memcpy(L->_h_infinite, h, sizeof h);
+            }
+            if (L->spot_cutoff != S_INT(180)) kind |= LUX__LIGHT_SPOT;
+            TAG(power_setup)(&L->_spot_pow, L->spot_exponent, NULL, 0);
+            for (int k = 0; k < 3; k++) {
+                if (L->ambient[k] != S_ZERO) kind |= LUX__LIGHT_AMB_COLOR;
+                if (L->specular[k] != S_ZERO) kind |= LUX__LIGHT_SPEC_COLOR;
             }
             for (int f = 0; f < 2; f++)
                 for (int k = 0; k < 3; k++) {
@@ -51,7 +259,10 @@ static void TAG(validate)(lux_context *ctx)
                     L->_prod[f][0][k] = S_MUL(M->ambient[k], L->ambient[k]);
                     L->_prod[f][1][k] = S_MUL(M->diffuse[k], L->diffuse[k]);
                     L->_prod[f][2][k] = S_MUL(M->specular[k], L->specular[k]);
+                    if (L->_prod[f][0][k] != S_ZERO) kind |= LUX__LIGHT_AMB_FACE0 << f;
+                    if (L->_prod[f][2][k] != S_ZERO) kind |= LUX__LIGHT_SPEC_FACE0 << f;
                 }
+            L->_kind = kind;
         }
     }
     ctx->dirty = 0;
@@ -60,14 +271,12 @@ static void TAG(validate)(lux_context *ctx)
 /* The material colours of one face with colour material applied for the vertex colour `vc`. */
 typedef struct TAG(face_material) {
     const SCALAR *ambient, *diffuse, *specular, *emission;
-    SCALAR shininess;
 } TAG(face_material);
 
 static void TAG(face_material_for)(const lux_context *ctx, int face, const SCALAR *vc, TAG(face_material) *fm)
 {
     const TAG(lux__material_params) *M = &ctx->s.TAG(sel).material[face];
     fm->ambient = M->ambient; fm->diffuse = M->diffuse; fm->specular = M->specular; fm->emission = M->emission;
-    fm->shininess = M->shininess;
     if (!(ctx->enabled & LUX__EN_COLOR_MATERIAL)) return;
     if (ctx->cm_face != LUX_FRONT_AND_BACK && (ctx->cm_face == LUX_BACK) != (face == 1)) return;
     switch (ctx->cm_mode) {
@@ -80,74 +289,91 @@ static void TAG(face_material_for)(const lux_context *ctx, int face, const SCALA
 }
 
 /* Light one vertex: eye-space position `eye` (Cartesian: divided by w), unit (or as
- * GL leaves it) eye-space normal n, vertex colour vc. Writes front (and back when two-sided). */
+ * GL leaves it) eye-space normal n, vertex colour vc. Writes front (and back when two-sided).
+ * Per light (GL 1.5, section 2.14.1): att spot (a_cm a_l + (n.L) d_cm d_l + (n.h)^s s_cm s_l),
+ * with each factor computed only when the light's _kind and the face need it. */
 static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const SCALAR n[3], const SCALAR *vc,
                               SCALAR out[2][4])
 {
     const TAG(lux__state) *st = &ctx->s.TAG(sel);
-    int faces = ctx->two_side ? 2 : 1;
+    const int faces = ctx->two_side ? 2 : 1;
+    const int cm = (ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0;
+    const int phong = (ctx->enabled & LUX__EN_PHONG) != 0;
     TAG(face_material) fm[2];
     SCALAR acc[2][3];
     for (int f = 0; f < faces; f++) {
         TAG(face_material_for)(ctx, f, vc, &fm[f]);
-        for (int k = 0; k < 3; k++)
-            acc[f][k] = S_ADD(fm[f].emission[k], S_MUL(fm[f].ambient[k], st->model_ambient[k]));
+        if (cm) {
+            for (int k = 0; k < 3; k++)
+                acc[f][k] = S_ADD(fm[f].emission[k], S_MUL(fm[f].ambient[k], st->model_ambient[k]));
+        } else {
+            memcpy(acc[f], st->_base[f], sizeof acc[f]);
+        }
     }
     /* unit vector from the vertex to the eye, for the local viewer (the eye is at the origin) */
     SCALAR to_eye[3] = {S_ZERO, S_ZERO, S_ONE};
+    SCALAR n_dot_e = n[2];
     if (ctx->local_viewer) {
         to_eye[0] = -eye[0]; to_eye[1] = -eye[1]; to_eye[2] = -eye[2];
-        if (!TAG(lux__normalize3)(to_eye)) { to_eye[0] = to_eye[1] = S_ZERO; to_eye[2] = S_ONE; }
+        if (!TAG(unit3)(to_eye)) { to_eye[0] = to_eye[1] = S_ZERO; to_eye[2] = S_ONE; }
+        n_dot_e = S_DOT3(n[0], to_eye[0], n[1], to_eye[1], n[2], to_eye[2]);
     }
-    const int cm = (ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0;
+    /* which faces' ambient and specular products can be non-zero, per light kind */
+    const uint32_t face_bits = faces == 2 ? 3u : 1u;
     uint32_t on = ctx->lights_on;
     for (int i = 0; on; i++, on >>= 1) {
         if (!(on & 1u)) continue;
         const TAG(lux__light_params) *L = &st->light[i];
-        SCALAR vp[3], h[3], scale = S_ONE; /* spot factor */
-        TAG(lux__recip) att = S_RECIP_HI(S_ONE);
-        int attenuated = 0;
-        int have_h = 0;
-        if (L->position[3] == S_ZERO) {
+        const uint32_t kind = L->_kind;
+        uint32_t amb = cm ? ((kind & LUX__LIGHT_AMB_COLOR) ? face_bits : 0u) : (kind / LUX__LIGHT_AMB_FACE0) & face_bits;
+        uint32_t spec_on = cm ? ((kind & LUX__LIGHT_SPEC_COLOR) ? face_bits : 0u) : (kind / LUX__LIGHT_SPEC_FACE0) & face_bits;
+        SCALAR vp[3], d = S_ZERO;
+        TAG(lux__recip) inv_d = 0;
+        if (kind & LUX__LIGHT_DIRECTIONAL) {
             memcpy(vp, L->_vp_unit, sizeof vp);
-            if (!ctx->local_viewer) { memcpy(h, L->_h_infinite, sizeof h); have_h = 1; }
         } else {
             vp[0] = S_SUB(L->_point[0], eye[0]); vp[1] = S_SUB(L->_point[1], eye[1]); vp[2] = S_SUB(L->_point[2], eye[2]);
-            SCALAR d = S_LENGTH3(vp[0], vp[1], vp[2]);
-            if (d > S_ZERO) { /* one reciprocal for the three components */
-                TAG(lux__recip) inv_d = S_RECIP_HI(d);
-                for (int k = 0; k < 3; k++) vp[k] = S_MUL_HI(vp[k], inv_d);
-            }
+            d = TAG(length_recip)(vp[0], vp[1], vp[2], &inv_d);
+            if (d > S_ZERO) { for (int k = 0; k < 3; k++) vp[k] = S_MUL_HI(vp[k], inv_d); }
             else { vp[0] = vp[1] = S_ZERO; vp[2] = S_ONE; }
-            if (L->attenuation[1] != S_ZERO || L->attenuation[2] != S_ZERO || L->attenuation[0] != S_ONE) {
-                SCALAR k = S_ADD(S_ADD(L->attenuation[0], S_MUL(L->attenuation[1], d)), S_MUL(S_MUL(L->attenuation[2], d), d));
-                if (k > S_ZERO) { att = S_RECIP_HI(k); attenuated = 1; } /* k = 0: GL leaves it undefined */
-            }
         }
-        if (L->spot_cutoff != S_INT(180)) {
+        SCALAR ndotl = S_DOT3(n[0], vp[0], n[1], vp[1], n[2], vp[2]);
+        /* the faces the light reaches (n.L > 0 for them: the back face sees -n) */
+        uint32_t lit = (ndotl > S_ZERO ? 1u : 0u) | (faces == 2 && ndotl < S_ZERO ? 2u : 0u);
+        if (!lit && !amb) continue; /* nothing this light could add */
+        SCALAR spot = S_ONE;
+        if (kind & LUX__LIGHT_SPOT) {
             /* unit vector from the light to the vertex, against the spot direction */
             SCALAR c = -S_DOT3(vp[0], L->_spot_unit[0], vp[1], L->_spot_unit[1], vp[2], L->_spot_unit[2]);
             if (c < L->_cos_cutoff) continue; /* outside the cone: this light adds nothing */
-            scale = S_MUL(scale, S_POW(c > S_ZERO ? c : S_ZERO, L->spot_exponent));
+            spot = TAG(power)(&L->_spot_pow, NULL, c);
         }
-        SCALAR ndotl = S_DOT3(n[0], vp[0], n[1], vp[1], n[2], vp[2]);
+        int attenuated = 0;
+        TAG(lux__recip) att = 0;
+        if (kind & LUX__LIGHT_ATTENUATED) {
+            SCALAR k = S_ADD(S_ADD(L->attenuation[0], S_MUL(L->attenuation[1], d)), S_MUL(S_MUL(L->attenuation[2], d), d));
+            if (k > S_ZERO) { att = TAG(recip)(k); attenuated = 1; } /* k = 0: GL leaves it undefined */
+        }
         SCALAR ndoth = S_ZERO;
-        /* a face the light does not reach (n.L <= 0 for it) has no diffuse or specular term */
-        int reached = ndotl > S_ZERO || (faces == 2 && ndotl < S_ZERO);
-        if (reached && !(ctx->enabled & LUX__EN_PHONG)) {
-            if (!have_h) {
-                h[0] = S_ADD(vp[0], to_eye[0]); h[1] = S_ADD(vp[1], to_eye[1]); h[2] = S_ADD(vp[2], to_eye[2]);
-                if (!TAG(lux__normalize3)(h)) { h[0] = h[1] = S_ZERO; h[2] = S_ONE; }
+        if ((lit & spec_on) && !phong) {
+            if ((kind & LUX__LIGHT_DIRECTIONAL) && !ctx->local_viewer) {
+                ndoth = S_DOT3(n[0], L->_h_infinite[0], n[1], L->_h_infinite[1], n[2], L->_h_infinite[2]);
+            } else {
+                /* n.h = n.(vp + e) / |vp + e|, with n.vp and n.e already known */
+                TAG(lux__recip) inv_h;
+                if (TAG(length_recip)(S_ADD(vp[0], to_eye[0]), S_ADD(vp[1], to_eye[1]), S_ADD(vp[2], to_eye[2]), &inv_h) > S_ZERO)
+                    ndoth = S_MUL_HI(S_ADD(ndotl, n_dot_e), inv_h);
+                else
+                    ndoth = n[2]; /* h = 0: GL leaves it undefined; (0, 0, 1) */
             }
-            ndoth = S_DOT3(n[0], h[0], n[1], h[1], n[2], h[2]);
         }
         for (int f = 0; f < faces; f++) {
-            /* the back face sees the negated normal: n.L and n.h change sign */
-            SCALAR nl = f ? -ndotl : ndotl;
-            SCALAR t[3];
+            const uint32_t bit = 1u << f;
+            if (!((lit | amb) & bit)) continue;
             /* material x light colours: precomputed per state change unless colour material
              * replaces a material colour per vertex */
             SCALAR pa[3], pd[3], ps[3];
+            const SCALAR *cpa = pa, *cpd = pd, *cps = ps;
             if (cm) {
                 for (int k = 0; k < 3; k++) {
                     pa[k] = S_MUL(fm[f].ambient[k], L->ambient[k]);
@@ -155,29 +381,30 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
                     ps[k] = S_MUL(fm[f].specular[k], L->specular[k]);
                 }
             } else {
-                memcpy(pa, L->_prod[f][0], sizeof pa);
-                memcpy(pd, L->_prod[f][1], sizeof pd);
-                memcpy(ps, L->_prod[f][2], sizeof ps);
+                cpa = L->_prod[f][0]; cpd = L->_prod[f][1]; cps = L->_prod[f][2];
             }
-            for (int k = 0; k < 3; k++) t[k] = pa[k];
-            if (nl > S_ZERO) {
-                SCALAR spec;
-                if (ctx->enabled & LUX__EN_PHONG) {
-                    /* the course notes' Phong: r = 2 (n.l) n - l against the view vector, with
-                     * this face's normal */
-                    SCALAR two_nl = S_ADD(nl, nl), nn[3] = {f ? -n[0] : n[0], f ? -n[1] : n[1], f ? -n[2] : n[2]};
-                    SCALAR r[3] = {S_SUB(S_MUL(two_nl, nn[0]), vp[0]), S_SUB(S_MUL(two_nl, nn[1]), vp[1]), S_SUB(S_MUL(two_nl, nn[2]), vp[2])};
-                    SCALAR x = S_DOT3(r[0], to_eye[0], r[1], to_eye[1], r[2], to_eye[2]);
-                    spec = S_POW(x > S_ZERO ? x : S_ZERO, fm[f].shininess);
-                } else {
-                    SCALAR x = f ? -ndoth : ndoth;
-                    spec = S_POW(x > S_ZERO ? x : S_ZERO, fm[f].shininess);
+            /* the ambient, diffuse and specular weights of this face, spot factor included */
+            SCALAR wa = (amb & bit) ? spot : S_ZERO, wd = S_ZERO, ws = S_ZERO;
+            if (lit & bit) {
+                SCALAR nl = f ? -ndotl : ndotl;
+                wd = nl;
+                if (spec_on & bit) {
+                    SCALAR x;
+                    if (phong) {
+                        /* the course notes' Phong: r = 2 (n.l) n - l against the view vector, with
+                         * this face's normal */
+                        SCALAR two_nl = S_ADD(nl, nl), nn[3] = {f ? -n[0] : n[0], f ? -n[1] : n[1], f ? -n[2] : n[2]};
+                        SCALAR r[3] = {S_SUB(S_MUL(two_nl, nn[0]), vp[0]), S_SUB(S_MUL(two_nl, nn[1]), vp[1]), S_SUB(S_MUL(two_nl, nn[2]), vp[2])};
+                        x = S_DOT3(r[0], to_eye[0], r[1], to_eye[1], r[2], to_eye[2]);
+                    } else {
+                        x = f ? -ndoth : ndoth;
+                    }
+                    ws = TAG(power)(&st->_shine[f], st->_shine_table[st->_shine[f].table], x);
                 }
-                for (int k = 0; k < 3; k++)
-                    t[k] = S_ADD(S_ADD(t[k], S_MUL(nl, pd[k])), S_MUL(spec, ps[k]));
+                if (kind & LUX__LIGHT_SPOT) { wd = S_MUL(wd, spot); ws = S_MUL(ws, spot); }
             }
             for (int k = 0; k < 3; k++) {
-                SCALAR c = S_MUL(scale, t[k]);
+                SCALAR c = S_DOT3(wa, cpa[k], wd, cpd[k], ws, cps[k]);
                 acc[f][k] = S_ADD(acc[f][k], attenuated ? S_MUL_HI(c, att) : c);
             }
         }
@@ -204,7 +431,7 @@ static void TAG(eye_and_normal)(const lux_context *ctx, const SCALAR eye4[4], co
     const SCALAR *N = st->_normal_matrix;
     for (int r = 0; r < 3; r++) n[r] = S_DOT3(N[r * 3], normal[0], N[r * 3 + 1], normal[1], N[r * 3 + 2], normal[2]);
     if (ctx->enabled & LUX__EN_NORMALIZE) {
-        (void)TAG(lux__normalize3)(n);
+        (void)TAG(unit3)(n);
     } else if (ctx->enabled & LUX__EN_RESCALE) {
         for (int k = 0; k < 3; k++) n[k] = S_MUL(n[k], st->_rescale);
     }

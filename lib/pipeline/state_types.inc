@@ -2,6 +2,34 @@
  * pipeline with SCALAR and TAG defined (see lib/math/scalar_*.h). Fields starting with _ are derived
  * state, recomputed by validate() when ctx->dirty says the state they come from changed. */
 
+#ifndef LUX__LIGHT_DIRECTIONAL
+/* _kind bits of a light, set by validate() so the lighting loop tests bits, not light parameters */
+#define LUX__LIGHT_DIRECTIONAL 0x01u  /* w = 0: constant direction, no distance */
+#define LUX__LIGHT_SPOT 0x02u         /* cutoff != 180 */
+#define LUX__LIGHT_ATTENUATED 0x04u   /* attenuation != (1, 0, 0) */
+#define LUX__LIGHT_AMB_COLOR 0x08u    /* light ambient rgb != 0 (with colour material) */
+#define LUX__LIGHT_SPEC_COLOR 0x10u   /* light specular rgb != 0 (with colour material) */
+#define LUX__LIGHT_AMB_FACE0 0x20u    /* ambient product of face f != 0 (LUX__LIGHT_AMB_FACE0 << f) */
+#define LUX__LIGHT_SPEC_FACE0 0x80u   /* specular product of face f != 0 (<< f) */
+/* How a power x^s is evaluated, chosen when s is set (mode of lux__power) */
+#define LUX__POW_ONE 0                /* s = 0: 1 (0 is also the state after reset, s = 0) */
+#define LUX__POW_LINEAR 1             /* s = 1: x */
+#define LUX__POW_SQUARING 2           /* integer s: repeated squaring, exact to rounding */
+#define LUX__POW_TABLE 3              /* fixed point, s >= 2: quadratic interpolation in a table */
+#define LUX__POW_GENERAL 4            /* anything else: S_POW */
+#define LUX__SHINE_STEPS 256          /* table intervals over [x0, 1] (x0 where x^s < 2^-16) */
+#endif
+
+/* x^s for one exponent (shininess or spot exponent), set up by validate() */
+typedef struct TAG(lux__power) {
+    SCALAR s;
+    int32_t mode;                /* LUX__POW_* */
+    int32_t n;                   /* SQUARING: the integer exponent */
+    int32_t shift;               /* TABLE: table step 2^shift (fixed-point units) */
+    SCALAR x0;                   /* TABLE: first abscissa; x <= x0 gives 0 */
+    int32_t table;               /* TABLE: the face whose _shine_table holds x^s at x0 + i 2^shift */
+} TAG(lux__power);
+
 typedef struct TAG(lux__light_params) {
     SCALAR ambient[4], diffuse[4], specular[4];
     SCALAR position[4];          /* eye space: transformed by the modelview current when set */
@@ -15,6 +43,8 @@ typedef struct TAG(lux__light_params) {
     SCALAR _h_infinite[3];       /* directional light, infinite viewer: unit half vector */
     SCALAR _prod[2][3][3];       /* per face: material x light ambient, diffuse, specular (valid
                                     while colour material is off) */
+    uint32_t _kind;              /* LUX__LIGHT_* */
+    TAG(lux__power) _spot_pow;   /* spot exponent */
 } TAG(lux__light_params);
 
 typedef struct TAG(lux__material_params) {
@@ -44,6 +74,9 @@ typedef struct TAG(lux__state) {
     SCALAR current_normal[3];
     SCALAR _normal_matrix[9];         /* inverse transpose of the modelview's upper 3x3, row-major */
     SCALAR _rescale;                  /* GL_RESCALE_NORMAL's factor */
+    SCALAR _base[2][3];               /* per face: emission + ambient x model ambient (no colour material) */
+    TAG(lux__power) _shine[2];        /* per face: the shininess power */
+    SCALAR _shine_table[2][LUX__SHINE_STEPS + 2];
     TAG(lux__lit_vertex) prim[5];         /* begin/end: the last four vertices and the first */
     TAG(lux__lit_vertex) cache[LUX__VCACHE_SIZE]; /* draw_elements: post-transform vertex cache */
     int32_t cache_tag[LUX__VCACHE_SIZE];
