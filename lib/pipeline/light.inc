@@ -26,11 +26,23 @@ static const uint16_t lux__light_rsqrt_seed[96] = {
 static int64_t lux__light_rsqrt(uint64_t q, lux_fixed *len)
 {
     int j = 0; /* q = m 4^j, m in [2^30, 2^32) */
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__aarch64__))
+    /* one instruction here; the loops below (the same j and m) are cheaper than libgcc's
+     * __clzdi2 on cores without a count-leading-zeros instruction (Armv6-M, rv32imc) */
+    j = (64 - __builtin_clzll(q) + 33) / 2 - 32; /* bit length e: j = ceil((e - 32) / 2) */
+    uint32_t m = (uint32_t)(j >= 0 ? q >> (2 * j) : q << (-2 * j));
+#else
     while (q >> 32) { q >>= 2; j++; }
     uint32_t m = (uint32_t)q;
     while (m < 0x40000000u) { m <<= 2; j--; }
-    uint32_t y = (uint32_t)lux__light_rsqrt_seed[(m >> 25) - 32] << 15; /* Q2.30 */
-    for (int it = 0; it < 2; it++) {
+#endif
+    /* first step in 16-bit precision with 32-bit products (error 2^-8 -> 2^-13), the second in
+     * 32-bit (-> 2^-25) */
+    uint32_t y16 = lux__light_rsqrt_seed[(m >> 25) - 32], m16 = m >> 16; /* Q1.15, Q0.16 */
+    uint32_t t16 = (m16 * y16) >> 16;                                      /* ~ sqrt(M), Q1.15 */
+    uint32_t u16 = (t16 * y16) >> 15;                                      /* ~ 1, Q1.15 */
+    uint32_t y = ((y16 * ((0x18000u - u16) >> 1)) >> 15) << 15;            /* Q2.30 */
+    {
         uint32_t t = (uint32_t)(lux__mulu32(m, y) >> 32);  /* m y 2^-32 ~ sqrt(M), Q2.30 */
         uint32_t u = (uint32_t)(lux__mulu32(t, y) >> 30);  /* M y^2 ~ 1, Q2.30 */
         y = (uint32_t)(lux__mulu32(y, 0xc0000000u - u) >> 31);
@@ -249,18 +261,22 @@ static void TAG(validate)(lux_context *ctx)
             }
             if (L->spot_cutoff != S_INT(180)) kind |= LUX__LIGHT_SPOT;
             TAG(power_setup)(&L->_spot_pow, L->spot_exponent, NULL, 0);
+            uint8_t amb = 0, spec = 0;
             for (int k = 0; k < 3; k++) {
-                if (L->ambient[k] != S_ZERO) kind |= LUX__LIGHT_AMB_COLOR;
-                if (L->specular[k] != S_ZERO) kind |= LUX__LIGHT_SPEC_COLOR;
+                if (L->ambient[k] != S_ZERO) amb = 3;
+                if (L->specular[k] != S_ZERO) spec = 3;
             }
+            L->_amb_faces[1] = amb; /* colour material: any material colour, either face */
+            L->_spec_faces[1] = spec;
+            L->_amb_faces[0] = L->_spec_faces[0] = 0;
             for (int f = 0; f < 2; f++)
                 for (int k = 0; k < 3; k++) {
                     const TAG(lux__material_params) *M = &st->material[f];
                     L->_prod[f][0][k] = S_MUL(M->ambient[k], L->ambient[k]);
                     L->_prod[f][1][k] = S_MUL(M->diffuse[k], L->diffuse[k]);
                     L->_prod[f][2][k] = S_MUL(M->specular[k], L->specular[k]);
-                    if (L->_prod[f][0][k] != S_ZERO) kind |= LUX__LIGHT_AMB_FACE0 << f;
-                    if (L->_prod[f][2][k] != S_ZERO) kind |= LUX__LIGHT_SPEC_FACE0 << f;
+                    if (L->_prod[f][0][k] != S_ZERO) L->_amb_faces[0] |= (uint8_t)(1u << f);
+                    if (L->_prod[f][2][k] != S_ZERO) L->_spec_faces[0] |= (uint8_t)(1u << f);
                 }
             L->_kind = kind;
         }
@@ -318,15 +334,14 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
         if (!TAG(unit3)(to_eye)) { to_eye[0] = to_eye[1] = S_ZERO; to_eye[2] = S_ONE; }
         n_dot_e = S_DOT3(n[0], to_eye[0], n[1], to_eye[1], n[2], to_eye[2]);
     }
-    /* which faces' ambient and specular products can be non-zero, per light kind */
     const uint32_t face_bits = faces == 2 ? 3u : 1u;
     uint32_t on = ctx->lights_on;
     for (int i = 0; on; i++, on >>= 1) {
         if (!(on & 1u)) continue;
         const TAG(lux__light_params) *L = &st->light[i];
         const uint32_t kind = L->_kind;
-        uint32_t amb = cm ? ((kind & LUX__LIGHT_AMB_COLOR) ? face_bits : 0u) : (kind / LUX__LIGHT_AMB_FACE0) & face_bits;
-        uint32_t spec_on = cm ? ((kind & LUX__LIGHT_SPEC_COLOR) ? face_bits : 0u) : (kind / LUX__LIGHT_SPEC_FACE0) & face_bits;
+        /* the faces whose ambient and specular products can be non-zero */
+        const uint32_t amb = L->_amb_faces[cm] & face_bits, spec_on = L->_spec_faces[cm] & face_bits;
         SCALAR vp[3], d = S_ZERO;
         TAG(lux__recip) inv_d = 0;
         if (kind & LUX__LIGHT_DIRECTIONAL) {

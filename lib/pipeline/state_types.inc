@@ -7,10 +7,6 @@
 #define LUX__LIGHT_DIRECTIONAL 0x01u  /* w = 0: constant direction, no distance */
 #define LUX__LIGHT_SPOT 0x02u         /* cutoff != 180 */
 #define LUX__LIGHT_ATTENUATED 0x04u   /* attenuation != (1, 0, 0) */
-#define LUX__LIGHT_AMB_COLOR 0x08u    /* light ambient rgb != 0 (with colour material) */
-#define LUX__LIGHT_SPEC_COLOR 0x10u   /* light specular rgb != 0 (with colour material) */
-#define LUX__LIGHT_AMB_FACE0 0x20u    /* ambient product of face f != 0 (LUX__LIGHT_AMB_FACE0 << f) */
-#define LUX__LIGHT_SPEC_FACE0 0x80u   /* specular product of face f != 0 (<< f) */
 /* How a power x^s is evaluated, chosen when s is set (mode of lux__power) */
 #define LUX__POW_ONE 0                /* s = 0: 1 (0 is also the state after reset, s = 0) */
 #define LUX__POW_LINEAR 1             /* s = 1: x */
@@ -44,6 +40,9 @@ typedef struct TAG(lux__light_params) {
     SCALAR _prod[2][3][3];       /* per face: material x light ambient, diffuse, specular (valid
                                     while colour material is off) */
     uint32_t _kind;              /* LUX__LIGHT_* */
+    uint8_t _amb_faces[2];       /* faces (bit f) whose ambient product can be non-zero: [0] with
+                                    the material's colours, [1] with colour material on */
+    uint8_t _spec_faces[2];      /* the same for the specular product */
     TAG(lux__power) _spot_pow;   /* spot exponent */
 } TAG(lux__light_params);
 
