@@ -308,13 +308,16 @@ static void TAG(face_material_for)(const lux_context *ctx, int face, const SCALA
  * GL leaves it) eye-space normal n, vertex colour vc. Writes front (and back when two-sided).
  * Per light (GL 1.5, section 2.14.1): att spot (a_cm a_l + (n.L) d_cm d_l + (n.h)^s s_cm s_l),
  * with each factor computed only when the light's _kind and the face need it. */
-static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const SCALAR n[3], const SCALAR *vc,
-                              SCALAR out[2][4])
+#if defined(__GNUC__)
+#define LUX__LIGHT_INLINE inline __attribute__((always_inline))
+#else
+#define LUX__LIGHT_INLINE inline
+#endif
+static LUX__LIGHT_INLINE void TAG(light_vertex_with)(const lux_context *ctx, const SCALAR eye[3], const SCALAR n[3],
+                                                     const SCALAR *vc, SCALAR out[2][4], const int faces, const int cm,
+                                                     const int phong)
 {
     const TAG(lux__state) *st = &ctx->s.TAG(sel);
-    const int faces = ctx->two_side ? 2 : 1;
-    const int cm = (ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0;
-    const int phong = (ctx->enabled & LUX__EN_PHONG) != 0;
     TAG(face_material) fm[2];
     SCALAR acc[2][3];
     for (int f = 0; f < faces; f++) {
@@ -429,6 +432,23 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
         out[f][3] = TAG(clamp01)(fm[f].diffuse[3]);
     }
     if (faces == 1) memcpy(out[1], out[0], sizeof(SCALAR) * 4);
+}
+
+static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const SCALAR n[3], const SCALAR *vc,
+                              SCALAR out[2][4])
+{
+    const int faces = ctx->two_side ? 2 : 1;
+    const int cm = (ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0;
+    const int phong = (ctx->enabled & LUX__EN_PHONG) != 0;
+    /* the common case (one face, material colours, Blinn) compiled on its own, with the state's
+     * choices as constants: the compiler keeps the sums in registers and drops the other paths
+     * (6% of S4's instructions on x86-64). Not when optimising for size: 1.6 KB more code on a
+     * Cortex-M0 for 0.5% of the bunny frame. */
+#if !defined(__OPTIMIZE_SIZE__)
+    if (faces == 1 && !cm && !phong) TAG(light_vertex_with)(ctx, eye, n, vc, out, 1, 0, 0);
+    else
+#endif
+        TAG(light_vertex_with)(ctx, eye, n, vc, out, faces, cm, phong);
 }
 
 /* Per-pixel shading is on: the vertex stage only transforms, the raster lights each pixel. */
