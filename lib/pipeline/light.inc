@@ -351,6 +351,12 @@ static LUX__LIGHT_INLINE void TAG(light_vertex_with)(const lux_context *ctx, con
             memcpy(vp, L->_vp_unit, sizeof vp);
         } else {
             vp[0] = S_SUB(L->_point[0], eye[0]); vp[1] = S_SUB(L->_point[1], eye[1]); vp[2] = S_SUB(L->_point[2], eye[2]);
+            if (!amb) {
+                /* n.L has the sign of n.(P - V): a face the light does not reach is known before
+                 * the square root (about half of the vertices of a closed mesh, per light) */
+                SCALAR side = S_DOT3(n[0], vp[0], n[1], vp[1], n[2], vp[2]);
+                if (!(side > S_ZERO) && !(faces == 2 && side < S_ZERO)) continue;
+            }
             d = TAG(length_recip)(vp[0], vp[1], vp[2], &inv_d);
             if (d > S_ZERO) { for (int k = 0; k < 3; k++) vp[k] = S_MUL_HI(vp[k], inv_d); }
             else { vp[0] = vp[1] = S_ZERO; vp[2] = S_ONE; }
