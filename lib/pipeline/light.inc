@@ -92,6 +92,19 @@ static inline SCALAR TAG(length_recip)(SCALAR x, SCALAR y, SCALAR z, TAG(lux__re
 #endif
 }
 
+/* 1/|(x, y, z)| (*inv, for S_MUL_HI) without the length itself; 0 for a zero vector, else 1. */
+static inline int TAG(recip_length)(SCALAR x, SCALAR y, SCALAR z, TAG(lux__recip) *inv)
+{
+#if S_IS_FIXED
+    uint64_t q = lux__light_sumsq(x, y, z);
+    if (!q) return 0;
+    *inv = lux__light_rsqrt(q, NULL);
+    return 1;
+#else
+    return TAG(length_recip)(x, y, z, inv) > S_ZERO;
+#endif
+}
+
 /* 1/k for k > 0, for S_MUL_HI. */
 static inline TAG(lux__recip) TAG(recip)(SCALAR k)
 {
@@ -107,7 +120,7 @@ static inline int TAG(unit3)(SCALAR v[3])
 {
 #if S_IS_FIXED
     TAG(lux__recip) inv;
-    if (!TAG(length_recip)(v[0], v[1], v[2], &inv)) return 0;
+    if (!TAG(recip_length)(v[0], v[1], v[2], &inv)) return 0;
     for (int k = 0; k < 3; k++) v[k] = S_MUL_HI(v[k], inv);
     return 1;
 #else
@@ -357,7 +370,12 @@ static LUX__LIGHT_INLINE void TAG(light_vertex_with)(const lux_context *ctx, con
                 SCALAR side = S_DOT3(n[0], vp[0], n[1], vp[1], n[2], vp[2]);
                 if (!(side > S_ZERO) && !(faces == 2 && side < S_ZERO)) continue;
             }
-            d = TAG(length_recip)(vp[0], vp[1], vp[2], &inv_d);
+#if S_IS_FIXED
+            /* the distance itself only for attenuation (a fourth 64-bit product in fixed point) */
+            if (!(kind & LUX__LIGHT_ATTENUATED)) d = TAG(recip_length)(vp[0], vp[1], vp[2], &inv_d) ? S_ONE : S_ZERO;
+            else
+#endif
+                d = TAG(length_recip)(vp[0], vp[1], vp[2], &inv_d);
             if (d > S_ZERO) { for (int k = 0; k < 3; k++) vp[k] = S_MUL_HI(vp[k], inv_d); }
             else { vp[0] = vp[1] = S_ZERO; vp[2] = S_ONE; }
         }
@@ -385,7 +403,7 @@ static LUX__LIGHT_INLINE void TAG(light_vertex_with)(const lux_context *ctx, con
             } else {
                 /* n.h = n.(vp + e) / |vp + e|, with n.vp and n.e already known */
                 TAG(lux__recip) inv_h;
-                if (TAG(length_recip)(S_ADD(vp[0], to_eye[0]), S_ADD(vp[1], to_eye[1]), S_ADD(vp[2], to_eye[2]), &inv_h) > S_ZERO)
+                if (TAG(recip_length)(S_ADD(vp[0], to_eye[0]), S_ADD(vp[1], to_eye[1]), S_ADD(vp[2], to_eye[2]), &inv_h))
                     ndoth = S_MUL_HI(S_ADD(ndotl, n_dot_e), inv_h);
                 else
                     ndoth = n[2]; /* h = 0: GL leaves it undefined; (0, 0, 1) */
