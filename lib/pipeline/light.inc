@@ -178,6 +178,9 @@ static void TAG(power_setup)(TAG(lux__power) *p, SCALAR s, SCALAR *table, int fa
 /* x^s for x >= 0 (x <= 0 gives 0, except 0^0 = 1), as S_POW(x, s) to within its rounding. */
 static inline SCALAR TAG(power)(const TAG(lux__power) *p, const SCALAR *table, SCALAR x)
 {
+#if !S_IS_FIXED
+    (void)table; /* the float pipeline has no tables */
+#endif
     if (p->mode == LUX__POW_ONE) return S_ONE;
     if (!(x > S_ZERO)) return S_ZERO;
     switch (p->mode) {
@@ -198,7 +201,6 @@ static inline SCALAR TAG(power)(const TAG(lux__power) *p, const SCALAR *table, S
         return (lux_fixed)((r + (1u << 13)) >> 14);
     }
 #else
-    (void)table;
     case LUX__POW_SQUARING: {
         float r = 1.0f, b = x;
         for (int n = p->n;;) {
