@@ -5,24 +5,12 @@
 /* ---- scalar helpers of the lighting loop ---- */
 
 #if S_IS_FIXED
-/* 1/sqrt(M) for M = (32 + i + 1/2) / 128 (the middle of each 128th of [1/4, 1)), Q1.15:
- * round(32768 / sqrt((32 + i + 0.5) / 128)). A seed within 0.8% for two Newton steps. */
-static const uint16_t lux__light_rsqrt_seed[96] = {
-    65030, 64052, 63117, 62222, 61363, 60540, 59748, 58987, 58254, 57548, 56867, 56210,
-    55574, 54960, 54366, 53791, 53233, 52693, 52169, 51660, 51165, 50685, 50218, 49763,
-    49321, 48890, 48470, 48061, 47663, 47273, 46894, 46523, 46161, 45807, 45462, 45124,
-    44793, 44470, 44153, 43843, 43540, 43243, 42951, 42666, 42386, 42112, 41843, 41579,
-    41320, 41065, 40816, 40571, 40330, 40093, 39861, 39632, 39408, 39187, 38970, 38756,
-    38546, 38340, 38136, 37936, 37739, 37545, 37354, 37166, 36980, 36798, 36618, 36441,
-    36266, 36093, 35924, 35756, 35591, 35428, 35267, 35109, 34953, 34798, 34646, 34496,
-    34347, 34201, 34056, 33913, 33772, 33633, 33496, 33360, 33225, 33093, 32962, 32832,
-};
 
 /* For q > 0 in units of 2^-32 (a sum of squares of S15.16 values): 2^46 / sqrt(q), which is
  * 1 / sqrt(q 2^-32) as a lux__recip (30 fraction bits, applied by S_MUL_HI), and, when len is not
- * NULL, sqrt(q) as S15.16 (saturated). Relative error about 2^-26: a seed from a table and two
- * Newton steps y' = y (3 - M y^2) / 2 in 32-bit products, no division and no bit-by-bit root (the
- * Cortex-M0 has neither a divider nor a 64-bit multiply). */
+ * NULL, sqrt(q) as S15.16 (saturated). Relative error under 2^-23 (measured over random
+ * mantissas): a straight-line seed and three Newton steps y' = y (3 - M y^2) / 2, no table, no
+ * division and no bit-by-bit root (the Cortex-M0 has neither a divider nor a 64-bit multiply). */
 static int64_t lux__light_rsqrt(uint64_t q, lux_fixed *len)
 {
     int j = 0; /* q = m 4^j, m in [2^30, 2^32) */
@@ -36,12 +24,16 @@ static int64_t lux__light_rsqrt(uint64_t q, lux_fixed *len)
     uint32_t m = (uint32_t)q;
     while (m < 0x40000000u) { m <<= 2; j--; }
 #endif
-    /* first step in 16-bit precision with 32-bit products (error 2^-8 -> 2^-13), the second in
-     * 32-bit (-> 2^-25) */
-    uint32_t y16 = lux__light_rsqrt_seed[(m >> 25) - 32], m16 = m >> 16; /* Q1.15, Q0.16 */
-    uint32_t t16 = (m16 * y16) >> 16;                                      /* ~ sqrt(M), Q1.15 */
-    uint32_t u16 = (t16 * y16) >> 15;                                      /* ~ 1, Q1.15 */
-    uint32_t y = ((y16 * ((0x18000u - u16) >> 1)) >> 15) << 15;            /* Q2.30 */
+    /* M = m 2^-32 in [1/4, 1): 1/sqrt(M) ~ 2.13 - 1.215 M within 8.7%; two steps on 16-bit values
+     * with plain 32-bit products (-> 1.1% -> 2^-12.4), the last in 32-bit precision */
+    uint32_t m16 = m >> 16;                               /* Q0.16 */
+    uint32_t y16 = 69796u - ((39813u * m16) >> 16);       /* Q1.15 */
+    for (int it = 0; it < 2; it++) {
+        uint32_t t16 = (m16 * y16) >> 16;                 /* ~ sqrt(M), Q1.15 */
+        uint32_t u16 = (t16 * y16) >> 15;                 /* ~ 1, Q1.15 */
+        y16 = (y16 * ((0x18000u - u16) >> 1)) >> 15;
+    }
+    uint32_t y = y16 << 15;                               /* Q2.30 */
     {
         uint32_t t = (uint32_t)(lux__mulu32(m, y) >> 32);  /* m y 2^-32 ~ sqrt(M), Q2.30 */
         uint32_t u = (uint32_t)(lux__mulu32(t, y) >> 30);  /* M y^2 ~ 1, Q2.30 */
@@ -150,6 +142,9 @@ static lux_fixed lux__light_pow_table(const TAG(lux__power) *p, const lux_fixed 
 
 /* Chooses how x^s is evaluated; for a shininess (table != NULL: face's table of index `face`)
  * the fixed pipeline fills a table. */
+#if defined(__GNUC__) && defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline)) /* called for shininesses and spot exponents: one copy */
+#endif
 static void TAG(power_setup)(TAG(lux__power) *p, SCALAR s, SCALAR *table, int face)
 {
     p->s = s;
@@ -247,12 +242,8 @@ static void TAG(validate)(lux_context *ctx)
         for (int f = 0; f < 2; f++) {
             const TAG(lux__material_params) *M = &st->material[f];
             for (int k = 0; k < 3; k++) st->_base[f][k] = S_ADD(M->emission[k], S_MUL(M->ambient[k], st->model_ambient[k]));
-            /* the shininess table is rebuilt only when the shininess changed; the back face shares
-             * the front's when both are the same */
-            TAG(lux__power) *P = &st->_shine[f];
-            if (f == 1 && M->shininess == st->_shine[0].s) *P = st->_shine[0];
-            else if (P->s != M->shininess || P->table != f)
-                TAG(power_setup)(P, M->shininess, st->_shine_table[f], f);
+            /* the shininess table is rebuilt only when the shininess changed */
+            if (st->_shine[f].s != M->shininess) TAG(power_setup)(&st->_shine[f], M->shininess, st->_shine_table[f], f);
         }
         for (int i = 0; i < LUX_MAX_LIGHTS; i++) {
             TAG(lux__light_params) *L = &st->light[i];
