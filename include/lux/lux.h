@@ -317,8 +317,10 @@ size_t lux_context_size(void);
 #define LUX_RECORD_BYTES 84
 size_t lux_work_size(const lux_desc *desc, size_t triangles);
 /* Bytes an array draw of `vertices` vertices (its index range) borrows from the end of desc.work
- * while it runs, to transform and light each vertex once: LUX_LIT_VERTEX_BYTES * vertices + 8.
- * Without that room the draw still works, through a 32-entry vertex cache in the context. */
+ * while it runs, to transform and light each vertex once:
+ * LUX_LIT_VERTEX_BYTES * vertices + 8 + 2 * LUX_RECORD_BYTES (the draw keeps one record spare in
+ * front of its vertices, and the frame's clear takes one that a count of triangles leaves out).
+ * Without that room the draw still works, through a vertex cache (same bytes, more lighting). */
 #define LUX_LIT_VERTEX_BYTES 108
 size_t lux_draw_work_size(const lux_desc *desc, size_t vertices);
 /* Bytes of colour and depth buffer a desc needs (a band's worth when band_rows > 0). */
