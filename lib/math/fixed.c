@@ -257,6 +257,16 @@ int lux__fx_normalize3(lux_fixed v[3])
     return 1;
 }
 
+/* Quadratic interpolation through t[0..2] at u = f 2^-k (Newton's forward differences):
+ * t0 + u (d1 + (u - 1) d2 / 2). Against linear interpolation it lets the tables have a quarter
+ * (log2) and an eighth (exp2) of the entries at a smaller error (7e-7 and 1e-7). */
+static int64_t quad_interp(const uint32_t *t, uint32_t f, int k)
+{
+    int64_t d1 = (int64_t)t[1] - t[0], d2 = (int64_t)t[2] - t[1] - d1;
+    int64_t c = d1 + ((((int64_t)f - ((int64_t)1 << k)) * d2) >> (k + 1));
+    return (int64_t)t[0] + (((int64_t)f * c + ((int64_t)1 << (k - 1))) >> k);
+}
+
 /* log2(x) for x > 0 S15.16, as Q2.30 in an int64 (-16 * 2^30 .. 15 * 2^30). */
 static int64_t log2_q30(lux_fixed x)
 {
@@ -264,11 +274,8 @@ static int64_t log2_q30(lux_fixed x)
     int e = 0; /* x = m 2^-16 2^-e with m in [2^16, 2^17) */
     while (m < 0x10000u) { m <<= 1; e++; }
     while (m >= 0x20000u) { m >>= 1; e--; }
-    uint32_t t = m - 0x10000u;
-    uint32_t i = t >> 8, f = t & 0xffu;
-    uint32_t lo = lux__log2_table[i], hi = lux__log2_table[i + 1];
-    int64_t l = (int64_t)lo + (((int64_t)(hi - lo) * f + 128) >> 8);
-    return l - (int64_t)e * ((int64_t)1 << 30);
+    uint32_t t = m - 0x10000u; /* 64 steps of 2^10 */
+    return quad_interp(lux__log2_table + (t >> 10), t & 0x3ffu, 10) - (int64_t)e * ((int64_t)1 << 30);
 }
 
 /* 2^y for y in Q2.30 (int64), as S15.16, saturated. */
@@ -279,9 +286,8 @@ static lux_fixed exp2_q30(int64_t y)
     int64_t n = ny >= 0 ? ny >> 30 : -((-ny + ((1 << 30) - 1)) >> 30); /* floor(ny / 2^30) */
     if (n >= 17) return 0; /* below half an ulp of S15.16 */
     uint32_t f = (uint32_t)(ny - n * ((int64_t)1 << 30)); /* 2^-ny = 2^-n 2^-f, f in [0, 1) */
-    uint32_t i = f >> 22, fr = (f >> 14) & 0xffu;
-    uint32_t a = lux__exp2_table[i], b = lux__exp2_table[i + 1];
-    uint64_t v = (uint64_t)a - (((uint64_t)(a - b) * fr + 128) >> 8); /* 2^-f in Q1.31 */
+    /* 32 steps of 2^25, interpolated at 2^-21 */
+    uint64_t v = (uint64_t)quad_interp(lux__exp2_table + (f >> 25), (f >> 9) & 0xffffu, 16); /* 2^-f in Q1.31 */
     int sh = 15 + (int)n;
     if (sh <= 0) {
         uint64_t r = v << -sh;

@@ -12,8 +12,8 @@
 #define LUX__FX_MAX ((lux_fixed)INT32_MAX)
 #define LUX__FX_MIN ((lux_fixed)(-INT32_MAX))
 
-extern const uint32_t lux__log2_table[257];
-extern const uint32_t lux__exp2_table[257];
+extern const uint32_t lux__log2_table[66];
+extern const uint32_t lux__exp2_table[34];
 
 static inline lux_fixed lux__fx_sat64(int64_t v)
 {
@@ -318,7 +318,7 @@ lux_fixed lux__fx_sqrt(lux_fixed a);
 /* 1 / sqrt(a) for a > 0 (LUX__FX_MAX for a <= 0). */
 lux_fixed lux__fx_rsqrt(lux_fixed a);
 /* x^s for x >= 0 and s in [0, 128] (x <= 0 gives 0, 0^0 = 1 as GL; results past S15.16 saturate).
- * Computed as 2^(s log2 x) with 257-entry tables interpolated linearly (error measured by tests). */
+ * Computed as 2^(s log2 x) with 66- and 34-entry tables interpolated quadratically (error measured by tests). */
 lux_fixed lux__fx_pow(lux_fixed x, lux_fixed s);
 /* sin and cos of an angle in degrees (any value; reduced modulo 360 exactly). */
 void lux__fx_sincos_deg(lux_fixed degrees, lux_fixed *s, lux_fixed *c);
