@@ -145,43 +145,36 @@ void TAG(lux__rotate)(lux_context *ctx, SCALAR degrees, SCALAR x, SCALAR y, SCAL
     TAG(post_multiply)(ctx, m);
 }
 
-/* p = left, right, bottom, top, near, far */
-void TAG(lux__frustum)(lux_context *ctx, const SCALAR p[6])
+/* glFrustum (perspective != 0) and glOrtho, p = left, right, bottom, top, near, far: one body, as
+ * the two matrices share their quotients (x, y, z below) and differ in where they go */
+static void TAG(frustum_or_ortho)(lux_context *ctx, const SCALAR p[6], int perspective)
 {
     LUX__OUTSIDE_BEGIN(ctx);
     SCALAR l = p[0], r = p[1], b = p[2], t = p[3], n = p[4], f = p[5];
-    if (!TAG(all_finite)(p, 6) || !(n > S_ZERO) || !(f > S_ZERO) || l == r || b == t || n == f) {
+    if (!TAG(all_finite)(p, 6) || (perspective && (!(n > S_ZERO) || !(f > S_ZERO))) || l == r || b == t || n == f) {
         lux__error(ctx, LUX_INVALID_VALUE);
         return;
     }
-    SCALAR m[16] = {0};
-    SCALAR n2 = S_ADD(n, n), rl = S_SUB(r, l), tb = S_SUB(t, b), nf = S_SUB(n, f);
-    m[0] = S_DIV(n2, rl);
-    m[5] = S_DIV(n2, tb);
-    m[8] = S_DIV(S_ADD(r, l), rl);
-    m[9] = S_DIV(S_ADD(t, b), tb);
-    m[10] = S_DIV(S_ADD(f, n), nf);
-    m[11] = -S_ONE;
-    m[14] = S_MULDIV(n2, f, nf);
+    SCALAR m[16];
+    TAG(set_identity)(m);
+    SCALAR k = perspective ? S_ADD(n, n) : S_INT(2), rl = S_SUB(r, l), tb = S_SUB(t, b), nf = S_SUB(n, f), fn = S_SUB(f, n);
+    m[0] = S_DIV(k, rl);
+    m[5] = S_DIV(k, tb);
+    SCALAR x = S_DIV(S_ADD(r, l), rl), y = S_DIV(S_ADD(t, b), tb), z = S_DIV(S_ADD(f, n), perspective ? nf : fn);
+    if (perspective) {
+        m[8] = x; m[9] = y; m[10] = z;
+        m[11] = -S_ONE;
+        m[14] = S_MULDIV(k, f, nf);
+        m[15] = S_ZERO;
+    } else {
+        m[10] = S_DIV(-k, fn);
+        m[12] = -x; m[13] = -y; m[14] = -z;
+    }
     TAG(post_multiply)(ctx, m);
 }
 
-void TAG(lux__ortho)(lux_context *ctx, const SCALAR p[6])
-{
-    LUX__OUTSIDE_BEGIN(ctx);
-    SCALAR l = p[0], r = p[1], b = p[2], t = p[3], n = p[4], f = p[5];
-    if (!TAG(all_finite)(p, 6) || l == r || b == t || n == f) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    SCALAR m[16];
-    TAG(set_identity)(m);
-    SCALAR two = S_INT(2), rl = S_SUB(r, l), tb = S_SUB(t, b), fn = S_SUB(f, n);
-    m[0] = S_DIV(two, rl);
-    m[5] = S_DIV(two, tb);
-    m[10] = S_DIV(-two, fn);
-    m[12] = -S_DIV(S_ADD(r, l), rl);
-    m[13] = -S_DIV(S_ADD(t, b), tb);
-    m[14] = -S_DIV(S_ADD(f, n), fn);
-    TAG(post_multiply)(ctx, m);
-}
+void TAG(lux__frustum)(lux_context *ctx, const SCALAR p[6]) { TAG(frustum_or_ortho)(ctx, p, 1); }
+void TAG(lux__ortho)(lux_context *ctx, const SCALAR p[6]) { TAG(frustum_or_ortho)(ctx, p, 0); }
 
 /* gluPerspective */
 void TAG(lux__perspective)(lux_context *ctx, SCALAR fovy, SCALAR aspect, SCALAR zn, SCALAR zf)
