@@ -22,6 +22,30 @@ static inline lux_fixed lux__fx_sat64(int64_t v)
     return (lux_fixed)v;
 }
 
+/* a + b and a - b, saturated as lux__fx_sat64 of the 64-bit sum (INT32_MIN too becomes
+ * LUX__FX_MIN): with the overflow flag a 32-bit core needs no 64-bit sum and compare (about half
+ * the code of each of the many sums of the lighting templates). */
+static inline lux_fixed lux__fx_add(lux_fixed a, lux_fixed b)
+{
+#if defined(__GNUC__)
+    int32_t r;
+    if (__builtin_add_overflow(a, b, &r)) return a < 0 ? LUX__FX_MIN : LUX__FX_MAX;
+    return r == INT32_MIN ? LUX__FX_MIN : r;
+#else
+    return lux__fx_sat64((int64_t)a + b);
+#endif
+}
+static inline lux_fixed lux__fx_sub(lux_fixed a, lux_fixed b)
+{
+#if defined(__GNUC__)
+    int32_t r;
+    if (__builtin_sub_overflow(a, b, &r)) return a < 0 ? LUX__FX_MIN : LUX__FX_MAX;
+    return r == INT32_MIN ? LUX__FX_MIN : r;
+#else
+    return lux__fx_sat64((int64_t)a - b);
+#endif
+}
+
 /* Exact 32 x 32 -> 64-bit products. Armv6-M (Cortex-M0, M0+) and Armv8-M baseline multiply only
  * 32 x 32 -> 32, so gcc turns (int64_t)a * b into a call of libgcc's 64 x 64 __aeabi_lmul; four
  * 16 x 16 products give the very same bits inline. The _halves forms are compiled everywhere so

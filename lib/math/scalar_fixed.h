@@ -13,8 +13,8 @@
 #define S_ZERO 0
 #define S_ONE LUX_FIXED_ONE
 /* sums that can leave the range (extreme inputs) saturate instead of overflowing */
-#define S_ADD(a, b) lux__fx_sat64((int64_t)(a) + (b))
-#define S_SUB(a, b) lux__fx_sat64((int64_t)(a) - (b))
+#define S_ADD(a, b) lux__fx_add(a, b)
+#define S_SUB(a, b) lux__fx_sub(a, b)
 #define S_MUL(a, b) lux__fx_mul(a, b)
 #define S_DIV(a, b) lux__fx_div(a, b)
 #define S_MULDIV(a, b, c) lux__fx_muldiv(a, b, c)
