@@ -24,19 +24,17 @@ static void TAG(set_identity)(SCALAR m[16])
     for (int i = 0; i < 16; i++) m[i] = (i % 5 == 0) ? S_ONE : S_ZERO;
 }
 
-/* out = a * b, column-major 4x4 (out may alias neither input) */
-static void TAG(mat_mul)(SCALAR out[16], const SCALAR a[16], const SCALAR b[16])
-{
-    for (int c = 0; c < 4; c++)
-        for (int r = 0; r < 4; r++)
-            out[c * 4 + r] = S_DOT4(a[r], b[c * 4], a[4 + r], b[c * 4 + 1], a[8 + r], b[c * 4 + 2], a[12 + r],
-                                    b[c * 4 + 3]);
-}
-
 /* out = m * v for a 4-vector */
 static void TAG(mat_apply4)(const SCALAR m[16], const SCALAR v[4], SCALAR out[4])
 {
     S_MAT4_APPLY(m, v, out);
+}
+
+/* out = a * b, column-major 4x4 (out may alias neither input): column c of out is a times
+ * column c of b (S_MAT4_APPLY is S_DOT4 per row, so the bits of sixteen S_DOT4s, in less code) */
+static void TAG(mat_mul)(SCALAR out[16], const SCALAR a[16], const SCALAR b[16])
+{
+    for (int c = 0; c < 4; c++) TAG(mat_apply4)(a, b + 4 * c, out + 4 * c);
 }
 
 static int TAG(all_finite)(const SCALAR *v, int n)
