@@ -34,7 +34,7 @@ static void TAG(mat_apply4)(const SCALAR m[16], const SCALAR v[4], SCALAR out[4]
  * column c of b (S_MAT4_APPLY is S_DOT4 per row, so the bits of sixteen S_DOT4s, in less code) */
 static void TAG(mat_mul)(SCALAR out[16], const SCALAR a[16], const SCALAR b[16])
 {
-    for (int c = 0; c < 4; c++) TAG(mat_apply4)(a, b + 4 * c, out + 4 * c);
+    for (int c = 0; c < 4; c++) S_MAT4_APPLY(a, b + 4 * c, out + 4 * c);
 }
 
 static int TAG(all_finite)(const SCALAR *v, int n)
