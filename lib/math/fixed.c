@@ -2,13 +2,17 @@
  * build with LUX_NO_FLOAT for a chip without an FPU, and the cross build proves it. */
 #include "math/fixed.h"
 
-/* high word of a b (32 x 32 -> 64) from 16-bit halves, all in 32-bit words */
+/* high word of a b (32 x 32 -> 64); on Armv6-M from 16-bit halves, all in 32-bit words */
 static uint32_t umulhi32(uint32_t a, uint32_t b)
 {
+#if !LUX__MUL_HALVES
+    return (uint32_t)(((uint64_t)a * b) >> 32); /* one instruction where the core has it */
+#else
     uint32_t ah = a >> 16, al = a & 0xffffu, bh = b >> 16, bl = b & 0xffffu;
     uint32_t lh = al * bh, hl = ah * bl;
     uint32_t mid = ((al * bl) >> 16) + (lh & 0xffffu) + (hl & 0xffffu); /* < 3 * 2^16 */
     return ah * bh + (lh >> 16) + (hl >> 16) + (mid >> 16);
+#endif
 }
 
 void lux__divisor_init(lux__divisor *dv, uint32_t d)
@@ -17,15 +21,17 @@ void lux__divisor_init(lux__divisor *dv, uint32_t d)
     uint32_t dn = d << sh;
     uint32_t v = UINT32_MAX; /* dn = 2^31: 2^64 / dn - 2^32 is 2^32 itself, v one below */
     if (dn != 0x80000000u) {
-        /* f ~ 2^32 (1 / D - 1), D = dn 2^-32, from below: with w = 2 - 2D in (0, 1), the
-         * quadratic 0.64 w (w + 1/2) has relative error 1 - D (1 + f) in [0, 2%] (it is
-         * (1 - T3(4D - 3)) / 100, T3 Chebyshev's cubic), every truncation lowering it; then Newton's
-         * x' = x (2 - D x) as f' = f + e + f e with e = 1 - D (1 + f) >= 0: the error squares each
-         * step (2^-11, 2^-22, 2^-45) and stays below, so every word is unsigned and nothing
-         * overflows. No table: 512 bytes less for one more step per divisor. */
-        uint32_t w = (0u - dn) >> 15; /* w 2^16 */
-        uint32_t f = ((w * ((w + 0x8000u) >> 1)) >> 15) * 41943u; /* 0.64 2^16 = 41943.04 */
-        for (int i = 0; i < 3; i++) {
+        /* f ~ 2^32 (1 / D - 1), D = dn 2^-32, from below: with w = 2 - 2D in (0, 1), the cubic
+         * (128 w^3 + 160 w - 1) / 289 has relative error 1 - D (1 + f) in [0, 1/289] (it is
+         * (1 + T4(4D - 3)) / 578, T4 Chebyshev's quartic), every truncation lowering it; then
+         * Newton's x' = x (2 - D x) as f' = f + e + f e with e = 1 - D (1 + f) >= 0: the error
+         * squares each step (2^-8.2, 2^-16.4, 2^-32.8) and stays below, so every word is unsigned
+         * and nothing overflows. No table: 512 bytes less for a few multiplies per divisor. */
+        uint32_t w = (0u - dn) >> 15;                   /* w 2^16 */
+        uint32_t w3 = (((w * w) >> 16) * w) >> 16;      /* w^3 2^16 */
+        uint32_t sum = w * 36283u + w3 * 29026u;        /* (160 w + 128 w^3) / 289 2^32, < 2^32 */
+        uint32_t f = sum > 14861480u ? sum - 14861480u : 0; /* less 2^32 / 289, not below 0 */
+        for (int i = 0; i < 2; i++) {
             uint32_t e = 0u - dn - umulhi32(dn, f);
             f += e + umulhi32(e, f);
         }
