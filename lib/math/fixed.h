@@ -134,7 +134,7 @@ static inline LUX__INLINE int lux__clz32(uint32_t x)
 /* 64-bit quotients by 32-bit divisors through a reciprocal (Moller and Granlund, "Improved
  * division by invariant integers", IEEE Trans. Computers 60(2), 2011): a 32-bit core has no 64-bit
  * divider, and libgcc's __divdi3 costs about a thousand Cortex-M0 instructions; this is one
- * reciprocal (three Newton steps) and two multiply-and-correct steps, the same bits. Compiled
+ * reciprocal (a cubic seed, two Newton steps) and two multiply-and-correct steps, the same bits. Compiled
  * everywhere (the host tests compare them with the plain division); 32-bit targets use them. */
 #if UINTPTR_MAX <= 0xffffffffu
 #define LUX__DIV_RECIP 1
