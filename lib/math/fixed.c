@@ -2,42 +2,18 @@
  * build with LUX_NO_FLOAT for a chip without an FPU, and the cross build proves it. */
 #include "math/fixed.h"
 
-/* high word of a b (32 x 32 -> 64) from 16-bit halves, all in 32-bit words */
+/* high word of a b (32 x 32 -> 64); on Armv6-M from 16-bit halves, all in 32-bit words */
 static uint32_t umulhi32(uint32_t a, uint32_t b)
 {
+#if !LUX__MUL_HALVES
+    return (uint32_t)(((uint64_t)a * b) >> 32); /* one instruction where the core has it */
+#else
     uint32_t ah = a >> 16, al = a & 0xffffu, bh = b >> 16, bl = b & 0xffffu;
     uint32_t lh = al * bh, hl = ah * bl;
     uint32_t mid = ((al * bl) >> 16) + (lh & 0xffffu) + (hl & 0xffffu); /* < 3 * 2^16 */
     return ah * bh + (lh >> 16) + (hl >> 16) + (mid >> 16);
+#endif
 }
-
-/* floor(2^16 * 512 / (257 + i)) - 2^16: 2^16 (1 / D - 1) at the top of D's interval
- * [(256 + i) / 512, (257 + i) / 512), so never above it, and within 2^-8 of it (generated; the
- * formula is the whole definition) */
-static const uint16_t recip_table[256] = {
-    65025, 64519, 64017, 63519, 63025, 62534, 62047, 61564, 61084, 60608, 60136, 59667,
-    59201, 58739, 58281, 57825, 57374, 56925, 56480, 56038, 55599, 55163, 54730, 54301,
-    53874, 53451, 53030, 52613, 52198, 51787, 51378, 50972, 50569, 50168, 49771, 49376,
-    48984, 48594, 48207, 47823, 47441, 47062, 46686, 46312, 45940, 45571, 45204, 44840,
-    44478, 44119, 43761, 43406, 43054, 42704, 42356, 42010, 41666, 41325, 40986, 40648,
-    40313, 39981, 39650, 39321, 38994, 38670, 38347, 38027, 37708, 37391, 37076, 36764,
-    36453, 36144, 35836, 35531, 35228, 34926, 34626, 34328, 34032, 33737, 33444, 33153,
-    32864, 32576, 32290, 32005, 31723, 31442, 31162, 30884, 30608, 30333, 30060, 29789,
-    29519, 29250, 28983, 28718, 28454, 28191, 27930, 27670, 27412, 27155, 26900, 26646,
-    26393, 26142, 25892, 25644, 25397, 25151, 24907, 24664, 24422, 24181, 23942, 23704,
-    23467, 23232, 22998, 22765, 22533, 22302, 22073, 21845, 21618, 21392, 21167, 20944,
-    20722, 20501, 20280, 20062, 19844, 19627, 19411, 19197, 18983, 18771, 18560, 18350,
-    18140, 17932, 17725, 17519, 17314, 17110, 16907, 16705, 16504, 16304, 16104, 15906,
-    15709, 15513, 15318, 15123, 14930, 14737, 14546, 14355, 14165, 13976, 13788, 13601,
-    13415, 13230, 13045, 12862, 12679, 12497, 12316, 12136, 11956, 11778, 11600, 11423,
-    11247, 11072, 10897, 10724, 10551, 10379, 10207, 10037, 9867, 9698, 9529, 9362,
-    9195, 9029, 8864, 8699, 8535, 8372, 8210, 8048, 7887, 7726, 7567, 7408,
-    7250, 7092, 6935, 6779, 6624, 6469, 6315, 6161, 6008, 5856, 5704, 5553,
-    5403, 5253, 5104, 4956, 4808, 4661, 4515, 4369, 4223, 4079, 3934, 3791,
-    3648, 3506, 3364, 3223, 3082, 2942, 2802, 2664, 2525, 2387, 2250, 2114,
-    1977, 1842, 1707, 1572, 1438, 1305, 1172, 1040, 908, 777, 646, 516,
-    386, 257, 128, 0,
-};
 
 void lux__divisor_init(lux__divisor *dv, uint32_t d)
 {
@@ -45,10 +21,16 @@ void lux__divisor_init(lux__divisor *dv, uint32_t d)
     uint32_t dn = d << sh;
     uint32_t v = UINT32_MAX; /* dn = 2^31: 2^64 / dn - 2^32 is 2^32 itself, v one below */
     if (dn != 0x80000000u) {
-        /* f ~ 2^32 (2^32 / dn - 1) from below: the table's 8 bits, then Newton's x' = x (2 - D x)
-         * as f' = f + e + f e with e = 1 - D (1 + f) >= 0: the error squares each step (2^-8,
-         * 2^-16, 2^-32) and stays below, so every word is unsigned and nothing overflows */
-        uint32_t f = (uint32_t)recip_table[(dn >> 23) & 0xffu] << 16;
+        /* f ~ 2^32 (1 / D - 1), D = dn 2^-32, from below: with w = 2 - 2D in (0, 1), the cubic
+         * (128 w^3 + 160 w - 1) / 289 has relative error 1 - D (1 + f) in [0, 1/289] (it is
+         * (1 + T4(4D - 3)) / 578, T4 Chebyshev's quartic), every truncation lowering it; then
+         * Newton's x' = x (2 - D x) as f' = f + e + f e with e = 1 - D (1 + f) >= 0: the error
+         * squares each step (2^-8.2, 2^-16.4, 2^-32.8) and stays below, so every word is unsigned
+         * and nothing overflows. No table: 512 bytes less for a few multiplies per divisor. */
+        uint32_t w = (0u - dn) >> 15;                   /* w 2^16 */
+        uint32_t w3 = (((w * w) >> 16) * w) >> 16;      /* w^3 2^16 */
+        uint32_t sum = w * 36283u + w3 * 29026u;        /* (160 w + 128 w^3) / 289 2^32, < 2^32 */
+        uint32_t f = sum > 14861480u ? sum - 14861480u : 0; /* less 2^32 / 289, not below 0 */
         for (int i = 0; i < 2; i++) {
             uint32_t e = 0u - dn - umulhi32(dn, f);
             f += e + umulhi32(e, f);
@@ -257,6 +239,16 @@ int lux__fx_normalize3(lux_fixed v[3])
     return 1;
 }
 
+/* Quadratic interpolation through t[0..2] at u = f 2^-k (Newton's forward differences):
+ * t0 + u (d1 + (u - 1) d2 / 2). Against linear interpolation it lets the tables have a quarter
+ * (log2) and an eighth (exp2) of the entries at a smaller error (7e-7 and 1e-7). */
+static int64_t quad_interp(const uint32_t *t, uint32_t f, int k)
+{
+    int64_t d1 = (int64_t)t[1] - t[0], d2 = (int64_t)t[2] - t[1] - d1;
+    int64_t c = d1 + ((((int64_t)f - ((int64_t)1 << k)) * d2) >> (k + 1));
+    return (int64_t)t[0] + (((int64_t)f * c + ((int64_t)1 << (k - 1))) >> k);
+}
+
 /* log2(x) for x > 0 S15.16, as Q2.30 in an int64 (-16 * 2^30 .. 15 * 2^30). */
 static int64_t log2_q30(lux_fixed x)
 {
@@ -264,11 +256,8 @@ static int64_t log2_q30(lux_fixed x)
     int e = 0; /* x = m 2^-16 2^-e with m in [2^16, 2^17) */
     while (m < 0x10000u) { m <<= 1; e++; }
     while (m >= 0x20000u) { m >>= 1; e--; }
-    uint32_t t = m - 0x10000u;
-    uint32_t i = t >> 8, f = t & 0xffu;
-    uint32_t lo = lux__log2_table[i], hi = lux__log2_table[i + 1];
-    int64_t l = (int64_t)lo + (((int64_t)(hi - lo) * f + 128) >> 8);
-    return l - (int64_t)e * ((int64_t)1 << 30);
+    uint32_t t = m - 0x10000u; /* 64 steps of 2^10 */
+    return quad_interp(lux__log2_table + (t >> 10), t & 0x3ffu, 10) - (int64_t)e * ((int64_t)1 << 30);
 }
 
 /* 2^y for y in Q2.30 (int64), as S15.16, saturated. */
@@ -279,9 +268,8 @@ static lux_fixed exp2_q30(int64_t y)
     int64_t n = ny >= 0 ? ny >> 30 : -((-ny + ((1 << 30) - 1)) >> 30); /* floor(ny / 2^30) */
     if (n >= 17) return 0; /* below half an ulp of S15.16 */
     uint32_t f = (uint32_t)(ny - n * ((int64_t)1 << 30)); /* 2^-ny = 2^-n 2^-f, f in [0, 1) */
-    uint32_t i = f >> 22, fr = (f >> 14) & 0xffu;
-    uint32_t a = lux__exp2_table[i], b = lux__exp2_table[i + 1];
-    uint64_t v = (uint64_t)a - (((uint64_t)(a - b) * fr + 128) >> 8); /* 2^-f in Q1.31 */
+    /* 32 steps of 2^25, interpolated at 2^-21 */
+    uint64_t v = (uint64_t)quad_interp(lux__exp2_table + (f >> 25), (f >> 9) & 0xffffu, 16); /* 2^-f in Q1.31 */
     int sh = 15 + (int)n;
     if (sh <= 0) {
         uint64_t r = v << -sh;

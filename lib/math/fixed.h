@@ -12,14 +12,38 @@
 #define LUX__FX_MAX ((lux_fixed)INT32_MAX)
 #define LUX__FX_MIN ((lux_fixed)(-INT32_MAX))
 
-extern const uint32_t lux__log2_table[257];
-extern const uint32_t lux__exp2_table[257];
+extern const uint32_t lux__log2_table[66];
+extern const uint32_t lux__exp2_table[34];
 
 static inline lux_fixed lux__fx_sat64(int64_t v)
 {
     if (v > INT32_MAX) return LUX__FX_MAX;
     if (v < -INT32_MAX) return LUX__FX_MIN;
     return (lux_fixed)v;
+}
+
+/* a + b and a - b, saturated as lux__fx_sat64 of the 64-bit sum (INT32_MIN too becomes
+ * LUX__FX_MIN): with the overflow flag a 32-bit core needs no 64-bit sum and compare (about half
+ * the code of each of the many sums of the lighting templates). */
+static inline lux_fixed lux__fx_add(lux_fixed a, lux_fixed b)
+{
+#if defined(__GNUC__)
+    int32_t r;
+    if (__builtin_add_overflow(a, b, &r)) return a < 0 ? LUX__FX_MIN : LUX__FX_MAX;
+    return r == INT32_MIN ? LUX__FX_MIN : r;
+#else
+    return lux__fx_sat64((int64_t)a + b);
+#endif
+}
+static inline lux_fixed lux__fx_sub(lux_fixed a, lux_fixed b)
+{
+#if defined(__GNUC__)
+    int32_t r;
+    if (__builtin_sub_overflow(a, b, &r)) return a < 0 ? LUX__FX_MIN : LUX__FX_MAX;
+    return r == INT32_MIN ? LUX__FX_MIN : r;
+#else
+    return lux__fx_sat64((int64_t)a - b);
+#endif
 }
 
 /* Exact 32 x 32 -> 64-bit products. Armv6-M (Cortex-M0, M0+) and Armv8-M baseline multiply only
@@ -110,7 +134,7 @@ static inline LUX__INLINE int lux__clz32(uint32_t x)
 /* 64-bit quotients by 32-bit divisors through a reciprocal (Moller and Granlund, "Improved
  * division by invariant integers", IEEE Trans. Computers 60(2), 2011): a 32-bit core has no 64-bit
  * divider, and libgcc's __divdi3 costs about a thousand Cortex-M0 instructions; this is one
- * reciprocal (three Newton steps) and two multiply-and-correct steps, the same bits. Compiled
+ * reciprocal (a cubic seed, two Newton steps) and two multiply-and-correct steps, the same bits. Compiled
  * everywhere (the host tests compare them with the plain division); 32-bit targets use them. */
 #if UINTPTR_MAX <= 0xffffffffu
 #define LUX__DIV_RECIP 1
@@ -318,7 +342,7 @@ lux_fixed lux__fx_sqrt(lux_fixed a);
 /* 1 / sqrt(a) for a > 0 (LUX__FX_MAX for a <= 0). */
 lux_fixed lux__fx_rsqrt(lux_fixed a);
 /* x^s for x >= 0 and s in [0, 128] (x <= 0 gives 0, 0^0 = 1 as GL; results past S15.16 saturate).
- * Computed as 2^(s log2 x) with 257-entry tables interpolated linearly (error measured by tests). */
+ * Computed as 2^(s log2 x) with 66- and 34-entry tables interpolated quadratically (error measured by tests). */
 lux_fixed lux__fx_pow(lux_fixed x, lux_fixed s);
 /* sin and cos of an angle in degrees (any value; reduced modulo 360 exactly). */
 void lux__fx_sincos_deg(lux_fixed degrees, lux_fixed *s, lux_fixed *c);

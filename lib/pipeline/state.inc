@@ -24,19 +24,17 @@ static void TAG(set_identity)(SCALAR m[16])
     for (int i = 0; i < 16; i++) m[i] = (i % 5 == 0) ? S_ONE : S_ZERO;
 }
 
-/* out = a * b, column-major 4x4 (out may alias neither input) */
-static void TAG(mat_mul)(SCALAR out[16], const SCALAR a[16], const SCALAR b[16])
-{
-    for (int c = 0; c < 4; c++)
-        for (int r = 0; r < 4; r++)
-            out[c * 4 + r] = S_DOT4(a[r], b[c * 4], a[4 + r], b[c * 4 + 1], a[8 + r], b[c * 4 + 2], a[12 + r],
-                                    b[c * 4 + 3]);
-}
-
 /* out = m * v for a 4-vector */
 static void TAG(mat_apply4)(const SCALAR m[16], const SCALAR v[4], SCALAR out[4])
 {
     S_MAT4_APPLY(m, v, out);
+}
+
+/* out = a * b, column-major 4x4 (out may alias neither input): column c of out is a times
+ * column c of b (S_MAT4_APPLY is S_DOT4 per row, so the bits of sixteen S_DOT4s, in less code) */
+static void TAG(mat_mul)(SCALAR out[16], const SCALAR a[16], const SCALAR b[16])
+{
+    for (int c = 0; c < 4; c++) S_MAT4_APPLY(a, b + 4 * c, out + 4 * c);
 }
 
 static int TAG(all_finite)(const SCALAR *v, int n)
@@ -145,43 +143,36 @@ void TAG(lux__rotate)(lux_context *ctx, SCALAR degrees, SCALAR x, SCALAR y, SCAL
     TAG(post_multiply)(ctx, m);
 }
 
-/* p = left, right, bottom, top, near, far */
-void TAG(lux__frustum)(lux_context *ctx, const SCALAR p[6])
+/* glFrustum (perspective != 0) and glOrtho, p = left, right, bottom, top, near, far: one body, as
+ * the two matrices share their quotients (x, y, z below) and differ in where they go */
+static void TAG(frustum_or_ortho)(lux_context *ctx, const SCALAR p[6], int perspective)
 {
     LUX__OUTSIDE_BEGIN(ctx);
     SCALAR l = p[0], r = p[1], b = p[2], t = p[3], n = p[4], f = p[5];
-    if (!TAG(all_finite)(p, 6) || !(n > S_ZERO) || !(f > S_ZERO) || l == r || b == t || n == f) {
+    if (!TAG(all_finite)(p, 6) || (perspective && (!(n > S_ZERO) || !(f > S_ZERO))) || l == r || b == t || n == f) {
         lux__error(ctx, LUX_INVALID_VALUE);
         return;
     }
-    SCALAR m[16] = {0};
-    SCALAR n2 = S_ADD(n, n), rl = S_SUB(r, l), tb = S_SUB(t, b), nf = S_SUB(n, f);
-    m[0] = S_DIV(n2, rl);
-    m[5] = S_DIV(n2, tb);
-    m[8] = S_DIV(S_ADD(r, l), rl);
-    m[9] = S_DIV(S_ADD(t, b), tb);
-    m[10] = S_DIV(S_ADD(f, n), nf);
-    m[11] = -S_ONE;
-    m[14] = S_MULDIV(n2, f, nf);
+    SCALAR m[16];
+    TAG(set_identity)(m);
+    SCALAR k = perspective ? S_ADD(n, n) : S_INT(2), rl = S_SUB(r, l), tb = S_SUB(t, b), nf = S_SUB(n, f), fn = S_SUB(f, n);
+    m[0] = S_DIV(k, rl);
+    m[5] = S_DIV(k, tb);
+    SCALAR x = S_DIV(S_ADD(r, l), rl), y = S_DIV(S_ADD(t, b), tb), z = S_DIV(S_ADD(f, n), perspective ? nf : fn);
+    if (perspective) {
+        m[8] = x; m[9] = y; m[10] = z;
+        m[11] = -S_ONE;
+        m[14] = S_MULDIV(k, f, nf);
+        m[15] = S_ZERO;
+    } else {
+        m[10] = S_DIV(-k, fn);
+        m[12] = -x; m[13] = -y; m[14] = -z;
+    }
     TAG(post_multiply)(ctx, m);
 }
 
-void TAG(lux__ortho)(lux_context *ctx, const SCALAR p[6])
-{
-    LUX__OUTSIDE_BEGIN(ctx);
-    SCALAR l = p[0], r = p[1], b = p[2], t = p[3], n = p[4], f = p[5];
-    if (!TAG(all_finite)(p, 6) || l == r || b == t || n == f) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    SCALAR m[16];
-    TAG(set_identity)(m);
-    SCALAR two = S_INT(2), rl = S_SUB(r, l), tb = S_SUB(t, b), fn = S_SUB(f, n);
-    m[0] = S_DIV(two, rl);
-    m[5] = S_DIV(two, tb);
-    m[10] = S_DIV(-two, fn);
-    m[12] = -S_DIV(S_ADD(r, l), rl);
-    m[13] = -S_DIV(S_ADD(t, b), tb);
-    m[14] = -S_DIV(S_ADD(f, n), fn);
-    TAG(post_multiply)(ctx, m);
-}
+void TAG(lux__frustum)(lux_context *ctx, const SCALAR p[6]) { TAG(frustum_or_ortho)(ctx, p, 1); }
+void TAG(lux__ortho)(lux_context *ctx, const SCALAR p[6]) { TAG(frustum_or_ortho)(ctx, p, 0); }
 
 /* gluPerspective */
 void TAG(lux__perspective)(lux_context *ctx, SCALAR fovy, SCALAR aspect, SCALAR zn, SCALAR zf)
