@@ -82,7 +82,7 @@ lux_fixed lux__fx_div(lux_fixed a, lux_fixed b)
     if (b == 0) return a > 0 ? LUX__FX_MAX : a < 0 ? LUX__FX_MIN : 0;
     int64_t n = (int64_t)a * 65536;
     int64_t half = (b > 0 ? b : -(int64_t)b) / 2;
-    n += ((n >= 0) == (b > 0)) ? half : -half; /* round to nearest */
+    n += n >= 0 ? half : -half; /* round to nearest: / truncates toward zero, so away from it by half */
     return lux__fx_sat64(n / b);
 }
 
@@ -94,7 +94,7 @@ lux_fixed lux__fx_muldiv(lux_fixed a, lux_fixed b, lux_fixed c)
     }
     int64_t n = (int64_t)a * b;
     int64_t half = (c > 0 ? c : -(int64_t)c) / 2;
-    n += ((n >= 0) == (c > 0)) ? half : -half;
+    n += n >= 0 ? half : -half;
     return lux__fx_sat64(n / c);
 }
 

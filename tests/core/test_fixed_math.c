@@ -33,6 +33,19 @@ static void test_mul_div_saturate(void **state)
     /* rounding to nearest: 1/3 */
     assert_int_equal(lux__fx_div(LUX_FX(1.0), LUX_FX(3.0)), 21845);
     assert_int_equal(lux__fx_muldiv(LUX_FX(100.0), LUX_FX(100.0), LUX_FX(200.0)), LUX_FX(50.0));
+    /* every sign combination rounds to nearest (the numerator's sign decides the rounding half):
+     * -826761 / -283204 is 191320.07 in S15.16 units */
+    assert_int_equal(lux__fx_div(-826761, -283204), 191320);
+    assert_int_equal(lux__fx_div(826761, -283204), -191320);
+    assert_int_equal(lux__fx_div(-826761, 283204), -191320);
+    assert_int_equal(lux__fx_div(826761, 283204), 191320);
+    for (int32_t a = -40; a <= 40; a++)
+        for (int32_t b = -9; b <= 9; b++) {
+            if (b == 0) continue;
+            double exact = (double)a * 65536.0 / (double)b;
+            assert_true(fabs((double)lux__fx_div(a, b) - exact) <= 0.5);
+            assert_true(fabs((double)lux__fx_muldiv(a, 65536 * 3, b) - 3.0 * exact) <= 0.5);
+        }
 }
 
 static void test_sqrt_rsqrt_length(void **state)
