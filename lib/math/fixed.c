@@ -62,21 +62,6 @@ uint64_t lux__udiv64_by(uint64_t n, const lux__divisor *dv, uint32_t *rem)
     return ((uint64_t)qh << 32) | ql;
 }
 
-uint64_t lux__udiv64_32_recip(uint64_t n, uint32_t d)
-{
-    lux__divisor dv;
-    lux__divisor_init(&dv, d);
-    return lux__udiv64_by(n, &dv, 0);
-}
-
-int64_t lux__sdiv64_32_recip(int64_t n, int32_t d)
-{
-    lux__divisor dv;
-    lux__divisor_init(&dv, d < 0 ? (uint32_t)0 - (uint32_t)d : (uint32_t)d);
-    uint64_t q = (uint64_t)lux__sdiv64_by(n, &dv);
-    return (int64_t)(d < 0 ? (uint64_t)0 - q : q);
-}
-
 lux_fixed lux__fx_div(lux_fixed a, lux_fixed b)
 {
     if (b == 0) return a > 0 ? LUX__FX_MAX : a < 0 ? LUX__FX_MIN : 0;
@@ -164,9 +149,7 @@ static uint32_t isqrt32(uint32_t x)
 uint32_t lux__isqrt64(uint64_t v)
 {
     if (v == 0) return 0;
-    uint32_t hi = (uint32_t)(v >> 32);
-    int lz = hi ? lux__clz32(hi) : 32 + lux__clz32((uint32_t)v);
-    int k = lz / 2;
+    int k = (64 - lux__bit_length64(v)) / 2;
     uint64_t vn = v << (2 * k);
     uint32_t x = (uint32_t)(vn >> 32), lo = (uint32_t)vn;
     uint32_t r0 = isqrt32(x); /* in [2^15, 2^16) */
@@ -228,7 +211,7 @@ int lux__fx_normalize3(lux_fixed v[3])
     if (r == 0) return 0;
     /* one division for the three components (Cortex-M0 has no divider); |w| <= r, so
      * |w * inv| <= 2^62 + r fits */
-    uint64_t inv = lux__udiv64_32(((uint64_t)1 << 62) + (uint64_t)(r / 2), (uint32_t)r); /* <= 2^33 */
+    uint64_t inv = (((uint64_t)1 << 62) + (uint64_t)(r / 2)) / (uint32_t)r; /* <= 2^33 */
     uint32_t inv_lo = (uint32_t)inv, inv_hi = (uint32_t)(inv >> 32);
     for (int i = 0; i < 3; i++) {
         /* the unit component times 2^62: w inv as w inv_lo + w inv_hi 2^32, inv_hi <= 2 */

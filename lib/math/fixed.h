@@ -85,30 +85,15 @@ static inline LUX__INLINE int64_t lux__muls32_halves(int32_t a, int32_t b)
     int64_t mid = (int64_t)(ah * (int32_t)bl) + (int32_t)al * bh;
     return (int64_t)(ah * bh) * 4294967296 + mid * 65536 + (int64_t)(al * bl);
 }
-static inline LUX__INLINE uint64_t lux__mulu32(uint32_t a, uint32_t b)
-{
 #if LUX__MUL_HALVES
-    return lux__mulu32_halves(a, b);
+#define lux__mulu32(a, b) lux__mulu32_halves(a, b)
+#define lux__mulsu32(a, b) lux__mulsu32_halves(a, b)
+#define lux__muls32(a, b) lux__muls32_halves(a, b)
 #else
-    return (uint64_t)a * b;
+static inline uint64_t lux__mulu32(uint32_t a, uint32_t b) { return (uint64_t)a * b; }
+static inline int64_t lux__mulsu32(int32_t a, uint32_t b) { return (int64_t)a * b; }
+static inline int64_t lux__muls32(int32_t a, int32_t b) { return (int64_t)a * b; }
 #endif
-}
-static inline LUX__INLINE int64_t lux__mulsu32(int32_t a, uint32_t b)
-{
-#if LUX__MUL_HALVES
-    return lux__mulsu32_halves(a, b);
-#else
-    return (int64_t)a * b;
-#endif
-}
-static inline LUX__INLINE int64_t lux__muls32(int32_t a, int32_t b)
-{
-#if LUX__MUL_HALVES
-    return lux__muls32_halves(a, b);
-#else
-    return (int64_t)a * b;
-#endif
-}
 
 /* Leading zeros of x != 0. Armv6-M has no CLZ instruction (gcc calls libgcc's __clzsi2): a binary
  * search of five steps is cheaper than the call. */
@@ -130,23 +115,22 @@ static inline LUX__INLINE int lux__clz32(uint32_t x)
     return lux__clz32_search(x);
 #endif
 }
+/* Bits of x (0 for 0): from the words' leading zeros, not libgcc's __clzdi2 where there is no
+ * count instruction. */
+static inline int lux__bit_length64(uint64_t x)
+{
+    uint32_t hi = (uint32_t)(x >> 32), lo = (uint32_t)x;
+    if (hi) return 64 - lux__clz32(hi);
+    return lo ? 32 - lux__clz32(lo) : 0;
+}
 
 /* 64-bit quotients by 32-bit divisors through a reciprocal (Moller and Granlund, "Improved
  * division by invariant integers", IEEE Trans. Computers 60(2), 2011): a 32-bit core has no 64-bit
  * divider, and libgcc's __divdi3 costs about a thousand Cortex-M0 instructions; this is one
- * reciprocal (a cubic seed, two Newton steps) and two multiply-and-correct steps, the same bits. Compiled
- * everywhere (the host tests compare them with the plain division); 32-bit targets use them. */
-#if UINTPTR_MAX <= 0xffffffffu
-#define LUX__DIV_RECIP 1
-#else
-#define LUX__DIV_RECIP 0
-#endif
-/* A single quotient by a fresh divisor: libgcc's __udivmoddi4 measured cheaper on the Cortex-M0
- * bunny than a reciprocal made for one use (59.24 M against 59.56 M instructions per frame), so
- * the reciprocal serves only divisors used more than once (projection, perspective weights). */
-#ifndef LUX__DIV_RECIP_ONE
-#define LUX__DIV_RECIP_ONE 0
-#endif
+ * reciprocal (a cubic seed, two Newton steps) and two multiply-and-correct steps, the same bits.
+ * It serves divisors used more than once (projection, perspective weights): for a single quotient
+ * libgcc's __udivmoddi4 measured cheaper on the Cortex-M0 bunny (59.24 M against 59.56 M
+ * instructions per frame), so single divisions stay plain `/`. */
 /* A divisor d > 0 made ready: dn = d << shift has its top bit set, v = floor((2^64 - 1) / dn) - 2^32. */
 typedef struct lux__divisor {
     uint32_t dn, v;
@@ -172,24 +156,6 @@ static inline int64_t lux__sdiv64_by(int64_t n, const lux__divisor *dv)
     uint64_t q = lux__udiv64_by(n < 0 ? (uint64_t)0 - (uint64_t)n : (uint64_t)n, dv, 0);
     return (int64_t)(n < 0 ? (uint64_t)0 - q : q); /* modulo 2^64, as gcc and clang convert */
 }
-uint64_t lux__udiv64_32_recip(uint64_t n, uint32_t d);
-int64_t lux__sdiv64_32_recip(int64_t n, int32_t d);
-static inline uint64_t lux__udiv64_32(uint64_t n, uint32_t d)
-{
-#if LUX__DIV_RECIP
-    if (LUX__DIV_RECIP_ONE) return lux__udiv64_32_recip(n, d);
-#endif
-    return n / d;
-}
-/* n / d for d != 0 (not INT32_MIN), truncated toward zero */
-static inline int64_t lux__sdiv64_32(int64_t n, int32_t d)
-{
-#if LUX__DIV_RECIP
-    if (LUX__DIV_RECIP_ONE) return lux__sdiv64_32_recip(n, d);
-#endif
-    return n / d;
-}
-
 /* Sums of products kept split as a b = (H 2^16 + M) 2^16 + L (H = ah bh, M = ah bl + al bh,
  * L = al bl): a rounding shift by 16 or more of the sum then needs no 64-bit shift of the whole,
  * since only L has bits below 2^16. Always inlined: the sums stay in registers. */
@@ -249,6 +215,8 @@ static inline lux_fixed lux__fx_mul(lux_fixed a, lux_fixed b)
  * bits are 2^14 times finer than the result's last bit. (>> on a negative value is arithmetic, as
  * every compiler lux supports does it: gcc, clang, arm-none-eabi, riscv.) Split form: each
  * product >> 2 is H 2^30 + M 2^14 + (L >> 2), and four L >> 2 plus 2^13 stay under 2^32. */
+/* (kept apart from dot4 with a zero fourth term: 0.5% fewer Cortex-M0 instructions per bunny
+ * frame and 200 bytes less) */
 static inline lux_fixed lux__fx_dot3_halves(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
                                             lux_fixed b2)
 {
@@ -355,19 +323,18 @@ int lux__fx_normalize3(lux_fixed v[3]);
 static inline int64_t lux__fx_recip_hi(lux_fixed k)
 {
     if (k <= 0) return (int64_t)1 << 30;
-    return (int64_t)lux__udiv64_32(((uint64_t)1 << 46) + (uint32_t)(k / 2), (uint32_t)k);
+    return (int64_t)((((uint64_t)1 << 46) + (uint32_t)(k / 2)) / (uint32_t)k);
 }
-/* a * r for r from lux__fx_recip_hi, rounded, saturated. */
+/* a * r for r in [0, 2^46] (lux__fx_recip_hi's range), rounded, saturated. */
 static inline lux_fixed lux__fx_mul_hi(lux_fixed a, int64_t r)
 {
     if (r <= ((int64_t)1 << 32)) {
-        /* r in [0, 2^32]: a signed 32 x unsigned 32 product, plus a 2^32 when r is 2^32 */
-        int64_t p = r >= 0 ? lux__mulsu32(a, (uint32_t)r) + (r >> 32 ? (int64_t)a * 4294967296 : 0) : (int64_t)a * r;
+        /* a signed 32 x unsigned 32 product, plus a 2^32 when r is 2^32 */
+        int64_t p = lux__mulsu32(a, (uint32_t)r) + (r >> 32 ? (int64_t)a * 4294967296 : 0);
         return lux__fx_sat64((p + ((int64_t)1 << 29)) >> 30);
     }
-    if (r < ((int64_t)1 << 47)) /* k < 1/4: r large; r >> 16 < 2^31 */
-        return lux__fx_sat64((lux__muls32(a, (int32_t)(r >> 16)) + ((int64_t)1 << 13)) >> 14);
-    return lux__fx_sat64((((int64_t)a * (r >> 16)) + ((int64_t)1 << 13)) >> 14);
+    /* k < 1/4: r large; r >> 16 <= 2^30 */
+    return lux__fx_sat64((lux__muls32(a, (int32_t)(r >> 16)) + ((int64_t)1 << 13)) >> 14);
 }
 /* Clipping's parameter d_in / (d_in - d_out) in Q2.30 for d_in >= 0 > d_out, and a + t (b - a)
  * with it: S15.16 would keep 16 bits of t, an error of 0.5 for coordinates near 32767. */

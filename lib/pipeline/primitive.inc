@@ -167,23 +167,12 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
     return flags;
 }
 
-/* Twice the signed area of (a, b, c) in the y-down window, as lux__area2: the clamped coordinates
- * (|x|, |y| <= 2^23 * 4) make each difference fit 32 bits, so the products take 32 x 32 halves. */
-static int64_t TAG(area2)(const lux__rvert *a, const lux__rvert *b, const lux__rvert *c)
-{
-#if S_IS_FIXED
-    return lux__muls32(b->x - a->x, c->y - a->y) - lux__muls32(c->x - a->x, b->y - a->y);
-#else
-    return lux__area2(a, b, c);
-#endif
-}
-
 /* A triangle whose height is under one sub-pixel unit: degenerate at the precision of the snap.
  * Collinear vertices (zero area in object space, where GL draws nothing) snap independently and
  * may gain such a sliver of area, which would then hold the pixel centres on their line. */
 static int TAG(sliver)(const lux__rtri *t)
 {
-    int64_t a2 = TAG(area2)(&t->v[0], &t->v[1], &t->v[2]), len = 0;
+    int64_t a2 = lux__area2(&t->v[0], &t->v[1], &t->v[2]), len = 0;
     if (a2 <= 0) return 1;
     for (int i = 0; i < 3; i++) {
         const lux__rvert *p = &t->v[i], *q = &t->v[i == 2 ? 0 : i + 1];
@@ -221,7 +210,7 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
                               const uint16_t *const *flat, const SCALAR *w, int n, const int32_t (*var)[LUX__VARYINGS])
 {
     int64_t area = 0;
-    for (int i = 1; i + 1 < n; i++) area += TAG(area2)(rv[0], rv[i], rv[i + 1]);
+    for (int i = 1; i + 1 < n; i++) area += lux__area2(rv[0], rv[i], rv[i + 1]);
     if (area == 0) return;
     /* window y runs down here, so a counter-clockwise triangle in GL's window has negative area */
     int ccw = area < 0;

@@ -145,18 +145,6 @@ typedef struct basis {
     int64_t dx, dy;   /* centre of the reference pixel minus vertex 0, sub-pixels */
 } basis;
 
-/* Bits of x > 0 (floor(log2 x) + 1). */
-static int bit_length(uint64_t x)
-{
-#if defined(__GNUC__)
-    return 64 - __builtin_clzll(x);
-#else
-    int n = 0;
-    while (x) { n++; x >>= 1; }
-    return n;
-#endif
-}
-
 /* The basis is delta 2^38 / area2 for four coordinate deltas: one reciprocal of the area serves
  * all four (one division, not four; a 64-bit division is a long library call on a 32-bit core).
  * The area is scaled to 32 significant bits, A = area2 2^-sh in [2^31, 2^32), and R = 2^63 / A
@@ -171,7 +159,7 @@ typedef struct recip {
 
 static void recip_setup(recip *rc, int64_t area2) /* area2 > 0 */
 {
-    int sh = bit_length((uint64_t)area2) - 32;
+    int sh = lux__bit_length64((uint64_t)area2) - 32;
     uint32_t a = (uint32_t)(sh >= 0 ? (uint64_t)area2 >> sh : (uint64_t)area2 << -sh);
     rc->r = ((uint64_t)1 << 63) / a;
     rc->shift = 25 + sh;

@@ -9,6 +9,7 @@
 #define LUX_RASTER_H
 #include <stdint.h>
 #include "lux/lux.h"
+#include "math/fixed.h"
 
 #define LUX__SUB (1 << LUX_SUBPIXEL_BITS)       /* sub-pixel units per pixel */
 #define LUX__Z_ONE ((uint32_t)1 << 30)          /* window depth 1.0 */
@@ -68,9 +69,11 @@ int lux__raster_bbox(lux__rtri *t);
 /* t[0]; for a LUX__R_PHONG record also t[1], its varyings (a lux__varyings in the record's bytes) */
 void lux__raster_triangle(const lux__target *target, const lux__rtri *t);
 void lux__raster_clear(const lux__target *target, const lux__rtri *clear);
-/* Twice the signed area in the y-down window, in square sub-pixels. */
+/* Twice the signed area in the y-down window, in square sub-pixels. Window coordinates are clamped
+ * to +-4 LUX_MAX_SIZE pixels (2^23 sub-pixels), so each difference fits 32 bits and the products are
+ * 32 x 32 (from 16-bit halves on a Cortex-M0, fixed.h). */
 static inline int64_t lux__area2(const lux__rvert *a, const lux__rvert *b, const lux__rvert *c)
 {
-    return (int64_t)(b->x - a->x) * (c->y - a->y) - (int64_t)(c->x - a->x) * (b->y - a->y);
+    return lux__muls32(b->x - a->x, c->y - a->y) - lux__muls32(c->x - a->x, b->y - a->y);
 }
 #endif

@@ -122,12 +122,9 @@ static void check_div(uint64_t n, uint32_t d)
     uint32_t r;
     uint64_t q = lux__udiv64_by(n, &dv, &r);
     if (q != n / d || r != n % d) fail_msg("udiv64 %llu / %u", (unsigned long long)n, d);
-    if (lux__udiv64_32_recip(n, d) != n / d) fail_msg("udiv64_32 %llu / %u", (unsigned long long)n, d);
     int64_t sn = (int64_t)n;
     if (sn != INT64_MIN) {
         if (lux__sdiv64_by(sn, &dv) != sn / (int64_t)d) fail_msg("sdiv64_by %lld / %u", (long long)sn, d);
-        int32_t sd = (int32_t)d;
-        if (sd != -1 && lux__sdiv64_32_recip(sn, sd) != sn / sd) fail_msg("sdiv64_32 %lld / %d", (long long)sn, sd);
     }
 }
 
