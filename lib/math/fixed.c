@@ -159,6 +159,37 @@ uint32_t lux__isqrt64(uint64_t v)
     if (lux__mulu32((uint32_t)r, (uint32_t)r) > vn) r--;
     return (uint32_t)r >> k;
 }
+/* a straight-line seed and three Newton steps y' = y (3 - M y^2) / 2 */
+int64_t lux__fx_rsqrt_q32(uint64_t q, lux_fixed *len)
+{
+    /* q = m 4^j, m in [2^30, 2^32): with e bits, j = ceil((e - 32) / 2) */
+    int j = (lux__bit_length64(q) + 33) / 2 - 32;
+    uint32_t m = (uint32_t)(j >= 0 ? q >> (2 * j) : q << (-2 * j));
+    /* M = m 2^-32 in [1/4, 1): 1/sqrt(M) ~ 2.13 - 1.215 M within 8.7%; two steps on 16-bit values
+     * with plain 32-bit products (-> 1.1% -> 2^-12.4), the last in 32-bit precision */
+    uint32_t m16 = m >> 16;                               /* Q0.16 */
+    uint32_t y16 = 69796u - ((39813u * m16) >> 16);       /* Q1.15 */
+    for (int it = 0; it < 2; it++) {
+        uint32_t t16 = (m16 * y16) >> 16;                 /* ~ sqrt(M), Q1.15 */
+        uint32_t u16 = (t16 * y16) >> 15;                 /* ~ 1, Q1.15 */
+        y16 = (y16 * ((0x18000u - u16) >> 1)) >> 15;
+    }
+    uint32_t y = y16 << 15;                               /* Q2.30 */
+    {
+        uint32_t t = (uint32_t)(lux__mulu32(m, y) >> 32);  /* m y 2^-32 ~ sqrt(M), Q2.30 */
+        uint32_t u = (uint32_t)(lux__mulu32(t, y) >> 30);  /* M y^2 ~ 1, Q2.30 */
+        y = (uint32_t)(lux__mulu32(y, 0xc0000000u - u) >> 31);
+    }
+    if (len) {
+        uint32_t t = (uint32_t)(lux__mulu32(m, y) >> 32); /* sqrt(m 2^-32) in Q2.30 */
+        int sh = 14 - j;                                  /* sqrt(q) = t 2^(j - 14) */
+        if (sh > 0) *len = (lux_fixed)((t + (1u << (sh - 1))) >> sh);
+        else *len = (t >> (31 + sh)) ? LUX__FX_MAX : (lux_fixed)(t << -sh);
+    }
+    if (j > 0) return (int64_t)((y + (1u << (j - 1))) >> j);
+    return (int64_t)y << -j;
+}
+
 lux_fixed lux__fx_sqrt(lux_fixed a)
 {
     if (a <= 0) return 0;
@@ -172,21 +203,14 @@ lux_fixed lux__fx_sqrt(lux_fixed a)
 lux_fixed lux__fx_rsqrt(lux_fixed a)
 {
     if (a <= 0) return LUX__FX_MAX;
-    /* 1/sqrt(a/2^16) * 2^16 = 2^24 / sqrt(a) = 2^40 / s with s = sqrt(a * 2^32) = sqrt(a) 2^16 */
-    uint64_t s = lux__isqrt64((uint64_t)a << 32);
-    if (s == 0) return LUX__FX_MAX;
-    uint64_t q = (((uint64_t)1 << 40) + s / 2) / s;
-    return q > INT32_MAX ? LUX__FX_MAX : (lux_fixed)q;
+    /* a 2^-16 is q 2^-32 for q = a 2^16; 1 / sqrt of it with 30 fraction bits, down to 16 */
+    int64_t r = (lux__fx_rsqrt_q32((uint64_t)a << 16, NULL) + (1 << 13)) >> 14;
+    return r > INT32_MAX ? LUX__FX_MAX : (lux_fixed)r;
 }
 
 lux_fixed lux__fx_length3(lux_fixed x, lux_fixed y, lux_fixed z)
 {
-    /* components up to 2^31 square to 2^62; three of them still fit a uint64 */
-    uint64_t ax = (uint64_t)(x < 0 ? -(int64_t)x : x);
-    uint64_t ay = (uint64_t)(y < 0 ? -(int64_t)y : y);
-    uint64_t az = (uint64_t)(z < 0 ? -(int64_t)z : z);
-    uint64_t s = lux__mulu32((uint32_t)ax, (uint32_t)ax) + lux__mulu32((uint32_t)ay, (uint32_t)ay) +
-                 lux__mulu32((uint32_t)az, (uint32_t)az); /* units 2^-32 */
+    uint64_t s = lux__fx_sumsq3(x, y, z); /* units 2^-32; three squares of 2^62 still fit */
     uint64_t r = lux__isqrt64(s);                          /* units 2^-16 */
     if (lux__mulu32((uint32_t)r, (uint32_t)r) + r < s) r++;
     return r > INT32_MAX ? LUX__FX_MAX : (lux_fixed)r;

@@ -305,6 +305,18 @@ static inline int32_t lux__fx_to_unit_int(lux_fixed s, int32_t k)
 lux_fixed lux__fx_div(lux_fixed a, lux_fixed b);
 /* floor(sqrt(v)), exact. */
 uint32_t lux__isqrt64(uint64_t v);
+/* x^2 + y^2 + z^2 in units of 2^-32, exact (under 3 2^62). */
+static inline uint64_t lux__fx_sumsq3(lux_fixed x, lux_fixed y, lux_fixed z)
+{
+    uint32_t ax = x < 0 ? 0u - (uint32_t)x : (uint32_t)x, ay = y < 0 ? 0u - (uint32_t)y : (uint32_t)y;
+    uint32_t az = z < 0 ? 0u - (uint32_t)z : (uint32_t)z;
+    return lux__mulu32(ax, ax) + lux__mulu32(ay, ay) + lux__mulu32(az, az);
+}
+/* For q > 0 in units of 2^-32 (a lux__fx_sumsq3): 2^46 / sqrt(q), which is 1 / sqrt(q 2^-32) with
+ * 30 fraction bits (for lux__fx_mul_hi), and, when len is not NULL, sqrt(q) as S15.16 (saturated).
+ * Relative error under 2^-23, without a division or a bit-by-bit root: the lighting's unit vectors
+ * and distances per vertex. */
+int64_t lux__fx_rsqrt_q32(uint64_t q, lux_fixed *len);
 /* sqrt(a) for a >= 0 (0 for a <= 0). */
 lux_fixed lux__fx_sqrt(lux_fixed a);
 /* 1 / sqrt(a) for a > 0 (LUX__FX_MAX for a <= 0). */

@@ -4,67 +4,14 @@
 
 /* ---- scalar helpers of the lighting loop ---- */
 
-#if S_IS_FIXED
-
-/* For q > 0 in units of 2^-32 (a sum of squares of S15.16 values): 2^46 / sqrt(q), which is
- * 1 / sqrt(q 2^-32) as a lux__recip (30 fraction bits, applied by S_MUL_HI), and, when len is not
- * NULL, sqrt(q) as S15.16 (saturated). Relative error under 2^-23 (measured over random
- * mantissas): a straight-line seed and three Newton steps y' = y (3 - M y^2) / 2, no table, no
- * division and no bit-by-bit root (the Cortex-M0 has neither a divider nor a 64-bit multiply). */
-static int64_t lux__light_rsqrt(uint64_t q, lux_fixed *len)
-{
-    int j = 0; /* q = m 4^j, m in [2^30, 2^32) */
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__aarch64__))
-    /* one instruction here; the loops below (the same j and m) are cheaper than libgcc's
-     * __clzdi2 on cores without a count-leading-zeros instruction (Armv6-M, rv32imc) */
-    j = (64 - __builtin_clzll(q) + 33) / 2 - 32; /* bit length e: j = ceil((e - 32) / 2) */
-    uint32_t m = (uint32_t)(j >= 0 ? q >> (2 * j) : q << (-2 * j));
-#else
-    while (q >> 32) { q >>= 2; j++; }
-    uint32_t m = (uint32_t)q;
-    while (m < 0x40000000u) { m <<= 2; j--; }
-#endif
-    /* M = m 2^-32 in [1/4, 1): 1/sqrt(M) ~ 2.13 - 1.215 M within 8.7%; two steps on 16-bit values
-     * with plain 32-bit products (-> 1.1% -> 2^-12.4), the last in 32-bit precision */
-    uint32_t m16 = m >> 16;                               /* Q0.16 */
-    uint32_t y16 = 69796u - ((39813u * m16) >> 16);       /* Q1.15 */
-    for (int it = 0; it < 2; it++) {
-        uint32_t t16 = (m16 * y16) >> 16;                 /* ~ sqrt(M), Q1.15 */
-        uint32_t u16 = (t16 * y16) >> 15;                 /* ~ 1, Q1.15 */
-        y16 = (y16 * ((0x18000u - u16) >> 1)) >> 15;
-    }
-    uint32_t y = y16 << 15;                               /* Q2.30 */
-    {
-        uint32_t t = (uint32_t)(lux__mulu32(m, y) >> 32);  /* m y 2^-32 ~ sqrt(M), Q2.30 */
-        uint32_t u = (uint32_t)(lux__mulu32(t, y) >> 30);  /* M y^2 ~ 1, Q2.30 */
-        y = (uint32_t)(lux__mulu32(y, 0xc0000000u - u) >> 31);
-    }
-    if (len) {
-        uint32_t t = (uint32_t)(lux__mulu32(m, y) >> 32); /* sqrt(m 2^-32) in Q2.30 */
-        int sh = 14 - j;                                  /* sqrt(q) = t 2^(j - 14) */
-        if (sh > 0) *len = (lux_fixed)((t + (1u << (sh - 1))) >> sh);
-        else *len = (t >> (31 + sh)) ? LUX__FX_MAX : (lux_fixed)(t << -sh);
-    }
-    if (j > 0) return (int64_t)((y + (1u << (j - 1))) >> j);
-    return (int64_t)y << -j;
-}
-
-static uint64_t lux__light_sumsq(lux_fixed x, lux_fixed y, lux_fixed z)
-{
-    uint32_t ax = x < 0 ? 0u - (uint32_t)x : (uint32_t)x, ay = y < 0 ? 0u - (uint32_t)y : (uint32_t)y;
-    uint32_t az = z < 0 ? 0u - (uint32_t)z : (uint32_t)z;
-    return lux__mulu32(ax, ax) + lux__mulu32(ay, ay) + lux__mulu32(az, az); /* < 3 2^62 */
-}
-#endif
-
 /* |(x, y, z)| and its reciprocal (*inv, for S_MUL_HI); 0 (and *inv unset) for a zero vector. */
 static inline SCALAR TAG(length_recip)(SCALAR x, SCALAR y, SCALAR z, TAG(lux__recip) *inv)
 {
 #if S_IS_FIXED
-    uint64_t q = lux__light_sumsq(x, y, z);
+    uint64_t q = lux__fx_sumsq3(x, y, z);
     if (!q) return 0;
     lux_fixed len;
-    *inv = lux__light_rsqrt(q, &len);
+    *inv = lux__fx_rsqrt_q32(q, &len);
     return len;
 #else
     float q = x * x + y * y + z * z;
@@ -88,9 +35,9 @@ static inline SCALAR TAG(length_recip)(SCALAR x, SCALAR y, SCALAR z, TAG(lux__re
 static inline int TAG(recip_length)(SCALAR x, SCALAR y, SCALAR z, TAG(lux__recip) *inv)
 {
 #if S_IS_FIXED
-    uint64_t q = lux__light_sumsq(x, y, z);
+    uint64_t q = lux__fx_sumsq3(x, y, z);
     if (!q) return 0;
-    *inv = lux__light_rsqrt(q, NULL);
+    *inv = lux__fx_rsqrt_q32(q, NULL);
     return 1;
 #else
     return TAG(length_recip)(x, y, z, inv) > S_ZERO;
@@ -101,7 +48,7 @@ static inline int TAG(recip_length)(SCALAR x, SCALAR y, SCALAR z, TAG(lux__recip
 static inline TAG(lux__recip) TAG(recip)(SCALAR k)
 {
 #if S_IS_FIXED
-    return lux__light_rsqrt(lux__mulu32((uint32_t)k, (uint32_t)k), NULL);
+    return lux__fx_rsqrt_q32(lux__mulu32((uint32_t)k, (uint32_t)k), NULL);
 #else
     return 1.0f / k;
 #endif
@@ -212,6 +159,14 @@ static inline SCALAR TAG(power)(const TAG(lux__power) *p, const SCALAR *table, S
     return S_POW(x, p->s);
 }
 
+/* e_cm + a_cm a_cs, the part of a face's colour no light adds to (GL 1.5, section 2.14.1): per
+ * state change from the material, per vertex under colour material. */
+static inline void TAG(scene_colour)(const SCALAR *emission, const SCALAR *ambient, const SCALAR *model_ambient,
+                                     SCALAR out[3])
+{
+    for (int k = 0; k < 3; k++) out[k] = S_ADD(emission[k], S_MUL(ambient[k], model_ambient[k]));
+}
+
 /* Derived state: recomputed only when the state it comes from changed (ctx->dirty). */
 static void TAG(validate)(lux_context *ctx)
 {
@@ -241,7 +196,7 @@ static void TAG(validate)(lux_context *ctx)
     if (ctx->dirty & LUX__DIRTY_LIGHTS) {
         for (int f = 0; f < 2; f++) {
             const TAG(lux__material_params) *M = &st->material[f];
-            for (int k = 0; k < 3; k++) st->_base[f][k] = S_ADD(M->emission[k], S_MUL(M->ambient[k], st->model_ambient[k]));
+            TAG(scene_colour)(M->emission, M->ambient, st->model_ambient, st->_base[f]);
             /* the shininess table is rebuilt only when the shininess changed */
             if (st->_shine[f].s != M->shininess) TAG(power_setup)(&st->_shine[f], M->shininess, st->_shine_table[f], f);
         }
@@ -329,8 +284,7 @@ static LUX__LIGHT_INLINE void TAG(light_vertex_with)(const lux_context *ctx, con
     for (int f = 0; f < faces; f++) {
         TAG(face_material_for)(ctx, f, vc, &fm[f]);
         if (cm) {
-            for (int k = 0; k < 3; k++)
-                acc[f][k] = S_ADD(fm[f].emission[k], S_MUL(fm[f].ambient[k], st->model_ambient[k]));
+            TAG(scene_colour)(fm[f].emission, fm[f].ambient, st->model_ambient, acc[f]);
         } else {
             memcpy(acc[f], st->_base[f], sizeof acc[f]);
         }
