@@ -141,24 +141,23 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
     b->m = (((uint32_t)1 << b->shift) + (uint32_t)rows - 1u) / (uint32_t)rows;
     b->count = count;
     b->start = b->entry = NULL;
-    size_t total = (size_t)count + 2u;
-    for (size_t i = 0; i < ctx->sink.count; i++) {
-        int a, z;
-        bin_span(b, &ctx->sink.rec[i], &a, &z);
-        if (z >= a) total += (size_t)(z - a + 1);
-    }
-    if (total > UINT32_MAX / 4u) return;
-    uint32_t *start = (uint32_t *)lux__work_borrow(ctx, total * sizeof(uint32_t), 0);
+    /* counts of bin k in start[k + 2], in one pass over the records; after the sums start[k + 1]
+     * is where bin k begins, the cursor that filling moves on to where bin k + 1 begins */
+    uint32_t *start = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * ((size_t)count + 2u), 0);
     if (!start) return;
-    uint32_t *entry = start + count + 2;
-    /* counts of bin k in start[k + 2]; after the sums start[k + 1] is where bin k begins, the
-     * cursor that filling moves on to where bin k + 1 begins */
-    memset(start, 0, sizeof(uint32_t) * (size_t)(count + 2));
+    memset(start, 0, sizeof(uint32_t) * ((size_t)count + 2u));
+    size_t total = 0;
     for (size_t i = 0; i < ctx->sink.count; i++) {
         int a, z;
         bin_span(b, &ctx->sink.rec[i], &a, &z);
         for (int k = a; k <= z; k++) start[k + 2]++;
+        if (z >= a) total += (size_t)(z - a + 1);
     }
+    if (total > UINT32_MAX / 4u - (size_t)count - 4u) return;
+    /* the entries just below the counts: a larger borrow from the same end of the work memory
+     * leaves the counts where they are (8 bytes for its alignment) */
+    uint32_t *entry = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * (total + (size_t)count + 2u) + 8u, 0);
+    if (!entry) return;
     for (int k = 1; k < count + 2; k++) start[k] += start[k - 1];
     for (size_t i = 0; i < ctx->sink.count; i++) {
         int a, z;
