@@ -80,8 +80,8 @@ awk -F'\t' 'NR > 1 && $2 != "floor" && ($10 == "FAIL" || $10 == "error") {
 echo
 echo "## Results"
 echo
-echo "| scene | pipeline | reference | % within 1 | max diff | coverage mismatches | result |"
-echo "|---|---|---|---|---|---|---|"
+echo "| scene | pipeline | reference | % within 1 | % within 2 | max diff | coverage mismatches | result |"
+echo "|---|---|---|---|---|---|---|---|"
 awk -F'\t' 'NR > 1 && $2 != "floor" {
         st = $10
         if (st == "pass") st = "pass"
@@ -92,7 +92,7 @@ awk -F'\t' 'NR > 1 && $2 != "floor" {
         ref = $3
         if (ref == "llvmpipe" || ref == "softpipe") ref = "Mesa " ref
         if (ref == "lux-float") ref = "lux float (issue 5)"
-        printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, ref, $4, $6, cov, st
+        printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, ref, $4, $5, $6, cov, st
     }' "$results"
 echo
 echo "## Noise floor: softpipe against llvmpipe"
