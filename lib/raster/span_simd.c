@@ -10,21 +10,39 @@
     __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ && (defined(__x86_64__) || defined(__aarch64__))
 #define LUX__SPAN_SIMD 1
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+/* the lanes' top bits in one instruction (movmskps), where the generic form is a chain of
+ * extractions */
+#define MASK4(v) _mm_movemask_ps(_mm_castsi128_ps((__m128i)(v)))
+#define MASK8(v) _mm256_movemask_ps(_mm256_castsi256_ps((__m256i)(v)))
+#else
+#define MASK4(v) ((int)((v)[0] >> 31) | (int)((v)[1] >> 31) << 1 | (int)((v)[2] >> 31) << 2 | (int)((v)[3] >> 31) << 3)
+#endif
+
 #define W 4
 #define FN span_w4
+#define LOOP span_w4_loop
+#define MASK MASK4
 #define ATTR
 #include "raster/span_simd.inc"
 #undef W
 #undef FN
+#undef LOOP
+#undef MASK
 #undef ATTR
 
 #if defined(__x86_64__)
 #define W 8
 #define FN span_avx2
+#define LOOP span_avx2_loop
+#define MASK MASK8
 #define ATTR __attribute__((target("avx2")))
 #include "raster/span_simd.inc"
 #undef W
 #undef FN
+#undef LOOP
+#undef MASK
 #undef ATTR
 #endif
 #endif
