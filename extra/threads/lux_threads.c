@@ -5,6 +5,12 @@
  * the caller takes jobs too, then sleeps on `done` until every call of the batch has returned. A
  * worker reads fn and arg under the mutex together with its index, so a late worker can never run a
  * finished batch's function: once `next` reaches `count` it only goes back to sleep.
+ *
+ * A renderer runs a few short batches a frame (lighting, assembly, tiles), so sleeping on a
+ * condition variable between them would cost a wake-up each time (tens of microseconds on a VM,
+ * several per cent of a 1 ms frame). Before sleeping, a worker polls the batch counter for a few
+ * microseconds, and the caller polls `finished`; both then sleep as before. Those counters are
+ * also read without the mutex, so every access to them is atomic (GCC/clang builtins).
  */
 #define _POSIX_C_SOURCE 200809L
 #include "lux/threads.h"
@@ -28,9 +34,47 @@ struct lux_thread_pool {
     void *arg;
     int count;
     int next;
-    int finished;
+    int finished;             /* atomic: polled without the mutex */
+    unsigned batch;           /* atomic: how many batches have started */
     int shutdown;
 };
+
+#if defined(__GNUC__)
+#define LOAD(p) __atomic_load_n(p, __ATOMIC_ACQUIRE)
+#define STORE(p, v) __atomic_store_n(p, v, __ATOMIC_RELEASE)
+#if defined(__x86_64__) || defined(__i386__)
+#define RELAX() __builtin_ia32_pause()
+#else
+#define RELAX() ((void)0)
+#endif
+#define SPIN_ROUNDS 4000 /* of pause: some 10-100 microseconds, then sleep */
+#else /* no atomics: never poll, always sleep */
+#define LOAD(p) (*(p))
+#define STORE(p, v) (*(p) = (v))
+#define RELAX() ((void)0)
+#define SPIN_ROUNDS 0
+#endif
+
+/* Poll until *p differs from `seen` (1) or the rounds run out (0). Called without the mutex. */
+static int spin_until_changed(const unsigned *p, unsigned seen)
+{
+    for (int i = 0; i < SPIN_ROUNDS; i++) {
+        if (LOAD(p) != seen)
+            return 1;
+        RELAX();
+    }
+    return 0;
+}
+
+static int spin_until_done(const int *finished, int count)
+{
+    for (int i = 0; i < SPIN_ROUNDS; i++) {
+        if (LOAD(finished) == count)
+            return 1;
+        RELAX();
+    }
+    return 0;
+}
 
 static void set_err(char *err, size_t err_size, const char *msg, int code)
 {
@@ -63,7 +107,9 @@ static void take_jobs(lux_thread_pool *pool)
         pthread_mutex_unlock(&pool->lock);
         fn(arg, index);
         pthread_mutex_lock(&pool->lock);
-        if (++pool->finished == pool->count)
+        int finished = LOAD(&pool->finished) + 1;
+        STORE(&pool->finished, finished);
+        if (finished == pool->count)
             pthread_cond_signal(&pool->done);
     }
 }
@@ -73,8 +119,14 @@ static void *worker_main(void *p)
     lux_thread_pool *pool = (lux_thread_pool *)p;
     pthread_mutex_lock(&pool->lock);
     for (;;) {
-        while (!pool->shutdown && pool->next >= pool->count)
-            pthread_cond_wait(&pool->work, &pool->lock);
+        while (!pool->shutdown && pool->next >= pool->count) {
+            unsigned seen = LOAD(&pool->batch);
+            pthread_mutex_unlock(&pool->lock);
+            int started = spin_until_changed(&pool->batch, seen);
+            pthread_mutex_lock(&pool->lock);
+            if (!started && !pool->shutdown && pool->next >= pool->count && LOAD(&pool->batch) == seen)
+                pthread_cond_wait(&pool->work, &pool->lock);
+        }
         if (pool->shutdown)
             break;
         take_jobs(pool);
@@ -173,12 +225,18 @@ void lux_thread_pool_run(void *runner, lux_job_fn fn, void *arg, int count)
     pthread_mutex_lock(&pool->lock);
     pool->fn = fn;
     pool->arg = arg;
-    pool->finished = 0;
+    STORE(&pool->finished, 0);
     pool->next = 0;
     pool->count = count;
+    STORE(&pool->batch, pool->batch + 1);
     pthread_cond_broadcast(&pool->work);
     take_jobs(pool);
-    while (pool->finished < pool->count)
+    if (LOAD(&pool->finished) < count) {
+        pthread_mutex_unlock(&pool->lock);
+        spin_until_done(&pool->finished, count);
+        pthread_mutex_lock(&pool->lock);
+    }
+    while (LOAD(&pool->finished) < pool->count)
         pthread_cond_wait(&pool->done, &pool->lock);
     pool->fn = NULL;
     pool->arg = NULL;
