@@ -112,8 +112,15 @@ static inline void lux__error(lux_context *ctx, lux_enum e)
 #define LUX__OUTSIDE_BEGIN(ctx) do { LUX__CHECK(ctx); \
     if ((ctx)->prim_mode) { lux__error((ctx), LUX_INVALID_OPERATION); return; } } while (0)
 
-/* frame.c: a finished triangle or a clear goes to the frame (raster now, or record into sink). */
-void lux__frame_emit(lux_context *ctx, lux__sink *sink, const lux__rtri *t);
+/* frame.c: a finished triangle or a clear goes to the frame (raster now, or record into sink).
+ * t may be the sink's next free record (lux__frame_slot): then recording copies nothing. */
+void lux__frame_emit(lux_context *ctx, lux__sink *sink, lux__rtri *t);
+/* Where to build the next triangle for lux__frame_emit: in deferred mode the sink's next free
+ * record, so that the record is written once, else (or when the sink is full) scratch. */
+static inline lux__rtri *lux__frame_slot(const lux_context *ctx, const lux__sink *sink, lux__rtri *scratch)
+{
+    return ctx->deferred && sink->count < sink->cap ? &sink->rec[sink->count] : scratch;
+}
 /* frame.c: a per-pixel shaded triangle and its varyings (two records, or none when only one fits). */
 void lux__frame_emit_phong(lux_context *ctx, lux__sink *sink, const lux__rtri *t, const lux__varyings *v);
 /* frame.c: borrow `bytes` (aligned to 8) from the end of the work memory for the current draw, or

@@ -76,11 +76,14 @@ static void emit(lux_context *ctx, lux__sink *sink, const lux__rtri *r, size_t n
     }
 }
 
-void lux__frame_emit(lux_context *ctx, lux__sink *sink, const lux__rtri *t)
+void lux__frame_emit(lux_context *ctx, lux__sink *sink, lux__rtri *t)
 {
-    lux__rtri r = *t;
-    if (!(r.flags & (LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH)) && !in_frame(ctx, &r)) return;
-    emit(ctx, sink, &r, 1);
+    if (!(t->flags & (LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH)) && !in_frame(ctx, t)) return;
+    if (ctx->deferred && t == sink->rec + sink->count && sink->count < sink->cap) {
+        sink->count++; /* built in place (lux__frame_slot) */
+        return;
+    }
+    emit(ctx, sink, t, 1);
 }
 
 void lux__frame_emit_phong(lux_context *ctx, lux__sink *sink, const lux__rtri *t, const lux__varyings *v)

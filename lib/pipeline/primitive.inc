@@ -221,23 +221,23 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
     if (ctx->shade_model == LUX_FLAT) flags |= LUX__R_AFFINE;
     if (var) flags |= LUX__R_PHONG | (front ? 0u : LUX__R_BACK);
     for (int i = 1; i + 1 < n; i++) {
-        lux__rtri t;
+        lux__rtri scratch, *t = var ? &scratch : lux__frame_slot(ctx, sink, &scratch);
         int i1 = i, i2 = i + 1;
         if (area < 0) { i1 = i + 1; i2 = i; }
-        TAG(put_rvert)(&t.v[0], rv[0], flat ? flat[back] : back ? back16[0] : rv[0]->c);
-        TAG(put_rvert)(&t.v[1], rv[i1], flat ? flat[back] : back ? back16[i1] : rv[i1]->c);
-        TAG(put_rvert)(&t.v[2], rv[i2], flat ? flat[back] : back ? back16[i2] : rv[i2]->c);
-        if (TAG(sliver)(&t)) continue; /* degenerate, or thinner than the snapping's precision */
-        t.flags = TAG(set_weights)(&t, w[0], w[i1], w[i2], flags);
+        TAG(put_rvert)(&t->v[0], rv[0], flat ? flat[back] : back ? back16[0] : rv[0]->c);
+        TAG(put_rvert)(&t->v[1], rv[i1], flat ? flat[back] : back ? back16[i1] : rv[i1]->c);
+        TAG(put_rvert)(&t->v[2], rv[i2], flat ? flat[back] : back ? back16[i2] : rv[i2]->c);
+        if (TAG(sliver)(t)) continue; /* degenerate, or thinner than the snapping's precision */
+        t->flags = TAG(set_weights)(t, w[0], w[i1], w[i2], flags);
         if (!var) {
-            lux__frame_emit(ctx, sink, &t);
+            lux__frame_emit(ctx, sink, t);
             continue;
         }
         lux__varyings vy;
         memcpy(vy.v[0], var[0], sizeof vy.v[0]);
         memcpy(vy.v[1], var[i1], sizeof vy.v[1]);
         memcpy(vy.v[2], var[i2], sizeof vy.v[2]);
-        lux__frame_emit_phong(ctx, sink, &t, &vy);
+        lux__frame_emit_phong(ctx, sink, t, &vy);
     }
 }
 
