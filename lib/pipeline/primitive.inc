@@ -457,6 +457,7 @@ typedef struct TAG(draw_job) {
     int drawcount, first, lo, nverts, ntris, parts;
     TAG(lux__lit_vertex) *lit;
     lux__sink part[LUX__MAX_PARTS];
+    lux__rtri *dest[LUX__MAX_PARTS]; /* where each part's records close up to */
 } TAG(draw_job);
 
 static void TAG(light_job)(void *arg, int part)
@@ -486,6 +487,13 @@ static void TAG(assemble_job)(void *arg, int part)
         }
         base += n;
     }
+}
+
+static void TAG(close_up_job)(void *arg, int part)
+{
+    TAG(draw_job) *j = (TAG(draw_job) *)arg;
+    const lux__sink *k = &j->part[part];
+    if (k->count && j->dest[part] != k->rec) memcpy(j->dest[part], k->rec, k->count * sizeof(lux__rtri));
 }
 
 static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
@@ -542,11 +550,21 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
             TAG(assemble_job)(&j, 0);
             ctx->sink = j.part[0];
         } else {
+            /* when all the records fit in the first share (the usual case), no part's new place
+             * overlaps any part's records, so the parts move in parallel; else one by one, in
+             * order (each moves down, over nothing still to be read) */
+            size_t total = 0;
             for (int p = 0; p < j.parts; p++) {
-                if (j.part[p].rec != ctx->sink.rec + ctx->sink.count)
-                    memmove(ctx->sink.rec + ctx->sink.count, j.part[p].rec, j.part[p].count * sizeof(lux__rtri));
-                ctx->sink.count += j.part[p].count;
+                j.dest[p] = ctx->sink.rec + ctx->sink.count + total;
+                total += j.part[p].count;
             }
+            if (total <= share) {
+                lux__run_jobs(ctx, TAG(close_up_job), &j, j.parts);
+            } else {
+                for (int p = 1; p < j.parts; p++)
+                    memmove(j.dest[p], j.part[p].rec, j.part[p].count * sizeof(lux__rtri));
+            }
+            ctx->sink.count += total;
         }
     }
     lux__work_return(ctx);
