@@ -111,6 +111,9 @@ static void TAG(project)(const lux_context *ctx, const SCALAR c[4], lux__rvert *
     rv->z = (uint32_t)(wz < 0 ? 0 : wz > (int64_t)LUX__Z_ONE ? LUX__Z_ONE : wz);
 }
 
+/* Whether back faces take the back colour (emit_polygon): else no one reads it. */
+static int TAG(uses_back)(const lux_context *ctx) { return ctx->two_side && (ctx->enabled & LUX__EN_LIGHTING); }
+
 static void TAG(set_rcolor)(uint16_t out[4], const SCALAR c[4])
 {
     for (int k = 0; k < 4; k++) out[k] = (uint16_t)S_TO_UNIT_INT(TAG(clamp01)(c[k]), LUX__C_MAX);
@@ -125,7 +128,7 @@ static void TAG(finish_vertex)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
     if (!(v->clip[3] > S_ZERO)) { v->outcode = 1u << 6; return; } /* w = 0: the eye point itself */
     TAG(project)(ctx, v->clip, &v->win);
     TAG(set_rcolor)(v->win.c, v->color[0]);
-    TAG(set_rcolor)(v->back16, v->color[1]);
+    if (TAG(uses_back)(ctx)) TAG(set_rcolor)(v->back16, v->color[1]);
 }
 
 /* Perspective weights w_min / w of one triangle, in units of 2^-30, or the affine flag when
@@ -216,7 +219,7 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
     int ccw = area < 0;
     int front = (ctx->front_face == LUX_CCW) ? ccw : !ccw;
     if ((ctx->enabled & LUX__EN_CULL_FACE) && (ctx->cull_mode == LUX_BACK ? !front : front)) return;
-    int back = ctx->two_side && (ctx->enabled & LUX__EN_LIGHTING) && !front;
+    int back = TAG(uses_back)(ctx) && !front;
     uint32_t flags = lux__frame_flags(ctx);
     if (ctx->shade_model == LUX_FLAT) flags |= LUX__R_AFFINE;
     if (var) flags |= LUX__R_PHONG | (front ? 0u : LUX__R_BACK);
@@ -304,7 +307,7 @@ static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(l
         if (!(poly[i].clip[3] > S_ZERO)) return;
         TAG(project)(ctx, poly[i].clip, &rv[i]);
         TAG(set_rcolor)(rv[i].c, poly[i].color[0]);
-        TAG(set_rcolor)(back16[i], poly[i].color[1]);
+        if (TAG(uses_back)(ctx)) TAG(set_rcolor)(back16[i], poly[i].color[1]);
         w[i] = poly[i].clip[3];
         if (phong) TAG(varyings_of)(&poly[i], var[i]);
         rvp[i] = &rv[i];
