@@ -131,6 +131,55 @@ static void bin_span(const bins *b, const lux__rtri *r, int *first, int *last)
     if (*last > b->count - 1) *last = b->count - 1;
 }
 
+/* Binning is a counting sort of the records by bin. With threads and many records it runs as
+ * jobs over contiguous ranges of records: each range counts its records per bin, the counts are
+ * turned into each range's place in each bin (bin by bin, range by range, so a bin still lists
+ * its records in recording order), and each range fills in its entries. */
+typedef struct bin_pass {
+    bins *b;
+    const lux__rtri *rec;
+    size_t n;                    /* records */
+    int parts;
+    uint32_t *cursor;            /* parts x bins: counts, then where each range's next entry goes */
+    uint32_t *entry;
+    size_t total[LUX__MAX_PARTS];
+} bin_pass;
+
+static void bin_range(const bin_pass *p, int part, size_t *lo, size_t *hi)
+{
+    *lo = p->n * (size_t)part / (size_t)p->parts;
+    *hi = p->n * (size_t)(part + 1) / (size_t)p->parts;
+}
+
+static void bin_count_job(void *arg, int part)
+{
+    bin_pass *p = (bin_pass *)arg;
+    uint32_t *cnt = p->cursor + (size_t)part * (size_t)p->b->count;
+    size_t lo, hi, total = 0;
+    bin_range(p, part, &lo, &hi);
+    memset(cnt, 0, sizeof(uint32_t) * (size_t)p->b->count);
+    for (size_t i = lo; i < hi; i++) {
+        int a, z;
+        bin_span(p->b, &p->rec[i], &a, &z);
+        for (int k = a; k <= z; k++) cnt[k]++;
+        if (z >= a) total += (size_t)(z - a + 1);
+    }
+    p->total[part] = total;
+}
+
+static void bin_fill_job(void *arg, int part)
+{
+    bin_pass *p = (bin_pass *)arg;
+    uint32_t *cur = p->cursor + (size_t)part * (size_t)p->b->count;
+    size_t lo, hi;
+    bin_range(p, part, &lo, &hi);
+    for (size_t i = lo; i < hi; i++) {
+        int a, z;
+        bin_span(p->b, &p->rec[i], &a, &z);
+        for (int k = a; k <= z; k++) p->entry[cur[k]++] = (uint32_t)i;
+    }
+}
+
 static void bin_records(lux_context *ctx, bins *b, int rows, int count)
 {
     /* a division per record is a library call on a Cortex-M0: with 2^c >= rows and shift = c + 14,
@@ -144,31 +193,39 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
     b->m = (((uint32_t)1 << b->shift) + (uint32_t)rows - 1u) / (uint32_t)rows;
     b->count = count;
     b->start = b->entry = NULL;
-    /* counts of bin k in start[k + 2], in one pass over the records; after the sums start[k + 1]
-     * is where bin k begins, the cursor that filling moves on to where bin k + 1 begins */
-    uint32_t *start = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * ((size_t)count + 2u), 0);
+    bin_pass p;
+    p.b = b;
+    p.rec = ctx->sink.rec;
+    p.n = ctx->sink.count;
+    /* enough records per job to pay for handing the jobs out */
+    int threads = lux__threads(ctx);
+    p.parts = threads > 1 && p.n >= 4096 ? (threads * 2 < LUX__MAX_PARTS ? threads * 2 : LUX__MAX_PARTS) : 1;
+    /* start (count + 1 words) and the cursors (parts x count) first; the entries then below them:
+     * a larger borrow from the same end of the work memory leaves the first where it is (8 bytes
+     * for its alignment) */
+    size_t head = (size_t)count + 1u + (size_t)p.parts * (size_t)count;
+    uint32_t *start = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * head, 0);
     if (!start) return;
-    memset(start, 0, sizeof(uint32_t) * ((size_t)count + 2u));
+    p.cursor = start + count + 1;
+    lux__run_jobs(ctx, bin_count_job, &p, p.parts);
     size_t total = 0;
-    for (size_t i = 0; i < ctx->sink.count; i++) {
-        int a, z;
-        bin_span(b, &ctx->sink.rec[i], &a, &z);
-        for (int k = a; k <= z; k++) start[k + 2]++;
-        if (z >= a) total += (size_t)(z - a + 1);
+    for (int q = 0; q < p.parts; q++) total += p.total[q];
+    if (total > UINT32_MAX / 4u - head - 4u) return;
+    p.entry = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * (total + head) + 8u, 0);
+    if (!p.entry) return;
+    uint32_t at = 0;
+    for (int k = 0; k < count; k++) {
+        start[k] = at;
+        for (int q = 0; q < p.parts; q++) {
+            uint32_t *cur = &p.cursor[(size_t)q * (size_t)count + (size_t)k], n = *cur;
+            *cur = at;
+            at += n;
+        }
     }
-    if (total > UINT32_MAX / 4u - (size_t)count - 4u) return;
-    /* the entries just below the counts: a larger borrow from the same end of the work memory
-     * leaves the counts where they are (8 bytes for its alignment) */
-    uint32_t *entry = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * (total + (size_t)count + 2u) + 8u, 0);
-    if (!entry) return;
-    for (int k = 1; k < count + 2; k++) start[k] += start[k - 1];
-    for (size_t i = 0; i < ctx->sink.count; i++) {
-        int a, z;
-        bin_span(b, &ctx->sink.rec[i], &a, &z);
-        for (int k = a; k <= z; k++) entry[start[k + 1]++] = (uint32_t)i;
-    }
+    start[count] = at;
+    lux__run_jobs(ctx, bin_fill_job, &p, p.parts);
     b->start = start;
-    b->entry = entry;
+    b->entry = p.entry;
 }
 
 /* Replay bin `index` into its target, in recording order. */
