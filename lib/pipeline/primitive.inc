@@ -449,6 +449,33 @@ static int32_t TAG(index_at)(lux_enum type, const void *indices, int first, int 
     return (int32_t)(((const uint32_t *)indices)[k] & 0x7fffffffu);
 }
 
+/* The smallest and largest index of a list, folded into *lo and *hi: one loop per index type (a
+ * serial pass before the lighting jobs, so it is kept to a few instructions an index). */
+static void TAG(index_range)(lux_enum type, const void *indices, int first, int count, int32_t *lo, int32_t *hi)
+{
+    if (count <= 0) return;
+    int32_t a = *lo, b = *hi;
+    if (!indices) {
+        a = first < a ? first : a;
+        b = first + count - 1 > b ? first + count - 1 : b;
+    } else if (type == LUX_UNSIGNED_BYTE) {
+        const uint8_t *p = (const uint8_t *)indices;
+        for (int k = 0; k < count; k++) { a = p[k] < a ? p[k] : a; b = p[k] > b ? p[k] : b; }
+    } else if (type == LUX_UNSIGNED_SHORT) {
+        const uint16_t *p = (const uint16_t *)indices;
+        for (int k = 0; k < count; k++) { a = p[k] < a ? p[k] : a; b = p[k] > b ? p[k] : b; }
+    } else {
+        const uint32_t *p = (const uint32_t *)indices;
+        for (int k = 0; k < count; k++) {
+            int32_t i = (int32_t)(p[k] & 0x7fffffffu); /* as index_at */
+            a = i < a ? i : a;
+            b = i > b ? i : b;
+        }
+    }
+    *lo = a;
+    *hi = b;
+}
+
 /* A draw whose vertices are lit once into borrowed work memory, then assembled by index. A draw is
  * one or more index lists of one primitive type (lux_multi_draw_elements); triangles are numbered
  * across the lists, and each job assembles a contiguous range of those numbers. */
@@ -505,12 +532,7 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
     int32_t lo = INT32_MAX, hi = -1;
     int64_t ntris = 0;
     for (int d = 0; d < drawcount; d++) {
-        const void *ix = lists ? lists[d] : NULL;
-        for (int k = 0; k < counts[d]; k++) {
-            int32_t i = TAG(index_at)(type, ix, first, k);
-            if (i < lo) lo = i;
-            if (i > hi) hi = i;
-        }
+        TAG(index_range)(type, lists ? lists[d] : NULL, first, counts[d], &lo, &hi);
         ntris += TAG(prim_triangles)(mode, counts[d]);
     }
     if (hi < lo || ntris == 0) return 1;
