@@ -498,6 +498,27 @@ static void TAG(light_job)(void *arg, int part)
     for (int i = a; i < b; i++) TAG(array_vertex)(j->ctx, j->lo + i, &j->lit[i]);
 }
 
+/* Triangles k0 .. k1 - 1 of an index list of LUX_TRIANGLES (16- or 32-bit indices, as index_at). */
+static void TAG(assemble_triangles)(TAG(draw_job) *j, int part, const void *ix, int k0, int k1)
+{
+    const TAG(lux__lit_vertex) *lit = j->lit;
+    const int32_t lo = j->lo;
+    lux__sink *sink = &j->part[part];
+    if (j->type == LUX_UNSIGNED_SHORT) {
+        const uint16_t *q = (const uint16_t *)ix + 3 * (size_t)k0;
+        for (int k = k0; k < k1; k++, q += 3) {
+            const TAG(lux__lit_vertex) *c = &lit[q[2] - lo];
+            TAG(triangle)(j->ctx, sink, &lit[q[0] - lo], &lit[q[1] - lo], c, c);
+        }
+        return;
+    }
+    const uint32_t *q = (const uint32_t *)ix + 3 * (size_t)k0;
+    for (int k = k0; k < k1; k++, q += 3) {
+        const TAG(lux__lit_vertex) *c = &lit[(int32_t)(q[2] & 0x7fffffffu) - lo];
+        TAG(triangle)(j->ctx, sink, &lit[(int32_t)(q[0] & 0x7fffffffu) - lo], &lit[(int32_t)(q[1] & 0x7fffffffu) - lo], c, c);
+    }
+}
+
 static void TAG(assemble_job)(void *arg, int part)
 {
     TAG(draw_job) *j = (TAG(draw_job) *)arg;
@@ -508,6 +529,13 @@ static void TAG(assemble_job)(void *arg, int part)
         int n = TAG(prim_triangles)(j->mode, j->counts[d]);
         const void *ix = j->lists ? j->lists[d] : NULL;
         int k0 = a > base ? a - base : 0, k1 = b - base < n ? b - base : n;
+        if (j->mode == LUX_TRIANGLES && ix && j->type != LUX_UNSIGNED_BYTE) {
+            /* the common indexed case (OBJ meshes, 16-bit index lists) without a switch on the
+             * mode and the index type per vertex; k < n = count / 3, so 3 k + 2 < count */
+            TAG(assemble_triangles)(j, part, ix, k0, k1);
+            base += n;
+            continue;
+        }
         for (int k = k0; k < k1; k++) {
             int p[4];
             if (!TAG(prim_triangle)(j->mode, j->counts[d], k, p)) break;
