@@ -410,21 +410,25 @@ static void TAG(fetch)(const lux__array *a, int32_t i, int n, SCALAR *out)
 {
     int esize = a->type == LUX_UNSIGNED_BYTE ? 1 : 4;
     const uint8_t *p = TAG(element)(a, i, esize * a->size);
-    for (int k = 0; k < n && k < a->size; k++) {
-        if (a->type == LUX_FIXED_TYPE) {
+    int m = n < a->size ? n : a->size;
+    /* one loop per type: the type is tested once a vertex, not once a component */
+    if (a->type == LUX_FIXED_TYPE) {
+        for (int k = 0; k < m; k++) {
             lux_fixed x;
             if (((uintptr_t)p & 3u) == 0) x = ((const lux_fixed *)(const void *)p)[k]; /* no memcpy call per value */
             else memcpy(&x, p + 4 * k, 4);
             out[k] = S_FROM_FIXED(x);
-        } else if (a->type == LUX_UNSIGNED_BYTE) {
-            out[k] = S_FROM_FIXED((lux_fixed)((p[k] * 65536 + 127) / 255)); /* as lux_color4ub */
+        }
+    } else if (a->type == LUX_UNSIGNED_BYTE) {
+        for (int k = 0; k < m; k++) out[k] = S_FROM_FIXED((lux_fixed)((p[k] * 65536 + 127) / 255)); /* as lux_color4ub */
 #ifndef LUX_NO_FLOAT
-        } else {
+    } else {
+        for (int k = 0; k < m; k++) {
             float f;
             memcpy(&f, p + 4 * k, 4);
             out[k] = S_FINITE(f) ? (SCALAR)S_FROM_FLOAT_T(f) : S_ZERO;
-#endif
         }
+#endif
     }
 }
 
