@@ -608,18 +608,19 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
             ctx->sink = j.part[0];
         } else {
             /* when all the records fit in the first share (the usual case), no part's new place
-             * overlaps any part's records, so the parts move in parallel; else one by one, in
-             * order (each moves down, over nothing still to be read) */
+             * overlaps any part's records, so the parts move in parallel (if there are enough to
+             * pay for handing out the jobs); else one by one, in order (each moves down, over
+             * nothing still to be read) */
             size_t total = 0;
             for (int p = 0; p < j.parts; p++) {
                 j.dest[p] = ctx->sink.rec + ctx->sink.count + total;
                 total += j.part[p].count;
             }
-            if (total <= share) {
+            if (total <= share && total >= 4096) {
                 lux__run_jobs(ctx, TAG(close_up_job), &j, j.parts);
             } else {
                 for (int p = 1; p < j.parts; p++)
-                    memmove(j.dest[p], j.part[p].rec, j.part[p].count * sizeof(lux__rtri));
+                    if (j.part[p].count) memmove(j.dest[p], j.part[p].rec, j.part[p].count * sizeof(lux__rtri));
             }
             ctx->sink.count += total;
         }
