@@ -409,12 +409,18 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
     uint32_t *z32 = (uint32_t *)(void *)zbase;
     uint16_t *z16 = (uint16_t *)(void *)zbase;
     int32_t di = x0 - s->i_ref, dr = row - s->r_ref;
-    if (format == LUX_RGBA8888 && !d16 && !persp && x1 - x0 >= 8) { /* blocks of pixels by the host's vector unit */
+    if (LUX__SPAN_SIMD_HOST && format == LUX_RGBA8888 && !d16 && x1 - x0 >= 2) { /* the host's vector unit */
         lux__span_rgba v;
         v.color = crow; v.depth = z32; v.x0 = x0; v.x1 = x1;
         v.z = plane_at(&s->z, di, dr); v.gz = (uint32_t)s->z.gx;
-        for (int k = 0; k < 4; k++) { v.c[k] = plane_at(&s->c[k], di, dr); v.g[k] = (uint32_t)s->c[k].gx; }
-        v.le = s->func == 3; v.clamp = clamp;
+        v.le = s->func == 3; v.clamp = clamp; v.persp = persp;
+        if (persp) {
+            v.q = plane_at(&s->q, di, dr); v.p1 = plane_at(&s->p1, di, dr); v.p2 = plane_at(&s->p2, di, dr);
+            v.gq = (uint32_t)s->q.gx; v.gp1 = (uint32_t)s->p1.gx; v.gp2 = (uint32_t)s->p2.gx;
+            for (int k = 0; k < 4; k++) { v.base[k] = s->pbase[k]; v.d1[k] = s->pd1[k]; v.d2[k] = s->pd2[k]; }
+        } else {
+            for (int k = 0; k < 4; k++) { v.c[k] = plane_at(&s->c[k], di, dr); v.g[k] = (uint32_t)s->c[k].gx; }
+        }
         int done = lux__span_rgba_simd(&v);
         x0 += done; di += done;
     }

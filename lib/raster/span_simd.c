@@ -6,9 +6,11 @@
 #include "raster/raster.h"
 #include "raster/span_simd.h"
 
-#if defined(__GNUC__) && !defined(LUX_NO_SIMD) && defined(__BYTE_ORDER__) && \
-    __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ && (defined(__x86_64__) || defined(__aarch64__))
+#if LUX__SPAN_SIMD_HOST
 #define LUX__SPAN_SIMD 1
+#define LUX__CAT2(a, b) a##b
+#define LUX__CAT(a, b) LUX__CAT2(a, b)
+#define PFX(name) LUX__CAT(FN, LUX__CAT(_, name))
 
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -22,27 +24,29 @@
 
 #define W 4
 #define FN span_w4
-#define LOOP span_w4_loop
 #define MASK MASK4
 #define ATTR
 #include "raster/span_simd.inc"
 #undef W
 #undef FN
-#undef LOOP
 #undef MASK
 #undef ATTR
 
 #if defined(__x86_64__)
 #define W 8
 #define FN span_avx2
-#define LOOP span_avx2_loop
 #define MASK MASK8
+/* vpmaskmovd: masked-off lanes are neither read nor written (nor fault), so a span's last part
+ * block is drawn in place */
+#define MASKLOAD(p, m) _mm256_maskload_epi32((const int *)(const void *)(p), (__m256i)(m))
+#define MASKSTORE(p, m, v) _mm256_maskstore_epi32((int *)(void *)(p), (__m256i)(m), (__m256i)(v))
 #define ATTR __attribute__((target("avx2")))
 #include "raster/span_simd.inc"
 #undef W
 #undef FN
-#undef LOOP
 #undef MASK
+#undef MASKLOAD
+#undef MASKSTORE
 #undef ATTR
 #endif
 #endif
@@ -61,7 +65,11 @@ int lux__span_rgba_simd_lanes(const lux__span_rgba *s, int lanes)
 
 int lux__span_rgba_simd(const lux__span_rgba *s)
 {
-    if (s->x1 - s->x0 < 8) return 0; /* short spans: the scalar loop is as fast */
-    int done = lux__span_rgba_simd_lanes(s, 8);
-    return done ? done : lux__span_rgba_simd_lanes(s, 4);
+    int n = s->x1 - s->x0;
+#if defined(LUX__SPAN_SIMD) && defined(__x86_64__)
+    /* AVX2 draws whole spans: from a few pixels on, its set-up costs less than the scalar loop
+     * (a perspective pixel has a division; an affine one is cheap) */
+    if (__builtin_cpu_supports("avx2")) return n >= (s->persp ? 2 : 4) ? span_avx2(s) : 0;
+#endif
+    return n >= 8 ? lux__span_rgba_simd_lanes(s, 4) : 0;
 }

@@ -1,11 +1,20 @@
-/* Hand-vectorised spans for hosts (issue 7): the RGBA8888 + 32-bit depth case of raster.c's
- * span_fast, several pixels per step. Same interface on every build: where there is no SIMD path
+/* Hand-vectorised spans for hosts (issue 7): the RGBA8888 + 32-bit depth cases of raster.c's
+ * span_fast (affine or perspective-correct colours), several pixels per step. Same interface on every build: where there is no SIMD path
  * (a microcontroller, a big-endian host, a compiler without GNU vector extensions) the function
  * returns 0 and the caller's scalar loop draws the span. It writes the very bytes the scalar loop
  * writes (tests/core/test_span_simd.c compares them). */
 #ifndef LUX_RASTER_SPAN_SIMD_H
 #define LUX_RASTER_SPAN_SIMD_H
 #include <stdint.h>
+
+/* 1 where span_simd.c has vector code (GNU C on a little-endian x86-64 or AArch64, without
+ * LUX_NO_SIMD): elsewhere the caller leaves the call out. */
+#if defined(__GNUC__) && !defined(LUX_NO_SIMD) && defined(__BYTE_ORDER__) && \
+    __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ && (defined(__x86_64__) || defined(__aarch64__))
+#define LUX__SPAN_SIMD_HOST 1
+#else
+#define LUX__SPAN_SIMD_HOST 0
+#endif
 
 typedef struct lux__span_rgba {
     uint8_t *color;        /* pixel 0 of the row (4 bytes a pixel: R, G, B, A) */
@@ -15,9 +24,15 @@ typedef struct lux__span_rgba {
     uint32_t c[4], g[4];   /* colours at x0 (2^-16 level, modulo 2^32) and their steps */
     uint32_t le;           /* 1: LEQUAL (z <= stored), 0: LESS */
     int clamp;             /* 0 when the colours and depth cannot leave their range */
+    int persp;             /* 1: perspective-correct colours from the weights below, as raster.c's
+                              persp_weights and persp_level (c and g unused; depth is clamped) */
+    uint32_t q, gq, p1, gp1, p2, gp2; /* sum of weights, weights of vertices 1 and 2 at x0, steps */
+    int32_t base[4], d1[4], d2[4];    /* persp_level's base and colour deltas per channel */
 } lux__span_rgba;
 
-/* Draws the span and returns 1, or returns 0 without touching anything. */
+/* Draws pixels x0 .. x0 + n - 1 of the span and returns n (whole blocks of vector lanes; with
+ * AVX2 the whole span, its last part block by masked loads and stores), or returns 0 without
+ * touching anything: the caller's scalar loop draws the rest. */
 int lux__span_rgba_simd(const lux__span_rgba *s);
 /* The same with a given number of lanes (4, or 8 where the CPU has AVX2), for the tests; 0 when
  * that width is not available. */

@@ -1,83 +1,171 @@
-/* Template of span_simd.c: one vectorised span for a vector of W 32-bit lanes. Inputs: W, FN
- * (the function's name), LOOP (the name of its loop body), ATTR (its target attribute, or
- * nothing) and MASK(v) (the lanes' top bits as an int, bit i for lane i). Lane i holds pixel
- * x + i; the planes step by W gx per block, modulo 2^32 like the scalar loop, so every lane holds
- * the value the scalar loop would have at that pixel. Only whole blocks are drawn; the caller's
- * loop draws the rest. */
+/* Template of span_simd.c: one vectorised span for a vector of W 32-bit lanes. Inputs: W, FN (the
+ * function's name), PFX(name) (names of its helpers), ATTR (its target attribute, or nothing),
+ * MASK(v) (the lanes' top bits as an int, bit i for lane i) and, where the CPU has them, MASKLOAD
+ * and MASKSTORE (loads and stores of the lanes whose top bit is set, touching no other byte). Lane
+ * i holds pixel x + i; the planes step by W gx per block, modulo 2^32 like the scalar loop, so
+ * every lane holds the value the scalar loop would have at that pixel. Whole blocks are drawn;
+ * with MASKSTORE also the last part block, else the caller's loop draws the rest. */
 
-/* The loop for one combination of `clamp` and `with_depth`: both are constants at each call, so
- * every combination compiles to its own loop with the span's fields in registers and no test of
- * them per block. */
-ATTR static inline __attribute__((always_inline)) int LOOP(const lux__span_rgba *s, const int clamp,
-                                                           const int with_depth)
+typedef uint32_t PFX(vu) __attribute__((vector_size(4 * W)));
+typedef int32_t PFX(vs) __attribute__((vector_size(4 * W)));
+typedef double PFX(vd) __attribute__((vector_size(8 * W)));
+
+/* The planes of a block: depth, affine colours, perspective weights (q, p1, p2). */
+typedef struct PFX(lanes) {
+    PFX(vu) z, c[4], q, p1, p2;
+} PFX(lanes);
+
+/* One block of pixels. live: the lanes inside the span (all of them but in the last part block,
+ * where `tail` is 1 and memory is reached through the masked loads and stores only). The mode
+ * arguments are constants at every call, so each combination compiles to its own code. */
+ATTR static inline __attribute__((always_inline)) void PFX(block)(const lux__span_rgba *s, const PFX(lanes) *v,
+                                                                    int x, PFX(vu) live, const int tail,
+                                                                    const int clamp, const int with_depth,
+                                                                    const int persp)
 {
-    typedef uint32_t vu __attribute__((vector_size(4 * W)));
-    typedef int32_t vs __attribute__((vector_size(4 * W)));
-    uint8_t *const color = s->color;
-    uint32_t *const depth = s->depth;
-    const int x1 = s->x1, all = (1 << W) - 1;
+    typedef PFX(vu) vu;
+    typedef PFX(vs) vs;
+    const vs zero = {0};
+    const int all = (1 << W) - 1;
+    int pass = all;
+    vu pass_v = live;
+    if (with_depth) {
+        vu zz = v->z;
+        if (clamp || persp) { /* depth_of: negative to 0, past 1.0 to 1.0 */
+            const vs zone = zero + (int32_t)LUX__Z_ONE;
+            vs d = (vs)zz;
+            d &= ~(d >> 31);
+            vs over = d > zone;
+            zz = (vu)((d & ~over) | (zone & over));
+        }
+        vu stored;
+#ifdef MASKLOAD
+        if (tail) stored = (vu)MASKLOAD(s->depth + x, live);
+        else
+#endif
+            memcpy(&stored, s->depth + x, sizeof stored);
+        /* unsigned a < b as signed (a ^ 2^31) < (b ^ 2^31); the xor of b = stored + le is an add */
+        const vu bias = (vu){0} + 0x80000000u;
+        pass_v &= (vu)((vs)(zz ^ bias) < (vs)(stored + (s->le + 0x80000000u)));
+        pass = MASK(pass_v);
+        if (pass == 0) return;
+        if (pass != all) zz = (zz & pass_v) | (stored & ~pass_v);
+#ifdef MASKSTORE
+        if (tail) MASKSTORE(s->depth + x, pass_v, zz);
+        else
+#endif
+            memcpy(s->depth + x, &zz, sizeof zz);
+    } else if (tail) {
+        pass = MASK(pass_v);
+    }
+    vu px;
+    if (persp) {
+        /* persp_weights (raster.c) lane by lane; its one division, 2^30 + q16 / 2 over q16, in
+         * doubles: the numerator is below 2^31 and q16 at most 2^17, so the correctly rounded
+         * quotient is within 2^-23 of the exact one and at least 2^-17 below the next integer,
+         * and truncating it gives the integer quotient */
+        const vs one = zero + 1, q_one = zero + (1 << 14);
+        vs qs = (vs)v->q, a = (vs)v->p1, b = (vs)v->p2;
+        vs q16 = (vs)((vu)qs >> 14);
+        vs big = qs > q_one;
+        q16 = (q16 & big) | (one & ~big);
+        vs a16 = (a >> 14) & ~(a >> 31), b16 = (b >> 14) & ~(b >> 31);
+        vs lt = a16 < q16;
+        a16 = (a16 & lt) | (q16 & ~lt);
+        lt = b16 < q16;
+        b16 = (b16 & lt) | (q16 & ~lt);
+        vs num = (zero + (1 << 30)) + (q16 >> 1);
+        vs r = __builtin_convertvector(__builtin_convertvector(num, PFX(vd)) / __builtin_convertvector(q16, PFX(vd)), vs);
+        vu x1 = ((vu)a16 * (vu)r + 0x8000u) >> 16, y1 = ((vu)b16 * (vu)r + 0x8000u) >> 16;
+        vs w1 = (vs)x1;
+        lt = w1 < q_one;
+        w1 = (w1 & lt) | (q_one & ~lt);
+        vs rest = q_one - w1, w2 = (vs)y1;
+        lt = w2 < rest;
+        w2 = (w2 & lt) | (rest & ~lt);
+        vu l[4];
+        for (int k = 0; k < 4; k++) /* persp_level, in wrapping arithmetic (it never wraps) */
+            l[k] = (vu)((vs)((vu)(zero + s->base[k]) + (vu)w1 * (uint32_t)s->d1[k] + (vu)w2 * (uint32_t)s->d2[k]) >> 22);
+        px = l[0] | (l[1] << 8) | (l[2] << 16) | (l[3] << 24);
+    } else if (clamp) { /* level_of: clamp to [0, 255] levels, then round */
+        const vs top = zero + (255 << 16);
+        vu l[4];
+        for (int k = 0; k < 4; k++) {
+            vs c = (vs)v->c[k];
+            c &= ~(c >> 31);
+            vs over = c > top;
+            c = (c & ~over) | (top & over);
+            l[k] = ((vu)c + 0x8000u) >> 16;
+        }
+        px = l[0] | (l[1] << 8) | (l[2] << 16) | (l[3] << 24);
+    } else {
+        /* the colours start with the rounding 2^15 added (LOOP): the byte (c >> 16) & 255 moved to
+         * byte k of the pixel (R lowest, little-endian, as the scalar loop stores it) */
+        px = ((v->c[0] >> 16) & 0xffu) | ((v->c[1] >> 8) & 0xff00u) | (v->c[2] & 0xff0000u) |
+             ((v->c[3] << 8) & 0xff000000u);
+    }
+    uint8_t *p = s->color + 4 * (size_t)x;
+#ifdef MASKSTORE
+    if (tail) {
+        MASKSTORE((uint32_t *)(void *)p, pass_v, px);
+        return;
+    }
+#endif
+    if (pass != all) {
+        vu old;
+        memcpy(&old, p, sizeof old);
+        px = (px & pass_v) | (old & ~pass_v);
+    }
+    memcpy(p, &px, sizeof px);
+}
+
+/* The span for one combination of the modes (constants at each call). */
+ATTR static inline __attribute__((always_inline)) int PFX(loop)(const lux__span_rgba *s, const int clamp,
+                                                                  const int with_depth, const int persp)
+{
+    typedef PFX(vu) vu;
     vu lane;
     for (int i = 0; i < W; i++) lane[i] = (uint32_t)i;
-    /* without the clamp a level is ((c + 2^15) >> 16) & 255: the rounding 2^15 is added once here
-     * (the same sum modulo 2^32); with it the clamp comes first */
+    /* without the clamp an affine level is ((c + 2^15) >> 16) & 255: the rounding 2^15 is added
+     * once here (the same sum modulo 2^32); with it the clamp comes first */
     const uint32_t round = clamp ? 0u : 0x8000u;
-    vu z = s->z + lane * s->gz;
-    vu r = (s->c[0] + round) + lane * s->g[0], g = (s->c[1] + round) + lane * s->g[1];
-    vu b = (s->c[2] + round) + lane * s->g[2], a = (s->c[3] + round) + lane * s->g[3];
-    const uint32_t wz = s->gz * (uint32_t)W, wr = s->g[0] * (uint32_t)W, wg = s->g[1] * (uint32_t)W;
-    const uint32_t wb = s->g[2] * (uint32_t)W, wa = s->g[3] * (uint32_t)W;
-    const vs zero = {0}, top = zero + (255 << 16), zone = zero + (int32_t)LUX__Z_ONE;
-    /* unsigned a < b as signed (a ^ 2^31) < (b ^ 2^31); the xor of b = stored + le is an add */
-    const vu bias = (vu){0} + 0x80000000u, le_bias = (vu){0} + (s->le + 0x80000000u);
-    int x = s->x0;
-    for (; x + W <= x1; x += W, z += wz, r += wr, g += wg, b += wb, a += wa) {
-        int pass = all;
-        vu pass_v = ~(vu){0};
-        if (with_depth) {
-            vu zz = z;
-            if (clamp) { /* depth_of: negative to 0, past 1.0 to 1.0 */
-                vs v = (vs)z;
-                v &= ~(v >> 31);
-                vs over = v > zone;
-                zz = (vu)((v & ~over) | (zone & over));
-            }
-            vu stored;
-            memcpy(&stored, depth + x, sizeof stored);
-            pass_v = (vu)((vs)(zz ^ bias) < (vs)(stored + le_bias));
-            pass = MASK(pass_v);
-            if (pass == 0) continue;
-            if (pass != all) zz = (zz & pass_v) | (stored & ~pass_v);
-            memcpy(depth + x, &zz, sizeof zz);
-        }
-        vu px;
-        if (clamp) { /* level_of: clamp to [0, 255] levels, then round */
-            vu l[4], c[4] = {r, g, b, a};
-            for (int k = 0; k < 4; k++) {
-                vs v = (vs)c[k];
-                v &= ~(v >> 31);
-                vs over = v > top;
-                v = (v & ~over) | (top & over);
-                l[k] = ((vu)v + 0x8000u) >> 16;
-            }
-            px = l[0] | (l[1] << 8) | (l[2] << 16) | (l[3] << 24);
-        } else {
-            /* the byte (c >> 16) & 255 moved to byte k of the pixel (R lowest, little-endian, as
-             * the scalar loop stores it) */
-            px = ((r >> 16) & 0xffu) | ((g >> 8) & 0xff00u) | (b & 0xff0000u) | ((a << 8) & 0xff000000u);
-        }
-        uint8_t *p = color + 4 * (size_t)x;
-        if (pass != all) {
-            vu old;
-            memcpy(&old, p, sizeof old);
-            px = (px & pass_v) | (old & ~pass_v);
-        }
-        memcpy(p, &px, sizeof px);
+    PFX(lanes) v;
+    v.z = s->z + lane * s->gz;
+    uint32_t wc[4];
+    for (int k = 0; k < 4; k++) {
+        v.c[k] = (s->c[k] + round) + lane * s->g[k];
+        wc[k] = s->g[k] * (uint32_t)W;
     }
+    v.q = s->q + lane * s->gq;
+    v.p1 = s->p1 + lane * s->gp1;
+    v.p2 = s->p2 + lane * s->gp2;
+    const uint32_t wz = s->gz * (uint32_t)W, wq = s->gq * (uint32_t)W;
+    const uint32_t wp1 = s->gp1 * (uint32_t)W, wp2 = s->gp2 * (uint32_t)W;
+    const vu all_lanes = ~(vu){0};
+    const int x1 = s->x1;
+    int x = s->x0;
+    for (; x + W <= x1; x += W) {
+        PFX(block)(s, &v, x, all_lanes, 0, clamp, with_depth, persp);
+        v.z += wz;
+        if (persp) {
+            v.q += wq; v.p1 += wp1; v.p2 += wp2;
+        } else {
+            for (int k = 0; k < 4; k++) v.c[k] += wc[k];
+        }
+    }
+#ifdef MASKSTORE
+    if (x < x1) {
+        vu live = (vu)((PFX(vs))lane < (PFX(vs)){0} + (x1 - x));
+        PFX(block)(s, &v, x, live, 1, clamp, with_depth, persp);
+        x = x1;
+    }
+#endif
     return x - s->x0;
 }
 
 ATTR static int FN(const lux__span_rgba *s)
 {
-    if (s->depth) return s->clamp ? LOOP(s, 1, 1) : LOOP(s, 0, 1);
-    return s->clamp ? LOOP(s, 1, 0) : LOOP(s, 0, 0);
+    if (s->persp) return s->depth ? PFX(loop)(s, 1, 1, 1) : PFX(loop)(s, 1, 0, 1);
+    if (s->depth) return s->clamp ? PFX(loop)(s, 1, 1, 0) : PFX(loop)(s, 0, 1, 0);
+    return s->clamp ? PFX(loop)(s, 1, 0, 0) : PFX(loop)(s, 0, 0, 0);
 }

@@ -30,6 +30,24 @@ static unsigned model_level(uint32_t v, int clamp)
     return (unsigned)((s + 0x8000) >> 16);
 }
 
+/* Perspective-correct level of channel k (raster.c's persp_weights and persp_level): weights p / q
+ * of vertices 1 and 2 with 14 fraction bits, q and p taken to 16 bits (p clamped to [0, q]), one
+ * rounded reciprocal r = (2^30 + q16 / 2) / q16, each weight (p16 r + 2^15) / 2^16, w1 at most 1
+ * and w2 at most 1 - w1; the level is (base + w1 d1 + w2 d2) / 2^22. */
+static unsigned model_persp_level(const lux__span_rgba *s, int k, uint32_t q, uint32_t p1, uint32_t p2)
+{
+    int64_t qs = (int32_t)q, a = (int32_t)p1, b = (int32_t)p2;
+    int64_t q16 = qs > 16384 ? qs / 16384 : 1;
+    int64_t a16 = a > 0 ? a / 16384 : 0, b16 = b > 0 ? b / 16384 : 0;
+    if (a16 > q16) a16 = q16;
+    if (b16 > q16) b16 = q16;
+    int64_t r = ((int64_t)(1 << 30) + q16 / 2) / q16;
+    int64_t w1 = (a16 * r + 32768) / 65536, w2 = (b16 * r + 32768) / 65536;
+    if (w1 > 16384) w1 = 16384;
+    if (w2 > 16384 - w1) w2 = 16384 - w1;
+    return (unsigned)((s->base[k] + w1 * s->d1[k] + w2 * s->d2[k]) / (1 << 22));
+}
+
 static void model_span(const lux__span_rgba *s, int x_end)
 {
     for (int x = s->x0; x < x_end; x++) {
@@ -37,14 +55,16 @@ static void model_span(const lux__span_rgba *s, int x_end)
         uint32_t z = s->z + i * s->gz;
         if (s->depth) {
             uint32_t zz = z;
-            if (s->clamp) {
+            if (s->clamp || s->persp) {
                 int32_t v = (int32_t)z;
                 zz = v <= 0 ? 0u : (uint32_t)v >= LUX__Z_ONE ? LUX__Z_ONE : (uint32_t)v;
             }
             if (!(zz < s->depth[x] + s->le)) continue;
             s->depth[x] = zz;
         }
-        for (int k = 0; k < 4; k++) s->color[4 * x + k] = (uint8_t)model_level(s->c[k] + i * s->g[k], s->clamp);
+        for (int k = 0; k < 4; k++)
+            s->color[4 * x + k] = (uint8_t)(s->persp ? model_persp_level(s, k, s->q + i * s->gq, s->p1 + i * s->gp1, s->p2 + i * s->gp2)
+                                                     : model_level(s->c[k] + i * s->g[k], s->clamp));
     }
 }
 
@@ -62,6 +82,22 @@ static void random_span(lux__span_rgba *s, uint8_t *color, uint32_t *depth, int 
     for (int k = 0; k < 4; k++) {
         if (s->clamp) { s->c[k] = next() % (300u << 16) - (20u << 16); s->g[k] = next() % (8u << 16) - (4u << 16); }
         else { s->c[k] = (1u << 16) + next() % (200u << 16); s->g[k] = next() % 4096u - 2048u; }
+    }
+    /* a third perspective-correct: q from below 2^14 (and negative) to 2^30, weights from below 0
+     * to past q, steps that cross those ends within a span; colours of 0 .. 255 levels in 1/256 */
+    s->persp = next() % 3u == 0;
+    s->q = (next() & 7u) == 0 ? next() : (1u << 12) + next() % (1u << 30);
+    s->gq = next() % (1u << 22) - (1u << 21);
+    s->p1 = next() % (s->q / 2u + 2u) - (1u << 10);
+    s->p2 = next() % (s->q / 2u + 2u) - (1u << 10);
+    s->gp1 = next() % (1u << 21) - (1u << 20);
+    s->gp2 = next() % (1u << 21) - (1u << 20);
+    for (int k = 0; k < 4; k++) {
+        int32_t c0 = (int32_t)(next() % (255u * 256u + 1u)), c1 = (int32_t)(next() % (255u * 256u + 1u));
+        int32_t c2 = (int32_t)(next() % (255u * 256u + 1u));
+        s->base[k] = (c0 << 14) + (1 << 21);
+        s->d1[k] = c1 - c0;
+        s->d2[k] = c2 - c0;
     }
     for (int x = 0; x < N + 8; x++) {
         uint32_t r = next();
@@ -86,7 +122,8 @@ static void check_width(int lanes)
             assert_true(s.x1 - s.x0 < 4); /* this host has the 4-lane path */
 #endif
         }
-        assert_true(done >= 0 && done <= s.x1 - s.x0 && done % lanes == 0);
+        /* whole blocks, the rest (under a block) left to the caller, or (AVX2) the whole span */
+        assert_true(done >= 0 && done <= s.x1 - s.x0 && (done % lanes == 0 || done == s.x1 - s.x0));
         assert_true(s.x1 - s.x0 - done < lanes || done == 0);
         if (done > 0) drawn_some = 1;
         lux__span_rgba m = s;
@@ -96,8 +133,8 @@ static void check_width(int lanes)
         if (memcmp(color, want_color, sizeof color) != 0 || memcmp(depth, want_depth, sizeof depth) != 0) {
             for (int q = 0; q < 4 * (N + 8); q++)
                 if (color[q] != want_color[q]) { fprintf(stderr, "colour byte %d: %u, want %u\n", q, color[q], want_color[q]); break; }
-            fprintf(stderr, "lanes %d iter %d: x %d..%d done %d clamp %d le %u depth %d\n", lanes, iter, s.x0, s.x1,
-                    done, s.clamp, s.le, s.depth != NULL);
+            fprintf(stderr, "lanes %d iter %d: x %d..%d done %d clamp %d le %u depth %d persp %d\n", lanes, iter, s.x0,
+                    s.x1, done, s.clamp, s.le, s.depth != NULL, s.persp);
             fail();
         }
     }
@@ -111,7 +148,8 @@ static void check_width(int lanes)
 static void test_span_4_lanes(void **state) { (void)state; check_width(4); }
 static void test_span_8_lanes(void **state) { (void)state; check_width(8); }
 
-/* The dispatcher draws whole blocks of spans of 8 pixels or more and leaves short ones alone. */
+/* The dispatcher: with AVX2 whole spans from 4 pixels (2 perspective-correct), else whole blocks
+ * of 4 lanes of spans of 8 pixels or more; a pixel alone is always the scalar loop's. */
 static void test_span_dispatch(void **state)
 {
     (void)state;
@@ -119,11 +157,19 @@ static void test_span_dispatch(void **state)
     uint32_t depth[N + 8];
     lux__span_rgba s;
     random_span(&s, color, depth, 1);
-    s.x0 = 3; s.x1 = 10;
+    s.persp = 0;
+    s.x0 = 3; s.x1 = 4;
     assert_int_equal(lux__span_rgba_simd(&s), 0);
-    s.x1 = 3 + 21;
+    s.x1 = 10;
     int done = lux__span_rgba_simd(&s);
-    assert_true(done == 0 || done == 16 || done == 20);
+    assert_true(done == 0 || done == 7);
+    s.x1 = 3 + 21;
+    done = lux__span_rgba_simd(&s);
+    assert_true(done == 0 || done == 16 || done == 20 || done == 21);
+    s.persp = 1;
+    s.x1 = 5;
+    done = lux__span_rgba_simd(&s);
+    assert_true(done == 0 || done == 2);
 }
 
 int main(void)
