@@ -712,6 +712,11 @@ static void fill_pattern(uint8_t *d, size_t n, const pattern *pat)
         /* a pattern of 4 bytes (RGBA8888, 32-bit depth) or 2 (RGB565, 16-bit depth): one word,
          * four stores a step, which a host compiler merges into vector stores */
         const uint32_t v = r.w[0];
+        if (LUX__SPAN_SIMD_HOST) { /* the host's widest stores */
+            size_t done = lux__fill32_simd(w, n / 4u, v);
+            w += done;
+            n -= 4u * done;
+        }
         for (; n >= 16u; n -= 16u, w += 4) { w[0] = v; w[1] = v; w[2] = v; w[3] = v; }
         for (; n >= 4u; n -= 4u) *w++ = v;
     } else {

@@ -5,6 +5,7 @@
  * writes (tests/core/test_span_simd.c compares them). */
 #ifndef LUX_RASTER_SPAN_SIMD_H
 #define LUX_RASTER_SPAN_SIMD_H
+#include <stddef.h>
 #include <stdint.h>
 
 /* 1 where span_simd.c has vector code (GNU C on a little-endian x86-64 or AArch64, without
@@ -37,5 +38,9 @@ int lux__span_rgba_simd(const lux__span_rgba *s);
 /* The same with a given number of lanes (4, or 8 where the CPU has AVX2), for the tests; 0 when
  * that width is not available. */
 int lux__span_rgba_simd_lanes(const lux__span_rgba *s, int lanes);
+
+/* Words w[0 .. k - 1] set to v, k <= n a multiple of the vector size (the clears' inner loop);
+ * returns k (0 where there is no vector code). */
+size_t lux__fill32_simd(uint32_t *w, size_t n, uint32_t v);
 
 #endif
