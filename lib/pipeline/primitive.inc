@@ -319,7 +319,7 @@ static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(l
 /* The triangle k of a primitive of `count` vertices, as positions in the vertex list (GL's rules;
  * see lux.h): 0 when k is past the end. Index-based, so any range of triangles can be assembled on
  * its own (and in parallel). */
-static int TAG(prim_triangle)(lux_enum mode, int count, int k, int p[4])
+LUX__INLINE_FAST int TAG(prim_triangle)(lux_enum mode, int count, int k, int p[4])
 {
     switch (mode) {
     case LUX_TRIANGLES:
@@ -445,7 +445,7 @@ static void TAG(array_vertex)(lux_context *ctx, int32_t i, TAG(lux__lit_vertex) 
     TAG(finish_vertex)(ctx, out);
 }
 
-static int32_t TAG(index_at)(lux_enum type, const void *indices, int first, int k)
+LUX__INLINE_FAST int32_t TAG(index_at)(lux_enum type, const void *indices, int first, int k)
 {
     if (!indices) return first + k;
     if (type == LUX_UNSIGNED_BYTE) return ((const uint8_t *)indices)[k];
@@ -523,6 +523,42 @@ static void TAG(assemble_triangles)(TAG(draw_job) *j, int part, const void *ix, 
     }
 }
 
+/* Triangles k0 .. k1 - 1 of an index list of any mode: with mode and type constant at the call
+ * (assemble_list), prim_triangle and index_at fold to that pair's arithmetic. */
+LUX__INLINE_FAST void TAG(assemble_range)(TAG(draw_job) *j, int part, const void *ix, int count, int k0, int k1,
+                                            const lux_enum mode, const lux_enum type)
+{
+    for (int k = k0; k < k1; k++) {
+        int p[4];
+        if (!TAG(prim_triangle)(mode, count, k, p)) break;
+        const TAG(lux__lit_vertex) *v[4];
+        for (int i = 0; i < 4; i++) v[i] = &j->lit[TAG(index_at)(type, ix, j->first, p[i]) - j->lo];
+        TAG(triangle)(j->ctx, &j->part[part], v[0], v[1], v[2], v[3]);
+    }
+}
+
+static void TAG(assemble_list)(TAG(draw_job) *j, int part, const void *ix, int count, int k0, int k1)
+{
+    if (j->mode == LUX_TRIANGLES && ix && j->type != LUX_UNSIGNED_BYTE) {
+        /* the common indexed case (OBJ meshes, 16-bit index lists) without a switch on the
+         * mode and the index type per vertex; k < count / 3, so 3 k + 2 < count */
+        TAG(assemble_triangles)(j, part, ix, k0, k1);
+        return;
+    }
+#if !defined(__OPTIMIZE_SIZE__)
+    /* strips and fans of 32-bit indices (the shapes of lux-render) in loops of their own */
+    if (ix && j->type == LUX_UNSIGNED_INT) {
+        switch (j->mode) {
+        case LUX_QUAD_STRIP: TAG(assemble_range)(j, part, ix, count, k0, k1, LUX_QUAD_STRIP, LUX_UNSIGNED_INT); return;
+        case LUX_TRIANGLE_STRIP: TAG(assemble_range)(j, part, ix, count, k0, k1, LUX_TRIANGLE_STRIP, LUX_UNSIGNED_INT); return;
+        case LUX_TRIANGLE_FAN: TAG(assemble_range)(j, part, ix, count, k0, k1, LUX_TRIANGLE_FAN, LUX_UNSIGNED_INT); return;
+        default: break;
+        }
+    }
+#endif
+    TAG(assemble_range)(j, part, ix, count, k0, k1, j->mode, j->type);
+}
+
 static void TAG(assemble_job)(void *arg, int part)
 {
     TAG(draw_job) *j = (TAG(draw_job) *)arg;
@@ -533,20 +569,7 @@ static void TAG(assemble_job)(void *arg, int part)
         int n = TAG(prim_triangles)(j->mode, j->counts[d]);
         const void *ix = j->lists ? j->lists[d] : NULL;
         int k0 = a > base ? a - base : 0, k1 = b - base < n ? b - base : n;
-        if (j->mode == LUX_TRIANGLES && ix && j->type != LUX_UNSIGNED_BYTE) {
-            /* the common indexed case (OBJ meshes, 16-bit index lists) without a switch on the
-             * mode and the index type per vertex; k < n = count / 3, so 3 k + 2 < count */
-            TAG(assemble_triangles)(j, part, ix, k0, k1);
-            base += n;
-            continue;
-        }
-        for (int k = k0; k < k1; k++) {
-            int p[4];
-            if (!TAG(prim_triangle)(j->mode, j->counts[d], k, p)) break;
-            const TAG(lux__lit_vertex) *v[4];
-            for (int i = 0; i < 4; i++) v[i] = &j->lit[TAG(index_at)(j->type, ix, j->first, p[i]) - j->lo];
-            TAG(triangle)(j->ctx, &j->part[part], v[0], v[1], v[2], v[3]);
-        }
+        TAG(assemble_list)(j, part, ix, j->counts[d], k0, k1);
         base += n;
     }
 }
