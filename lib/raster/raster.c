@@ -422,6 +422,7 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
             for (int k = 0; k < 4; k++) { v.c[k] = plane_at(&s->c[k], di, dr); v.g[k] = (uint32_t)s->c[k].gx; }
         }
         int done = lux__span_rgba_simd(&v);
+        if (done == x1 - x0) return; /* the whole span (AVX2): no scalar planes to set up */
         x0 += done; di += done;
     }
     uint32_t z = plane_at(&s->z, di, dr), gz = (uint32_t)s->z.gx;
