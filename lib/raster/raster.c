@@ -23,6 +23,8 @@
 #include "raster/span_simd.h"
 
 #define HALF (LUX__SUB / 2)
+/* a 64-bit host: 64-bit products and divisions are single instructions */
+#define NATIVE64 (UINTPTR_MAX > 0xffffffffu)
 
 static int64_t floor_div(int64_t n, int64_t d) /* d > 0 */
 {
@@ -69,14 +71,27 @@ int lux__raster_bbox(lux__rtri *t)
 
 /* The edge function of the edge from vi to vj, E = a (x - xi) + b (y - yi), and the top-left rule's
  * bias: 0 for a left (a > 0) or top (a == 0, b > 0) edge, whose pixel centres on the edge are in,
- * else 1 (E >= 1 there). Evaluated at the centre of pixel (x0, y0): E + (pixel steps) below. */
-static void edge_coeffs(const lux__rvert *vi, const lux__rvert *vj, int x0, int y0, int64_t *a, int64_t *b,
+ * else 1 (E >= 1 there). Evaluated at the centre of pixel (x0, y0): E + (pixel steps) below.
+ * Window coordinates are within +-2^23 sub-pixels and x0, y0 within 0..LUX_MAX_SIZE (2^21
+ * sub-pixels), so a, b and both offsets fit 32 bits and the products are 32 x 32. */
+static void edge_coeffs(const lux__rvert *vi, const lux__rvert *vj, int x0, int y0, int32_t *a, int32_t *b,
                         int64_t *k)
 {
-    *a = (int64_t)vi->y - vj->y;
-    *b = (int64_t)vj->x - vi->x;
-    int64_t bias = (*a > 0 || (*a == 0 && *b > 0)) ? 0 : 1;
-    *k = *a * ((int64_t)x0 * LUX__SUB + HALF - vi->x) + *b * ((int64_t)y0 * LUX__SUB + HALF - vi->y) - bias;
+    int32_t ea = vi->y - vj->y, eb = vj->x - vi->x;
+    int32_t ox = x0 * LUX__SUB + HALF - vi->x, oy = y0 * LUX__SUB + HALF - vi->y;
+    int32_t bias = (ea > 0 || (ea == 0 && eb > 0)) ? 0 : 1;
+    *a = ea;
+    *b = eb;
+#if LUX__MUL_HALVES
+    /* all four in [-2^14, 2^14) (a box near a small triangle, the common case): each product is
+     * at most 2^28 in magnitude, the sum fits 32 bits; no 64-bit arithmetic on a Cortex-M0 */
+    if (((uint32_t)(ea + 0x4000) | (uint32_t)(eb + 0x4000) | (uint32_t)(ox + 0x4000) | (uint32_t)(oy + 0x4000)) <
+        0x8000u) {
+        *k = ea * ox + eb * oy - bias;
+        return;
+    }
+#endif
+    *k = lux__muls32(ea, ox) + lux__muls32(eb, oy) - bias;
 }
 
 /* One edge's bound on the covered columns, stepped row by row: q = ceil(N / D). */
@@ -91,18 +106,22 @@ typedef struct edge {
 static void edge_setup(edge *e, const lux__rvert *vi, const lux__rvert *vj, int x0, int row)
 {
     /* K(row) = E at column x0 of the row; column x0 + i has E = a SUB i + K */
-    int64_t a, b, k;
+    int32_t a, b;
+    int64_t k;
     edge_coeffs(vi, vj, x0, row, &a, &b, &k);
-    int64_t kstep = b * LUX__SUB;
+    int64_t kstep = (int64_t)b * LUX__SUB;
     /* a > 0: E = a SUB i + K >= 0  <=>  i >= ceil(-K / (a SUB)) */
     /* a < 0: i <= floor(K / (|a| SUB)) = -ceil(-K / (|a| SUB))      */
-    e->d = (a > 0 ? a : -a) * LUX__SUB;
+    uint32_t d = (uint32_t)(a > 0 ? a : -a) * LUX__SUB; /* |a| < 2^24: under 2^32 */
+    e->d = d;
     int64_t n = -k, s = -kstep;
     int64_t q = -floor_div_small(-n, e->d); /* ceil(n / d) */
-    e->rem = q * e->d - n;
+    /* the remainders lie in [0, d), d < 2^32: computed modulo 2^32 they are exact, with 32-bit
+     * products (a 64-bit one is a library call on a Cortex-M0) */
+    e->rem = (uint32_t)q * d - (uint32_t)n;
     e->q = q + (a > 0 ? x0 : -x0); /* lower bounds are x0 + q, upper ones x0 - q (see the row loop) */
     e->sq = floor_div_small(s, e->d);
-    e->sr = s - e->sq * e->d;
+    e->sr = (uint32_t)s - (uint32_t)e->sq * d;
 }
 
 /* An edge that bounds nothing (q far outside any frame, never stepping) for a side of the
@@ -127,7 +146,7 @@ LUX__ALWAYS_INLINE void edge_step(edge *e)
 
 /* A plane over the pixel grid: value at pixel (i, r) = ref + gx (i - i_ref) + gy (r - r_ref). */
 typedef struct plane {
-    int64_t ref, gx, gy;
+    uint32_t ref, gx, gy; /* modulo 2^32: all a span needs (plane_at) */
 } plane;
 
 /* The gradients of the planes of a triangle are combinations of four numbers that depend on its
@@ -141,8 +160,9 @@ typedef struct plane {
 #define BASIS_LIMIT ((int64_t)1 << 38)
 typedef struct basis {
     int64_t bx1, bx2, by1, by2;
+    int small;        /* basis_small: each of the four fits 32 bits */
     int32_t i_ref, r_ref;
-    int64_t dx, dy;   /* centre of the reference pixel minus vertex 0, sub-pixels */
+    int32_t dx, dy;   /* centre of the reference pixel minus vertex 0, sub-pixels: -127..128 */
 } basis;
 
 /* The basis is delta 2^38 / area2 for four coordinate deltas: one reciprocal of the area serves
@@ -161,52 +181,29 @@ static void recip_setup(recip *rc, int64_t area2) /* area2 > 0 */
 {
     int sh = lux__bit_length64((uint64_t)area2) - 32;
     uint32_t a = (uint32_t)(sh >= 0 ? (uint64_t)area2 >> sh : (uint64_t)area2 << -sh);
+#if NATIVE64
     rc->r = ((uint64_t)1 << 63) / a;
+#else
+    /* without a 64-bit divider (__udivmoddi4 is hundreds of instructions on a Cortex-M0): lux's
+     * exact reciprocal of a normalised divisor, v = floor((2^64 - 1) / a) - 2^32 (a >= 2^31). Only
+     * a = 2^31 divides 2^64, so otherwise floor(2^63 / a) = floor(floor((2^64 - 1) / a) / 2). */
+    lux__divisor dv;
+    lux__divisor_init(&dv, a);
+    rc->r = a == 0x80000000u ? (uint64_t)1 << 32 : 0x80000000u + (dv.v >> 1);
+#endif
     rc->shift = 25 + sh;
 }
 
-static int64_t basis_term(int64_t delta, const recip *rc)
+static int64_t basis_term(int32_t delta, const recip *rc)
 {
     if (delta == 0) return 0;
-    uint64_t m = (uint64_t)(delta < 0 ? -delta : delta) * rc->r; /* < 2^24 2^32 */
+    uint32_t ad = (uint32_t)(delta < 0 ? -delta : delta); /* < 2^24 */
+    /* r is at most 2^32: a 32 x 32 product (from halves on a Cortex-M0) or a shift */
+    uint64_t m = rc->r >> 32 ? (uint64_t)ad << 32 : lux__mulu32(ad, (uint32_t)rc->r); /* < 2^24 2^32 */
     /* shift is 25 + sh >= -6 (area2 >= 1) and <= 41 (area2 < 2^48); m 2^6 < 2^62 */
     uint64_t u = rc->shift > 0 ? (m + ((uint64_t)1 << (rc->shift - 1))) >> rc->shift : m << -rc->shift;
     int64_t b = u > (uint64_t)BASIS_LIMIT ? BASIS_LIMIT : (int64_t)u;
     return delta < 0 ? -b : b;
-}
-
-static void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
-{
-    const lux__rvert *v = t->v;
-    recip rc;
-    recip_setup(&rc, area2);
-    /* deltas up to 2^24 sub-pixels (coordinates within +-2^23) */
-    b->bx1 = basis_term((int64_t)v[2].y - v[0].y, &rc);
-    b->bx2 = basis_term((int64_t)v[1].y - v[0].y, &rc);
-    b->by1 = basis_term((int64_t)v[1].x - v[0].x, &rc);
-    b->by2 = basis_term((int64_t)v[2].x - v[0].x, &rc);
-    b->i_ref = (int32_t)floor_div(v[0].x, LUX__SUB);
-    b->r_ref = (int32_t)floor_div(v[0].y, LUX__SUB);
-    b->dx = (int64_t)b->i_ref * LUX__SUB + HALF - v[0].x;
-    b->dy = (int64_t)b->r_ref * LUX__SUB + HALF - v[0].y;
-}
-
-/* A plane through values up to 2^30 (depth, perspective weights) by its own two divisions:
- * d (2^30) times a coordinate difference (2^23) times SUB (2^8) stays below 2^62. Only for slivers
- * (see basis_small): the others take the basis too. */
-static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int64_t area2, int64_t a0, int64_t a1, int64_t a2)
-{
-    const lux__rvert *v = t->v;
-    int64_t d1 = a1 - a0, d2 = a2 - a0;
-    if (d1 == 0 && d2 == 0) { p->ref = a0; p->gx = p->gy = 0; return; }
-    int64_t nx = d1 * (v[2].y - v[0].y) - d2 * (v[1].y - v[0].y);
-    int64_t ny = d2 * (v[1].x - v[0].x) - d1 * (v[2].x - v[0].x);
-    const int64_t limit = (int64_t)1 << 40; /* |gradient| bound: keeps gx * dx in 64 bits */
-    p->gx = div_round(nx * LUX__SUB, area2);
-    p->gy = div_round(ny * LUX__SUB, area2);
-    p->gx = p->gx > limit ? limit : p->gx < -limit ? -limit : p->gx;
-    p->gy = p->gy > limit ? limit : p->gy < -limit ? -limit : p->gy;
-    p->ref = a0 + floor_div(p->gx * b->dx + p->gy * b->dy + HALF, LUX__SUB);
 }
 
 /* Whether every basis value is below 2^31, so that deltas up to 2^30 (depth, perspective weights)
@@ -220,21 +217,84 @@ static int basis_small(const basis *b)
            b->by2 > -m;
 }
 
-static void plane_setup(plane *p, const basis *b, int64_t a0, int64_t a1, int64_t a2)
+static void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
 {
+    const lux__rvert *v = t->v;
+    recip rc;
+    recip_setup(&rc, area2);
+    /* deltas up to 2^24 sub-pixels (coordinates within +-2^23) */
+    b->bx1 = basis_term(v[2].y - v[0].y, &rc);
+    b->bx2 = basis_term(v[1].y - v[0].y, &rc);
+    b->by1 = basis_term(v[1].x - v[0].x, &rc);
+    b->by2 = basis_term(v[2].x - v[0].x, &rc);
+    b->small = basis_small(b);
+    /* floor division by SUB as an arithmetic shift (as fixed.h, every supported compiler) */
+    b->i_ref = v[0].x >> LUX_SUBPIXEL_BITS;
+    b->r_ref = v[0].y >> LUX_SUBPIXEL_BITS;
+    b->dx = b->i_ref * LUX__SUB + HALF - v[0].x;
+    b->dy = b->r_ref * LUX__SUB + HALF - v[0].y;
+}
+
+/* A plane through values up to 2^30 (depth, perspective weights) by its own two divisions:
+ * d (2^30) times a coordinate difference (2^23) times SUB (2^8) stays below 2^62. Only for slivers
+ * (see basis_small): the others take the basis too. */
+static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int64_t area2, int64_t a0, int64_t a1, int64_t a2)
+{
+    const lux__rvert *v = t->v;
     int64_t d1 = a1 - a0, d2 = a2 - a0;
-    if (d1 == 0 && d2 == 0) { p->ref = a0; p->gx = p->gy = 0; return; }
-    const int64_t half = (int64_t)1 << (BASIS_BITS - 1), one = (int64_t)1 << BASIS_BITS;
-    p->gx = floor_div(d1 * b->bx1 - d2 * b->bx2 + half, one);
-    p->gy = floor_div(d2 * b->by1 - d1 * b->by2 + half, one);
-    p->ref = a0 + floor_div(p->gx * b->dx + p->gy * b->dy + HALF, LUX__SUB);
+    if (d1 == 0 && d2 == 0) { p->ref = (uint32_t)a0; p->gx = p->gy = 0; return; }
+    int64_t nx = d1 * (v[2].y - v[0].y) - d2 * (v[1].y - v[0].y);
+    int64_t ny = d2 * (v[1].x - v[0].x) - d1 * (v[2].x - v[0].x);
+    const int64_t limit = (int64_t)1 << 40; /* |gradient| bound: keeps gx * dx in 64 bits */
+    int64_t gx = div_round(nx * LUX__SUB, area2), gy = div_round(ny * LUX__SUB, area2);
+    gx = gx > limit ? limit : gx < -limit ? -limit : gx;
+    gy = gy > limit ? limit : gy < -limit ? -limit : gy;
+    p->gx = (uint32_t)gx;
+    p->gy = (uint32_t)gy;
+    p->ref = (uint32_t)(a0 + floor_div(gx * b->dx + gy * b->dy + HALF, LUX__SUB));
+}
+
+/* g d for a gradient |g| < 2^41 and an offset |d| <= 2^15 (exact: under 2^56). On a Cortex-M0
+ * from 32-bit products: g = gh 2^32 + gm 2^16 + gl with gm, gl 16-bit halves, each product of a
+ * half with d within 2^31. */
+static inline LUX__INLINE int64_t mul_offset(int64_t g, int32_t d)
+{
+#if LUX__MUL_HALVES
+    int32_t gh = (int32_t)(g >> 32);
+    uint32_t lo = (uint32_t)g;
+    int32_t gm = (int32_t)(lo >> 16), gl = (int32_t)(lo & 0xffffu);
+    return (int64_t)(gh * d) * 4294967296 + (int64_t)(gm * d) * 65536 + gl * d;
+#else
+    return g * d;
+#endif
+}
+
+/* The plane through a0, a1, a2 (each in 0..2^30). */
+static void plane_setup(plane *p, const basis *b, int32_t a0, int32_t a1, int32_t a2)
+{
+    int32_t d1 = a1 - a0, d2 = a2 - a0;
+    if (d1 == 0 && d2 == 0) { p->ref = (uint32_t)a0; p->gx = p->gy = 0; return; }
+    const int64_t half = (int64_t)1 << (BASIS_BITS - 1);
+    int64_t gx, gy; /* floor divisions by 2^BASIS_BITS as arithmetic shifts */
+    if (b->small) {
+        /* |d| <= 2^30 and |basis| < 2^31: 32 x 32 products, the sums below 2^62 */
+        gx = (lux__muls32(d1, (int32_t)b->bx1) - lux__muls32(d2, (int32_t)b->bx2) + half) >> BASIS_BITS;
+        gy = (lux__muls32(d2, (int32_t)b->by1) - lux__muls32(d1, (int32_t)b->by2) + half) >> BASIS_BITS;
+    } else { /* colour deltas only (under 2^24, see above) */
+        gx = ((int64_t)d1 * b->bx1 - (int64_t)d2 * b->bx2 + half) >> BASIS_BITS;
+        gy = ((int64_t)d2 * b->by1 - (int64_t)d1 * b->by2 + half) >> BASIS_BITS;
+    }
+    p->gx = (uint32_t)gx;
+    p->gy = (uint32_t)gy;
+    /* |gx|, |gy| < 2^34 (deltas times basis over 2^30) */
+    p->ref = (uint32_t)a0 + (uint32_t)((mul_offset(gx, b->dx) + mul_offset(gy, b->dy) + HALF) >> LUX_SUBPIXEL_BITS);
 }
 
 /* The plane's value modulo 2^32 (see the top of this file): 32-bit products only, because the exact
  * value reduced modulo 2^32 is the sum of the reduced terms. */
 LUX__ALWAYS_INLINE uint32_t plane_at(const plane *p, int32_t di, int32_t dr)
 {
-    return (uint32_t)p->ref + (uint32_t)p->gx * (uint32_t)di + (uint32_t)p->gy * (uint32_t)dr;
+    return p->ref + p->gx * (uint32_t)di + p->gy * (uint32_t)dr;
 }
 
 static inline int depth_pass(unsigned func, uint32_t z, uint32_t stored)
@@ -523,7 +583,7 @@ static span_fn span_choose(const span_ctx *s)
  * the row stepper's 64-bit arithmetic is native it wins from 5 pixels (S1 at 640x480: 5% faster
  * than from 9); a 32-bit core pays double for it (Cortex-M0+ bunny: 2.6% more with 5). The
  * coverage is the same either way, so this changes no byte. */
-#if UINTPTR_MAX > 0xffffffffu
+#if NATIVE64
 #define SMALL_WIDTH 4
 #else
 #define SMALL_WIDTH 8
@@ -537,13 +597,32 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
     if (phong) memcpy(&vy, &t[1], sizeof vy);
     int64_t a[3], rowk[3], bstep[3];
     for (int k = 0; k < 3; k++) {
-        int64_t ea, eb;
+        int32_t ea, eb;
         edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea, &eb, &rowk[k]);
-        a[k] = ea * LUX__SUB;
-        bstep[k] = eb * LUX__SUB;
+        a[k] = (int64_t)ea * LUX__SUB;
+        bstep[k] = (int64_t)eb * LUX__SUB;
     }
+#if NATIVE64
     /* the first and last covered pixels of a row by selects, not branches (where a span starts
      * and ends is what a branch predictor cannot guess) */
+#define SMALL_SCAN                                                                        \
+    int lo = x1, hi = x0;                                                                 \
+    for (int x = x0; x < x1; x++, e0 += a0, e1 += a1, e2 += a2) {                         \
+        int in = (e0 | e1 | e2) >= 0;                                                     \
+        lo = in && x < lo ? x : lo;                                                       \
+        hi = in ? x + 1 : hi;                                                             \
+    }
+#else
+    /* a small core has little branch prediction to lose: the covered pixels of a row are
+     * contiguous (each edge function is monotonic along the row), so skip to the first covered
+     * one and stop after the last, instead of visiting the whole box row */
+#define SMALL_SCAN                                                                        \
+    int x = x0;                                                                           \
+    for (; x < x1 && (e0 | e1 | e2) < 0; x++) { e0 += a0; e1 += a1; e2 += a2; }          \
+    int lo = x;                                                                           \
+    for (; x < x1 && (e0 | e1 | e2) >= 0; x++) { e0 += a0; e1 += a1; e2 += a2; }         \
+    int hi = x;
+#endif
 #define SMALL_ROWS(T)                                                                     \
     do {                                                                                  \
         T k0 = (T)rowk[0], k1 = (T)rowk[1], k2 = (T)rowk[2];                              \
@@ -551,12 +630,7 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
         const T b0 = (T)bstep[0], b1 = (T)bstep[1], b2 = (T)bstep[2];                     \
         for (int row = y0; row < y1; row++, k0 += b0, k1 += b1, k2 += b2) {               \
             T e0 = k0, e1 = k1, e2 = k2;                                                  \
-            int lo = x1, hi = x0;                                                         \
-            for (int x = x0; x < x1; x++, e0 += a0, e1 += a1, e2 += a2) {                 \
-                int in = (e0 | e1 | e2) >= 0;                                             \
-                lo = in && x < lo ? x : lo;                                               \
-                hi = in ? x + 1 : hi;                                                     \
-            }                                                                             \
+            SMALL_SCAN                                                                    \
             if (lo < hi) {                                                                \
                 if (phong) span_phong(s, &vy, back, row, lo, hi);                         \
                 else s->draw(s, row, lo, hi);                                             \
@@ -575,6 +649,7 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
     if (fits) SMALL_ROWS(int32_t);
     else SMALL_ROWS(int64_t);
 #undef SMALL_ROWS
+#undef SMALL_SCAN
 }
 
 void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
@@ -598,9 +673,9 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     basis_setup(&b, t, area2);
     s.i_ref = b.i_ref;
     s.r_ref = b.r_ref;
-    const int small = basis_small(&b);
 #define PLANE_WIDE(p, a0, a1, a2) \
-    (small ? plane_setup(p, &b, a0, a1, a2) : plane_setup_exact(p, t, &b, area2, a0, a1, a2))
+    (b.small ? plane_setup(p, &b, (int32_t)(a0), (int32_t)(a1), (int32_t)(a2))  \
+             : plane_setup_exact(p, t, &b, area2, a0, a1, a2))
     PLANE_WIDE(&s.z, t->v[0].z, t->v[1].z, t->v[2].z);
 
     /* the pipeline decided per triangle whether perspective correction changes anything */
@@ -634,8 +709,8 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
         memset(s.c, 0, sizeof s.c);
     } else {
         for (int k = 0; k < 4; k++)
-            plane_setup(&s.c[k], &b, (int64_t)t->v[0].c[k] << 8, (int64_t)t->v[1].c[k] << 8,
-                        (int64_t)t->v[2].c[k] << 8);
+            plane_setup(&s.c[k], &b, (int32_t)t->v[0].c[k] << 8, (int32_t)t->v[1].c[k] << 8,
+                        (int32_t)t->v[2].c[k] << 8);
     }
 #undef PLANE_WIDE
 
@@ -652,9 +727,10 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     for (int k = 0; k < 3; k++) {
         const lux__rvert *vi = &v[k], *vj = &v[k == 2 ? 0 : k + 1]; /* no modulo: a library call on a Cortex-M0 */
         if (vi->y != vj->y) continue;
-        int64_t ea, eb, kk;
+        int32_t ea, eb;
+        int64_t kk;
         edge_coeffs(vi, vj, 0, y0, &ea, &eb, &kk);
-        int64_t kstep = eb * LUX__SUB;
+        int64_t kstep = (int64_t)eb * LUX__SUB;
         /* K grows downwards (a top edge): leading rows with K < 0 are outside; else (a bottom
          * edge) trailing ones */
         if (kstep > 0) {
