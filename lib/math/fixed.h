@@ -64,26 +64,43 @@ static inline lux_fixed lux__fx_sub(lux_fixed a, lux_fixed b)
 #define LUX__MUL_HALVES 0
 #endif
 
+/* Each of the four half products fits a 32-bit word; the two middle ones are added to the low
+ * word shifted by 16, their carries and high halves to the high word: all in 32-bit words, which
+ * gcc -Os keeps in registers (24 Cortex-M0 instructions, not 35 through 64-bit sums). */
 static inline LUX__INLINE uint64_t lux__mulu32_halves(uint32_t a, uint32_t b)
 {
     uint32_t ah = a >> 16, al = a & 0xffffu, bh = b >> 16, bl = b & 0xffffu;
-    uint64_t mid = (uint64_t)(ah * bl) + al * bh; /* each under 2^32, the sum under 2^33 */
-    return ((uint64_t)(ah * bh) << 32) + (mid << 16) + al * bl;
+    uint32_t lo = al * bl, m1 = ah * bl, m2 = al * bh, hi = ah * bh;
+    uint32_t l1 = lo + (m1 << 16);
+    hi += (m1 >> 16) + (l1 < lo);
+    uint32_t l2 = l1 + (m2 << 16);
+    hi += (m2 >> 16) + (l2 < l1);
+    return ((uint64_t)hi << 32) | l2;
 }
 /* a signed times b unsigned: ah (signed, |ah| <= 2^15) times a 16-bit half fits an int32 */
 static inline LUX__INLINE int64_t lux__mulsu32_halves(int32_t a, uint32_t b)
 {
     int32_t ah = a >> 16;
     uint32_t al = (uint32_t)a & 0xffffu, bh = b >> 16, bl = b & 0xffffu;
-    int64_t mid = (int64_t)(ah * (int32_t)bl) + (int64_t)(al * bh); /* al * bh < 2^32, unsigned */
-    return (int64_t)(ah * (int32_t)bh) * 4294967296 + mid * 65536 + (int64_t)(al * bl);
+    uint32_t lo = al * bl, m2 = al * bh; /* m2 < 2^32, unsigned */
+    int32_t m1 = ah * (int32_t)bl, hi = ah * (int32_t)bh;
+    uint32_t l1 = lo + ((uint32_t)m1 << 16);
+    hi += (m1 >> 16) + (int32_t)(l1 < lo);
+    uint32_t l2 = l1 + (m2 << 16);
+    hi += (int32_t)(m2 >> 16) + (int32_t)(l2 < l1);
+    return (int64_t)(((uint64_t)(uint32_t)hi << 32) | l2); /* modulo 2^64, as gcc and clang convert */
 }
 static inline LUX__INLINE int64_t lux__muls32_halves(int32_t a, int32_t b)
 {
     int32_t ah = a >> 16, bh = b >> 16;
     uint32_t al = (uint32_t)a & 0xffffu, bl = (uint32_t)b & 0xffffu;
-    int64_t mid = (int64_t)(ah * (int32_t)bl) + (int32_t)al * bh;
-    return (int64_t)(ah * bh) * 4294967296 + mid * 65536 + (int64_t)(al * bl);
+    uint32_t lo = al * bl;
+    int32_t m1 = ah * (int32_t)bl, m2 = (int32_t)al * bh, hi = ah * bh;
+    uint32_t l1 = lo + ((uint32_t)m1 << 16);
+    hi += (m1 >> 16) + (int32_t)(l1 < lo);
+    uint32_t l2 = l1 + ((uint32_t)m2 << 16);
+    hi += (m2 >> 16) + (int32_t)(l2 < l1);
+    return (int64_t)(((uint64_t)(uint32_t)hi << 32) | l2);
 }
 #if LUX__MUL_HALVES
 #define lux__mulu32(a, b) lux__mulu32_halves(a, b)
