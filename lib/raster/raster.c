@@ -41,6 +41,13 @@ static int64_t floor_div_small(int64_t n, int64_t d) /* d > 0 */
     return n >= 0 ? (int64_t)(un / ud) : -(int64_t)((un + ud - 1u) / ud); /* un + ud < 2^31 */
 }
 
+/* v SUB for |v| < 2^31 as a 32 x 32 product (gcc -Os calls __aeabi_lmul for a 64-bit product even
+ * by a constant on a Cortex-M0) */
+static inline LUX__INLINE int64_t times_sub(int32_t v)
+{
+    return lux__muls32(v, LUX__SUB);
+}
+
 static int64_t div_round(int64_t n, int64_t d) /* d > 0 */
 {
     return n >= 0 ? (n + d / 2) / d : -((-n + d / 2) / d);
@@ -56,12 +63,13 @@ int lux__raster_bbox(lux__rtri *t)
         if (t->v[i].y > ymax) ymax = t->v[i].y;
     }
     /* pixel i is a candidate when its centre i*SUB + HALF lies in [min, max]; window coordinates
-     * are within +-2^23 sub-pixels (pipeline's clamp), so a bias of 2^24 makes the floors shifts */
-    const int64_t bias = (int64_t)1 << 24, bias_px = bias / LUX__SUB;
-    int64_t x0 = (((int64_t)xmin + bias - HALF + LUX__SUB - 1) >> LUX_SUBPIXEL_BITS) - bias_px;
-    int64_t x1 = (((int64_t)xmax + bias - HALF) >> LUX_SUBPIXEL_BITS) - bias_px + 1;
-    int64_t y0 = (((int64_t)ymin + bias - HALF + LUX__SUB - 1) >> LUX_SUBPIXEL_BITS) - bias_px;
-    int64_t y1 = (((int64_t)ymax + bias - HALF) >> LUX_SUBPIXEL_BITS) - bias_px + 1;
+     * are within +-2^23 sub-pixels (pipeline's clamp), so a bias of 2^24 makes the floors shifts,
+     * of values under 2^25 (32-bit words) */
+    const int32_t bias = (int32_t)1 << 24, bias_px = bias / LUX__SUB;
+    int32_t x0 = ((xmin + bias - HALF + LUX__SUB - 1) >> LUX_SUBPIXEL_BITS) - bias_px;
+    int32_t x1 = ((xmax + bias - HALF) >> LUX_SUBPIXEL_BITS) - bias_px + 1;
+    int32_t y0 = ((ymin + bias - HALF + LUX__SUB - 1) >> LUX_SUBPIXEL_BITS) - bias_px;
+    int32_t y1 = ((ymax + bias - HALF) >> LUX_SUBPIXEL_BITS) - bias_px + 1;
 #define CLAMP(v) ((v) < 0 ? 0 : (v) > LUX_MAX_SIZE ? LUX_MAX_SIZE : (v))
     t->bbox[0] = (int16_t)CLAMP(x0); t->bbox[1] = (int16_t)CLAMP(y0);
     t->bbox[2] = (int16_t)CLAMP(x1); t->bbox[3] = (int16_t)CLAMP(y1);
@@ -109,7 +117,7 @@ static void edge_setup(edge *e, const lux__rvert *vi, const lux__rvert *vj, int 
     int32_t a, b;
     int64_t k;
     edge_coeffs(vi, vj, x0, row, &a, &b, &k);
-    int64_t kstep = (int64_t)b * LUX__SUB;
+    int64_t kstep = times_sub(b);
     /* a > 0: E = a SUB i + K >= 0  <=>  i >= ceil(-K / (a SUB)) */
     /* a < 0: i <= floor(K / (|a| SUB)) = -ceil(-K / (|a| SUB))      */
     uint32_t d = (uint32_t)(a > 0 ? a : -a) * LUX__SUB; /* |a| < 2^24: under 2^32 */
@@ -158,13 +166,6 @@ typedef struct plane {
  * below 2^31 (basis_small), else the exact division of plane_setup_exact. */
 #define BASIS_BITS 30
 #define BASIS_LIMIT ((int64_t)1 << 38)
-typedef struct basis {
-    int64_t bx1, bx2, by1, by2;
-    int small;        /* basis_small: each of the four fits 32 bits */
-    int32_t i_ref, r_ref;
-    int32_t dx, dy;   /* centre of the reference pixel minus vertex 0, sub-pixels: -127..128 */
-} basis;
-
 /* The basis is delta 2^38 / area2 for four coordinate deltas: one reciprocal of the area serves
  * all four (one division, not four; a 64-bit division is a long library call on a 32-bit core).
  * The area is scaled to 32 significant bits, A = area2 2^-sh in [2^31, 2^32), and R = 2^63 / A
@@ -175,23 +176,53 @@ typedef struct basis {
 typedef struct recip {
     uint64_t r;
     int shift;        /* basis = delta r / 2^shift, rounded */
+#if !NATIVE64
+    lux__divisor area; /* area2 as a lux__divisor when it is below 2^32 (area.shift >= 0) */
+#endif
 } recip;
+
+typedef struct basis {
+    int64_t bx1, bx2, by1, by2;
+    int small;        /* basis_small: each of the four fits 32 bits */
+    int32_t i_ref, r_ref;
+    int32_t dx, dy;   /* centre of the reference pixel minus vertex 0, sub-pixels: -127..128 */
+    recip rc;
+} basis;
 
 static void recip_setup(recip *rc, int64_t area2) /* area2 > 0 */
 {
-    int sh = lux__bit_length64((uint64_t)area2) - 32;
-    uint32_t a = (uint32_t)(sh >= 0 ? (uint64_t)area2 >> sh : (uint64_t)area2 << -sh);
+    int sh = lux__bit_length64((uint64_t)area2) - 32; /* -31 .. 32 */
+    uint32_t hi = (uint32_t)((uint64_t)area2 >> 32), lo = (uint32_t)area2;
+    /* in 32-bit words (a 64-bit shift by a variable is a library call on a Cortex-M0); hi is 0
+     * when sh <= 0 */
+    uint32_t a = sh <= 0 ? lo << -sh : sh == 32 ? hi : (hi << (32 - sh)) | (lo >> sh);
 #if NATIVE64
     rc->r = ((uint64_t)1 << 63) / a;
 #else
     /* without a 64-bit divider (__udivmoddi4 is hundreds of instructions on a Cortex-M0): lux's
      * exact reciprocal of a normalised divisor, v = floor((2^64 - 1) / a) - 2^32 (a >= 2^31). Only
      * a = 2^31 divides 2^64, so otherwise floor(2^63 / a) = floor(floor((2^64 - 1) / a) / 2). */
-    lux__divisor dv;
-    lux__divisor_init(&dv, a);
-    rc->r = a == 0x80000000u ? (uint64_t)1 << 32 : 0x80000000u + (dv.v >> 1);
+    lux__divisor_init(&rc->area, a);
+    rc->r = a == 0x80000000u ? (uint64_t)1 << 32 : 0x80000000u + (rc->area.v >> 1);
+    /* a = area2 2^-sh normalised: with the shift -sh it divides by area2 itself (when sh <= 0) */
+    rc->area.shift = -sh;
 #endif
     rc->shift = 25 + sh;
+}
+
+/* div_round(n, area2), by the area's divisor when it has one */
+static int64_t div_round_area(int64_t n, int64_t area2, const recip *rc)
+{
+#if !NATIVE64
+    if (rc->area.shift >= 0) {
+        uint64_t u = n >= 0 ? (uint64_t)n : (uint64_t)0 - (uint64_t)n;
+        uint64_t q = lux__udiv64_by(u + ((uint64_t)area2 >> 1), &rc->area, 0);
+        return n >= 0 ? (int64_t)q : -(int64_t)q;
+    }
+#else
+    (void)rc;
+#endif
+    return div_round(n, area2);
 }
 
 static int64_t basis_term(int32_t delta, const recip *rc)
@@ -201,7 +232,27 @@ static int64_t basis_term(int32_t delta, const recip *rc)
     /* r is at most 2^32: a 32 x 32 product (from halves on a Cortex-M0) or a shift */
     uint64_t m = rc->r >> 32 ? (uint64_t)ad << 32 : lux__mulu32(ad, (uint32_t)rc->r); /* < 2^24 2^32 */
     /* shift is 25 + sh >= -6 (area2 >= 1) and <= 41 (area2 < 2^48); m 2^6 < 2^62 */
-    uint64_t u = rc->shift > 0 ? (m + ((uint64_t)1 << (rc->shift - 1))) >> rc->shift : m << -rc->shift;
+    uint64_t u;
+    int n = rc->shift;
+#if NATIVE64
+    u = n > 0 ? (m + ((uint64_t)1 << (n - 1))) >> n : m << -n;
+#else
+    /* the same shifts in 32-bit words (a 64-bit shift by a variable is a library call on a
+     * Cortex-M0) */
+    if (n > 0) {
+        uint32_t hi = (uint32_t)(m >> 32), lo = (uint32_t)m;
+        if (n <= 32) {
+            uint32_t half = 1u << (n - 1);
+            lo += half;
+            hi += lo < half; /* the carry */
+        } else {
+            hi += 1u << (n - 33);
+        }
+        u = n >= 32 ? hi >> (n - 32) : ((uint64_t)(hi >> n) << 32) | (lo >> n) | (hi << (32 - n));
+    } else {
+        u = m << -n; /* area2 under 2^7: rare */
+    }
+#endif
     int64_t b = u > (uint64_t)BASIS_LIMIT ? BASIS_LIMIT : (int64_t)u;
     return delta < 0 ? -b : b;
 }
@@ -220,38 +271,18 @@ static int basis_small(const basis *b)
 static void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
 {
     const lux__rvert *v = t->v;
-    recip rc;
-    recip_setup(&rc, area2);
+    recip_setup(&b->rc, area2);
     /* deltas up to 2^24 sub-pixels (coordinates within +-2^23) */
-    b->bx1 = basis_term(v[2].y - v[0].y, &rc);
-    b->bx2 = basis_term(v[1].y - v[0].y, &rc);
-    b->by1 = basis_term(v[1].x - v[0].x, &rc);
-    b->by2 = basis_term(v[2].x - v[0].x, &rc);
+    b->bx1 = basis_term(v[2].y - v[0].y, &b->rc);
+    b->bx2 = basis_term(v[1].y - v[0].y, &b->rc);
+    b->by1 = basis_term(v[1].x - v[0].x, &b->rc);
+    b->by2 = basis_term(v[2].x - v[0].x, &b->rc);
     b->small = basis_small(b);
     /* floor division by SUB as an arithmetic shift (as fixed.h, every supported compiler) */
     b->i_ref = v[0].x >> LUX_SUBPIXEL_BITS;
     b->r_ref = v[0].y >> LUX_SUBPIXEL_BITS;
     b->dx = b->i_ref * LUX__SUB + HALF - v[0].x;
     b->dy = b->r_ref * LUX__SUB + HALF - v[0].y;
-}
-
-/* A plane through values up to 2^30 (depth, perspective weights) by its own two divisions:
- * d (2^30) times a coordinate difference (2^23) times SUB (2^8) stays below 2^62. Only for slivers
- * (see basis_small): the others take the basis too. */
-static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int64_t area2, int64_t a0, int64_t a1, int64_t a2)
-{
-    const lux__rvert *v = t->v;
-    int64_t d1 = a1 - a0, d2 = a2 - a0;
-    if (d1 == 0 && d2 == 0) { p->ref = (uint32_t)a0; p->gx = p->gy = 0; return; }
-    int64_t nx = d1 * (v[2].y - v[0].y) - d2 * (v[1].y - v[0].y);
-    int64_t ny = d2 * (v[1].x - v[0].x) - d1 * (v[2].x - v[0].x);
-    const int64_t limit = (int64_t)1 << 40; /* |gradient| bound: keeps gx * dx in 64 bits */
-    int64_t gx = div_round(nx * LUX__SUB, area2), gy = div_round(ny * LUX__SUB, area2);
-    gx = gx > limit ? limit : gx < -limit ? -limit : gx;
-    gy = gy > limit ? limit : gy < -limit ? -limit : gy;
-    p->gx = (uint32_t)gx;
-    p->gy = (uint32_t)gy;
-    p->ref = (uint32_t)(a0 + floor_div(gx * b->dx + gy * b->dy + HALF, LUX__SUB));
 }
 
 /* g d for a gradient |g| < 2^41 and an offset |d| <= 2^15 (exact: under 2^56). On a Cortex-M0
@@ -267,6 +298,30 @@ static inline LUX__INLINE int64_t mul_offset(int64_t g, int32_t d)
 #else
     return g * d;
 #endif
+}
+
+/* A plane through values up to 2^30 (depth, perspective weights) by its own two divisions:
+ * d (2^30) times a coordinate difference (2^23) times SUB (2^8) stays below 2^62. Only for slivers
+ * (see basis_small): the others take the basis too. */
+static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int64_t area2, int32_t a0, int32_t a1,
+                              int32_t a2)
+{
+    const lux__rvert *v = t->v;
+    int32_t d1 = a1 - a0, d2 = a2 - a0; /* values in 0..2^30 */
+    if (d1 == 0 && d2 == 0) { p->ref = (uint32_t)a0; p->gx = p->gy = 0; return; }
+    /* 32 x 32 products: |d| <= 2^30, coordinate differences under 2^24 */
+    int64_t nx = lux__muls32(d1, v[2].y - v[0].y) - lux__muls32(d2, v[1].y - v[0].y);
+    int64_t ny = lux__muls32(d2, v[1].x - v[0].x) - lux__muls32(d1, v[2].x - v[0].x);
+    const int64_t limit = (int64_t)1 << 40; /* |gradient| bound: keeps gx * dx in 64 bits */
+    /* n SUB as a shift (|n| SUB < 2^63; converted back modulo 2^64, as gcc and clang do) */
+    int64_t gx = div_round_area((int64_t)((uint64_t)nx << LUX_SUBPIXEL_BITS), area2, &b->rc);
+    int64_t gy = div_round_area((int64_t)((uint64_t)ny << LUX_SUBPIXEL_BITS), area2, &b->rc);
+    gx = gx > limit ? limit : gx < -limit ? -limit : gx;
+    gy = gy > limit ? limit : gy < -limit ? -limit : gy;
+    p->gx = (uint32_t)gx;
+    p->gy = (uint32_t)gy;
+    /* the floor division by SUB as an arithmetic shift */
+    p->ref = (uint32_t)a0 + (uint32_t)((mul_offset(gx, b->dx) + mul_offset(gy, b->dy) + HALF) >> LUX_SUBPIXEL_BITS);
 }
 
 /* The plane through a0, a1, a2 (each in 0..2^30). */
@@ -599,8 +654,8 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
     for (int k = 0; k < 3; k++) {
         int32_t ea, eb;
         edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea, &eb, &rowk[k]);
-        a[k] = (int64_t)ea * LUX__SUB;
-        bstep[k] = (int64_t)eb * LUX__SUB;
+        a[k] = times_sub(ea);
+        bstep[k] = times_sub(eb);
     }
 #if NATIVE64
     /* the first and last covered pixels of a row by selects, not branches (where a span starts
@@ -675,7 +730,7 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     s.r_ref = b.r_ref;
 #define PLANE_WIDE(p, a0, a1, a2) \
     (b.small ? plane_setup(p, &b, (int32_t)(a0), (int32_t)(a1), (int32_t)(a2))  \
-             : plane_setup_exact(p, t, &b, area2, a0, a1, a2))
+             : plane_setup_exact(p, t, &b, area2, (int32_t)(a0), (int32_t)(a1), (int32_t)(a2)))
     PLANE_WIDE(&s.z, t->v[0].z, t->v[1].z, t->v[2].z);
 
     /* the pipeline decided per triangle whether perspective correction changes anything */
@@ -730,13 +785,13 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
         int32_t ea, eb;
         int64_t kk;
         edge_coeffs(vi, vj, 0, y0, &ea, &eb, &kk);
-        int64_t kstep = (int64_t)eb * LUX__SUB;
+        int64_t kstep = times_sub(eb);
         /* K grows downwards (a top edge): leading rows with K < 0 are outside; else (a bottom
          * edge) trailing ones */
         if (kstep > 0) {
             for (; y0 < y1 && kk < 0; y0++) kk += kstep;
         } else {
-            int64_t klast = kk + kstep * (y1 - 1 - y0);
+            int64_t klast = kk + lux__muls32(eb, (y1 - 1 - y0) * LUX__SUB); /* |eb| < 2^24, rows < 2^13 */
             for (; y1 > y0 && klast < 0; y1--) klast -= kstep;
         }
     }

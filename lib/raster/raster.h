@@ -74,6 +74,14 @@ void lux__raster_clear(const lux__target *target, const lux__rtri *clear);
  * 32 x 32 (from 16-bit halves on a Cortex-M0, fixed.h). */
 static inline int64_t lux__area2(const lux__rvert *a, const lux__rvert *b, const lux__rvert *c)
 {
-    return lux__muls32(b->x - a->x, c->y - a->y) - lux__muls32(c->x - a->x, b->y - a->y);
+    int32_t bx = b->x - a->x, by = b->y - a->y, cx = c->x - a->x, cy = c->y - a->y;
+#if LUX__MUL_HALVES
+    /* differences in [-2^14, 2^14) (a triangle under 64 pixels, the common case): each product is
+     * at most 2^28 in magnitude, the difference fits 32 bits */
+    if (((uint32_t)(bx + 0x4000) | (uint32_t)(by + 0x4000) | (uint32_t)(cx + 0x4000) | (uint32_t)(cy + 0x4000)) <
+        0x8000u)
+        return bx * cy - cx * by;
+#endif
+    return lux__muls32(bx, cy) - lux__muls32(cx, by);
 }
 #endif
