@@ -385,7 +385,12 @@ static inline uint32_t depth16_of(uint32_t z)
     return (z - (z >> 16)) >> 14;
 }
 
+/* (what the pixel loops read first: a Cortex-M0 loads a word with an immediate offset only within
+ * the first 128 bytes of a structure) */
 typedef struct span_ctx {
+    int32_t pbase[4], pd1[4], pd2[4]; /* perspective: persp_level's base and colour deltas */
+    plane z, q, p1, p2;   /* perspective: sum of weights, weights of vertices 1 and 2 */
+    plane c[4];           /* affine: colour planes in 2^-16 level */
     const lux__target *t;
     lux_format format;
     unsigned func;
@@ -393,10 +398,7 @@ typedef struct span_ctx {
     int fast;             /* RGBA8888, 32-bit depth LESS or LEQUAL written (or no test), affine */
     int in_range;         /* every colour stays inside (0, 255) levels: no clamp needed */
     int32_t i_ref, r_ref;
-    plane z, c[4];        /* affine: colour planes in 2^-16 level */
-    plane q, p1, p2;      /* perspective: sum of weights, weights of vertices 1 and 2 */
     int64_t c0[4], dc1[4], dc2[4];
-    int32_t pbase[4], pd1[4], pd2[4]; /* perspective: persp_level's base and colour deltas */
     void (*draw)(const struct span_ctx *s, int row, int x0, int x1); /* span_choose's pick */
 } span_ctx;
 
@@ -407,6 +409,32 @@ typedef struct span_ctx {
  * are rounded, so a weight is within one unit of p 2^14 / q. The weights are kept convex (w1 + w2 <= 1, so w0 >= 0): the
  * colour is then a weighted mean of the vertex colours, in range without a clamp. */
 #define PERSP_ONE (1 << 14)
+/* floor((2^30 + q/2) / q), 2^30 / q rounded, for q in 1 .. 2^17. A Cortex-M0 has no divider (a
+ * __udivsi3 call is about 80 instructions), so for the usual q >= 2^15 (weights summing to at
+ * least one half) it takes a linear seed of 1 / x on [1, 2] (24/17 - 8/17 x, within 1/17), two
+ * Newton steps r += r e / 2^30 with e = n - r q (error 2^-8, then 2^-16: within a unit or two) and
+ * an exact correction by the remainder. Bounds: r <= 2^15 + 2^11, so r q and n stay below 2^31 and
+ * |e| < 2^27; r (e >> 11) is below 2^31. */
+LUX__ALWAYS_INLINE uint32_t persp_recip(uint32_t q)
+{
+    uint32_t n = ((uint32_t)1 << 30) + (q >> 1);
+#if LUX__MUL_HALVES
+    if (q >= 0x8000u) {
+        uint32_t qn = q < 0x10000u ? q << 1 : q;               /* 2^16 .. 2^17 */
+        int32_t r = (int32_t)(23130u - ((qn * 7710u) >> 16)); /* 2^30 / qn, within 1/17 */
+        if (q < 0x10000u) r *= 2;                              /* 2^30 / q */
+        int32_t e = (int32_t)(n - (uint32_t)r * q);
+        r += (r * (e >> 11)) >> 19;
+        e = (int32_t)(n - (uint32_t)r * q);
+        r += (r * (e >> 11)) >> 19;
+        int32_t rem = (int32_t)(n - (uint32_t)r * q);
+        while (rem < 0) { r--; rem += (int32_t)q; }
+        while (rem >= (int32_t)q) { r++; rem -= (int32_t)q; }
+        return (uint32_t)r;
+    }
+#endif
+    return n / q;
+}
 LUX__ALWAYS_INLINE void persp_weights(uint32_t q, uint32_t p1, uint32_t p2, int32_t *w1, int32_t *w2)
 {
     int32_t qs = (int32_t)q, a = (int32_t)p1, b = (int32_t)p2;
@@ -414,7 +442,7 @@ LUX__ALWAYS_INLINE void persp_weights(uint32_t q, uint32_t p1, uint32_t p2, int3
     uint32_t a16 = a > 0 ? (uint32_t)a >> 14 : 0u, b16 = b > 0 ? (uint32_t)b >> 14 : 0u;
     a16 = a16 < q16 ? a16 : q16; /* p <= q inside the triangle; rounding must not pass it */
     b16 = b16 < q16 ? b16 : q16;
-    uint32_t r = (((uint32_t)1 << 30) + (q16 >> 1)) / q16; /* rounded, as the weights */
+    uint32_t r = persp_recip(q16); /* rounded, as the weights */
     /* a16 r <= q16 r <= 2^30 + 2^16: no overflow, and x, y <= 2^14 + 1 */
     uint32_t x = (a16 * r + (1u << 15)) >> 16, y = (b16 * r + (1u << 15)) >> 16;
     x = x < PERSP_ONE ? x : PERSP_ONE;
