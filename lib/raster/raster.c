@@ -538,6 +538,34 @@ static void span_phong(const span_ctx *s, const lux__varyings *vy, int back, int
     }
 }
 
+/* span_fast's depth test and write at pixel x (LESS, or LEQUAL when le is 1) */
+LUX__ALWAYS_INLINE int depth_fast(uint16_t *z16, uint32_t *z32, int x, uint32_t z, const uint32_t le, const int clamp,
+                                  const int d16)
+{
+    uint32_t zz = clamp ? depth_of(z) : z;
+    if (d16) {
+        uint32_t zs = depth16_of(zz);
+        if (!(zs < (uint32_t)z16[x] + le)) return 0;
+        z16[x] = (uint16_t)zs;
+    } else {
+        if (!(zz < z32[x] + le)) return 0;
+        z32[x] = zz;
+    }
+    return 1;
+}
+
+LUX__ALWAYS_INLINE void fast_store(uint8_t *crow, int x, unsigned r, unsigned g, unsigned b, unsigned a,
+                                   const lux_format format)
+{
+    if (format == LUX_RGBA8888) {
+        uint8_t *p = crow + 4 * x;
+        p[0] = (uint8_t)r; p[1] = (uint8_t)g; p[2] = (uint8_t)b; p[3] = (uint8_t)a;
+    } else {
+        unsigned v = ((unsigned)lux__quant5[r] << 11) | ((unsigned)lux__quant6[g] << 5) | lux__quant5[b];
+        lux__store565(crow + 2 * x, v, format == LUX_RGB565BE);
+    }
+}
+
 /* The common cases in loops of their own: RGBA8888 or RGB565 (either byte order), 16- or 32-bit
  * depth LESS or LEQUAL and written (or no depth test), affine or (`persp`) perspective-correct
  * colours; spans too short for a vector block skip its set-up. `clamp` is 0 when the
@@ -561,46 +589,34 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
         int done = lux__span_rgba_simd(&v);
         x0 += done; di += done;
     }
-    uint32_t z = plane_at(&s->z, di, dr), gz = (uint32_t)s->z.gx;
-    uint32_t c0 = plane_at(&s->c[0], di, dr), c1 = plane_at(&s->c[1], di, dr);
-    uint32_t c2 = plane_at(&s->c[2], di, dr), c3 = plane_at(&s->c[3], di, dr);
-    uint32_t g0 = (uint32_t)s->c[0].gx, g1 = (uint32_t)s->c[1].gx, g2 = (uint32_t)s->c[2].gx, g3 = (uint32_t)s->c[3].gx;
+    uint32_t z = plane_at(&s->z, di, dr);
     const uint32_t le = s->func == 3; /* LEQUAL: z <= stored, i.e. z < stored + 1 */
-    uint32_t q = 0, p1 = 0, p2 = 0, gq = 0, gp1 = 0, gp2 = 0;
     if (persp) {
-        q = plane_at(&s->q, di, dr); p1 = plane_at(&s->p1, di, dr); p2 = plane_at(&s->p2, di, dr);
-        gq = (uint32_t)s->q.gx; gp1 = (uint32_t)s->p1.gx; gp2 = (uint32_t)s->p2.gx;
-    }
-    for (int x = x0; x < x1; x++, z += gz, c0 += g0, c1 += g1, c2 += g2, c3 += g3, q += gq, p1 += gp1, p2 += gp2) {
-        if (zbase) {
-            uint32_t zz = clamp ? depth_of(z) : z;
-            if (d16) {
-                uint32_t zs = depth16_of(zz);
-                if (!(zs < (uint32_t)z16[x] + le)) continue;
-                z16[x] = (uint16_t)zs;
-            } else {
-                if (!(zz < z32[x] + le)) continue;
-                z32[x] = zz;
-            }
-        }
-        unsigned r, g, b, a;
-        if (persp) {
+        /* the gradients are read from s in the loop, not held: a Cortex-M0 has too few registers
+         * for them and the loop's values, and a reload is cheaper than a spill and a reload */
+        uint32_t q = plane_at(&s->q, di, dr), p1 = plane_at(&s->p1, di, dr), p2 = plane_at(&s->p2, di, dr);
+        for (int x = x0; x < x1; x++, z += s->z.gx, q += s->q.gx, p1 += s->p1.gx, p2 += s->p2.gx) {
+            if (zbase && !depth_fast(z16, z32, x, z, le, clamp, d16)) continue;
             int32_t w1, w2;
             persp_weights(q, p1, p2, &w1, &w2);
-            r = persp_level(s->pbase[0], s->pd1[0], s->pd2[0], w1, w2);
-            g = persp_level(s->pbase[1], s->pd1[1], s->pd2[1], w1, w2);
-            b = persp_level(s->pbase[2], s->pd1[2], s->pd2[2], w1, w2);
-            a = persp_level(s->pbase[3], s->pd1[3], s->pd2[3], w1, w2);
-        } else if (clamp) { r = level_of(c0); g = level_of(c1); b = level_of(c2); a = level_of(c3); }
-        else { r = (c0 + 0x8000u) >> 16; g = (c1 + 0x8000u) >> 16; b = (c2 + 0x8000u) >> 16; a = (c3 + 0x8000u) >> 16; }
-        if (format == LUX_RGBA8888) {
-            uint8_t *p = crow + 4 * x;
-            p[0] = (uint8_t)r; p[1] = (uint8_t)g; p[2] = (uint8_t)b; p[3] = (uint8_t)a;
-        } else {
-            unsigned v = ((unsigned)lux__quant5[r] << 11) | ((unsigned)lux__quant6[g] << 5) | lux__quant5[b];
-            uint8_t *p = crow + 2 * x;
-            lux__store565(p, v, format == LUX_RGB565BE);
+            unsigned r = persp_level(s->pbase[0], s->pd1[0], s->pd2[0], w1, w2);
+            unsigned g = persp_level(s->pbase[1], s->pd1[1], s->pd2[1], w1, w2);
+            unsigned b = persp_level(s->pbase[2], s->pd1[2], s->pd2[2], w1, w2);
+            unsigned a = format == LUX_RGBA8888 ? persp_level(s->pbase[3], s->pd1[3], s->pd2[3], w1, w2) : 0u;
+            fast_store(crow, x, r, g, b, a, format);
         }
+        return;
+    }
+    uint32_t gz = s->z.gx;
+    uint32_t c0 = plane_at(&s->c[0], di, dr), c1 = plane_at(&s->c[1], di, dr);
+    uint32_t c2 = plane_at(&s->c[2], di, dr), c3 = plane_at(&s->c[3], di, dr);
+    uint32_t g0 = s->c[0].gx, g1 = s->c[1].gx, g2 = s->c[2].gx, g3 = s->c[3].gx;
+    for (int x = x0; x < x1; x++, z += gz, c0 += g0, c1 += g1, c2 += g2, c3 += g3) {
+        if (zbase && !depth_fast(z16, z32, x, z, le, clamp, d16)) continue;
+        unsigned r, g, b, a;
+        if (clamp) { r = level_of(c0); g = level_of(c1); b = level_of(c2); a = level_of(c3); }
+        else { r = (c0 + 0x8000u) >> 16; g = (c1 + 0x8000u) >> 16; b = (c2 + 0x8000u) >> 16; a = (c3 + 0x8000u) >> 16; }
+        fast_store(crow, x, r, g, b, a, format);
     }
 }
 
@@ -679,11 +695,11 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
     int phong = (t->flags & LUX__R_PHONG) != 0, back = (t->flags & LUX__R_BACK) != 0;
     if (phong) memcpy(&vy, &t[1], sizeof vy);
     int64_t a[3], rowk[3], bstep[3];
+    int32_t ea[3], eb[3];
     for (int k = 0; k < 3; k++) {
-        int32_t ea, eb;
-        edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea, &eb, &rowk[k]);
-        a[k] = times_sub(ea);
-        bstep[k] = times_sub(eb);
+        edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea[k], &eb[k], &rowk[k]);
+        a[k] = times_sub(ea[k]);
+        bstep[k] = times_sub(eb[k]);
     }
 #if NATIVE64
     /* the first and last covered pixels of a row by selects, not branches (where a span starts
@@ -725,10 +741,10 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
      * 32-bit arithmetic, half the work on a 32-bit core and fewer registers everywhere. Checked
      * without a product (a 64-bit multiply is a library call on a Cortex-M0). */
     int fits = x1 - x0 <= 32 && y1 - y0 <= 32;
-    const int64_t big = (int64_t)1 << 29, step = (int64_t)1 << 24;
-    for (int k = 0; k < 3; k++)
-        fits &= rowk[k] < big && rowk[k] > -big && a[k] < step && a[k] > -step && bstep[k] < step &&
-                bstep[k] > -step;
+    const uint64_t big = (uint64_t)1 << 29;
+    for (int k = 0; k < 3; k++) /* |K| < 2^29, |a|, |b| < 2^16 (steps a SUB, b SUB under 2^24) */
+        fits &= (uint64_t)rowk[k] + big < 2 * big && (uint32_t)(ea[k] + 0xffff) < 0x1ffffu &&
+                (uint32_t)(eb[k] + 0xffff) < 0x1ffffu;
     if (fits) SMALL_ROWS(int32_t);
     else SMALL_ROWS(int64_t);
 #undef SMALL_ROWS
@@ -768,28 +784,34 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     /* inside the triangle a plane's value lies between its vertex values, off by the rounding of
      * its gradients: at most (|di| + |dr| + 1) / 2 units of 2^-16 level, under 1/4 level on an
      * 8192-pixel screen; a margin of one level (and depth away from 0 and 1) keeps it in range */
+    /* (only the affine loops ask, span_choose) */
     s.in_range = 1;
-    for (int k = 0; k < 4; k++) {
-        /* a channel equal at the three vertices has no gradient: exact, whatever its value */
-        if (t->v[0].c[k] == t->v[1].c[k] && t->v[0].c[k] == t->v[2].c[k]) continue;
-        for (int i = 0; i < 3; i++)
-            if (t->v[i].c[k] < 256 || t->v[i].c[k] > LUX__C_MAX - 256) s.in_range = 0;
+    if (!s.perspective) {
+        for (int k = 0; k < 4; k++) {
+            /* a channel equal at the three vertices has no gradient: exact, whatever its value */
+            if (t->v[0].c[k] == t->v[1].c[k] && t->v[0].c[k] == t->v[2].c[k]) continue;
+            for (int i = 0; i < 3; i++) /* c in 256 .. LUX__C_MAX - 256, one unsigned compare */
+                if ((uint32_t)t->v[i].c[k] - 256u > (uint32_t)(LUX__C_MAX - 512)) s.in_range = 0;
+        }
+        for (int i = 0; i < 3; i++) /* z in 2^20 .. LUX__Z_ONE - 2^20 */
+            if (t->v[i].z - (1u << 20) > LUX__Z_ONE - (2u << 20)) s.in_range = 0;
     }
-    for (int i = 0; i < 3; i++)
-        if (t->v[i].z < (1u << 20) || t->v[i].z > LUX__Z_ONE - (1u << 20)) s.in_range = 0;
     if (s.perspective) {
         PLANE_WIDE(&s.q, t->v[0].q, t->v[1].q, t->v[2].q);
         PLANE_WIDE(&s.p1, 0, t->v[1].q, 0);
         PLANE_WIDE(&s.p2, 0, 0, t->v[2].q);
         for (int k = 0; k < 4; k++) {
-            s.c0[k] = (int64_t)t->v[0].c[k] << 8;
-            s.dc1[k] = ((int64_t)t->v[1].c[k] << 8) - s.c0[k];
-            s.dc2[k] = ((int64_t)t->v[2].c[k] << 8) - s.c0[k];
             s.pbase[k] = ((int32_t)t->v[0].c[k] << 14) + (1 << 21);
             s.pd1[k] = (int32_t)t->v[1].c[k] - (int32_t)t->v[0].c[k];
             s.pd2[k] = (int32_t)t->v[2].c[k] - (int32_t)t->v[0].c[k];
         }
-        memset(s.c, 0, sizeof s.c);
+        if (t->flags & LUX__R_PHONG) /* span_phong's colours */
+            for (int k = 0; k < 4; k++) {
+                s.c0[k] = (int64_t)t->v[0].c[k] << 8;
+                s.dc1[k] = ((int64_t)t->v[1].c[k] << 8) - s.c0[k];
+                s.dc2[k] = ((int64_t)t->v[2].c[k] << 8) - s.c0[k];
+            }
+        /* (the colour planes s.c are not read by the perspective loops) */
     } else {
         for (int k = 0; k < 4; k++)
             plane_setup(&s.c[k], &b, (int32_t)t->v[0].c[k] << 8, (int32_t)t->v[1].c[k] << 8,
