@@ -680,12 +680,14 @@ static span_fn span_choose(const span_ctx *s)
  * box cost less than the divisions of the row stepper, and give the same coverage (the same
  * inequalities on the same integers). A row's covered pixels are contiguous (convexity). Where
  * the row stepper's 64-bit arithmetic is native it wins from 5 pixels (S1 at 640x480: 5% faster
- * than from 9); a 32-bit core pays double for it (Cortex-M0+ bunny: 2.6% more with 5). The
- * coverage is the same either way, so this changes no byte. */
+ * than from 9); a 32-bit core pays double for it, and its scan stops at the end of the covered
+ * run (Cortex-M0+ bunny: 24.09 M instructions with 16, 24.51 M with 8, 25.64 M with 4; every
+ * bunny triangle is narrower than 16 pixels at 320x240). The coverage is the same either way, so
+ * this changes no byte. */
 #if NATIVE64
 #define SMALL_WIDTH 4
 #else
-#define SMALL_WIDTH 8
+#define SMALL_WIDTH 16
 #endif
 static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, int y0, int y1)
 {
