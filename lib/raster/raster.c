@@ -285,19 +285,33 @@ static void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
     b->dy = b->r_ref * LUX__SUB + HALF - v[0].y;
 }
 
-/* g d for a gradient |g| < 2^41 and an offset |d| <= 2^15 (exact: under 2^56). On a Cortex-M0
- * from 32-bit products: g = gh 2^32 + gm 2^16 + gl with gm, gl 16-bit halves, each product of a
- * half with d within 2^31. */
-static inline LUX__INLINE int64_t mul_offset(int64_t g, int32_t d)
+/* (gx dx + gy dy + HALF) >> 8 modulo 2^32, all of a plane's reference value that plane_at needs, for
+ * gradients |g| < 2^41 and offsets |d| <= 128. On a Cortex-M0 in 32-bit words: with
+ * g = gh 2^32 + gm 2^16 + gl (gm, gl 16-bit halves) the sum is H 2^32 + M 2^16 + L, where
+ * H = gxh dx + gyh dy (under 2^17), M = gxm dx + gym dy and L = gxl dx + gyl dy + HALF (under
+ * 2^24); shifted down 8 bits that is H 2^24 + M 2^8 + floor(L / 2^8), the first two being
+ * multiples of 2^8. */
+static inline LUX__INLINE uint32_t ref_offset(int64_t gx, int64_t gy, int32_t dx, int32_t dy)
 {
 #if LUX__MUL_HALVES
-    int32_t gh = (int32_t)(g >> 32);
-    uint32_t lo = (uint32_t)g;
-    int32_t gm = (int32_t)(lo >> 16), gl = (int32_t)(lo & 0xffffu);
-    return (int64_t)(gh * d) * 4294967296 + (int64_t)(gm * d) * 65536 + gl * d;
+    uint32_t xl = (uint32_t)gx, yl = (uint32_t)gy;
+    int32_t h = (int32_t)(gx >> 32) * dx + (int32_t)(gy >> 32) * dy;
+    int32_t m = (int32_t)(xl >> 16) * dx + (int32_t)(yl >> 16) * dy;
+    int32_t l = (int32_t)(xl & 0xffffu) * dx + (int32_t)(yl & 0xffffu) * dy + HALF;
+    return ((uint32_t)h << 24) + ((uint32_t)m << 8) + (uint32_t)(l >> LUX_SUBPIXEL_BITS);
 #else
-    return g * d;
+    return (uint32_t)((gx * dx + gy * dy + HALF) >> LUX_SUBPIXEL_BITS);
 #endif
+}
+
+/* d b for |d|, |b| < 2^31; a Cortex-M0 skips the product of a zero delta (the perspective weight
+ * planes have one in each pair) */
+static inline LUX__INLINE int64_t mul_delta(int32_t d, int32_t b)
+{
+#if LUX__MUL_HALVES
+    if (d == 0) return 0;
+#endif
+    return lux__muls32(d, b);
 }
 
 /* A plane through values up to 2^30 (depth, perspective weights) by its own two divisions:
@@ -321,7 +335,7 @@ static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int6
     p->gx = (uint32_t)gx;
     p->gy = (uint32_t)gy;
     /* the floor division by SUB as an arithmetic shift */
-    p->ref = (uint32_t)a0 + (uint32_t)((mul_offset(gx, b->dx) + mul_offset(gy, b->dy) + HALF) >> LUX_SUBPIXEL_BITS);
+    p->ref = (uint32_t)a0 + ref_offset(gx, gy, b->dx, b->dy);
 }
 
 /* The plane through a0, a1, a2 (each in 0..2^30). */
@@ -333,8 +347,8 @@ static void plane_setup(plane *p, const basis *b, int32_t a0, int32_t a1, int32_
     int64_t gx, gy; /* floor divisions by 2^BASIS_BITS as arithmetic shifts */
     if (b->small) {
         /* |d| <= 2^30 and |basis| < 2^31: 32 x 32 products, the sums below 2^62 */
-        gx = (lux__muls32(d1, (int32_t)b->bx1) - lux__muls32(d2, (int32_t)b->bx2) + half) >> BASIS_BITS;
-        gy = (lux__muls32(d2, (int32_t)b->by1) - lux__muls32(d1, (int32_t)b->by2) + half) >> BASIS_BITS;
+        gx = (mul_delta(d1, (int32_t)b->bx1) - mul_delta(d2, (int32_t)b->bx2) + half) >> BASIS_BITS;
+        gy = (mul_delta(d2, (int32_t)b->by1) - mul_delta(d1, (int32_t)b->by2) + half) >> BASIS_BITS;
     } else { /* colour deltas only (under 2^24, see above) */
         gx = ((int64_t)d1 * b->bx1 - (int64_t)d2 * b->bx2 + half) >> BASIS_BITS;
         gy = ((int64_t)d2 * b->by1 - (int64_t)d1 * b->by2 + half) >> BASIS_BITS;
@@ -342,7 +356,32 @@ static void plane_setup(plane *p, const basis *b, int32_t a0, int32_t a1, int32_
     p->gx = (uint32_t)gx;
     p->gy = (uint32_t)gy;
     /* |gx|, |gy| < 2^34 (deltas times basis over 2^30) */
-    p->ref = (uint32_t)a0 + (uint32_t)((mul_offset(gx, b->dx) + mul_offset(gy, b->dy) + HALF) >> LUX_SUBPIXEL_BITS);
+    p->ref = (uint32_t)a0 + ref_offset(gx, gy, b->dx, b->dy);
+}
+
+/* The plane of a colour channel, c0, c1, c2 in 1/256 level (the plane in 2^-16 level): plane_setup's
+ * bits. When the basis fits 32 bits and both deltas are under 2^14 (64 levels, the usual small
+ * triangle), in 32-bit words: with a = A - A0 = e 2^8 and b = bh 2^16 + bl (bl 16 bits),
+ *   e1 bx1 - e2 bx2 = P 2^16 + Q,  P = e1 bx1h - e2 bx2h (under 2^30), Q = e1 bx1l - e2 bx2l (under 2^31)
+ * and gx = floor((2^8 (P 2^16 + Q) + 2^29) / 2^30) = floor((P + floor(Q / 2^16) + 2^5) / 2^6), since
+ * the dropped low bits of Q are a fraction of one unit of the inner sum. */
+static void plane_color(plane *p, const basis *b, int32_t c0, int32_t c1, int32_t c2)
+{
+#if LUX__MUL_HALVES
+    int32_t e1 = c1 - c0, e2 = c2 - c0;
+    if (b->small && (uint32_t)(e1 + 0x3fff) < 0x7fffu && (uint32_t)(e2 + 0x3fff) < 0x7fffu) {
+        if (e1 == 0 && e2 == 0) { p->ref = (uint32_t)c0 << 8; p->gx = p->gy = 0; return; }
+        int32_t bx1 = (int32_t)b->bx1, bx2 = (int32_t)b->bx2, by1 = (int32_t)b->by1, by2 = (int32_t)b->by2;
+        int32_t px = e1 * (bx1 >> 16) - e2 * (bx2 >> 16), qx = e1 * (bx1 & 0xffff) - e2 * (bx2 & 0xffff);
+        int32_t py = e2 * (by1 >> 16) - e1 * (by2 >> 16), qy = e2 * (by1 & 0xffff) - e1 * (by2 & 0xffff);
+        int32_t gx = (px + (qx >> 16) + 32) >> 6, gy = (py + (qy >> 16) + 32) >> 6; /* under 2^24 */
+        p->gx = (uint32_t)gx;
+        p->gy = (uint32_t)gy;
+        p->ref = ((uint32_t)c0 << 8) + ref_offset(gx, gy, b->dx, b->dy);
+        return;
+    }
+#endif
+    plane_setup(p, b, c0 << 8, c1 << 8, c2 << 8);
 }
 
 /* The plane's value modulo 2^32 (see the top of this file): 32-bit products only, because the exact
@@ -816,8 +855,7 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
         /* (the colour planes s.c are not read by the perspective loops) */
     } else {
         for (int k = 0; k < 4; k++)
-            plane_setup(&s.c[k], &b, (int32_t)t->v[0].c[k] << 8, (int32_t)t->v[1].c[k] << 8,
-                        (int32_t)t->v[2].c[k] << 8);
+            plane_color(&s.c[k], &b, t->v[0].c[k], t->v[1].c[k], t->v[2].c[k]);
     }
 #undef PLANE_WIDE
 
