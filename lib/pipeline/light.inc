@@ -286,7 +286,9 @@ static LUX__LIGHT_INLINE void TAG(light_vertex_with)(const lux_context *ctx, con
         if (cm) {
             TAG(scene_colour)(fm[f].emission, fm[f].ambient, st->model_ambient, acc[f]);
         } else {
-            memcpy(acc[f], st->_base[f], sizeof acc[f]);
+            /* element by element: gcc -Os makes a 12-byte memcpy a library call (a byte loop in
+             * a small firmware's libc), per vertex */
+            acc[f][0] = st->_base[f][0]; acc[f][1] = st->_base[f][1]; acc[f][2] = st->_base[f][2];
         }
     }
     /* unit vector from the vertex to the eye, for the local viewer (the eye is at the origin) */
@@ -308,7 +310,7 @@ static LUX__LIGHT_INLINE void TAG(light_vertex_with)(const lux_context *ctx, con
         SCALAR vp[3], d = S_ZERO;
         TAG(lux__recip) inv_d = 0;
         if (kind & LUX__LIGHT_DIRECTIONAL) {
-            memcpy(vp, L->_vp_unit, sizeof vp);
+            vp[0] = L->_vp_unit[0]; vp[1] = L->_vp_unit[1]; vp[2] = L->_vp_unit[2]; /* (no memcpy call) */
         } else {
             vp[0] = S_SUB(L->_point[0], eye[0]); vp[1] = S_SUB(L->_point[1], eye[1]); vp[2] = S_SUB(L->_point[2], eye[2]);
             if (!amb) {
@@ -402,7 +404,7 @@ static LUX__LIGHT_INLINE void TAG(light_vertex_with)(const lux_context *ctx, con
         for (int k = 0; k < 3; k++) out[f][k] = TAG(clamp01)(acc[f][k]);
         out[f][3] = TAG(clamp01)(fm[f].diffuse[3]);
     }
-    if (faces == 1) memcpy(out[1], out[0], sizeof(SCALAR) * 4);
+    if (faces == 1) for (int k = 0; k < 4; k++) out[1][k] = out[0][k]; /* (no memcpy call) */
 }
 
 static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const SCALAR n[3], const SCALAR *vc,
