@@ -234,24 +234,33 @@ static inline lux_fixed lux__fx_mul(lux_fixed a, lux_fixed b)
  * product >> 2 is H 2^30 + M 2^14 + (L >> 2), and four L >> 2 plus 2^13 stay under 2^32. */
 /* (kept apart from dot4 with a zero fourth term: 0.5% fewer Cortex-M0 instructions per bunny
  * frame and 200 bytes less) */
-static inline lux_fixed lux__fx_dot3_halves(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
-                                            lux_fixed b2)
+/* the 64-bit form, apart (never inlined), so that the common 32-bit path of dot3_halves keeps its
+ * registers: with it inline gcc -Os splits every operand before the test and spills */
+#if defined(__GNUC__)
+__attribute__((noinline, unused))
+#endif
+static lux_fixed lux__fx_dot3_wide(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2, lux_fixed b2)
 {
-    if (LUX__FX_SMALL_ALL(LUX__FX_SMALL(a0) | LUX__FX_SMALL(b0) | LUX__FX_SMALL(a1) | LUX__FX_SMALL(b1) |
-                          LUX__FX_SMALL(a2) | LUX__FX_SMALL(b2))) {
-        int32_t h = 0, m = 0;
-        uint32_t l = 0;
-        lux__prods_add32(&h, &m, &l, a0, b0, 2);
-        lux__prods_add32(&h, &m, &l, a1, b1, 2);
-        lux__prods_add32(&h, &m, &l, a2, b2, 2);
-        if (LUX__FX_SPLIT_FITS(h)) return h * 65536 + m + (int32_t)((l + 0x2000u) >> 14);
-    }
     int64_t hm = 0;
     uint32_t l = 0;
     lux__prods_add(&hm, &l, a0, b0, 2);
     lux__prods_add(&hm, &l, a1, b1, 2);
     lux__prods_add(&hm, &l, a2, b2, 2);
     return lux__fx_sat64(hm + ((l + 0x2000u) >> 14));
+}
+static inline lux_fixed lux__fx_dot3_halves(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
+                                            lux_fixed b2)
+{
+    if (!LUX__FX_SMALL_ALL(LUX__FX_SMALL(a0) | LUX__FX_SMALL(b0) | LUX__FX_SMALL(a1) | LUX__FX_SMALL(b1) |
+                           LUX__FX_SMALL(a2) | LUX__FX_SMALL(b2)))
+        return lux__fx_dot3_wide(a0, b0, a1, b1, a2, b2);
+    int32_t h = 0, m = 0;
+    uint32_t l = 0x2000u; /* the rounding, added first */
+    lux__prods_add32(&h, &m, &l, a0, b0, 2);
+    lux__prods_add32(&h, &m, &l, a1, b1, 2);
+    lux__prods_add32(&h, &m, &l, a2, b2, 2);
+    if (!LUX__FX_SPLIT_FITS(h)) return lux__fx_dot3_wide(a0, b0, a1, b1, a2, b2);
+    return h * 65536 + m + (int32_t)(l >> 14);
 }
 static inline lux_fixed lux__fx_dot4_halves(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
                                             lux_fixed b2, lux_fixed a3, lux_fixed b3)
