@@ -118,7 +118,10 @@ static lux_fixed mat4_row_general(const lux_fixed *m, const lux_fixed v[4])
 void lux__fx_mat4_apply_halves(const lux_fixed m[16], const lux_fixed v[4], lux_fixed out[4])
 {
     uint32_t any = LUX__FX_SMALL(v[0]) | LUX__FX_SMALL(v[1]) | LUX__FX_SMALL(v[2]) | LUX__FX_SMALL(v[3]);
-    for (int i = 0; i < 16; i++) any |= LUX__FX_SMALL(m[i]);
+    /* unrolled (gcc -Os keeps the loop: a counter, a compare and a branch per entry, per vertex) */
+#define LUX__ANY4(i) (LUX__FX_SMALL(m[i]) | LUX__FX_SMALL(m[i + 1]) | LUX__FX_SMALL(m[i + 2]) | LUX__FX_SMALL(m[i + 3]))
+    any |= LUX__ANY4(0) | LUX__ANY4(4) | LUX__ANY4(8) | LUX__ANY4(12);
+#undef LUX__ANY4
     int32_t vs[8]; /* the halves of v: high (signed), low */
     for (int j = 0; j < 4; j++) { vs[2 * j] = v[j] >> 16; vs[2 * j + 1] = (int32_t)((uint32_t)v[j] & 0xffffu); }
     int small = LUX__FX_SMALL_ALL(any);
