@@ -58,10 +58,13 @@ static inline lux_fixed lux__fx_sub(lux_fixed a, lux_fixed b)
 #define LUX__INLINE
 #endif
 
+/* (overridable, -DLUX__MUL_HALVES=1, so a host build can run and check the Armv6-M paths) */
+#ifndef LUX__MUL_HALVES
 #if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
 #define LUX__MUL_HALVES 1
 #else
 #define LUX__MUL_HALVES 0
+#endif
 #endif
 
 /* Each of the four half products fits a 32-bit word; the two middle ones are added to the low

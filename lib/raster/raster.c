@@ -23,8 +23,11 @@
 #include "raster/span_simd.h"
 
 #define HALF (LUX__SUB / 2)
-/* a 64-bit host: 64-bit products and divisions are single instructions */
+/* a 64-bit host: 64-bit products and divisions are single instructions (overridable, -DNATIVE64=0,
+ * so a host build can run and check the 32-bit cores' paths) */
+#ifndef NATIVE64
 #define NATIVE64 (UINTPTR_MAX > 0xffffffffu)
+#endif
 
 static int64_t floor_div(int64_t n, int64_t d) /* d > 0 */
 {
