@@ -23,6 +23,11 @@
 #include "raster/span_simd.h"
 
 #define HALF (LUX__SUB / 2)
+/* a 64-bit host: 64-bit products and divisions are single instructions (overridable, -DNATIVE64=0,
+ * so a host build can run and check the 32-bit cores' paths) */
+#ifndef NATIVE64
+#define NATIVE64 (UINTPTR_MAX > 0xffffffffu)
+#endif
 
 static int64_t floor_div(int64_t n, int64_t d) /* d > 0 */
 {
@@ -37,6 +42,13 @@ static int64_t floor_div_small(int64_t n, int64_t d) /* d > 0 */
     if (n > m || n < -m || d > m) return floor_div(n, d);
     uint32_t un = (uint32_t)(n >= 0 ? n : -n), ud = (uint32_t)d;
     return n >= 0 ? (int64_t)(un / ud) : -(int64_t)((un + ud - 1u) / ud); /* un + ud < 2^31 */
+}
+
+/* v SUB for |v| < 2^31 as a 32 x 32 product (gcc -Os calls __aeabi_lmul for a 64-bit product even
+ * by a constant on a Cortex-M0) */
+static inline LUX__INLINE int64_t times_sub(int32_t v)
+{
+    return lux__muls32(v, LUX__SUB);
 }
 
 static int64_t div_round(int64_t n, int64_t d) /* d > 0 */
@@ -54,12 +66,13 @@ int lux__raster_bbox(lux__rtri *t)
         if (t->v[i].y > ymax) ymax = t->v[i].y;
     }
     /* pixel i is a candidate when its centre i*SUB + HALF lies in [min, max]; window coordinates
-     * are within +-2^23 sub-pixels (pipeline's clamp), so a bias of 2^24 makes the floors shifts */
-    const int64_t bias = (int64_t)1 << 24, bias_px = bias / LUX__SUB;
-    int64_t x0 = (((int64_t)xmin + bias - HALF + LUX__SUB - 1) >> LUX_SUBPIXEL_BITS) - bias_px;
-    int64_t x1 = (((int64_t)xmax + bias - HALF) >> LUX_SUBPIXEL_BITS) - bias_px + 1;
-    int64_t y0 = (((int64_t)ymin + bias - HALF + LUX__SUB - 1) >> LUX_SUBPIXEL_BITS) - bias_px;
-    int64_t y1 = (((int64_t)ymax + bias - HALF) >> LUX_SUBPIXEL_BITS) - bias_px + 1;
+     * are within +-2^23 sub-pixels (pipeline's clamp), so a bias of 2^24 makes the floors shifts,
+     * of values under 2^25 (32-bit words) */
+    const int32_t bias = (int32_t)1 << 24, bias_px = bias / LUX__SUB;
+    int32_t x0 = ((xmin + bias - HALF + LUX__SUB - 1) >> LUX_SUBPIXEL_BITS) - bias_px;
+    int32_t x1 = ((xmax + bias - HALF) >> LUX_SUBPIXEL_BITS) - bias_px + 1;
+    int32_t y0 = ((ymin + bias - HALF + LUX__SUB - 1) >> LUX_SUBPIXEL_BITS) - bias_px;
+    int32_t y1 = ((ymax + bias - HALF) >> LUX_SUBPIXEL_BITS) - bias_px + 1;
 #define CLAMP(v) ((v) < 0 ? 0 : (v) > LUX_MAX_SIZE ? LUX_MAX_SIZE : (v))
     t->bbox[0] = (int16_t)CLAMP(x0); t->bbox[1] = (int16_t)CLAMP(y0);
     t->bbox[2] = (int16_t)CLAMP(x1); t->bbox[3] = (int16_t)CLAMP(y1);
@@ -69,14 +82,27 @@ int lux__raster_bbox(lux__rtri *t)
 
 /* The edge function of the edge from vi to vj, E = a (x - xi) + b (y - yi), and the top-left rule's
  * bias: 0 for a left (a > 0) or top (a == 0, b > 0) edge, whose pixel centres on the edge are in,
- * else 1 (E >= 1 there). Evaluated at the centre of pixel (x0, y0): E + (pixel steps) below. */
-static void edge_coeffs(const lux__rvert *vi, const lux__rvert *vj, int x0, int y0, int64_t *a, int64_t *b,
+ * else 1 (E >= 1 there). Evaluated at the centre of pixel (x0, y0): E + (pixel steps) below.
+ * Window coordinates are within +-2^23 sub-pixels and x0, y0 within 0..LUX_MAX_SIZE (2^21
+ * sub-pixels), so a, b and both offsets fit 32 bits and the products are 32 x 32. */
+static void edge_coeffs(const lux__rvert *vi, const lux__rvert *vj, int x0, int y0, int32_t *a, int32_t *b,
                         int64_t *k)
 {
-    *a = (int64_t)vi->y - vj->y;
-    *b = (int64_t)vj->x - vi->x;
-    int64_t bias = (*a > 0 || (*a == 0 && *b > 0)) ? 0 : 1;
-    *k = *a * ((int64_t)x0 * LUX__SUB + HALF - vi->x) + *b * ((int64_t)y0 * LUX__SUB + HALF - vi->y) - bias;
+    int32_t ea = vi->y - vj->y, eb = vj->x - vi->x;
+    int32_t ox = x0 * LUX__SUB + HALF - vi->x, oy = y0 * LUX__SUB + HALF - vi->y;
+    int32_t bias = (ea > 0 || (ea == 0 && eb > 0)) ? 0 : 1;
+    *a = ea;
+    *b = eb;
+#if LUX__MUL_HALVES
+    /* all four in [-2^14, 2^14) (a box near a small triangle, the common case): each product is
+     * at most 2^28 in magnitude, the sum fits 32 bits; no 64-bit arithmetic on a Cortex-M0 */
+    if (((uint32_t)(ea + 0x4000) | (uint32_t)(eb + 0x4000) | (uint32_t)(ox + 0x4000) | (uint32_t)(oy + 0x4000)) <
+        0x8000u) {
+        *k = ea * ox + eb * oy - bias;
+        return;
+    }
+#endif
+    *k = lux__muls32(ea, ox) + lux__muls32(eb, oy) - bias;
 }
 
 /* One edge's bound on the covered columns, stepped row by row: q = ceil(N / D). */
@@ -91,18 +117,22 @@ typedef struct edge {
 static void edge_setup(edge *e, const lux__rvert *vi, const lux__rvert *vj, int x0, int row)
 {
     /* K(row) = E at column x0 of the row; column x0 + i has E = a SUB i + K */
-    int64_t a, b, k;
+    int32_t a, b;
+    int64_t k;
     edge_coeffs(vi, vj, x0, row, &a, &b, &k);
-    int64_t kstep = b * LUX__SUB;
+    int64_t kstep = times_sub(b);
     /* a > 0: E = a SUB i + K >= 0  <=>  i >= ceil(-K / (a SUB)) */
     /* a < 0: i <= floor(K / (|a| SUB)) = -ceil(-K / (|a| SUB))      */
-    e->d = (a > 0 ? a : -a) * LUX__SUB;
+    uint32_t d = (uint32_t)(a > 0 ? a : -a) * LUX__SUB; /* |a| < 2^24: under 2^32 */
+    e->d = d;
     int64_t n = -k, s = -kstep;
     int64_t q = -floor_div_small(-n, e->d); /* ceil(n / d) */
-    e->rem = q * e->d - n;
+    /* the remainders lie in [0, d), d < 2^32: computed modulo 2^32 they are exact, with 32-bit
+     * products (a 64-bit one is a library call on a Cortex-M0) */
+    e->rem = (uint32_t)q * d - (uint32_t)n;
     e->q = q + (a > 0 ? x0 : -x0); /* lower bounds are x0 + q, upper ones x0 - q (see the row loop) */
     e->sq = floor_div_small(s, e->d);
-    e->sr = s - e->sq * e->d;
+    e->sr = (uint32_t)s - (uint32_t)e->sq * d;
 }
 
 /* An edge that bounds nothing (q far outside any frame, never stepping) for a side of the
@@ -127,7 +157,7 @@ LUX__ALWAYS_INLINE void edge_step(edge *e)
 
 /* A plane over the pixel grid: value at pixel (i, r) = ref + gx (i - i_ref) + gy (r - r_ref). */
 typedef struct plane {
-    int64_t ref, gx, gy;
+    uint32_t ref, gx, gy; /* modulo 2^32: all a span needs (plane_at) */
 } plane;
 
 /* The gradients of the planes of a triangle are combinations of four numbers that depend on its
@@ -139,12 +169,6 @@ typedef struct plane {
  * below 2^31 (basis_small), else the exact division of plane_setup_exact. */
 #define BASIS_BITS 30
 #define BASIS_LIMIT ((int64_t)1 << 38)
-typedef struct basis {
-    int64_t bx1, bx2, by1, by2;
-    int32_t i_ref, r_ref;
-    int64_t dx, dy;   /* centre of the reference pixel minus vertex 0, sub-pixels */
-} basis;
-
 /* The basis is delta 2^38 / area2 for four coordinate deltas: one reciprocal of the area serves
  * all four (one division, not four; a 64-bit division is a long library call on a 32-bit core).
  * The area is scaled to 32 significant bits, A = area2 2^-sh in [2^31, 2^32), and R = 2^63 / A
@@ -155,58 +179,85 @@ typedef struct basis {
 typedef struct recip {
     uint64_t r;
     int shift;        /* basis = delta r / 2^shift, rounded */
+#if !NATIVE64
+    lux__divisor area; /* area2 as a lux__divisor when it is below 2^32 (area.shift >= 0) */
+#endif
 } recip;
+
+typedef struct basis {
+    int64_t bx1, bx2, by1, by2;
+    int small;        /* basis_small: each of the four fits 32 bits */
+    int32_t i_ref, r_ref;
+    int32_t dx, dy;   /* centre of the reference pixel minus vertex 0, sub-pixels: -127..128 */
+    recip rc;
+} basis;
 
 static void recip_setup(recip *rc, int64_t area2) /* area2 > 0 */
 {
-    int sh = lux__bit_length64((uint64_t)area2) - 32;
-    uint32_t a = (uint32_t)(sh >= 0 ? (uint64_t)area2 >> sh : (uint64_t)area2 << -sh);
+    int sh = lux__bit_length64((uint64_t)area2) - 32; /* -31 .. 32 */
+    uint32_t hi = (uint32_t)((uint64_t)area2 >> 32), lo = (uint32_t)area2;
+    /* in 32-bit words (a 64-bit shift by a variable is a library call on a Cortex-M0); hi is 0
+     * when sh <= 0 */
+    uint32_t a = sh <= 0 ? lo << -sh : sh == 32 ? hi : (hi << (32 - sh)) | (lo >> sh);
+#if NATIVE64
     rc->r = ((uint64_t)1 << 63) / a;
+#else
+    /* without a 64-bit divider (__udivmoddi4 is hundreds of instructions on a Cortex-M0): lux's
+     * exact reciprocal of a normalised divisor, v = floor((2^64 - 1) / a) - 2^32 (a >= 2^31). Only
+     * a = 2^31 divides 2^64, so otherwise floor(2^63 / a) = floor(floor((2^64 - 1) / a) / 2). */
+    lux__divisor_init(&rc->area, a);
+    rc->r = a == 0x80000000u ? (uint64_t)1 << 32 : 0x80000000u + (rc->area.v >> 1);
+    /* a = area2 2^-sh normalised: with the shift -sh it divides by area2 itself (when sh <= 0) */
+    rc->area.shift = -sh;
+#endif
     rc->shift = 25 + sh;
 }
 
-static int64_t basis_term(int64_t delta, const recip *rc)
+/* div_round(n, area2), by the area's divisor when it has one */
+static int64_t div_round_area(int64_t n, int64_t area2, const recip *rc)
+{
+#if !NATIVE64
+    if (rc->area.shift >= 0) {
+        uint64_t u = n >= 0 ? (uint64_t)n : (uint64_t)0 - (uint64_t)n;
+        uint64_t q = lux__udiv64_by(u + ((uint64_t)area2 >> 1), &rc->area, 0);
+        return n >= 0 ? (int64_t)q : -(int64_t)q;
+    }
+#else
+    (void)rc;
+#endif
+    return div_round(n, area2);
+}
+
+static int64_t basis_term(int32_t delta, const recip *rc)
 {
     if (delta == 0) return 0;
-    uint64_t m = (uint64_t)(delta < 0 ? -delta : delta) * rc->r; /* < 2^24 2^32 */
+    uint32_t ad = (uint32_t)(delta < 0 ? -delta : delta); /* < 2^24 */
+    /* r is at most 2^32: a 32 x 32 product (from halves on a Cortex-M0) or a shift */
+    uint64_t m = rc->r >> 32 ? (uint64_t)ad << 32 : lux__mulu32(ad, (uint32_t)rc->r); /* < 2^24 2^32 */
     /* shift is 25 + sh >= -6 (area2 >= 1) and <= 41 (area2 < 2^48); m 2^6 < 2^62 */
-    uint64_t u = rc->shift > 0 ? (m + ((uint64_t)1 << (rc->shift - 1))) >> rc->shift : m << -rc->shift;
+    uint64_t u;
+    int n = rc->shift;
+#if NATIVE64
+    u = n > 0 ? (m + ((uint64_t)1 << (n - 1))) >> n : m << -n;
+#else
+    /* the same shifts in 32-bit words (a 64-bit shift by a variable is a library call on a
+     * Cortex-M0) */
+    if (n > 0) {
+        uint32_t hi = (uint32_t)(m >> 32), lo = (uint32_t)m;
+        if (n <= 32) {
+            uint32_t half = 1u << (n - 1);
+            lo += half;
+            hi += lo < half; /* the carry */
+        } else {
+            hi += 1u << (n - 33);
+        }
+        u = n >= 32 ? hi >> (n - 32) : ((uint64_t)(hi >> n) << 32) | (lo >> n) | (hi << (32 - n));
+    } else {
+        u = m << -n; /* area2 under 2^7: rare */
+    }
+#endif
     int64_t b = u > (uint64_t)BASIS_LIMIT ? BASIS_LIMIT : (int64_t)u;
     return delta < 0 ? -b : b;
-}
-
-static void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
-{
-    const lux__rvert *v = t->v;
-    recip rc;
-    recip_setup(&rc, area2);
-    /* deltas up to 2^24 sub-pixels (coordinates within +-2^23) */
-    b->bx1 = basis_term((int64_t)v[2].y - v[0].y, &rc);
-    b->bx2 = basis_term((int64_t)v[1].y - v[0].y, &rc);
-    b->by1 = basis_term((int64_t)v[1].x - v[0].x, &rc);
-    b->by2 = basis_term((int64_t)v[2].x - v[0].x, &rc);
-    b->i_ref = (int32_t)floor_div(v[0].x, LUX__SUB);
-    b->r_ref = (int32_t)floor_div(v[0].y, LUX__SUB);
-    b->dx = (int64_t)b->i_ref * LUX__SUB + HALF - v[0].x;
-    b->dy = (int64_t)b->r_ref * LUX__SUB + HALF - v[0].y;
-}
-
-/* A plane through values up to 2^30 (depth, perspective weights) by its own two divisions:
- * d (2^30) times a coordinate difference (2^23) times SUB (2^8) stays below 2^62. Only for slivers
- * (see basis_small): the others take the basis too. */
-static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int64_t area2, int64_t a0, int64_t a1, int64_t a2)
-{
-    const lux__rvert *v = t->v;
-    int64_t d1 = a1 - a0, d2 = a2 - a0;
-    if (d1 == 0 && d2 == 0) { p->ref = a0; p->gx = p->gy = 0; return; }
-    int64_t nx = d1 * (v[2].y - v[0].y) - d2 * (v[1].y - v[0].y);
-    int64_t ny = d2 * (v[1].x - v[0].x) - d1 * (v[2].x - v[0].x);
-    const int64_t limit = (int64_t)1 << 40; /* |gradient| bound: keeps gx * dx in 64 bits */
-    p->gx = div_round(nx * LUX__SUB, area2);
-    p->gy = div_round(ny * LUX__SUB, area2);
-    p->gx = p->gx > limit ? limit : p->gx < -limit ? -limit : p->gx;
-    p->gy = p->gy > limit ? limit : p->gy < -limit ? -limit : p->gy;
-    p->ref = a0 + floor_div(p->gx * b->dx + p->gy * b->dy + HALF, LUX__SUB);
 }
 
 /* Whether every basis value is below 2^31, so that deltas up to 2^30 (depth, perspective weights)
@@ -220,21 +271,127 @@ static int basis_small(const basis *b)
            b->by2 > -m;
 }
 
-static void plane_setup(plane *p, const basis *b, int64_t a0, int64_t a1, int64_t a2)
+static void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
 {
-    int64_t d1 = a1 - a0, d2 = a2 - a0;
-    if (d1 == 0 && d2 == 0) { p->ref = a0; p->gx = p->gy = 0; return; }
-    const int64_t half = (int64_t)1 << (BASIS_BITS - 1), one = (int64_t)1 << BASIS_BITS;
-    p->gx = floor_div(d1 * b->bx1 - d2 * b->bx2 + half, one);
-    p->gy = floor_div(d2 * b->by1 - d1 * b->by2 + half, one);
-    p->ref = a0 + floor_div(p->gx * b->dx + p->gy * b->dy + HALF, LUX__SUB);
+    const lux__rvert *v = t->v;
+    recip_setup(&b->rc, area2);
+    /* deltas up to 2^24 sub-pixels (coordinates within +-2^23) */
+    b->bx1 = basis_term(v[2].y - v[0].y, &b->rc);
+    b->bx2 = basis_term(v[1].y - v[0].y, &b->rc);
+    b->by1 = basis_term(v[1].x - v[0].x, &b->rc);
+    b->by2 = basis_term(v[2].x - v[0].x, &b->rc);
+    b->small = basis_small(b);
+    /* floor division by SUB as an arithmetic shift (as fixed.h, every supported compiler) */
+    b->i_ref = v[0].x >> LUX_SUBPIXEL_BITS;
+    b->r_ref = v[0].y >> LUX_SUBPIXEL_BITS;
+    b->dx = b->i_ref * LUX__SUB + HALF - v[0].x;
+    b->dy = b->r_ref * LUX__SUB + HALF - v[0].y;
+}
+
+/* (gx dx + gy dy + HALF) >> 8 modulo 2^32, all of a plane's reference value that plane_at needs, for
+ * gradients |g| < 2^41 and offsets |d| <= 128. On a Cortex-M0 in 32-bit words: with
+ * g = gh 2^32 + gm 2^16 + gl (gm, gl 16-bit halves) the sum is H 2^32 + M 2^16 + L, where
+ * H = gxh dx + gyh dy (under 2^17), M = gxm dx + gym dy and L = gxl dx + gyl dy + HALF (under
+ * 2^24); shifted down 8 bits that is H 2^24 + M 2^8 + floor(L / 2^8), the first two being
+ * multiples of 2^8. */
+static inline LUX__INLINE uint32_t ref_offset(int64_t gx, int64_t gy, int32_t dx, int32_t dy)
+{
+#if LUX__MUL_HALVES
+    uint32_t xl = (uint32_t)gx, yl = (uint32_t)gy;
+    int32_t h = (int32_t)(gx >> 32) * dx + (int32_t)(gy >> 32) * dy;
+    int32_t m = (int32_t)(xl >> 16) * dx + (int32_t)(yl >> 16) * dy;
+    int32_t l = (int32_t)(xl & 0xffffu) * dx + (int32_t)(yl & 0xffffu) * dy + HALF;
+    return ((uint32_t)h << 24) + ((uint32_t)m << 8) + (uint32_t)(l >> LUX_SUBPIXEL_BITS);
+#else
+    return (uint32_t)((gx * dx + gy * dy + HALF) >> LUX_SUBPIXEL_BITS);
+#endif
+}
+
+/* d b for |d|, |b| < 2^31; a Cortex-M0 skips the product of a zero delta (the perspective weight
+ * planes have one in each pair) */
+static inline LUX__INLINE int64_t mul_delta(int32_t d, int32_t b)
+{
+#if LUX__MUL_HALVES
+    if (d == 0) return 0;
+#endif
+    return lux__muls32(d, b);
+}
+
+/* A plane through values up to 2^30 (depth, perspective weights) by its own two divisions:
+ * d (2^30) times a coordinate difference (2^23) times SUB (2^8) stays below 2^62. Only for slivers
+ * (see basis_small): the others take the basis too. */
+static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int64_t area2, int32_t a0, int32_t a1,
+                              int32_t a2)
+{
+    const lux__rvert *v = t->v;
+    int32_t d1 = a1 - a0, d2 = a2 - a0; /* values in 0..2^30 */
+    if (d1 == 0 && d2 == 0) { p->ref = (uint32_t)a0; p->gx = p->gy = 0; return; }
+    /* 32 x 32 products: |d| <= 2^30, coordinate differences under 2^24 */
+    int64_t nx = lux__muls32(d1, v[2].y - v[0].y) - lux__muls32(d2, v[1].y - v[0].y);
+    int64_t ny = lux__muls32(d2, v[1].x - v[0].x) - lux__muls32(d1, v[2].x - v[0].x);
+    const int64_t limit = (int64_t)1 << 40; /* |gradient| bound: keeps gx * dx in 64 bits */
+    /* n SUB as a shift (|n| SUB < 2^63; converted back modulo 2^64, as gcc and clang do) */
+    int64_t gx = div_round_area((int64_t)((uint64_t)nx << LUX_SUBPIXEL_BITS), area2, &b->rc);
+    int64_t gy = div_round_area((int64_t)((uint64_t)ny << LUX_SUBPIXEL_BITS), area2, &b->rc);
+    gx = gx > limit ? limit : gx < -limit ? -limit : gx;
+    gy = gy > limit ? limit : gy < -limit ? -limit : gy;
+    p->gx = (uint32_t)gx;
+    p->gy = (uint32_t)gy;
+    /* the floor division by SUB as an arithmetic shift */
+    p->ref = (uint32_t)a0 + ref_offset(gx, gy, b->dx, b->dy);
+}
+
+/* The plane through a0, a1, a2 (each in 0..2^30). */
+static void plane_setup(plane *p, const basis *b, int32_t a0, int32_t a1, int32_t a2)
+{
+    int32_t d1 = a1 - a0, d2 = a2 - a0;
+    if (d1 == 0 && d2 == 0) { p->ref = (uint32_t)a0; p->gx = p->gy = 0; return; }
+    const int64_t half = (int64_t)1 << (BASIS_BITS - 1);
+    int64_t gx, gy; /* floor divisions by 2^BASIS_BITS as arithmetic shifts */
+    if (b->small) {
+        /* |d| <= 2^30 and |basis| < 2^31: 32 x 32 products, the sums below 2^62 */
+        gx = (mul_delta(d1, (int32_t)b->bx1) - mul_delta(d2, (int32_t)b->bx2) + half) >> BASIS_BITS;
+        gy = (mul_delta(d2, (int32_t)b->by1) - mul_delta(d1, (int32_t)b->by2) + half) >> BASIS_BITS;
+    } else { /* colour deltas only (under 2^24, see above) */
+        gx = ((int64_t)d1 * b->bx1 - (int64_t)d2 * b->bx2 + half) >> BASIS_BITS;
+        gy = ((int64_t)d2 * b->by1 - (int64_t)d1 * b->by2 + half) >> BASIS_BITS;
+    }
+    p->gx = (uint32_t)gx;
+    p->gy = (uint32_t)gy;
+    /* |gx|, |gy| < 2^34 (deltas times basis over 2^30) */
+    p->ref = (uint32_t)a0 + ref_offset(gx, gy, b->dx, b->dy);
+}
+
+/* The plane of a colour channel, c0, c1, c2 in 1/256 level (the plane in 2^-16 level): plane_setup's
+ * bits. When the basis fits 32 bits and both deltas are under 2^14 (64 levels, the usual small
+ * triangle), in 32-bit words: with a = A - A0 = e 2^8 and b = bh 2^16 + bl (bl 16 bits),
+ *   e1 bx1 - e2 bx2 = P 2^16 + Q,  P = e1 bx1h - e2 bx2h (under 2^30), Q = e1 bx1l - e2 bx2l (under 2^31)
+ * and gx = floor((2^8 (P 2^16 + Q) + 2^29) / 2^30) = floor((P + floor(Q / 2^16) + 2^5) / 2^6), since
+ * the dropped low bits of Q are a fraction of one unit of the inner sum. */
+static void plane_color(plane *p, const basis *b, int32_t c0, int32_t c1, int32_t c2)
+{
+#if LUX__MUL_HALVES
+    int32_t e1 = c1 - c0, e2 = c2 - c0;
+    if (b->small && (uint32_t)(e1 + 0x3fff) < 0x7fffu && (uint32_t)(e2 + 0x3fff) < 0x7fffu) {
+        if (e1 == 0 && e2 == 0) { p->ref = (uint32_t)c0 << 8; p->gx = p->gy = 0; return; }
+        int32_t bx1 = (int32_t)b->bx1, bx2 = (int32_t)b->bx2, by1 = (int32_t)b->by1, by2 = (int32_t)b->by2;
+        int32_t px = e1 * (bx1 >> 16) - e2 * (bx2 >> 16), qx = e1 * (bx1 & 0xffff) - e2 * (bx2 & 0xffff);
+        int32_t py = e2 * (by1 >> 16) - e1 * (by2 >> 16), qy = e2 * (by1 & 0xffff) - e1 * (by2 & 0xffff);
+        int32_t gx = (px + (qx >> 16) + 32) >> 6, gy = (py + (qy >> 16) + 32) >> 6; /* under 2^24 */
+        p->gx = (uint32_t)gx;
+        p->gy = (uint32_t)gy;
+        p->ref = ((uint32_t)c0 << 8) + ref_offset(gx, gy, b->dx, b->dy);
+        return;
+    }
+#endif
+    plane_setup(p, b, c0 << 8, c1 << 8, c2 << 8);
 }
 
 /* The plane's value modulo 2^32 (see the top of this file): 32-bit products only, because the exact
  * value reduced modulo 2^32 is the sum of the reduced terms. */
 LUX__ALWAYS_INLINE uint32_t plane_at(const plane *p, int32_t di, int32_t dr)
 {
-    return (uint32_t)p->ref + (uint32_t)p->gx * (uint32_t)di + (uint32_t)p->gy * (uint32_t)dr;
+    return p->ref + p->gx * (uint32_t)di + p->gy * (uint32_t)dr;
 }
 
 static inline int depth_pass(unsigned func, uint32_t z, uint32_t stored)
@@ -270,7 +427,12 @@ static inline uint32_t depth16_of(uint32_t z)
     return (z - (z >> 16)) >> 14;
 }
 
+/* (what the pixel loops read first: a Cortex-M0 loads a word with an immediate offset only within
+ * the first 128 bytes of a structure) */
 typedef struct span_ctx {
+    int32_t pbase[4], pd1[4], pd2[4]; /* perspective: persp_level's base and colour deltas */
+    plane z, q, p1, p2;   /* perspective: sum of weights, weights of vertices 1 and 2 */
+    plane c[4];           /* affine: colour planes in 2^-16 level */
     const lux__target *t;
     lux_format format;
     unsigned func;
@@ -278,10 +440,7 @@ typedef struct span_ctx {
     int fast;             /* RGBA8888, 32-bit depth LESS or LEQUAL written (or no test), affine */
     int in_range;         /* every colour stays inside (0, 255) levels: no clamp needed */
     int32_t i_ref, r_ref;
-    plane z, c[4];        /* affine: colour planes in 2^-16 level */
-    plane q, p1, p2;      /* perspective: sum of weights, weights of vertices 1 and 2 */
     int64_t c0[4], dc1[4], dc2[4];
-    int32_t pbase[4], pd1[4], pd2[4]; /* perspective: persp_level's base and colour deltas */
     void (*draw)(const struct span_ctx *s, int row, int x0, int x1); /* span_choose's pick */
 } span_ctx;
 
@@ -292,6 +451,32 @@ typedef struct span_ctx {
  * are rounded, so a weight is within one unit of p 2^14 / q. The weights are kept convex (w1 + w2 <= 1, so w0 >= 0): the
  * colour is then a weighted mean of the vertex colours, in range without a clamp. */
 #define PERSP_ONE (1 << 14)
+/* floor((2^30 + q/2) / q), 2^30 / q rounded, for q in 1 .. 2^17. A Cortex-M0 has no divider (a
+ * __udivsi3 call is about 80 instructions), so for the usual q >= 2^15 (weights summing to at
+ * least one half) it takes a linear seed of 1 / x on [1, 2] (24/17 - 8/17 x, within 1/17), two
+ * Newton steps r += r e / 2^30 with e = n - r q (error 2^-8, then 2^-16: within a unit or two) and
+ * an exact correction by the remainder. Bounds: r <= 2^15 + 2^11, so r q and n stay below 2^31 and
+ * |e| < 2^27; r (e >> 11) is below 2^31. */
+LUX__ALWAYS_INLINE uint32_t persp_recip(uint32_t q)
+{
+    uint32_t n = ((uint32_t)1 << 30) + (q >> 1);
+#if LUX__MUL_HALVES
+    if (q >= 0x8000u) {
+        uint32_t qn = q < 0x10000u ? q << 1 : q;               /* 2^16 .. 2^17 */
+        int32_t r = (int32_t)(23130u - ((qn * 7710u) >> 16)); /* 2^30 / qn, within 1/17 */
+        if (q < 0x10000u) r *= 2;                              /* 2^30 / q */
+        int32_t e = (int32_t)(n - (uint32_t)r * q);
+        r += (r * (e >> 11)) >> 19;
+        e = (int32_t)(n - (uint32_t)r * q);
+        r += (r * (e >> 11)) >> 19;
+        int32_t rem = (int32_t)(n - (uint32_t)r * q);
+        while (rem < 0) { r--; rem += (int32_t)q; }
+        while (rem >= (int32_t)q) { r++; rem -= (int32_t)q; }
+        return (uint32_t)r;
+    }
+#endif
+    return n / q;
+}
 LUX__ALWAYS_INLINE void persp_weights(uint32_t q, uint32_t p1, uint32_t p2, int32_t *w1, int32_t *w2)
 {
     int32_t qs = (int32_t)q, a = (int32_t)p1, b = (int32_t)p2;
@@ -299,7 +484,7 @@ LUX__ALWAYS_INLINE void persp_weights(uint32_t q, uint32_t p1, uint32_t p2, int3
     uint32_t a16 = a > 0 ? (uint32_t)a >> 14 : 0u, b16 = b > 0 ? (uint32_t)b >> 14 : 0u;
     a16 = a16 < q16 ? a16 : q16; /* p <= q inside the triangle; rounding must not pass it */
     b16 = b16 < q16 ? b16 : q16;
-    uint32_t r = (((uint32_t)1 << 30) + (q16 >> 1)) / q16; /* rounded, as the weights */
+    uint32_t r = persp_recip(q16); /* rounded, as the weights */
     /* a16 r <= q16 r <= 2^30 + 2^16: no overflow, and x, y <= 2^14 + 1 */
     uint32_t x = (a16 * r + (1u << 15)) >> 16, y = (b16 * r + (1u << 15)) >> 16;
     x = x < PERSP_ONE ? x : PERSP_ONE;
@@ -395,6 +580,34 @@ static void span_phong(const span_ctx *s, const lux__varyings *vy, int back, int
     }
 }
 
+/* span_fast's depth test and write at pixel x (LESS, or LEQUAL when le is 1) */
+LUX__ALWAYS_INLINE int depth_fast(uint16_t *z16, uint32_t *z32, int x, uint32_t z, const uint32_t le, const int clamp,
+                                  const int d16)
+{
+    uint32_t zz = clamp ? depth_of(z) : z;
+    if (d16) {
+        uint32_t zs = depth16_of(zz);
+        if (!(zs < (uint32_t)z16[x] + le)) return 0;
+        z16[x] = (uint16_t)zs;
+    } else {
+        if (!(zz < z32[x] + le)) return 0;
+        z32[x] = zz;
+    }
+    return 1;
+}
+
+LUX__ALWAYS_INLINE void fast_store(uint8_t *crow, int x, unsigned r, unsigned g, unsigned b, unsigned a,
+                                   const lux_format format)
+{
+    if (format == LUX_RGBA8888) {
+        uint8_t *p = crow + 4 * x;
+        p[0] = (uint8_t)r; p[1] = (uint8_t)g; p[2] = (uint8_t)b; p[3] = (uint8_t)a;
+    } else {
+        unsigned v = ((unsigned)lux__quant5[r] << 11) | ((unsigned)lux__quant6[g] << 5) | lux__quant5[b];
+        lux__store565(crow + 2 * x, v, format == LUX_RGB565BE);
+    }
+}
+
 /* The common cases in loops of their own: RGBA8888 or RGB565 (either byte order), 16- or 32-bit
  * depth LESS or LEQUAL and written (or no depth test), affine or (`persp`) perspective-correct
  * colours; spans too short for a vector block skip its set-up. `clamp` is 0 when the
@@ -425,46 +638,34 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
         if (done == x1 - x0) return; /* the whole span (AVX2): no scalar planes to set up */
         x0 += done; di += done;
     }
-    uint32_t z = plane_at(&s->z, di, dr), gz = (uint32_t)s->z.gx;
-    uint32_t c0 = plane_at(&s->c[0], di, dr), c1 = plane_at(&s->c[1], di, dr);
-    uint32_t c2 = plane_at(&s->c[2], di, dr), c3 = plane_at(&s->c[3], di, dr);
-    uint32_t g0 = (uint32_t)s->c[0].gx, g1 = (uint32_t)s->c[1].gx, g2 = (uint32_t)s->c[2].gx, g3 = (uint32_t)s->c[3].gx;
+    uint32_t z = plane_at(&s->z, di, dr);
     const uint32_t le = s->func == 3; /* LEQUAL: z <= stored, i.e. z < stored + 1 */
-    uint32_t q = 0, p1 = 0, p2 = 0, gq = 0, gp1 = 0, gp2 = 0;
     if (persp) {
-        q = plane_at(&s->q, di, dr); p1 = plane_at(&s->p1, di, dr); p2 = plane_at(&s->p2, di, dr);
-        gq = (uint32_t)s->q.gx; gp1 = (uint32_t)s->p1.gx; gp2 = (uint32_t)s->p2.gx;
-    }
-    for (int x = x0; x < x1; x++, z += gz, c0 += g0, c1 += g1, c2 += g2, c3 += g3, q += gq, p1 += gp1, p2 += gp2) {
-        if (zbase) {
-            uint32_t zz = clamp ? depth_of(z) : z;
-            if (d16) {
-                uint32_t zs = depth16_of(zz);
-                if (!(zs < (uint32_t)z16[x] + le)) continue;
-                z16[x] = (uint16_t)zs;
-            } else {
-                if (!(zz < z32[x] + le)) continue;
-                z32[x] = zz;
-            }
-        }
-        unsigned r, g, b, a;
-        if (persp) {
+        /* the gradients are read from s in the loop, not held: a Cortex-M0 has too few registers
+         * for them and the loop's values, and a reload is cheaper than a spill and a reload */
+        uint32_t q = plane_at(&s->q, di, dr), p1 = plane_at(&s->p1, di, dr), p2 = plane_at(&s->p2, di, dr);
+        for (int x = x0; x < x1; x++, z += s->z.gx, q += s->q.gx, p1 += s->p1.gx, p2 += s->p2.gx) {
+            if (zbase && !depth_fast(z16, z32, x, z, le, clamp, d16)) continue;
             int32_t w1, w2;
             persp_weights(q, p1, p2, &w1, &w2);
-            r = persp_level(s->pbase[0], s->pd1[0], s->pd2[0], w1, w2);
-            g = persp_level(s->pbase[1], s->pd1[1], s->pd2[1], w1, w2);
-            b = persp_level(s->pbase[2], s->pd1[2], s->pd2[2], w1, w2);
-            a = persp_level(s->pbase[3], s->pd1[3], s->pd2[3], w1, w2);
-        } else if (clamp) { r = level_of(c0); g = level_of(c1); b = level_of(c2); a = level_of(c3); }
-        else { r = (c0 + 0x8000u) >> 16; g = (c1 + 0x8000u) >> 16; b = (c2 + 0x8000u) >> 16; a = (c3 + 0x8000u) >> 16; }
-        if (format == LUX_RGBA8888) {
-            uint8_t *p = crow + 4 * x;
-            p[0] = (uint8_t)r; p[1] = (uint8_t)g; p[2] = (uint8_t)b; p[3] = (uint8_t)a;
-        } else {
-            unsigned v = ((unsigned)lux__quant5[r] << 11) | ((unsigned)lux__quant6[g] << 5) | lux__quant5[b];
-            uint8_t *p = crow + 2 * x;
-            lux__store565(p, v, format == LUX_RGB565BE);
+            unsigned r = persp_level(s->pbase[0], s->pd1[0], s->pd2[0], w1, w2);
+            unsigned g = persp_level(s->pbase[1], s->pd1[1], s->pd2[1], w1, w2);
+            unsigned b = persp_level(s->pbase[2], s->pd1[2], s->pd2[2], w1, w2);
+            unsigned a = format == LUX_RGBA8888 ? persp_level(s->pbase[3], s->pd1[3], s->pd2[3], w1, w2) : 0u;
+            fast_store(crow, x, r, g, b, a, format);
         }
+        return;
+    }
+    uint32_t gz = s->z.gx;
+    uint32_t c0 = plane_at(&s->c[0], di, dr), c1 = plane_at(&s->c[1], di, dr);
+    uint32_t c2 = plane_at(&s->c[2], di, dr), c3 = plane_at(&s->c[3], di, dr);
+    uint32_t g0 = s->c[0].gx, g1 = s->c[1].gx, g2 = s->c[2].gx, g3 = s->c[3].gx;
+    for (int x = x0; x < x1; x++, z += gz, c0 += g0, c1 += g1, c2 += g2, c3 += g3) {
+        if (zbase && !depth_fast(z16, z32, x, z, le, clamp, d16)) continue;
+        unsigned r, g, b, a;
+        if (clamp) { r = level_of(c0); g = level_of(c1); b = level_of(c2); a = level_of(c3); }
+        else { r = (c0 + 0x8000u) >> 16; g = (c1 + 0x8000u) >> 16; b = (c2 + 0x8000u) >> 16; a = (c3 + 0x8000u) >> 16; }
+        fast_store(crow, x, r, g, b, a, format);
     }
 }
 
@@ -528,12 +729,14 @@ static span_fn span_choose(const span_ctx *s)
  * box cost less than the divisions of the row stepper, and give the same coverage (the same
  * inequalities on the same integers). A row's covered pixels are contiguous (convexity). Where
  * the row stepper's 64-bit arithmetic is native it wins from 5 pixels (S1 at 640x480: 5% faster
- * than from 9); a 32-bit core pays double for it (Cortex-M0+ bunny: 2.6% more with 5). The
- * coverage is the same either way, so this changes no byte. */
-#if UINTPTR_MAX > 0xffffffffu
+ * than from 9); a 32-bit core pays double for it, and its scan stops at the end of the covered
+ * run (Cortex-M0+ bunny: 24.09 M instructions with 16, 24.51 M with 8, 25.64 M with 4; every
+ * bunny triangle is narrower than 16 pixels at 320x240). The coverage is the same either way, so
+ * this changes no byte. */
+#if NATIVE64
 #define SMALL_WIDTH 4
 #else
-#define SMALL_WIDTH 8
+#define SMALL_WIDTH 16
 #endif
 static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, int y0, int y1)
 {
@@ -543,14 +746,33 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
     int phong = (t->flags & LUX__R_PHONG) != 0, back = (t->flags & LUX__R_BACK) != 0;
     if (phong) memcpy(&vy, &t[1], sizeof vy);
     int64_t a[3], rowk[3], bstep[3];
+    int32_t ea[3], eb[3];
     for (int k = 0; k < 3; k++) {
-        int64_t ea, eb;
-        edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea, &eb, &rowk[k]);
-        a[k] = ea * LUX__SUB;
-        bstep[k] = eb * LUX__SUB;
+        edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea[k], &eb[k], &rowk[k]);
+        a[k] = times_sub(ea[k]);
+        bstep[k] = times_sub(eb[k]);
     }
+#if NATIVE64
     /* the first and last covered pixels of a row by selects, not branches (where a span starts
      * and ends is what a branch predictor cannot guess) */
+#define SMALL_SCAN                                                                        \
+    int lo = x1, hi = x0;                                                                 \
+    for (int x = x0; x < x1; x++, e0 += a0, e1 += a1, e2 += a2) {                         \
+        int in = (e0 | e1 | e2) >= 0;                                                     \
+        lo = in && x < lo ? x : lo;                                                       \
+        hi = in ? x + 1 : hi;                                                             \
+    }
+#else
+    /* a small core has little branch prediction to lose: the covered pixels of a row are
+     * contiguous (each edge function is monotonic along the row), so skip to the first covered
+     * one and stop after the last, instead of visiting the whole box row */
+#define SMALL_SCAN                                                                        \
+    int x = x0;                                                                           \
+    for (; x < x1 && (e0 | e1 | e2) < 0; x++) { e0 += a0; e1 += a1; e2 += a2; }          \
+    int lo = x;                                                                           \
+    for (; x < x1 && (e0 | e1 | e2) >= 0; x++) { e0 += a0; e1 += a1; e2 += a2; }         \
+    int hi = x;
+#endif
 #define SMALL_ROWS(T)                                                                     \
     do {                                                                                  \
         T k0 = (T)rowk[0], k1 = (T)rowk[1], k2 = (T)rowk[2];                              \
@@ -558,12 +780,7 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
         const T b0 = (T)bstep[0], b1 = (T)bstep[1], b2 = (T)bstep[2];                     \
         for (int row = y0; row < y1; row++, k0 += b0, k1 += b1, k2 += b2) {               \
             T e0 = k0, e1 = k1, e2 = k2;                                                  \
-            int lo = x1, hi = x0;                                                         \
-            for (int x = x0; x < x1; x++, e0 += a0, e1 += a1, e2 += a2) {                 \
-                int in = (e0 | e1 | e2) >= 0;                                             \
-                lo = in && x < lo ? x : lo;                                               \
-                hi = in ? x + 1 : hi;                                                     \
-            }                                                                             \
+            SMALL_SCAN                                                                    \
             if (lo < hi) {                                                                \
                 if (phong) span_phong(s, &vy, back, row, lo, hi);                         \
                 else s->draw(s, row, lo, hi);                                             \
@@ -575,13 +792,14 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
      * 32-bit arithmetic, half the work on a 32-bit core and fewer registers everywhere. Checked
      * without a product (a 64-bit multiply is a library call on a Cortex-M0). */
     int fits = x1 - x0 <= 32 && y1 - y0 <= 32;
-    const int64_t big = (int64_t)1 << 29, step = (int64_t)1 << 24;
-    for (int k = 0; k < 3; k++)
-        fits &= rowk[k] < big && rowk[k] > -big && a[k] < step && a[k] > -step && bstep[k] < step &&
-                bstep[k] > -step;
+    const uint64_t big = (uint64_t)1 << 29;
+    for (int k = 0; k < 3; k++) /* |K| < 2^29, |a|, |b| < 2^16 (steps a SUB, b SUB under 2^24) */
+        fits &= (uint64_t)rowk[k] + big < 2 * big && (uint32_t)(ea[k] + 0xffff) < 0x1ffffu &&
+                (uint32_t)(eb[k] + 0xffff) < 0x1ffffu;
     if (fits) SMALL_ROWS(int32_t);
     else SMALL_ROWS(int64_t);
 #undef SMALL_ROWS
+#undef SMALL_SCAN
 }
 
 void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
@@ -605,9 +823,9 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     basis_setup(&b, t, area2);
     s.i_ref = b.i_ref;
     s.r_ref = b.r_ref;
-    const int small = basis_small(&b);
 #define PLANE_WIDE(p, a0, a1, a2) \
-    (small ? plane_setup(p, &b, a0, a1, a2) : plane_setup_exact(p, t, &b, area2, a0, a1, a2))
+    (b.small ? plane_setup(p, &b, (int32_t)(a0), (int32_t)(a1), (int32_t)(a2))  \
+             : plane_setup_exact(p, t, &b, area2, (int32_t)(a0), (int32_t)(a1), (int32_t)(a2)))
     PLANE_WIDE(&s.z, t->v[0].z, t->v[1].z, t->v[2].z);
 
     /* the pipeline decided per triangle whether perspective correction changes anything */
@@ -617,32 +835,37 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     /* inside the triangle a plane's value lies between its vertex values, off by the rounding of
      * its gradients: at most (|di| + |dr| + 1) / 2 units of 2^-16 level, under 1/4 level on an
      * 8192-pixel screen; a margin of one level (and depth away from 0 and 1) keeps it in range */
+    /* (only the affine loops ask, span_choose) */
     s.in_range = 1;
-    for (int k = 0; k < 4; k++) {
-        /* a channel equal at the three vertices has no gradient: exact, whatever its value */
-        if (t->v[0].c[k] == t->v[1].c[k] && t->v[0].c[k] == t->v[2].c[k]) continue;
-        for (int i = 0; i < 3; i++)
-            if (t->v[i].c[k] < 256 || t->v[i].c[k] > LUX__C_MAX - 256) s.in_range = 0;
+    if (!s.perspective) {
+        for (int k = 0; k < 4; k++) {
+            /* a channel equal at the three vertices has no gradient: exact, whatever its value */
+            if (t->v[0].c[k] == t->v[1].c[k] && t->v[0].c[k] == t->v[2].c[k]) continue;
+            for (int i = 0; i < 3; i++) /* c in 256 .. LUX__C_MAX - 256, one unsigned compare */
+                if ((uint32_t)t->v[i].c[k] - 256u > (uint32_t)(LUX__C_MAX - 512)) s.in_range = 0;
+        }
+        for (int i = 0; i < 3; i++) /* z in 2^20 .. LUX__Z_ONE - 2^20 */
+            if (t->v[i].z - (1u << 20) > LUX__Z_ONE - (2u << 20)) s.in_range = 0;
     }
-    for (int i = 0; i < 3; i++)
-        if (t->v[i].z < (1u << 20) || t->v[i].z > LUX__Z_ONE - (1u << 20)) s.in_range = 0;
     if (s.perspective) {
         PLANE_WIDE(&s.q, t->v[0].q, t->v[1].q, t->v[2].q);
         PLANE_WIDE(&s.p1, 0, t->v[1].q, 0);
         PLANE_WIDE(&s.p2, 0, 0, t->v[2].q);
         for (int k = 0; k < 4; k++) {
-            s.c0[k] = (int64_t)t->v[0].c[k] << 8;
-            s.dc1[k] = ((int64_t)t->v[1].c[k] << 8) - s.c0[k];
-            s.dc2[k] = ((int64_t)t->v[2].c[k] << 8) - s.c0[k];
             s.pbase[k] = ((int32_t)t->v[0].c[k] << 14) + (1 << 21);
             s.pd1[k] = (int32_t)t->v[1].c[k] - (int32_t)t->v[0].c[k];
             s.pd2[k] = (int32_t)t->v[2].c[k] - (int32_t)t->v[0].c[k];
         }
-        memset(s.c, 0, sizeof s.c);
+        if (t->flags & LUX__R_PHONG) /* span_phong's colours */
+            for (int k = 0; k < 4; k++) {
+                s.c0[k] = (int64_t)t->v[0].c[k] << 8;
+                s.dc1[k] = ((int64_t)t->v[1].c[k] << 8) - s.c0[k];
+                s.dc2[k] = ((int64_t)t->v[2].c[k] << 8) - s.c0[k];
+            }
+        /* (the colour planes s.c are not read by the perspective loops) */
     } else {
         for (int k = 0; k < 4; k++)
-            plane_setup(&s.c[k], &b, (int64_t)t->v[0].c[k] << 8, (int64_t)t->v[1].c[k] << 8,
-                        (int64_t)t->v[2].c[k] << 8);
+            plane_color(&s.c[k], &b, t->v[0].c[k], t->v[1].c[k], t->v[2].c[k]);
     }
 #undef PLANE_WIDE
 
@@ -659,15 +882,16 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
     for (int k = 0; k < 3; k++) {
         const lux__rvert *vi = &v[k], *vj = &v[k == 2 ? 0 : k + 1]; /* no modulo: a library call on a Cortex-M0 */
         if (vi->y != vj->y) continue;
-        int64_t ea, eb, kk;
+        int32_t ea, eb;
+        int64_t kk;
         edge_coeffs(vi, vj, 0, y0, &ea, &eb, &kk);
-        int64_t kstep = eb * LUX__SUB;
+        int64_t kstep = times_sub(eb);
         /* K grows downwards (a top edge): leading rows with K < 0 are outside; else (a bottom
          * edge) trailing ones */
         if (kstep > 0) {
             for (; y0 < y1 && kk < 0; y0++) kk += kstep;
         } else {
-            int64_t klast = kk + kstep * (y1 - 1 - y0);
+            int64_t klast = kk + lux__muls32(eb, (y1 - 1 - y0) * LUX__SUB); /* |eb| < 2^24, rows < 2^13 */
             for (; y1 > y0 && klast < 0; y1--) klast -= kstep;
         }
     }
