@@ -931,7 +931,8 @@ static void fill_pattern(uint8_t *d, size_t n, const pattern *pat)
     unsigned k = 0; /* d[i] = pat->b[i mod 12], k = i mod 12 */
     for (; n > 0u && ((uintptr_t)d & 3u) != 0u; n--, k++) *d++ = pat->b[k];
     pattern r;
-    for (unsigned j = 0; j < 12u; j++) r.b[j] = pat->b[k + j < 12u ? k + j : k + j - 12u];
+    if (k == 0) r = *pat; /* an aligned row: the pattern as it is */
+    else for (unsigned j = 0; j < 12u; j++) r.b[j] = pat->b[k + j < 12u ? k + j : k + j - 12u];
     uint32_t *w = (uint32_t *)(void *)d;
     if (r.w[0] == r.w[1] && r.w[0] == r.w[2]) {
         /* a pattern of 4 bytes (RGBA8888, 32-bit depth) or 2 (RGB565, 16-bit depth): one word,
