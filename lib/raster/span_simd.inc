@@ -10,15 +10,22 @@ typedef uint32_t PFX(vu) __attribute__((vector_size(4 * W)));
 typedef int32_t PFX(vs) __attribute__((vector_size(4 * W)));
 typedef double PFX(vd) __attribute__((vector_size(8 * W)));
 
-/* The planes of a block: depth, affine colours, perspective weights (q, p1, p2). */
+/* The planes of a block: depth, affine colours, perspective weights (q, p1, p2); and what every
+ * block of a span reads, loaded once (the pixel stores might alias the span's fields). */
 typedef struct PFX(lanes) {
-    PFX(vu) z, c[4], q, p1, p2;
+    PFX(vu) z, c0, c1, c2, c3, q, p1, p2;
 } PFX(lanes);
+typedef struct PFX(fixed) {
+    uint8_t *color;
+    uint32_t *depth;
+    uint32_t le_bias;      /* le + 2^31 */
+    PFX(vu) base[4], d1[4], d2[4];
+} PFX(fixed);
 
 /* One block of pixels. live: the lanes inside the span (all of them but in the last part block,
  * where `tail` is 1 and memory is reached through the masked loads and stores only). The mode
  * arguments are constants at every call, so each combination compiles to its own code. */
-ATTR static inline __attribute__((always_inline)) void PFX(block)(const lux__span_rgba *s, const PFX(lanes) *v,
+ATTR static inline __attribute__((always_inline)) void PFX(block)(const PFX(fixed) *s, const PFX(lanes) *v,
                                                                     int x, PFX(vu) live, const int tail,
                                                                     const int clamp, const int with_depth,
                                                                     const int persp)
@@ -46,7 +53,7 @@ ATTR static inline __attribute__((always_inline)) void PFX(block)(const lux__spa
             memcpy(&stored, s->depth + x, sizeof stored);
         /* unsigned a < b as signed (a ^ 2^31) < (b ^ 2^31); the xor of b = stored + le is an add */
         const vu bias = (vu){0} + 0x80000000u;
-        pass_v &= (vu)((vs)(zz ^ bias) < (vs)(stored + (s->le + 0x80000000u)));
+        pass_v &= (vu)((vs)(zz ^ bias) < (vs)(stored + s->le_bias));
         pass = MASK(pass_v);
         if (pass == 0) return;
         if (pass != all) zz = (zz & pass_v) | (stored & ~pass_v);
@@ -85,13 +92,13 @@ ATTR static inline __attribute__((always_inline)) void PFX(block)(const lux__spa
         w2 = (w2 & lt) | (rest & ~lt);
         vu l[4];
         for (int k = 0; k < 4; k++) /* persp_level, in wrapping arithmetic (it never wraps) */
-            l[k] = (vu)((vs)((vu)(zero + s->base[k]) + (vu)w1 * (uint32_t)s->d1[k] + (vu)w2 * (uint32_t)s->d2[k]) >> 22);
+            l[k] = (vu)((vs)(s->base[k] + (vu)w1 * s->d1[k] + (vu)w2 * s->d2[k]) >> 22);
         px = l[0] | (l[1] << 8) | (l[2] << 16) | (l[3] << 24);
     } else if (clamp) { /* level_of: clamp to [0, 255] levels, then round */
         const vs top = zero + (255 << 16);
-        vu l[4];
+        vu l[4], cv[4] = {v->c0, v->c1, v->c2, v->c3};
         for (int k = 0; k < 4; k++) {
-            vs c = (vs)v->c[k];
+            vs c = (vs)cv[k];
             c &= ~(c >> 31);
             vs over = c > top;
             c = (c & ~over) | (top & over);
@@ -101,8 +108,7 @@ ATTR static inline __attribute__((always_inline)) void PFX(block)(const lux__spa
     } else {
         /* the colours start with the rounding 2^15 added (LOOP): the byte (c >> 16) & 255 moved to
          * byte k of the pixel (R lowest, little-endian, as the scalar loop stores it) */
-        px = ((v->c[0] >> 16) & 0xffu) | ((v->c[1] >> 8) & 0xff00u) | (v->c[2] & 0xff0000u) |
-             ((v->c[3] << 8) & 0xff000000u);
+        px = ((v->c0 >> 16) & 0xffu) | ((v->c1 >> 8) & 0xff00u) | (v->c2 & 0xff0000u) | ((v->c3 << 8) & 0xff000000u);
     }
     uint8_t *p = s->color + 4 * (size_t)x;
 #ifdef MASKSTORE
@@ -130,33 +136,46 @@ ATTR static inline __attribute__((always_inline)) int PFX(loop)(const lux__span_
      * once here (the same sum modulo 2^32); with it the clamp comes first */
     const uint32_t round = clamp ? 0u : 0x8000u;
     PFX(lanes) v;
+    PFX(fixed) f;
+    uint32_t w0 = 0, w1 = 0, w2 = 0, w3 = 0, wq = 0, wp1 = 0, wp2 = 0; /* steps a block */
     v.z = s->z + lane * s->gz;
-    uint32_t wc[4];
-    for (int k = 0; k < 4; k++) {
-        v.c[k] = (s->c[k] + round) + lane * s->g[k];
-        wc[k] = s->g[k] * (uint32_t)W;
+    if (persp) { /* the affine colours are not set */
+        v.q = s->q + lane * s->gq;
+        v.p1 = s->p1 + lane * s->gp1;
+        v.p2 = s->p2 + lane * s->gp2;
+        wq = s->gq * (uint32_t)W; wp1 = s->gp1 * (uint32_t)W; wp2 = s->gp2 * (uint32_t)W;
+        for (int k = 0; k < 4; k++) {
+            f.base[k] = (vu){0} + (uint32_t)s->base[k];
+            f.d1[k] = (vu){0} + (uint32_t)s->d1[k];
+            f.d2[k] = (vu){0} + (uint32_t)s->d2[k];
+        }
+    } else {
+        v.c0 = (s->c[0] + round) + lane * s->g[0];
+        v.c1 = (s->c[1] + round) + lane * s->g[1];
+        v.c2 = (s->c[2] + round) + lane * s->g[2];
+        v.c3 = (s->c[3] + round) + lane * s->g[3];
+        w0 = s->g[0] * (uint32_t)W; w1 = s->g[1] * (uint32_t)W; w2 = s->g[2] * (uint32_t)W; w3 = s->g[3] * (uint32_t)W;
     }
-    v.q = s->q + lane * s->gq;
-    v.p1 = s->p1 + lane * s->gp1;
-    v.p2 = s->p2 + lane * s->gp2;
-    const uint32_t wz = s->gz * (uint32_t)W, wq = s->gq * (uint32_t)W;
-    const uint32_t wp1 = s->gp1 * (uint32_t)W, wp2 = s->gp2 * (uint32_t)W;
+    const uint32_t wz = s->gz * (uint32_t)W;
+    f.color = s->color;
+    f.depth = s->depth;
+    f.le_bias = s->le + 0x80000000u;
     const vu all_lanes = ~(vu){0};
     const int x1 = s->x1;
     int x = s->x0;
     for (; x + W <= x1; x += W) {
-        PFX(block)(s, &v, x, all_lanes, 0, clamp, with_depth, persp);
+        PFX(block)(&f, &v, x, all_lanes, 0, clamp, with_depth, persp);
         v.z += wz;
         if (persp) {
             v.q += wq; v.p1 += wp1; v.p2 += wp2;
         } else {
-            for (int k = 0; k < 4; k++) v.c[k] += wc[k];
+            v.c0 += w0; v.c1 += w1; v.c2 += w2; v.c3 += w3;
         }
     }
 #ifdef MASKSTORE
     if (x < x1) {
         vu live = (vu)((PFX(vs))lane < (PFX(vs)){0} + (x1 - x));
-        PFX(block)(s, &v, x, live, 1, clamp, with_depth, persp);
+        PFX(block)(&f, &v, x, live, 1, clamp, with_depth, persp);
         x = x1;
     }
 #endif
