@@ -173,13 +173,14 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
 /* A triangle whose height is under one sub-pixel unit: degenerate at the precision of the snap.
  * Collinear vertices (zero area in object space, where GL draws nothing) snap independently and
  * may gain such a sliver of area, which would then hold the pixel centres on their line. */
-static int TAG(sliver)(const lux__rtri *t)
+static int TAG(sliver)(const lux__rtri *t, int64_t a2)
 {
-    int64_t a2 = lux__area2(&t->v[0], &t->v[1], &t->v[2]), len = 0;
     if (a2 <= 0) return 1;
+    /* window coordinates are clamped to +-2^23 sub-pixels (project), so differences fit 32 bits */
+    int32_t len = 0;
     for (int i = 0; i < 3; i++) {
         const lux__rvert *p = &t->v[i], *q = &t->v[i == 2 ? 0 : i + 1];
-        int64_t dx = (int64_t)q->x - p->x, dy = (int64_t)q->y - p->y;
+        int32_t dx = q->x - p->x, dy = q->y - p->y;
         dx = dx < 0 ? -dx : dx; dy = dy < 0 ? -dy : dy;
         if (dx > len) len = dx;
         if (dy > len) len = dy;
@@ -230,7 +231,10 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
         TAG(put_rvert)(&t->v[0], rv[0], flat ? flat[back] : back ? back16[0] : rv[0]->c);
         TAG(put_rvert)(&t->v[1], rv[i1], flat ? flat[back] : back ? back16[i1] : rv[i1]->c);
         TAG(put_rvert)(&t->v[2], rv[i2], flat ? flat[back] : back ? back16[i2] : rv[i2]->c);
-        if (TAG(sliver)(t)) continue; /* degenerate, or thinner than the snapping's precision */
+        /* a triangle's doubled area, positive in the record's order: the polygon's own for one
+         * triangle (emit_polygon's sum), else this fan triangle's */
+        int64_t a2 = n == 3 ? (area < 0 ? -area : area) : lux__area2(&t->v[0], &t->v[1], &t->v[2]);
+        if (TAG(sliver)(t, a2)) continue; /* degenerate, or thinner than the snapping's precision */
         t->flags = TAG(set_weights)(t, w[0], w[i1], w[i2], flags);
         if (!var) {
             lux__frame_emit(ctx, sink, t);
