@@ -3,24 +3,11 @@
 #define LUX_INTERNAL_H
 #include <stddef.h>
 #include <stdint.h>
+#include "lux_compiler.h"
 #include "lux_mem.h"
 #include "lux/lux.h"
 #include "raster/raster.h"
 
-/* Loops specialised by constant arguments need their helpers inlined (as raster/format.h). */
-#ifndef LUX__ALWAYS_INLINE
-#if defined(__GNUC__) || defined(__clang__)
-#define LUX__ALWAYS_INLINE static inline __attribute__((always_inline))
-#else
-#define LUX__ALWAYS_INLINE static inline
-#endif
-#endif
-/* The same where speed is asked for; under -Os (microcontrollers) the compiler decides. */
-#if defined(__OPTIMIZE_SIZE__)
-#define LUX__INLINE_FAST static inline
-#else
-#define LUX__INLINE_FAST LUX__ALWAYS_INLINE
-#endif
 
 #define LUX__MAGIC 0x6c757821u        /* "lux!": catches an uninitialised or foreign pointer */
 #define LUX__VCACHE_SIZE 32           /* draw_elements cache without work memory (power of two) */

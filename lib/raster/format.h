@@ -2,6 +2,7 @@
 #ifndef LUX_RASTER_FORMAT_H
 #define LUX_RASTER_FORMAT_H
 #include <stdint.h>
+#include "lux_compiler.h"
 #include "lux_mem.h"
 #include "lux/lux.h"
 
@@ -28,12 +29,6 @@ static inline unsigned lux__luma(unsigned r, unsigned g, unsigned b)
     return (19595u * r + 38470u * g + 7471u * b + 32768u) >> 16;
 }
 
-/* The span loops need the packing inlined with the format a constant (one copy per format). */
-#if defined(__GNUC__) || defined(__clang__)
-#define LUX__ALWAYS_INLINE static inline __attribute__((always_inline))
-#else
-#define LUX__ALWAYS_INLINE static inline
-#endif
 
 /* A 16-bit pixel, big-endian or in native order, by byte stores: the colour buffer need not be
  * aligned, and a 2-byte memcpy is a library call on a Cortex-M0. */

@@ -85,7 +85,7 @@ int lux__raster_bbox(lux__rtri *t)
  * else 1 (E >= 1 there). Evaluated at the centre of pixel (x0, y0): E + (pixel steps) below.
  * Window coordinates are within +-2^23 sub-pixels and x0, y0 within 0..LUX_MAX_SIZE (2^21
  * sub-pixels), so a, b and both offsets fit 32 bits and the products are 32 x 32. */
-static void edge_coeffs(const lux__rvert *vi, const lux__rvert *vj, int x0, int y0, int32_t *a, int32_t *b,
+LUX__INLINE_FAST void edge_coeffs(const lux__rvert *vi, const lux__rvert *vj, int x0, int y0, int32_t *a, int32_t *b,
                         int64_t *k)
 {
     int32_t ea = vi->y - vj->y, eb = vj->x - vi->x;
@@ -228,7 +228,7 @@ static int64_t div_round_area(int64_t n, int64_t area2, const recip *rc)
     return div_round(n, area2);
 }
 
-static int64_t basis_term(int32_t delta, const recip *rc)
+LUX__INLINE_FAST int64_t basis_term(int32_t delta, const recip *rc)
 {
     if (delta == 0) return 0;
     uint32_t ad = (uint32_t)(delta < 0 ? -delta : delta); /* < 2^24 */
