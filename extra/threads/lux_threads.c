@@ -1,10 +1,18 @@
 /* lux_threads: a persistent pthreads pool behind the core's lux_jobs interface (see lux/threads.h).
  *
- * One mutex guards the batch: fn, arg, count, the next index to hand out and how many calls have
- * returned. Workers sleep on `work` until a batch has unclaimed indices (or the pool shuts down);
- * the caller takes jobs too, then sleeps on `done` until every call of the batch has returned. A
- * worker reads fn and arg under the mutex together with its index, so a late worker can never run a
- * finished batch's function: once `next` reaches `count` it only goes back to sleep.
+ * One mutex guards the batch: fn, arg, count, the indices not yet handed out and how many calls
+ * have returned. Workers sleep on `work` until a batch has unclaimed indices (or the pool shuts
+ * down); the caller takes jobs too, then sleeps on `done` until every call of the batch has
+ * returned. A worker reads fn and arg under the mutex together with its index, so a late worker can
+ * never run a finished batch's function: once nothing is left it only goes back to sleep.
+ *
+ * Which thread runs which index: thread t (the caller is 0) first takes its own indices t, t + T,
+ * t + 2T, ... in order, then takes the last unclaimed index of the thread with most left. lux
+ * gives an index the same work every frame (a vertex range, a tile's rows), so the same thread
+ * finds that work's memory in its own cache: when the two cores of a virtual machine sit on
+ * different L3 caches, fetching lines the other core wrote last frame made every job 1.5 times
+ * slower (S2, 2 threads). Interleaving keeps neighbouring tiles, which cost about the same, on
+ * different threads; taking from others keeps the load even.
  *
  * A renderer runs a few short batches a frame (lighting, assembly, tiles), so sleeping on a
  * condition variable between them would cost a wake-up each time (tens of microseconds on a VM,
@@ -33,7 +41,8 @@ struct lux_thread_pool {
     lux_job_fn fn;
     void *arg;
     int count;
-    int next;
+    int remaining;            /* indices not yet handed out */
+    int head[LUX_THREADS_MAX], tail[LUX_THREADS_MAX]; /* thread t's own indices t + T j, head <= j < tail */
     int finished;             /* atomic: polled without the mutex */
     unsigned batch;           /* atomic: how many batches have started */
     int shutdown;
@@ -96,12 +105,29 @@ int lux_thread_cpu_count(void)
     return (int)n;
 }
 
+/* The next index for thread `self`: its own next one, else the last one left of the thread with
+ * most left. Called with the lock held and pool->remaining > 0. */
+static int claim(lux_thread_pool *pool, int self)
+{
+    const int t = pool->threads;
+    pool->remaining--;
+    if (pool->head[self] < pool->tail[self])
+        return self + t * pool->head[self]++;
+    int victim = 0, most = 0;
+    for (int u = 0; u < t; u++)
+        if (pool->tail[u] - pool->head[u] > most) {
+            most = pool->tail[u] - pool->head[u];
+            victim = u;
+        }
+    return victim + t * --pool->tail[victim];
+}
+
 /* Claim and run jobs of the current batch until none is left unclaimed. Called with the lock held;
  * returns with it held. */
-static void take_jobs(lux_thread_pool *pool)
+static void take_jobs(lux_thread_pool *pool, int self)
 {
-    while (pool->next < pool->count) {
-        int index = pool->next++;
+    while (pool->remaining > 0) {
+        int index = claim(pool, self);
         lux_job_fn fn = pool->fn;
         void *arg = pool->arg;
         pthread_mutex_unlock(&pool->lock);
@@ -114,22 +140,29 @@ static void take_jobs(lux_thread_pool *pool)
     }
 }
 
+typedef struct worker_arg {
+    lux_thread_pool *pool;
+    int self;
+} worker_arg;
+
 static void *worker_main(void *p)
 {
-    lux_thread_pool *pool = (lux_thread_pool *)p;
+    lux_thread_pool *pool = ((worker_arg *)p)->pool;
+    const int self = ((worker_arg *)p)->self;
+    free(p);
     pthread_mutex_lock(&pool->lock);
     for (;;) {
-        while (!pool->shutdown && pool->next >= pool->count) {
+        while (!pool->shutdown && pool->remaining == 0) {
             unsigned seen = LOAD(&pool->batch);
             pthread_mutex_unlock(&pool->lock);
             int started = spin_until_changed(&pool->batch, seen);
             pthread_mutex_lock(&pool->lock);
-            if (!started && !pool->shutdown && pool->next >= pool->count && LOAD(&pool->batch) == seen)
+            if (!started && !pool->shutdown && pool->remaining == 0 && LOAD(&pool->batch) == seen)
                 pthread_cond_wait(&pool->work, &pool->lock);
         }
         if (pool->shutdown)
             break;
-        take_jobs(pool);
+        take_jobs(pool, self);
     }
     pthread_mutex_unlock(&pool->lock);
     return NULL;
@@ -179,7 +212,15 @@ lux_thread_pool *lux_thread_pool_create(int threads, char *err, size_t err_size)
     pthread_cond_init(&pool->work, NULL);
     pthread_cond_init(&pool->done, NULL);
     for (i = 0; i < threads - 1; i++) {
-        rc = pthread_create(&pool->workers[i], NULL, worker_main, pool);
+        worker_arg *wa = (worker_arg *)malloc(sizeof *wa);
+        rc = wa ? 0 : ENOMEM;
+        if (wa) {
+            wa->pool = pool;
+            wa->self = i + 1; /* the caller is thread 0 */
+            rc = pthread_create(&pool->workers[i], NULL, worker_main, wa);
+            if (rc != 0)
+                free(wa);
+        }
         if (rc != 0) {
             stop_workers(pool);
             lux_thread_pool_destroy(pool);
@@ -226,11 +267,15 @@ void lux_thread_pool_run(void *runner, lux_job_fn fn, void *arg, int count)
     pool->fn = fn;
     pool->arg = arg;
     STORE(&pool->finished, 0);
-    pool->next = 0;
     pool->count = count;
+    pool->remaining = count;
+    for (i = 0; i < pool->threads; i++) { /* thread i's own indices: i, i + T, ... below count */
+        pool->head[i] = 0;
+        pool->tail[i] = i < count ? (count - 1 - i) / pool->threads + 1 : 0;
+    }
     STORE(&pool->batch, pool->batch + 1);
     pthread_cond_broadcast(&pool->work);
-    take_jobs(pool);
+    take_jobs(pool, 0);
     if (LOAD(&pool->finished) < count) {
         pthread_mutex_unlock(&pool->lock);
         spin_until_done(&pool->finished, count);

@@ -281,7 +281,11 @@ typedef struct lux_band {
 typedef void (*lux_flush_fn)(void *user, const lux_band *band);
 
 /* Threads: the caller's job runner. run() must call fn(arg, i) once for every i in 0..count-1, in
- * any order, possibly in parallel, and return when all have returned. */
+ * any order, possibly in parallel, and return when all have returned. Index i stands for the same
+ * work every frame (a vertex range, a band of tiles), so a runner that gives it to the same core
+ * each time keeps that work's memory in the core's cache: core c of n taking c, c + n, c + 2n, ...
+ * first and then helping with what the others have left (as extra/threads does) also balances
+ * neighbouring tiles, which cost about the same. */
 typedef void (*lux_job_fn)(void *arg, int index);
 typedef struct lux_jobs {
     void (*run)(void *runner, lux_job_fn fn, void *arg, int count);

@@ -6,10 +6,13 @@
  *   lux_thread_pool_destroy(pool);
  *
  * A pool of N threads is the calling thread plus N - 1 workers, created once by
- * lux_thread_pool_create and kept waiting on a condition variable between runs: no thread is created
- * per frame or per run. lux_thread_pool_run(pool, fn, arg, count) calls fn(arg, i) exactly once for
- * every i in 0..count-1, on the caller and the workers, and returns when all calls have returned.
- * Jobs are handed out one index at a time in increasing order, so long and short jobs balance.
+ * lux_thread_pool_create and kept waiting between runs (polling briefly, then on a condition
+ * variable): no thread is created per frame or per run. lux_thread_pool_run(pool, fn, arg, count)
+ * calls fn(arg, i) exactly once for every i in 0..count-1, on the caller and the workers, and
+ * returns when all calls have returned. Thread t of N (the caller is 0) takes its own indices t,
+ * t + N, t + 2N, ... one at a time, then the last ones left by the thread with most left: the same
+ * index lands on the same thread from run to run (its data stays in that core's cache), and long
+ * and short jobs still balance.
  *
  * Rules: a job must not call lux_thread_pool_run on its own pool (the pool is not re-entrant).
  * Runs from several threads on one pool are serialised. Link with liblux_threads.a and -pthread.

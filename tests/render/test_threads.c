@@ -1,5 +1,6 @@
 /* lux_threads: every index runs exactly once, run returns only when all have returned, the work
- * is really shared, and the pool's threads are created once (none per run). */
+ * is really shared, each thread starts with its own indices, and the pool's threads are created
+ * once (none per run). */
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
 #include <pthread.h>
@@ -117,6 +118,27 @@ static void test_really_parallel(void **state)
     lux_thread_pool_destroy(pool);
 }
 
+/* Thread t takes its own indices t, t + T, ... first (the same work lands on the same thread every
+ * frame, cache-warm), and only then the others' leftovers. */
+static void test_home_indices(void **state)
+{
+    lux_thread_pool *pool = lux_thread_pool_create(2, NULL, 0);
+    counts *c = new_counts();
+    int i, odd_elsewhere = 0;
+    pthread_t self = pthread_self();
+    (void)state;
+    assert_non_null(pool);
+    c->sleep_every = 1; /* 1 ms a job: 20 ms before the caller runs out of even indices */
+    lux_thread_pool_run(pool, job, c, 40);
+    for (i = 0; i < 10; i += 2) /* the caller's first jobs are its own, however late the worker */
+        assert_true(pthread_equal(c->who[i], self));
+    for (i = 1; i < 40; i += 2)
+        odd_elsewhere += !pthread_equal(c->who[i], self);
+    assert_true(odd_elsewhere >= 15);
+    free_counts(c);
+    lux_thread_pool_destroy(pool);
+}
+
 static void test_persistent_workers(void **state)
 {
     int before = threads_of_process(), run;
@@ -183,6 +205,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_each_index_once),
         cmocka_unit_test(test_really_parallel),
+        cmocka_unit_test(test_home_indices),
         cmocka_unit_test(test_persistent_workers),
         cmocka_unit_test(test_jobs_and_errors),
     };
