@@ -522,6 +522,16 @@ static void TAG(assemble_triangles)(TAG(draw_job) *j, int part, const void *ix, 
     }
     const uint32_t *q = (const uint32_t *)ix + 3 * (size_t)k0;
     for (int k = k0; k < k1; k++, q += 3) {
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__OPTIMIZE_SIZE__)
+        /* the vertices of a triangle a few ahead on their way: with threads another core may
+         * have lit them, and a miss to its cache costs hundreds of cycles */
+        if (k + 3 < k1)
+            for (int i = 9; i < 12; i++) {
+                const char *v = (const char *)&lit[(int32_t)(q[i] & 0x7fffffffu) - lo];
+                __builtin_prefetch(v);
+                __builtin_prefetch(v + sizeof *lit - 1);
+            }
+#endif
         const TAG(lux__lit_vertex) *c = &lit[(int32_t)(q[2] & 0x7fffffffu) - lo];
         TAG(triangle)(j->ctx, sink, &lit[(int32_t)(q[0] & 0x7fffffffu) - lo], &lit[(int32_t)(q[1] & 0x7fffffffu) - lo], c, c);
     }
