@@ -503,7 +503,17 @@ static void TAG(light_job)(void *arg, int part)
     TAG(draw_job) *j = (TAG(draw_job) *)arg;
     int per = (j->nverts + j->parts - 1) / j->parts;
     int a = part * per, b = a + per < j->nverts ? a + per : j->nverts;
-    for (int i = a; i < b; i++) TAG(array_vertex)(j->ctx, j->lo + i, &j->lit[i]);
+    for (int i = a; i < b; i++) {
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__OPTIMIZE_SIZE__)
+        /* the lit vertex a few ahead asked for writing: the other core may hold it from last
+         * frame's assembly, and taking it back costs hundreds of cycles */
+        if (i + 4 < b) {
+            __builtin_prefetch(&j->lit[i + 4], 1);
+            __builtin_prefetch((const char *)&j->lit[i + 4] + sizeof *j->lit - 1, 1);
+        }
+#endif
+        TAG(array_vertex)(j->ctx, j->lo + i, &j->lit[i]);
+    }
 }
 
 /* Triangles k0 .. k1 - 1 of an index list of LUX_TRIANGLES (16- or 32-bit indices, as index_at). */
