@@ -8,6 +8,9 @@
 #                          BENCH_NOTE="what changed" labels the run in the history table.
 #   make bench-callgrind   instructions per frame (valgrind --tool=callgrind) of S1 and S2, float
 #                          and fixed, 1 thread: bench/callgrind.md (deterministic, for commits)
+#   make bench-commits COMMITS="c1 c2 ..."  each commit against its parent, callgrind instructions
+#                          per frame of S1 (float, fixed), S2 (2 threads) and S3: rows kept in
+#                          build/cgc/, table in bench/optimisations.md (the end of results.md)
 #   make test-bench-scenes every bench scene renders at 64x48 (float, fixed, 2 threads, rgb565)
 #   build/bin/lux-bench-micro  ns per lit vertex (1, 2, 8 lights) and per shaded pixel (C API)
 #   build/bin/lux-bench-plot   the bar chart (PNG through liblux_png.a)
@@ -40,6 +43,10 @@ bench: $(BUILD)/bin/lux-render $(BENCH_MESA) $(BENCH_MICRO) $(BENCH_PLOT)
 bench-callgrind: $(BUILD)/bin/lux-render
 	$(Q)BUILD=$(BUILD) $(BENCH_PYTHON) bench/run.py --callgrind $(BENCH_ARGS)
 
+COMMITS ?=
+bench-commits:
+	$(Q)BUILD=$(BUILD) sh bench/callgrind-commits.sh $(COMMITS)
+
 # Each scene once at 64x48 with lux-render: float and fixed, 1 and 2 threads, and S5's options.
 test-bench-scenes: $(BUILD)/bin/lux-render
 	@mkdir -p $(BENCH_TMP)
@@ -57,4 +64,4 @@ test-bench-scenes: $(BUILD)/bin/lux-render
 	if [ -n "$$failed" ]; then echo "test-bench-scenes: FAILED:$$failed" >&2; exit 1; fi; \
 	echo "test-bench-scenes: $$n renders of $$(ls bench/scenes/*.scene | wc -l) scenes passed"
 
-.PHONY: bench bench-callgrind test-bench-scenes
+.PHONY: bench bench-callgrind bench-commits test-bench-scenes
