@@ -11,7 +11,7 @@
 
 #define LUX__MAGIC 0x6c757821u        /* "lux!": catches an uninitialised or foreign pointer */
 #define LUX__VCACHE_SIZE 32           /* draw_elements cache without work memory (power of two) */
-#define LUX__TILE_ROWS 32             /* rows of a tile job when rendering with threads, at most */
+#define LUX__TILE_ROWS 64             /* rows of a tile job when rendering with threads, at most */
 #define LUX__TILE_ROWS_MIN 16         /* and at least (each tile a triangle touches sets it up again) */
 #define LUX__MAX_PARTS 32             /* jobs one draw is split into at most */
 

@@ -259,9 +259,10 @@ static void tile_job(void *arg, int index)
 
 /* Rows of a tile for this frame: about LUX__TILE_ROWS, but as many tiles as a whole number per
  * thread, so that when every tile costs the same (a full-screen fill) no thread waits for the last
- * one: 480 rows on 2 threads are 16 tiles of 30 rows (8 each), where 15 of 32 would leave one
- * thread 8 and the other 7 (at most 15 / 8 = 1.875 times one thread). The runner hands tiles out
- * as threads free up, so uneven tiles balance on their own. */
+ * one: 480 rows on 2 threads are 8 tiles of 60 rows (4 each), where 7 of 64 would leave one thread
+ * 4 and the other 3. Taller tiles set up a triangle that crosses them fewer times (a full-screen
+ * quad once per tile) and 640 x 60 pixels of colour and depth still fit a 512 KB L2 cache; the
+ * runner balances uneven tiles by taking from the busier thread. */
 static int tile_rows(int height, int threads)
 {
     int tiles = (height + LUX__TILE_ROWS - 1) / LUX__TILE_ROWS;

@@ -312,8 +312,9 @@ static void jobs_counting(void *runner, lux_job_fn fn, void *arg, int count)
 }
 
 /* Tiles divide among the threads: when every tile costs the same (a full-screen fill), no thread
- * is left one tile behind. 480 rows in tiles of 32 would be 15, 8 for one thread and 7 for the
- * other on 2 threads. Tiles stay at most 32 rows tall, so there are never fewer than before. */
+ * is left one tile behind: 1080 rows in tiles of 64 would be 17, 9 for one thread and 8 for the
+ * other on 2 threads (lux makes them 18 of 60). Tiles stay at most 64 rows tall
+ * (LUX__TILE_ROWS), so there are never fewer than that gives. */
 static void test_tiles_divide_among_threads(void **state)
 {
     static const int heights[] = {480, 240, 100, 1080, 37};
@@ -326,7 +327,7 @@ static void test_tiles_divide_among_threads(void **state)
             lux_desc d = base_desc(LUX_RGBA8888, color, depth, NULL);
             lux_context *ctx = NULL;
             void *work;
-            int min_tiles = (heights[h] + 31) / 32;
+            int min_tiles = (heights[h] + 63) / 64;
             d.width = 4;
             d.height = heights[h];
             d.flush = NULL;
