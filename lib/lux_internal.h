@@ -8,7 +8,6 @@
 #include "lux/lux.h"
 #include "raster/raster.h"
 
-
 #define LUX__MAGIC 0x6c757821u        /* "lux!": catches an uninitialised or foreign pointer */
 #define LUX__VCACHE_SIZE 32           /* draw_elements cache without work memory (power of two) */
 #define LUX__TILE_ROWS 64             /* rows of a tile job when rendering with threads, at most */

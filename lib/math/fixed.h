@@ -8,6 +8,7 @@
 
 #include <stdint.h>
 #include "lux/lux.h"
+#include "lux_compiler.h"
 
 #define LUX__FX_MAX ((lux_fixed)INT32_MAX)
 #define LUX__FX_MIN ((lux_fixed)(-INT32_MAX))
@@ -51,12 +52,7 @@ static inline lux_fixed lux__fx_sub(lux_fixed a, lux_fixed b)
  * 16 x 16 products give the very same bits inline. The _halves forms are compiled everywhere so
  * the host tests can check them against the plain 64-bit product. */
 /* gcc at -Os keeps the split products out of line (a call and the 64-bit sum through memory per
- * product); forced inline they stay in registers. */
-#if defined(__GNUC__)
-#define LUX__INLINE __attribute__((always_inline))
-#else
-#define LUX__INLINE
-#endif
+ * product); forced inline (LUX__ALWAYS_INLINE) they stay in registers. */
 
 /* (overridable, -DLUX__MUL_HALVES=1, so a host build can run and check the Armv6-M paths) */
 #ifndef LUX__MUL_HALVES
@@ -70,7 +66,7 @@ static inline lux_fixed lux__fx_sub(lux_fixed a, lux_fixed b)
 /* Each of the four half products fits a 32-bit word; the two middle ones are added to the low
  * word shifted by 16, their carries and high halves to the high word: all in 32-bit words, which
  * gcc -Os keeps in registers (24 Cortex-M0 instructions, not 35 through 64-bit sums). */
-static inline LUX__INLINE uint64_t lux__mulu32_halves(uint32_t a, uint32_t b)
+LUX__ALWAYS_INLINE uint64_t lux__mulu32_halves(uint32_t a, uint32_t b)
 {
     uint32_t ah = a >> 16, al = a & 0xffffu, bh = b >> 16, bl = b & 0xffffu;
     uint32_t lo = al * bl, m1 = ah * bl, m2 = al * bh, hi = ah * bh;
@@ -81,7 +77,7 @@ static inline LUX__INLINE uint64_t lux__mulu32_halves(uint32_t a, uint32_t b)
     return ((uint64_t)hi << 32) | l2;
 }
 /* a signed times b unsigned: ah (signed, |ah| <= 2^15) times a 16-bit half fits an int32 */
-static inline LUX__INLINE int64_t lux__mulsu32_halves(int32_t a, uint32_t b)
+LUX__ALWAYS_INLINE int64_t lux__mulsu32_halves(int32_t a, uint32_t b)
 {
     int32_t ah = a >> 16;
     uint32_t al = (uint32_t)a & 0xffffu, bh = b >> 16, bl = b & 0xffffu;
@@ -93,7 +89,7 @@ static inline LUX__INLINE int64_t lux__mulsu32_halves(int32_t a, uint32_t b)
     hi += (int32_t)(m2 >> 16) + (int32_t)(l2 < l1);
     return (int64_t)(((uint64_t)(uint32_t)hi << 32) | l2); /* modulo 2^64, as gcc and clang convert */
 }
-static inline LUX__INLINE int64_t lux__muls32_halves(int32_t a, int32_t b)
+LUX__ALWAYS_INLINE int64_t lux__muls32_halves(int32_t a, int32_t b)
 {
     int32_t ah = a >> 16, bh = b >> 16;
     uint32_t al = (uint32_t)a & 0xffffu, bl = (uint32_t)b & 0xffffu;
@@ -117,7 +113,7 @@ static inline int64_t lux__muls32(int32_t a, int32_t b) { return (int64_t)a * b;
 
 /* Leading zeros of x != 0. Armv6-M has no CLZ instruction (gcc calls libgcc's __clzsi2): a binary
  * search of five steps is cheaper than the call. */
-static inline LUX__INLINE int lux__clz32_search(uint32_t x)
+LUX__ALWAYS_INLINE int lux__clz32_search(uint32_t x)
 {
     int n = 0;
     if (x < 0x10000u) { n += 16; x <<= 16; }
@@ -127,7 +123,7 @@ static inline LUX__INLINE int lux__clz32_search(uint32_t x)
     if (x < 0x80000000u) n += 1;
     return n;
 }
-static inline LUX__INLINE int lux__clz32(uint32_t x)
+LUX__ALWAYS_INLINE int lux__clz32(uint32_t x)
 {
 #if defined(__GNUC__) && !LUX__MUL_HALVES
     return __builtin_clz(x);
@@ -158,7 +154,7 @@ typedef struct lux__divisor {
 } lux__divisor;
 void lux__divisor_init(lux__divisor *dv, uint32_t d);
 /* (u1 2^32 + u0) / dn for u1 < dn: the quotient, and the remainder in *r (the paper's Algorithm 4) */
-static inline LUX__INLINE uint32_t lux__div_2by1(const lux__divisor *dv, uint32_t u1, uint32_t u0, uint32_t *r)
+LUX__ALWAYS_INLINE uint32_t lux__div_2by1(const lux__divisor *dv, uint32_t u1, uint32_t u0, uint32_t *r)
 {
     uint64_t q = lux__mulu32(dv->v, u1) + ((uint64_t)(u1 + 1) << 32) + u0; /* modulo 2^64 */
     uint32_t q1 = (uint32_t)(q >> 32), q0 = (uint32_t)q;
@@ -179,7 +175,7 @@ static inline int64_t lux__sdiv64_by(int64_t n, const lux__divisor *dv)
 /* Sums of products kept split as a b = (H 2^16 + M) 2^16 + L (H = ah bh, M = ah bl + al bh,
  * L = al bl): a rounding shift by 16 or more of the sum then needs no 64-bit shift of the whole,
  * since only L has bits below 2^16. Always inlined: the sums stay in registers. */
-static inline LUX__INLINE void lux__prods_add(int64_t *hm, uint32_t *l, int32_t a, int32_t b,
+LUX__ALWAYS_INLINE void lux__prods_add(int64_t *hm, uint32_t *l, int32_t a, int32_t b,
                                                                  int lshift)
 {
     int32_t ah = a >> 16, bh = b >> 16;
@@ -194,7 +190,7 @@ static inline LUX__INLINE void lux__prods_add(int64_t *hm, uint32_t *l, int32_t 
  * one test of the operands' OR covers them all. */
 #define LUX__FX_SMALL(x) ((uint32_t)(x) + 0x8000000u)
 #define LUX__FX_SMALL_ALL(u) ((u) < 0x10000000u)
-static inline LUX__INLINE void lux__prods_add32(int32_t *h, int32_t *m, uint32_t *l, int32_t a, int32_t b, int lshift)
+LUX__ALWAYS_INLINE void lux__prods_add32(int32_t *h, int32_t *m, uint32_t *l, int32_t a, int32_t b, int lshift)
 {
     int32_t ah = a >> 16, bh = b >> 16;
     int32_t al = (int32_t)((uint32_t)a & 0xffffu), bl = (int32_t)((uint32_t)b & 0xffffu);

@@ -269,12 +269,7 @@ static void TAG(face_material_for)(const lux_context *ctx, int face, const SCALA
  * GL leaves it) eye-space normal n, vertex colour vc. Writes front (and back when two-sided).
  * Per light (GL 1.5, section 2.14.1): att spot (a_cm a_l + (n.L) d_cm d_l + (n.h)^s s_cm s_l),
  * with each factor computed only when the light's _kind and the face need it. */
-#if defined(__GNUC__)
-#define LUX__LIGHT_INLINE inline __attribute__((always_inline))
-#else
-#define LUX__LIGHT_INLINE inline
-#endif
-static LUX__LIGHT_INLINE void TAG(light_vertex_with)(const lux_context *ctx, const SCALAR eye[3], const SCALAR n[3],
+LUX__ALWAYS_INLINE void TAG(light_vertex_with)(const lux_context *ctx, const SCALAR eye[3], const SCALAR n[3],
                                                      const SCALAR *vc, SCALAR out[2][4], const int faces, const int cm,
                                                      const int phong)
 {

@@ -46,7 +46,7 @@ static int64_t floor_div_small(int64_t n, int64_t d) /* d > 0 */
 
 /* v SUB for |v| < 2^31 as a 32 x 32 product (gcc -Os calls __aeabi_lmul for a 64-bit product even
  * by a constant on a Cortex-M0) */
-static inline LUX__INLINE int64_t times_sub(int32_t v)
+LUX__ALWAYS_INLINE int64_t times_sub(int32_t v)
 {
     return lux__muls32(v, LUX__SUB);
 }
@@ -294,7 +294,7 @@ static void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
  * H = gxh dx + gyh dy (under 2^17), M = gxm dx + gym dy and L = gxl dx + gyl dy + HALF (under
  * 2^24); shifted down 8 bits that is H 2^24 + M 2^8 + floor(L / 2^8), the first two being
  * multiples of 2^8. */
-static inline LUX__INLINE uint32_t ref_offset(int64_t gx, int64_t gy, int32_t dx, int32_t dy)
+LUX__ALWAYS_INLINE uint32_t ref_offset(int64_t gx, int64_t gy, int32_t dx, int32_t dy)
 {
 #if LUX__MUL_HALVES
     uint32_t xl = (uint32_t)gx, yl = (uint32_t)gy;
@@ -309,7 +309,7 @@ static inline LUX__INLINE uint32_t ref_offset(int64_t gx, int64_t gy, int32_t dx
 
 /* d b for |d|, |b| < 2^31; a Cortex-M0 skips the product of a zero delta (the perspective weight
  * planes have one in each pair) */
-static inline LUX__INLINE int64_t mul_delta(int32_t d, int32_t b)
+LUX__ALWAYS_INLINE int64_t mul_delta(int32_t d, int32_t b)
 {
 #if LUX__MUL_HALVES
     if (d == 0) return 0;
