@@ -14,4 +14,16 @@
 #else
 #define LUX__INLINE_FAST LUX__ALWAYS_INLINE
 #endif
+/* Ask for the object of `bytes` at p (its first and last cache lines) to be on its way into the
+ * cache, for reading (rw 0) or writing (1): with threads the other core may hold it, and a miss to
+ * its cache costs hundreds of cycles. Nothing under -Os or without the builtin. */
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__OPTIMIZE_SIZE__)
+#define LUX__PREFETCH(p, bytes, rw)                                          \
+    do {                                                                     \
+        __builtin_prefetch((const void *)(p), rw);                           \
+        __builtin_prefetch((const char *)(const void *)(p) + (bytes) - 1, rw); \
+    } while (0)
+#else
+#define LUX__PREFETCH(p, bytes, rw) ((void)0)
+#endif
 #endif

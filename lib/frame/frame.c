@@ -235,15 +235,8 @@ static void replay_bin(const bins *b, const lux__target *t, int index)
     if (!b->entry) { replay_rect(ctx, t); return; }
     const uint32_t end = b->start[index + 1];
     for (uint32_t i = b->start[index]; i < end; i++) {
-#if defined(__GNUC__) || defined(__clang__)
-        /* records a few ahead on their way while this one is drawn: another core assembled most of
-         * them, and a miss to its cache costs hundreds of cycles */
-        if (i + 4 < end) {
-            const char *r = (const char *)&ctx->sink.rec[b->entry[i + 4]];
-            __builtin_prefetch(r);
-            __builtin_prefetch(r + sizeof(lux__rtri) - 1);
-        }
-#endif
+        /* the record four ahead, while this one is drawn: another core assembled most of them */
+        if (i + 4 < end) LUX__PREFETCH(&ctx->sink.rec[b->entry[i + 4]], sizeof(lux__rtri), 0);
         replay(t, &ctx->sink.rec[b->entry[i]]);
     }
 }
