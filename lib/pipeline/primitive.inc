@@ -545,7 +545,9 @@ LUX__INLINE_FAST void TAG(assemble_range)(TAG(draw_job) *j, int part, const void
         int p[4];
         if (!TAG(prim_triangle)(mode, count, k, p)) break;
         const TAG(lux__lit_vertex) *v[4];
-        for (int i = 0; i < 4; i++) v[i] = &j->lit[TAG(index_at)(type, ix, j->first, p[i]) - j->lo];
+        for (int i = 0; i < 3; i++) v[i] = &j->lit[TAG(index_at)(type, ix, j->first, p[i]) - j->lo];
+        /* the provoking vertex: the third or the first but in half of the quads (GL: a quad's last) */
+        v[3] = p[3] == p[2] ? v[2] : p[3] == p[0] ? v[0] : &j->lit[TAG(index_at)(type, ix, j->first, p[3]) - j->lo];
         TAG(triangle)(j->ctx, &j->part[part], v[0], v[1], v[2], v[3]);
     }
 }
