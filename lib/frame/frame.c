@@ -141,42 +141,24 @@ typedef struct bin_pass {
     size_t n;                    /* records */
     int parts;
     uint32_t *cursor;            /* parts x bins: counts, then where each range's next entry goes */
-    uint32_t *entry;
-    size_t total[LUX__MAX_PARTS];
+    uint32_t *entry;             /* NULL while counting */
 } bin_pass;
 
-static void bin_range(const bin_pass *p, int part, size_t *lo, size_t *hi)
-{
-    *lo = p->n * (size_t)part / (size_t)p->parts;
-    *hi = p->n * (size_t)(part + 1) / (size_t)p->parts;
-}
-
-static void bin_count_job(void *arg, int part)
-{
-    bin_pass *p = (bin_pass *)arg;
-    uint32_t *cnt = p->cursor + (size_t)part * (size_t)p->b->count;
-    size_t lo, hi, total = 0;
-    bin_range(p, part, &lo, &hi);
-    memset(cnt, 0, sizeof(uint32_t) * (size_t)p->b->count);
-    for (size_t i = lo; i < hi; i++) {
-        int a, z;
-        bin_span(p->b, &p->rec[i], &a, &z);
-        for (int k = a; k <= z; k++) cnt[k]++;
-        if (z >= a) total += (size_t)(z - a + 1);
-    }
-    p->total[part] = total;
-}
-
-static void bin_fill_job(void *arg, int part)
+/* One pass over range `part` of the records: without entries yet it counts them per bin (into
+ * its cursors), else it fills them in at its cursors. */
+static void bin_pass_job(void *arg, int part)
 {
     bin_pass *p = (bin_pass *)arg;
     uint32_t *cur = p->cursor + (size_t)part * (size_t)p->b->count;
-    size_t lo, hi;
-    bin_range(p, part, &lo, &hi);
+    size_t lo = p->n * (size_t)part / (size_t)p->parts, hi = p->n * (size_t)(part + 1) / (size_t)p->parts;
+    if (!p->entry) memset(cur, 0, sizeof(uint32_t) * (size_t)p->b->count);
     for (size_t i = lo; i < hi; i++) {
         int a, z;
         bin_span(p->b, &p->rec[i], &a, &z);
-        for (int k = a; k <= z; k++) p->entry[cur[k]++] = (uint32_t)i;
+        if (p->entry)
+            for (int k = a; k <= z; k++) p->entry[cur[k]++] = (uint32_t)i;
+        else
+            for (int k = a; k <= z; k++) cur[k]++;
     }
 }
 
@@ -207,23 +189,24 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
     uint32_t *start = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * head, 0);
     if (!start) return;
     p.cursor = start + count + 1;
-    lux__run_jobs(ctx, bin_count_job, &p, p.parts);
+    p.entry = NULL;
+    lux__run_jobs(ctx, bin_pass_job, &p, p.parts);
+    /* the counts become where each bin starts and where each range's entries go in it; their sum
+     * is the number of entries (too many for 32-bit indices: no bins, every tile scans) */
     size_t total = 0;
-    for (int q = 0; q < p.parts; q++) total += p.total[q];
-    if (total > UINT32_MAX / 4u - head - 4u) return;
-    p.entry = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * (total + head) + 8u, 0);
-    if (!p.entry) return;
-    uint32_t at = 0;
     for (int k = 0; k < count; k++) {
-        start[k] = at;
+        start[k] = (uint32_t)total;
         for (int q = 0; q < p.parts; q++) {
             uint32_t *cur = &p.cursor[(size_t)q * (size_t)count + (size_t)k], n = *cur;
-            *cur = at;
-            at += n;
+            *cur = (uint32_t)total;
+            total += n;
         }
     }
-    start[count] = at;
-    lux__run_jobs(ctx, bin_fill_job, &p, p.parts);
+    if (total > UINT32_MAX / 4u - head - 4u) return;
+    start[count] = (uint32_t)total;
+    p.entry = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * (total + head) + 8u, 0);
+    if (!p.entry) return;
+    lux__run_jobs(ctx, bin_pass_job, &p, p.parts);
     b->start = start;
     b->entry = p.entry;
 }
