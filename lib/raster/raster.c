@@ -936,7 +936,7 @@ static void fill_pattern(uint8_t *d, size_t n, const pattern *pat)
     uint32_t *w = (uint32_t *)(void *)d;
     if (r.w[0] == r.w[1] && r.w[0] == r.w[2]) {
         /* a pattern of 4 bytes (RGBA8888, 32-bit depth) or 2 (RGB565, 16-bit depth): one word,
-         * four stores a step, which a host compiler merges into vector stores */
+         * by the host's vector stores where it has them, else four word stores a step */
         const uint32_t v = r.w[0];
         if (LUX__SPAN_SIMD_HOST) { /* the host's widest stores */
             size_t done = lux__fill32_simd(w, n / 4u, v);

@@ -51,35 +51,13 @@
 #endif
 #endif
 
-#ifdef LUX__SPAN_SIMD
-/* the clears: n words of v, two vectors a step */
-typedef uint32_t fill_v4 __attribute__((vector_size(16)));
-static size_t fill16(uint32_t *w, size_t n, uint32_t v)
-{
-    const fill_v4 x = {v, v, v, v};
-    size_t k = 0;
-    for (; k + 8u <= n; k += 8u) { memcpy(w + k, &x, sizeof x); memcpy(w + k + 4, &x, sizeof x); }
-    return k;
-}
-#if defined(__x86_64__)
-typedef uint32_t fill_v8 __attribute__((vector_size(32)));
-__attribute__((target("avx2"))) static size_t fill32(uint32_t *w, size_t n, uint32_t v)
-{
-    const fill_v8 x = {v, v, v, v, v, v, v, v};
-    size_t k = 0;
-    for (; k + 16u <= n; k += 16u) { memcpy(w + k, &x, sizeof x); memcpy(w + k + 8, &x, sizeof x); }
-    return k;
-}
-#endif
-#endif
-
 size_t lux__fill32_simd(uint32_t *w, size_t n, uint32_t v)
 {
 #ifdef LUX__SPAN_SIMD
 #if defined(__x86_64__)
-    if (__builtin_cpu_supports("avx2")) return fill32(w, n, v);
+    if (__builtin_cpu_supports("avx2")) return span_avx2_fill(w, n, v);
 #endif
-    return fill16(w, n, v);
+    return span_w4_fill(w, n, v);
 #else
     (void)w; (void)n; (void)v;
     return 0;

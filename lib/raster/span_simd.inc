@@ -4,7 +4,8 @@
  * and MASKSTORE (loads and stores of the lanes whose top bit is set, touching no other byte). Lane
  * i holds pixel x + i; the planes step by W gx per block, modulo 2^32 like the scalar loop, so
  * every lane holds the value the scalar loop would have at that pixel. Whole blocks are drawn;
- * with MASKSTORE also the last part block, else the caller's loop draws the rest. */
+ * with MASKSTORE also the last part block, else the caller's loop draws the rest. The clears'
+ * word fill comes with it (PFX(fill)). */
 
 typedef uint32_t PFX(vu) __attribute__((vector_size(4 * W)));
 typedef int32_t PFX(vs) __attribute__((vector_size(4 * W)));
@@ -180,6 +181,19 @@ ATTR static inline __attribute__((always_inline)) int PFX(loop)(const lux__span_
     }
 #endif
     return x - s->x0;
+}
+
+/* The clears' inner loop (lux__fill32_simd): words w[0 .. k - 1] set to v, two vectors a step;
+ * returns k. */
+ATTR static size_t PFX(fill)(uint32_t *w, size_t n, uint32_t v)
+{
+    const PFX(vu) x = (PFX(vu)){0} + v;
+    size_t k = 0;
+    for (; k + 2u * W <= n; k += 2u * W) {
+        memcpy(w + k, &x, sizeof x);
+        memcpy(w + k + W, &x, sizeof x);
+    }
+    return k;
 }
 
 ATTR static int FN(const lux__span_rgba *s)
