@@ -1,7 +1,7 @@
 /* lux_threads: a persistent pthreads pool behind the core's lux_jobs interface (see lux/threads.h).
  *
- * One mutex guards the batch: fn, arg, count, the indices not yet handed out and how many calls
- * have returned. Workers sleep on `work` until a batch has unclaimed indices (or the pool shuts
+ * One mutex guards the batch: fn, arg, the indices not yet handed out and how many calls have
+ * not returned yet. Workers sleep on `work` until a batch has unclaimed indices (or the pool shuts
  * down); the caller takes jobs too, then sleeps on `done` until every call of the batch has
  * returned. A worker reads fn and arg under the mutex together with its index, so a late worker can
  * never run a finished batch's function: once nothing is left it only goes back to sleep.
@@ -17,7 +17,7 @@
  * A renderer runs a few short batches a frame (lighting, assembly, tiles), so sleeping on a
  * condition variable between them would cost a wake-up each time (tens of microseconds on a VM,
  * several per cent of a 1 ms frame). Before sleeping, a worker polls the batch counter for a few
- * microseconds, and the caller polls `finished`; both then sleep as before. Those counters are
+ * microseconds, and the caller polls `unfinished`; both then sleep as before. Those counters are
  * also read without the mutex, so every access to them is atomic (GCC/clang builtins).
  */
 #define _POSIX_C_SOURCE 200809L
@@ -40,10 +40,9 @@ struct lux_thread_pool {
     pthread_cond_t done;      /* the batch's last call returned */
     lux_job_fn fn;
     void *arg;
-    int count;
     int remaining;            /* indices not yet handed out */
     int head[LUX_THREADS_MAX], tail[LUX_THREADS_MAX]; /* thread t's own indices t + T j, head <= j < tail */
-    int finished;             /* atomic: polled without the mutex */
+    unsigned unfinished;      /* calls of the batch not yet returned; atomic: polled without the mutex */
     unsigned batch;           /* atomic: how many batches have started */
     int shutdown;
 };
@@ -64,21 +63,12 @@ struct lux_thread_pool {
 #define SPIN_ROUNDS 0
 #endif
 
-/* Poll until *p differs from `seen` (1) or the rounds run out (0). Called without the mutex. */
-static int spin_until_changed(const unsigned *p, unsigned seen)
+/* Poll while *p equals `value`: 1 once it differs, 0 when the rounds run out. Called without the
+ * mutex. */
+static int spin_while(const unsigned *p, unsigned value)
 {
     for (int i = 0; i < SPIN_ROUNDS; i++) {
-        if (LOAD(p) != seen)
-            return 1;
-        RELAX();
-    }
-    return 0;
-}
-
-static int spin_until_done(const int *finished, int count)
-{
-    for (int i = 0; i < SPIN_ROUNDS; i++) {
-        if (LOAD(finished) == count)
+        if (LOAD(p) != value)
             return 1;
         RELAX();
     }
@@ -133,9 +123,9 @@ static void take_jobs(lux_thread_pool *pool, int self)
         pthread_mutex_unlock(&pool->lock);
         fn(arg, index);
         pthread_mutex_lock(&pool->lock);
-        int finished = LOAD(&pool->finished) + 1;
-        STORE(&pool->finished, finished);
-        if (finished == pool->count)
+        unsigned unfinished = LOAD(&pool->unfinished) - 1;
+        STORE(&pool->unfinished, unfinished);
+        if (unfinished == 0)
             pthread_cond_signal(&pool->done);
     }
 }
@@ -155,7 +145,7 @@ static void *worker_main(void *p)
         while (!pool->shutdown && pool->remaining == 0) {
             unsigned seen = LOAD(&pool->batch);
             pthread_mutex_unlock(&pool->lock);
-            int started = spin_until_changed(&pool->batch, seen);
+            int started = spin_while(&pool->batch, seen);
             pthread_mutex_lock(&pool->lock);
             if (!started && !pool->shutdown && pool->remaining == 0 && LOAD(&pool->batch) == seen)
                 pthread_cond_wait(&pool->work, &pool->lock);
@@ -266,8 +256,7 @@ void lux_thread_pool_run(void *runner, lux_job_fn fn, void *arg, int count)
     pthread_mutex_lock(&pool->lock);
     pool->fn = fn;
     pool->arg = arg;
-    STORE(&pool->finished, 0);
-    pool->count = count;
+    STORE(&pool->unfinished, (unsigned)count);
     pool->remaining = count;
     for (i = 0; i < pool->threads; i++) { /* thread i's own indices: i, i + T, ... below count */
         pool->head[i] = 0;
@@ -276,12 +265,15 @@ void lux_thread_pool_run(void *runner, lux_job_fn fn, void *arg, int count)
     STORE(&pool->batch, pool->batch + 1);
     pthread_cond_broadcast(&pool->work);
     take_jobs(pool, 0);
-    if (LOAD(&pool->finished) < count) {
+    if (LOAD(&pool->unfinished) != 0) {
+        /* poll for as long as calls keep returning within a round of polls, then sleep */
+        unsigned left;
         pthread_mutex_unlock(&pool->lock);
-        spin_until_done(&pool->finished, count);
+        while ((left = LOAD(&pool->unfinished)) != 0 && spin_while(&pool->unfinished, left)) {
+        }
         pthread_mutex_lock(&pool->lock);
     }
-    while (LOAD(&pool->finished) < pool->count)
+    while (LOAD(&pool->unfinished) != 0)
         pthread_cond_wait(&pool->done, &pool->lock);
     pool->fn = NULL;
     pool->arg = NULL;
