@@ -512,11 +512,10 @@ static void TAG(light_job)(void *arg, int part)
 }
 
 /* Triangles k0 .. k1 - 1 of an index list of LUX_TRIANGLES (16- or 32-bit indices, as index_at). */
-static void TAG(assemble_triangles)(TAG(draw_job) *j, int part, const void *ix, int k0, int k1)
+static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, const void *ix, int k0, int k1)
 {
     const TAG(lux__lit_vertex) *lit = j->lit;
     const int32_t lo = j->lo;
-    lux__sink *sink = &j->part[part];
     if (j->type == LUX_UNSIGNED_SHORT) {
         const uint16_t *q = (const uint16_t *)ix + 3 * (size_t)k0;
         for (int k = k0; k < k1; k++, q += 3) {
@@ -538,7 +537,7 @@ static void TAG(assemble_triangles)(TAG(draw_job) *j, int part, const void *ix, 
 
 /* Triangles k0 .. k1 - 1 of an index list of any mode: with mode and type constant at the call
  * (assemble_list), prim_triangle and index_at fold to that pair's arithmetic. */
-LUX__INLINE_FAST void TAG(assemble_range)(TAG(draw_job) *j, int part, const void *ix, int count, int k0, int k1,
+LUX__INLINE_FAST void TAG(assemble_range)(TAG(draw_job) *j, lux__sink *sink, const void *ix, int count, int k0, int k1,
                                             const lux_enum mode, const lux_enum type)
 {
     for (int k = k0; k < k1; k++) {
@@ -548,31 +547,31 @@ LUX__INLINE_FAST void TAG(assemble_range)(TAG(draw_job) *j, int part, const void
         for (int i = 0; i < 3; i++) v[i] = &j->lit[TAG(index_at)(type, ix, j->first, p[i]) - j->lo];
         /* the provoking vertex: the third or the first but in half of the quads (GL: a quad's last) */
         v[3] = p[3] == p[2] ? v[2] : p[3] == p[0] ? v[0] : &j->lit[TAG(index_at)(type, ix, j->first, p[3]) - j->lo];
-        TAG(triangle)(j->ctx, &j->part[part], v[0], v[1], v[2], v[3]);
+        TAG(triangle)(j->ctx, sink, v[0], v[1], v[2], v[3]);
     }
 }
 
-static void TAG(assemble_list)(TAG(draw_job) *j, int part, const void *ix, int count, int k0, int k1)
+static void TAG(assemble_list)(TAG(draw_job) *j, lux__sink *sink, const void *ix, int count, int k0, int k1)
 {
     if (j->mode == LUX_TRIANGLES && ix && j->type != LUX_UNSIGNED_BYTE) {
         /* the common indexed case (OBJ meshes, 16-bit index lists) stepping through the list, no
          * bound test (k < count / 3, so 3 k + 2 < count): on a Cortex-M0 2% of the bunny frame
          * fewer than assemble_range with these constants */
-        TAG(assemble_triangles)(j, part, ix, k0, k1);
+        TAG(assemble_triangles)(j, sink, ix, k0, k1);
         return;
     }
 #if !defined(__OPTIMIZE_SIZE__)
     /* strips and fans of 32-bit indices (the shapes of lux-render) in loops of their own */
     if (ix && j->type == LUX_UNSIGNED_INT) {
         switch (j->mode) {
-        case LUX_QUAD_STRIP: TAG(assemble_range)(j, part, ix, count, k0, k1, LUX_QUAD_STRIP, LUX_UNSIGNED_INT); return;
-        case LUX_TRIANGLE_STRIP: TAG(assemble_range)(j, part, ix, count, k0, k1, LUX_TRIANGLE_STRIP, LUX_UNSIGNED_INT); return;
-        case LUX_TRIANGLE_FAN: TAG(assemble_range)(j, part, ix, count, k0, k1, LUX_TRIANGLE_FAN, LUX_UNSIGNED_INT); return;
+        case LUX_QUAD_STRIP: TAG(assemble_range)(j, sink, ix, count, k0, k1, LUX_QUAD_STRIP, LUX_UNSIGNED_INT); return;
+        case LUX_TRIANGLE_STRIP: TAG(assemble_range)(j, sink, ix, count, k0, k1, LUX_TRIANGLE_STRIP, LUX_UNSIGNED_INT); return;
+        case LUX_TRIANGLE_FAN: TAG(assemble_range)(j, sink, ix, count, k0, k1, LUX_TRIANGLE_FAN, LUX_UNSIGNED_INT); return;
         default: break;
         }
     }
 #endif
-    TAG(assemble_range)(j, part, ix, count, k0, k1, j->mode, j->type);
+    TAG(assemble_range)(j, sink, ix, count, k0, k1, j->mode, j->type);
 }
 
 static void TAG(assemble_job)(void *arg, int part)
@@ -580,14 +579,18 @@ static void TAG(assemble_job)(void *arg, int part)
     TAG(draw_job) *j = (TAG(draw_job) *)arg;
     int per = (j->ntris + j->parts - 1) / j->parts;
     int a = part * per, b = a + per < j->ntris ? a + per : j->ntris;
+    /* the part's sink is counted in a local: two parts' sinks share a cache line of j->part, and
+     * a count there per record would move that line between the cores (false sharing) */
+    lux__sink sink = j->part[part];
     int base = 0; /* number of the first triangle of list d */
     for (int d = 0; d < j->drawcount && base < b; d++) {
         int n = TAG(prim_triangles)(j->mode, j->counts[d]);
         const void *ix = j->lists ? j->lists[d] : NULL;
         int k0 = a > base ? a - base : 0, k1 = b - base < n ? b - base : n;
-        TAG(assemble_list)(j, part, ix, j->counts[d], k0, k1);
+        TAG(assemble_list)(j, &sink, ix, j->counts[d], k0, k1);
         base += n;
     }
+    j->part[part] = sink;
 }
 
 static void TAG(close_up_job)(void *arg, int part)
