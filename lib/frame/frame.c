@@ -140,6 +140,7 @@ typedef struct bin_pass {
     const lux__rtri *rec;
     size_t n;                    /* records */
     int parts;
+    size_t stride;               /* words from one range's cursors to the next: whole cache lines */
     uint32_t *cursor;            /* parts x bins: counts, then where each range's next entry goes */
     uint32_t *entry;             /* NULL while counting */
 } bin_pass;
@@ -149,7 +150,7 @@ typedef struct bin_pass {
 static void bin_pass_job(void *arg, int part)
 {
     bin_pass *p = (bin_pass *)arg;
-    uint32_t *cur = p->cursor + (size_t)part * (size_t)p->b->count;
+    uint32_t *cur = p->cursor + (size_t)part * p->stride;
     size_t lo = p->n * (size_t)part / (size_t)p->parts, hi = p->n * (size_t)(part + 1) / (size_t)p->parts;
     if (!p->entry) memset(cur, 0, sizeof(uint32_t) * (size_t)p->b->count);
     for (size_t i = lo; i < hi; i++) {
@@ -185,10 +186,14 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
     /* start (count + 1 words) and the cursors (parts x count) first; the entries then below them:
      * a larger borrow from the same end of the work memory leaves the first where it is (8 bytes
      * for its alignment) */
-    size_t head = (size_t)count + 1u + (size_t)p.parts * (size_t)count;
+    /* each range's cursors start a 64-byte line of their own: two ranges' counts in one line
+     * would move it between the cores at every record (false sharing) */
+    p.stride = p.parts > 1 ? ((size_t)count + 15u) & ~(size_t)15u : (size_t)count;
+    size_t head = (size_t)count + 1u + 16u + (size_t)p.parts * p.stride;
     uint32_t *start = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * head, 0);
     if (!start) return;
     p.cursor = start + count + 1;
+    if (p.parts > 1) p.cursor += (16u - ((uintptr_t)p.cursor / 4u) % 16u) % 16u;
     p.entry = NULL;
     lux__run_jobs(ctx, bin_pass_job, &p, p.parts);
     /* the counts become where each bin starts and where each range's entries go in it; their sum
@@ -197,7 +202,7 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
     for (int k = 0; k < count; k++) {
         start[k] = (uint32_t)total;
         for (int q = 0; q < p.parts; q++) {
-            uint32_t *cur = &p.cursor[(size_t)q * (size_t)count + (size_t)k], n = *cur;
+            uint32_t *cur = &p.cursor[(size_t)q * p.stride + (size_t)k], n = *cur;
             *cur = (uint32_t)total;
             total += n;
         }
