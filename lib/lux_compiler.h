@@ -4,6 +4,7 @@
  * compiler under -Os (microcontroller builds keep their size). */
 #ifndef LUX_COMPILER_H
 #define LUX_COMPILER_H
+#include <stddef.h>
 #if defined(__GNUC__) || defined(__clang__)
 #define LUX__ALWAYS_INLINE static inline __attribute__((always_inline))
 #else
@@ -14,14 +15,29 @@
 #else
 #define LUX__INLINE_FAST LUX__ALWAYS_INLINE
 #endif
-/* Ask for the object of `bytes` at p (its first and last cache lines) to be on its way into the
- * cache, for reading (rw 0) or writing (1): with threads the other core may hold it, and a miss to
- * its cache costs hundreds of cycles. Nothing under -Os or without the builtin. */
+/* Ask for the object of `bytes` at p (every cache line it touches: 108 bytes may span three
+ * lines) to be on its way into the cache, for reading (rw 0) or writing (1): with threads the other
+ * core may hold it, and a miss to its cache costs hundreds of cycles. Nothing under -Os or without
+ * the builtin. A 64-byte line is assumed; for constant `bytes` the loop unrolls. */
 #if (defined(__GNUC__) || defined(__clang__)) && !defined(__OPTIMIZE_SIZE__)
-#define LUX__PREFETCH(p, bytes, rw)                                          \
-    do {                                                                     \
-        __builtin_prefetch((const void *)(p), rw);                           \
-        __builtin_prefetch((const char *)(const void *)(p) + (bytes) - 1, rw); \
+/* gcc turns a write prefetch into prefetcht0 unless built for PRFCHW, and a line fetched for
+ * reading must still be taken from the other core at the store: prefetchw asks for it owned
+ * (every x86-64 since AMD K8 and Intel Broadwell; older Intel cores execute it as a no-op) */
+#if defined(__x86_64__) && !defined(__PRFCHW__)
+#define LUX__PREFETCH_LINE(q, rw)                                                      \
+    do {                                                                               \
+        if (rw) __asm__ volatile("prefetchw %0" : : "m"(*(const char *)(q)));          \
+        else __builtin_prefetch((q), 0);                                               \
+    } while (0)
+#else
+#define LUX__PREFETCH_LINE(q, rw) __builtin_prefetch((q), rw)
+#endif
+#define LUX__PREFETCH(p, bytes, rw)                                                    \
+    do {                                                                               \
+        const char *lux__pf = (const char *)(const void *)(p);                         \
+        for (size_t lux__k = 0; lux__k < (size_t)(bytes); lux__k += 64)               \
+            LUX__PREFETCH_LINE(lux__pf + lux__k, rw);                                  \
+        LUX__PREFETCH_LINE(lux__pf + (bytes) - 1, rw);                                 \
     } while (0)
 #else
 #define LUX__PREFETCH(p, bytes, rw) ((void)0)
