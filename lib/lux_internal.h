@@ -120,7 +120,11 @@ void lux__frame_emit(lux_context *ctx, lux__sink *sink, lux__rtri *t);
  * record, so that the record is written once, else (or when the sink is full) scratch. */
 static inline lux__rtri *lux__frame_slot(const lux_context *ctx, const lux__sink *sink, lux__rtri *scratch)
 {
-    return ctx->deferred && sink->count < sink->cap ? &sink->rec[sink->count] : scratch;
+    if (!ctx->deferred || sink->count >= sink->cap) return scratch;
+    /* the slot four records on, owned before it is written: with threads another core read it
+     * when it replayed the last frame */
+    LUX__PREFETCH(&sink->rec[sink->count + 4], sizeof(lux__rtri), 1);
+    return &sink->rec[sink->count];
 }
 /* frame.c: a per-pixel shaded triangle and its varyings (two records, or none when only one fits). */
 void lux__frame_emit_phong(lux_context *ctx, lux__sink *sink, const lux__rtri *t, const lux__varyings *v);
