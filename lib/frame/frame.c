@@ -223,8 +223,9 @@ static void replay_bin(const bins *b, const lux__target *t, int index)
     if (!b->entry) { replay_rect(ctx, t); return; }
     const uint32_t end = b->start[index + 1];
     for (uint32_t i = b->start[index]; i < end; i++) {
-        /* the record four ahead, while this one is drawn: another core assembled most of them */
-        if (i + 4 < end) LUX__PREFETCH(&ctx->sink.rec[b->entry[i + 4]], sizeof(lux__rtri), 0);
+        /* the record ten ahead, while this one is drawn: another core assembled most of them (four
+         * ahead measured S1 5% slower on 2 threads, sixteen no better) */
+        if (i + 10 < end) LUX__PREFETCH(&ctx->sink.rec[b->entry[i + 10]], sizeof(lux__rtri), 0);
         replay(t, &ctx->sink.rec[b->entry[i]]);
     }
 }
