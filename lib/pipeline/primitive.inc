@@ -526,10 +526,10 @@ static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, const voi
     }
     const uint32_t *q = (const uint32_t *)ix + 3 * (size_t)k0;
     for (int k = k0; k < k1; k++, q += 3) {
-        /* index order is not memory order: the vertices of the triangle three ahead on their
+        /* index order is not memory order: the vertices of the triangle six ahead on their
          * way (with threads the other core often lit them) */
-        if (k + 3 < k1)
-            for (int i = 9; i < 12; i++) LUX__PREFETCH(&lit[(int32_t)(q[i] & 0x7fffffffu) - lo], sizeof *lit, 0);
+        if (k + 6 < k1)
+            for (int i = 18; i < 21; i++) LUX__PREFETCH(&lit[(int32_t)(q[i] & 0x7fffffffu) - lo], sizeof *lit, 0);
         const TAG(lux__lit_vertex) *c = &lit[(int32_t)(q[2] & 0x7fffffffu) - lo];
         TAG(triangle)(j->ctx, sink, &lit[(int32_t)(q[0] & 0x7fffffffu) - lo], &lit[(int32_t)(q[1] & 0x7fffffffu) - lo], c, c);
     }
