@@ -48,6 +48,39 @@ static void flush_cb(void *user, const lux_band *band)
     }
 }
 
+/* With long_list, the scene ends with a draw of more than 8192 indices, which threads split into
+ * parts even to find its index range: a strip across the frame whose first vertices are named only
+ * at the start of the list and whose last only at its end (between them its middle vertex repeated
+ * LONG_REPEAT times, degenerate triangles that draw nothing). A part's range left out would light
+ * too few vertices and the strip's ends would come out wrong. */
+#define LONG_QUADS 8
+#define LONG_REPEAT 8400 /* even: the strip's winding continues as without it */
+static int long_list;
+
+static int draw_long_list(lux_context *ctx)
+{
+    static float pos[2 * (LONG_QUADS + 1) * 3];
+    static uint32_t idx[2 * (LONG_QUADS + 1) + LONG_REPEAT];
+    int i, n = 0, nv = 2 * (LONG_QUADS + 1);
+    for (i = 0; i < nv; i++) {
+        pos[3 * i] = -1.6f + 3.2f * (float)(i / 2) / LONG_QUADS;
+        pos[3 * i + 1] = (i & 1) ? 0.5f : -0.2f;
+        pos[3 * i + 2] = -0.3f * (float)(i / 2) / LONG_QUADS;
+    }
+    for (i = 0; i < nv / 2; i++) idx[n++] = (uint32_t)i;
+    for (i = 0; i < LONG_REPEAT; i++) idx[n++] = (uint32_t)(nv / 2 - 1);
+    for (i = nv / 2; i < nv; i++) idx[n++] = (uint32_t)i;
+    lux_load_identity(ctx);
+    lux_translatef(ctx, 0, 0, -3);
+    lux_normal3f(ctx, 0.2f, 0.1f, 1);
+    lux_color4f(ctx, 0.3f, 0.8f, 0.5f, 1);
+    lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, pos);
+    lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
+    lux_draw_elements(ctx, LUX_TRIANGLE_STRIP, n, LUX_UNSIGNED_INT, idx);
+    lux_disable_client_state(ctx, LUX_VERTEX_ARRAY);
+    return n - 2;
+}
+
 /* The scene: a clear, a lit and depth-tested mesh crossing every band boundary, a triangle
  * clipped by the near plane, flat and smooth parts, two lights with specular. */
 static int scene(lux_context *ctx)
@@ -113,6 +146,7 @@ static int scene(lux_context *ctx)
     lux_vertex3f(ctx, 0.5f, -1.2f, 3);
     lux_end(ctx);
     tris += 3; /* clipping may split it */
+    if (long_list) tris += draw_long_list(ctx);
     return tris;
 }
 
@@ -189,7 +223,7 @@ static void render_banded(lux_format f, int rows, int threads)
     }
     color = malloc(cbytes);
     depth = malloc(dbytes);
-    work_size = lux_work_size(&d, 128);
+    work_size = lux_work_size(&d, long_list ? 128 + LONG_REPEAT + 2 * LONG_QUADS : 128);
     work = malloc(work_size);
     assert_non_null(color);
     assert_non_null(depth);
@@ -207,7 +241,7 @@ static void render_banded(lux_format f, int rows, int threads)
     if (st != LUX_OK)
         fail_msg("lux_init with band_rows %d, threads %d: %s", rows, threads, lux_status_string(st));
     tris = scene(ctx);
-    assert_true(tris < 128);
+    assert_true(tris < 128 + (long_list ? LONG_REPEAT + 2 * LONG_QUADS : 0));
     st = lux_finish(ctx);
     assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
     if (st != LUX_OK)
@@ -259,6 +293,28 @@ static void test_tiles_identical(void **state)
     render_full(LUX_RGB565);
     render_banded(LUX_RGB565, 0, 4);
     render_banded(LUX_RGB565, 16, 2);
+}
+
+/* A draw long enough that threads find its index range in parts (draw_long_list). */
+static void test_tiles_identical_long_list(void **state)
+{
+    static unsigned char without[BH * BW * 4];
+    int i, strip = 0;
+    (void)state;
+    render_full(LUX_RGBA8888);
+    memcpy(without, full_color, sizeof without);
+    long_list = 1;
+    render_full(LUX_RGBA8888);
+    /* the strip is there: it changes most of the middle row */
+    for (i = 0; i < BW; i++) {
+        size_t at = ((size_t)(BH / 2) * BW + (size_t)i) * 4;
+        strip += memcmp(full_color + at, without + at, 4) != 0;
+    }
+    if (strip < BW / 2) fail_msg("the long strip changes %d of %d pixels of the middle row", strip, BW);
+    render_banded(LUX_RGBA8888, 0, 2);
+    render_banded(LUX_RGBA8888, 0, 3);
+    render_banded(LUX_RGBA8888, 7, 2);
+    long_list = 0;
 }
 
 static void test_dithered_bands_identical(void **state)
@@ -414,6 +470,7 @@ static void test_work_overflow(void **state)
 static const struct CMUnitTest tests[] = {
     T(test_bands_identical),
     T(test_tiles_identical),
+    T(test_tiles_identical_long_list),
     T(test_tiles_divide_among_threads),
     T(test_dithered_bands_identical),
     T(test_memory_figures),

@@ -145,6 +145,16 @@ for numeric in "" --fixed; do
         [ "$c" = "$ref" ] || fail "bunny $numeric $variant: checksum $c, single-threaded $ref"
     done
 done
+# shapes are multi-draws of many strips (the index range and the assembly split across lists)
+for S in bench/scenes/s2_torus.scene bench/scenes/s4_lights.scene; do
+    for numeric in "" --fixed; do
+        ref=$(bench $S --size 96x72 --bench 2 --threads 1 $numeric)
+        for variant in "--threads 2" "--threads 3" "--band 9 --threads 2"; do
+            c=$(bench $S --size 96x72 --bench 2 $variant $numeric)
+            [ "$c" = "$ref" ] || fail "$S $numeric $variant: checksum $c, single-threaded $ref"
+        done
+    done
+done
 # the checksum is that of the written PNG's buffer: the same for --bench with -o and a plain render
 c1=$(bench "$T/tri.scene" --bench 1 -o "$T/b.png")
 is_png "$T/b.png"
