@@ -72,6 +72,20 @@ static int threads_of_process(void)
     return n;
 }
 
+/* The thread count once it settles at `expected` (or after about a second): a joined thread may
+ * still be listed in /proc/self/task for a moment, since pthread_join returns as soon as the
+ * thread has cleared its id, before the kernel has released it. */
+static int threads_settled(int expected)
+{
+    int n = threads_of_process(), tries;
+    for (tries = 0; n != expected && tries < 1000; tries++) {
+        struct timespec ms = {0, 1000000};
+        nanosleep(&ms, NULL);
+        n = threads_of_process();
+    }
+    return n;
+}
+
 static void test_each_index_once(void **state)
 {
     static const int sizes[] = {1, 2, 3, 4, 8, 33};
@@ -141,7 +155,7 @@ static void test_home_indices(void **state)
 
 static void test_persistent_workers(void **state)
 {
-    int before = threads_of_process(), run;
+    int before = threads_settled(1), run; /* the earlier tests' pools gone */
     lux_thread_pool *pool;
     (void)state;
     if (before < 0)
@@ -156,7 +170,7 @@ static void test_persistent_workers(void **state)
         assert_int_equal(threads_of_process(), before + 3); /* none per run */
     }
     lux_thread_pool_destroy(pool);
-    assert_int_equal(threads_of_process(), before);
+    assert_int_equal(threads_settled(before), before);
     /* a pool of one starts no thread and runs on the caller */
     pool = lux_thread_pool_create(1, NULL, 0);
     assert_int_equal(threads_of_process(), before);
