@@ -123,7 +123,7 @@ static inline lux__rtri *lux__frame_slot(const lux_context *ctx, const lux__sink
     if (!ctx->deferred || sink->count >= sink->cap) return scratch;
     /* the slot four records on, owned before it is written: with threads another core read it
      * when it replayed the last frame */
-    LUX__PREFETCH(&sink->rec[sink->count + 4], sizeof(lux__rtri), 1);
+    if (sink->count + 4 < sink->cap) LUX__PREFETCH(&sink->rec[sink->count + 4], sizeof(lux__rtri), 1);
     return &sink->rec[sink->count];
 }
 /* frame.c: a per-pixel shaded triangle and its varyings (two records, or none when only one fits). */
