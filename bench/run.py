@@ -605,11 +605,12 @@ def results_markdown(meta, scenes, res, checks, micro, targets, failures, histor
                                              h.get("note", "").replace("|", "/"), h.get("load", "")) +
                  " | ".join(fmt(h.get("fps", {}).get(c)) for c in cols) + " |")
     L.append("")
-    extra = os.path.join(HERE, "optimisations.md")
-    if os.path.exists(extra):
-        with open(extra) as f:
-            L.append(f.read().rstrip())
-        L.append("")
+    for name in ("optimisations.md", "wallclock.md"):
+        extra = os.path.join(HERE, name)
+        if os.path.exists(extra):
+            with open(extra) as f:
+                L.append(f.read().rstrip())
+            L.append("")
     return "\n".join(L) + "\n"
 
 

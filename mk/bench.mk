@@ -11,6 +11,9 @@
 #   make bench-commits COMMITS="c1 c2 ..."  each commit against its parent, callgrind instructions
 #                          per frame of S1 (float, fixed), S2 (2 threads) and S3: rows kept in
 #                          build/cgc/, table in bench/optimisations.md (the end of results.md)
+#   make bench-wallclock COMMITS="c1 c2 ..."  each commit against its parent, median frames/s of
+#                          alternating runs on 2 threads (S1, S2, S4 float, S2 fixed): the changes
+#                          callgrind cannot see; table in bench/wallclock.md (after optimisations.md)
 #   make test-bench-scenes every bench scene renders at 64x48 (float, fixed, 2 threads, rgb565)
 #   build/bin/lux-bench-micro  ns per lit vertex (1, 2, 8 lights) and per shaded pixel (C API)
 #   build/bin/lux-bench-plot   the bar chart (PNG through liblux_png.a)
@@ -47,6 +50,9 @@ COMMITS ?=
 bench-commits:
 	$(Q)BUILD=$(BUILD) sh bench/callgrind-commits.sh $(COMMITS)
 
+bench-wallclock:
+	$(Q)BUILD=$(BUILD) sh bench/wallclock-commits.sh $(COMMITS)
+
 # Each scene once at 64x48 with lux-render: float and fixed, 1 and 2 threads, and S5's options.
 test-bench-scenes: $(BUILD)/bin/lux-render
 	@mkdir -p $(BENCH_TMP)
@@ -64,4 +70,4 @@ test-bench-scenes: $(BUILD)/bin/lux-render
 	if [ -n "$$failed" ]; then echo "test-bench-scenes: FAILED:$$failed" >&2; exit 1; fi; \
 	echo "test-bench-scenes: $$n renders of $$(ls bench/scenes/*.scene | wc -l) scenes passed"
 
-.PHONY: bench bench-callgrind bench-commits test-bench-scenes
+.PHONY: bench bench-callgrind bench-commits bench-wallclock test-bench-scenes

@@ -1,0 +1,88 @@
+#!/bin/sh
+# Before/after wall-clock frames/s of a list of commits, for the optimisations that callgrind
+# cannot see (cache traffic between the cores, waiting: bench/optimisations.md counts the same
+# instructions for them). For every commit C given, lux-render is built at C's parent and at C
+# (shared with callgrind-commits.sh: $BUILD/cgc/bin-SHA) and the two binaries take turns, REPS
+# times each (default 5), on S1 float, S2 float, S4 float and S2 fixed with 2 threads, each run
+# about half a second; a cell is the median frames/s of each side. Taking turns cancels slow drift
+# of the machine; a busy machine still spoils a row (`uptime` is printed): run it on a quiet one.
+# Rows go to $BUILD/cgc/wall.tsv (kept between runs); bench/wallclock.md is rewritten from them and
+# bench/run.py puts it at the end of bench/results.md.
+#
+#   sh bench/wallclock-commits.sh COMMIT...
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+repo=$(cd "$here/.." && pwd)
+build=${BUILD:-build}
+case $build in /*) ;; *) build=$repo/$build ;; esac
+work=$build/cgc
+reps=${REPS:-5}
+mkdir -p "$work"
+rows=$work/wall.tsv
+touch "$rows"
+
+binary() {
+  c=$(git -C "$repo" rev-parse --short=7 "$1")
+  if [ ! -x "$work/bin-$c" ]; then
+    rm -rf "$work/wt-$c"
+    git -C "$repo" worktree add -q --detach "$work/wt-$c" "$c"
+    make -C "$work/wt-$c" -j2 build/bin/lux-render >"$work/build-$c.log" 2>&1 ||
+      { echo "wallclock-commits: build of $c failed, see $work/build-$c.log" >&2; exit 1; }
+    cp "$work/wt-$c/build/bin/lux-render" "$work/bin-$c"
+    git -C "$repo" worktree remove --force "$work/wt-$c"
+  fi
+  echo "$work/bin-$c"
+}
+
+fps() { # binary scene frames args...
+  b=$1; s=$2; n=$3; shift 3
+  "$b" "$repo/bench/scenes/$s" --bench "$n" "$@" | sed -n 's/^frames\/s: //p'
+}
+
+median() { sort -n | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+
+# one configuration: "before after" medians
+pair() { # before-binary after-binary scene frames args...
+  pb=$1; cb=$2; s=$3; n=$4; shift 4
+  : >"$work/wall-a"; : >"$work/wall-b"
+  i=0
+  while [ $i -lt "$reps" ]; do
+    fps "$pb" "$s" "$n" "$@" >>"$work/wall-a"
+    fps "$cb" "$s" "$n" "$@" >>"$work/wall-b"
+    i=$((i + 1))
+  done
+  echo "$(median <"$work/wall-a") $(median <"$work/wall-b")"
+}
+
+for commit in "$@"; do
+  c=$(git -C "$repo" rev-parse --short=7 "$commit")
+  p=$(git -C "$repo" rev-parse --short=7 "$commit^")
+  pb=$(binary "$p"); cb=$(binary "$c")
+  echo "wallclock-commits: $c (parent $p); $(uptime)" >&2
+  cells="$(pair "$pb" "$cb" s1_bunny.scene 1000 --threads 2) $(pair "$pb" "$cb" s2_torus.scene 120 --threads 2)"
+  cells="$cells $(pair "$pb" "$cb" s4_lights.scene 100 --threads 2) $(pair "$pb" "$cb" s2_torus.scene 100 --threads 2 --fixed)"
+  subject=$(git -C "$repo" log -1 --format=%s "$c" | tr '\t|' ' /')
+  grep -v "^$c	" "$rows" >"$rows.tmp" || true
+  printf '%s\t%s\t%s\t%s\n' "$c" "$(date -u +%Y-%m-%d)" "$subject" "$cells" >>"$rows.tmp"
+  mv "$rows.tmp" "$rows"
+done
+
+out=$repo/bench/wallclock.md
+{
+  echo "## Before / after per optimisation (wall clock, 2 threads)"
+  echo
+  echo "Written by \`sh bench/wallclock-commits.sh COMMIT...\` for the changes aimed at the wall clock"
+  echo "with threads, which callgrind (above) counts about the same: lux-render built at each"
+  echo "commit's parent and at the commit, the two taking turns $reps times on each configuration,"
+  echo "each run about half a second; median frames/s of each side, measured on the day given."
+  echo "Each cell: before -> after (change)."
+  echo
+  echo "| commit | date | change | S1 float 2t | S2 float 2t | S4 float 2t | S2 fixed 2t |"
+  echo "|---|---|---|---|---|---|---|"
+  awk -F '\t' '
+    function cell(a, b) { return sprintf("%.0f -> %.0f (%+.1f%%)", a, b, 100 * (b - a) / a) }
+    { split($4, x, " ")
+      printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, cell(x[1], x[2]), cell(x[3], x[4]), cell(x[5], x[6]), cell(x[7], x[8]) }' "$rows"
+} >"$out.tmp"
+mv "$out.tmp" "$out"
+echo "wallclock-commits: wrote $out" >&2
