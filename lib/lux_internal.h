@@ -7,6 +7,7 @@
 #include "lux_mem.h"
 #include "lux/lux.h"
 #include "raster/raster.h"
+#include "math/fixed_matrix.h"
 
 #define LUX__MAGIC 0x6c757821u        /* "lux!": catches an uninitialised or foreign pointer */
 #define LUX__VCACHE_SIZE 32           /* draw_elements cache without work memory (power of two) */
@@ -29,15 +30,25 @@
 #define LUX__DIRTY_NORMAL_MATRIX 0x1u
 #define LUX__DIRTY_LIGHTS 0x2u
 
+/* A matrix of each pipeline (MATRIX in scalar_*.h): the float one is 16 floats, column-major; the
+ * fixed one keeps a mantissa per entry and an exponent per column (math/fixed_matrix.h). */
+typedef struct lux__mat_f {
+    float m[16];
+} lux__mat_f;
+
 #define SCALAR float
+#define MATRIX lux__mat_f
 #define TAG(name) name##_f
 #include "pipeline/state_types.inc"
 #undef SCALAR
+#undef MATRIX
 #undef TAG
 #define SCALAR lux_fixed
+#define MATRIX lux__mat_x
 #define TAG(name) name##_x
 #include "pipeline/state_types.inc"
 #undef SCALAR
+#undef MATRIX
 #undef TAG
 
 /* Where a pipeline puts finished triangles in deferred mode: the frame's records, or, while jobs
@@ -144,14 +155,18 @@ uint32_t lux__frame_flags(const lux_context *ctx);
 
 /* The two pipelines' functions (pipe_float.c, pipe_fixed.c). */
 #define SCALAR float
+#define MAT_SCALAR float
 #define TAG(name) name##_f
 #include "pipeline/pipeline_decls.inc"
 #undef SCALAR
+#undef MAT_SCALAR
 #undef TAG
 #define SCALAR lux_fixed
+#define MAT_SCALAR lux__wide
 #define TAG(name) name##_x
 #include "pipeline/pipeline_decls.inc"
 #undef SCALAR
+#undef MAT_SCALAR
 #undef TAG
 
 #endif

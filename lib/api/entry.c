@@ -8,6 +8,8 @@
 /* dst (SCALAR of the float pipeline) from fixed values, and the reverse */
 static void to_f(const lux_fixed *s, float *d, int n) { for (int i = 0; i < n; i++) d[i] = lux__fixed_to_float(s[i]); }
 static void to_x(const float *s, lux_fixed *d, int n) { for (int i = 0; i < n; i++) d[i] = lux__float_to_fixed(s[i]); }
+/* a float matrix for a fixed context: its 24 bits kept (30 fraction bits), not rounded to S15.16 */
+static void to_wide(const float *s, lux__wide *d, int n) { for (int i = 0; i < n; i++) d[i] = lux__float_to_wide(s[i]); }
 #define IS_FLOAT(ctx) (!lux__is_fixed(ctx))
 /* NaN would convert to a fixed 0 and pass the range checks, and a value beyond S15.16 would
  * saturate into range: state-setting float calls on a fixed context refuse both */
@@ -308,7 +310,10 @@ void lux_load_matrixf(lux_context *ctx, const float m[16])
     LUX__CHECK(ctx);
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     REJECT_NONFINITE(ctx, m, 16);
-    DISPATCH_F(ctx, 16, m, lux__load_matrix_f(ctx, m), lux__load_matrix_x(ctx, x_));
+    if (IS_FLOAT(ctx)) { lux__load_matrix_f(ctx, m); return; }
+    lux__wide w[16];
+    to_wide(m, w, 16);
+    lux__load_matrix_m_x(ctx, w);
 }
 
 void lux_mult_matrixf(lux_context *ctx, const float m[16])
@@ -316,7 +321,10 @@ void lux_mult_matrixf(lux_context *ctx, const float m[16])
     LUX__CHECK(ctx);
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     REJECT_NONFINITE(ctx, m, 16);
-    DISPATCH_F(ctx, 16, m, lux__mult_matrix_f(ctx, m), lux__mult_matrix_x(ctx, x_));
+    if (IS_FLOAT(ctx)) { lux__mult_matrix_f(ctx, m); return; }
+    lux__wide w[16];
+    to_wide(m, w, 16);
+    lux__mult_matrix_m_x(ctx, w);
 }
 
 void lux_translatef(lux_context *ctx, float x, float y, float z)

@@ -1,6 +1,7 @@
 /* Fixed-point functions of the fixed pipeline (see fixed.h). Integer code only: this file must
  * build with LUX_NO_FLOAT for a chip without an FPU, and the cross build proves it. */
 #include "math/fixed.h"
+#include "math/fixed_matrix.h"
 
 /* high word of a b (32 x 32 -> 64); on Armv6-M from 16-bit halves, all in 32-bit words */
 static uint32_t umulhi32(uint32_t a, uint32_t b)
@@ -317,7 +318,7 @@ static void sincos_q30(int64_t x, int64_t *s, int64_t *c)
     *c = one - ((x2 * tc) >> 30) / 2;
 }
 
-void lux__fx_sincos_deg(lux_fixed degrees, lux_fixed *s, lux_fixed *c)
+void lux__wd_sincos_deg(lux_fixed degrees, lux__wide *s, lux__wide *c)
 {
     const int32_t full = 360 << 16, quarter = 90 << 16, eighth = 45 << 16;
     int32_t d = degrees % full;
@@ -331,13 +332,18 @@ void lux__fx_sincos_deg(lux_fixed degrees, lux_fixed *s, lux_fixed *c)
     int64_t sn, cs;
     sincos_q30(((int64_t)r * deg_to_rad) >> 30, &sn, &cs);
     if (swap) { int64_t t = sn; sn = cs; cs = t; }
-    int64_t ss, cc;
     switch (quadrant) {
-    case 0: ss = sn; cc = cs; break;
-    case 1: ss = cs; cc = -sn; break;
-    case 2: ss = -sn; cc = -cs; break;
-    default: ss = -cs; cc = sn; break;
+    case 0: *s = sn; *c = cs; break;
+    case 1: *s = cs; *c = -sn; break;
+    case 2: *s = -sn; *c = -cs; break;
+    default: *s = -cs; *c = sn; break;
     }
+}
+
+void lux__fx_sincos_deg(lux_fixed degrees, lux_fixed *s, lux_fixed *c)
+{
+    int64_t ss, cc;
+    lux__wd_sincos_deg(degrees, &ss, &cc);
     *s = (lux_fixed)((ss + (1 << 13)) >> 14);
     *c = (lux_fixed)((cc + (1 << 13)) >> 14);
 }

@@ -3,6 +3,7 @@
 #ifndef LUX_MATH_SCALAR_FIXED_H
 #define LUX_MATH_SCALAR_FIXED_H
 #include "math/fixed.h"
+#include "math/fixed_matrix.h"
 #include "math/convert.h"
 
 #define SCALAR lux_fixed
@@ -38,6 +39,30 @@ typedef int64_t lux__ratio_x;
 #define S_FROM_FIXED(x) (x)
 #define S_FROM_FLOAT_T(f) lux__float_to_fixed(f)
 #define S_TO_UNIT_INT(s, k) lux__fx_to_unit_int(s, k)
+
+/* Matrices (fixed_matrix.h): per-column block floating point, built from lux__wide values (30
+ * fraction bits) so that a rotation or a look-at keeps 30 bits, not the 16 of its S15.16 inputs. */
+#define MATRIX lux__mat_x
+#define MAT_SCALAR lux__wide
+#define M_FROM_S(s) ((lux__wide)(s) * 16384)     /* S15.16 -> 30 fraction bits, exact */
+#define M_INT(i) ((lux__wide)(i) * LUX__WIDE_ONE)
+#define M_ZERO ((lux__wide)0)
+#define M_ONE LUX__WIDE_ONE
+/* the builders' sums stay far inside int64 (inputs under 2^46, products saturated at 2^63) */
+#define M_ADD(a, b) ((a) + (b))
+#define M_SUB(a, b) ((a) - (b))
+#define M_MUL(a, b) lux__wd_mul(a, b)
+#define M_DIV(a, b) lux__wd_muldiv(a, LUX__WIDE_ONE, b)
+#define M_MULDIV(a, b, c) lux__wd_muldiv(a, b, c)
+#define M_DOT3(a0, b0, a1, b1, a2, b2) (lux__wd_mul(a0, b0) + lux__wd_mul(a1, b1) + lux__wd_mul(a2, b2))
+#define M_NORMALIZE3(v) lux__wd_normalize3(v)
+#define M_SINCOS_DEG(deg, s, c) lux__wd_sincos_deg(deg, s, c)
+#define MAT_FROM_M(mat, w) lux__mx_from_wide(mat, w)
+#define MAT_FROM_S(mat, x) lux__mx_from_fixed(mat, x)
+#define MAT_TO_S(mat, x) lux__mx_to_fixed(mat, x)
+#define MAT_MUL(out, a, b) lux__mx_mul(out, a, b)
+#define MAT_APPLY(mat, v, out) lux__mx_apply(mat, v, out, 4)  /* out = mat v */
+#define MAT_APPLY3(mat, v, out) lux__mx_apply(mat, v, out, 3) /* the upper 3x3 only */
 
 static inline int TAG(lux__normalize3)(lux_fixed v[3]) { return lux__fx_normalize3(v); }
 static inline void TAG(lux__sincos_deg)(lux_fixed deg, lux_fixed *s, lux_fixed *c)

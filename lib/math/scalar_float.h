@@ -44,6 +44,35 @@ typedef double lux__ratio_f;
 /* Round a value in [0, 1] to an integer in [0, k]; the argument is clamped first. */
 #define S_TO_UNIT_INT(s, k) ((int32_t)((s) * (float)(k) + 0.5f))
 
+/* Matrices: lux__mat_f (16 floats, lux_internal.h), built in float with the SCALAR operations. */
+#define MATRIX lux__mat_f
+#define MAT_SCALAR float
+#define M_FROM_S(s) (s)
+#define M_INT(i) S_INT(i)
+#define M_ZERO S_ZERO
+#define M_ONE S_ONE
+#define M_ADD(a, b) S_ADD(a, b)
+#define M_SUB(a, b) S_SUB(a, b)
+#define M_MUL(a, b) S_MUL(a, b)
+#define M_DIV(a, b) S_DIV(a, b)
+#define M_MULDIV(a, b, c) S_MULDIV(a, b, c)
+#define M_DOT3(a0, b0, a1, b1, a2, b2) S_DOT3(a0, b0, a1, b1, a2, b2)
+#define M_NORMALIZE3(v) TAG(lux__normalize3)(v)
+#define M_SINCOS_DEG(deg, s, c) TAG(lux__sincos_deg)(deg, s, c)
+#define MAT_FROM_M(mat, w) memcpy((mat)->m, (w), sizeof(float) * 16)
+#define MAT_FROM_S(mat, x) memcpy((mat)->m, (x), sizeof(float) * 16)
+#define MAT_TO_S(mat, x) memcpy((x), (mat)->m, sizeof(float) * 16)
+#define MAT_MUL(out, a, b)                                                              \
+    do {                                                                                 \
+        for (int c_ = 0; c_ < 4; c_++) S_MAT4_APPLY((a)->m, (b)->m + 4 * c_, (out)->m + 4 * c_); \
+    } while (0)
+#define MAT_APPLY(mat, v, out) S_MAT4_APPLY((mat)->m, v, out)
+#define MAT_APPLY3(mat, v, out)                                                                              \
+    do {                                                                                                      \
+        for (int r_ = 0; r_ < 3; r_++)                                                                        \
+            (out)[r_] = S_DOT3((mat)->m[r_], (v)[0], (mat)->m[4 + r_], (v)[1], (mat)->m[8 + r_], (v)[2]);    \
+    } while (0)
+
 /* Unit length in place; 0 (and v unchanged) for a zero or non-finite vector. Components so large or
  * small that their squares would overflow or vanish (1e30, 1e-30) are scaled first. */
 static inline int TAG(lux__normalize3)(float v[3])

@@ -1,6 +1,6 @@
 /* Template: per-vertex transform and the GL 1.x lighting equation (OpenGL 1.5 specification,
  * section 2.14.1; written out once in include/lux/lux.h). Inputs: SCALAR, TAG, S_* (scalar_*.h),
- * and state.inc included before (ST, mat_apply4, clamp01). */
+ * and state.inc included before (ST, clamp01). */
 
 /* ---- scalar helpers of the lighting loop ---- */
 
@@ -172,7 +172,8 @@ static void TAG(validate)(lux_context *ctx)
 {
     TAG(lux__state) *st = ST(ctx);
     if (ctx->dirty & LUX__DIRTY_NORMAL_MATRIX) {
-        const SCALAR *m = st->modelview[ctx->mv_top];
+        SCALAR m[16]; /* the normal matrix stays in SCALAR precision (S15.16 in fixed point) */
+        MAT_TO_S(&st->modelview[ctx->mv_top], m);
         /* a[r][c] = m[c*4+r]; N = inverse transpose = cofactor matrix / determinant */
 #define A(r, c) m[(c) * 4 + (r)]
         SCALAR cof[9];
@@ -448,8 +449,8 @@ static void TAG(process_vertex)(const lux_context *ctx, const SCALAR p[4], const
 {
     const TAG(lux__state) *st = &ctx->s.TAG(sel);
     SCALAR eye4[4];
-    TAG(mat_apply4)(st->modelview[ctx->mv_top], p, eye4);
-    TAG(mat_apply4)(st->projection[ctx->proj_top], eye4, out->clip);
+    MAT_APPLY(&st->modelview[ctx->mv_top], p, eye4);
+    MAT_APPLY(&st->projection[ctx->proj_top], eye4, out->clip);
     if (!(ctx->enabled & LUX__EN_LIGHTING) || TAG(per_pixel)(ctx)) {
         /* unlit, or lit per pixel: the vertex carries its colour (colour material's input) */
         for (int k = 0; k < 4; k++) out->color[0][k] = out->color[1][k] = vc[k];
@@ -472,7 +473,7 @@ void TAG(lux__lit_color)(lux_context *ctx, const SCALAR pos[4], const SCALAR n[3
         for (int k = 0; k < 4; k++) out[0][k] = out[1][k] = st->current_color[k];
     } else {
         SCALAR eye4[4], eye[3], nn[3];
-        TAG(mat_apply4)(st->modelview[ctx->mv_top], pos, eye4);
+        MAT_APPLY(&st->modelview[ctx->mv_top], pos, eye4);
         TAG(eye_and_normal)(ctx, eye4, n, eye, nn);
         TAG(light_vertex)(ctx, eye, nn, st->current_color, out);
     }

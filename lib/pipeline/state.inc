@@ -8,10 +8,10 @@
 #define sel_f f
 #define sel_x x
 
-static SCALAR *TAG(current_matrix)(lux_context *ctx)
+static MATRIX *TAG(current_matrix)(lux_context *ctx)
 {
-    return ctx->matrix_mode == LUX_PROJECTION ? ST(ctx)->projection[ctx->proj_top]
-                                              : ST(ctx)->modelview[ctx->mv_top];
+    return ctx->matrix_mode == LUX_PROJECTION ? &ST(ctx)->projection[ctx->proj_top]
+                                              : &ST(ctx)->modelview[ctx->mv_top];
 }
 
 static void TAG(matrix_changed)(lux_context *ctx)
@@ -19,22 +19,17 @@ static void TAG(matrix_changed)(lux_context *ctx)
     if (ctx->matrix_mode == LUX_MODELVIEW) ctx->dirty |= LUX__DIRTY_NORMAL_MATRIX;
 }
 
-static void TAG(set_identity)(SCALAR m[16])
+/* a builder's matrix starts as the identity, in construction values */
+static void TAG(set_identity_m)(MAT_SCALAR m[16])
 {
-    for (int i = 0; i < 16; i++) m[i] = (i % 5 == 0) ? S_ONE : S_ZERO;
+    for (int i = 0; i < 16; i++) m[i] = (i % 5 == 0) ? M_ONE : M_ZERO;
 }
 
-/* out = m * v for a 4-vector */
-static void TAG(mat_apply4)(const SCALAR m[16], const SCALAR v[4], SCALAR out[4])
+static void TAG(set_identity)(MATRIX *m)
 {
-    S_MAT4_APPLY(m, v, out);
-}
-
-/* out = a * b, column-major 4x4 (out may alias neither input): column c of out is a times
- * column c of b (S_MAT4_APPLY is S_DOT4 per row, so the bits of sixteen S_DOT4s, in less code) */
-static void TAG(mat_mul)(SCALAR out[16], const SCALAR a[16], const SCALAR b[16])
-{
-    for (int c = 0; c < 4; c++) S_MAT4_APPLY(a, b + 4 * c, out + 4 * c);
+    MAT_SCALAR id[16];
+    TAG(set_identity_m)(id);
+    MAT_FROM_M(m, id);
 }
 
 static int TAG(all_finite)(const SCALAR *v, int n)
@@ -44,12 +39,14 @@ static int TAG(all_finite)(const SCALAR *v, int n)
     return 1;
 }
 
-static void TAG(post_multiply)(lux_context *ctx, const SCALAR m[16])
+/* current = current * m, m in construction values */
+static void TAG(post_multiply)(lux_context *ctx, const MAT_SCALAR m[16])
 {
-    SCALAR *cur = TAG(current_matrix)(ctx);
-    SCALAR tmp[16];
-    TAG(mat_mul)(tmp, cur, m);
-    memcpy(cur, tmp, sizeof tmp);
+    MATRIX *cur = TAG(current_matrix)(ctx);
+    MATRIX b, tmp;
+    MAT_FROM_M(&b, m);
+    MAT_MUL(&tmp, cur, &b);
+    *cur = tmp;
     TAG(matrix_changed)(ctx);
 }
 
@@ -65,11 +62,11 @@ void TAG(lux__push_matrix)(lux_context *ctx)
     LUX__OUTSIDE_BEGIN(ctx);
     if (ctx->matrix_mode == LUX_PROJECTION) {
         if (ctx->proj_top + 1 >= LUX_MAX_PROJECTION_STACK_DEPTH) { lux__error(ctx, LUX_STACK_OVERFLOW); return; }
-        memcpy(ST(ctx)->projection[ctx->proj_top + 1], ST(ctx)->projection[ctx->proj_top], sizeof(SCALAR) * 16);
+        ST(ctx)->projection[ctx->proj_top + 1] = ST(ctx)->projection[ctx->proj_top];
         ctx->proj_top++;
     } else {
         if (ctx->mv_top + 1 >= LUX_MAX_MODELVIEW_STACK_DEPTH) { lux__error(ctx, LUX_STACK_OVERFLOW); return; }
-        memcpy(ST(ctx)->modelview[ctx->mv_top + 1], ST(ctx)->modelview[ctx->mv_top], sizeof(SCALAR) * 16);
+        ST(ctx)->modelview[ctx->mv_top + 1] = ST(ctx)->modelview[ctx->mv_top];
         ctx->mv_top++;
     }
 }
@@ -83,20 +80,41 @@ void TAG(lux__pop_matrix)(lux_context *ctx)
     TAG(matrix_changed)(ctx);
 }
 
-void TAG(lux__load_matrix)(lux_context *ctx, const SCALAR m[16])
+void TAG(lux__load_matrix_m)(lux_context *ctx, const MAT_SCALAR m[16])
 {
     LUX__OUTSIDE_BEGIN(ctx);
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    if (!TAG(all_finite)(m, 16)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    memcpy(TAG(current_matrix)(ctx), m, sizeof(SCALAR) * 16);
+    MAT_FROM_M(TAG(current_matrix)(ctx), m);
     TAG(matrix_changed)(ctx);
+}
+
+void TAG(lux__mult_matrix_m)(lux_context *ctx, const MAT_SCALAR m[16])
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    TAG(post_multiply)(ctx, m);
+}
+
+/* a SCALAR matrix argument as construction values, checked first (0: refused, error recorded) */
+static int TAG(matrix_arg)(lux_context *ctx, const SCALAR m[16], MAT_SCALAR out[16])
+{
+    if (!m || !TAG(all_finite)(m, 16)) { lux__error(ctx, LUX_INVALID_VALUE); return 0; }
+    for (int i = 0; i < 16; i++) out[i] = M_FROM_S(m[i]);
+    return 1;
+}
+
+void TAG(lux__load_matrix)(lux_context *ctx, const SCALAR m[16])
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    MAT_SCALAR w[16];
+    if (TAG(matrix_arg)(ctx, m, w)) TAG(lux__load_matrix_m)(ctx, w);
 }
 
 void TAG(lux__mult_matrix)(lux_context *ctx, const SCALAR m[16])
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    if (!m || !TAG(all_finite)(m, 16)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    TAG(post_multiply)(ctx, m);
+    MAT_SCALAR w[16];
+    if (TAG(matrix_arg)(ctx, m, w)) TAG(post_multiply)(ctx, w);
 }
 
 void TAG(lux__translate)(lux_context *ctx, SCALAR x, SCALAR y, SCALAR z)
@@ -104,9 +122,9 @@ void TAG(lux__translate)(lux_context *ctx, SCALAR x, SCALAR y, SCALAR z)
     LUX__OUTSIDE_BEGIN(ctx);
     SCALAR v[3] = {x, y, z};
     if (!TAG(all_finite)(v, 3)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    SCALAR m[16];
-    TAG(set_identity)(m);
-    m[12] = x; m[13] = y; m[14] = z;
+    MAT_SCALAR m[16];
+    TAG(set_identity_m)(m);
+    m[12] = M_FROM_S(x); m[13] = M_FROM_S(y); m[14] = M_FROM_S(z);
     TAG(post_multiply)(ctx, m);
 }
 
@@ -115,9 +133,9 @@ void TAG(lux__scale)(lux_context *ctx, SCALAR x, SCALAR y, SCALAR z)
     LUX__OUTSIDE_BEGIN(ctx);
     SCALAR v[3] = {x, y, z};
     if (!TAG(all_finite)(v, 3)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    SCALAR m[16];
-    TAG(set_identity)(m);
-    m[0] = x; m[5] = y; m[10] = z;
+    MAT_SCALAR m[16];
+    TAG(set_identity_m)(m);
+    m[0] = M_FROM_S(x); m[5] = M_FROM_S(y); m[10] = M_FROM_S(z);
     TAG(post_multiply)(ctx, m);
 }
 
@@ -127,19 +145,19 @@ void TAG(lux__rotate)(lux_context *ctx, SCALAR degrees, SCALAR x, SCALAR y, SCAL
     LUX__OUTSIDE_BEGIN(ctx);
     SCALAR a[4] = {degrees, x, y, z};
     if (!TAG(all_finite)(a, 4)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    SCALAR u[3] = {x, y, z};
-    if (!TAG(lux__normalize3)(u)) return; /* a zero axis rotates nothing */
-    SCALAR s, c;
-    TAG(lux__sincos_deg)(degrees, &s, &c);
-    SCALAR omc = S_ONE - c;
-    SCALAR m[16];
-    TAG(set_identity)(m);
-    SCALAR xs = S_MUL(u[0], s), ys = S_MUL(u[1], s), zs = S_MUL(u[2], s);
-    SCALAR xy = S_MUL(S_MUL(u[0], u[1]), omc), xz = S_MUL(S_MUL(u[0], u[2]), omc),
-           yz = S_MUL(S_MUL(u[1], u[2]), omc);
-    m[0] = S_MUL(S_MUL(u[0], u[0]), omc) + c; m[4] = xy - zs; m[8] = xz + ys;
-    m[1] = xy + zs; m[5] = S_MUL(S_MUL(u[1], u[1]), omc) + c; m[9] = yz - xs;
-    m[2] = xz - ys; m[6] = yz + xs; m[10] = S_MUL(S_MUL(u[2], u[2]), omc) + c;
+    MAT_SCALAR u[3] = {M_FROM_S(x), M_FROM_S(y), M_FROM_S(z)};
+    if (!M_NORMALIZE3(u)) return; /* a zero axis rotates nothing */
+    MAT_SCALAR s, c;
+    M_SINCOS_DEG(degrees, &s, &c);
+    MAT_SCALAR omc = M_ONE - c;
+    MAT_SCALAR m[16];
+    TAG(set_identity_m)(m);
+    MAT_SCALAR xs = M_MUL(u[0], s), ys = M_MUL(u[1], s), zs = M_MUL(u[2], s);
+    MAT_SCALAR xy = M_MUL(M_MUL(u[0], u[1]), omc), xz = M_MUL(M_MUL(u[0], u[2]), omc),
+               yz = M_MUL(M_MUL(u[1], u[2]), omc);
+    m[0] = M_MUL(M_MUL(u[0], u[0]), omc) + c; m[4] = xy - zs; m[8] = xz + ys;
+    m[1] = xy + zs; m[5] = M_MUL(M_MUL(u[1], u[1]), omc) + c; m[9] = yz - xs;
+    m[2] = xz - ys; m[6] = yz + xs; m[10] = M_MUL(M_MUL(u[2], u[2]), omc) + c;
     TAG(post_multiply)(ctx, m);
 }
 
@@ -148,24 +166,27 @@ void TAG(lux__rotate)(lux_context *ctx, SCALAR degrees, SCALAR x, SCALAR y, SCAL
 static void TAG(frustum_or_ortho)(lux_context *ctx, const SCALAR p[6], int perspective)
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    SCALAR l = p[0], r = p[1], b = p[2], t = p[3], n = p[4], f = p[5];
-    if (!TAG(all_finite)(p, 6) || (perspective && (!(n > S_ZERO) || !(f > S_ZERO))) || l == r || b == t || n == f) {
+    if (!TAG(all_finite)(p, 6) || (perspective && (!(p[4] > S_ZERO) || !(p[5] > S_ZERO))) || p[0] == p[1] ||
+        p[2] == p[3] || p[4] == p[5]) {
         lux__error(ctx, LUX_INVALID_VALUE);
         return;
     }
-    SCALAR m[16];
-    TAG(set_identity)(m);
-    SCALAR k = perspective ? S_ADD(n, n) : S_INT(2), rl = S_SUB(r, l), tb = S_SUB(t, b), nf = S_SUB(n, f), fn = S_SUB(f, n);
-    m[0] = S_DIV(k, rl);
-    m[5] = S_DIV(k, tb);
-    SCALAR x = S_DIV(S_ADD(r, l), rl), y = S_DIV(S_ADD(t, b), tb), z = S_DIV(S_ADD(f, n), perspective ? nf : fn);
+    MAT_SCALAR l = M_FROM_S(p[0]), r = M_FROM_S(p[1]), b = M_FROM_S(p[2]), t = M_FROM_S(p[3]),
+               n = M_FROM_S(p[4]), f = M_FROM_S(p[5]);
+    MAT_SCALAR m[16];
+    TAG(set_identity_m)(m);
+    MAT_SCALAR k = perspective ? M_ADD(n, n) : M_INT(2), rl = M_SUB(r, l), tb = M_SUB(t, b), nf = M_SUB(n, f),
+               fn = M_SUB(f, n);
+    m[0] = M_DIV(k, rl);
+    m[5] = M_DIV(k, tb);
+    MAT_SCALAR x = M_DIV(M_ADD(r, l), rl), y = M_DIV(M_ADD(t, b), tb), z = M_DIV(M_ADD(f, n), perspective ? nf : fn);
     if (perspective) {
         m[8] = x; m[9] = y; m[10] = z;
-        m[11] = -S_ONE;
-        m[14] = S_MULDIV(k, f, nf);
-        m[15] = S_ZERO;
+        m[11] = -M_ONE;
+        m[14] = M_MULDIV(k, f, nf);
+        m[15] = M_ZERO;
     } else {
-        m[10] = S_DIV(-k, fn);
+        m[10] = M_DIV(-k, fn);
         m[12] = -x; m[13] = -y; m[14] = -z;
     }
     TAG(post_multiply)(ctx, m);
@@ -184,23 +205,24 @@ void TAG(lux__perspective)(lux_context *ctx, SCALAR fovy, SCALAR aspect, SCALAR 
         lux__error(ctx, LUX_INVALID_VALUE);
         return;
     }
-    SCALAR s, c;
-    TAG(lux__sincos_deg)(S_DIV(fovy, S_INT(2)), &s, &c);
-    SCALAR cot = S_DIV(c, s);
-    SCALAR m[16] = {0};
-    m[0] = S_DIV(cot, aspect);
+    MAT_SCALAR s, c, n = M_FROM_S(zn), f = M_FROM_S(zf);
+    M_SINCOS_DEG(S_DIV(fovy, S_INT(2)), &s, &c);
+    MAT_SCALAR cot = M_DIV(c, s);
+    MAT_SCALAR m[16];
+    for (int i = 0; i < 16; i++) m[i] = M_ZERO;
+    m[0] = M_DIV(cot, M_FROM_S(aspect));
     m[5] = cot;
-    m[10] = S_DIV(S_ADD(zf, zn), S_SUB(zn, zf));
-    m[11] = -S_ONE;
-    m[14] = S_MULDIV(S_ADD(zf, zf), zn, S_SUB(zn, zf));
+    m[10] = M_DIV(M_ADD(f, n), M_SUB(n, f));
+    m[11] = -M_ONE;
+    m[14] = M_MULDIV(M_ADD(f, f), n, M_SUB(n, f));
     TAG(post_multiply)(ctx, m);
 }
 
-static void TAG(cross3)(const SCALAR a[3], const SCALAR b[3], SCALAR out[3])
+static void TAG(cross3)(const MAT_SCALAR a[3], const MAT_SCALAR b[3], MAT_SCALAR out[3])
 {
-    out[0] = S_MUL(a[1], b[2]) - S_MUL(a[2], b[1]);
-    out[1] = S_MUL(a[2], b[0]) - S_MUL(a[0], b[2]);
-    out[2] = S_MUL(a[0], b[1]) - S_MUL(a[1], b[0]);
+    out[0] = M_MUL(a[1], b[2]) - M_MUL(a[2], b[1]);
+    out[1] = M_MUL(a[2], b[0]) - M_MUL(a[0], b[2]);
+    out[2] = M_MUL(a[0], b[1]) - M_MUL(a[1], b[0]);
 }
 
 /* gluLookAt: p = eye, centre, up */
@@ -208,21 +230,22 @@ void TAG(lux__look_at)(lux_context *ctx, const SCALAR p[9])
 {
     LUX__OUTSIDE_BEGIN(ctx);
     if (!TAG(all_finite)(p, 9)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    SCALAR f[3] = {S_SUB(p[3], p[0]), S_SUB(p[4], p[1]), S_SUB(p[5], p[2])};
-    SCALAR up[3] = {p[6], p[7], p[8]};
-    SCALAR s[3], u[3];
-    if (!TAG(lux__normalize3)(f) || !TAG(lux__normalize3)(up)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    MAT_SCALAR e[3] = {M_FROM_S(p[0]), M_FROM_S(p[1]), M_FROM_S(p[2])};
+    MAT_SCALAR f[3] = {M_SUB(M_FROM_S(p[3]), e[0]), M_SUB(M_FROM_S(p[4]), e[1]), M_SUB(M_FROM_S(p[5]), e[2])};
+    MAT_SCALAR up[3] = {M_FROM_S(p[6]), M_FROM_S(p[7]), M_FROM_S(p[8])};
+    MAT_SCALAR s[3], u[3];
+    if (!M_NORMALIZE3(f) || !M_NORMALIZE3(up)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     TAG(cross3)(f, up, s);
-    if (!TAG(lux__normalize3)(s)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    if (!M_NORMALIZE3(s)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     TAG(cross3)(s, f, u);
-    SCALAR m[16];
-    TAG(set_identity)(m);
+    MAT_SCALAR m[16];
+    TAG(set_identity_m)(m);
     m[0] = s[0]; m[4] = s[1]; m[8] = s[2];
     m[1] = u[0]; m[5] = u[1]; m[9] = u[2];
     m[2] = -f[0]; m[6] = -f[1]; m[10] = -f[2];
-    m[12] = -S_DOT3(s[0], p[0], s[1], p[1], s[2], p[2]);
-    m[13] = -S_DOT3(u[0], p[0], u[1], p[1], u[2], p[2]);
-    m[14] = S_DOT3(f[0], p[0], f[1], p[1], f[2], p[2]);
+    m[12] = -M_DOT3(s[0], e[0], s[1], e[1], s[2], e[2]);
+    m[13] = -M_DOT3(u[0], e[0], u[1], e[1], u[2], e[2]);
+    m[14] = M_DOT3(f[0], e[0], f[1], e[1], f[2], e[2]);
     TAG(post_multiply)(ctx, m);
 }
 
@@ -230,8 +253,8 @@ void TAG(lux__get_matrix)(lux_context *ctx, lux_enum which, SCALAR m[16])
 {
     LUX__CHECK(ctx);
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    if (which == LUX_MODELVIEW_MATRIX) memcpy(m, ST(ctx)->modelview[ctx->mv_top], sizeof(SCALAR) * 16);
-    else if (which == LUX_PROJECTION_MATRIX) memcpy(m, ST(ctx)->projection[ctx->proj_top], sizeof(SCALAR) * 16);
+    if (which == LUX_MODELVIEW_MATRIX) MAT_TO_S(&ST(ctx)->modelview[ctx->mv_top], m);
+    else if (which == LUX_PROJECTION_MATRIX) MAT_TO_S(&ST(ctx)->projection[ctx->proj_top], m);
     else lux__error(ctx, LUX_INVALID_ENUM);
 }
 
@@ -245,7 +268,7 @@ void TAG(lux__light)(lux_context *ctx, lux_enum light, lux_enum pname, const SCA
     if (light < LUX_LIGHT0 || light >= LUX_LIGHT0 + LUX_MAX_LIGHTS) { lux__error(ctx, LUX_INVALID_ENUM); return; }
     if (!p) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     TAG(lux__light_params) *L = &ST(ctx)->light[light - LUX_LIGHT0];
-    const SCALAR *mv = ST(ctx)->modelview[ctx->mv_top];
+    const MATRIX *mv = &ST(ctx)->modelview[ctx->mv_top];
     switch (pname) {
     case LUX_AMBIENT: case LUX_DIFFUSE: case LUX_SPECULAR: case LUX_POSITION:
         if (!TAG(all_finite)(p, 4)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
@@ -270,10 +293,8 @@ void TAG(lux__light)(lux_context *ctx, lux_enum light, lux_enum pname, const SCA
     case LUX_AMBIENT: TAG(copy4)(L->ambient, p); break;
     case LUX_DIFFUSE: TAG(copy4)(L->diffuse, p); break;
     case LUX_SPECULAR: TAG(copy4)(L->specular, p); break;
-    case LUX_POSITION: TAG(mat_apply4)(mv, p, L->position); break;
-    case LUX_SPOT_DIRECTION:
-        for (int r = 0; r < 3; r++) L->spot_direction[r] = S_DOT3(mv[r], p[0], mv[4 + r], p[1], mv[8 + r], p[2]);
-        break;
+    case LUX_POSITION: MAT_APPLY(mv, p, L->position); break;
+    case LUX_SPOT_DIRECTION: MAT_APPLY3(mv, p, L->spot_direction); break;
     case LUX_SPOT_EXPONENT: L->spot_exponent = p[0]; break;
     case LUX_SPOT_CUTOFF: L->spot_cutoff = p[0]; break;
     case LUX_CONSTANT_ATTENUATION: L->attenuation[0] = p[0]; break;
@@ -433,8 +454,8 @@ void TAG(lux__reset)(lux_context *ctx)
 {
     TAG(lux__state) *st = ST(ctx);
     memset(st, 0, sizeof *st);
-    for (int i = 0; i < LUX_MAX_MODELVIEW_STACK_DEPTH; i++) TAG(set_identity)(st->modelview[i]);
-    for (int i = 0; i < LUX_MAX_PROJECTION_STACK_DEPTH; i++) TAG(set_identity)(st->projection[i]);
+    for (int i = 0; i < LUX_MAX_MODELVIEW_STACK_DEPTH; i++) TAG(set_identity)(&st->modelview[i]);
+    for (int i = 0; i < LUX_MAX_PROJECTION_STACK_DEPTH; i++) TAG(set_identity)(&st->projection[i]);
     for (int i = 0; i < LUX_MAX_LIGHTS; i++) {
         TAG(lux__light_params) *L = &st->light[i];
         L->ambient[3] = S_ONE;

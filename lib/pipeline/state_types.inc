@@ -1,5 +1,5 @@
 /* Template: the API state of one pipeline, in its number type. Included by lux_internal.h once per
- * pipeline with SCALAR and TAG defined (see lib/math/scalar_*.h). Fields starting with _ are derived
+ * pipeline with SCALAR, MATRIX and TAG defined (see lib/math/scalar_*.h). Fields starting with _ are derived
  * state, recomputed by validate() when ctx->dirty says the state they come from changed. */
 
 #ifndef LUX__LIGHT_DIRECTIONAL
@@ -64,8 +64,8 @@ typedef struct TAG(lux__lit_vertex) {
 } TAG(lux__lit_vertex);
 
 typedef struct TAG(lux__state) {
-    SCALAR modelview[LUX_MAX_MODELVIEW_STACK_DEPTH][16];
-    SCALAR projection[LUX_MAX_PROJECTION_STACK_DEPTH][16];
+    MATRIX modelview[LUX_MAX_MODELVIEW_STACK_DEPTH];
+    MATRIX projection[LUX_MAX_PROJECTION_STACK_DEPTH];
     TAG(lux__light_params) light[LUX_MAX_LIGHTS];
     TAG(lux__material_params) material[2];   /* front, back */
     SCALAR model_ambient[4];

@@ -1,0 +1,159 @@
+/* Matrices of the fixed-point pipeline (see fixed_matrix.h). Integer code only. */
+#include "math/fixed_matrix.h"
+
+/* round(w 2^-sh) for sh > 0 (ties up, as fixed.h), w 2^-sh for sh <= 0; no overflow near
+ * INT64_MAX (a saturated wide value) since the half is not added first */
+static int64_t shift_round(int64_t w, int sh)
+{
+    if (sh <= 0) return w * ((int64_t)1 << -sh);
+    return (w >> sh) + ((w >> (sh - 1)) & 1);
+}
+
+static uint64_t abs64(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
+
+void lux__mx_set_column(lux__mat_x *m, int c, const int64_t w[4], int frac)
+{
+    uint64_t mx = 0;
+    for (int r = 0; r < 4; r++) { uint64_t a = abs64(w[r]); if (a > mx) mx = a; }
+    /* the most fraction bits that keep the largest mantissa within 2^QBITS */
+    int e = LUX__MX_EMAX;
+    if (mx) {
+        int fit = frac + LUX__MX_QBITS - lux__bit_length64(mx);
+        if (fit < e) e = fit;
+    }
+    if (e < LUX__MX_EMIN) e = LUX__MX_EMIN; /* beyond S15.16: saturated, as the API's values */
+    for (int r = 0; r < 4; r++) m->q[4 * c + r] = lux__fx_sat64(shift_round(w[r], frac - e));
+    m->e[c] = (int8_t)e;
+}
+
+void lux__mx_from_wide(lux__mat_x *m, const lux__wide w[16])
+{
+    for (int c = 0; c < 4; c++) lux__mx_set_column(m, c, w + 4 * c, LUX__WIDE_FRAC);
+}
+
+void lux__mx_from_fixed(lux__mat_x *m, const lux_fixed x[16])
+{
+    for (int c = 0; c < 4; c++) {
+        int64_t w[4] = {x[4 * c], x[4 * c + 1], x[4 * c + 2], x[4 * c + 3]};
+        lux__mx_set_column(m, c, w, 16);
+    }
+}
+
+void lux__mx_to_fixed(const lux__mat_x *m, lux_fixed x[16])
+{
+    /* |q| <= 2^30 above e = 16, so the rounded value fits */
+    for (int i = 0; i < 16; i++) x[i] = (lux_fixed)shift_round(m->q[i], m->e[i / 4] - 16);
+}
+
+void lux__mx_mul(lux__mat_x *out, const lux__mat_x *a, const lux__mat_x *b)
+{
+    for (int c = 0; c < 4; c++) {
+        /* a's column k scaled 2^-ea[k], b's entry 2^-eb[c]: each product taken down ea[k] - 14
+         * bits is in units of 2^-(eb[c] + 14); four of them (each under 2^60) fit */
+        int64_t acc[4];
+        for (int r = 0; r < 4; r++) {
+            int64_t s = 0;
+            for (int k = 0; k < 4; k++) {
+                int32_t aq = a->q[4 * k + r], bq = b->q[4 * c + k];
+                if (aq && bq) s += lux__muls32(aq, bq) >> (a->e[k] - 14);
+            }
+            acc[r] = s;
+        }
+        lux__mx_set_column(out, c, acc, b->e[c] + 14);
+    }
+}
+
+void lux__mx_apply(const lux__mat_x *m, const lux_fixed *v, lux_fixed *out, int n)
+{
+    /* q v is in units of 2^-(e + 16); taken down e - 14 bits, 2^-30 for every column */
+    int sh[4];
+    for (int c = 0; c < n; c++) sh[c] = m->e[c] - 14;
+    for (int r = 0; r < n; r++) {
+        int64_t s = 0;
+        for (int c = 0; c < n; c++) {
+            int32_t q = m->q[4 * c + r];
+            if (q) s += lux__muls32(q, v[c]) >> sh[c]; /* projections and rigid motions: mostly zeros */
+        }
+        out[r] = lux__fx_sat64((s + (1 << 13)) >> 14);
+    }
+}
+
+/* a b as a 128-bit (hi, lo) from 32-bit products */
+static void umul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
+{
+    uint32_t a0 = (uint32_t)a, a1 = (uint32_t)(a >> 32), b0 = (uint32_t)b, b1 = (uint32_t)(b >> 32);
+    uint64_t p00 = lux__mulu32(a0, b0), p01 = lux__mulu32(a0, b1), p10 = lux__mulu32(a1, b0);
+    uint64_t p11 = lux__mulu32(a1, b1);
+    uint64_t mid = (p00 >> 32) + (uint32_t)p01 + (uint32_t)p10;
+    *lo = (mid << 32) | (uint32_t)p00;
+    *hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
+}
+
+static lux__wide signed_sat(uint64_t mag, int neg)
+{
+    if (mag > (uint64_t)LUX__WIDE_MAX) mag = (uint64_t)LUX__WIDE_MAX;
+    return neg ? -(lux__wide)mag : (lux__wide)mag;
+}
+
+lux__wide lux__wd_muldiv(lux__wide a, lux__wide b, lux__wide c)
+{
+    int neg = (a < 0) ^ (b < 0) ^ (c < 0);
+    uint64_t hi, lo, d = abs64(c);
+    umul64(abs64(a), abs64(b), &hi, &lo);
+    if (d == 0) return (hi | lo) ? signed_sat(UINT64_MAX, neg) : 0;
+    uint64_t half = d / 2; /* round to nearest: add half the divisor */
+    lo += half;
+    hi += lo < half;
+    if (hi >= d) return signed_sat(UINT64_MAX, neg); /* the quotient needs more than 64 bits */
+    uint64_t q;
+    if (hi == 0) {
+        q = lo / d;
+    } else {
+        /* restoring division of (hi, lo) by d, hi < d: one quotient bit per step (builders only) */
+        q = 0;
+        for (int i = 0; i < 64; i++) {
+            uint64_t carry = hi >> 63;
+            hi = (hi << 1) | (lo >> 63);
+            lo <<= 1;
+            q <<= 1;
+            if (carry || hi >= d) { hi -= d; q |= 1; }
+        }
+    }
+    return signed_sat(q, neg);
+}
+
+lux__wide lux__wd_mul(lux__wide a, lux__wide b)
+{
+    int neg = (a < 0) ^ (b < 0);
+    uint64_t hi, lo;
+    umul64(abs64(a), abs64(b), &hi, &lo);
+    lo += (uint64_t)1 << (LUX__WIDE_FRAC - 1);
+    hi += lo < ((uint64_t)1 << (LUX__WIDE_FRAC - 1));
+    if (hi >> (LUX__WIDE_FRAC - 1)) return signed_sat(UINT64_MAX, neg); /* 2^63 or more */
+    return signed_sat((hi << (64 - LUX__WIDE_FRAC)) | (lo >> LUX__WIDE_FRAC), neg);
+}
+
+int lux__wd_normalize3(lux__wide v[3])
+{
+    /* scaled so the largest component has 30 bits (its direction then to 2^-30), as
+     * lux__fx_normalize3 does with 32-bit values */
+    uint64_t m = 0;
+    for (int i = 0; i < 3; i++) { uint64_t a = abs64(v[i]); if (a > m) m = a; }
+    if (m == 0) return 0;
+    int k = lux__bit_length64(m) - 30;
+    int32_t w[3];
+    uint64_t ssum = 0;
+    for (int i = 0; i < 3; i++) {
+        w[i] = (int32_t)(k > 0 ? v[i] >> k : v[i] * ((int64_t)1 << -k)); /* |w| <= 2^30 */
+        ssum += (uint64_t)lux__muls32(w[i], w[i]);                       /* < 3 2^60 */
+    }
+    uint32_t r = lux__isqrt64(ssum); /* in [2^29, 2^31) */
+    /* one division for the three; |w| <= r, so |w inv| <= 2^62 + r */
+    uint64_t inv = (((uint64_t)1 << 62) + r / 2) / r; /* <= 2^33 */
+    uint32_t inv_lo = (uint32_t)inv, inv_hi = (uint32_t)(inv >> 32);
+    for (int i = 0; i < 3; i++) {
+        int64_t p = lux__mulsu32(w[i], inv_lo) + (int64_t)inv_hi * w[i] * 4294967296;
+        v[i] = (p + ((int64_t)1 << 31)) >> 32; /* 2^62 -> 2^30 */
+    }
+    return 1;
+}

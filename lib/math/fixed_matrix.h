@@ -1,0 +1,55 @@
+/* Matrices of the fixed-point pipeline, integer code only.
+ *
+ * Storage: per-column block floating point. Column c holds four int32 mantissas q with one
+ * exponent e[c] (fraction bits): entry = q 2^-e[c]. Each column takes the largest e in
+ * [LUX__MX_EMIN, LUX__MX_EMAX] that keeps its mantissas under 2^30, so a rotation's entries (~1)
+ * keep 30 fraction bits while a translation of 260 keeps 22; at e = 16 a column is plain S15.16,
+ * which is the range (and the saturation) of the API's values. An S15.16 matrix would keep 16
+ * bits of a rotation, which times object coordinates of 100 moves window positions by more than
+ * the raster's 1/256 pixel snap.
+ *
+ * Construction values (the matrices' builders: rotate, frustum, look-at ...) are lux__wide: int64
+ * with 30 fraction bits, range +-2^33, products and quotients through 128-bit intermediates,
+ * saturated to +-INT64_MAX. */
+#ifndef LUX_MATH_FIXED_MATRIX_H
+#define LUX_MATH_FIXED_MATRIX_H
+
+#include "math/fixed.h"
+
+#define LUX__MX_EMIN 16  /* S15.16: the API's range, saturated there */
+#define LUX__MX_EMAX 30  /* 2^-30: beyond what an S15.16 vertex times it can show */
+/* |q| <= 2^30 above EMIN: a product with an S15.16 value is under 2^61, so four products taken
+ * down by e - 14 >= 2 bits sum without overflow in 64 bits */
+#define LUX__MX_QBITS 30
+
+typedef struct lux__mat_x {
+    int32_t q[16];      /* column-major mantissas */
+    int8_t e[4];        /* per column: fraction bits of its four mantissas */
+} lux__mat_x;
+
+typedef int64_t lux__wide;
+#define LUX__WIDE_FRAC 30
+#define LUX__WIDE_ONE ((lux__wide)1 << LUX__WIDE_FRAC)
+#define LUX__WIDE_MAX ((lux__wide)INT64_MAX)
+
+/* column c from four values with `frac` fraction bits (16..62): rounded to the column's exponent */
+void lux__mx_set_column(lux__mat_x *m, int c, const int64_t w[4], int frac);
+void lux__mx_from_wide(lux__mat_x *m, const lux__wide w[16]);
+void lux__mx_from_fixed(lux__mat_x *m, const lux_fixed x[16]);
+/* the entries as S15.16, rounded to nearest */
+void lux__mx_to_fixed(const lux__mat_x *m, lux_fixed x[16]);
+/* out = a b (out may alias neither): every entry one 64-bit sum, rounded once */
+void lux__mx_mul(lux__mat_x *out, const lux__mat_x *a, const lux__mat_x *b);
+/* out = m v (n = 4), or the upper 3x3 times v[0..2] (n = 3): S15.16, rounded, saturated */
+void lux__mx_apply(const lux__mat_x *m, const lux_fixed *v, lux_fixed *out, int n);
+
+/* round(a b / c), saturated to +-LUX__WIDE_MAX; c == 0 gives the saturated sign of a b */
+lux__wide lux__wd_muldiv(lux__wide a, lux__wide b, lux__wide c);
+/* round(a b 2^-30), saturated */
+lux__wide lux__wd_mul(lux__wide a, lux__wide b);
+/* v to unit length (30 fraction bits) in place; 0 (v unchanged) for the zero vector */
+int lux__wd_normalize3(lux__wide v[3]);
+/* sin and cos of S15.16 degrees with 30 fraction bits (lux__fx_sincos_deg before its rounding) */
+void lux__wd_sincos_deg(lux_fixed degrees, lux__wide *s, lux__wide *c);
+
+#endif
