@@ -1,0 +1,267 @@
+/* The fixed-point pipeline's matrices (issue 5) against double precision: transforms built by the
+ * API (rotate, scale, translate, look-at, perspective, a float matrix) must place a vertex within
+ * about half an S15.16 unit of the exact result, which S15.16 matrices cannot (their rotation
+ * entries alone are 2^-17 off, times coordinates of 100); get_matrix must round; huge values
+ * saturate as they always did. The transformed vertex is read back through a light position,
+ * which lux_light transforms by the modelview with the same code as a vertex. */
+#include <math.h>
+#include <string.h>
+
+#include "util.h"
+#include "math/fixed_matrix.h"
+
+#define PI 3.14159265358979323846
+/* Half an S15.16 unit (the output's rounding) plus 1/16 of one for the matrices' 30-bit entries
+ * times coordinates of a few hundred: S15.16 matrices miss it by tens of units. */
+#define TIGHT_ULPS (0.5 + 1.0 / 16)
+
+/* column-major 4x4 in double */
+static void d_identity(double m[16]) { for (int i = 0; i < 16; i++) m[i] = (i % 5 == 0) ? 1.0 : 0.0; }
+static void d_mult(double m[16], const double b[16])
+{
+    double t[16];
+    for (int c = 0; c < 4; c++)
+        for (int r = 0; r < 4; r++) {
+            double s = 0;
+            for (int k = 0; k < 4; k++) s += m[4 * k + r] * b[4 * c + k];
+            t[4 * c + r] = s;
+        }
+    memcpy(m, t, sizeof t);
+}
+static void d_rotate(double m[16], double deg, double x, double y, double z)
+{
+    double l = sqrt(x * x + y * y + z * z), s = sin(deg * PI / 180), c = cos(deg * PI / 180), b[16];
+    x /= l; y /= l; z /= l;
+    d_identity(b);
+    b[0] = x * x * (1 - c) + c; b[4] = x * y * (1 - c) - z * s; b[8] = x * z * (1 - c) + y * s;
+    b[1] = y * x * (1 - c) + z * s; b[5] = y * y * (1 - c) + c; b[9] = y * z * (1 - c) - x * s;
+    b[2] = x * z * (1 - c) - y * s; b[6] = y * z * (1 - c) + x * s; b[10] = z * z * (1 - c) + c;
+    d_mult(m, b);
+}
+static void d_scale(double m[16], double x, double y, double z)
+{
+    double b[16];
+    d_identity(b);
+    b[0] = x; b[5] = y; b[10] = z;
+    d_mult(m, b);
+}
+static void d_translate(double m[16], double x, double y, double z)
+{
+    double b[16];
+    d_identity(b);
+    b[12] = x; b[13] = y; b[14] = z;
+    d_mult(m, b);
+}
+static void d_norm(double v[3]) { double l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); v[0] /= l; v[1] /= l; v[2] /= l; }
+static void d_look_at(double m[16], const double e[3], const double c[3], const double up_in[3])
+{
+    double f[3] = {c[0] - e[0], c[1] - e[1], c[2] - e[2]}, up[3] = {up_in[0], up_in[1], up_in[2]}, s[3], u[3], b[16];
+    d_norm(f); d_norm(up);
+    s[0] = f[1] * up[2] - f[2] * up[1]; s[1] = f[2] * up[0] - f[0] * up[2]; s[2] = f[0] * up[1] - f[1] * up[0];
+    d_norm(s);
+    u[0] = s[1] * f[2] - s[2] * f[1]; u[1] = s[2] * f[0] - s[0] * f[2]; u[2] = s[0] * f[1] - s[1] * f[0];
+    d_identity(b);
+    b[0] = s[0]; b[4] = s[1]; b[8] = s[2];
+    b[1] = u[0]; b[5] = u[1]; b[9] = u[2];
+    b[2] = -f[0]; b[6] = -f[1]; b[10] = -f[2];
+    d_mult(m, b);
+    d_translate(m, -e[0], -e[1], -e[2]);
+}
+static void d_apply(const double m[16], const double v[4], double out[4])
+{
+    for (int r = 0; r < 4; r++) out[r] = m[r] * v[0] + m[4 + r] * v[1] + m[8 + r] * v[2] + m[12 + r] * v[3];
+}
+
+static lux_context *open_fixed(void) { return tu_open_fmt(&tu_fb0, 8, 8, LUX_RGBA8888, LUX_FIXED); }
+
+/* the eye position of object point p under the current modelview, through LIGHT0's position */
+static void eye_of(lux_context *ctx, const double p[4], double out[4])
+{
+    lux_fixed v[4], e[4];
+    for (int k = 0; k < 4; k++) v[k] = tu_fx(p[k]);
+    lux_lightxv(ctx, LUX_LIGHT0, LUX_POSITION, v);
+    lux_get_lightxv(ctx, LUX_LIGHT0, LUX_POSITION, e);
+    for (int k = 0; k < 4; k++) out[k] = e[k] / 65536.0;
+}
+
+/* largest |got - exact| in S15.16 units over four components, printed */
+static double check_point(const char *what, const double got[4], const double exact[4], double tol_ulps)
+{
+    double worst = 0;
+    for (int k = 0; k < 4; k++) {
+        double d = fabs(got[k] - exact[k]) * 65536;
+        if (d > worst) worst = d;
+    }
+    print_message("[ fixed ] %s: largest error %.4f S15.16 units (bound %.4f)\n", what, worst, tol_ulps);
+    if (worst > tol_ulps)
+        fail_msg("%s: (%.6f %.6f %.6f %.6f), exact (%.6f %.6f %.6f %.6f): %.3f units off", what, got[0], got[1], got[2],
+                 got[3], exact[0], exact[1], exact[2], exact[3], worst);
+    return worst;
+}
+
+/* a rotate / scale / translate chain applied to points of magnitude up to 300 */
+static void test_chain_vertex(void **state)
+{
+    (void)state;
+    lux_context *ctx = open_fixed();
+    double m[16];
+    d_identity(m);
+    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    lux_load_identity(ctx);
+    lux_rotatex(ctx, tu_fx(30), tu_fx(1), tu_fx(2), tu_fx(3));      d_rotate(m, 30, 1, 2, 3);
+    lux_scalex(ctx, tu_fx(1.5), tu_fx(0.75), tu_fx(2));              d_scale(m, 1.5, 0.75, 2);
+    lux_translatex(ctx, tu_fx(10), tu_fx(-20), tu_fx(5));            d_translate(m, 10, -20, 5);
+    lux_rotatex(ctx, tu_fx(-47.5), tu_fx(0), tu_fx(1), tu_fx(0.25)); d_rotate(m, -47.5, 0, 1, 0.25);
+    static const double pts[][4] = {
+        {100, -73.25, 58.5, 1}, {-120.5, 99.75, 12, 1}, {1, 2, 3, 1}, {0.125, -0.5, 140, 1}, {60, 60, -60, 0},
+    };
+    for (size_t i = 0; i < sizeof pts / sizeof pts[0]; i++) {
+        double got[4], exact[4];
+        eye_of(ctx, pts[i], got);
+        d_apply(m, pts[i], exact);
+        check_point("rotate-scale-translate-rotate", got, exact, TIGHT_ULPS);
+    }
+    assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+}
+
+/* the spider scene's camera (tests/conformance/38-obj-spider-mtl.scene): an eye 260 away, whose
+ * translation the S15.16 look-at put 443 units off */
+static void test_look_at_vertex(void **state)
+{
+    (void)state;
+    lux_context *ctx = open_fixed();
+    const double e[3] = {0, 140, 220}, c[3] = {-15, 0, 0}, up[3] = {0, 1, 0};
+    double m[16];
+    d_identity(m);
+    d_look_at(m, e, c, up);
+    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    lux_look_atx(ctx, tu_fx(e[0]), tu_fx(e[1]), tu_fx(e[2]), tu_fx(c[0]), tu_fx(c[1]), tu_fx(c[2]), tu_fx(up[0]),
+                 tu_fx(up[1]), tu_fx(up[2]));
+    static const double pts[][4] = {{0, 0, 0, 1}, {90, 25, -80, 1}, {-100, 40, 100, 1}, {60, -20, 60, 1}};
+    for (size_t i = 0; i < sizeof pts / sizeof pts[0]; i++) {
+        double got[4], exact[4];
+        eye_of(ctx, pts[i], got);
+        d_apply(m, pts[i], exact);
+        check_point("look-at", got, exact, TIGHT_ULPS);
+    }
+}
+
+/* every entry of get_matrixx is the exact entry rounded (where it is not within 2^-10 unit of a
+ * tie, which a 30-bit entry could round either way) */
+static void check_rounded(const char *what, lux_context *ctx, lux_enum which, const double exact[16])
+{
+    lux_fixed got[16];
+    lux_get_matrixx(ctx, which, got);
+    for (int i = 0; i < 16; i++) {
+        double u = exact[i] * 65536, frac = u - floor(u);
+        if (fabs(frac - 0.5) < 1.0 / 1024) continue;
+        if ((double)got[i] != floor(u + 0.5))
+            fail_msg("%s: entry %d is %d, the exact %.6f rounds to %.0f", what, i, got[i], u, floor(u + 0.5));
+    }
+}
+
+static void test_get_matrix_rounds(void **state)
+{
+    (void)state;
+    lux_context *ctx = open_fixed();
+    double m[16];
+    /* glu's perspective and look-at */
+    lux_matrix_mode(ctx, LUX_PROJECTION);
+    lux_perspectivex(ctx, tu_fx(40), tu_fx(1.5), tu_fx(20), tu_fx(600));
+    double f = 1 / tan(20 * PI / 180), p[16] = {0};
+    p[0] = f / 1.5; p[5] = f; p[10] = (600.0 + 20) / (20 - 600); p[11] = -1; p[14] = 2 * 600.0 * 20 / (20 - 600);
+    check_rounded("perspective", ctx, LUX_PROJECTION_MATRIX, p);
+    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    const double e[3] = {0, 140, 220}, c[3] = {-15, 0, 0}, up[3] = {0, 1, 0};
+    lux_look_atx(ctx, tu_fx(e[0]), tu_fx(e[1]), tu_fx(e[2]), tu_fx(c[0]), tu_fx(c[1]), tu_fx(c[2]), tu_fx(up[0]),
+                 tu_fx(up[1]), tu_fx(up[2]));
+    d_identity(m);
+    d_look_at(m, e, c, up);
+    check_rounded("look-at", ctx, LUX_MODELVIEW_MATRIX, m);
+    /* a float matrix keeps its precision on a fixed context: 0.0001234 is 8.087 S15.16 units, so
+     * rounded on entry and scaled by 1000 it would read 8000, not round(8087.1) */
+    float small[16] = {0.0001234f, 0, 0, 0, 0, 0.7071068f, 0.0000731f, 0, 0, -0.0000731f, 0.7071068f, 0, 0, 0, 0, 1};
+    lux_load_matrixf(ctx, small);
+    lux_scalex(ctx, tu_fx(1000), tu_fx(1000), tu_fx(1000));
+    for (int i = 0; i < 16; i++) m[i] = (double)small[i] * (i % 4 == 3 || i >= 12 ? 1 : 1000);
+    m[15] = 1;
+    check_rounded("float matrix times scale 1000", ctx, LUX_MODELVIEW_MATRIX, m);
+    assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+}
+
+/* huge values saturate to +-INT32_MAX (S15.16's range), as before; no error, no overflow */
+static void test_huge_values(void **state)
+{
+    (void)state;
+    lux_context *ctx = open_fixed();
+    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    lux_scalex(ctx, tu_fx(30000), tu_fx(-30000), tu_fx(1));
+    lux_scalex(ctx, tu_fx(30000), tu_fx(30000), tu_fx(1));
+    lux_translatex(ctx, INT32_MAX, -INT32_MAX, INT32_MAX);
+    lux_fixed got[16];
+    lux_get_matrixx(ctx, LUX_MODELVIEW_MATRIX, got);
+    assert_int_equal(got[0], INT32_MAX);
+    assert_int_equal(got[5], -INT32_MAX);
+    assert_int_equal(got[10], 65536);
+    assert_int_equal(got[12], INT32_MAX);
+    assert_int_equal(got[13], INT32_MAX); /* -30000 * 30000 * -32768 */
+    lux_fixed p[4] = {INT32_MAX, -INT32_MAX, INT32_MAX, INT32_MAX}, e[4];
+    lux_lightxv(ctx, LUX_LIGHT0, LUX_POSITION, p);
+    lux_get_lightxv(ctx, LUX_LIGHT0, LUX_POSITION, e);
+    assert_int_equal(e[0], INT32_MAX);
+    assert_int_equal(e[1], INT32_MAX);
+    /* a frustum two S15.16 units wide: 2n / (r - l) = 65536, beyond the range */
+    lux_matrix_mode(ctx, LUX_PROJECTION);
+    lux_frustumx(ctx, -1, 1, -1, 1, tu_fx(1), tu_fx(100));
+    lux_get_matrixx(ctx, LUX_PROJECTION_MATRIX, got);
+    assert_int_equal(got[0], INT32_MAX);
+    assert_int_equal(got[5], INT32_MAX);
+    assert_int_equal(got[11], -65536);
+    lux_load_matrixx(ctx, (const lux_fixed[16]){INT32_MAX, -INT32_MAX, INT32_MIN, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
+    lux_mult_matrixx(ctx, (const lux_fixed[16]){INT32_MAX, 0, 0, 0, 0, INT32_MAX, 0, 0, 0, 0, INT32_MAX, 0, 0, 0, 0, INT32_MAX});
+    lux_get_matrixx(ctx, LUX_PROJECTION_MATRIX, got);
+    assert_int_equal(got[0], INT32_MAX);
+    assert_int_equal(got[1], -INT32_MAX);
+    assert_int_equal(got[2], -INT32_MAX);
+    assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+}
+
+/* lux__wide's 128-bit products and quotients against __int128 */
+__extension__ typedef __int128 i128;
+static uint64_t rng = 0x0123456789abcdefull;
+static int64_t rnd_wide(void)
+{
+    rng = rng * 6364136223846793005ull + 1442695040888963407ull;
+    uint64_t r = rng ^ (rng >> 29);
+    int64_t v = (int64_t)(r >> (r % 40 + 1)); /* every magnitude below 2^62 */
+    return (r >> 7) & 1 ? -v : v;
+}
+static int64_t sat_ref(i128 v) { return v > INT64_MAX ? INT64_MAX : v < -(i128)INT64_MAX ? -INT64_MAX : (int64_t)v; }
+static void test_wide_ops(void **state)
+{
+    (void)state;
+    for (int i = 0; i < 200000; i++) {
+        int64_t a = rnd_wide(), b = rnd_wide(), c = rnd_wide();
+        i128 p = (i128)a * b;
+        /* round half up on magnitudes, as lux__wd_* */
+        i128 mag = p < 0 ? -p : p;
+        i128 m1 = (mag + ((i128)1 << 29)) >> 30;
+        assert_true(lux__wd_mul(a, b) == sat_ref(p < 0 ? -m1 : m1));
+        if (c == 0) continue;
+        i128 d = c < 0 ? -(i128)c : c, q = (mag + d / 2) / d;
+        int neg = (p < 0) != (c < 0);
+        assert_true(lux__wd_muldiv(a, b, c) == sat_ref(neg ? -q : q));
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_chain_vertex),
+        cmocka_unit_test(test_look_at_vertex),
+        cmocka_unit_test(test_get_matrix_rounds),
+        cmocka_unit_test(test_huge_values),
+        cmocka_unit_test(test_wide_ops),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
