@@ -123,7 +123,7 @@ src_sizes "$build/cortex-m0plus/liblux.a" >"$work/src-archive"; src_sizes "$buil
 # the lighting core: what turns a vertex into a lit colour (matrices, transform and normal
 # transform in state.inc, the lighting equation in light.inc) and the fixed-point maths and tables
 # it runs on; primitive assembly, clipping, the rasteriser and the frame are counted apart
-light_srcs="lib/pipeline/state.inc lib/pipeline/light.inc lib/math/fixed.c lib/math/fixed.h lib/math/fixed_tables.c"
+light_srcs="lib/pipeline/state.inc lib/pipeline/light.inc lib/math/fixed.c lib/math/fixed.h lib/math/fixed_tables.c lib/math/fixed_matrix.c lib/math/fixed_matrix.h"
 light_text=$(awk -v l="$light_srcs" 'BEGIN { n = split(l, a, " "); for (i = 1; i <= n; i++) w[a[i]] = 1 }
   ($1 in w) { s += $2 } END { print s + 0 }' "$work/src-archive")
 

@@ -22,6 +22,9 @@ static int finite_all(const float *v, int n)
         lux__error((ctx), LUX_INVALID_VALUE); return; } } while (0)
 #endif
 
+/* an S15.16 matrix as the fixed pipeline's construction values (30 fraction bits), exact */
+static void widen(const lux_fixed *m, lux__wide *w) { for (int i = 0; i < 16; i++) w[i] = (lux__wide)m[i] * 16384; }
+
 /* Values a light, light-model or material parameter takes (0: an unknown name, rejected later). */
 static int light_count(lux_enum p)
 {
@@ -100,14 +103,14 @@ void lux_load_matrixx(lux_context *ctx, const lux_fixed m[16])
 {
     LUX__CHECK(ctx);
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    DISPATCH_X(ctx, 16, m, lux__load_matrix_f(ctx, f_), lux__load_matrix_x(ctx, m));
+    DISPATCH_X(ctx, 16, m, lux__load_matrix_f(ctx, f_), lux__wide w[16]; widen(m, w); lux__load_matrix_x(ctx, w));
 }
 
 void lux_mult_matrixx(lux_context *ctx, const lux_fixed m[16])
 {
     LUX__CHECK(ctx);
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    DISPATCH_X(ctx, 16, m, lux__mult_matrix_f(ctx, f_), lux__mult_matrix_x(ctx, m));
+    DISPATCH_X(ctx, 16, m, lux__mult_matrix_f(ctx, f_), lux__wide w[16]; widen(m, w); lux__mult_matrix_x(ctx, w));
 }
 
 void lux_translatex(lux_context *ctx, lux_fixed x, lux_fixed y, lux_fixed z)
@@ -313,7 +316,7 @@ void lux_load_matrixf(lux_context *ctx, const float m[16])
     if (IS_FLOAT(ctx)) { lux__load_matrix_f(ctx, m); return; }
     lux__wide w[16];
     to_wide(m, w, 16);
-    lux__load_matrix_m_x(ctx, w);
+    lux__load_matrix_x(ctx, w);
 }
 
 void lux_mult_matrixf(lux_context *ctx, const float m[16])
@@ -324,7 +327,7 @@ void lux_mult_matrixf(lux_context *ctx, const float m[16])
     if (IS_FLOAT(ctx)) { lux__mult_matrix_f(ctx, m); return; }
     lux__wide w[16];
     to_wide(m, w, 16);
-    lux__mult_matrix_m_x(ctx, w);
+    lux__mult_matrix_x(ctx, w);
 }
 
 void lux_translatef(lux_context *ctx, float x, float y, float z)

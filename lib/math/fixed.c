@@ -84,52 +84,6 @@ lux_fixed lux__fx_muldiv(lux_fixed a, lux_fixed b, lux_fixed c)
     return lux__fx_sat64(n / c);
 }
 
-/* one row of lux__fx_mat4_apply_halves with every operand under 2^27: the split of
- * lux__fx_dot4_halves, each product >> 2 as H 2^30 + M 2^14 + (L >> 2), in 32-bit sums */
-static inline int mat4_row_small(const lux_fixed *m, const int32_t vs[8], lux_fixed *out)
-{
-    int32_t h = 0, mid = 0;
-    uint32_t l = 0;
-#define LUX__ROW_TERM(j)                                                                \
-    {                                                                                   \
-        int32_t a = m[4 * (j)];                                                         \
-        if (a != 0) { /* projections and rigid motions are mostly zeros */              \
-            int32_t ah = a >> 16, al = (int32_t)((uint32_t)a & 0xffffu);                \
-            int32_t bh = vs[2 * (j)], bl = vs[2 * (j) + 1];                             \
-            h += ah * bh;                                                               \
-            mid += ah * bl + al * bh;                                                   \
-            l += ((uint32_t)al * (uint32_t)bl) >> 2;                                    \
-        }                                                                               \
-    }
-    LUX__ROW_TERM(0) LUX__ROW_TERM(1) LUX__ROW_TERM(2) LUX__ROW_TERM(3)
-#undef LUX__ROW_TERM
-    if (!LUX__FX_SPLIT_FITS(h)) return 0;
-    *out = h * 65536 + mid + (int32_t)((l + 0x2000u) >> 14);
-    return 1;
-}
-
-#if defined(__GNUC__)
-__attribute__((noinline)) /* apart, so the common path keeps its registers */
-#endif
-static lux_fixed mat4_row_general(const lux_fixed *m, const lux_fixed v[4])
-{
-    return lux__fx_dot4_halves(m[0], v[0], m[4], v[1], m[8], v[2], m[12], v[3]);
-}
-
-void lux__fx_mat4_apply_halves(const lux_fixed m[16], const lux_fixed v[4], lux_fixed out[4])
-{
-    uint32_t any = LUX__FX_SMALL(v[0]) | LUX__FX_SMALL(v[1]) | LUX__FX_SMALL(v[2]) | LUX__FX_SMALL(v[3]);
-    /* unrolled (gcc -Os keeps the loop: a counter, a compare and a branch per entry, per vertex) */
-#define LUX__ANY4(i) (LUX__FX_SMALL(m[i]) | LUX__FX_SMALL(m[i + 1]) | LUX__FX_SMALL(m[i + 2]) | LUX__FX_SMALL(m[i + 3]))
-    any |= LUX__ANY4(0) | LUX__ANY4(4) | LUX__ANY4(8) | LUX__ANY4(12);
-#undef LUX__ANY4
-    int32_t vs[8]; /* the halves of v: high (signed), low */
-    for (int j = 0; j < 4; j++) { vs[2 * j] = v[j] >> 16; vs[2 * j + 1] = (int32_t)((uint32_t)v[j] & 0xffffu); }
-    int small = LUX__FX_SMALL_ALL(any);
-    for (int r = 0; r < 4; r++)
-        if (!small || !mat4_row_small(m + r, vs, &out[r])) out[r] = mat4_row_general(m + r, v);
-}
-
 /* floor(sqrt(x)), bit by bit in 32-bit words (16 steps of a compare and a subtract) */
 static uint32_t isqrt32(uint32_t x)
 {

@@ -304,20 +304,6 @@ static inline lux_fixed lux__fx_dot4(lux_fixed a0, lux_fixed b0, lux_fixed a1, l
 #endif
 }
 
-/* out = m v for a column-major 4x4 m: out[r] = lux__fx_dot4 of row r with v, the same bits. The
- * _halves form shares the split of v between the rows and, when every operand is under 2^27 (see
- * LUX__FX_SMALL), sums the split products of a row in three 32-bit words: a Cortex-M0 then makes
- * a vertex's transform in a few hundred instructions, not eight calls with 64-bit sums. */
-void lux__fx_mat4_apply_halves(const lux_fixed m[16], const lux_fixed v[4], lux_fixed out[4]);
-static inline void lux__fx_mat4_apply(const lux_fixed m[16], const lux_fixed v[4], lux_fixed out[4])
-{
-#if LUX__MUL_HALVES
-    lux__fx_mat4_apply_halves(m, v, out);
-#else
-    for (int r = 0; r < 4; r++) out[r] = lux__fx_dot4(m[r], v[0], m[4 + r], v[1], m[8 + r], v[2], m[12 + r], v[3]);
-#endif
-}
-
 /* round(s * k / 2^16) for the raster's colour levels: s in [0, 1] and k under 2^16 (every use)
  * keep s k + 2^15 under 2^32; anything else takes the exact product. */
 static inline int32_t lux__fx_to_unit_int(lux_fixed s, int32_t k)

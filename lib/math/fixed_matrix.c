@@ -9,6 +9,14 @@ static int64_t shift_round(int64_t w, int sh)
     return (w >> sh) + ((w >> (sh - 1)) & 1);
 }
 
+/* bits of x (0 for 0); a loop, not fixed.h's word search: builders only, less code */
+static int bits64(uint64_t x)
+{
+    int n = 0;
+    while (x) { x >>= 1; n++; }
+    return n;
+}
+
 static uint64_t abs64(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
 
 void lux__mx_set_column(lux__mat_x *m, int c, const int64_t w[4], int frac)
@@ -18,7 +26,7 @@ void lux__mx_set_column(lux__mat_x *m, int c, const int64_t w[4], int frac)
     /* the most fraction bits that keep the largest mantissa within 2^QBITS */
     int e = LUX__MX_EMAX;
     if (mx) {
-        int fit = frac + LUX__MX_QBITS - lux__bit_length64(mx);
+        int fit = frac + LUX__MX_QBITS - bits64(mx);
         if (fit < e) e = fit;
     }
     if (e < LUX__MX_EMIN) e = LUX__MX_EMIN; /* beyond S15.16: saturated, as the API's values */
@@ -72,18 +80,21 @@ void lux__mx_apply(const lux__mat_x *m, const lux_fixed *v, lux_fixed *out, int 
         int64_t s = 0;
         for (int c = 0; c < n; c++) {
             int32_t q = m->q[4 * c + r];
-            if (q) s += lux__muls32(q, v[c]) >> sh[c]; /* projections and rigid motions: mostly zeros */
+            if (!q) continue; /* projections and rigid motions: mostly zeros */
+            /* w = 1 (a vertex, an eye position): q 2^16 >> sh is q << (16 - sh), no product */
+            if (v[c] == LUX_FIXED_ONE) s += (int64_t)((uint64_t)(int64_t)q << (16 - sh[c]));
+            else s += lux__muls32(q, v[c]) >> sh[c];
         }
         out[r] = lux__fx_sat64((s + (1 << 13)) >> 14);
     }
 }
 
-/* a b as a 128-bit (hi, lo) from 32-bit products */
+/* a b as a 128-bit (hi, lo) from 32-bit products (plain products: builders only, so on Armv6-M
+ * libgcc's multiply calls cost less code than the inline halves) */
 static void umul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
 {
-    uint32_t a0 = (uint32_t)a, a1 = (uint32_t)(a >> 32), b0 = (uint32_t)b, b1 = (uint32_t)(b >> 32);
-    uint64_t p00 = lux__mulu32(a0, b0), p01 = lux__mulu32(a0, b1), p10 = lux__mulu32(a1, b0);
-    uint64_t p11 = lux__mulu32(a1, b1);
+    uint64_t a0 = (uint32_t)a, a1 = a >> 32, b0 = (uint32_t)b, b1 = b >> 32;
+    uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
     uint64_t mid = (p00 >> 32) + (uint32_t)p01 + (uint32_t)p10;
     *lo = (mid << 32) | (uint32_t)p00;
     *hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
@@ -122,16 +133,7 @@ lux__wide lux__wd_muldiv(lux__wide a, lux__wide b, lux__wide c)
     return signed_sat(q, neg);
 }
 
-lux__wide lux__wd_mul(lux__wide a, lux__wide b)
-{
-    int neg = (a < 0) ^ (b < 0);
-    uint64_t hi, lo;
-    umul64(abs64(a), abs64(b), &hi, &lo);
-    lo += (uint64_t)1 << (LUX__WIDE_FRAC - 1);
-    hi += lo < ((uint64_t)1 << (LUX__WIDE_FRAC - 1));
-    if (hi >> (LUX__WIDE_FRAC - 1)) return signed_sat(UINT64_MAX, neg); /* 2^63 or more */
-    return signed_sat((hi << (64 - LUX__WIDE_FRAC)) | (lo >> LUX__WIDE_FRAC), neg);
-}
+lux__wide lux__wd_mul(lux__wide a, lux__wide b) { return lux__wd_muldiv(a, b, LUX__WIDE_ONE); }
 
 int lux__wd_normalize3(lux__wide v[3])
 {
@@ -140,19 +142,19 @@ int lux__wd_normalize3(lux__wide v[3])
     uint64_t m = 0;
     for (int i = 0; i < 3; i++) { uint64_t a = abs64(v[i]); if (a > m) m = a; }
     if (m == 0) return 0;
-    int k = lux__bit_length64(m) - 30;
+    int k = bits64(m) - 30;
     int32_t w[3];
     uint64_t ssum = 0;
     for (int i = 0; i < 3; i++) {
         w[i] = (int32_t)(k > 0 ? v[i] >> k : v[i] * ((int64_t)1 << -k)); /* |w| <= 2^30 */
-        ssum += (uint64_t)lux__muls32(w[i], w[i]);                       /* < 3 2^60 */
+        ssum += (uint64_t)((int64_t)w[i] * w[i]);                        /* < 3 2^60 */
     }
     uint32_t r = lux__isqrt64(ssum); /* in [2^29, 2^31) */
     /* one division for the three; |w| <= r, so |w inv| <= 2^62 + r */
     uint64_t inv = (((uint64_t)1 << 62) + r / 2) / r; /* <= 2^33 */
     uint32_t inv_lo = (uint32_t)inv, inv_hi = (uint32_t)(inv >> 32);
     for (int i = 0; i < 3; i++) {
-        int64_t p = lux__mulsu32(w[i], inv_lo) + (int64_t)inv_hi * w[i] * 4294967296;
+        int64_t p = (int64_t)w[i] * inv_lo + (int64_t)inv_hi * w[i] * 4294967296;
         v[i] = (p + ((int64_t)1 << 31)) >> 32; /* 2^62 -> 2^30 */
     }
     return 1;

@@ -21,7 +21,6 @@
 #define S_MULDIV(a, b, c) lux__fx_muldiv(a, b, c)
 #define S_DOT3(a0, b0, a1, b1, a2, b2) lux__fx_dot3(a0, b0, a1, b1, a2, b2)
 #define S_DOT4(a0, b0, a1, b1, a2, b2, a3, b3) lux__fx_dot4(a0, b0, a1, b1, a2, b2, a3, b3)
-#define S_MAT4_APPLY(m, v, out) lux__fx_mat4_apply(m, v, out) /* out[r] = S_DOT4 of row r and v */
 #define S_SQRT(a) lux__fx_sqrt(a)
 #define S_LENGTH3(x, y, z) lux__fx_length3(x, y, z)
 #define S_POW(x, s) lux__fx_pow(x, s)
@@ -55,6 +54,7 @@ typedef int64_t lux__ratio_x;
 #define M_DIV(a, b) lux__wd_muldiv(a, LUX__WIDE_ONE, b)
 #define M_MULDIV(a, b, c) lux__wd_muldiv(a, b, c)
 #define M_DOT3(a0, b0, a1, b1, a2, b2) (lux__wd_mul(a0, b0) + lux__wd_mul(a1, b1) + lux__wd_mul(a2, b2))
+#define M_FINITE(a) ((void)(a), 1)
 #define M_NORMALIZE3(v) lux__wd_normalize3(v)
 #define M_SINCOS_DEG(deg, s, c) lux__wd_sincos_deg(deg, s, c)
 #define MAT_FROM_M(mat, w) lux__mx_from_wide(mat, w)

@@ -3,11 +3,9 @@ void TAG(lux__reset)(lux_context *ctx);
 void TAG(lux__load_identity)(lux_context *ctx);
 void TAG(lux__push_matrix)(lux_context *ctx);
 void TAG(lux__pop_matrix)(lux_context *ctx);
-void TAG(lux__load_matrix)(lux_context *ctx, const SCALAR m[16]);
-void TAG(lux__mult_matrix)(lux_context *ctx, const SCALAR m[16]);
-/* the same from matrix construction values (a fixed context keeps a float matrix's precision) */
-void TAG(lux__load_matrix_m)(lux_context *ctx, const MAT_SCALAR m[16]);
-void TAG(lux__mult_matrix_m)(lux_context *ctx, const MAT_SCALAR m[16]);
+/* in matrix construction values (a fixed context keeps a float matrix's precision) */
+void TAG(lux__load_matrix)(lux_context *ctx, const MAT_SCALAR m[16]);
+void TAG(lux__mult_matrix)(lux_context *ctx, const MAT_SCALAR m[16]);
 void TAG(lux__translate)(lux_context *ctx, SCALAR x, SCALAR y, SCALAR z);
 void TAG(lux__rotate)(lux_context *ctx, SCALAR degrees, SCALAR x, SCALAR y, SCALAR z);
 void TAG(lux__scale)(lux_context *ctx, SCALAR x, SCALAR y, SCALAR z);

@@ -39,6 +39,13 @@ static int TAG(all_finite)(const SCALAR *v, int n)
     return 1;
 }
 
+static int TAG(all_finite_m)(const MAT_SCALAR *v, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (!M_FINITE(v[i])) return 0;
+    return 1;
+}
+
 /* current = current * m, m in construction values */
 static void TAG(post_multiply)(lux_context *ctx, const MAT_SCALAR m[16])
 {
@@ -80,41 +87,21 @@ void TAG(lux__pop_matrix)(lux_context *ctx)
     TAG(matrix_changed)(ctx);
 }
 
-void TAG(lux__load_matrix_m)(lux_context *ctx, const MAT_SCALAR m[16])
+/* m in construction values: a fixed context's entry points widen S15.16 (exactly) or float (to 30
+ * fraction bits) on entry */
+void TAG(lux__load_matrix)(lux_context *ctx, const MAT_SCALAR m[16])
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    if (!m || !TAG(all_finite_m)(m, 16)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     MAT_FROM_M(TAG(current_matrix)(ctx), m);
     TAG(matrix_changed)(ctx);
 }
 
-void TAG(lux__mult_matrix_m)(lux_context *ctx, const MAT_SCALAR m[16])
+void TAG(lux__mult_matrix)(lux_context *ctx, const MAT_SCALAR m[16])
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    if (!m || !TAG(all_finite_m)(m, 16)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     TAG(post_multiply)(ctx, m);
-}
-
-/* a SCALAR matrix argument as construction values, checked first (0: refused, error recorded) */
-static int TAG(matrix_arg)(lux_context *ctx, const SCALAR m[16], MAT_SCALAR out[16])
-{
-    if (!m || !TAG(all_finite)(m, 16)) { lux__error(ctx, LUX_INVALID_VALUE); return 0; }
-    for (int i = 0; i < 16; i++) out[i] = M_FROM_S(m[i]);
-    return 1;
-}
-
-void TAG(lux__load_matrix)(lux_context *ctx, const SCALAR m[16])
-{
-    LUX__OUTSIDE_BEGIN(ctx);
-    MAT_SCALAR w[16];
-    if (TAG(matrix_arg)(ctx, m, w)) TAG(lux__load_matrix_m)(ctx, w);
-}
-
-void TAG(lux__mult_matrix)(lux_context *ctx, const SCALAR m[16])
-{
-    LUX__OUTSIDE_BEGIN(ctx);
-    MAT_SCALAR w[16];
-    if (TAG(matrix_arg)(ctx, m, w)) TAG(post_multiply)(ctx, w);
 }
 
 void TAG(lux__translate)(lux_context *ctx, SCALAR x, SCALAR y, SCALAR z)
@@ -152,12 +139,15 @@ void TAG(lux__rotate)(lux_context *ctx, SCALAR degrees, SCALAR x, SCALAR y, SCAL
     MAT_SCALAR omc = M_ONE - c;
     MAT_SCALAR m[16];
     TAG(set_identity_m)(m);
-    MAT_SCALAR xs = M_MUL(u[0], s), ys = M_MUL(u[1], s), zs = M_MUL(u[2], s);
-    MAT_SCALAR xy = M_MUL(M_MUL(u[0], u[1]), omc), xz = M_MUL(M_MUL(u[0], u[2]), omc),
-               yz = M_MUL(M_MUL(u[1], u[2]), omc);
-    m[0] = M_MUL(M_MUL(u[0], u[0]), omc) + c; m[4] = xy - zs; m[8] = xz + ys;
-    m[1] = xy + zs; m[5] = M_MUL(M_MUL(u[1], u[1]), omc) + c; m[9] = yz - xs;
-    m[2] = xz - ys; m[6] = yz + xs; m[10] = M_MUL(M_MUL(u[2], u[2]), omc) + c;
+    /* entry (r, k) is u_r u_k (1 - c), plus c on the diagonal, plus or minus u_j s off it (j the
+     * third axis: plus below the diagonal's cyclic order, as (x y (1 - c) + z s) at row y) */
+    for (int k = 0; k < 3; k++)
+        for (int r = 0; r < 3; r++) {
+            MAT_SCALAR t = M_MUL(M_MUL(u[r], u[k]), omc);
+            if (r == k) m[4 * k + r] = t + c;
+            else if ((r + 3 - k) % 3 == 1) m[4 * k + r] = t + M_MUL(u[3 - r - k], s);
+            else m[4 * k + r] = t - M_MUL(u[3 - r - k], s);
+        }
     TAG(post_multiply)(ctx, m);
 }
 
@@ -171,23 +161,28 @@ static void TAG(frustum_or_ortho)(lux_context *ctx, const SCALAR p[6], int persp
         lux__error(ctx, LUX_INVALID_VALUE);
         return;
     }
-    MAT_SCALAR l = M_FROM_S(p[0]), r = M_FROM_S(p[1]), b = M_FROM_S(p[2]), t = M_FROM_S(p[3]),
-               n = M_FROM_S(p[4]), f = M_FROM_S(p[5]);
-    MAT_SCALAR m[16];
-    TAG(set_identity_m)(m);
+    MAT_SCALAR v[6];
+    for (int i = 0; i < 6; i++) v[i] = M_FROM_S(p[i]);
+    MAT_SCALAR l = v[0], r = v[1], b = v[2], t = v[3], n = v[4], f = v[5];
     MAT_SCALAR k = perspective ? M_ADD(n, n) : M_INT(2), rl = M_SUB(r, l), tb = M_SUB(t, b), nf = M_SUB(n, f),
                fn = M_SUB(f, n);
-    m[0] = M_DIV(k, rl);
-    m[5] = M_DIV(k, tb);
-    MAT_SCALAR x = M_DIV(M_ADD(r, l), rl), y = M_DIV(M_ADD(t, b), tb), z = M_DIV(M_ADD(f, n), perspective ? nf : fn);
+    /* the quotients 2n / (r - l), 2n / (t - b) (2 for ortho), and x, y, z */
+    const MAT_SCALAR num[5] = {k, k, M_ADD(r, l), M_ADD(t, b), M_ADD(f, n)};
+    const MAT_SCALAR den[5] = {rl, tb, rl, tb, perspective ? nf : fn};
+    MAT_SCALAR q[5];
+    for (int i = 0; i < 5; i++) q[i] = M_DIV(num[i], den[i]);
+    MAT_SCALAR m[16];
+    TAG(set_identity_m)(m);
+    m[0] = q[0];
+    m[5] = q[1];
     if (perspective) {
-        m[8] = x; m[9] = y; m[10] = z;
+        m[8] = q[2]; m[9] = q[3]; m[10] = q[4];
         m[11] = -M_ONE;
         m[14] = M_MULDIV(k, f, nf);
         m[15] = M_ZERO;
     } else {
         m[10] = M_DIV(-k, fn);
-        m[12] = -x; m[13] = -y; m[14] = -z;
+        m[12] = -q[2]; m[13] = -q[3]; m[14] = -q[4];
     }
     TAG(post_multiply)(ctx, m);
 }
@@ -225,15 +220,21 @@ static void TAG(cross3)(const MAT_SCALAR a[3], const MAT_SCALAR b[3], MAT_SCALAR
     out[2] = M_MUL(a[0], b[1]) - M_MUL(a[1], b[0]);
 }
 
+static MAT_SCALAR TAG(dot3_m)(const MAT_SCALAR a[3], const MAT_SCALAR b[3])
+{
+    return M_DOT3(a[0], b[0], a[1], b[1], a[2], b[2]);
+}
+
 /* gluLookAt: p = eye, centre, up */
 void TAG(lux__look_at)(lux_context *ctx, const SCALAR p[9])
 {
     LUX__OUTSIDE_BEGIN(ctx);
     if (!TAG(all_finite)(p, 9)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    MAT_SCALAR e[3] = {M_FROM_S(p[0]), M_FROM_S(p[1]), M_FROM_S(p[2])};
-    MAT_SCALAR f[3] = {M_SUB(M_FROM_S(p[3]), e[0]), M_SUB(M_FROM_S(p[4]), e[1]), M_SUB(M_FROM_S(p[5]), e[2])};
-    MAT_SCALAR up[3] = {M_FROM_S(p[6]), M_FROM_S(p[7]), M_FROM_S(p[8])};
-    MAT_SCALAR s[3], u[3];
+    MAT_SCALAR w[9]; /* eye, centre, up */
+    for (int i = 0; i < 9; i++) w[i] = M_FROM_S(p[i]);
+    const MAT_SCALAR *e = w, *up_in = w + 6;
+    MAT_SCALAR f[3], up[3], s[3], u[3];
+    for (int i = 0; i < 3; i++) { f[i] = M_SUB(w[3 + i], e[i]); up[i] = up_in[i]; }
     if (!M_NORMALIZE3(f) || !M_NORMALIZE3(up)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     TAG(cross3)(f, up, s);
     if (!M_NORMALIZE3(s)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
@@ -243,9 +244,9 @@ void TAG(lux__look_at)(lux_context *ctx, const SCALAR p[9])
     m[0] = s[0]; m[4] = s[1]; m[8] = s[2];
     m[1] = u[0]; m[5] = u[1]; m[9] = u[2];
     m[2] = -f[0]; m[6] = -f[1]; m[10] = -f[2];
-    m[12] = -M_DOT3(s[0], e[0], s[1], e[1], s[2], e[2]);
-    m[13] = -M_DOT3(u[0], e[0], u[1], e[1], u[2], e[2]);
-    m[14] = M_DOT3(f[0], e[0], f[1], e[1], f[2], e[2]);
+    m[12] = -TAG(dot3_m)(s, e);
+    m[13] = -TAG(dot3_m)(u, e);
+    m[14] = TAG(dot3_m)(f, e);
     TAG(post_multiply)(ctx, m);
 }
 

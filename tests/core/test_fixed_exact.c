@@ -153,24 +153,6 @@ static void test_div(void **state)
     }
 }
 
-static void test_mat4_apply(void **state)
-{
-    (void)state;
-    for (long n = 0; n < SAMPLES / 8; n++) {
-        lux_fixed m[16], v[4], out[4];
-        int small = (int)(n % 3); /* 0: any size, 1: under 2^27, 2: under 2^27 but one past it */
-        for (int i = 0; i < 16; i++) m[i] = small ? rnd32() >> 5 : rnd32();
-        for (int i = 0; i < 4; i++) v[i] = small ? rnd32() >> 5 : rnd32();
-        size_t pick = (size_t)n >> 4;
-        if (small == 2) { if (n & 8) m[pick % 16] = edges[pick % NEDGES]; else v[pick % 4] = edges[pick % NEDGES]; }
-        if (n & 16) { m[(pick * 7) % 16] = 0; m[(pick * 3) % 16] = 0; m[(pick * 5) % 16] = 0; } /* zeros are skipped */
-        lux__fx_mat4_apply_halves(m, v, out);
-        for (int r = 0; r < 4; r++)
-            if (out[r] != ref_dot4(m[r], v[0], m[4 + r], v[1], m[8 + r], v[2], m[12 + r], v[3]))
-                fail_msg("mat4_apply row %d (sample %ld)", r, n);
-    }
-}
-
 /* the 64-bit formulation lux__fx_normalize3 had before its 32-bit products (the reference) */
 static uint32_t ref_isqrt(uint64_t v)
 {
@@ -257,7 +239,6 @@ int main(void)
         cmocka_unit_test(test_div),
         cmocka_unit_test(test_isqrt),
         cmocka_unit_test(test_normalize),
-        cmocka_unit_test(test_mat4_apply),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -254,6 +254,29 @@ static void test_wide_ops(void **state)
     }
 }
 
+/* lux__mx_apply against the formula in __int128: the sum of each
+ * entry times the component, exact, rounded once */
+static void test_apply_exact(void **state)
+{
+    (void)state;
+    for (int i = 0; i < 20000; i++) {
+        lux__mat_x m;
+        for (int k = 0; k < 16; k++) m.q[k] = (int32_t)(rnd_wide() >> 32) >> (i % 3); /* under 2^30 */
+        for (int c = 0; c < 4; c++) m.e[c] = (int8_t)(17 + (i + 5 * c) % 14);
+        lux_fixed v[4], out[4];
+        for (int k = 0; k < 4; k++) v[k] = (lux_fixed)(rnd_wide() >> 32);
+        if (i & 1) v[3] = LUX_FIXED_ONE; /* a point: the product-free path */
+        lux__mx_apply(&m, v, out, 4);
+        for (int r = 0; r < 4; r++) {
+            i128 s = 0; /* units 2^-30: each product taken down e - 14 bits, floored, as documented */
+            for (int c = 0; c < 4; c++) s += ((i128)m.q[4 * c + r] * v[c]) >> (m.e[c] - 14);
+            s = (s + (1 << 13)) >> 14;
+            int32_t want = s > INT32_MAX ? INT32_MAX : s < -INT32_MAX ? -INT32_MAX : (int32_t)s;
+            if (out[r] != want) fail_msg("apply row %d: %d, want %d", r, out[r], want);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -262,6 +285,7 @@ int main(void)
         cmocka_unit_test(test_get_matrix_rounds),
         cmocka_unit_test(test_huge_values),
         cmocka_unit_test(test_wide_ops),
+        cmocka_unit_test(test_apply_exact),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
