@@ -40,6 +40,7 @@ are written to \`build/conformance/\`.
 |---|---|---|---|
 | float | at least 99.9% of pixels | - | at most 0.1% of pixels |
 | fixed | at least 99% of pixels | at most 4, away from edges (below) | - |
+| fixed against lux float (issue 5) | at least 99.95% of pixels | at most 2, away from edges | - |
 
 Issue 4 asks the fixed pipeline for "none beyond 4". Taken literally over every pixel, Mesa's own
 two drivers fail it against each other on 11 of these scenes: at a silhouette or crease, which

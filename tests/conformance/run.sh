@@ -11,6 +11,8 @@
 # Thresholds, per scene and per Mesa driver (issue 4):
 #   float:  at least 99.9% of pixels within 1 level of Mesa, at most 0.1% covered in only one image
 #   fixed:  at least 99% within 1, no channel more than 4 levels off
+#   fixed against lux float (issue 5): at least 99.95% within 1, no channel more than 2 levels off
+#           away from edges (every scene meets 99.9947% and 1 since the fixed matrices keep 30 bits)
 # The noise floor is softpipe against llvmpipe on the same scene. Against llvmpipe every scene is
 # enforced. Against softpipe a scene is enforced when softpipe and llvmpipe themselves agree within
 # the same thresholds; where they do not (they split smooth quads along different diagonals), the
@@ -41,6 +43,7 @@ PROBE=${PROBE:-$BUILD/bin/lux-png-probe}
 
 FLOAT_THRESH="--min-within1 99.9 --max-coverage-pct 0.1"
 FIXED_THRESH="--min-within1 99 --max-diff-interior 4"
+FX_FLOAT_THRESH="--min-within1 99.95 --max-diff-interior 2"
 
 # ---- one scene (run in parallel by the main part below) ----------------------------------------
 # Writes $OUT/NAME.tsv: one line per comparison,
@@ -123,10 +126,10 @@ if [ "${1:-}" = "--one" ]; then
             printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$p" "$d" "$1" "$2" "$3" "$4" \
                 "$5" "$6" "$st" >> "$tsv"
         done
-        # issue 5: the fixed-point pipeline against the float one, at the fixed thresholds
+        # issue 5: the fixed-point pipeline against the float one, at its own (tighter) thresholds
         if [ $p = fixed ]; then
             if [ $ok_fixed = 1 ] && [ $ok_float = 1 ]; then
-                set -- $(diff_line "$o-fixed.png" "$o-float.png" "$o-fixed-float-heat.png" $FIXED_THRESH)
+                set -- $(diff_line "$o-fixed.png" "$o-float.png" "$o-fixed-float-heat.png" $FX_FLOAT_THRESH)
                 if [ "$7" = 0 ]; then st=pass; elif [ "$7" = 1 ]; then st=FAIL; else st=error; fi
                 printf '%s\tfixed\tlux-float\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$1" "$2" "$3" "$4" \
                     "$5" "$6" "$st" >> "$tsv"
