@@ -1,6 +1,7 @@
 /* Fixed-point functions of the fixed pipeline (see fixed.h). Integer code only: this file must
  * build with LUX_NO_FLOAT for a chip without an FPU, and the cross build proves it. */
 #include "math/fixed.h"
+#include "math/fixed_matrix.h"
 
 /* high word of a b (32 x 32 -> 64); on Armv6-M from 16-bit halves, all in 32-bit words */
 static uint32_t umulhi32(uint32_t a, uint32_t b)
@@ -81,52 +82,6 @@ lux_fixed lux__fx_muldiv(lux_fixed a, lux_fixed b, lux_fixed c)
     int64_t half = (c > 0 ? c : -(int64_t)c) / 2;
     n += n >= 0 ? half : -half;
     return lux__fx_sat64(n / c);
-}
-
-/* one row of lux__fx_mat4_apply_halves with every operand under 2^27: the split of
- * lux__fx_dot4_halves, each product >> 2 as H 2^30 + M 2^14 + (L >> 2), in 32-bit sums */
-static inline int mat4_row_small(const lux_fixed *m, const int32_t vs[8], lux_fixed *out)
-{
-    int32_t h = 0, mid = 0;
-    uint32_t l = 0;
-#define LUX__ROW_TERM(j)                                                                \
-    {                                                                                   \
-        int32_t a = m[4 * (j)];                                                         \
-        if (a != 0) { /* projections and rigid motions are mostly zeros */              \
-            int32_t ah = a >> 16, al = (int32_t)((uint32_t)a & 0xffffu);                \
-            int32_t bh = vs[2 * (j)], bl = vs[2 * (j) + 1];                             \
-            h += ah * bh;                                                               \
-            mid += ah * bl + al * bh;                                                   \
-            l += ((uint32_t)al * (uint32_t)bl) >> 2;                                    \
-        }                                                                               \
-    }
-    LUX__ROW_TERM(0) LUX__ROW_TERM(1) LUX__ROW_TERM(2) LUX__ROW_TERM(3)
-#undef LUX__ROW_TERM
-    if (!LUX__FX_SPLIT_FITS(h)) return 0;
-    *out = h * 65536 + mid + (int32_t)((l + 0x2000u) >> 14);
-    return 1;
-}
-
-#if defined(__GNUC__)
-__attribute__((noinline)) /* apart, so the common path keeps its registers */
-#endif
-static lux_fixed mat4_row_general(const lux_fixed *m, const lux_fixed v[4])
-{
-    return lux__fx_dot4_halves(m[0], v[0], m[4], v[1], m[8], v[2], m[12], v[3]);
-}
-
-void lux__fx_mat4_apply_halves(const lux_fixed m[16], const lux_fixed v[4], lux_fixed out[4])
-{
-    uint32_t any = LUX__FX_SMALL(v[0]) | LUX__FX_SMALL(v[1]) | LUX__FX_SMALL(v[2]) | LUX__FX_SMALL(v[3]);
-    /* unrolled (gcc -Os keeps the loop: a counter, a compare and a branch per entry, per vertex) */
-#define LUX__ANY4(i) (LUX__FX_SMALL(m[i]) | LUX__FX_SMALL(m[i + 1]) | LUX__FX_SMALL(m[i + 2]) | LUX__FX_SMALL(m[i + 3]))
-    any |= LUX__ANY4(0) | LUX__ANY4(4) | LUX__ANY4(8) | LUX__ANY4(12);
-#undef LUX__ANY4
-    int32_t vs[8]; /* the halves of v: high (signed), low */
-    for (int j = 0; j < 4; j++) { vs[2 * j] = v[j] >> 16; vs[2 * j + 1] = (int32_t)((uint32_t)v[j] & 0xffffu); }
-    int small = LUX__FX_SMALL_ALL(any);
-    for (int r = 0; r < 4; r++)
-        if (!small || !mat4_row_small(m + r, vs, &out[r])) out[r] = mat4_row_general(m + r, v);
 }
 
 /* floor(sqrt(x)), bit by bit in 32-bit words (16 steps of a compare and a subtract) */
@@ -317,7 +272,7 @@ static void sincos_q30(int64_t x, int64_t *s, int64_t *c)
     *c = one - ((x2 * tc) >> 30) / 2;
 }
 
-void lux__fx_sincos_deg(lux_fixed degrees, lux_fixed *s, lux_fixed *c)
+void lux__wd_sincos_deg(lux_fixed degrees, lux__wide *s, lux__wide *c)
 {
     const int32_t full = 360 << 16, quarter = 90 << 16, eighth = 45 << 16;
     int32_t d = degrees % full;
@@ -331,13 +286,18 @@ void lux__fx_sincos_deg(lux_fixed degrees, lux_fixed *s, lux_fixed *c)
     int64_t sn, cs;
     sincos_q30(((int64_t)r * deg_to_rad) >> 30, &sn, &cs);
     if (swap) { int64_t t = sn; sn = cs; cs = t; }
-    int64_t ss, cc;
     switch (quadrant) {
-    case 0: ss = sn; cc = cs; break;
-    case 1: ss = cs; cc = -sn; break;
-    case 2: ss = -sn; cc = -cs; break;
-    default: ss = -cs; cc = sn; break;
+    case 0: *s = sn; *c = cs; break;
+    case 1: *s = cs; *c = -sn; break;
+    case 2: *s = -sn; *c = -cs; break;
+    default: *s = -cs; *c = sn; break;
     }
+}
+
+void lux__fx_sincos_deg(lux_fixed degrees, lux_fixed *s, lux_fixed *c)
+{
+    int64_t ss, cc;
+    lux__wd_sincos_deg(degrees, &ss, &cc);
     *s = (lux_fixed)((ss + (1 << 13)) >> 14);
     *c = (lux_fixed)((cc + (1 << 13)) >> 14);
 }
