@@ -76,6 +76,20 @@ void lux__mx_apply(const lux__mat_x *m, const lux_fixed *v, lux_fixed *out, int 
     /* q v is in units of 2^-(e + 16); taken down e - 14 bits, 2^-30 for every column */
     int sh[4];
     for (int c = 0; c < n; c++) sh[c] = m->e[c] - 14;
+#if !LUX__MUL_HALVES
+    if (n == 4) {
+        /* with a 64-bit product in one instruction, every product straight: the same sums as the
+         * loop below (a zero mantissa adds 0, and w = 1 is exactly the shift), without its tests;
+         * a vertex costs a third of the instructions */
+        const int32_t *q = m->q;
+        for (int r = 0; r < 4; r++) {
+            int64_t s = (((int64_t)q[r] * v[0]) >> sh[0]) + (((int64_t)q[4 + r] * v[1]) >> sh[1]) +
+                        (((int64_t)q[8 + r] * v[2]) >> sh[2]) + (((int64_t)q[12 + r] * v[3]) >> sh[3]);
+            out[r] = lux__fx_sat64((s + (1 << 13)) >> 14);
+        }
+        return;
+    }
+#endif
     for (int r = 0; r < n; r++) {
         int64_t s = 0;
         for (int c = 0; c < n; c++) {
