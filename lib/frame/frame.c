@@ -155,6 +155,8 @@ static void bin_pass_job(void *arg, int part)
     if (!p->entry) memset(cur, 0, sizeof(uint32_t) * (size_t)p->b->count);
     for (size_t i = lo; i < hi; i++) {
         int a, z;
+        /* the bounds of the record sixteen ahead (the other core assembled many of them) */
+        if (i + 16 < hi) LUX__PREFETCH(&p->rec[i + 16].bbox, sizeof p->rec[i].bbox, 0);
         bin_span(p->b, &p->rec[i], &a, &z);
         if (p->entry)
             for (int k = a; k <= z; k++) p->entry[cur[k]++] = (uint32_t)i;
