@@ -14,6 +14,7 @@
 #define LUX__TILE_ROWS 64             /* rows of a tile job when rendering with threads, at most */
 #define LUX__TILE_ROWS_MIN 16         /* and at least (each tile a triangle touches sets it up again) */
 #define LUX__MAX_PARTS 32             /* jobs one draw is split into at most */
+#define LUX__PEND_MAX 8               /* a parallel draw's parts left where they were filled */
 
 /* ctx->enabled bits */
 #define LUX__EN_LIGHTING 0x001u
@@ -89,6 +90,10 @@ struct lux_context {
     /* frame */
     int deferred;                  /* clears and triangles are recorded, rendered by lux_finish */
     lux__sink sink;                /* the recorded frame (deferred mode) */
+    /* the last parallel draw's records, left in its parts' shares (lux__frame_add_parts): part p
+     * holds pend_count[p] records from sink.rec + pend_start[p]; they follow the sink's count */
+    int pend_parts;
+    uint32_t pend_start[LUX__PEND_MAX], pend_count[LUX__PEND_MAX];
     uint8_t *work, *work_end;      /* desc.work, aligned: records from the start, a draw's lit
                                       vertices borrowed from the end */
     size_t rec_cap_full;           /* sink.cap when no draw borrows the end */
@@ -137,6 +142,12 @@ static inline lux__rtri *lux__frame_slot(const lux_context *ctx, const lux__sink
     if (sink->count + 4 < sink->cap) LUX__PREFETCH(&sink->rec[sink->count + 4], sizeof(lux__rtri), 1);
     return &sink->rec[sink->count];
 }
+/* frame.c: the records of a parallel draw's parts (filled in shares of the free records, in
+ * order) join the frame. Up to LUX__PEND_MAX parts stay where they are, to be binned there; more
+ * are closed up at once. lux__frame_settle closes them up; anything that records into ctx->sink
+ * (a clear, begin/end, a draw) settles first. */
+void lux__frame_add_parts(lux_context *ctx, const lux__sink *part, int parts);
+void lux__frame_settle(lux_context *ctx);
 /* frame.c: a per-pixel shaded triangle and its varyings (two records, or none when only one fits). */
 void lux__frame_emit_phong(lux_context *ctx, lux__sink *sink, const lux__rtri *t, const lux__varyings *v);
 /* frame.c: borrow `bytes` (aligned to 8) from the end of the work memory for the current draw, or

@@ -318,6 +318,7 @@ void lux_clear(lux_context *ctx, lux_bitfield mask)
     if (!c.flags) return;
     for (int k = 0; k < 4; k++) c.v[0].c[k] = ctx->clear_color[k];
     c.v[0].z = ctx->clear_depth;
+    lux__frame_settle(ctx);
     lux__frame_emit(ctx, &ctx->sink, &c);
 }
 
@@ -329,6 +330,7 @@ void lux_begin(lux_context *ctx, lux_enum mode)
 {
     LUX__OUTSIDE_BEGIN(ctx);
     if (!valid_mode(mode)) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    lux__frame_settle(ctx); /* vertices between begin and end record into the sink's end */
     ctx->prim_mode = mode;
     ctx->prim_count = 0;
 }

@@ -17,11 +17,18 @@ uint32_t lux__frame_flags(const lux_context *ctx)
     return f;
 }
 
+/* One past the last record in use: the sink's, or the last pending part's. */
+static size_t records_end(const lux_context *ctx)
+{
+    int last = ctx->pend_parts - 1;
+    return last < 0 ? ctx->sink.count : (size_t)ctx->pend_start[last] + ctx->pend_count[last];
+}
+
 void *lux__work_borrow(lux_context *ctx, size_t bytes, size_t records)
 {
     if (!ctx->work) return NULL;
     /* in deferred mode the records the borrower may still produce must fit in front of it */
-    size_t keep = ctx->deferred ? ctx->sink.count + 1 + records : 0;
+    size_t keep = ctx->deferred ? records_end(ctx) + 1 + records : 0;
     if (keep > (size_t)(ctx->work_end - ctx->work) / sizeof(lux__rtri)) return NULL;
     uint8_t *used = ctx->deferred ? (uint8_t *)(ctx->sink.rec + keep) : ctx->work;
     if (bytes > (size_t)(ctx->work_end - used)) return NULL;
@@ -43,6 +50,74 @@ void lux__run_jobs(const lux_context *ctx, lux_job_fn fn, void *arg, int count)
         return;
     }
     for (int i = 0; i < count; i++) fn(arg, i);
+}
+
+/* Closing up: parts (records at from[p], n[p] of them, in order) move down to follow the sink's
+ * records. */
+typedef struct close_up {
+    lux__rtri *rec;
+    const uint32_t *from, *n;
+    uint32_t to[LUX__MAX_PARTS];
+} close_up;
+
+static void close_up_job(void *arg, int part)
+{
+    const close_up *c = (const close_up *)arg;
+    if (c->n[part] && c->to[part] != c->from[part])
+        memcpy(c->rec + c->to[part], c->rec + c->from[part], c->n[part] * sizeof(lux__rtri));
+}
+
+static void close_up_parts(lux_context *ctx, const uint32_t *from, const uint32_t *n, int parts)
+{
+    close_up c;
+    c.rec = ctx->sink.rec;
+    c.from = from;
+    c.n = n;
+    size_t at = ctx->sink.count;
+    for (int p = 0; p < parts; p++) {
+        c.to[p] = (uint32_t)at;
+        at += n[p];
+    }
+    /* when no part that moves starts below the end of the new places (the usual case: all the
+     * records fit in the first share), no new place overlaps any part's records, so the parts
+     * move in parallel (if there are enough to pay for handing out the jobs); else one by one,
+     * in order (each moves down, over nothing still to be read) */
+    int parallel = parts > 1 && at - ctx->sink.count >= 4096;
+    for (int p = 0; p < parts; p++)
+        if (n[p] && c.to[p] != from[p] && from[p] < at) parallel = 0;
+    if (parallel) {
+        lux__run_jobs(ctx, close_up_job, &c, parts);
+    } else {
+        for (int p = 0; p < parts; p++)
+            if (n[p] && c.to[p] != from[p]) memmove(c.rec + c.to[p], c.rec + from[p], n[p] * sizeof(lux__rtri));
+    }
+    ctx->sink.count = at;
+}
+
+void lux__frame_settle(lux_context *ctx)
+{
+    if (!ctx->pend_parts) return;
+    close_up_parts(ctx, ctx->pend_start, ctx->pend_count, ctx->pend_parts);
+    ctx->pend_parts = 0;
+}
+
+void lux__frame_add_parts(lux_context *ctx, const lux__sink *part, int parts)
+{
+    lux__frame_settle(ctx);
+    uint32_t from[LUX__MAX_PARTS], n[LUX__MAX_PARTS];
+    for (int p = 0; p < parts; p++) {
+        from[p] = (uint32_t)(part[p].rec - ctx->sink.rec);
+        n[p] = (uint32_t)part[p].count;
+    }
+    if (parts > LUX__PEND_MAX) { close_up_parts(ctx, from, n, parts); return; }
+    /* the parts wait where they are, empty ones too: binning then reads part p's records in job
+     * p, which the job runner gives the core that assembled them (moving the records would cost
+     * more than binning them in place) */
+    for (int p = 0; p < parts; p++) {
+        ctx->pend_start[p] = from[p];
+        ctx->pend_count[p] = n[p];
+    }
+    ctx->pend_parts = parts;
 }
 
 static void replay(const lux__target *target, const lux__rtri *t)
@@ -131,38 +206,49 @@ static void bin_span(const bins *b, const lux__rtri *r, int *first, int *last)
     if (*last > b->count - 1) *last = b->count - 1;
 }
 
-/* Binning is a counting sort of the records by bin. With threads and many records it runs as
- * jobs over contiguous ranges of records: each range counts its records per bin, the counts are
- * turned into each range's place in each bin (bin by bin, range by range, so a bin still lists
- * its records in recording order), and each range fills in its entries. */
+/* Binning is a counting sort of the records by bin, over ranges of records: the sink's (split
+ * into pieces when there are many and threads to share them) and each pending part's. Each range
+ * counts its records per bin (into its cursors), the counts are turned into each range's place in
+ * each bin (bin by bin, range by range, so a bin still lists its records in recording order), and
+ * each range fills in its entries. With threads and many records the ranges run as jobs. */
+#define LUX__BIN_RANGES (LUX__MAX_PARTS + LUX__PEND_MAX)
 typedef struct bin_pass {
     bins *b;
     const lux__rtri *rec;
-    size_t n;                    /* records */
-    int parts;
+    int ranges, first_job;       /* first_job: the range job 0 takes (the first pending part's) */
+    uint32_t lo[LUX__BIN_RANGES], hi[LUX__BIN_RANGES]; /* range q: records lo[q] .. hi[q] - 1 */
     size_t stride;               /* words from one range's cursors to the next: whole cache lines */
-    uint32_t *cursor;            /* parts x bins: counts, then where each range's next entry goes */
+    uint32_t *cursor;            /* ranges x bins: counts, then where each range's next entry goes */
     uint32_t *entry;             /* NULL while counting */
 } bin_pass;
 
-/* One pass over range `part` of the records: without entries yet it counts them per bin (into
- * its cursors), else it fills them in at its cursors. */
-static void bin_pass_job(void *arg, int part)
+/* One pass over range q of the records: without entries yet it counts them per bin (into its
+ * cursors), else it fills them in at its cursors. */
+static void bin_pass_job(void *arg, int job)
 {
     bin_pass *p = (bin_pass *)arg;
-    uint32_t *cur = p->cursor + (size_t)part * p->stride;
-    size_t lo = p->n * (size_t)part / (size_t)p->parts, hi = p->n * (size_t)(part + 1) / (size_t)p->parts;
+    /* job j takes range (j + first_job) mod ranges: the pending parts' ranges come first, in
+     * the jobs numbered as the parts were, so that a part is binned where it was assembled */
+    int q = job + p->first_job < p->ranges ? job + p->first_job : job + p->first_job - p->ranges;
+    uint32_t *cur = p->cursor + (size_t)q * p->stride;
     if (!p->entry) memset(cur, 0, sizeof(uint32_t) * (size_t)p->b->count);
-    for (size_t i = lo; i < hi; i++) {
+    for (uint32_t i = p->lo[q]; i < p->hi[q]; i++) {
         int a, z;
         /* the bounds of the record sixteen ahead (the other core assembled many of them) */
-        if (i + 16 < hi) LUX__PREFETCH(&p->rec[i + 16].bbox, sizeof p->rec[i].bbox, 0);
+        if (i + 16 < p->hi[q]) LUX__PREFETCH(&p->rec[i + 16].bbox, sizeof p->rec[i].bbox, 0);
         bin_span(p->b, &p->rec[i], &a, &z);
         if (p->entry)
-            for (int k = a; k <= z; k++) p->entry[cur[k]++] = (uint32_t)i;
+            for (int k = a; k <= z; k++) p->entry[cur[k]++] = i;
         else
             for (int k = a; k <= z; k++) cur[k]++;
     }
+}
+
+static void add_range(bin_pass *p, size_t lo, size_t hi)
+{
+    p->lo[p->ranges] = (uint32_t)lo;
+    p->hi[p->ranges] = (uint32_t)hi;
+    p->ranges++;
 }
 
 static void bin_records(lux_context *ctx, bins *b, int rows, int count)
@@ -181,39 +267,48 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
     bin_pass p;
     p.b = b;
     p.rec = ctx->sink.rec;
-    p.n = ctx->sink.count;
+    p.ranges = 0;
+    size_t n = ctx->sink.count, records = n;
+    for (int k = 0; k < ctx->pend_parts; k++) records += ctx->pend_count[k];
     /* enough records per job to pay for handing the jobs out */
-    int threads = lux__threads(ctx);
-    p.parts = threads > 1 && p.n >= 4096 ? (threads * 2 < LUX__MAX_PARTS ? threads * 2 : LUX__MAX_PARTS) : 1;
-    /* start (count + 1 words) and the cursors (parts x count) first; the entries then below them:
-     * a larger borrow from the same end of the work memory leaves the first where it is (8 bytes
-     * for its alignment) */
-    /* each range's cursors start a 64-byte line of their own: two ranges' counts in one line
-     * would move it between the cores at every record (false sharing) */
-    p.stride = p.parts > 1 ? ((size_t)count + 15u) & ~(size_t)15u : (size_t)count;
-    size_t head = (size_t)count + 1u + 16u + (size_t)p.parts * p.stride;
+    int threads = lux__threads(ctx), parallel = threads > 1 && records >= 4096;
+    int pieces = parallel && n >= 4096 ? (threads * 2 < LUX__MAX_PARTS ? threads * 2 : LUX__MAX_PARTS) : n > 0;
+    for (int q = 0; q < pieces; q++) add_range(&p, n * (size_t)q / (size_t)pieces, n * (size_t)(q + 1) / (size_t)pieces);
+    p.first_job = ctx->pend_parts ? p.ranges : 0;
+    for (int k = 0; k < ctx->pend_parts; k++)
+        add_range(&p, ctx->pend_start[k], (size_t)ctx->pend_start[k] + ctx->pend_count[k]);
+    if (p.ranges < 2) parallel = 0;
+    /* with jobs each range's cursors start a 64-byte line of their own: two ranges' counts in
+     * one line would move it between the cores at every record (false sharing) */
+    p.stride = parallel ? ((size_t)count + 15u) & ~(size_t)15u : (size_t)count;
+    /* start (count + 1 words) and the cursors (ranges x stride, after up to 15 words to align
+     * them) first; the entries then below them: a larger borrow from the same end of the work
+     * memory leaves the first where it is (8 bytes for its alignment) */
+    size_t head = (size_t)count + 1u + 16u + (size_t)p.ranges * p.stride;
     uint32_t *start = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * head, 0);
     if (!start) return;
     p.cursor = start + count + 1;
-    if (p.parts > 1) p.cursor += (16u - ((uintptr_t)p.cursor / 4u) % 16u) % 16u;
+    if (parallel) p.cursor += (16u - ((uintptr_t)p.cursor / 4u) % 16u) % 16u;
     p.entry = NULL;
-    lux__run_jobs(ctx, bin_pass_job, &p, p.parts);
+    if (parallel) lux__run_jobs(ctx, bin_pass_job, &p, p.ranges);
+    else for (int q = 0; q < p.ranges; q++) bin_pass_job(&p, q);
     /* the counts become where each bin starts and where each range's entries go in it; their sum
      * is the number of entries (too many for 32-bit indices: no bins, every tile scans) */
     size_t total = 0;
     for (int k = 0; k < count; k++) {
         start[k] = (uint32_t)total;
-        for (int q = 0; q < p.parts; q++) {
-            uint32_t *cur = &p.cursor[(size_t)q * p.stride + (size_t)k], n = *cur;
+        for (int q = 0; q < p.ranges; q++) {
+            uint32_t *cur = &p.cursor[(size_t)q * p.stride + (size_t)k], m = *cur;
             *cur = (uint32_t)total;
-            total += n;
+            total += m;
         }
     }
     if (total > UINT32_MAX / 4u - head - 4u) return;
     start[count] = (uint32_t)total;
     p.entry = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * (total + head) + 8u, 0);
     if (!p.entry) return;
-    lux__run_jobs(ctx, bin_pass_job, &p, p.parts);
+    if (parallel) lux__run_jobs(ctx, bin_pass_job, &p, p.ranges);
+    else for (int q = 0; q < p.ranges; q++) bin_pass_job(&p, q);
     b->start = start;
     b->entry = p.entry;
 }
@@ -292,6 +387,7 @@ lux_status lux_finish(lux_context *ctx)
         int count = (d->height + d->band_rows - 1) / d->band_rows;
         bins b;
         bin_records(ctx, &b, d->band_rows, count);
+        if (!b.entry) lux__frame_settle(ctx); /* no room for bins: every band scans the records */
         for (int k = 0; k < count; k++) {
             lux__target t = ctx->full;
             t.buf_y0 = t.y0 = k * d->band_rows;
@@ -314,11 +410,13 @@ lux_status lux_finish(lux_context *ctx)
         int tiles = (d->height + rows - 1) / rows;
         bins b;
         bin_records(ctx, &b, rows, tiles);
+        if (!b.entry) lux__frame_settle(ctx);
         lux__run_jobs(ctx, tile_job, &b, tiles);
         lux__work_return(ctx);
         flush(ctx, 0, d->height, ctx->full.color);
     }
     ctx->sink.count = 0;
+    ctx->pend_parts = 0;
     if (ctx->sink.overflow) {
         ctx->sink.overflow = 0;
         return LUX_ERR_WORK;

@@ -526,7 +526,6 @@ typedef struct TAG(draw_job) {
     int drawcount, first, lo, nverts, ntris, parts;
     TAG(lux__lit_vertex) *lit;
     lux__sink part[LUX__MAX_PARTS];
-    lux__rtri *dest[LUX__MAX_PARTS]; /* where each part's records close up to */
 } TAG(draw_job);
 
 static void TAG(light_job)(void *arg, int part)
@@ -624,13 +623,6 @@ static void TAG(assemble_job)(void *arg, int part)
     j->part[part] = sink;
 }
 
-static void TAG(close_up_job)(void *arg, int part)
-{
-    TAG(draw_job) *j = (TAG(draw_job) *)arg;
-    const lux__sink *k = &j->part[part];
-    if (k->count && j->dest[part] != k->rec) memcpy(j->dest[part], k->rec, k->count * sizeof(lux__rtri));
-}
-
 static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
                               const void *const *lists, int drawcount)
 {
@@ -675,8 +667,8 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
         TAG(assemble_job)(&j, 0);
         ctx->sink = j.part[0];
     } else {
-        /* each job fills its own share of the free records; the shares are then closed up in job
-         * order, which is the order a single thread would have produced */
+        /* each job fills its own share of the free records; the shares then join the frame in
+         * job order, which is the order a single thread would have produced */
         size_t free_recs = ctx->sink.cap - ctx->sink.count, share = free_recs / (size_t)j.parts;
         for (int p = 0; p < j.parts; p++) {
             j.part[p].rec = ctx->sink.rec + ctx->sink.count + (size_t)p * share;
@@ -694,22 +686,7 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
             TAG(assemble_job)(&j, 0);
             ctx->sink = j.part[0];
         } else {
-            /* when all the records fit in the first share (the usual case), no part's new place
-             * overlaps any part's records, so the parts move in parallel (if there are enough to
-             * pay for handing out the jobs); else one by one, in order (each moves down, over
-             * nothing still to be read) */
-            size_t total = 0;
-            for (int p = 0; p < j.parts; p++) {
-                j.dest[p] = ctx->sink.rec + ctx->sink.count + total;
-                total += j.part[p].count;
-            }
-            if (total <= share && total >= 4096) {
-                lux__run_jobs(ctx, TAG(close_up_job), &j, j.parts);
-            } else {
-                for (int p = 1; p < j.parts; p++)
-                    if (j.part[p].count) memmove(j.dest[p], j.part[p].rec, j.part[p].count * sizeof(lux__rtri));
-            }
-            ctx->sink.count += total;
+            lux__frame_add_parts(ctx, j.part, j.parts);
         }
     }
     lux__work_return(ctx);
@@ -722,6 +699,7 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
                     const void *const *lists, int drawcount)
 {
     if (ctx->dirty) TAG(validate)(ctx);
+    lux__frame_settle(ctx); /* the last draw's parts, before this one records */
     if (TAG(draw_lit_once)(ctx, mode, first, counts, type, lists, drawcount)) return;
     /* no work memory for the whole vertex range: stream through a direct-mapped vertex cache, the
      * largest power of two (up to 4096 vertices) that the spare work memory holds beside the

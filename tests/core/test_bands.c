@@ -57,7 +57,7 @@ static void flush_cb(void *user, const lux_band *band)
 #define LONG_REPEAT 8400 /* even: the strip's winding continues as without it */
 static int long_list;
 
-static int draw_long_list(lux_context *ctx)
+static int draw_long_list(lux_context *ctx, float y)
 {
     static float pos[2 * (LONG_QUADS + 1) * 3];
     static uint32_t idx[2 * (LONG_QUADS + 1) + LONG_REPEAT];
@@ -71,7 +71,7 @@ static int draw_long_list(lux_context *ctx)
     for (i = 0; i < LONG_REPEAT; i++) idx[n++] = (uint32_t)(nv / 2 - 1);
     for (i = nv / 2; i < nv; i++) idx[n++] = (uint32_t)i;
     lux_load_identity(ctx);
-    lux_translatef(ctx, 0, 0, -3);
+    lux_translatef(ctx, 0, y, -3);
     lux_normal3f(ctx, 0.2f, 0.1f, 1);
     lux_color4f(ctx, 0.3f, 0.8f, 0.5f, 1);
     lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, pos);
@@ -96,6 +96,22 @@ static int scene(lux_context *ctx)
     lux_load_identity(ctx);
     lux_clear_color(ctx, 0.1f, 0.2f, 0.3f, 1);
     lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
+    if (long_list == 2) {
+        /* threads leave a long draw's parts where they were filled: another draw, a clear and
+         * begin/end after one must record behind them, not over them (each would overwrite the
+         * last strip's first triangle, at the left edge, which nothing else covers) */
+        tris += draw_long_list(ctx, 0.6f);
+        tris += draw_long_list(ctx, -0.9f);
+        lux_clear(ctx, LUX_DEPTH_BUFFER_BIT);
+        tris += draw_long_list(ctx, -0.2f);
+        lux_load_identity(ctx);
+        lux_begin(ctx, LUX_TRIANGLES);
+        lux_vertex3f(ctx, 0.6f, -1.2f, -3);
+        lux_vertex3f(ctx, 1.2f, -1.2f, -3);
+        lux_vertex3f(ctx, 1.0f, -0.6f, -3);
+        lux_end(ctx);
+        return tris + 1;
+    }
     lux_enable(ctx, LUX_DEPTH_TEST);
     lux_enable(ctx, LUX_LIGHTING);
     lux_enable(ctx, LUX_LIGHT0);
@@ -146,7 +162,7 @@ static int scene(lux_context *ctx)
     lux_vertex3f(ctx, 0.5f, -1.2f, 3);
     lux_end(ctx);
     tris += 3; /* clipping may split it */
-    if (long_list) tris += draw_long_list(ctx);
+    if (long_list) tris += draw_long_list(ctx, 0);
     return tris;
 }
 
@@ -223,7 +239,7 @@ static void render_banded(lux_format f, int rows, int threads)
     }
     color = malloc(cbytes);
     depth = malloc(dbytes);
-    work_size = lux_work_size(&d, long_list ? 128 + LONG_REPEAT + 2 * LONG_QUADS : 128);
+    work_size = lux_work_size(&d, long_list ? 128 + 3 * (LONG_REPEAT + 2 * LONG_QUADS) : 128);
     work = malloc(work_size);
     assert_non_null(color);
     assert_non_null(depth);
@@ -241,7 +257,7 @@ static void render_banded(lux_format f, int rows, int threads)
     if (st != LUX_OK)
         fail_msg("lux_init with band_rows %d, threads %d: %s", rows, threads, lux_status_string(st));
     tris = scene(ctx);
-    assert_true(tris < 128 + (long_list ? LONG_REPEAT + 2 * LONG_QUADS : 0));
+    assert_true(tris < 128 + (long_list ? 3 * (LONG_REPEAT + 2 * LONG_QUADS) : 0));
     st = lux_finish(ctx);
     assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
     if (st != LUX_OK)
@@ -301,6 +317,7 @@ static void test_tiles_identical_long_list(void **state)
     static unsigned char without[BH * BW * 4];
     int i, strip = 0;
     (void)state;
+    long_list = 0; /* (a failed run of the other numeric may have left it set) */
     render_full(LUX_RGBA8888);
     memcpy(without, full_color, sizeof without);
     long_list = 1;
@@ -314,6 +331,14 @@ static void test_tiles_identical_long_list(void **state)
     render_banded(LUX_RGBA8888, 0, 2);
     render_banded(LUX_RGBA8888, 0, 3);
     render_banded(LUX_RGBA8888, 7, 2);
+    /* long draws followed by a clear, a draw, begin/end and a draw */
+    long_list = 2;
+    render_full(LUX_RGBA8888);
+    render_banded(LUX_RGBA8888, 0, 2);
+    render_banded(LUX_RGBA8888, 0, 4);
+    render_full(LUX_RGB565);
+    render_banded(LUX_RGB565, 16, 2);
+    render_banded(LUX_RGB565, 0, 2);
     long_list = 0;
 }
 
