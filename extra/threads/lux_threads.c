@@ -16,8 +16,10 @@
  *
  * A renderer runs a few short batches a frame (lighting, assembly, tiles), so sleeping on a
  * condition variable between them would cost a wake-up each time (tens of microseconds on a VM,
- * several per cent of a 1 ms frame). Before sleeping, a worker polls the batch counter for a few
- * microseconds, and the caller polls `unfinished`; both then sleep as before. Those counters are
+ * several per cent of a 1 ms frame). Before sleeping, a worker polls the batch counter for 0.3 ms
+ * (longer than a frame's serial parts usually are: on S2 with 4000 rounds, about 75 us here, a
+ * worker slept in half the frames), and the caller polls `unfinished` as long; both then sleep as
+ * before. Those counters are
  * also read without the mutex, so every access to them is atomic (GCC/clang builtins).
  */
 #define _POSIX_C_SOURCE 200809L
@@ -28,6 +30,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 struct lux_thread_pool {
@@ -56,23 +59,39 @@ struct lux_thread_pool {
 #define RELAX() ((void)0)
 #endif
 #define SPIN_ROUNDS 4000 /* of pause: some 10-100 microseconds, then sleep */
+#define SPIN_NS 300000L  /* and at least this long by the clock */
 #else /* no atomics: never poll, always sleep */
 #define LOAD(p) (*(p))
 #define STORE(p, v) (*(p) = (v))
 #define RELAX() ((void)0)
 #define SPIN_ROUNDS 0
+#define SPIN_NS 0L
 #endif
 
-/* Poll while *p equals `value`: 1 once it differs, 0 when the rounds run out. Called without the
+/* Poll while *p equals `value`: 1 once it differs, 0 when the time runs out. Called without the
  * mutex. */
+static long elapsed_ns(const struct timespec *t0)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (long)(t.tv_sec - t0->tv_sec) * 1000000000L + (t.tv_nsec - t0->tv_nsec);
+}
+
 static int spin_while(const unsigned *p, unsigned value)
 {
-    for (int i = 0; i < SPIN_ROUNDS; i++) {
+    struct timespec t0;
+    if (SPIN_NS > 0)
+        clock_gettime(CLOCK_MONOTONIC, &t0);
+    for (int i = 0;; i++) {
         if (LOAD(p) != value)
             return 1;
         RELAX();
+        /* a pause lasts from a few to over a hundred cycles depending on the core: rounds alone
+         * would spin for 10 or for 100 microseconds; the clock, read every 256 rounds, keeps
+         * the spin as long as a frame's serial parts usually are */
+        if (i >= SPIN_ROUNDS && (SPIN_NS <= 0 || ((i & 255) == 0 && elapsed_ns(&t0) >= SPIN_NS)))
+            return 0;
     }
-    return 0;
 }
 
 static void set_err(char *err, size_t err_size, const char *msg, int code)

@@ -6,8 +6,8 @@
  *   lux_thread_pool_destroy(pool);
  *
  * A pool of N threads is the calling thread plus N - 1 workers, created once by
- * lux_thread_pool_create and kept waiting between runs (polling briefly, then on a condition
- * variable): no thread is created per frame or per run. lux_thread_pool_run(pool, fn, arg, count)
+ * lux_thread_pool_create and kept waiting between runs (polling for 0.3 ms, then on a condition
+ * variable: a busy core for that long after each run, which a renderer's next batch usually ends): no thread is created per frame or per run. lux_thread_pool_run(pool, fn, arg, count)
  * calls fn(arg, i) exactly once for every i in 0..count-1, on the caller and the workers, and
  * returns when all calls have returned. Thread t of N (the caller is 0) takes its own indices t,
  * t + N, t + 2N, ... one at a time, then the last ones left by the thread with most left: the same
