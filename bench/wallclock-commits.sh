@@ -75,6 +75,9 @@ out=$repo/bench/wallclock.md
   echo "with threads, which callgrind (above) counts about the same: lux-render built at each"
   echo "commit's parent and at the commit, the two taking turns $reps times on each configuration,"
   echo "each run about half a second; median frames/s of each side, measured on the day given."
+  echo "On this shared VM, whose speed drifts by up to 1.5x within minutes, a row scatters by about"
+  echo "5% either way (compare the rows' absolute values): the commit messages give the alternating"
+  echo "runs made when each change was written, usually on a quieter machine."
   echo "Each cell: before -> after (change)."
   echo
   echo "| commit | date | change | S1 float 2t | S2 float 2t | S4 float 2t | S2 fixed 2t |"
