@@ -167,6 +167,22 @@ def parse_bench(text):
     return r
 
 
+def cpu_balance(frames=150):
+    """Two copies of lux-render (S3, 1 thread) at once: frames/s of each, slower first. On a VM
+    the two vCPUs may run at different speeds (another tenant on one host core); a 2-thread
+    speed-up can be no better than twice the slower one's share, whatever the code does."""
+    argv = [LUX_RENDER, os.path.join(SCENES_DIR, "s3_fill.scene"), "--bench", str(frames), "--threads", "1"]
+    try:
+        procs = [subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+                 for _ in range(2)]
+        fps = [parse_bench(p.communicate(timeout=120)[0]).get("frames/s") for p in procs]
+    except (OSError, subprocess.SubprocessError):
+        return None
+    if any(f is None for f in fps):
+        return None
+    return sorted(fps)
+
+
 def command(scene, cfg, frames):
     name, kind, numeric, threads, opts, colour = cfg
     path = os.path.join(SCENES_DIR, scene[1])
@@ -281,6 +297,7 @@ def bench(args):
                 r["triangles_per_frame"] = tpf[0]
 
     # timed runs, configurations in turn
+    meta["machine"]["balance_before"] = cpu_balance()
     stat0, cpu0, wall0 = proc_stat(), CPU_SECONDS[0], time.monotonic()
     for rep in range(args.reps):
         log("repetition %d of %d" % (rep + 1, args.reps))
@@ -305,6 +322,7 @@ def bench(args):
                 r["checksums"].append(b["checksum"])
 
     stat1, cpu1, wall1 = proc_stat(), CPU_SECONDS[0], time.monotonic()
+    meta["machine"]["balance_after"] = cpu_balance()
     if stat0 and stat1 and wall1 > wall0:
         cap = (os.cpu_count() or 1) * (wall1 - wall0)
         others = max(0.0, (stat1[0] - stat0[0]) - (cpu1 - cpu0))
@@ -463,7 +481,9 @@ def history_entry(meta, res):
             fps["%s %s" % (sid, name)] = round(r["median_fps"], 2)
     return {"date": meta["date"], "commit": meta["commit"], "note": meta["note"] or "", "fps": fps,
             "load": round(max(meta["machine"]["load"][0], meta["machine"].get("load_after", [0])[0]), 2),
-            "others_share": round(meta["machine"].get("others_share", -1), 3)}
+            "others_share": round(meta["machine"].get("others_share", -1), 3),
+            "balance": [round(b[0] / b[1], 3) for b in (meta["machine"].get("balance_before"),
+                                                         meta["machine"].get("balance_after")) if b]}
 
 
 def read_history(path):
@@ -508,6 +528,13 @@ def results_markdown(meta, scenes, res, checks, micro, targets, failures, histor
     if others is not None:
         L.append("- during the timed runs, other processes used %.0f%% of the machine's CPU time and "
                  "the benchmarks %.0f%% (/proc/stat)" % (100 * others, 100 * m.get("ours_share", 0)))
+    bal = [b for b in (m.get("balance_before"), m.get("balance_after")) if b]
+    if bal:
+        L.append("- the two CPUs, each running one copy of S3 on 1 thread at the same time, before and after "
+                 "the timed runs: %s frames/s (slower / faster: %s); below about 0.9 one CPU is slowed from "
+                 "outside and every 2-thread number with it" % (
+                     "; ".join("%.0f and %.0f" % (b[0], b[1]) for b in bal),
+                     ", ".join("%.2f" % (b[0] / b[1]) for b in bal)))
     busy = max(m["load"][0], m.get("load_after", [0])[0])
     if (others if others is not None else busy / (m["cpus"] or 1)) > 0.15:
         L.append("- **warning**: other processes competed for the CPUs during this run (load average "
