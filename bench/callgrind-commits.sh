@@ -12,27 +12,11 @@
 #   sh bench/callgrind-commits.sh COMMIT...      (e.g. $(git rev-list --reverse A..B))
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
-repo=$(cd "$here/.." && pwd)
-build=${BUILD:-build}
-case $build in /*) ;; *) build=$repo/$build ;; esac
-work=$build/cgc
+. "$here/commit-binaries.sh"
 mkdir -p "$work"
 rows=$work/rows.tsv
 touch "$rows"
 
-# lux-render of a commit, built once
-binary() {
-  c=$(git -C "$repo" rev-parse --short=7 "$1")
-  if [ ! -x "$work/bin-$c" ]; then
-    rm -rf "$work/wt-$c"
-    git -C "$repo" worktree add -q --detach "$work/wt-$c" "$c"
-    make -C "$work/wt-$c" -j2 build/bin/lux-render >"$work/build-$c.log" 2>&1 ||
-      { echo "callgrind-commits: build of $c failed, see $work/build-$c.log" >&2; exit 1; }
-    cp "$work/wt-$c/build/bin/lux-render" "$work/bin-$c"
-    git -C "$repo" worktree remove --force "$work/wt-$c"
-  fi
-  echo "$work/bin-$c"
-}
 
 # instructions per frame: binary scene args...
 per_frame() {

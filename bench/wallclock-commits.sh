@@ -12,27 +12,12 @@
 #   sh bench/wallclock-commits.sh COMMIT...
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
-repo=$(cd "$here/.." && pwd)
-build=${BUILD:-build}
-case $build in /*) ;; *) build=$repo/$build ;; esac
-work=$build/cgc
+. "$here/commit-binaries.sh"
 reps=${REPS:-5}
 mkdir -p "$work"
 rows=$work/wall.tsv
 touch "$rows"
 
-binary() {
-  c=$(git -C "$repo" rev-parse --short=7 "$1")
-  if [ ! -x "$work/bin-$c" ]; then
-    rm -rf "$work/wt-$c"
-    git -C "$repo" worktree add -q --detach "$work/wt-$c" "$c"
-    make -C "$work/wt-$c" -j2 build/bin/lux-render >"$work/build-$c.log" 2>&1 ||
-      { echo "wallclock-commits: build of $c failed, see $work/build-$c.log" >&2; exit 1; }
-    cp "$work/wt-$c/build/bin/lux-render" "$work/bin-$c"
-    git -C "$repo" worktree remove --force "$work/wt-$c"
-  fi
-  echo "$work/bin-$c"
-}
 
 fps() { # binary scene frames args...
   b=$1; s=$2; n=$3; shift 3
