@@ -128,11 +128,20 @@ static void replay(const lux__target *target, const lux__rtri *t)
 
 typedef char lux__varyings_fit[(sizeof(lux__varyings) <= sizeof(lux__rtri)) ? 1 : -1];
 
-/* Whether a triangle record touches the frame (computing its bounding box): a viewport may lie
- * outside the frame, and what falls outside is not recorded at all. */
+/* Whether a triangle record touches the frame and the viewport (computing its bounding box, cut
+ * to the viewport: a triangle in the guard band reaches past it, where GL's clipping would have
+ * cut it off): a viewport may lie outside the frame, and what falls outside is not recorded. */
 static int in_frame(const lux_context *ctx, lux__rtri *r)
 {
-    return lux__raster_bbox(r) && r->bbox[0] < ctx->desc.width && r->bbox[1] < ctx->desc.height;
+    if (!lux__raster_bbox(r)) return 0;
+    const int *vp = ctx->viewport; /* x, y from the bottom, width, height (clamped by lux_viewport) */
+    int x0 = vp[0], x1 = vp[0] + vp[2], y0 = ctx->desc.height - (vp[1] + vp[3]), y1 = ctx->desc.height - vp[1];
+    if (r->bbox[0] < x0) r->bbox[0] = (int16_t)(x0 < 0 ? 0 : x0);
+    if (r->bbox[2] > x1) r->bbox[2] = (int16_t)(x1 < 0 ? 0 : x1);
+    if (r->bbox[1] < y0) r->bbox[1] = (int16_t)(y0 < 0 ? 0 : y0);
+    if (r->bbox[3] > y1) r->bbox[3] = (int16_t)(y1 < 0 ? 0 : y1);
+    return r->bbox[0] < r->bbox[2] && r->bbox[1] < r->bbox[3] && r->bbox[0] < ctx->desc.width &&
+           r->bbox[1] < ctx->desc.height;
 }
 
 /* n records that go together (a triangle and, for per-pixel shading, its varyings): rasterised now,

@@ -14,6 +14,15 @@ static SCALAR TAG(plane_dist)(const SCALAR c[4], int plane)
     return (plane & 1) ? S_SUB(c[3], a) : S_ADD(c[3], a);
 }
 
+/* Outcode bits: 0..5 outside clip plane i (plane_dist < 0), 6 at the eye point (w = 0), 7 outside
+ * the guard band |x|, |y| <= 2 w. Triangles inside the near and far planes and the guard band are
+ * not clipped: the rasteriser only visits the pixels of its target, and window coordinates from
+ * the guard band (within half a viewport of it, and a viewport within LUX_MAX_SIZE of the frame)
+ * stay inside its +-4 LUX_MAX_SIZE. A clipped triangle becomes a fan of up to seven: a quad that
+ * overlaps the view on every side (S3) was six triangles for every tile to set up. */
+#define LUX__OUT_EYE (1u << 6)
+#define LUX__OUT_GUARD (1u << 7)
+#define LUX__OUT_CLIP (0x30u | LUX__OUT_EYE | LUX__OUT_GUARD) /* what makes a triangle clipped */
 static uint32_t TAG(outcode)(const SCALAR c[4])
 {
     uint32_t code = 0;
@@ -24,9 +33,14 @@ static uint32_t TAG(outcode)(const SCALAR c[4])
         if (w + c[k] < 0) code |= 1u << (2 * k);
         if (w - c[k] < 0) code |= 2u << (2 * k);
     }
+    if (2 * w + c[0] < 0 || 2 * w - c[0] < 0 || 2 * w + c[1] < 0 || 2 * w - c[1] < 0) code |= LUX__OUT_GUARD;
 #else
     for (int p = 0; p < 6; p++)
         if (!(TAG(plane_dist)(c, p) >= S_ZERO)) code |= 1u << p; /* NaN counts as outside */
+    SCALAR w2 = S_ADD(c[3], c[3]);
+    if (!(S_ADD(w2, c[0]) >= S_ZERO && S_SUB(w2, c[0]) >= S_ZERO && S_ADD(w2, c[1]) >= S_ZERO &&
+          S_SUB(w2, c[1]) >= S_ZERO))
+        code |= LUX__OUT_GUARD;
 #endif
     return code;
 }
@@ -123,13 +137,13 @@ static void TAG(set_rcolor)(uint16_t out[4], const SCALAR c[4])
     for (int k = 0; k < 4; k++) out[k] = (uint16_t)S_TO_UNIT_INT(TAG(clamp01)(c[k]), LUX__C_MAX);
 }
 
-/* Snap a lit vertex for the triangles that will share it: outcode, and inside the view volume its
+/* Snap a lit vertex for the triangles that will share it: outcode, and where no clipping needs it its
  * window position and colours (the projection is per vertex, not per triangle). */
 static void TAG(finish_vertex)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
 {
     v->outcode = TAG(outcode)(v->clip);
-    if (v->outcode) return;
-    if (!(v->clip[3] > S_ZERO)) { v->outcode = 1u << 6; return; } /* w = 0: the eye point itself */
+    if (v->outcode & LUX__OUT_CLIP) return;
+    if (!(v->clip[3] > S_ZERO)) { v->outcode = LUX__OUT_EYE; return; } /* w = 0: the eye point itself */
     TAG(project)(ctx, v->clip, &v->win);
     TAG(set_rcolor)(v->win.c, v->color[0]);
     if (TAG(uses_back)(ctx)) TAG(set_rcolor)(v->back16, v->color[1]);
@@ -261,14 +275,14 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
 {
     if (ctx->enabled & LUX__EN_CULL_FACE && ctx->cull_mode == LUX_FRONT_AND_BACK) return;
     uint32_t oa = a->outcode, ob = b->outcode, oc = c->outcode;
-    if (oa & ob & oc) return; /* all outside one plane */
+    if (oa & ob & oc & 0x3fu) return; /* all outside one plane */
     int flat = ctx->shade_model == LUX_FLAT;
     int phong = TAG(per_pixel)(ctx) && !flat;
-    if (!(oa | ob | oc)) {
+    if (!((oa | ob | oc) & LUX__OUT_CLIP)) {
         const lux__rvert *rvp[3];
         const uint16_t *backp[3];
         SCALAR w[3];
-        /* inside the view volume: the vertices are projected already */
+        /* inside the near and far planes and the guard band: the vertices are projected already */
         const TAG(lux__lit_vertex) *in[3] = {a, b, c};
         int32_t var[3][LUX__VARYINGS];
         for (int i = 0; i < 3; i++) {
@@ -281,8 +295,8 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
         TAG(emit_polygon)(ctx, sink, rvp, backp, flat ? flatc : NULL, w, 3, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL);
         return;
     }
-    if ((oa | ob | oc) & (1u << 6)) return; /* a vertex at the eye point itself */
-    TAG(triangle_clipped)(ctx, sink, a, b, c, provoking, oa | ob | oc, phong);
+    if ((oa | ob | oc) & LUX__OUT_EYE) return; /* a vertex at the eye point itself */
+    TAG(triangle_clipped)(ctx, sink, a, b, c, provoking, (oa | ob | oc) & 0x3fu, phong);
 }
 
 /* A triangle crossing the view volume's boundary: clipped, projected, emitted. Apart from

@@ -52,14 +52,14 @@ typedef struct TAG(lux__material_params) {
 } TAG(lux__material_params);
 
 /* A transformed and lit vertex: clip coordinates, front and back colours (clipping interpolates
- * these), and, for a vertex inside the view volume (outcode 0), its window position and colours
+ * these), and, for a vertex that needs no clipping (no LUX__OUT_CLIP bit), its window position and colours
  * already snapped, so the triangles sharing it do not project it again. */
 typedef struct TAG(lux__lit_vertex) {
     SCALAR clip[4];
     SCALAR color[2][4];
     SCALAR eye[3], normal[3]; /* per-pixel shading only: eye position and normal, interpolated */
     uint32_t outcode;
-    lux__rvert win;        /* window x, y, z and the front colour; valid when outcode == 0 */
+    lux__rvert win;        /* window x, y, z and the front colour; valid then */
     uint16_t back16[4];    /* the back colour, snapped */
 } TAG(lux__lit_vertex);
 

@@ -1486,18 +1486,25 @@ static void test_viewport(void **state)
     lux_load_identity(ctx);
     lux_matrix_mode(ctx, LUX_MODELVIEW);
     lux_load_identity(ctx);
-    /* a quad over all of NDC */
-    quad(ctx, -1, -1, 1, 1, 0, 1, 1, 1);
-    lux_finish(ctx);
-    for (y = 0; y < H; y++)
-        for (x = 0; x < W; x++) {
-            e[y * W + x] = (unsigned char)(x >= 4 && x < 20 && y >= 8 && y < 16);
-            g[y * W + x] = (unsigned char)(covered(&tu_fb0, x, y) != 0);
-            bad += e[y * W + x] != g[y * W + x];
+    /* a quad over all of NDC, then quads reaching past it: 1.5 (inside the guard band, not
+     * clipped, so the raster must stop at the viewport itself) and 3 (clipped); each covers the
+     * viewport and nothing else */
+    static const double reach[] = {1, 1.5, 3};
+    for (size_t k = 0; k < sizeof reach / sizeof reach[0]; k++) {
+        clear_all(ctx);
+        quad(ctx, -reach[k], -reach[k], reach[k], reach[k], 0, 1, 1, 1);
+        lux_finish(ctx);
+        for (y = 0; y < H; y++)
+            for (x = 0; x < W; x++) {
+                e[y * W + x] = (unsigned char)(x >= 4 && x < 20 && y >= 8 && y < 16);
+                g[y * W + x] = (unsigned char)(covered(&tu_fb0, x, y) != 0);
+                bad += e[y * W + x] != g[y * W + x];
+            }
+        if (bad) {
+            print_mask("viewport (4, 8, 16, 8)", e, g, W, H);
+            fail_msg("viewport (4,8,16,8), a quad to NDC +-%g: %d pixels wrong [%s]", reach[k], bad,
+                     tu_numeric_label());
         }
-    if (bad) {
-        print_mask("viewport (4, 8, 16, 8)", e, g, W, H);
-        fail_msg("viewport (4,8,16,8): %d pixels wrong [%s]", bad, tu_numeric_label());
     }
     /* NDC (0.5, 0.5) lands on window (4 + 12, 8 + 6); one pixel is 1/8 NDC in x, 1/4 in y: a quad
      * from window (15, 13) to (17, 15) */
