@@ -33,14 +33,18 @@ static uint32_t TAG(outcode)(const SCALAR c[4])
         if (w + c[k] < 0) code |= 1u << (2 * k);
         if (w - c[k] < 0) code |= 2u << (2 * k);
     }
-    if (2 * w + c[0] < 0 || 2 * w - c[0] < 0 || 2 * w + c[1] < 0 || 2 * w - c[1] < 0) code |= LUX__OUT_GUARD;
+    /* inside the sides of the view volume is inside the guard band */
+    if ((code & 0xfu) && (2 * w + c[0] < 0 || 2 * w - c[0] < 0 || 2 * w + c[1] < 0 || 2 * w - c[1] < 0))
+        code |= LUX__OUT_GUARD;
 #else
     for (int p = 0; p < 6; p++)
         if (!(TAG(plane_dist)(c, p) >= S_ZERO)) code |= 1u << p; /* NaN counts as outside */
-    SCALAR w2 = S_ADD(c[3], c[3]);
-    if (!(S_ADD(w2, c[0]) >= S_ZERO && S_SUB(w2, c[0]) >= S_ZERO && S_ADD(w2, c[1]) >= S_ZERO &&
-          S_SUB(w2, c[1]) >= S_ZERO))
-        code |= LUX__OUT_GUARD;
+    if (code & 0xfu) { /* inside the sides of the view volume is inside the guard band */
+        SCALAR w2 = S_ADD(c[3], c[3]);
+        if (!(S_ADD(w2, c[0]) >= S_ZERO && S_SUB(w2, c[0]) >= S_ZERO && S_ADD(w2, c[1]) >= S_ZERO &&
+              S_SUB(w2, c[1]) >= S_ZERO))
+            code |= LUX__OUT_GUARD;
+    }
 #endif
     return code;
 }
@@ -229,7 +233,8 @@ static void TAG(put_rvert)(lux__rvert *d, const lux__rvert *s, const uint16_t c[
  * then its fan of triangles to the frame. back16 gives each vertex's snapped back colour;
  * flat != NULL: the provoking vertex's front and back colours for every vertex. */
 static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rvert *const *rv, const uint16_t *const *back16,
-                              const uint16_t *const *flat, const SCALAR *w, int n, const int32_t (*var)[LUX__VARYINGS])
+                              const uint16_t *const *flat, const SCALAR *w, int n, const int32_t (*var)[LUX__VARYINGS],
+                              uint32_t cut)
 {
     int64_t area = 0;
     for (int i = 1; i + 1 < n; i++) area += lux__area2(rv[0], rv[i], rv[i + 1]);
@@ -242,6 +247,7 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
     uint32_t flags = lux__frame_flags(ctx);
     if (ctx->shade_model == LUX_FLAT) flags |= LUX__R_AFFINE;
     if (var) flags |= LUX__R_PHONG | (front ? 0u : LUX__R_BACK);
+    flags |= cut;
     for (int i = 1; i + 1 < n; i++) {
         lux__rtri scratch, *t = var ? &scratch : lux__frame_slot(ctx, sink, &scratch);
         int i1 = i, i2 = i + 1;
@@ -292,7 +298,9 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
             if (phong) TAG(varyings_of)(in[i], var[i]);
         }
         const uint16_t *flatc[2] = {provoking->win.c, provoking->back16};
-        TAG(emit_polygon)(ctx, sink, rvp, backp, flat ? flatc : NULL, w, 3, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL);
+        /* a vertex outside a side of the view volume (inside the guard band): cut to the viewport */
+        TAG(emit_polygon)(ctx, sink, rvp, backp, flat ? flatc : NULL, w, 3, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL,
+                          ((oa | ob | oc) & 0xfu) ? LUX__R_CUT : 0u);
         return;
     }
     if ((oa | ob | oc) & LUX__OUT_EYE) return; /* a vertex at the eye point itself */
@@ -335,7 +343,7 @@ static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(l
         rvp[i] = &rv[i];
         backp[i] = back16[i];
     }
-    TAG(emit_polygon)(ctx, sink, rvp, backp, NULL, w, n, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL);
+    TAG(emit_polygon)(ctx, sink, rvp, backp, NULL, w, n, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL, 0u);
 }
 
 /* The triangle k of a primitive of `count` vertices, as positions in the vertex list (GL's rules;

@@ -33,6 +33,7 @@ typedef struct lux__rvert {
 #define LUX__R_PHONG 0x40u         /* per-pixel shading: the next record holds the varyings */
 #define LUX__R_BACK 0x80u          /* per-pixel shading of a back face */
 #define LUX__R_FUNC_SHIFT 8        /* depth function - LUX_NEVER, 3 bits */
+#define LUX__R_CUT 0x800u          /* may reach past the viewport (guard band): the frame cuts its box */
 
 typedef struct lux__rtri {
     lux__rvert v[3];   /* with positive area in the y-down window (clockwise on screen) */
