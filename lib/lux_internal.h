@@ -161,6 +161,11 @@ static inline int lux__threads(const lux_context *ctx)
 {
     return ctx->desc.jobs.run && ctx->desc.jobs.threads > 1 ? ctx->desc.jobs.threads : 1;
 }
+/* pipeline/indices.c: the smallest and largest index (*lo > *hi: none) of a draw's lists (NULL:
+ * one list of consecutive vertices from `first`), nindices in all; with threads and many indices
+ * as jobs. */
+void lux__index_range(const lux_context *ctx, lux_enum type, int first, const int *counts, const void *const *lists,
+                      int drawcount, int64_t nindices, int32_t *lo, int32_t *hi);
 /* frame.c: the flags word of a triangle record under the current state. */
 uint32_t lux__frame_flags(const lux_context *ctx);
 

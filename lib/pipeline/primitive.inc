@@ -483,60 +483,6 @@ LUX__INLINE_FAST int32_t TAG(index_at)(lux_enum type, const void *indices, int f
     return (int32_t)(((const uint32_t *)indices)[k] & 0x7fffffffu);
 }
 
-/* The smallest and largest index of a list, folded into *lo and *hi: one loop per index type (a
- * serial pass before the lighting jobs, so it is kept to a few instructions an index). */
-static void TAG(index_range)(lux_enum type, const void *indices, int first, int count, int32_t *lo, int32_t *hi)
-{
-    if (count <= 0) return;
-    int32_t a = *lo, b = *hi;
-    if (!indices) {
-        a = first < a ? first : a;
-        b = first + count - 1 > b ? first + count - 1 : b;
-    } else if (type == LUX_UNSIGNED_BYTE) {
-        const uint8_t *p = (const uint8_t *)indices;
-        for (int k = 0; k < count; k++) { a = p[k] < a ? p[k] : a; b = p[k] > b ? p[k] : b; }
-    } else if (type == LUX_UNSIGNED_SHORT) {
-        const uint16_t *p = (const uint16_t *)indices;
-        for (int k = 0; k < count; k++) { a = p[k] < a ? p[k] : a; b = p[k] > b ? p[k] : b; }
-    } else {
-        const uint32_t *p = (const uint32_t *)indices;
-        for (int k = 0; k < count; k++) {
-            int32_t i = (int32_t)(p[k] & 0x7fffffffu); /* as index_at */
-            a = i < a ? i : a;
-            b = i > b ? i : b;
-        }
-    }
-    *lo = a;
-    *hi = b;
-}
-
-/* The index range of a draw's lists (in list order, indices numbered across them) as jobs: part p
- * folds the p-th of `parts` slices of them. */
-typedef struct TAG(range_job) {
-    lux_enum type;
-    const int *counts;
-    const void *const *lists;
-    int first, drawcount, parts;
-    int64_t total;                 /* indices in all the lists */
-    int32_t lo[LUX__MAX_PARTS], hi[LUX__MAX_PARTS];
-} TAG(range_job);
-
-static void TAG(range_part)(void *arg, int part)
-{
-    TAG(range_job) *r = (TAG(range_job) *)arg;
-    int64_t a = r->total * part / r->parts, b = r->total * (part + 1) / r->parts, base = 0;
-    int32_t lo = INT32_MAX, hi = -1;
-    size_t size = r->type == LUX_UNSIGNED_BYTE ? 1u : r->type == LUX_UNSIGNED_SHORT ? 2u : 4u;
-    for (int d = 0; d < r->drawcount && base < b; base += r->counts[d], d++) {
-        int64_t k0 = a > base ? a - base : 0, k1 = b - base < r->counts[d] ? b - base : r->counts[d];
-        if (k1 <= k0) continue;
-        const uint8_t *ix = (const uint8_t *)r->lists[d] + (size_t)k0 * size;
-        TAG(index_range)(r->type, ix, r->first + (int)k0, (int)(k1 - k0), &lo, &hi);
-    }
-    r->lo[part] = lo;
-    r->hi[part] = hi;
-}
-
 /* A draw whose vertices are lit once into borrowed work memory, then assembled by index. A draw is
  * one or more index lists of one primitive type (lux_multi_draw_elements); triangles are numbered
  * across the lists, and each job assembles a contiguous range of those numbers. */
@@ -648,27 +594,14 @@ static void TAG(assemble_job)(void *arg, int part)
 static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
                               const void *const *lists, int drawcount)
 {
-    int32_t lo = INT32_MAX, hi = -1;
+    int32_t lo, hi;
     int64_t ntris = 0, nindices = 0;
     for (int d = 0; d < drawcount; d++) {
         nindices += counts[d];
         ntris += TAG(prim_triangles)(mode, counts[d]);
     }
     int threads = lux__threads(ctx);
-    if (threads > 1 && lists && nindices >= 8192) {
-        /* a serial pass that the other threads would wait for: in parts too */
-        TAG(range_job) r;
-        r.type = type; r.counts = counts; r.lists = lists; r.first = first; r.drawcount = drawcount;
-        r.total = nindices;
-        r.parts = threads * 2 < LUX__MAX_PARTS ? threads * 2 : LUX__MAX_PARTS;
-        lux__run_jobs(ctx, TAG(range_part), &r, r.parts);
-        for (int p = 0; p < r.parts; p++) {
-            lo = r.lo[p] < lo ? r.lo[p] : lo;
-            hi = r.hi[p] > hi ? r.hi[p] : hi;
-        }
-    } else {
-        for (int d = 0; d < drawcount; d++) TAG(index_range)(type, lists ? lists[d] : NULL, first, counts[d], &lo, &hi);
-    }
+    lux__index_range(ctx, type, first, counts, lists, drawcount, nindices, &lo, &hi);
     if (hi < lo || ntris == 0) return 1;
     if (ntris > INT32_MAX) return 0;
     size_t nverts = (size_t)(hi - lo) + 1;
