@@ -23,7 +23,7 @@ static int finite_all(const float *v, int n)
 #endif
 
 /* an S15.16 matrix as the fixed pipeline's construction values (30 fraction bits), exact */
-static void widen(const lux_fixed *m, lux__wide *w) { for (int i = 0; i < 16; i++) w[i] = (lux__wide)m[i] * 16384; }
+static void widen(const lux_fixed *m, lux__wide *w) { for (int i = 0; i < 16; i++) w[i] = lux__wide_from_fixed(m[i]); }
 
 /* Values a light, light-model or material parameter takes (0: an unknown name, rejected later). */
 static int light_count(lux_enum p)

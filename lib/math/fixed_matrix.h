@@ -31,6 +31,8 @@ typedef int64_t lux__wide;
 #define LUX__WIDE_FRAC 30
 #define LUX__WIDE_ONE ((lux__wide)1 << LUX__WIDE_FRAC)
 #define LUX__WIDE_MAX ((lux__wide)INT64_MAX)
+/* an S15.16 value as a construction value, exactly */
+static inline lux__wide lux__wide_from_fixed(lux_fixed x) { return (lux__wide)x * (LUX__WIDE_ONE >> 16); }
 
 /* column c from four values with `frac` fraction bits (16..62): rounded to the column's exponent */
 void lux__mx_set_column(lux__mat_x *m, int c, const int64_t w[4], int frac);

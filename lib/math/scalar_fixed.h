@@ -43,7 +43,7 @@ typedef int64_t lux__ratio_x;
  * fraction bits) so that a rotation or a look-at keeps 30 bits, not the 16 of its S15.16 inputs. */
 #define MATRIX lux__mat_x
 #define MAT_SCALAR lux__wide
-#define M_FROM_S(s) ((lux__wide)(s) * 16384)     /* S15.16 -> 30 fraction bits, exact */
+#define M_FROM_S(s) lux__wide_from_fixed(s)      /* S15.16 -> 30 fraction bits, exact */
 #define M_INT(i) ((lux__wide)(i) * LUX__WIDE_ONE)
 #define M_ZERO ((lux__wide)0)
 #define M_ONE LUX__WIDE_ONE
@@ -54,7 +54,7 @@ typedef int64_t lux__ratio_x;
 #define M_DIV(a, b) lux__wd_muldiv(a, LUX__WIDE_ONE, b)
 #define M_MULDIV(a, b, c) lux__wd_muldiv(a, b, c)
 #define M_DOT3(a0, b0, a1, b1, a2, b2) (lux__wd_mul(a0, b0) + lux__wd_mul(a1, b1) + lux__wd_mul(a2, b2))
-#define M_FINITE(a) ((void)(a), 1)
+#define M_ALL_FINITE(v, n) ((void)(v), (void)(n), 1) /* integers, always finite */
 #define M_NORMALIZE3(v) lux__wd_normalize3(v)
 #define M_SINCOS_DEG(deg, s, c) lux__wd_sincos_deg(deg, s, c)
 #define MAT_FROM_M(mat, w) lux__mx_from_wide(mat, w)

@@ -57,7 +57,7 @@ typedef double lux__ratio_f;
 #define M_DIV(a, b) S_DIV(a, b)
 #define M_MULDIV(a, b, c) S_MULDIV(a, b, c)
 #define M_DOT3(a0, b0, a1, b1, a2, b2) S_DOT3(a0, b0, a1, b1, a2, b2)
-#define M_FINITE(a) S_FINITE(a)
+#define M_ALL_FINITE(v, n) TAG(all_finite)(v, n) /* (state.inc: MAT_SCALAR is SCALAR here) */
 #define M_NORMALIZE3(v) TAG(lux__normalize3)(v)
 #define M_SINCOS_DEG(deg, s, c) TAG(lux__sincos_deg)(deg, s, c)
 #define MAT_FROM_M(mat, w) memcpy((mat)->m, (w), sizeof(float) * 16)

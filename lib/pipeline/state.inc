@@ -39,13 +39,6 @@ static int TAG(all_finite)(const SCALAR *v, int n)
     return 1;
 }
 
-static int TAG(all_finite_m)(const MAT_SCALAR *v, int n)
-{
-    for (int i = 0; i < n; i++)
-        if (!M_FINITE(v[i])) return 0;
-    return 1;
-}
-
 /* current = current * m, m in construction values */
 static void TAG(post_multiply)(lux_context *ctx, const MAT_SCALAR m[16])
 {
@@ -92,7 +85,7 @@ void TAG(lux__pop_matrix)(lux_context *ctx)
 void TAG(lux__load_matrix)(lux_context *ctx, const MAT_SCALAR m[16])
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    if (!m || !TAG(all_finite_m)(m, 16)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    if (!m || !M_ALL_FINITE(m, 16)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     MAT_FROM_M(TAG(current_matrix)(ctx), m);
     TAG(matrix_changed)(ctx);
 }
@@ -100,7 +93,7 @@ void TAG(lux__load_matrix)(lux_context *ctx, const MAT_SCALAR m[16])
 void TAG(lux__mult_matrix)(lux_context *ctx, const MAT_SCALAR m[16])
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    if (!m || !TAG(all_finite_m)(m, 16)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    if (!m || !M_ALL_FINITE(m, 16)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     TAG(post_multiply)(ctx, m);
 }
 
