@@ -43,7 +43,6 @@ struct lux_thread_pool {
     pthread_cond_t done;      /* the batch's last call returned */
     lux_job_fn fn;
     void *arg;
-    int remaining;            /* indices not yet handed out */
     int head[LUX_THREADS_MAX], tail[LUX_THREADS_MAX]; /* thread t's own indices t + T j, head <= j < tail */
     unsigned unfinished;      /* calls of the batch not yet returned; atomic: polled without the mutex */
     unsigned batch;           /* atomic: how many batches have started */
@@ -114,12 +113,19 @@ int lux_thread_cpu_count(void)
     return (int)n;
 }
 
+/* Whether some index of the batch is not handed out yet. Called with the lock held. */
+static int any_left(const lux_thread_pool *pool)
+{
+    for (int u = 0; u < pool->threads; u++)
+        if (pool->head[u] < pool->tail[u]) return 1;
+    return 0;
+}
+
 /* The next index for thread `self`: its own next one, else the last one left of the thread with
- * most left. Called with the lock held and pool->remaining > 0. */
+ * most left. Called with the lock held and any_left(pool). */
 static int claim(lux_thread_pool *pool, int self)
 {
     const int t = pool->threads;
-    pool->remaining--;
     if (pool->head[self] < pool->tail[self])
         return self + t * pool->head[self]++;
     int victim = 0, most = 0;
@@ -135,7 +141,7 @@ static int claim(lux_thread_pool *pool, int self)
  * returns with it held. */
 static void take_jobs(lux_thread_pool *pool, int self)
 {
-    while (pool->remaining > 0) {
+    while (any_left(pool)) {
         int index = claim(pool, self);
         lux_job_fn fn = pool->fn;
         void *arg = pool->arg;
@@ -161,12 +167,12 @@ static void *worker_main(void *p)
     free(p);
     pthread_mutex_lock(&pool->lock);
     for (;;) {
-        while (!pool->shutdown && pool->remaining == 0) {
+        while (!pool->shutdown && !any_left(pool)) {
             unsigned seen = LOAD(&pool->batch);
             pthread_mutex_unlock(&pool->lock);
             int started = spin_while(&pool->batch, seen);
             pthread_mutex_lock(&pool->lock);
-            if (!started && !pool->shutdown && pool->remaining == 0 && LOAD(&pool->batch) == seen)
+            if (!started && !pool->shutdown && !any_left(pool) && LOAD(&pool->batch) == seen)
                 pthread_cond_wait(&pool->work, &pool->lock);
         }
         if (pool->shutdown)
@@ -276,7 +282,6 @@ void lux_thread_pool_run(void *runner, lux_job_fn fn, void *arg, int count)
     pool->fn = fn;
     pool->arg = arg;
     STORE(&pool->unfinished, (unsigned)count);
-    pool->remaining = count;
     for (i = 0; i < pool->threads; i++) { /* thread i's own indices: i, i + T, ... below count */
         pool->head[i] = 0;
         pool->tail[i] = i < count ? (count - 1 - i) / pool->threads + 1 : 0;
