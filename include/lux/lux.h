@@ -317,9 +317,11 @@ size_t lux_context_size(void);
 #define LUX_CONTEXT_SIZE_MAX 16384
 /* Bytes of desc.work for the deferred modes to record a frame of up to `triangles` post-clip
  * triangles and clears: LUX_RECORD_BYTES * triangles + 16. For binning, lux_finish also borrows
- * 4 bytes per record and tile (or band) it touches, and 4 bytes per tile for each of 1 + 2 x
- * threads counters (1 + 1 with one thread or under 4096 records); if they do not fit, every
- * tile scans all the records instead (the same pixels, more time). */
+ * 4 bytes per record and tile (or band) it touches, 4 (tiles + 17) bytes, and 4 bytes per tile for
+ * each range of records it counts: one with one thread; with threads up to 2 x threads + 8 (the
+ * recorded frame in 2 x threads pieces from 4096 records, and each share of the last parallel
+ * draw), each then rounded up to 16 tiles. If they do not fit, every tile scans all the records
+ * instead (the same pixels, more time). */
 #define LUX_RECORD_BYTES 84
 size_t lux_work_size(const lux_desc *desc, size_t triangles);
 /* Bytes an array draw of `vertices` vertices (its index range) borrows from the end of desc.work

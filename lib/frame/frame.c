@@ -138,9 +138,10 @@ static int in_frame(const lux_context *ctx, lux__rtri *r)
     if (!(r->flags & LUX__R_CUT)) return r->bbox[0] < ctx->desc.width && r->bbox[1] < ctx->desc.height;
     const int *vp = ctx->viewport; /* x, y from the bottom, width, height (clamped by lux_viewport) */
     int x0 = vp[0], x1 = vp[0] + vp[2], y0 = ctx->desc.height - (vp[1] + vp[3]), y1 = ctx->desc.height - vp[1];
-    if (r->bbox[0] < x0) r->bbox[0] = (int16_t)(x0 < 0 ? 0 : x0);
+    /* (the box starts at 0 or more, so only its ends can need a floor) */
+    if (r->bbox[0] < x0) r->bbox[0] = (int16_t)x0;
     if (r->bbox[2] > x1) r->bbox[2] = (int16_t)(x1 < 0 ? 0 : x1);
-    if (r->bbox[1] < y0) r->bbox[1] = (int16_t)(y0 < 0 ? 0 : y0);
+    if (r->bbox[1] < y0) r->bbox[1] = (int16_t)y0;
     if (r->bbox[3] > y1) r->bbox[3] = (int16_t)(y1 < 0 ? 0 : y1);
     return r->bbox[0] < r->bbox[2] && r->bbox[1] < r->bbox[3] && r->bbox[0] < ctx->desc.width &&
            r->bbox[1] < ctx->desc.height;
@@ -324,6 +325,17 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
     b->entry = p.entry;
 }
 
+/* Bins for lux_finish. Shares left in place hold the free records between them, so when the bins
+ * do not fit behind the last share, the shares are closed up and the binning tried again; without
+ * room even then every bin scans the records (replay_rect, which wants them closed up too). */
+static void bin_frame(lux_context *ctx, bins *b, int rows, int count)
+{
+    bin_records(ctx, b, rows, count);
+    if (b->entry || !ctx->pend_parts) return;
+    lux__frame_settle(ctx);
+    bin_records(ctx, b, rows, count);
+}
+
 /* Replay bin `index` into its target, in recording order. */
 static void replay_bin(const bins *b, const lux__target *t, int index)
 {
@@ -397,8 +409,7 @@ lux_status lux_finish(lux_context *ctx)
     if (d->band_rows > 0) {
         int count = (d->height + d->band_rows - 1) / d->band_rows;
         bins b;
-        bin_records(ctx, &b, d->band_rows, count);
-        if (!b.entry) lux__frame_settle(ctx); /* no room for bins: every band scans the records */
+        bin_frame(ctx, &b, d->band_rows, count);
         for (int k = 0; k < count; k++) {
             lux__target t = ctx->full;
             t.buf_y0 = t.y0 = k * d->band_rows;
@@ -420,8 +431,7 @@ lux_status lux_finish(lux_context *ctx)
         int rows = tile_rows(d->height, lux__threads(ctx));
         int tiles = (d->height + rows - 1) / rows;
         bins b;
-        bin_records(ctx, &b, rows, tiles);
-        if (!b.entry) lux__frame_settle(ctx);
+        bin_frame(ctx, &b, rows, tiles);
         lux__run_jobs(ctx, tile_job, &b, tiles);
         lux__work_return(ctx);
         flush(ctx, 0, d->height, ctx->full.color);
