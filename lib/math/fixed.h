@@ -198,8 +198,12 @@ LUX__ALWAYS_INLINE void lux__prods_add32(int32_t *h, int32_t *m, uint32_t *l, in
     *m += ah * bl + al * bh;
     *l += ((uint32_t)al * (uint32_t)bl) >> lshift;
 }
+/* v + 2^14 as a word: under 2^15 exactly when v is in [-2^14, 2^14); or'ed over several values,
+ * under 2^15 when all of them are (one compare for all, LUX__FITS14) */
+#define LUX__BIAS14(v) ((uint32_t)(v) + 0x4000u)
+#define LUX__FITS14(u) ((u) < 0x8000u)
 /* h 2^16 + m + low when that cannot leave (-2^31, 2^31): |h| < 2^14, |m| < 2^30, low < 2^18 */
-#define LUX__FX_SPLIT_FITS(h) ((uint32_t)(h) + 0x4000u < 0x8000u)
+#define LUX__FX_SPLIT_FITS(h) LUX__FITS14(LUX__BIAS14(h))
 
 /* a * b, rounded, saturated. */
 static inline lux_fixed lux__fx_mul_halves(lux_fixed a, lux_fixed b)

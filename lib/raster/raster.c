@@ -96,8 +96,7 @@ LUX__INLINE_FAST void edge_coeffs(const lux__rvert *vi, const lux__rvert *vj, in
 #if LUX__MUL_HALVES
     /* all four in [-2^14, 2^14) (a box near a small triangle, the common case): each product is
      * at most 2^28 in magnitude, the sum fits 32 bits; no 64-bit arithmetic on a Cortex-M0 */
-    if (((uint32_t)(ea + 0x4000) | (uint32_t)(eb + 0x4000) | (uint32_t)(ox + 0x4000) | (uint32_t)(oy + 0x4000)) <
-        0x8000u) {
+    if (LUX__FITS14(LUX__BIAS14(ea) | LUX__BIAS14(eb) | LUX__BIAS14(ox) | LUX__BIAS14(oy))) {
         *k = ea * ox + eb * oy - bias;
         return;
     }

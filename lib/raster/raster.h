@@ -79,9 +79,7 @@ static inline int64_t lux__area2(const lux__rvert *a, const lux__rvert *b, const
 #if LUX__MUL_HALVES
     /* differences in [-2^14, 2^14) (a triangle under 64 pixels, the common case): each product is
      * at most 2^28 in magnitude, the difference fits 32 bits */
-    if (((uint32_t)(bx + 0x4000) | (uint32_t)(by + 0x4000) | (uint32_t)(cx + 0x4000) | (uint32_t)(cy + 0x4000)) <
-        0x8000u)
-        return bx * cy - cx * by;
+    if (LUX__FITS14(LUX__BIAS14(bx) | LUX__BIAS14(by) | LUX__BIAS14(cx) | LUX__BIAS14(cy))) return bx * cy - cx * by;
 #endif
     return lux__muls32(bx, cy) - lux__muls32(cx, by);
 }
