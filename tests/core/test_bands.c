@@ -300,20 +300,35 @@ static void test_bands_identical(void **state)
     }
 }
 
+/* Banded or tiled renders of the scene (band_rows 0: tiles), each against the full frame of its
+ * format (rendered again whenever the format changes). */
+typedef struct variant {
+    lux_format format;
+    int rows, threads;
+} variant;
+
+static void render_variants(const variant *v, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        if (i == 0 || v[i].format != v[i - 1].format) render_full(v[i].format);
+        render_banded(v[i].format, v[i].rows, v[i].threads);
+    }
+}
+
 static void test_tiles_identical(void **state)
 {
+    static const variant v[] = {{LUX_RGBA8888, 0, 4}, {LUX_RGBA8888, 0, 3}, {LUX_RGB565, 0, 4}, {LUX_RGB565, 16, 2}};
     (void)state;
-    render_full(LUX_RGBA8888);
-    render_banded(LUX_RGBA8888, 0, 4);
-    render_banded(LUX_RGBA8888, 0, 3);
-    render_full(LUX_RGB565);
-    render_banded(LUX_RGB565, 0, 4);
-    render_banded(LUX_RGB565, 16, 2);
+    render_variants(v, sizeof v / sizeof v[0]);
 }
 
 /* A draw long enough that threads find its index range in parts (draw_long_list). */
 static void test_tiles_identical_long_list(void **state)
 {
+    static const variant one[] = {{LUX_RGBA8888, 0, 2}, {LUX_RGBA8888, 0, 3}, {LUX_RGBA8888, 7, 2}};
+    static const variant more[] = {{LUX_RGBA8888, 0, 2}, {LUX_RGBA8888, 0, 4}, {LUX_RGB565, 16, 2},
+                                   {LUX_RGB565, 0, 2}};
     static unsigned char without[BH * BW * 4];
     int i, strip = 0;
     (void)state;
@@ -328,17 +343,10 @@ static void test_tiles_identical_long_list(void **state)
         strip += memcmp(full_color + at, without + at, 4) != 0;
     }
     if (strip < BW / 2) fail_msg("the long strip changes %d of %d pixels of the middle row", strip, BW);
-    render_banded(LUX_RGBA8888, 0, 2);
-    render_banded(LUX_RGBA8888, 0, 3);
-    render_banded(LUX_RGBA8888, 7, 2);
-    /* long draws followed by a clear, a draw, begin/end and a draw */
+    render_variants(one, sizeof one / sizeof one[0]);
+    /* long draws, each followed by another draw, a clear or begin/end (scene, long_list 2) */
     long_list = 2;
-    render_full(LUX_RGBA8888);
-    render_banded(LUX_RGBA8888, 0, 2);
-    render_banded(LUX_RGBA8888, 0, 4);
-    render_full(LUX_RGB565);
-    render_banded(LUX_RGB565, 16, 2);
-    render_banded(LUX_RGB565, 0, 2);
+    render_variants(more, sizeof more / sizeof more[0]);
     long_list = 0;
 }
 
