@@ -161,6 +161,12 @@ static inline int lux__threads(const lux_context *ctx)
 {
     return ctx->desc.jobs.run && ctx->desc.jobs.threads > 1 ? ctx->desc.jobs.threads : 1;
 }
+/* Items [*lo, *hi) of job p when n items are split into `parts` jobs as evenly as they go. */
+static inline void lux__part_range(int64_t n, int parts, int p, int64_t *lo, int64_t *hi)
+{
+    *lo = n * p / parts;
+    *hi = n * (p + 1) / parts;
+}
 /* pipeline/indices.c: the smallest and largest index (*lo > *hi: none) of a draw's lists (NULL:
  * one list of consecutive vertices from `first`), nindices in all; with threads and many indices
  * as jobs. */

@@ -285,7 +285,11 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
     /* enough records per job to pay for handing the jobs out */
     int threads = lux__threads(ctx), parallel = threads > 1 && records >= 4096;
     int pieces = parallel && n >= 4096 ? (threads * 2 < LUX__MAX_PARTS ? threads * 2 : LUX__MAX_PARTS) : n > 0;
-    for (int q = 0; q < pieces; q++) add_range(&p, n * (size_t)q / (size_t)pieces, n * (size_t)(q + 1) / (size_t)pieces);
+    for (int q = 0; q < pieces; q++) {
+        int64_t lo, hi;
+        lux__part_range((int64_t)n, pieces, q, &lo, &hi);
+        add_range(&p, (size_t)lo, (size_t)hi);
+    }
     p.first_job = ctx->pend_parts ? p.ranges : 0;
     for (int k = 0; k < ctx->pend_parts; k++)
         add_range(&p, ctx->pend_start[k], (size_t)ctx->pend_start[k] + ctx->pend_count[k]);

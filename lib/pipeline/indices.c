@@ -43,7 +43,8 @@ typedef struct range_job {
 static void range_part(void *arg, int part)
 {
     range_job *r = (range_job *)arg;
-    int64_t a = r->total * part / r->parts, b = r->total * (part + 1) / r->parts, base = 0;
+    int64_t a, b, base = 0;
+    lux__part_range(r->total, r->parts, part, &a, &b);
     int32_t lo = INT32_MAX, hi = -1;
     size_t size = r->type == LUX_UNSIGNED_BYTE ? 1u : r->type == LUX_UNSIGNED_SHORT ? 2u : 4u;
     for (int d = 0; d < r->drawcount && base < b; base += r->counts[d], d++) {

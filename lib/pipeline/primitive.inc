@@ -499,8 +499,9 @@ typedef struct TAG(draw_job) {
 static void TAG(light_job)(void *arg, int part)
 {
     TAG(draw_job) *j = (TAG(draw_job) *)arg;
-    int per = (j->nverts + j->parts - 1) / j->parts;
-    int a = part * per, b = a + per < j->nverts ? a + per : j->nverts;
+    int64_t lo, hi;
+    lux__part_range(j->nverts, j->parts, part, &lo, &hi);
+    int a = (int)lo, b = (int)hi;
     for (int i = a; i < b; i++) {
         /* the lit vertex four ahead, for writing: last frame's assembly on the other core may
          * still hold it */
@@ -575,8 +576,9 @@ static void TAG(assemble_list)(TAG(draw_job) *j, lux__sink *sink, const void *ix
 static void TAG(assemble_job)(void *arg, int part)
 {
     TAG(draw_job) *j = (TAG(draw_job) *)arg;
-    int per = (j->ntris + j->parts - 1) / j->parts;
-    int a = part * per, b = a + per < j->ntris ? a + per : j->ntris;
+    int64_t lo, hi;
+    lux__part_range(j->ntris, j->parts, part, &lo, &hi);
+    int a = (int)lo, b = (int)hi;
     /* the part's sink is counted in a local: two parts' sinks share a cache line of j->part, and
      * a count there per record would move that line between the cores (false sharing) */
     lux__sink sink = j->part[part];
