@@ -308,27 +308,26 @@ void lux_clear_depth(lux_context *ctx, float d)
     DISPATCH_F(ctx, 1, &d, lux__clear_depth_f(ctx, d), lux__clear_depth_x(ctx, x_[0]));
 }
 
-void lux_load_matrixf(lux_context *ctx, const float m[16])
+/* m loaded (load 1) or multiplied onto the current matrix; a fixed context keeps its 24 bits */
+static void matrix_f(lux_context *ctx, const float m[16], int load)
 {
     LUX__CHECK(ctx);
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     REJECT_NONFINITE(ctx, m, 16);
-    if (IS_FLOAT(ctx)) { lux__load_matrix_f(ctx, m); return; }
+    if (IS_FLOAT(ctx)) {
+        if (load) lux__load_matrix_f(ctx, m);
+        else lux__mult_matrix_f(ctx, m);
+        return;
+    }
     lux__wide w[16];
     to_wide(m, w, 16);
-    lux__load_matrix_x(ctx, w);
+    if (load) lux__load_matrix_x(ctx, w);
+    else lux__mult_matrix_x(ctx, w);
 }
 
-void lux_mult_matrixf(lux_context *ctx, const float m[16])
-{
-    LUX__CHECK(ctx);
-    if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    REJECT_NONFINITE(ctx, m, 16);
-    if (IS_FLOAT(ctx)) { lux__mult_matrix_f(ctx, m); return; }
-    lux__wide w[16];
-    to_wide(m, w, 16);
-    lux__mult_matrix_x(ctx, w);
-}
+void lux_load_matrixf(lux_context *ctx, const float m[16]) { matrix_f(ctx, m, 1); }
+
+void lux_mult_matrixf(lux_context *ctx, const float m[16]) { matrix_f(ctx, m, 0); }
 
 void lux_translatef(lux_context *ctx, float x, float y, float z)
 {
