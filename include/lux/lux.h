@@ -321,7 +321,10 @@ size_t lux_context_size(void);
  * each range of records it counts: one with one thread; with threads up to 2 x threads + 8 (the
  * recorded frame in 2 x threads pieces from 4096 records, and each share of the last parallel
  * draw), each then rounded up to 16 tiles. If they do not fit, every tile scans all the records
- * instead (the same pixels, more time). */
+ * instead (the same pixels, more time). In bands, lux_finish then takes what work memory is still
+ * free, up to 512 x 212 bytes (220 on 64-bit hosts), to keep the set-up of each triangle that
+ * reaches into the next band, so that it is set up once, not in every band it touches; with less
+ * room it keeps fewer (again the same pixels, more time). */
 #define LUX_RECORD_BYTES 84
 size_t lux_work_size(const lux_desc *desc, size_t triangles);
 /* Bytes an array draw of `vertices` vertices (its index range) borrows from the end of desc.work

@@ -38,6 +38,16 @@ void *lux__work_borrow(lux_context *ctx, size_t bytes, size_t records)
     return p;
 }
 
+/* Bytes a borrow could take in all (what lux__work_borrow would grant, records = 0). */
+static size_t work_room(const lux_context *ctx)
+{
+    if (!ctx->work) return 0;
+    size_t keep = ctx->deferred ? records_end(ctx) + 1 : 0;
+    size_t total = (size_t)(ctx->work_end - ctx->work);
+    if (ctx->deferred) total -= (size_t)((uint8_t *)ctx->sink.rec - ctx->work);
+    return keep * sizeof(lux__rtri) > total ? 0 : total - keep * sizeof(lux__rtri);
+}
+
 void lux__work_return(lux_context *ctx)
 {
     ctx->sink.cap = ctx->rec_cap_full;
@@ -207,6 +217,7 @@ typedef struct bins {
     int shift, count;
     const uint32_t *start;       /* bin i lists entry[start[i]] .. entry[start[i + 1] - 1] */
     const uint32_t *entry;       /* NULL: no memory for bins */
+    size_t borrowed;             /* bytes of work memory the bins took (lux__work_borrow) */
 } bins;
 
 /* The bins a record touches, first and last (last < first: none). */
@@ -276,6 +287,7 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
     b->m = (((uint32_t)1 << b->shift) + (uint32_t)rows - 1u) / (uint32_t)rows;
     b->count = count;
     b->start = b->entry = NULL;
+    b->borrowed = 0;
     bin_pass p;
     p.b = b;
     p.rec = ctx->sink.rec;
@@ -303,6 +315,7 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
     size_t head = (size_t)count + 1u + 16u + (size_t)p.ranges * p.stride;
     uint32_t *start = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * head, 0);
     if (!start) return;
+    b->borrowed = sizeof(uint32_t) * head;
     p.cursor = start + count + 1;
     if (parallel) p.cursor += (16u - ((uintptr_t)p.cursor / 4u) % 16u) % 16u;
     p.entry = NULL;
@@ -323,6 +336,7 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
     start[count] = (uint32_t)total;
     p.entry = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * (total + head) + 8u, 0);
     if (!p.entry) return;
+    b->borrowed = sizeof(uint32_t) * (total + head) + 8u;
     if (parallel) lux__run_jobs(ctx, bin_pass_job, &p, p.ranges);
     else for (int q = 0; q < p.ranges; q++) bin_pass_job(&p, q);
     b->start = start;
@@ -340,8 +354,83 @@ static void bin_frame(lux_context *ctx, bins *b, int rows, int count)
     bin_records(ctx, b, rows, count);
 }
 
-/* Replay bin `index` into its target, in recording order. */
-static void replay_bin(const bins *b, const lux__target *t, int index)
+/* Set-ups a band leaves to the next (lux__raster_prepare): a triangle that reaches past its band
+ * is set up once and drawn from that set-up in every band it touches (in bands of 12 rows a third
+ * of the bunny's set-ups were repeats, some 1,700 Cortex-M0 instructions each). The set-ups live
+ * in slots in the work memory the records and bins leave free, up to LUX__CARRY_MAX of them; with
+ * no room (or no slot free) a band sets a triangle up itself: the same bytes either way. A band
+ * walks the list (record, slot) the band before left, in recording order as its bin is, and fills
+ * the next band's. */
+#define LUX__CARRY_MAX 512
+typedef struct carry {
+    uint8_t *slots;              /* cap set-ups, `stride` bytes apart */
+    size_t stride;
+    uint32_t *list[2];           /* (record, slot) pairs: list[in] the band's, list[!in] the next's */
+    uint32_t *free_slot;         /* a stack of the slots not in use */
+    int cap, nfree, in, n_in, at, n_out;
+} carry;
+
+static lux__rsetup *carry_slot(const carry *c, uint32_t slot) { return (lux__rsetup *)(void *)(c->slots + c->stride * slot); }
+
+/* Borrows the slots below the bins (a larger borrow from the same end keeps the bins where they
+ * are); cap 0 when there is no room for two. */
+static void carry_init(lux_context *ctx, carry *c, const bins *b)
+{
+    c->cap = c->nfree = c->in = c->n_in = c->at = c->n_out = 0;
+    if (!b->entry) return;
+    c->stride = (lux__raster_setup_size() + 7u) & ~(size_t)7u;
+    size_t per = c->stride + 5 * sizeof(uint32_t), room = work_room(ctx), head = b->borrowed + 16u;
+    size_t n = room > head ? (room - head) / per : 0;
+    if (n > LUX__CARRY_MAX) n = LUX__CARRY_MAX;
+    if (n < 2) return;
+    c->slots = (uint8_t *)lux__work_borrow(ctx, head + n * per, 0);
+    if (!c->slots) return;
+    c->list[0] = (uint32_t *)(void *)(c->slots + n * c->stride);
+    c->list[1] = c->list[0] + 2 * n;
+    c->free_slot = c->list[1] + 2 * n;
+    c->cap = (int)n;
+    for (int i = 0; i < c->cap; i++) c->free_slot[i] = (uint32_t)(c->cap - 1 - i);
+    c->nfree = c->cap;
+}
+
+/* The band is done: its list's slots not drawn again are free, the next band's list becomes its. */
+static void carry_next(carry *c)
+{
+    for (; c->at < c->n_in; c->at++) c->free_slot[c->nfree++] = c->list[c->in][2 * c->at + 1];
+    c->in = !c->in;
+    c->n_in = c->n_out;
+    c->at = c->n_out = 0;
+}
+
+/* Record `index` into band target t, from the band before's set-up when it left one. */
+static void replay_carried(carry *c, const lux__target *t, const lux__rtri *rec, uint32_t index)
+{
+    const lux__rtri *r = &rec[index];
+    if (is_clear(r) || (r->flags & LUX__R_PHONG)) { replay(t, r); return; }
+    const uint32_t *in = c->list[c->in];
+    /* (entries before this record are triangles the band does not draw: none with bins, but the
+     * walk does not depend on it) */
+    for (; c->at < c->n_in && in[2 * c->at] < index; c->at++) c->free_slot[c->nfree++] = in[2 * c->at + 1];
+    uint32_t slot;
+    if (c->at < c->n_in && in[2 * c->at] == index) {
+        slot = in[2 * c->at++ + 1];
+    } else {
+        if (r->bbox[3] <= t->y1 || c->nfree == 0) { lux__raster_triangle(t, r); return; } /* ends in this band */
+        slot = c->free_slot[--c->nfree];
+        if (!lux__raster_prepare(t, r, carry_slot(c, slot))) { c->free_slot[c->nfree++] = slot; return; }
+    }
+    lux__raster_draw(t, r, carry_slot(c, slot));
+    if (r->bbox[3] > t->y1) {
+        uint32_t *out = c->list[!c->in] + 2 * c->n_out++;
+        out[0] = index;
+        out[1] = slot;
+    } else {
+        c->free_slot[c->nfree++] = slot;
+    }
+}
+
+/* Replay bin `index` into its target, in recording order (bands: with the set-ups in c). */
+static void replay_bin(const bins *b, const lux__target *t, int index, carry *c)
 {
     const lux_context *ctx = b->ctx;
     if (!b->entry) { replay_rect(ctx, t); return; }
@@ -350,7 +439,8 @@ static void replay_bin(const bins *b, const lux__target *t, int index)
         /* the record ten ahead, while this one is drawn: another core assembled most of them (four
          * ahead measured S1 5% slower on 2 threads, sixteen no better) */
         if (i + 10 < end) LUX__PREFETCH(&ctx->sink.rec[b->entry[i + 10]], sizeof(lux__rtri), 0);
-        replay(t, &ctx->sink.rec[b->entry[i]]);
+        if (c && c->cap) replay_carried(c, t, ctx->sink.rec, b->entry[i]);
+        else replay(t, &ctx->sink.rec[b->entry[i]]);
     }
 }
 
@@ -360,7 +450,7 @@ static void tile_job(void *arg, int index)
     lux__target t = b->ctx->full;
     t.y0 = index * b->rows;
     t.y1 = t.y0 + b->rows < b->ctx->desc.height ? t.y0 + b->rows : b->ctx->desc.height;
-    replay_bin(b, &t, index);
+    replay_bin(b, &t, index, NULL);
 }
 
 /* Rows of a tile for this frame: about LUX__TILE_ROWS, but as many tiles as a whole number per
@@ -414,6 +504,8 @@ lux_status lux_finish(lux_context *ctx)
         int count = (d->height + d->band_rows - 1) / d->band_rows;
         bins b;
         bin_frame(ctx, &b, d->band_rows, count);
+        carry c;
+        carry_init(ctx, &c, &b);
         for (int k = 0; k < count; k++) {
             lux__target t = ctx->full;
             t.buf_y0 = t.y0 = k * d->band_rows;
@@ -427,7 +519,8 @@ lux_status lux_finish(lux_context *ctx)
                 init.v[0].z = LUX__Z_ONE;
                 lux__raster_clear(&t, &init);
             }
-            replay_bin(&b, &t, k);
+            replay_bin(&b, &t, k, &c);
+            if (c.cap) carry_next(&c);
             flush(ctx, t.y0, t.y1 - t.y0, t.color);
         }
         lux__work_return(ctx);

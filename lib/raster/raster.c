@@ -428,7 +428,7 @@ static inline uint32_t depth16_of(uint32_t z)
 
 /* (what the pixel loops read first: a Cortex-M0 loads a word with an immediate offset only within
  * the first 128 bytes of a structure) */
-typedef struct span_ctx {
+struct lux__rsetup {
     int32_t pbase[4], pd1[4], pd2[4]; /* perspective: persp_level's base and colour deltas */
     plane z, q, p1, p2;   /* perspective: sum of weights, weights of vertices 1 and 2 */
     plane c[4];           /* affine: colour planes in 2^-16 level */
@@ -439,9 +439,16 @@ typedef struct span_ctx {
     int fast;             /* RGBA8888, 32-bit depth LESS or LEQUAL written (or no test), affine */
     int in_range;         /* every colour stays inside (0, 255) levels: no clamp needed */
     int32_t i_ref, r_ref;
+    void (*draw)(const struct lux__rsetup *s, int row, int x0, int x1); /* span_choose's pick */
+};
+typedef struct lux__rsetup span_ctx;
+
+size_t lux__raster_setup_size(void) { return sizeof(span_ctx); }
+
+/* span_phong's vertex colours: vertex 0's and the differences to 1 and 2, in 2^-16 level */
+typedef struct phong_colors {
     int64_t c0[4], dc1[4], dc2[4];
-    void (*draw)(const struct span_ctx *s, int row, int x0, int x1); /* span_choose's pick */
-} span_ctx;
+} phong_colors;
 
 /* Perspective-correct weights of vertices 1 and 2 at a pixel (GL 1.5, section 3.5.1): p / q with
  * 14 fraction bits, in 32-bit arithmetic (a Cortex-M0 has neither a 64-bit multiply nor a divide):
@@ -550,7 +557,8 @@ LUX__ALWAYS_INLINE void span_fmt(const span_ctx *s, int row, int x0, int x1, con
  * for an affine triangle the weights are the screen-space ones), the varyings and the vertex colour
  * interpolated with them, the pipeline's shade function for the colour. Depth is tested first, so
  * hidden pixels cost no lighting. */
-static void span_phong(const span_ctx *s, const lux__varyings *vy, int back, int row, int x0, int x1)
+static void span_phong(const span_ctx *s, const phong_colors *pc, const lux__varyings *vy, int back, int row, int x0,
+                       int x1)
 {
     const lux__target *t = s->t;
     uint8_t *crow = t->color + (size_t)(row - t->buf_y0) * (size_t)t->color_stride;
@@ -572,7 +580,7 @@ static void span_phong(const span_ctx *s, const lux__varyings *vy, int back, int
             var[k] = (int32_t)(v > INT32_MAX ? INT32_MAX : v < -INT32_MAX ? -INT32_MAX : v);
         }
         int64_t col[4];
-        for (int k = 0; k < 4; k++) col[k] = s->c0[k] + (w1 * s->dc1[k] + w2 * s->dc2[k]) / 65536;
+        for (int k = 0; k < 4; k++) col[k] = pc->c0[k] + (w1 * pc->dc1[k] + w2 * pc->dc2[k]) / 65536;
         unsigned l[4];
         t->shade(t->shade_user, var, col, back, l);
         lux__put_pixel(s->format, crow, x, l[0], l[1], l[2], l[3], s->dither, row);
@@ -742,8 +750,16 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
     /* per-pixel shading walks its (rare) triangles this way whatever their width; its varyings
      * are in the record after t */
     lux__varyings vy;
+    phong_colors pc;
     int phong = (t->flags & LUX__R_PHONG) != 0, back = (t->flags & LUX__R_BACK) != 0;
-    if (phong) memcpy(&vy, &t[1], sizeof vy);
+    if (phong) {
+        memcpy(&vy, &t[1], sizeof vy);
+        for (int k = 0; k < 4; k++) {
+            pc.c0[k] = (int64_t)t->v[0].c[k] << 8;
+            pc.dc1[k] = ((int64_t)t->v[1].c[k] << 8) - pc.c0[k];
+            pc.dc2[k] = ((int64_t)t->v[2].c[k] << 8) - pc.c0[k];
+        }
+    }
     int64_t a[3], rowk[3], bstep[3];
     int32_t ea[3], eb[3];
     for (int k = 0; k < 3; k++) {
@@ -781,7 +797,7 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
             T e0 = k0, e1 = k1, e2 = k2;                                                  \
             SMALL_SCAN                                                                    \
             if (lo < hi) {                                                                \
-                if (phong) span_phong(s, &vy, back, row, lo, hi);                         \
+                if (phong) span_phong(s, &pc, &vy, back, row, lo, hi);                         \
                 else s->draw(s, row, lo, hi);                                             \
             }                                                                             \
         }                                                                                 \
@@ -801,76 +817,74 @@ static void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, in
 #undef SMALL_SCAN
 }
 
-void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
+int lux__raster_prepare(const lux__target *target, const lux__rtri *t, span_ctx *s)
 {
     int64_t area2 = lux__area2(&t->v[0], &t->v[1], &t->v[2]);
-    if (area2 <= 0) return;
+    if (area2 <= 0) return 0;
+    s->t = target;
+    s->format = target->format;
+    s->func = (t->flags >> LUX__R_FUNC_SHIFT) & 7u;
+    s->test = (t->flags & LUX__R_DEPTH_TEST) != 0;
+    s->write = (t->flags & LUX__R_DEPTH_WRITE) != 0;
+    s->dither = (t->flags & LUX__R_DITHER) != 0;
+    basis b;
+    basis_setup(&b, t, area2);
+    s->i_ref = b.i_ref;
+    s->r_ref = b.r_ref;
+#define PLANE_WIDE(p, a0, a1, a2) \
+    (b.small ? plane_setup(p, &b, (int32_t)(a0), (int32_t)(a1), (int32_t)(a2))  \
+             : plane_setup_exact(p, t, &b, area2, (int32_t)(a0), (int32_t)(a1), (int32_t)(a2)))
+    PLANE_WIDE(&s->z, t->v[0].z, t->v[1].z, t->v[2].z);
+
+    /* the pipeline decided per triangle whether perspective correction changes anything */
+    s->perspective = !(t->flags & LUX__R_AFFINE) || (t->flags & LUX__R_PHONG);
+    s->fast = (s->format == LUX_RGBA8888 || s->format == LUX_RGB565 || s->format == LUX_RGB565BE) &&
+             !(t->flags & LUX__R_PHONG) && !s->dither && (!s->test || !target->depth || (s->write && (s->func == 1 || s->func == 3)));
+    /* inside the triangle a plane's value lies between its vertex values, off by the rounding of
+     * its gradients: at most (|di| + |dr| + 1) / 2 units of 2^-16 level, under 1/4 level on an
+     * 8192-pixel screen; a margin of one level (and depth away from 0 and 1) keeps it in range */
+    /* (only the affine loops ask, span_choose) */
+    s->in_range = 1;
+    if (!s->perspective) {
+        for (int k = 0; k < 4; k++) {
+            /* a channel equal at the three vertices has no gradient: exact, whatever its value */
+            if (t->v[0].c[k] == t->v[1].c[k] && t->v[0].c[k] == t->v[2].c[k]) continue;
+            for (int i = 0; i < 3; i++) /* c in 256 .. LUX__C_MAX - 256, one unsigned compare */
+                if ((uint32_t)t->v[i].c[k] - 256u > (uint32_t)(LUX__C_MAX - 512)) s->in_range = 0;
+        }
+        for (int i = 0; i < 3; i++) /* z in 2^20 .. LUX__Z_ONE - 2^20 */
+            if (t->v[i].z - (1u << 20) > LUX__Z_ONE - (2u << 20)) s->in_range = 0;
+    }
+    if (s->perspective) {
+        PLANE_WIDE(&s->q, t->v[0].q, t->v[1].q, t->v[2].q);
+        PLANE_WIDE(&s->p1, 0, t->v[1].q, 0);
+        PLANE_WIDE(&s->p2, 0, 0, t->v[2].q);
+        for (int k = 0; k < 4; k++) {
+            s->pbase[k] = ((int32_t)t->v[0].c[k] << 14) + (1 << 21);
+            s->pd1[k] = (int32_t)t->v[1].c[k] - (int32_t)t->v[0].c[k];
+            s->pd2[k] = (int32_t)t->v[2].c[k] - (int32_t)t->v[0].c[k];
+        }
+        /* (the colour planes s->c are not read by the perspective loops) */
+    } else {
+        for (int k = 0; k < 4; k++)
+            plane_color(&s->c[k], &b, t->v[0].c[k], t->v[1].c[k], t->v[2].c[k]);
+    }
+#undef PLANE_WIDE
+
+    s->draw = span_choose(s);
+    return 1;
+}
+
+void lux__raster_draw(const lux__target *target, const lux__rtri *t, span_ctx *s)
+{
     int x0 = t->bbox[0] > target->x0 ? t->bbox[0] : target->x0;
     int x1 = t->bbox[2] < target->x1 ? t->bbox[2] : target->x1;
     int y0 = t->bbox[1] > target->y0 ? t->bbox[1] : target->y0;
     int y1 = t->bbox[3] < target->y1 ? t->bbox[3] : target->y1;
     if (x0 >= x1 || y0 >= y1) return;
-
-    span_ctx s;
-    s.t = target;
-    s.format = target->format;
-    s.func = (t->flags >> LUX__R_FUNC_SHIFT) & 7u;
-    s.test = (t->flags & LUX__R_DEPTH_TEST) != 0;
-    s.write = (t->flags & LUX__R_DEPTH_WRITE) != 0;
-    s.dither = (t->flags & LUX__R_DITHER) != 0;
-    basis b;
-    basis_setup(&b, t, area2);
-    s.i_ref = b.i_ref;
-    s.r_ref = b.r_ref;
-#define PLANE_WIDE(p, a0, a1, a2) \
-    (b.small ? plane_setup(p, &b, (int32_t)(a0), (int32_t)(a1), (int32_t)(a2))  \
-             : plane_setup_exact(p, t, &b, area2, (int32_t)(a0), (int32_t)(a1), (int32_t)(a2)))
-    PLANE_WIDE(&s.z, t->v[0].z, t->v[1].z, t->v[2].z);
-
-    /* the pipeline decided per triangle whether perspective correction changes anything */
-    s.perspective = !(t->flags & LUX__R_AFFINE) || (t->flags & LUX__R_PHONG);
-    s.fast = (s.format == LUX_RGBA8888 || s.format == LUX_RGB565 || s.format == LUX_RGB565BE) &&
-             !(t->flags & LUX__R_PHONG) && !s.dither && (!s.test || !target->depth || (s.write && (s.func == 1 || s.func == 3)));
-    /* inside the triangle a plane's value lies between its vertex values, off by the rounding of
-     * its gradients: at most (|di| + |dr| + 1) / 2 units of 2^-16 level, under 1/4 level on an
-     * 8192-pixel screen; a margin of one level (and depth away from 0 and 1) keeps it in range */
-    /* (only the affine loops ask, span_choose) */
-    s.in_range = 1;
-    if (!s.perspective) {
-        for (int k = 0; k < 4; k++) {
-            /* a channel equal at the three vertices has no gradient: exact, whatever its value */
-            if (t->v[0].c[k] == t->v[1].c[k] && t->v[0].c[k] == t->v[2].c[k]) continue;
-            for (int i = 0; i < 3; i++) /* c in 256 .. LUX__C_MAX - 256, one unsigned compare */
-                if ((uint32_t)t->v[i].c[k] - 256u > (uint32_t)(LUX__C_MAX - 512)) s.in_range = 0;
-        }
-        for (int i = 0; i < 3; i++) /* z in 2^20 .. LUX__Z_ONE - 2^20 */
-            if (t->v[i].z - (1u << 20) > LUX__Z_ONE - (2u << 20)) s.in_range = 0;
-    }
-    if (s.perspective) {
-        PLANE_WIDE(&s.q, t->v[0].q, t->v[1].q, t->v[2].q);
-        PLANE_WIDE(&s.p1, 0, t->v[1].q, 0);
-        PLANE_WIDE(&s.p2, 0, 0, t->v[2].q);
-        for (int k = 0; k < 4; k++) {
-            s.pbase[k] = ((int32_t)t->v[0].c[k] << 14) + (1 << 21);
-            s.pd1[k] = (int32_t)t->v[1].c[k] - (int32_t)t->v[0].c[k];
-            s.pd2[k] = (int32_t)t->v[2].c[k] - (int32_t)t->v[0].c[k];
-        }
-        if (t->flags & LUX__R_PHONG) /* span_phong's colours */
-            for (int k = 0; k < 4; k++) {
-                s.c0[k] = (int64_t)t->v[0].c[k] << 8;
-                s.dc1[k] = ((int64_t)t->v[1].c[k] << 8) - s.c0[k];
-                s.dc2[k] = ((int64_t)t->v[2].c[k] << 8) - s.c0[k];
-            }
-        /* (the colour planes s.c are not read by the perspective loops) */
-    } else {
-        for (int k = 0; k < 4; k++)
-            plane_color(&s.c[k], &b, t->v[0].c[k], t->v[1].c[k], t->v[2].c[k]);
-    }
-#undef PLANE_WIDE
-
-    s.draw = span_choose(&s);
+    s->t = target;
     if (x1 - x0 <= SMALL_WIDTH || (t->flags & LUX__R_PHONG)) {
-        small_rows(&s, t, x0, x1, y0, y1);
+        small_rows(s, t, x0, x1, y0, y1);
         return;
     }
     /* Wide triangles: left edges bound the span below, right edges above; a horizontal edge (the
@@ -911,10 +925,19 @@ void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
         lo = left[1].q > lo ? left[1].q : lo;
         hi = 1 - right[0].q < hi ? 1 - right[0].q : hi;
         hi = 1 - right[1].q < hi ? 1 - right[1].q : hi;
-        if (lo < hi) s.draw(&s, row, (int)lo, (int)hi);
+        if (lo < hi) s->draw(s, row, (int)lo, (int)hi);
         edge_step(&left[0]); edge_step(&left[1]);
         edge_step(&right[0]); edge_step(&right[1]);
     }
+}
+
+void lux__raster_triangle(const lux__target *target, const lux__rtri *t)
+{
+    /* nothing of the box in the target: no set-up */
+    if (t->bbox[0] >= target->x1 || t->bbox[2] <= target->x0 || t->bbox[1] >= target->y1 || t->bbox[3] <= target->y0)
+        return;
+    span_ctx s;
+    if (lux__raster_prepare(target, t, &s)) lux__raster_draw(target, t, &s);
 }
 
 /* A clear writes a 12-byte pattern (whole pixels of 1, 2, 3 or 4 bytes) as aligned words: no

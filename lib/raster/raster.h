@@ -7,6 +7,7 @@
  * the triangle and the pixel alone: bands, tiles and threads never change a byte. */
 #ifndef LUX_RASTER_H
 #define LUX_RASTER_H
+#include <stddef.h>
 #include <stdint.h>
 #include "lux/lux.h"
 #include "math/fixed.h"
@@ -69,6 +70,15 @@ typedef struct lux__target {
 int lux__raster_bbox(lux__rtri *t);
 /* t[0]; for a LUX__R_PHONG record also t[1], its varyings (a lux__varyings in the record's bytes) */
 void lux__raster_triangle(const lux__target *target, const lux__rtri *t);
+/* The same in two steps, for a triangle drawn into several targets (bands): its set-up (planes,
+ * perspective, which span loop) depends on the triangle and on the target's format and kinds of
+ * buffer only, not on its rows, so one prepared set-up serves every band of a frame.
+ * lux__raster_prepare returns 0 when the triangle covers nothing anywhere (then there is nothing to
+ * draw); lux__raster_draw draws the part inside `target` (it records target in the set-up). */
+typedef struct lux__rsetup lux__rsetup;
+size_t lux__raster_setup_size(void);
+int lux__raster_prepare(const lux__target *target, const lux__rtri *t, lux__rsetup *setup);
+void lux__raster_draw(const lux__target *target, const lux__rtri *t, lux__rsetup *setup);
 void lux__raster_clear(const lux__target *target, const lux__rtri *clear);
 /* Twice the signed area in the y-down window, in square sub-pixels. Window coordinates are clamped
  * to +-4 LUX_MAX_SIZE pixels (2^23 sub-pixels), so each difference fits 32 bits and the products are

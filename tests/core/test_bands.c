@@ -185,6 +185,7 @@ static lux_desc base_desc(lux_format f, void *color, void *depth, assembly *a)
 static unsigned char full_color[BH * BW * 4];
 static uint32_t full_depth[BH * BW];
 static assembly asm_full, asm_band;
+static int scene_tris;       /* what scene() returned for the last full frame: records needed, at most */
 
 static void render_full(lux_format f)
 {
@@ -196,7 +197,7 @@ static void render_full(lux_format f)
     asm_full.stride = (int)lux_format_row_bytes(f, BW);
     memset(full_color, 0x5A, sizeof full_color);
     assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
-    scene(ctx);
+    scene_tris = scene(ctx);
     st = lux_finish(ctx);
     assert_int_equal(st, LUX_OK);
     assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
@@ -215,8 +216,9 @@ static void jobs_serial_reversed(void *runner, lux_job_fn fn, void *arg, int cou
         fn(arg, i);
 }
 
-/* Render in bands of `rows` (or tiles on `threads` > 1 jobs) and compare with the full frame. */
-static void render_banded(lux_format f, int rows, int threads)
+/* Render in bands of `rows` (or tiles on `threads` > 1 jobs) and compare with the full frame; with
+ * `work_bytes` of work memory (0: enough for 128 triangles, more for the long list). */
+static void render_banded_work(lux_format f, int rows, int threads, size_t work_bytes)
 {
     size_t stride = lux_format_row_bytes(f, BW), work_size, cbytes, dbytes;
     lux_desc d = base_desc(f, NULL, NULL, &asm_band);
@@ -239,7 +241,7 @@ static void render_banded(lux_format f, int rows, int threads)
     }
     color = malloc(cbytes);
     depth = malloc(dbytes);
-    work_size = lux_work_size(&d, long_list ? 128 + 3 * (LONG_REPEAT + 2 * LONG_QUADS) : 128);
+    work_size = work_bytes ? work_bytes : lux_work_size(&d, long_list ? 128 + 3 * (LONG_REPEAT + 2 * LONG_QUADS) : 128);
     work = malloc(work_size);
     assert_non_null(color);
     assert_non_null(depth);
@@ -282,6 +284,8 @@ static void render_banded(lux_format f, int rows, int threads)
     free(work);
 }
 
+static void render_banded(lux_format f, int rows, int threads) { render_banded_work(f, rows, threads, 0); }
+
 static void test_bands_identical(void **state)
 {
     static const lux_format fmts[] = {LUX_RGBA8888, LUX_RGB565, LUX_RGB565BE, LUX_MONO1};
@@ -298,6 +302,25 @@ static void test_bands_identical(void **state)
         for (r = 0; r < sizeof rows / sizeof rows[0]; r++)
             render_banded(fmts[f], rows[r], 1);
     }
+}
+
+/* Bands keep the set-up of a triangle that reaches into the next band in the work memory that the
+ * records and bins leave free, as many as fit: from the records alone (no bins, no set-ups kept),
+ * through bins and a few slots (then some triangles find no free slot), to plenty. Every amount
+ * gives the full frame's bytes; bands of one row carry nearly every triangle through many bands. */
+static void test_bands_carry_setups(void **state)
+{
+    static const int rows[] = {1, 7};
+    size_t r, extra;
+    (void)state;
+    render_full(LUX_RGB565);
+    for (r = 0; r < sizeof rows / sizeof rows[0]; r++)
+        for (extra = 0; extra <= 6000; extra += 148) {
+            lux_desc d = base_desc(LUX_RGB565, NULL, NULL, NULL);
+            d.band_rows = rows[r];
+            /* (scene counts triangles; the clear is a record too) */
+            render_banded_work(LUX_RGB565, rows[r], 1, lux_work_size(&d, (size_t)scene_tris + 1) + extra);
+        }
 }
 
 /* Banded or tiled renders of the scene (band_rows 0: tiles), each against the full frame of its
@@ -502,6 +525,7 @@ static void test_work_overflow(void **state)
 #define T(f) cmocka_unit_test(f)
 static const struct CMUnitTest tests[] = {
     T(test_bands_identical),
+    T(test_bands_carry_setups),
     T(test_tiles_identical),
     T(test_tiles_identical_long_list),
     T(test_tiles_divide_among_threads),
