@@ -471,6 +471,10 @@ void lux_format_to_rgba8(lux_format format, const void *src, int src_stride, int
  * Float entry points (absent in a LUX_NO_FLOAT build)
  * ------------------------------------------------------------------------------------------- */
 #ifndef LUX_NO_FLOAT
+/* On a fixed context the matrix calls (load, mult, translate, scale, rotate's axis, frustum, ortho,
+ * perspective's aspect and planes, look_at) keep a float's 24 bits: they build the matrix from it
+ * with 30 fraction bits, as from an S15.16 argument; angles and every other value are converted to
+ * S15.16. */
 void lux_clear_color(lux_context *ctx, float r, float g, float b, float a);
 void lux_clear_depth(lux_context *ctx, float depth);
 void lux_load_matrixf(lux_context *ctx, const float m[16]);

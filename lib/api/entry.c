@@ -22,8 +22,9 @@ static int finite_all(const float *v, int n)
         lux__error((ctx), LUX_INVALID_VALUE); return; } } while (0)
 #endif
 
-/* an S15.16 matrix as the fixed pipeline's construction values (30 fraction bits), exact */
-static void widen(const lux_fixed *m, lux__wide *w) { for (int i = 0; i < 16; i++) w[i] = lux__wide_from_fixed(m[i]); }
+/* S15.16 values as the fixed pipeline's construction values (30 fraction bits), exact */
+static void widen(const lux_fixed *m, lux__wide *w, int n) { for (int i = 0; i < n; i++) w[i] = lux__wide_from_fixed(m[i]); }
+#define W(x) lux__wide_from_fixed(x)
 
 /* Values a light, light-model or material parameter takes (0: an unknown name, rejected later). */
 static int light_count(lux_enum p)
@@ -103,56 +104,56 @@ void lux_load_matrixx(lux_context *ctx, const lux_fixed m[16])
 {
     LUX__CHECK(ctx);
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    DISPATCH_X(ctx, 16, m, lux__load_matrix_f(ctx, f_), lux__wide w[16]; widen(m, w); lux__load_matrix_x(ctx, w));
+    DISPATCH_X(ctx, 16, m, lux__load_matrix_f(ctx, f_), lux__wide w[16]; widen(m, w, 16); lux__load_matrix_x(ctx, w));
 }
 
 void lux_mult_matrixx(lux_context *ctx, const lux_fixed m[16])
 {
     LUX__CHECK(ctx);
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    DISPATCH_X(ctx, 16, m, lux__mult_matrix_f(ctx, f_), lux__wide w[16]; widen(m, w); lux__mult_matrix_x(ctx, w));
+    DISPATCH_X(ctx, 16, m, lux__mult_matrix_f(ctx, f_), lux__wide w[16]; widen(m, w, 16); lux__mult_matrix_x(ctx, w));
 }
 
 void lux_translatex(lux_context *ctx, lux_fixed x, lux_fixed y, lux_fixed z)
 {
     LUX__CHECK(ctx);
     lux_fixed v[3] = {x, y, z};
-    DISPATCH_X(ctx, 3, v, lux__translate_f(ctx, f_[0], f_[1], f_[2]), lux__translate_x(ctx, x, y, z));
+    DISPATCH_X(ctx, 3, v, lux__translate_f(ctx, f_[0], f_[1], f_[2]), lux__translate_x(ctx, W(x), W(y), W(z)));
 }
 
 void lux_rotatex(lux_context *ctx, lux_fixed deg, lux_fixed x, lux_fixed y, lux_fixed z)
 {
     LUX__CHECK(ctx);
     lux_fixed v[4] = {deg, x, y, z};
-    DISPATCH_X(ctx, 4, v, lux__rotate_f(ctx, f_[0], f_[1], f_[2], f_[3]), lux__rotate_x(ctx, deg, x, y, z));
+    DISPATCH_X(ctx, 4, v, lux__rotate_f(ctx, f_[0], f_[1], f_[2], f_[3]), lux__rotate_x(ctx, deg, W(x), W(y), W(z)));
 }
 
 void lux_scalex(lux_context *ctx, lux_fixed x, lux_fixed y, lux_fixed z)
 {
     LUX__CHECK(ctx);
     lux_fixed v[3] = {x, y, z};
-    DISPATCH_X(ctx, 3, v, lux__scale_f(ctx, f_[0], f_[1], f_[2]), lux__scale_x(ctx, x, y, z));
+    DISPATCH_X(ctx, 3, v, lux__scale_f(ctx, f_[0], f_[1], f_[2]), lux__scale_x(ctx, W(x), W(y), W(z)));
 }
 
 void lux_frustumx(lux_context *ctx, lux_fixed l, lux_fixed r, lux_fixed b, lux_fixed t, lux_fixed n, lux_fixed f)
 {
     LUX__CHECK(ctx);
     lux_fixed v[6] = {l, r, b, t, n, f};
-    DISPATCH_X(ctx, 6, v, lux__frustum_f(ctx, f_), lux__frustum_x(ctx, v));
+    DISPATCH_X(ctx, 6, v, lux__frustum_f(ctx, f_), lux__wide w[6]; widen(v, w, 6); lux__frustum_x(ctx, w));
 }
 
 void lux_orthox(lux_context *ctx, lux_fixed l, lux_fixed r, lux_fixed b, lux_fixed t, lux_fixed n, lux_fixed f)
 {
     LUX__CHECK(ctx);
     lux_fixed v[6] = {l, r, b, t, n, f};
-    DISPATCH_X(ctx, 6, v, lux__ortho_f(ctx, f_), lux__ortho_x(ctx, v));
+    DISPATCH_X(ctx, 6, v, lux__ortho_f(ctx, f_), lux__wide w[6]; widen(v, w, 6); lux__ortho_x(ctx, w));
 }
 
 void lux_perspectivex(lux_context *ctx, lux_fixed fovy, lux_fixed aspect, lux_fixed zn, lux_fixed zf)
 {
     LUX__CHECK(ctx);
     lux_fixed v[4] = {fovy, aspect, zn, zf};
-    DISPATCH_X(ctx, 4, v, lux__perspective_f(ctx, f_[0], f_[1], f_[2], f_[3]), lux__perspective_x(ctx, fovy, aspect, zn, zf));
+    DISPATCH_X(ctx, 4, v, lux__perspective_f(ctx, f_[0], f_[1], f_[2], f_[3]), lux__perspective_x(ctx, fovy, W(aspect), W(zn), W(zf)));
 }
 
 void lux_look_atx(lux_context *ctx, lux_fixed ex, lux_fixed ey, lux_fixed ez, lux_fixed cx, lux_fixed cy,
@@ -160,7 +161,7 @@ void lux_look_atx(lux_context *ctx, lux_fixed ex, lux_fixed ey, lux_fixed ez, lu
 {
     LUX__CHECK(ctx);
     lux_fixed v[9] = {ex, ey, ez, cx, cy, cz, ux, uy, uz};
-    DISPATCH_X(ctx, 9, v, lux__look_at_f(ctx, f_), lux__look_at_x(ctx, v));
+    DISPATCH_X(ctx, 9, v, lux__look_at_f(ctx, f_), lux__wide w[9]; widen(v, w, 9); lux__look_at_x(ctx, w));
 }
 
 void lux_get_matrixx(lux_context *ctx, lux_enum which, lux_fixed m[16])
@@ -294,6 +295,11 @@ void lux_lit_colorx(lux_context *ctx, const lux_fixed position[4], const lux_fix
 
 #define DISPATCH_F(ctx, n, src, call_f, call_x) do { \
         if (IS_FLOAT(ctx)) { call_f; } else { lux_fixed x_[16] = {0}; to_x((src), x_, (n)); call_x; } } while (0)
+/* the same for the matrix builders: a fixed context takes their values as construction values
+ * (w_, 30 fraction bits: a float keeps its 24 bits), angles as S15.16 (x_) */
+#define DISPATCH_FW(ctx, n, src, call_f, call_x) do { \
+        if (IS_FLOAT(ctx)) { call_f; } else { lux_fixed x_[16] = {0}; lux__wide w_[16] = {0}; \
+            to_x((src), x_, (n)); to_wide((src), w_, (n)); call_x; } } while (0)
 
 void lux_clear_color(lux_context *ctx, float r, float g, float b, float a)
 {
@@ -334,7 +340,7 @@ void lux_translatef(lux_context *ctx, float x, float y, float z)
     LUX__CHECK(ctx);
     float v[3] = {x, y, z};
     REJECT_NONFINITE(ctx, v, 3);
-    DISPATCH_F(ctx, 3, v, lux__translate_f(ctx, x, y, z), lux__translate_x(ctx, x_[0], x_[1], x_[2]));
+    DISPATCH_FW(ctx, 3, v, lux__translate_f(ctx, x, y, z), lux__translate_x(ctx, w_[0], w_[1], w_[2]));
 }
 
 void lux_rotatef(lux_context *ctx, float deg, float x, float y, float z)
@@ -342,7 +348,7 @@ void lux_rotatef(lux_context *ctx, float deg, float x, float y, float z)
     LUX__CHECK(ctx);
     float v[4] = {deg, x, y, z};
     REJECT_NONFINITE(ctx, v, 4);
-    DISPATCH_F(ctx, 4, v, lux__rotate_f(ctx, deg, x, y, z), lux__rotate_x(ctx, x_[0], x_[1], x_[2], x_[3]));
+    DISPATCH_FW(ctx, 4, v, lux__rotate_f(ctx, deg, x, y, z), lux__rotate_x(ctx, x_[0], w_[1], w_[2], w_[3]));
 }
 
 void lux_scalef(lux_context *ctx, float x, float y, float z)
@@ -350,7 +356,7 @@ void lux_scalef(lux_context *ctx, float x, float y, float z)
     LUX__CHECK(ctx);
     float v[3] = {x, y, z};
     REJECT_NONFINITE(ctx, v, 3);
-    DISPATCH_F(ctx, 3, v, lux__scale_f(ctx, x, y, z), lux__scale_x(ctx, x_[0], x_[1], x_[2]));
+    DISPATCH_FW(ctx, 3, v, lux__scale_f(ctx, x, y, z), lux__scale_x(ctx, w_[0], w_[1], w_[2]));
 }
 
 void lux_frustumf(lux_context *ctx, float l, float r, float b, float t, float n, float f)
@@ -358,7 +364,7 @@ void lux_frustumf(lux_context *ctx, float l, float r, float b, float t, float n,
     LUX__CHECK(ctx);
     float v[6] = {l, r, b, t, n, f};
     REJECT_NONFINITE(ctx, v, 6);
-    DISPATCH_F(ctx, 6, v, lux__frustum_f(ctx, v), lux__frustum_x(ctx, x_));
+    DISPATCH_FW(ctx, 6, v, lux__frustum_f(ctx, v), lux__frustum_x(ctx, w_));
 }
 
 void lux_orthof(lux_context *ctx, float l, float r, float b, float t, float n, float f)
@@ -366,7 +372,7 @@ void lux_orthof(lux_context *ctx, float l, float r, float b, float t, float n, f
     LUX__CHECK(ctx);
     float v[6] = {l, r, b, t, n, f};
     REJECT_NONFINITE(ctx, v, 6);
-    DISPATCH_F(ctx, 6, v, lux__ortho_f(ctx, v), lux__ortho_x(ctx, x_));
+    DISPATCH_FW(ctx, 6, v, lux__ortho_f(ctx, v), lux__ortho_x(ctx, w_));
 }
 
 void lux_perspectivef(lux_context *ctx, float fovy, float aspect, float zn, float zf)
@@ -374,7 +380,7 @@ void lux_perspectivef(lux_context *ctx, float fovy, float aspect, float zn, floa
     LUX__CHECK(ctx);
     float v[4] = {fovy, aspect, zn, zf};
     REJECT_NONFINITE(ctx, v, 4);
-    DISPATCH_F(ctx, 4, v, lux__perspective_f(ctx, fovy, aspect, zn, zf), lux__perspective_x(ctx, x_[0], x_[1], x_[2], x_[3]));
+    DISPATCH_FW(ctx, 4, v, lux__perspective_f(ctx, fovy, aspect, zn, zf), lux__perspective_x(ctx, x_[0], w_[1], w_[2], w_[3]));
 }
 
 void lux_look_atf(lux_context *ctx, float ex, float ey, float ez, float cx, float cy, float cz, float ux, float uy,
@@ -383,7 +389,7 @@ void lux_look_atf(lux_context *ctx, float ex, float ey, float ez, float cx, floa
     LUX__CHECK(ctx);
     float v[9] = {ex, ey, ez, cx, cy, cz, ux, uy, uz};
     REJECT_NONFINITE(ctx, v, 9);
-    DISPATCH_F(ctx, 9, v, lux__look_at_f(ctx, v), lux__look_at_x(ctx, x_));
+    DISPATCH_FW(ctx, 9, v, lux__look_at_f(ctx, v), lux__look_at_x(ctx, w_));
 }
 
 void lux_get_matrixf(lux_context *ctx, lux_enum which, float m[16])

@@ -6,13 +6,14 @@ void TAG(lux__pop_matrix)(lux_context *ctx);
 /* in matrix construction values (a fixed context keeps a float matrix's precision) */
 void TAG(lux__load_matrix)(lux_context *ctx, const MAT_SCALAR m[16]);
 void TAG(lux__mult_matrix)(lux_context *ctx, const MAT_SCALAR m[16]);
-void TAG(lux__translate)(lux_context *ctx, SCALAR x, SCALAR y, SCALAR z);
-void TAG(lux__rotate)(lux_context *ctx, SCALAR degrees, SCALAR x, SCALAR y, SCALAR z);
-void TAG(lux__scale)(lux_context *ctx, SCALAR x, SCALAR y, SCALAR z);
-void TAG(lux__frustum)(lux_context *ctx, const SCALAR p[6]);
-void TAG(lux__ortho)(lux_context *ctx, const SCALAR p[6]);
-void TAG(lux__perspective)(lux_context *ctx, SCALAR fovy, SCALAR aspect, SCALAR znear, SCALAR zfar);
-void TAG(lux__look_at)(lux_context *ctx, const SCALAR p[9]);
+/* the builders: matrix entries in construction values too, angles (degrees) as SCALAR */
+void TAG(lux__translate)(lux_context *ctx, MAT_SCALAR x, MAT_SCALAR y, MAT_SCALAR z);
+void TAG(lux__rotate)(lux_context *ctx, SCALAR degrees, MAT_SCALAR x, MAT_SCALAR y, MAT_SCALAR z);
+void TAG(lux__scale)(lux_context *ctx, MAT_SCALAR x, MAT_SCALAR y, MAT_SCALAR z);
+void TAG(lux__frustum)(lux_context *ctx, const MAT_SCALAR p[6]);
+void TAG(lux__ortho)(lux_context *ctx, const MAT_SCALAR p[6]);
+void TAG(lux__perspective)(lux_context *ctx, SCALAR fovy, MAT_SCALAR aspect, MAT_SCALAR znear, MAT_SCALAR zfar);
+void TAG(lux__look_at)(lux_context *ctx, const MAT_SCALAR p[9]);
 void TAG(lux__get_matrix)(lux_context *ctx, lux_enum which, SCALAR m[16]);
 void TAG(lux__light)(lux_context *ctx, lux_enum light, lux_enum pname, const SCALAR *p);
 void TAG(lux__get_light)(lux_context *ctx, lux_enum light, lux_enum pname, SCALAR *p);

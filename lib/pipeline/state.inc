@@ -97,35 +97,36 @@ void TAG(lux__mult_matrix)(lux_context *ctx, const MAT_SCALAR m[16])
     TAG(post_multiply)(ctx, m);
 }
 
-void TAG(lux__translate)(lux_context *ctx, SCALAR x, SCALAR y, SCALAR z)
+/* The builders take the values that become matrix entries as construction values, like
+ * load_matrix (a float argument on a fixed context keeps its 24 bits); angles are SCALAR. */
+void TAG(lux__translate)(lux_context *ctx, MAT_SCALAR x, MAT_SCALAR y, MAT_SCALAR z)
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    SCALAR v[3] = {x, y, z};
-    if (!TAG(all_finite)(v, 3)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    MAT_SCALAR v[3] = {x, y, z};
+    if (!M_ALL_FINITE(v, 3)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     MAT_SCALAR m[16];
     TAG(set_identity_m)(m);
-    m[12] = M_FROM_S(x); m[13] = M_FROM_S(y); m[14] = M_FROM_S(z);
+    m[12] = x; m[13] = y; m[14] = z;
     TAG(post_multiply)(ctx, m);
 }
 
-void TAG(lux__scale)(lux_context *ctx, SCALAR x, SCALAR y, SCALAR z)
+void TAG(lux__scale)(lux_context *ctx, MAT_SCALAR x, MAT_SCALAR y, MAT_SCALAR z)
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    SCALAR v[3] = {x, y, z};
-    if (!TAG(all_finite)(v, 3)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    MAT_SCALAR v[3] = {x, y, z};
+    if (!M_ALL_FINITE(v, 3)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     MAT_SCALAR m[16];
     TAG(set_identity_m)(m);
-    m[0] = M_FROM_S(x); m[5] = M_FROM_S(y); m[10] = M_FROM_S(z);
+    m[0] = x; m[5] = y; m[10] = z;
     TAG(post_multiply)(ctx, m);
 }
 
 /* glRotate: the matrix of the OpenGL 1.5 specification, section 2.11.2 */
-void TAG(lux__rotate)(lux_context *ctx, SCALAR degrees, SCALAR x, SCALAR y, SCALAR z)
+void TAG(lux__rotate)(lux_context *ctx, SCALAR degrees, MAT_SCALAR x, MAT_SCALAR y, MAT_SCALAR z)
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    SCALAR a[4] = {degrees, x, y, z};
-    if (!TAG(all_finite)(a, 4)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    MAT_SCALAR u[3] = {M_FROM_S(x), M_FROM_S(y), M_FROM_S(z)};
+    MAT_SCALAR u[3] = {x, y, z};
+    if (!TAG(all_finite)(&degrees, 1) || !M_ALL_FINITE(u, 3)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     if (!M_NORMALIZE3(u)) return; /* a zero axis rotates nothing */
     MAT_SCALAR s, c;
     M_SINCOS_DEG(degrees, &s, &c);
@@ -146,17 +147,15 @@ void TAG(lux__rotate)(lux_context *ctx, SCALAR degrees, SCALAR x, SCALAR y, SCAL
 
 /* glFrustum (perspective != 0) and glOrtho, p = left, right, bottom, top, near, far: one body, as
  * the two matrices share their quotients (x, y, z below) and differ in where they go */
-static void TAG(frustum_or_ortho)(lux_context *ctx, const SCALAR p[6], int perspective)
+static void TAG(frustum_or_ortho)(lux_context *ctx, const MAT_SCALAR p[6], int perspective)
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    if (!TAG(all_finite)(p, 6) || (perspective && (!(p[4] > S_ZERO) || !(p[5] > S_ZERO))) || p[0] == p[1] ||
+    if (!M_ALL_FINITE(p, 6) || (perspective && (!(p[4] > M_ZERO) || !(p[5] > M_ZERO))) || p[0] == p[1] ||
         p[2] == p[3] || p[4] == p[5]) {
         lux__error(ctx, LUX_INVALID_VALUE);
         return;
     }
-    MAT_SCALAR v[6];
-    for (int i = 0; i < 6; i++) v[i] = M_FROM_S(p[i]);
-    MAT_SCALAR l = v[0], r = v[1], b = v[2], t = v[3], n = v[4], f = v[5];
+    MAT_SCALAR l = p[0], r = p[1], b = p[2], t = p[3], n = p[4], f = p[5];
     MAT_SCALAR k = perspective ? M_ADD(n, n) : M_INT(2), rl = M_SUB(r, l), tb = M_SUB(t, b), nf = M_SUB(n, f),
                fn = M_SUB(f, n);
     /* the quotients 2n / (r - l), 2n / (t - b) (2 for ortho), and x, y, z */
@@ -180,25 +179,25 @@ static void TAG(frustum_or_ortho)(lux_context *ctx, const SCALAR p[6], int persp
     TAG(post_multiply)(ctx, m);
 }
 
-void TAG(lux__frustum)(lux_context *ctx, const SCALAR p[6]) { TAG(frustum_or_ortho)(ctx, p, 1); }
-void TAG(lux__ortho)(lux_context *ctx, const SCALAR p[6]) { TAG(frustum_or_ortho)(ctx, p, 0); }
+void TAG(lux__frustum)(lux_context *ctx, const MAT_SCALAR p[6]) { TAG(frustum_or_ortho)(ctx, p, 1); }
+void TAG(lux__ortho)(lux_context *ctx, const MAT_SCALAR p[6]) { TAG(frustum_or_ortho)(ctx, p, 0); }
 
 /* gluPerspective */
-void TAG(lux__perspective)(lux_context *ctx, SCALAR fovy, SCALAR aspect, SCALAR zn, SCALAR zf)
+void TAG(lux__perspective)(lux_context *ctx, SCALAR fovy, MAT_SCALAR aspect, MAT_SCALAR zn, MAT_SCALAR zf)
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    SCALAR a[4] = {fovy, aspect, zn, zf};
-    if (!TAG(all_finite)(a, 4) || !(fovy > S_ZERO) || !(fovy < S_INT(180)) || aspect == S_ZERO ||
-        !(zn > S_ZERO) || !(zf > S_ZERO) || zn == zf) {
+    MAT_SCALAR a[3] = {aspect, zn, zf};
+    if (!TAG(all_finite)(&fovy, 1) || !M_ALL_FINITE(a, 3) || !(fovy > S_ZERO) || !(fovy < S_INT(180)) ||
+        aspect == M_ZERO || !(zn > M_ZERO) || !(zf > M_ZERO) || zn == zf) {
         lux__error(ctx, LUX_INVALID_VALUE);
         return;
     }
-    MAT_SCALAR s, c, n = M_FROM_S(zn), f = M_FROM_S(zf);
+    MAT_SCALAR s, c, n = zn, f = zf;
     M_SINCOS_DEG(S_DIV(fovy, S_INT(2)), &s, &c);
     MAT_SCALAR cot = M_DIV(c, s);
     MAT_SCALAR m[16];
     for (int i = 0; i < 16; i++) m[i] = M_ZERO;
-    m[0] = M_DIV(cot, M_FROM_S(aspect));
+    m[0] = M_DIV(cot, aspect);
     m[5] = cot;
     m[10] = M_DIV(M_ADD(f, n), M_SUB(n, f));
     m[11] = -M_ONE;
@@ -219,13 +218,11 @@ static MAT_SCALAR TAG(dot3_m)(const MAT_SCALAR a[3], const MAT_SCALAR b[3])
 }
 
 /* gluLookAt: p = eye, centre, up */
-void TAG(lux__look_at)(lux_context *ctx, const SCALAR p[9])
+void TAG(lux__look_at)(lux_context *ctx, const MAT_SCALAR w[9])
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    if (!TAG(all_finite)(p, 9)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    MAT_SCALAR w[9]; /* eye, centre, up */
-    for (int i = 0; i < 9; i++) w[i] = M_FROM_S(p[i]);
-    const MAT_SCALAR *e = w, *up_in = w + 6;
+    if (!M_ALL_FINITE(w, 9)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    const MAT_SCALAR *e = w, *up_in = w + 6; /* eye, centre, up */
     MAT_SCALAR f[3], up[3], s[3], u[3];
     for (int i = 0; i < 3; i++) { f[i] = M_SUB(w[3 + i], e[i]); up[i] = up_in[i]; }
     if (!M_NORMALIZE3(f) || !M_NORMALIZE3(up)) { lux__error(ctx, LUX_INVALID_VALUE); return; }

@@ -160,6 +160,53 @@ static void check_rounded(const char *what, lux_context *ctx, lux_enum which, co
     }
 }
 
+/* Float builders on a fixed context take their arguments as construction values (a float's 24
+ * bits), not rounded to S15.16 first: with arguments no S15.16 value equals (a scale of 1.3 is
+ * 2^-17 off there, 50 units at a coordinate of 100), points land within TIGHT_ULPS of the double
+ * evaluation of the same float arguments, and the projection's entries round as the exact ones. */
+static void test_float_builders(void **state)
+{
+    (void)state;
+    lux_context *ctx = open_fixed();
+    const float e[3] = {-1.2f, 1.2f, -3.2f}, c[3] = {0.1f, 0.75f, 0.3f}, up[3] = {0.01f, 1, 0.02f};
+    const float ax[3] = {0.3f, 0.7f, 0.1f}, sc[3] = {1.3f, 0.7f, 2.1f}, tr[3] = {0.1f, -0.35f, 2.7f};
+    double m[16], de[3], dc[3], dup[3];
+    for (int k = 0; k < 3; k++) { de[k] = e[k]; dc[k] = c[k]; dup[k] = up[k]; }
+    d_identity(m);
+    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    lux_load_identity(ctx);
+    lux_look_atf(ctx, e[0], e[1], e[2], c[0], c[1], c[2], up[0], up[1], up[2]); d_look_at(m, de, dc, dup);
+    lux_rotatef(ctx, 20, ax[0], ax[1], ax[2]); d_rotate(m, 20, ax[0], ax[1], ax[2]);
+    lux_scalef(ctx, sc[0], sc[1], sc[2]);      d_scale(m, sc[0], sc[1], sc[2]);
+    lux_translatef(ctx, tr[0], tr[1], tr[2]);  d_translate(m, tr[0], tr[1], tr[2]);
+    static const double pts[][4] = {{100, -73.25, 58.5, 1}, {-120.5, 99.75, 12, 1}, {1, 2, 3, 1}, {0.125, -0.5, 140, 1}};
+    for (size_t i = 0; i < sizeof pts / sizeof pts[0]; i++) {
+        double got[4], exact[4];
+        eye_of(ctx, pts[i], got);
+        d_apply(m, pts[i], exact);
+        check_point("float builders", got, exact, TIGHT_ULPS);
+    }
+    /* gluPerspective(40, 1.333333, 0.1, 20) and glFrustum of the same float values */
+    const float asp = 1.333333f, zn = 0.1f, zf = 20.3f;
+    double f = 1 / tan(20 * PI / 180), p[16];
+    for (int i = 0; i < 16; i++) p[i] = 0;
+    p[0] = f / asp; p[5] = f; p[10] = ((double)zf + zn) / ((double)zn - zf); p[11] = -1;
+    p[14] = 2.0 * zf * zn / ((double)zn - zf);
+    lux_matrix_mode(ctx, LUX_PROJECTION);
+    lux_load_identity(ctx);
+    lux_perspectivef(ctx, 40, asp, zn, zf);
+    check_rounded("perspectivef", ctx, LUX_PROJECTION_MATRIX, p);
+    const float l = -0.07f, r = 0.09f, b = -0.05f, t = 0.065f;
+    for (int i = 0; i < 16; i++) p[i] = 0;
+    p[0] = 2.0 * zn / ((double)r - l); p[5] = 2.0 * zn / ((double)t - b);
+    p[8] = ((double)r + l) / ((double)r - l); p[9] = ((double)t + b) / ((double)t - b);
+    p[10] = ((double)zf + zn) / ((double)zn - zf); p[11] = -1; p[14] = 2.0 * zf * zn / ((double)zn - zf);
+    lux_load_identity(ctx);
+    lux_frustumf(ctx, l, r, b, t, zn, zf);
+    check_rounded("frustumf", ctx, LUX_PROJECTION_MATRIX, p);
+    assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+}
+
 static void test_get_matrix_rounds(void **state)
 {
     (void)state;
@@ -283,6 +330,7 @@ int main(void)
         cmocka_unit_test(test_chain_vertex),
         cmocka_unit_test(test_look_at_vertex),
         cmocka_unit_test(test_get_matrix_rounds),
+        cmocka_unit_test(test_float_builders),
         cmocka_unit_test(test_huge_values),
         cmocka_unit_test(test_wide_ops),
         cmocka_unit_test(test_apply_exact),
