@@ -13,7 +13,7 @@
 
 CROSS_TARGETS := cortex-m0plus cortex-m3 cortex-m4f rv32imc
 CROSS_SRC ?= $(CORE_SRC)
-BUNNY_OBJ ?= $(firstword $(wildcard data/bunny.obj tests/data/bunny.obj ../shared/data/bunny.obj))
+BUNNY_OBJ ?= examples/scenes/bunny.obj
 
 ARM_PREFIX ?= arm-none-eabi-
 RV_PREFIX ?= riscv64-unknown-elf-
@@ -97,8 +97,8 @@ $(foreach t,$(CROSS_TARGETS),$(eval $(call CROSS_template,$(t))))
 $(BUILD)/rv32imc/embedded/startup_rv32.o: CROSS_ARCH_rv32imc := $(FW_START_ARCH_rv32imc)
 
 CROSS_LIBS := $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/liblux.a)
-CROSS_NEG := $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/negative/libstray_float.a) \
-        $(BUILD)/cortex-m4f/negative/libstray_fpu.a
+CROSS_NEG := $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/negative/libstray_float.a \
+        $(BUILD)/$(t)/negative/libstray_libc.a) $(BUILD)/cortex-m4f/negative/libstray_fpu.a
 CROSS_ELFS := $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/fw-scene.elf)
 # Firmware objects are made by pattern rules; keep them (make would delete them as intermediates).
 .SECONDARY: $(foreach t,$(CROSS_TARGETS),$(patsubst %,$(BUILD)/$(t)/embedded/%.o,$(FW_COMMON) \
@@ -145,7 +145,7 @@ $(BUILD)/embedded/fw-scene-worksearch: embedded/fw_scene.c $(FW_HOST_SRC) $(FW_H
 	$(Q)$(CC) $(TOOL_CFLAGS) -DFW_SCENE_WORK_SEARCH -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) -o $@ $(LIBM)
 
 # Firmware checksums under QEMU must equal the host's.
-test-cross: cross $(CROSS_ELFS) $(BUILD)/bin/fw-scene-host $(BUILD)/host-nofloat/fw-scene
+test-cross: cross $(CROSS_ELFS) $(BUILD)/bin/fw-scene-host $(BUILD)/host-nofloat/fw-scene $(BUILD)/embedded/insn-count.so
 	$(Q)for t in $(CROSS_TARGETS); do \
 	  case $$t in rv32*) p=$(RV_PREFIX);; *) p=$(ARM_PREFIX);; esac; \
 	  fpu=; [ $$t = cortex-m4f ] && fpu=--fpu; \

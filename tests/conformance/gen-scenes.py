@@ -1122,7 +1122,7 @@ material front diffuse 0.7 0.72 0.8 1
 material front specular 0.5 0.5 0.5 1
 material front shininess 40
 rotate -20 0 1 0
-obj ../../../shared/data/bunny.obj
+obj ../../examples/scenes/bunny.obj
 ''')
 
 S('37-obj-wuson', '''
