@@ -54,7 +54,8 @@ bench-wallclock:
 	$(Q)BUILD=$(BUILD) sh bench/wallclock-commits.sh $(COMMITS)
 
 # Each scene once at 64x48 with lux-render: float and fixed, 1 and 2 threads, and S5's options.
-test-bench-scenes: $(BUILD)/bin/lux-render
+# (the micro-benchmark and the plot tool are built here too, so that make test compiles them)
+test-bench-scenes: $(BUILD)/bin/lux-render $(BENCH_MICRO) $(BENCH_PLOT)
 	@mkdir -p $(BENCH_TMP)
 	$(Q)tmp=$$(mktemp -d $(BENCH_TMP)/smoke.XXXXXX) || exit 1; failed=""; n=0; \
 	for s in bench/scenes/*.scene; do \

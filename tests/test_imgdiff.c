@@ -368,6 +368,14 @@ static void write_fixtures(const char *dir)
     assert_int_equal(lux_png_write_rgba8(path, a, W - 1, H, W * 4, err, sizeof err), 0);
     tu_join(path, sizeof path, dir, "short.png");
     assert_int_equal(lux_png_write_rgba8(path, a, W, H - 1, 0, err, sizeof err), 0);
+    /* a flat grey and the same with one interior pixel 9 levels off: no edge excuses that */
+    uint8_t flat[NPIX * 4];
+    for (int i = 0; i < NPIX; i++) memcpy(flat + 4 * i, "\x60\x60\x60\xff", 4);
+    tu_join(path, sizeof path, dir, "flat.png");
+    assert_int_equal(lux_png_write_rgba8(path, flat, W, H, 0, err, sizeof err), 0);
+    flat[4 * (W + 1) + 1] = 0x69;
+    tu_join(path, sizeof path, dir, "flat9.png");
+    assert_int_equal(lux_png_write_rgba8(path, flat, W, H, 0, err, sizeof err), 0);
 }
 
 static void test_compare_files(void **state)
@@ -463,6 +471,12 @@ static void test_imgdiff_tool(void **state)
     expect_run(d, 0, NULL, "%s %s/a.png %s/b.png --min-within1 93.75", tool, d, d);
     expect_run(d, 1, "coverage", "%s %s/a.png %s/cov.png --max-coverage-pct 6", tool, d, d);
     expect_run(d, 0, NULL, "%s %s/a.png %s/cov.png --max-coverage-pct 6.25", tool, d, d);
+    /* the fixed pipeline's threshold: a 3-level change inside steep gradients is an edge
+     * difference (met with 0), a 9-level one in a flat area is not */
+    expect_run(d, 0, NULL, "%s %s/a.png %s/b.png --max-diff-interior 0", tool, d, d);
+    expect_run(d, 0, "max_diff_interior: 9\n", "%s %s/flat.png %s/flat9.png", tool, d, d);
+    expect_run(d, 1, "max_diff_interior 9 is over", "%s %s/flat.png %s/flat9.png --max-diff-interior 4", tool, d, d);
+    expect_run(d, 0, NULL, "%s %s/flat.png %s/flat9.png --max-diff-interior 9", tool, d, d);
 
     /* errors: exit 2 with one clear line */
     expect_run(d, 2, "different sizes", "%s %s/a.png %s/small.png", tool, d, d);

@@ -391,7 +391,7 @@ static void test_dithered_bands_identical(void **state)
     assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
     lux_enable(ctx, LUX_DITHER);
     scene(ctx);
-    lux_finish(ctx);
+    assert_int_equal(lux_finish(ctx), LUX_OK);
     memcpy(c1, full_color, stride * BH);
     d = base_desc(LUX_RGB565, band, depth, &asm_band);
     d.band_rows = 7;
@@ -461,8 +461,8 @@ static void test_tiles_divide_among_threads(void **state)
         }
 }
 
-/* The figures documented in <lux/lux.h>: lux_work_size = 64 t + 4 t ceil(threads > 1 ? tiles : 1)
- * + 256; colour and depth buffers hold band_rows rows. */
+/* The figures documented in <lux/lux.h>: lux_work_size = LUX_RECORD_BYTES t + 16; colour and
+ * depth buffers hold band_rows rows. */
 static void test_memory_figures(void **state)
 {
     lux_desc d;

@@ -335,7 +335,7 @@ static void test_to_rgba8(void **state)
         static const int bits[9] = {1, 0, 1, 0, 0, 0, 0, 1, 1};
         int i;
         lux_format_to_rgba8(LUX_MONO1, src, 2, 9, 1, dst[0], (int)sizeof dst[0]);
-        for (i = 0; i < 8; i++) {
+        for (i = 0; i < 9; i++) { /* the ninth is the second byte's first */
             char what[32];
             int v = bits[i] ? 255 : 0;
             snprintf(what, sizeof what, "mono bit %d", i);
@@ -471,10 +471,12 @@ static void test_dithering(void **state)
     (void)state;
     assert_false(lux_is_enabled(tu_open(&tu_fb0, 8, 8), LUX_DITHER));
     for (dither = 0; dither < 2; dither++) {
-        /* within half a level of the target (issue 6) */
-        dither_case(LUX_RGB565, m565, t565, 0.5, dither);
-        dither_case(LUX_RGB565BE, m565, t565, 0.5, dither);
-        dither_case(LUX_RGB332, m332, t332, 0.5, dither);
+        /* within 0.1 level of the target (issue 6 asks for half a level; an undithered colour is
+         * 0.25 or 0.5 level off these targets, so the mean alone catches a dither that does not
+         * spread the levels) */
+        dither_case(LUX_RGB565, m565, t565, 0.1, dither);
+        dither_case(LUX_RGB565BE, m565, t565, 0.1, dither);
+        dither_case(LUX_RGB332, m332, t332, 0.1, dither);
         /* MONO1: a 0.3 grey: the share of set bits within 1/16 (an ordered 4x4 matrix or larger) */
         dither_case(LUX_MONO1, m1, tgrey, 1.0 / 16, dither);
     }

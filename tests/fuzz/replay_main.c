@@ -56,5 +56,6 @@ int main(int argc, char **argv)
         closedir(d);
     }
     fprintf(stderr, "replay: %d inputs%s\n", n, failed ? ", some unreadable" : "");
+    if (n == 0) { fprintf(stderr, "replay: no inputs at all (a wrong corpus path?)\n"); return 1; }
     return failed;
 }

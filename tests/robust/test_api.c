@@ -121,6 +121,11 @@ static void call_everything(lux_context *ctx)
     lux_color_pointer(ctx, 4, LUX_FLOAT_TYPE, 0, f16);
     lux_draw_arrays(ctx, LUX_TRIANGLES, 0, 3);
     lux_draw_elements(ctx, LUX_TRIANGLES, 3, LUX_UNSIGNED_SHORT, idx);
+    {
+        const int counts[1] = {3};
+        const void *lists[1] = {idx};
+        lux_multi_draw_elements(ctx, LUX_TRIANGLES, counts, LUX_UNSIGNED_SHORT, lists, 1);
+    }
     lux_lit_colorx(ctx, x4, x3, x4, x4);
     lux_clear_color(ctx, 0, 0, 0, 0);
     lux_clear_depth(ctx, 0);
@@ -348,6 +353,27 @@ static void test_null_pointers(void **state)
     lux_draw_arrays(ctx, LUX_TRIANGLES, 0, -3); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
     lux_draw_arrays(ctx, LUX_TRIANGLES, INT32_MAX, 3); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
     lux_draw_elements(ctx, LUX_TRIANGLES, -1, LUX_UNSIGNED_BYTE, ib); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
+    {
+        /* glMultiDrawElements: every list checked before anything is drawn */
+        const int counts[3] = {3, 0, 3}, negative[2] = {3, -3};
+        const void *lists[3] = {ib, NULL, ib}, *missing[2] = {ib, NULL};
+        lux_multi_draw_elements(ctx, LUX_TRIANGLES, counts, LUX_UNSIGNED_BYTE, lists, 3); EXPECT_ERR(ctx, LUX_NO_ERROR);
+        lux_multi_draw_elements(ctx, LUX_TRIANGLES, counts, LUX_UNSIGNED_BYTE, lists, 0); EXPECT_ERR(ctx, LUX_NO_ERROR);
+        lux_multi_draw_elements(ctx, LUX_TRIANGLES, NULL, LUX_UNSIGNED_BYTE, NULL, 0); EXPECT_ERR(ctx, LUX_NO_ERROR);
+        lux_multi_draw_elements(ctx, LUX_TRIANGLES, counts, LUX_UNSIGNED_BYTE, lists, -1); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
+        lux_multi_draw_elements(ctx, LUX_TRIANGLES, NULL, LUX_UNSIGNED_BYTE, lists, 3); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
+        lux_multi_draw_elements(ctx, LUX_TRIANGLES, counts, LUX_UNSIGNED_BYTE, NULL, 3); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
+        lux_multi_draw_elements(ctx, LUX_TRIANGLES, negative, LUX_UNSIGNED_BYTE, lists, 2); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
+        lux_multi_draw_elements(ctx, LUX_TRIANGLES, counts, LUX_UNSIGNED_BYTE, missing, 2); EXPECT_ERR(ctx, LUX_NO_ERROR); /* count 0 */
+        lux_multi_draw_elements(ctx, LUX_TRIANGLES, negative, LUX_UNSIGNED_BYTE, missing, 1); EXPECT_ERR(ctx, LUX_NO_ERROR);
+        const int both[2] = {3, 3};
+        lux_multi_draw_elements(ctx, LUX_TRIANGLES, both, LUX_UNSIGNED_BYTE, missing, 2); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
+        lux_multi_draw_elements(ctx, (lux_enum)0x7777, counts, LUX_UNSIGNED_BYTE, lists, 3); EXPECT_ERR(ctx, LUX_INVALID_ENUM);
+        lux_multi_draw_elements(ctx, LUX_TRIANGLES, counts, LUX_FLOAT_TYPE, lists, 3); EXPECT_ERR(ctx, LUX_INVALID_ENUM);
+        lux_begin(ctx, LUX_TRIANGLES);
+        lux_multi_draw_elements(ctx, LUX_TRIANGLES, counts, LUX_UNSIGNED_BYTE, lists, 3); EXPECT_ERR(ctx, LUX_INVALID_OPERATION);
+        lux_end(ctx);
+    }
     lux_draw_arrays(ctx, LUX_TRIANGLES, 0, 0); EXPECT_ERR(ctx, LUX_NO_ERROR);
     lux_vertex_pointer(ctx, 1, LUX_FLOAT_TYPE, 0, v); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
     lux_vertex_pointer(ctx, 5, LUX_FLOAT_TYPE, 0, v); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
@@ -715,6 +741,27 @@ static void test_fixed_extremes(void **state)
         lux_get_error(ctx);
         lux_load_identity(ctx);
     }
+    /* and what they leave: saturated, never wrapped (a wrapped value would change sign) */
+    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    for (size_t i = 0; i < sizeof ext / sizeof ext[0]; i++) {
+        lux_fixed e = ext[i], n = e == INT32_MIN ? INT32_MAX : -e, m[16];
+        lux_fixed es = e == INT32_MIN ? -INT32_MAX : e; /* the range is symmetric: +-INT32_MAX */
+        lux_load_identity(ctx);
+        lux_translatex(ctx, e, e, e);
+        lux_get_matrixx(ctx, LUX_MODELVIEW_MATRIX, m);
+        for (int k = 12; k < 15; k++)
+            if (m[k] != es) fail_msg("translatex(%d): entry %d is %d, want %d", e, k, m[k], es);
+        if (m[0] != LUX_FIXED_ONE || m[15] != LUX_FIXED_ONE) fail_msg("translatex(%d): diagonal %d %d", e, m[0], m[15]);
+        lux_scalex(ctx, n, n, n);
+        lux_scalex(ctx, e, e, e); /* diagonal n e: beyond the range unless e is tiny */
+        lux_get_matrixx(ctx, LUX_MODELVIEW_MATRIX, m);
+        double exact = (double)n / 65536.0 * ((double)es / 65536.0) * 65536.0;
+        double want = exact > INT32_MAX ? INT32_MAX : exact < -INT32_MAX ? -INT32_MAX : floor(exact + 0.5);
+        for (int k = 0; k < 11; k += 5)
+            if (fabs((double)m[k] - want) > 1) fail_msg("scalex(%d) scalex(%d): entry %d is %d, want %.0f", n, e, k, m[k], want);
+        if (m[12] != es) fail_msg("translatex(%d) then scales: entry 12 is %d, want %d", e, m[12], es);
+    }
+    assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
     close_ctx();
 }
 

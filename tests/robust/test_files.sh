@@ -138,9 +138,9 @@ for f in "$T"/*.scene; do
     case $(basename "$f") in
     m.scene) continue ;;
     comment.scene|empty.scene|noeol.scene|crlf.scene|plus.scene|manydigits.scene|latin1.scene|hugef.scene|\
-    denorm.scene|bigexp.scene|limitline.scene|manylines.scene|manyverts.scene|bom8.scene|cr.scene|\
-    overflow.scene|infcolor.scene)
+    denorm.scene|bigexp.scene|limitline.scene|manylines.scene|manyverts.scene|bom8.scene|cr.scene)
         want=either ;;  # each renders or is refused, the renderer's choice
+    # (overflow.scene, 1e999, and infcolor.scene, inf: numbers docs/scene-format.md refuses)
     *) want=error ;;
     esac
     run "$f" $want

@@ -1,7 +1,8 @@
 /* Separate contexts used from separate threads at once render the same bytes as alone (issue 9):
- * lux has no global state, so eight threads each driving their own context (float and fixed,
- * immediate, banded and tiled on a pthreads job runner, several formats) must reproduce, frame after
- * frame, the bytes each configuration renders when nothing else runs. pthreads in this test only. */
+ * lux has no global state, so sixteen threads (eight configurations, two threads each) driving
+ * their own contexts (float and fixed, immediate, banded and tiled on a pthreads job runner,
+ * several formats) must reproduce, frame after frame, the bytes each configuration renders when
+ * nothing else runs. pthreads in this test only. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <pthread.h>
