@@ -20,3 +20,18 @@ test-core: $(CORETEST_BIN)
 	done; \
 	if [ -n "$$failed" ]; then echo "test-core: FAILED:$$failed" >&2; exit 1; fi; \
 	echo "test-core: all core tests passed"
+
+# The core built with one pixel format (LUX_FORMATS=0x08, RGB565: <lux/lux.h>), as a firmware for
+# one display builds it: lux_init refuses the others (tests/subset/test_formats_subset.c).
+SUBSET_OBJ := $(patsubst %.c,$(BUILD)/host-rgb565/%.o,$(CORE_SRC))
+$(BUILD)/host-rgb565/lib/%.o: lib/%.c $(wildcard lib/*.h lib/*/*.h lib/*/*.inc include/lux/*.h)
+	@mkdir -p $(dir $@)
+	$(Q)$(CC) $(LUX_CFLAGS) -DLUX_FORMATS=0x08 -c $< -o $@
+$(BUILD)/host-rgb565/liblux.a: $(SUBSET_OBJ)
+	$(Q)rm -f $@ && $(AR) rcs $@ $^
+$(BUILD)/tests/test_formats_subset: tests/subset/test_formats_subset.c $(BUILD)/host-rgb565/liblux.a
+	@mkdir -p $(dir $@)
+	$(Q)$(CC) $(CORETEST_CFLAGS) -DLUX_FORMATS=0x08 -o $@ $< $(BUILD)/host-rgb565/liblux.a $(CORETEST_LIBS)
+test-formats-subset: $(BUILD)/tests/test_formats_subset
+	$(Q)$< && echo "test-formats-subset: a core built with LUX_FORMATS=0x08 refuses every other format"
+TESTS += test-formats-subset
