@@ -3,7 +3,7 @@
 # each other's rules). Conventions for those fragments:
 #   TOOLS += build/bin/NAME     built by `make`
 #   TESTS += test-NAME          phony targets run by `make test` (each must fail on a failure)
-#   CHECKS += check-NAME        extra slow checks run by `make test` after TESTS
+#   CHECKS += check-NAME        extra slow checks run by `make test` (with TESTS: in parallel under -j)
 # Overridable: CC, CXX, CFLAGS, CXXFLAGS, PREFIX, DESTDIR, V=1 for verbose commands.
 
 VERSION := $(shell sed -n 's/^\#define LUX_VERSION "\(.*\)"/\1/p' include/lux/lux.h)

@@ -15,6 +15,8 @@ png=$DOCS/conformance.png
 mkdir -p "$DOCS"
 
 mesa_sp=$(GALLIUM_DRIVER=softpipe "$MESA_RENDER" --info 2>/dev/null)
+# scenes where Mesa's two drivers differ by more than 4 levels somewhere (the noise floor rows)
+floor_beyond4=$(awk -F'\t' '$2 == "floor" && $6 + 0 > 4 { n++ } END { print n + 0 }' "$results")
 mesa_lp=$(GALLIUM_DRIVER=llvmpipe "$MESA_RENDER" --info 2>/dev/null)
 
 {
@@ -43,16 +45,18 @@ are written to \`build/conformance/\`.
 | fixed against lux float (issue 5) | at least 99.95% of pixels | at most 2, away from edges | - |
 
 Issue 4 asks the fixed pipeline for "none beyond 4". Taken literally over every pixel, Mesa's own
-two drivers fail it against each other on 11 of these scenes: at a silhouette or crease, which
-triangle owns a pixel turns on where its edge passes the pixel centre, a sub-pixel matter, and
-the pixel then shows the neighbouring triangle's (or the background's) colour, however different.
-lux's fixed pipeline snaps its vertices a 1/256-pixel step apart from float and Mesa now and then,
-and gives 0 to 12 such pixels per scene to the other side. So the largest difference is enforced
-over every pixel *except* those a sub-pixel shift explains (\`lux-imgdiff --max-diff-interior\`): a
-pixel whose value in one image lies within 4 levels of the range the other image takes over the 8
-pixels around it, where that range is not flat. Those edge pixels are counted
-(\`beyond4_at_edges\`) in \`build/conformance/results.tsv\`; a wrong colour in a flat or smooth area is
-never excused (tests/test_imgdiff.c proves both).
+two drivers fail it against each other on $floor_beyond4 of these scenes (the noise floor below): at a
+silhouette or crease, which triangle owns a pixel turns on where its edge passes the pixel
+centre, a sub-pixel matter, and the pixel then shows the neighbouring triangle's (or the
+background's) colour, however different. lux's fixed pipeline snaps its vertices a 1/256-pixel
+step apart from float and Mesa now and then, and gives a few such pixels to the other side. So the
+largest difference is enforced over every pixel *except* those a sub-pixel shift could explain
+(\`lux-imgdiff --max-diff-interior\`): a pixel whose value in one image lies within 4 levels of the
+range the other image takes over the 8 pixels around it, where that range spans more than 4
+levels. That excuses edges, and also steep gradients (the rim of a small specular highlight);
+lux-imgdiff counts the excused pixels beyond 4 (\`beyond4_at_edges\`, in its output and in the logs
+in \`build/conformance/\`). A wrong colour in a flat area or a gentle gradient is never excused
+(tests/test_imgdiff.c checks both).
 
 "Within 1": every channel (R, G, B, A) of the pixel differs by at most 1 of 255. "Covered": the
 pixel's RGB differs from the black background. Against llvmpipe every scene is enforced. Against

@@ -10,9 +10,10 @@
 #
 # Thresholds, per scene and per Mesa driver (issue 4):
 #   float:  at least 99.9% of pixels within 1 level of Mesa, at most 0.1% covered in only one image
-#   fixed:  at least 99% within 1, no channel more than 4 levels off
+#   fixed:  at least 99% within 1, no channel more than 4 levels off away from edges
+#           (lux-imgdiff --max-diff-interior: see docs/conformance.md for what it excuses)
 #   fixed against lux float (issue 5): at least 99.95% within 1, no channel more than 2 levels off
-#           away from edges (every scene meets 99.9947% and 1 since the fixed matrices keep 30 bits)
+#           away from edges
 # The noise floor is softpipe against llvmpipe on the same scene. Against llvmpipe every scene is
 # enforced. Against softpipe a scene is enforced when softpipe and llvmpipe themselves agree within
 # the same thresholds; where they do not (they split smooth quads along different diagonals), the
@@ -83,6 +84,7 @@ if [ "${1:-}" = "--one" ]; then
         shift 3
         res=$("$IMGDIFF" "$a" "$b" --heatmap "$heat" "$@" 2>>"$log")
         rc=$?
+        printf '%s vs %s:\n%s\n' "$a" "$b" "$res" >>"$log" # (beyond4_at_edges and all: the log keeps them)
         echo "$res" | awk -v rc=$rc -F': *' '
             { v[$1] = $2 }
             END {
