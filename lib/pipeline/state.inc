@@ -324,6 +324,7 @@ void TAG(lux__light_model)(lux_context *ctx, lux_enum pname, const SCALAR *p)
     case LUX_LIGHT_MODEL_AMBIENT:
         if (!TAG(all_finite)(p, 4)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
         TAG(copy4)(ST(ctx)->model_ambient, p);
+        ctx->dirty |= LUX__DIRTY_LIGHTS; /* the scene colour (emission + ambient x model ambient) */
         break;
     case LUX_LIGHT_MODEL_LOCAL_VIEWER: ctx->local_viewer = p[0] != S_ZERO; ctx->dirty |= LUX__DIRTY_LIGHTS; break;
     case LUX_LIGHT_MODEL_TWO_SIDE: ctx->two_side = p[0] != S_ZERO; break;

@@ -72,6 +72,11 @@ static void test_global_ambient(void **state)
     tu_mat4(ctx, LUX_FRONT_AND_BACK, LUX_EMISSION, 0.1, 0, 0, 1);
     tu_lit(ctx, 0, 0, 0, 0, 0, 1, f, b);
     TU_CHECK("global ambient + emission", f, 0.3, 0.2, 0.6, 1.0);
+    /* a new global ambient after lighting has run: the derived scene colour follows it at once,
+     * with nothing else changed in between (it once waited for the next light or material call) */
+    tu_model_ambient(ctx, 1.0, 0.5, 0.0, 1);
+    tu_lit(ctx, 0, 0, 0, 0, 0, 1, f, b);
+    TU_CHECK("global ambient changed after lighting", f, 0.5, 0.4, 0.0, 1.0);
 }
 
 static void test_per_light_ambient(void **state)
