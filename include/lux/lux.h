@@ -47,8 +47,9 @@
  *   - float calls on a fixed context: NaN, infinities and values beyond the range are refused with
  *     LUX_INVALID_VALUE for matrices, lights and materials; colours, normals and vertices saturate.
  *   Internally: unit vectors and colours S15.16, dot products with one rounding of a 64-bit sum,
- *   x^s by 257-entry log2/exp2 tables (error measured in tests/core/test_fixed_math.c), window
- *   coordinates 1/256 pixel, depth 2^-30.
+ *   the shininess power from a 258-entry table of x^s built when the shininess changes, other
+ *   powers from 66- and 34-entry log2 and exp2 tables (errors measured in
+ *   tests/core/test_light_powers.c), window coordinates 1/256 pixel, depth 2^-30.
  *
  * THE LIGHTING EQUATION (OpenGL 1.5 specification, section 2.14.1), evaluated per vertex:
  *
@@ -290,8 +291,10 @@ typedef void (*lux_job_fn)(void *arg, int index);
 typedef struct lux_jobs {
     void (*run)(void *runner, lux_job_fn fn, void *arg, int count);
     void *runner;
-    int threads;            /* how many jobs the runner really runs at once; default 1 */
+    int threads;            /* how many jobs the runner really runs at once: 1 (default) to
+                             * LUX_MAX_THREADS (lux_init refuses more) */
 } lux_jobs;
+#define LUX_MAX_THREADS 256
 
 typedef struct lux_desc {
     int width, height;      /* required: 1..LUX_MAX_SIZE */
@@ -320,7 +323,8 @@ size_t lux_context_size(void);
  * 4 bytes per record and tile (or band) it touches, 4 (tiles + 17) bytes, and 4 bytes per tile for
  * each range of records it counts: one with one thread; with threads up to 2 x threads + 8 (the
  * recorded frame in 2 x threads pieces from 4096 records, and each share of the last parallel
- * draw), each then rounded up to 16 tiles. If they do not fit, every tile scans all the records
+ * draw), each then rounded up to 16 tiles, plus LUX_RECORD_BYTES + 8 (a record it keeps free in
+ * front of them, and alignment). If they do not fit, every tile scans all the records
  * instead (the same pixels, more time). In bands, lux_finish then takes what work memory is still
  * free, up to 512 x 212 bytes (220 on 64-bit hosts), to keep the set-up of each triangle that
  * reaches into the next band, so that it is set up once, not in every band it touches; with less
@@ -463,9 +467,11 @@ size_t lux_format_row_bytes(lux_format format, int width);
 /* Name as the renderer's --format takes it: "rgba8888", "rgb565", ...; NULL if unknown. */
 const char *lux_format_name(lux_format format);
 /* Expand `rows` rows of `width` pixels of `format` into RGBA8888 (what the buffer holds, as a PNG
- * shows it: grey and mono become grey, 5 and 6 bit channels replicate their high bits). */
-void lux_format_to_rgba8(lux_format format, const void *src, int src_stride, int width, int rows,
-                         uint8_t *dst, int dst_stride);
+ * shows it: grey and mono become grey, 5 and 6 bit channels replicate their high bits). A stride of
+ * 0 is the row's own bytes. LUX_ERR_ARGUMENT, and nothing written, for a null pointer, a size outside
+ * 1..LUX_MAX_SIZE, an unknown format or a stride below the row's bytes (negative included). */
+lux_status lux_format_to_rgba8(lux_format format, const void *src, int src_stride, int width, int rows,
+                               uint8_t *dst, int dst_stride);
 
 /* ---------------------------------------------------------------------------------------------
  * Float entry points (absent in a LUX_NO_FLOAT build)

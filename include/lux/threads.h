@@ -28,8 +28,8 @@
 extern "C" {
 #endif
 
-/* The most threads a pool has (the caller included). */
-#define LUX_THREADS_MAX 256
+/* The most threads a pool has (the caller included): as many as lux_init accepts. */
+#define LUX_THREADS_MAX LUX_MAX_THREADS
 
 typedef struct lux_thread_pool lux_thread_pool;
 

@@ -97,7 +97,9 @@ lux_status lux_init(lux_context **out, void *mem, size_t mem_size, const lux_des
     }
     if (d.band_rows < 0) return LUX_ERR_ARGUMENT;
     if (d.band_rows >= d.height) d.band_rows = 0; /* one band holds the whole frame */
-    if (d.jobs.threads < 0 || (d.jobs.threads > 1 && !d.jobs.run)) return LUX_ERR_ARGUMENT;
+    /* (the job counts are multiples of the thread count, in int) */
+    if (d.jobs.threads < 0 || d.jobs.threads > LUX_MAX_THREADS || (d.jobs.threads > 1 && !d.jobs.run))
+        return LUX_ERR_ARGUMENT;
     if (d.jobs.threads == 0) d.jobs.threads = 1;
 
     lux_context *ctx = (lux_context *)mem;

@@ -26,6 +26,23 @@ static int finite_all(const float *v, int n)
 static void widen(const lux_fixed *m, lux__wide *w, int n) { for (int i = 0; i < n; i++) w[i] = lux__wide_from_fixed(m[i]); }
 #define W(x) lux__wide_from_fixed(x)
 
+#ifndef LUX_NO_FLOAT
+/* A getter of the other number type runs into a temporary; converted into the caller's array only
+ * when it did not fail (GL: a failing call writes nothing). The first error still sticks. */
+static lux_enum error_aside(lux_context *ctx)
+{
+    lux_enum e = ctx->error;
+    ctx->error = LUX_NO_ERROR;
+    return e;
+}
+static int error_back(lux_context *ctx, lux_enum before)
+{
+    int ok = ctx->error == LUX_NO_ERROR;
+    if (before != LUX_NO_ERROR) ctx->error = before;
+    return ok;
+}
+#endif
+
 /* Values a light, light-model or material parameter takes (0: an unknown name, rejected later). */
 static int light_count(lux_enum p)
 {
@@ -169,7 +186,13 @@ void lux_get_matrixx(lux_context *ctx, lux_enum which, lux_fixed m[16])
     LUX__CHECK(ctx);
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
 #ifndef LUX_NO_FLOAT
-    if (IS_FLOAT(ctx)) { float f[16] = {0}; lux__get_matrix_f(ctx, which, f); to_x(f, m, 16); return; }
+    if (IS_FLOAT(ctx)) {
+        float f[16] = {0};
+        lux_enum e = error_aside(ctx);
+        lux__get_matrix_f(ctx, which, f);
+        if (error_back(ctx, e)) to_x(f, m, 16);
+        return;
+    }
 #endif
     lux__get_matrix_x(ctx, which, m);
 }
@@ -195,7 +218,13 @@ void lux_get_lightxv(lux_context *ctx, lux_enum light, lux_enum pname, lux_fixed
     LUX__CHECK(ctx);
     if (!p) { lux__error(ctx, LUX_INVALID_VALUE); return; }
 #ifndef LUX_NO_FLOAT
-    if (IS_FLOAT(ctx)) { float f[4] = {0}; lux__get_light_f(ctx, light, pname, f); to_x(f, p, light_count(pname)); return; }
+    if (IS_FLOAT(ctx)) {
+        float f[4] = {0};
+        lux_enum e = error_aside(ctx);
+        lux__get_light_f(ctx, light, pname, f);
+        if (error_back(ctx, e)) to_x(f, p, light_count(pname));
+        return;
+    }
 #endif
     lux__get_light_x(ctx, light, pname, p);
 }
@@ -237,7 +266,13 @@ void lux_get_materialxv(lux_context *ctx, lux_enum face, lux_enum pname, lux_fix
     LUX__CHECK(ctx);
     if (!p) { lux__error(ctx, LUX_INVALID_VALUE); return; }
 #ifndef LUX_NO_FLOAT
-    if (IS_FLOAT(ctx)) { float f[4] = {0}; lux__get_material_f(ctx, face, pname, f); to_x(f, p, material_count(pname)); return; }
+    if (IS_FLOAT(ctx)) {
+        float f[4] = {0};
+        lux_enum e = error_aside(ctx);
+        lux__get_material_f(ctx, face, pname, f);
+        if (error_back(ctx, e)) to_x(f, p, material_count(pname));
+        return;
+    }
 #endif
     lux__get_material_x(ctx, face, pname, p);
 }
@@ -398,8 +433,9 @@ void lux_get_matrixf(lux_context *ctx, lux_enum which, float m[16])
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     if (IS_FLOAT(ctx)) { lux__get_matrix_f(ctx, which, m); return; }
     lux_fixed x[16] = {0};
+    lux_enum e = error_aside(ctx);
     lux__get_matrix_x(ctx, which, x);
-    to_f(x, m, 16);
+    if (error_back(ctx, e)) to_f(x, m, 16);
 }
 
 void lux_lightf(lux_context *ctx, lux_enum light, lux_enum pname, float param)
@@ -426,8 +462,9 @@ void lux_get_lightfv(lux_context *ctx, lux_enum light, lux_enum pname, float *p)
     if (!p) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     if (IS_FLOAT(ctx)) { lux__get_light_f(ctx, light, pname, p); return; }
     lux_fixed x[4] = {0};
+    lux_enum e = error_aside(ctx);
     lux__get_light_x(ctx, light, pname, x);
-    to_f(x, p, light_count(pname));
+    if (error_back(ctx, e)) to_f(x, p, light_count(pname));
 }
 
 void lux_light_modelf(lux_context *ctx, lux_enum pname, float param)
@@ -470,8 +507,9 @@ void lux_get_materialfv(lux_context *ctx, lux_enum face, lux_enum pname, float *
     if (!p) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     if (IS_FLOAT(ctx)) { lux__get_material_f(ctx, face, pname, p); return; }
     lux_fixed x[4] = {0};
+    lux_enum e = error_aside(ctx);
     lux__get_material_x(ctx, face, pname, x);
-    to_f(x, p, material_count(pname));
+    if (error_back(ctx, e)) to_f(x, p, material_count(pname));
 }
 
 void lux_normal3f(lux_context *ctx, float nx, float ny, float nz)

@@ -23,12 +23,16 @@ size_t lux_format_row_bytes(lux_format f, int width)
     return ((size_t)width * (size_t)formats[f].bits + 7u) / 8u;
 }
 
-void lux_format_to_rgba8(lux_format f, const void *src, int src_stride, int width, int rows, uint8_t *dst,
-                         int dst_stride)
+lux_status lux_format_to_rgba8(lux_format f, const void *src, int src_stride, int width, int rows, uint8_t *dst,
+                               int dst_stride)
 {
-    if (!src || !dst || width <= 0 || rows <= 0 || (unsigned)f >= LUX_FORMAT_COUNT) return;
-    if (src_stride == 0) src_stride = (int)lux_format_row_bytes(f, width);
+    if (!src || !dst || width <= 0 || width > LUX_MAX_SIZE || rows <= 0 || rows > LUX_MAX_SIZE ||
+        (unsigned)f >= LUX_FORMAT_COUNT)
+        return LUX_ERR_ARGUMENT;
+    int row = (int)lux_format_row_bytes(f, width); /* (under 2^15 bytes) */
+    if (src_stride == 0) src_stride = row;
     if (dst_stride == 0) dst_stride = width * 4;
+    if (src_stride < row || dst_stride < width * 4) return LUX_ERR_ARGUMENT;
     for (int y = 0; y < rows; y++) {
         const uint8_t *s = (const uint8_t *)src + (size_t)y * (size_t)src_stride;
         uint8_t *d = dst + (size_t)y * (size_t)dst_stride;
@@ -54,4 +58,5 @@ void lux_format_to_rgba8(lux_format f, const void *src, int src_stride, int widt
             d[0] = (uint8_t)r; d[1] = (uint8_t)g; d[2] = (uint8_t)b; d[3] = (uint8_t)a;
         }
     }
+    return LUX_OK;
 }

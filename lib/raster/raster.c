@@ -802,7 +802,7 @@ LUX__INLINE_FAST void small_rows(const span_ctx *s, const lux__rtri *t, int x0, 
             }                                                                             \
         }                                                                                 \
     } while (0)
-    /* In a box of up to 32 x 32 pixels (a tile or band has at most 32 rows) with |E| < 2^29 at
+    /* In a box of up to 32 x 32 pixels (checked below: fits) with |E| < 2^29 at
      * its corner and steps below 2^24, every edge value stays below 2^29 + 2 x 2^24 x 32 < 2^31:
      * 32-bit arithmetic, half the work on a 32-bit core and fewer registers everywhere. Checked
      * without a product (a 64-bit multiply is a library call on a Cortex-M0). */

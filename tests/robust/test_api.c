@@ -252,6 +252,8 @@ static void test_init_status(void **state)
     BAD(d.band_rows = -1, LUX_ERR_ARGUMENT);
     BAD(d.jobs.threads = -1, LUX_ERR_ARGUMENT);
     BAD(d.jobs.threads = 2, LUX_ERR_ARGUMENT); /* no run() */
+    BAD((d.jobs.threads = LUX_MAX_THREADS + 1, d.jobs.run = rb_run_serial), LUX_ERR_ARGUMENT);
+    BAD((d.jobs.threads = INT32_MAX, d.jobs.run = rb_run_serial), LUX_ERR_ARGUMENT); /* (overflowed 4 x threads) */
     /* work memory of the deferred modes */
     BAD(d.band_rows = 8, LUX_ERR_WORK);
     BAD((d.band_rows = 8, d.work = work, d.work_size = 0), LUX_ERR_WORK);
@@ -765,6 +767,64 @@ static void test_fixed_extremes(void **state)
     close_ctx();
 }
 
+/* A getter that fails writes nothing (GL), in either number type on either kind of context (a
+ * getter of the other type runs into a temporary: it once copied that out anyway, as zeros). */
+static void test_getters_write_nothing_on_error(void **state)
+{
+    (void)state;
+    lux_context *ctx = open_ctx(0, 0);
+    float f[16];
+    lux_fixed x[16];
+    const lux_enum bad = (lux_enum)0x7777;
+    for (int i = 0; i < 16; i++) { f[i] = 42.0f; x[i] = 42; }
+#define UNCHANGED(what) do { for (int i_ = 0; i_ < 16; i_++) if (f[i_] != 42.0f || x[i_] != 42) \
+        fail_msg("%s wrote entry %d on error", what, i_); } while (0)
+    lux_get_matrixf(ctx, bad, f); EXPECT_ERR(ctx, LUX_INVALID_ENUM); UNCHANGED("get_matrixf");
+    lux_get_matrixx(ctx, bad, x); EXPECT_ERR(ctx, LUX_INVALID_ENUM); UNCHANGED("get_matrixx");
+    lux_get_lightfv(ctx, (lux_enum)(LUX_LIGHT0 + LUX_MAX_LIGHTS), LUX_DIFFUSE, f); EXPECT_ERR(ctx, LUX_INVALID_ENUM);
+    lux_get_lightxv(ctx, (lux_enum)(LUX_LIGHT0 + LUX_MAX_LIGHTS), LUX_DIFFUSE, x); EXPECT_ERR(ctx, LUX_INVALID_ENUM);
+    UNCHANGED("get_light, a light out of range");
+    lux_get_lightfv(ctx, LUX_LIGHT0, bad, f); EXPECT_ERR(ctx, LUX_INVALID_ENUM);
+    lux_get_lightxv(ctx, LUX_LIGHT0, bad, x); EXPECT_ERR(ctx, LUX_INVALID_ENUM);
+    UNCHANGED("get_light, a bad name");
+    lux_get_materialfv(ctx, LUX_FRONT_AND_BACK, LUX_DIFFUSE, f); EXPECT_ERR(ctx, LUX_INVALID_ENUM); /* one face */
+    lux_get_materialxv(ctx, bad, LUX_DIFFUSE, x); EXPECT_ERR(ctx, LUX_INVALID_ENUM);
+    lux_get_materialxv(ctx, LUX_FRONT, bad, x); EXPECT_ERR(ctx, LUX_INVALID_ENUM);
+    UNCHANGED("get_material");
+    /* an earlier error still sticks through a failing and a succeeding getter */
+    lux_get_matrixx(ctx, bad, x);
+    lux_get_matrixf(ctx, LUX_MODELVIEW_MATRIX, f);
+    lux_get_matrixx(ctx, LUX_MODELVIEW_MATRIX, x);
+    EXPECT_ERR(ctx, LUX_INVALID_ENUM);
+    assert_true(f[0] == 1.0f && x[0] == LUX_FIXED_ONE); /* and the good ones wrote */
+#undef UNCHANGED
+    close_ctx();
+}
+
+/* lux_format_to_rgba8 refuses bad sizes and strides (a negative one became a huge size_t) and
+ * writes nothing then */
+static void test_format_to_rgba8_arguments(void **state)
+{
+    (void)state;
+    uint8_t src[4 * 8], dst[4 * 8];
+    memset(src, 0x11, sizeof src);
+    memset(dst, 0x5A, sizeof dst);
+    assert_int_equal(lux_format_to_rgba8(LUX_RGB565, src, -2, 4, 2, dst, 0), LUX_ERR_ARGUMENT);
+    assert_int_equal(lux_format_to_rgba8(LUX_RGB565, src, 0, 4, 2, dst, -16), LUX_ERR_ARGUMENT);
+    assert_int_equal(lux_format_to_rgba8(LUX_RGB565, src, 7, 4, 2, dst, 0), LUX_ERR_ARGUMENT); /* 8 bytes a row */
+    assert_int_equal(lux_format_to_rgba8(LUX_RGB565, src, 0, 4, 2, dst, 15), LUX_ERR_ARGUMENT);
+    assert_int_equal(lux_format_to_rgba8(LUX_RGB565, src, 0, LUX_MAX_SIZE + 1, 1, dst, 0), LUX_ERR_ARGUMENT);
+    assert_int_equal(lux_format_to_rgba8(LUX_RGB565, src, 0, 1 << 30, 1, dst, 0), LUX_ERR_ARGUMENT);
+    assert_int_equal(lux_format_to_rgba8(LUX_RGB565, src, 0, 4, 0, dst, 0), LUX_ERR_ARGUMENT);
+    assert_int_equal(lux_format_to_rgba8((lux_format)99, src, 0, 4, 2, dst, 0), LUX_ERR_ARGUMENT);
+    assert_int_equal(lux_format_to_rgba8(LUX_RGB565, NULL, 0, 4, 2, dst, 0), LUX_ERR_ARGUMENT);
+    assert_int_equal(lux_format_to_rgba8(LUX_RGB565, src, 0, 4, 2, NULL, 0), LUX_ERR_ARGUMENT);
+    for (size_t i = 0; i < sizeof dst; i++)
+        if (dst[i] != 0x5A) fail_msg("a refused call wrote byte %zu", i);
+    assert_int_equal(lux_format_to_rgba8(LUX_RGB565, src, 8, 4, 2, dst, 16), LUX_OK);
+    assert_int_equal(dst[3], 255); /* opaque */
+}
+
 /* ---- work memory overflow ------------------------------------------------------------------- */
 
 static void test_work_overflow(void **state)
@@ -815,6 +875,8 @@ int main(void)
         TF(test_matrix_stacks), TX(test_matrix_stacks),
         TF(test_nan_arguments), TX(test_nan_arguments),
         TX(test_fixed_extremes), TF(test_fixed_extremes),
+        TF(test_getters_write_nothing_on_error), TX(test_getters_write_nothing_on_error),
+        TF(test_format_to_rgba8_arguments),
         TF(test_work_overflow), TX(test_work_overflow),
     };
     return cmocka_run_group_tests_name("robust api", tests, NULL, NULL);
