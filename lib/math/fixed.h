@@ -25,8 +25,15 @@ static inline lux_fixed lux__fx_sat64(int64_t v)
 
 /* a + b and a - b, saturated as lux__fx_sat64 of the 64-bit sum (INT32_MIN too becomes
  * LUX__FX_MIN): with the overflow flag a 32-bit core needs no 64-bit sum and compare (about half
- * the code of each of the many sums of the lighting templates). */
-static inline lux_fixed lux__fx_add(lux_fixed a, lux_fixed b)
+ * the code of each of the many sums of the lighting templates). Under -Os one copy each, called:
+ * gcc inlines them where it sees few callers, and inlined into the lighting loop they cost it
+ * 190 bytes of the 16 KB lighting core. */
+#if defined(__GNUC__) && defined(__OPTIMIZE_SIZE__)
+#define LUX__FX_SUM_INLINE __attribute__((noinline)) static inline
+#else
+#define LUX__FX_SUM_INLINE static inline
+#endif
+LUX__FX_SUM_INLINE lux_fixed lux__fx_add(lux_fixed a, lux_fixed b)
 {
 #if defined(__GNUC__)
     int32_t r;
@@ -36,7 +43,7 @@ static inline lux_fixed lux__fx_add(lux_fixed a, lux_fixed b)
     return lux__fx_sat64((int64_t)a + b);
 #endif
 }
-static inline lux_fixed lux__fx_sub(lux_fixed a, lux_fixed b)
+LUX__FX_SUM_INLINE lux_fixed lux__fx_sub(lux_fixed a, lux_fixed b)
 {
 #if defined(__GNUC__)
     int32_t r;

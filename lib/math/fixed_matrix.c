@@ -53,6 +53,12 @@ void lux__mx_to_fixed(const lux__mat_x *m, lux_fixed x[16])
     for (int i = 0; i < 16; i++) x[i] = (lux_fixed)shift_round(m->q[i], m->e[i / 4] - 16);
 }
 
+void lux__mx_to_wide(const lux__mat_x *m, lux__wide w[16])
+{
+    /* e <= 30: a left shift of a 30-bit mantissa, under 2^44 */
+    for (int i = 0; i < 16; i++) w[i] = (lux__wide)((uint64_t)(int64_t)m->q[i] << (LUX__WIDE_FRAC - m->e[i / 4]));
+}
+
 void lux__mx_mul(lux__mat_x *out, const lux__mat_x *a, const lux__mat_x *b)
 {
     for (int c = 0; c < 4; c++) {

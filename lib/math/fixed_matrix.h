@@ -38,8 +38,15 @@ static inline lux__wide lux__wide_from_fixed(lux_fixed x) { return (lux__wide)x 
 void lux__mx_set_column(lux__mat_x *m, int c, const int64_t w[4], int frac);
 void lux__mx_from_wide(lux__mat_x *m, const lux__wide w[16]);
 void lux__mx_from_fixed(lux__mat_x *m, const lux_fixed x[16]);
-/* the entries as S15.16, rounded to nearest */
+/* the entries as S15.16, rounded to nearest; as construction values (30 fraction bits), exact */
 void lux__mx_to_fixed(const lux__mat_x *m, lux_fixed x[16]);
+void lux__mx_to_wide(const lux__mat_x *m, lux__wide w[16]);
+/* a construction value as S15.16, rounded to nearest, saturated */
+static inline lux_fixed lux__wide_to_fixed(lux__wide w)
+{
+    const lux__wide half = (lux__wide)1 << 13, lim = (lux__wide)INT32_MAX << 14;
+    return w >= lim ? INT32_MAX : w <= -lim ? -INT32_MAX : (lux_fixed)((w + half) >> 14);
+}
 /* out = a b (out may alias neither): every entry one 64-bit sum, rounded once */
 void lux__mx_mul(lux__mat_x *out, const lux__mat_x *a, const lux__mat_x *b);
 /* out = m v (n = 4), or the upper 3x3 times v[0..2] (n = 3): S15.16, rounded, saturated */

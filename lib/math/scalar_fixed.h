@@ -60,6 +60,8 @@ typedef int64_t lux__ratio_x;
 #define MAT_FROM_M(mat, w) lux__mx_from_wide(mat, w)
 #define MAT_FROM_S(mat, x) lux__mx_from_fixed(mat, x)
 #define MAT_TO_S(mat, x) lux__mx_to_fixed(mat, x)
+#define MAT_TO_M(mat, w) lux__mx_to_wide(mat, w)   /* the entries with 30 fraction bits, exact */
+#define M_TO_S(w) lux__wide_to_fixed(w)             /* rounded to S15.16, saturated */
 #define MAT_MUL(out, a, b) lux__mx_mul(out, a, b)
 #define MAT_APPLY(mat, v, out) lux__mx_apply(mat, v, out, 4)  /* out = mat v */
 #define MAT_APPLY3(mat, v, out) lux__mx_apply(mat, v, out, 3) /* the upper 3x3 only */

@@ -63,6 +63,8 @@ typedef double lux__ratio_f;
 #define MAT_FROM_M(mat, w) memcpy((mat)->m, (w), sizeof(float) * 16)
 #define MAT_FROM_S(mat, x) memcpy((mat)->m, (x), sizeof(float) * 16)
 #define MAT_TO_S(mat, x) memcpy((x), (mat)->m, sizeof(float) * 16)
+#define MAT_TO_M(mat, w) memcpy((w), (mat)->m, sizeof(float) * 16)
+#define M_TO_S(w) (w)
 #define MAT_MUL(out, a, b)                                                              \
     do {                                                                                 \
         for (int c_ = 0; c_ < 4; c_++) S_MAT4_APPLY((a)->m, (b)->m + 4 * c_, (out)->m + 4 * c_); \

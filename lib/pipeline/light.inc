@@ -172,23 +172,23 @@ static void TAG(validate)(lux_context *ctx)
 {
     TAG(lux__state) *st = ST(ctx);
     if (ctx->dirty & LUX__DIRTY_NORMAL_MATRIX) {
-        SCALAR m[16]; /* the normal matrix stays in SCALAR precision (S15.16 in fixed point) */
-        MAT_TO_S(&st->modelview[ctx->mv_top], m);
-        /* a[r][c] = m[c*4+r]; N = inverse transpose = cofactor matrix / determinant */
-#define A(r, c) m[(c) * 4 + (r)]
-        SCALAR cof[9];
-        cof[0] = S_SUB(S_MUL(A(1, 1), A(2, 2)), S_MUL(A(1, 2), A(2, 1)));
-        cof[1] = S_SUB(S_MUL(A(1, 2), A(2, 0)), S_MUL(A(1, 0), A(2, 2)));
-        cof[2] = S_SUB(S_MUL(A(1, 0), A(2, 1)), S_MUL(A(1, 1), A(2, 0)));
-        cof[3] = S_SUB(S_MUL(A(0, 2), A(2, 1)), S_MUL(A(0, 1), A(2, 2)));
-        cof[4] = S_SUB(S_MUL(A(0, 0), A(2, 2)), S_MUL(A(0, 2), A(2, 0)));
-        cof[5] = S_SUB(S_MUL(A(0, 1), A(2, 0)), S_MUL(A(0, 0), A(2, 1)));
-        cof[6] = S_SUB(S_MUL(A(0, 1), A(1, 2)), S_MUL(A(0, 2), A(1, 1)));
-        cof[7] = S_SUB(S_MUL(A(0, 2), A(1, 0)), S_MUL(A(0, 0), A(1, 2)));
-        cof[8] = S_SUB(S_MUL(A(0, 0), A(1, 1)), S_MUL(A(0, 1), A(1, 0)));
-        SCALAR det = S_DOT3(A(0, 0), cof[0], A(0, 1), cof[1], A(0, 2), cof[2]);
-#undef A
-        for (int i = 0; i < 9; i++) st->_normal_matrix[i] = det != S_ZERO ? S_DIV(cof[i], det) : cof[i];
+        /* computed from the matrix's own precision (30 fraction bits in fixed point) and rounded
+         * once into SCALAR, which the per-vertex normal transform uses */
+        MAT_SCALAR m[16];
+        MAT_TO_M(&st->modelview[ctx->mv_top], m);
+        /* N = inverse transpose = cofactor matrix / determinant; cofactor i (row-major) is
+         * m[k0] m[k1] - m[k2] m[k3] (m column-major: a[r][c] = m[c*4+r]), as a table so that
+         * its 18 products are one call site each (code size on a Cortex-M0) */
+        static const uint8_t cofactor[9][4] = {{5, 10, 9, 6}, {9, 2, 1, 10}, {1, 6, 5, 2}, {8, 6, 4, 10}, {0, 10, 8, 2}, {4, 2, 0, 6}, {4, 9, 8, 5}, {8, 1, 0, 9}, {0, 5, 4, 1}};
+        MAT_SCALAR cof[9];
+        for (int i = 0; i < 9; i++) {
+            const uint8_t *k = cofactor[i];
+            cof[i] = M_SUB(M_MUL(m[k[0]], m[k[1]]), M_MUL(m[k[2]], m[k[3]]));
+        }
+        MAT_SCALAR det = M_ZERO; /* along the first row: the same sum as a dot product */
+        for (int c = 0; c < 3; c++) det = M_ADD(det, M_MUL(m[4 * c], cof[c]));
+        if (det == M_ZERO) det = M_ONE; /* singular: the cofactors as they are */
+        for (int i = 0; i < 9; i++) st->_normal_matrix[i] = M_TO_S(M_DIV(cof[i], det));
         /* GL_RESCALE_NORMAL: 1 / length of the third row of the inverse = third column of N */
         const SCALAR *n = st->_normal_matrix;
         SCALAR len = S_LENGTH3(n[2], n[5], n[8]);

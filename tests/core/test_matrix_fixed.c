@@ -207,6 +207,63 @@ static void test_float_builders(void **state)
     assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
 }
 
+/* The normal matrix (inverse transpose of the modelview's upper 3x3) is computed from the
+ * matrix's 30-bit entries and rounded once: the diffuse term of a directional light along z with
+ * white colours is the transformed normal's z, which must be within 1.5 S15.16 units of double.
+ * A model scaled down to 0.03..0.07 has entries S15.16 holds to 1 part in 2000 only: cofactors of
+ * those missed by tens of units. */
+static void test_normal_matrix(void **state)
+{
+    (void)state;
+    lux_context *ctx = open_fixed();
+    double m[16], ninv[9];
+    d_identity(m);
+    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    lux_load_identity(ctx);
+    lux_rotatex(ctx, tu_fx(37), tu_fx(1), tu_fx(2), tu_fx(0.5)); d_rotate(m, 37, 1, 2, 0.5);
+    lux_scalex(ctx, tu_fx(0.05), tu_fx(0.03), tu_fx(0.07));   d_scale(m, 0.05, 0.03, 0.07); /* a small model */
+    lux_rotatex(ctx, tu_fx(-21), tu_fx(0.3), tu_fx(1), tu_fx(0)); d_rotate(m, -21, 0.3, 1, 0);
+    /* inverse transpose of the upper 3x3, in double */
+#define M(r, c) m[(c) * 4 + (r)]
+    double cof[9] = {M(1, 1) * M(2, 2) - M(1, 2) * M(2, 1), M(1, 2) * M(2, 0) - M(1, 0) * M(2, 2),
+                     M(1, 0) * M(2, 1) - M(1, 1) * M(2, 0), M(0, 2) * M(2, 1) - M(0, 1) * M(2, 2),
+                     M(0, 0) * M(2, 2) - M(0, 2) * M(2, 0), M(0, 1) * M(2, 0) - M(0, 0) * M(2, 1),
+                     M(0, 1) * M(1, 2) - M(0, 2) * M(1, 1), M(0, 2) * M(1, 0) - M(0, 0) * M(1, 2),
+                     M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0)};
+    double det = M(0, 0) * cof[0] + M(0, 1) * cof[1] + M(0, 2) * cof[2];
+#undef M
+    for (int i = 0; i < 9; i++) ninv[i] = cof[i] / det;
+    /* lighting: one directional light along +z, white diffuse, nothing else */
+    lux_enable(ctx, LUX_LIGHTING);
+    lux_enable(ctx, LUX_LIGHT0);
+    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    lux_push_matrix(ctx);
+    lux_load_identity(ctx);
+    const lux_fixed pos[4] = {0, 0, LUX_FIXED_ONE, 0}, zero[4] = {0, 0, 0, LUX_FIXED_ONE},
+                    white[4] = {LUX_FIXED_ONE, LUX_FIXED_ONE, LUX_FIXED_ONE, LUX_FIXED_ONE};
+    lux_lightxv(ctx, LUX_LIGHT0, LUX_POSITION, pos);
+    lux_pop_matrix(ctx);
+    lux_light_modelxv(ctx, LUX_LIGHT_MODEL_AMBIENT, zero);
+    lux_materialxv(ctx, LUX_FRONT_AND_BACK, LUX_AMBIENT, zero);
+    lux_materialxv(ctx, LUX_FRONT_AND_BACK, LUX_DIFFUSE, white);
+    lux_materialxv(ctx, LUX_FRONT_AND_BACK, LUX_SPECULAR, zero);
+    static const double normals[][3] = {{0.004, 0.006, 0.01}, {-0.006, 0.008, 0.012}, {0.003, 0.005, 0.009}, {0.002, 0.003, 0.013}};
+    double worst = 0;
+    for (size_t i = 0; i < sizeof normals / sizeof normals[0]; i++) {
+        const double *n = normals[i];
+        double z = ninv[6] * n[0] + ninv[7] * n[1] + ninv[8] * n[2]; /* row 2 of N (cofactors row-major) */
+        if (!(z > 0.05 && z < 0.95)) fail_msg("normal %zu: z %.4f leaves the diffuse term's range", i, z);
+        lux_fixed p[4] = {0, 0, 0, LUX_FIXED_ONE}, nx[3] = {tu_fx(n[0]), tu_fx(n[1]), tu_fx(n[2])}, fr[4];
+        double zq = ninv[6] * (nx[0] / 65536.0) + ninv[7] * (nx[1] / 65536.0) + ninv[8] * (nx[2] / 65536.0);
+        lux_lit_colorx(ctx, p, nx, fr, NULL);
+        double err = fabs(fr[0] / 65536.0 - zq) * 65536;
+        if (err > worst) worst = err;
+    }
+    print_message("[ fixed ] normal matrix: largest error of n.L %.3f S15.16 units (bound 1.5)\n", worst);
+    if (worst > 1.5) fail_msg("the transformed normal is %.3f S15.16 units off", worst);
+    assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+}
+
 static void test_get_matrix_rounds(void **state)
 {
     (void)state;
@@ -331,6 +388,7 @@ int main(void)
         cmocka_unit_test(test_look_at_vertex),
         cmocka_unit_test(test_get_matrix_rounds),
         cmocka_unit_test(test_float_builders),
+        cmocka_unit_test(test_normal_matrix),
         cmocka_unit_test(test_huge_values),
         cmocka_unit_test(test_wide_ops),
         cmocka_unit_test(test_apply_exact),
