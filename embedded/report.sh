@@ -372,6 +372,16 @@ PlatformIO: put lux in the project's \`lib/\` folder (its \`library.json\` build
 \`include/\` public), and add \`build_flags = -DLUX_NO_FLOAT\` to \`platformio.ini\` for the
 fixed-point-only build.
 
+Two cores (RP2040, ESP32): \`embedded/dual_core.c\` is a job runner for \`desc.jobs\` that needs no
+atomic instruction (the M0+ has none): core 0 runs a batch's even jobs, core 1 (started by the
+application on \`lux_dual_core_worker\`) its odd ones, handed over by two words and memory
+barriers. \`make cross\` compiles it for every target (float-free), \`make test\` runs it on the
+host with a thread as core 1 (\`tests/render/test_dual_core.c\`: every job once, on its core, and
+the same bytes as one thread). In bands the draws' lighting and assembly run on both cores and
+the bands are rasterised on core 0; tiles (both cores rasterising) need the whole frame's colour
+and depth in RAM (300 KB at 320x240 with 16-bit depth: more than an RP2040 has). The instruction
+counts above are for one core.
+
 A typical configuration, the one measured above (Cortex-M0+, fixed point, 320x240 RGB565 in bands
 of 12 rows, 16-bit depth, two lights): $m0_linked bytes of lux code; RAM: $context bytes of context,
 15360 bytes of band buffers and the work area, $work_min bytes for the bunny's $visible visible

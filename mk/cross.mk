@@ -104,9 +104,19 @@ CROSS_ELFS := $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/fw-scene.elf)
 .SECONDARY: $(foreach t,$(CROSS_TARGETS),$(patsubst %,$(BUILD)/$(t)/embedded/%.o,$(FW_COMMON) \
         fw_scene fw_bench bunny_mesh $(FW_START_$(CROSS_FAMILY_$(t)))))
 
-cross: deps $(CROSS_LIBS) $(CROSS_NEG)
+# The two-core job runner (embedded/dual_core.c, for an RP2040's or ESP32's second core) is
+# compiled for every target too and must be as float-free as the core.
+CROSS_DUAL := $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/embedded/dual_core.o)
+$(CROSS_DUAL): embedded/dual_core.h
+
+cross: deps $(CROSS_LIBS) $(CROSS_NEG) $(CROSS_DUAL)
 	$(Q)$(if $(strip $(CROSS_SRC)),,echo "cross: no core sources (lib/*.c)" >&2; exit 1;)
 	$(Q)ARM_PREFIX=$(ARM_PREFIX) RV_PREFIX=$(RV_PREFIX) sh embedded/check-cross.sh $(BUILD) "$(CROSS_TARGETS)"
+	$(Q)for t in $(CROSS_TARGETS); do \
+	  case $$t in rv32*) p=$(RV_PREFIX);; *) p=$(ARM_PREFIX);; esac; \
+	  fpu=; [ $$t = cortex-m4f ] && fpu=--fpu; \
+	  sh embedded/check-no-float.sh --prefix $$p $$fpu $(BUILD)/$$t/embedded/dual_core.o || exit 1; \
+	done
 
 # The host tools of the embedded proof.
 $(BUILD)/embedded/obj2c: embedded/obj2c.c

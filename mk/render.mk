@@ -64,7 +64,7 @@ $(RENDER_BIN): $(BUILD)/tools/lux-render.o $(RENDER_LIBS)
 RENDER_TEST_TMP := $(BUILD)/tests/render-tmp
 RENDER_TEST_CFLAGS = $(TOOL_CFLAGS) -Itests/render $(RENDER_CMOCKA_CFLAGS)
 RENDER_TEST_BIN := $(BUILD)/tests/render/test_obj $(BUILD)/tests/render/test_scene \
-        $(BUILD)/tests/render/test_threads
+        $(BUILD)/tests/render/test_threads $(BUILD)/tests/render/test_dual_core
 
 $(BUILD)/tests/render/test_obj: tests/render/test_obj.c $(RENDER_OBJ_LIB) $(LIB) extra/obj/lux_obj.h
 	@mkdir -p $(dir $@)
@@ -81,6 +81,12 @@ $(BUILD)/tests/render/test_threads: tests/render/test_threads.c $(RENDER_THREADS
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $@")
 	$(Q)$(CC) $(RENDER_TEST_CFLAGS) -o $@ $< $(RENDER_THREADS_LIB) $(RENDER_CMOCKA_LIBS) -pthread
+
+# The microcontroller two-core runner, with a thread as core 1
+$(BUILD)/tests/render/test_dual_core: tests/render/test_dual_core.c embedded/dual_core.c embedded/dual_core.h $(LIB)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC      $@")
+	$(Q)$(CC) $(RENDER_TEST_CFLAGS) -Iembedded -o $@ $< embedded/dual_core.c $(LIB) $(RENDER_CMOCKA_LIBS) $(LIBM) -pthread
 
 # Unit tests, then the command line (tests/render/test_cli.sh: options, errors, every example
 # scene, every assimp model), then make install into a temporary PREFIX and a pkg-config build
