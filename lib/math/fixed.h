@@ -29,7 +29,7 @@ static inline lux_fixed lux__fx_sat64(int64_t v)
  * gcc inlines them where it sees few callers, and inlined into the lighting loop they cost it
  * 190 bytes of the 16 KB lighting core. */
 #if defined(__GNUC__) && defined(__OPTIMIZE_SIZE__)
-#define LUX__FX_SUM_INLINE __attribute__((noinline)) static inline
+#define LUX__FX_SUM_INLINE __attribute__((noinline, unused)) static
 #else
 #define LUX__FX_SUM_INLINE static inline
 #endif
