@@ -27,8 +27,13 @@
 
 static union { uint64_t align; unsigned char bytes[LUX_CONTEXT_SIZE_MAX]; } fw_context_mem;
 static union { uint64_t align; unsigned char bytes[FW_WORK_BYTES]; } fw_work;
-static uint16_t fw_color_band[FW_BAND_ROWS * FW_WIDTH];
-static uint16_t fw_depth_band[FW_BAND_ROWS * FW_WIDTH];
+#ifdef FW_SCENE_SPLIT
+#define FW_BANDS_IN_FLIGHT 2 /* one band a core (desc.band_buffers) */
+#else
+#define FW_BANDS_IN_FLIGHT 1
+#endif
+static uint16_t fw_color_band[FW_BAND_ROWS * FW_WIDTH * FW_BANDS_IN_FLIGHT];
+static uint16_t fw_depth_band[FW_BAND_ROWS * FW_WIDTH * FW_BANDS_IN_FLIGHT];
 
 typedef struct fw_hash {
     uint64_t state;
@@ -58,6 +63,26 @@ static void fw_flush(void *user, const lux_band *band)
     }
     fw_mark_resume();
 }
+
+#ifdef FW_SCENE_SPLIT
+/* A build variant for the report's two-core estimate (RP2040): the frame with desc.jobs of two
+ * threads, every job run here on the one emulated core, and the jobs the other core would run
+ * left out of the count (embedded/dual_core.c gives core 0 a batch's even jobs and core 1 its odd
+ * ones; a batch of one job runs on core 0, as everything outside the jobs), two bands in flight
+ * (desc.band_buffers: each core rasterises one). FW_SCENE_SPLIT is the parity left out: 1 counts
+ * core 0's frame, 0 core 1's jobs with the serial part. The bytes are those of one thread (the
+ * checksum is checked). */
+static void fw_split_run(void *runner, lux_job_fn fn, void *arg, int count)
+{
+    (void)runner;
+    for (int i = 0; i < count; i++) {
+        int other = count > 1 && (i & 1) == FW_SCENE_SPLIT;
+        if (other) fw_mark_pause();
+        fn(arg, i);
+        if (other) fw_mark_resume();
+    }
+}
+#endif
 
 static int fw_fail(const char *what, uint32_t code)
 {
@@ -104,6 +129,11 @@ static int fw_scene_setup(lux_context **out, fw_hash *hash, size_t work_size)
     desc.user = hash;
     desc.work = fw_work.bytes;
     desc.work_size = work_size;
+#ifdef FW_SCENE_SPLIT
+    desc.jobs.run = fw_split_run;
+    desc.jobs.threads = 2;
+    desc.band_buffers = FW_BANDS_IN_FLIGHT;
+#endif
     if (work_size > sizeof fw_work.bytes)
         return fw_fail("lux_work_size exceeds FW_WORK_BYTES", (uint32_t)work_size);
     if (lux_color_buffer_size(&desc) > sizeof fw_color_band ||

@@ -39,6 +39,8 @@ for t in $targets; do
   count "$build/$t/fw-scene.elf" "$work/scene-$t" "$t" $prof
 done
 count "$build/cortex-m0plus/fw-bench.elf" "$work/bench-m0" cortex-m0plus
+# the two-core estimate: the same frame with two threads' jobs, each core's share counted alone
+for v in 0 1; do count "$build/cortex-m0plus/fw-scene_split$v.elf" "$work/split$v-m0" cortex-m0plus; done
 frame_m0=$(awk '$1 == "window" { print $2; exit }' "$work/scene-cortex-m0plus.cnt")
 cycles_m0=$(awk '$1 == "cycles" { print $2; exit }' "$work/scene-cortex-m0plus.cnt")
 field() { sed -n "s/.* $1=\([0-9a-f]*\).*/\1/p" "$2"; }
@@ -146,6 +148,15 @@ fps=$(awk -v f="$frame_m0" 'BEGIN { printf "%.1f", 133e6 / f }')
 fps_cyc=$(awk -v f="$cycles_m0" 'BEGIN { printf "%.1f", 133e6 / f }')
 cpi=$(awk -v c="$cycles_m0" -v f="$frame_m0" 'BEGIN { printf "%.2f", c / f }')
 mips_frame=$(awk -v f="$frame_m0" 'BEGIN { printf "%.2f", f / 1e6 }')
+split0=$(awk '$1 == "window" { print $2; exit }' "$work/split0-m0.cnt")
+split1=$(awk '$1 == "window" { print $2; exit }' "$work/split1-m0.cnt")
+for v in 0 1; do
+  got=$(field checksum "$work/split$v-m0.txt")
+  [ "$got" = "$host_sum" ] || { echo "report.sh: the two-thread frame (split $v) has checksum '$got', not $host_sum" >&2; exit 1; }
+done
+two_core=$(awk -v a="$split0" -v b="$split1" 'BEGIN { print (a > b ? a : b) }')
+fps_two=$(awk -v f="$two_core" 'BEGIN { printf "%.1f", 133e6 / f }')
+speedup_two=$(awk -v a="$frame_m0" -v f="$two_core" 'BEGIN { printf "%.2f", a / f }')
 met() { [ "$1" -le "$2" ] && echo "**met**" || echo "**not met**"; }
 # the per-frame cost without vertices: the unlit line's intercept at 0 vertices
 empty_frame=$(awk '$1 == "vertex-unlit" { c[++k] = $2; w[k] = $3 } END { if (k != 2) { print "?"; exit }
@@ -349,6 +360,15 @@ done by DMA in parallel:
   V x (per-vertex cost for L) + P x $pix (affine) or $pixp (perspective-correct) instructions, plus
   about $empty_frame per frame.
 
+Both cores (\`embedded/dual_core.c\`: core 0 runs a batch's even jobs, core 1 its odd ones; two
+bands in flight, \`desc.band_buffers = 2\`, so each core rasterises a band; 30720 bytes of band
+buffers): the firmware built with two threads' jobs (\`FW_SCENE_SPLIT\`, the same checksum) counts
+each core's share alone, everything outside the jobs included in both: core 0 $split1, core 1
+$split0 instructions. The frame takes at least the larger, **$two_core instructions** (at most
+$speedup_two times faster than one core), so at most about **$fps_two frames/s** at one instruction
+a cycle: an estimate, not a measurement; each batch (a pair of bands, the jobs of a draw) waits for
+its slower half, and the hand-over and the two cores' contention for SRAM are not counted.
+
 libgcc's integer division is used as is; the RP2040's hardware divider (which the Pico SDK
 substitutes for \`__aeabi_idiv\`) would make divisions cheaper than counted here.
 
@@ -377,10 +397,9 @@ atomic instruction (the M0+ has none): core 0 runs a batch's even jobs, core 1 (
 application on \`lux_dual_core_worker\`) its odd ones, handed over by two words and memory
 barriers. \`make cross\` compiles it for every target (float-free), \`make test\` runs it on the
 host with a thread as core 1 (\`tests/render/test_dual_core.c\`: every job once, on its core, and
-the same bytes as one thread). In bands the draws' lighting and assembly run on both cores and
-the bands are rasterised on core 0; tiles (both cores rasterising) need the whole frame's colour
-and depth in RAM (300 KB at 320x240 with 16-bit depth: more than an RP2040 has). The instruction
-counts above are for one core.
+the same bytes as one thread). In bands the draws' lighting and assembly run on both cores, and
+with \`desc.band_buffers = 2\` (two bands of colour and depth) each core rasterises a band: the
+estimate above.
 
 A typical configuration, the one measured above (Cortex-M0+, fixed point, 320x240 RGB565 in bands
 of 12 rows, 16-bit depth, two lights): $m0_linked bytes of lux code; RAM: $context bytes of context,

@@ -36,5 +36,18 @@ for t in $targets; do
     fail=1
   fi
 done
+# the frame with two threads' jobs (the two-core estimate's firmware, Cortex-M0+): the same bytes
+for v in 0 1; do
+  elf=$build/cortex-m0plus/fw-scene_split$v.elf
+  [ -f "$elf" ] || continue
+  if sh "$dir/run-qemu.sh" mps2-an385 "$elf" >"$out/split$v.txt" 2>"$out/split$v.err" &&
+     [ "$(checksum "$out/split$v.txt")" = "$ref" ]; then
+    echo "test-cross: cortex-m0plus, jobs for two threads (split $v): checksum $ref"
+  else
+    cat "$out/split$v.txt" "$out/split$v.err" >&2
+    echo "test-cross: FAILED: the two-thread Cortex-M0+ frame (fw-scene_split$v) is not the host's $ref" >&2
+    fail=1
+  fi
+done
 [ $fail = 0 ] && echo "test-cross: every target's checksum equals the host's ($ref)"
 exit $fail

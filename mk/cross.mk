@@ -93,6 +93,12 @@ $(BUILD)/$(1)/fw-%.elf: $(BUILD)/$(1)/embedded/fw_%.o $$(patsubst %,$(BUILD)/$(1
 endef
 $(foreach t,$(CROSS_TARGETS),$(eval $(call CROSS_template,$(t))))
 
+# The two-core estimate's variants of the bunny firmware (fw_scene.c, FW_SCENE_SPLIT): Cortex-M0+
+$(BUILD)/cortex-m0plus/embedded/fw_scene_split%.o: embedded/fw_scene.c embedded/fw.h embedded/fw_mesh.h include/lux/lux.h
+	@mkdir -p $(dir $@)
+	$(Q)$(CROSS_PREFIX_cortex-m0plus)gcc $(CROSS_ARCH_cortex-m0plus) $(CROSS_CFLAGS) $(CROSS_FW_INC) -DFW_SCENE_SPLIT=$* -c $< -o $@
+FW_SPLIT_ELFS := $(BUILD)/cortex-m0plus/fw-scene_split0.elf $(BUILD)/cortex-m0plus/fw-scene_split1.elf
+
 # The RISC-V startup file needs Zicsr (see above).
 $(BUILD)/rv32imc/embedded/startup_rv32.o: CROSS_ARCH_rv32imc := $(FW_START_ARCH_rv32imc)
 
@@ -155,7 +161,7 @@ $(BUILD)/embedded/fw-scene-worksearch: embedded/fw_scene.c $(FW_HOST_SRC) $(FW_H
 	$(Q)$(CC) $(TOOL_CFLAGS) -DFW_SCENE_WORK_SEARCH -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) -o $@ $(LIBM)
 
 # Firmware checksums under QEMU must equal the host's.
-test-cross: cross $(CROSS_ELFS) $(BUILD)/bin/fw-scene-host $(BUILD)/host-nofloat/fw-scene $(BUILD)/embedded/insn-count.so
+test-cross: cross $(CROSS_ELFS) $(FW_SPLIT_ELFS) $(BUILD)/bin/fw-scene-host $(BUILD)/host-nofloat/fw-scene $(BUILD)/embedded/insn-count.so
 	$(Q)for t in $(CROSS_TARGETS); do \
 	  case $$t in rv32*) p=$(RV_PREFIX);; *) p=$(ARM_PREFIX);; esac; \
 	  fpu=; [ $$t = cortex-m4f ] && fpu=--fpu; \
@@ -164,7 +170,7 @@ test-cross: cross $(CROSS_ELFS) $(BUILD)/bin/fw-scene-host $(BUILD)/host-nofloat
 	$(Q)$(QEMU_ENV) sh embedded/test-cross.sh $(BUILD) "$(CROSS_TARGETS)" \
 	  "cortex-m0plus=$(CROSS_MACHINE_cortex-m0plus) cortex-m3=$(CROSS_MACHINE_cortex-m3) cortex-m4f=$(CROSS_MACHINE_cortex-m4f) rv32imc=$(CROSS_MACHINE_rv32imc)"
 
-cross-report: cross $(CROSS_ELFS) $(BUILD)/cortex-m0plus/fw-bench.elf \
+cross-report: cross $(CROSS_ELFS) $(FW_SPLIT_ELFS) $(BUILD)/cortex-m0plus/fw-bench.elf \
 		$(BUILD)/bin/fw-scene-host $(BUILD)/embedded/fw-scene-worksearch $(BUILD)/embedded/insn-count.so
 	$(Q)$(QEMU_ENV) ARM_PREFIX=$(ARM_PREFIX) RV_PREFIX=$(RV_PREFIX) sh embedded/report.sh $(BUILD) docs/embedded.md
 

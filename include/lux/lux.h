@@ -308,6 +308,12 @@ typedef struct lux_desc {
     int depth_stride;       /* default: packed */
     int band_rows;          /* default 0: color and depth hold the whole frame; else they hold this
                                many rows and lux_finish renders band by band */
+    int band_buffers;       /* bands in flight (default 1): with band_rows and a job runner of
+                               more than one thread, color and depth hold this many bands one
+                               after another (band_buffers x band_rows rows) and lux_finish renders
+                               that many bands at once, one a job, then flushes them in order: a
+                               two-core chip rasterises in bands on both cores (at most
+                               LUX_MAX_THREADS; extra buffers beyond the threads go unused) */
     lux_flush_fn flush;     /* called with each finished band (or the frame); default none */
     void *user;             /* passed to flush */
     lux_jobs jobs;          /* default: single-threaded */
@@ -338,7 +344,7 @@ size_t lux_work_size(const lux_desc *desc, size_t triangles);
  * Without that room the draw still works, through a vertex cache (same bytes, more lighting). */
 #define LUX_LIT_VERTEX_BYTES 108
 size_t lux_draw_work_size(const lux_desc *desc, size_t vertices);
-/* Bytes of colour and depth buffer a desc needs (a band's worth when band_rows > 0). */
+/* Bytes of colour and depth buffer a desc needs (band_rows x band_buffers rows when band_rows > 0). */
 size_t lux_color_buffer_size(const lux_desc *desc);
 size_t lux_depth_buffer_size(const lux_desc *desc);
 /* Create a context in mem (aligned to 8, at least lux_context_size() bytes). */

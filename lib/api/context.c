@@ -27,7 +27,13 @@ size_t lux_draw_work_size(const lux_desc *desc, size_t vertices)
     return vertices * LUX_LIT_VERTEX_BYTES + 8 + 2 * sizeof(lux__rtri);
 }
 
-static int rows_of(const lux_desc *d) { return d->band_rows > 0 ? d->band_rows : d->height; }
+static int rows_of(const lux_desc *d)
+{
+    if (d->band_rows <= 0) return d->height;
+    int n = d->band_buffers > 1 && d->band_buffers <= LUX_MAX_THREADS ? d->band_buffers : 1;
+    int64_t rows = (int64_t)d->band_rows * n; /* (the frame holds the rows there are) */
+    return rows < d->height ? (int)rows : d->height;
+}
 
 size_t lux_color_buffer_size(const lux_desc *d)
 {
@@ -95,8 +101,9 @@ lux_status lux_init(lux_context **out, void *mem, size_t mem_size, const lux_des
         d.depth = NULL;
         d.depth_stride = 0;
     }
-    if (d.band_rows < 0) return LUX_ERR_ARGUMENT;
+    if (d.band_rows < 0 || d.band_buffers < 0 || d.band_buffers > LUX_MAX_THREADS) return LUX_ERR_ARGUMENT;
     if (d.band_rows >= d.height) d.band_rows = 0; /* one band holds the whole frame */
+    if (d.band_buffers == 0) d.band_buffers = 1;
     /* (the job counts are multiples of the thread count, in int) */
     if (d.jobs.threads < 0 || d.jobs.threads > LUX_MAX_THREADS || (d.jobs.threads > 1 && !d.jobs.run))
         return LUX_ERR_ARGUMENT;

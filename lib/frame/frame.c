@@ -478,6 +478,41 @@ static int starts_with_clear(const bins *b, int index)
     return first && (first->flags & both) == both;
 }
 
+/* Band k into its target (rows k band_rows ..., in buffer slot `slot` of the colour and depth
+ * buffers), from a black frame with depth 1 unless it starts with a clear of both */
+static void band_target(const lux_context *ctx, const bins *b, int k, int slot, lux__target *t)
+{
+    const lux_desc *d = &ctx->desc;
+    *t = ctx->full;
+    t->buf_y0 = t->y0 = k * d->band_rows;
+    t->y1 = t->y0 + d->band_rows < d->height ? t->y0 + d->band_rows : d->height;
+    t->color += (size_t)slot * (size_t)d->band_rows * (size_t)d->color_stride;
+    if (t->depth) t->depth += (size_t)slot * (size_t)d->band_rows * (size_t)d->depth_stride;
+    /* a band starts as GL's initial frame, black with depth 1, whatever the last band left,
+     * unless its first record is a clear of both anyway (clears cover the whole band) */
+    if (!starts_with_clear(b, k)) {
+        lux__rtri init;
+        memset(&init, 0, sizeof init);
+        init.flags = LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH;
+        init.v[0].z = LUX__Z_ONE;
+        lux__raster_clear(t, &init);
+    }
+}
+
+/* Bands in flight (desc.band_buffers): job j renders band first + j into buffer slot j */
+typedef struct band_batch {
+    const bins *b;
+    int first;
+} band_batch;
+
+static void band_job(void *arg, int j)
+{
+    const band_batch *p = (const band_batch *)arg;
+    lux__target t;
+    band_target(p->b->ctx, p->b, p->first + j, j, &t);
+    replay_bin(p->b, &t, p->first + j, NULL);
+}
+
 static void flush(const lux_context *ctx, int y, int rows, const uint8_t *color)
 {
     if (!ctx->desc.flush) return;
@@ -504,24 +539,29 @@ lux_status lux_finish(lux_context *ctx)
         int count = (d->height + d->band_rows - 1) / d->band_rows;
         bins b;
         bin_frame(ctx, &b, d->band_rows, count);
-        carry c;
-        carry_init(ctx, &c, &b);
-        for (int k = 0; k < count; k++) {
-            lux__target t = ctx->full;
-            t.buf_y0 = t.y0 = k * d->band_rows;
-            t.y1 = t.y0 + d->band_rows < d->height ? t.y0 + d->band_rows : d->height;
-            /* a band starts as GL's initial frame, black with depth 1, whatever the last band left,
-             * unless its first record is a clear of both anyway (clears cover the whole band) */
-            if (!starts_with_clear(&b, k)) {
-                lux__rtri init;
-                memset(&init, 0, sizeof init);
-                init.flags = LUX__R_CLEAR_COLOR | LUX__R_CLEAR_DEPTH;
-                init.v[0].z = LUX__Z_ONE;
-                lux__raster_clear(&t, &init);
+        int threads = lux__threads(ctx), inflight = d->band_buffers < threads ? d->band_buffers : threads;
+        if (inflight > 1) {
+            /* several bands at once, one a job (no set-ups carried: a job's bands are not
+             * neighbours), flushed in order */
+            for (int k = 0; k < count; k += inflight) {
+                band_batch p = {&b, k};
+                int n = count - k < inflight ? count - k : inflight;
+                lux__run_jobs(ctx, band_job, &p, n);
+                for (int j = 0; j < n; j++) {
+                    int y = (k + j) * d->band_rows, rows = y + d->band_rows < d->height ? d->band_rows : d->height - y;
+                    flush(ctx, y, rows, ctx->full.color + (size_t)j * (size_t)d->band_rows * (size_t)d->color_stride);
+                }
             }
-            replay_bin(&b, &t, k, &c);
-            if (c.cap) carry_next(&c);
-            flush(ctx, t.y0, t.y1 - t.y0, t.color);
+        } else {
+            carry c;
+            carry_init(ctx, &c, &b);
+            for (int k = 0; k < count; k++) {
+                lux__target t;
+                band_target(ctx, &b, k, 0, &t);
+                replay_bin(&b, &t, k, &c);
+                if (c.cap) carry_next(&c);
+                flush(ctx, t.y0, t.y1 - t.y0, t.color);
+            }
         }
         lux__work_return(ctx);
     } else {

@@ -186,6 +186,7 @@ static unsigned char full_color[BH * BW * 4];
 static uint32_t full_depth[BH * BW];
 static assembly asm_full, asm_band;
 static int scene_tris;       /* what scene() returned for the last full frame: records needed, at most */
+static int band_buffers = 1; /* desc.band_buffers of render_banded */
 
 static void render_full(lux_format f)
 {
@@ -227,6 +228,7 @@ static void render_banded_work(lux_format f, int rows, int threads, size_t work_
     lux_status st;
     int y, tris;
     d.band_rows = rows;
+    d.band_buffers = band_buffers;
     if (threads > 1) {
         d.jobs.run = jobs_serial_reversed;
         d.jobs.threads = threads;
@@ -234,8 +236,10 @@ static void render_banded_work(lux_format f, int rows, int threads, size_t work_
     cbytes = lux_color_buffer_size(&d);
     dbytes = lux_depth_buffer_size(&d);
     if (rows > 0) {
-        assert_int_equal(cbytes, stride * (size_t)rows);
-        assert_int_equal(dbytes, (size_t)BW * 4 * (size_t)rows);
+        /* band_buffers bands of rows, or the frame if that is less */
+        size_t held = (size_t)rows * (size_t)band_buffers < BH ? (size_t)rows * (size_t)band_buffers : BH;
+        assert_int_equal(cbytes, stride * held);
+        assert_int_equal(dbytes, (size_t)BW * 4 * held);
     } else {
         assert_int_equal(cbytes, stride * BH);
     }
@@ -337,6 +341,22 @@ static void render_variants(const variant *v, size_t n)
         if (i == 0 || v[i].format != v[i - 1].format) render_full(v[i].format);
         render_banded(v[i].format, v[i].rows, v[i].threads);
     }
+}
+
+/* Bands in flight (desc.band_buffers): with a runner of several threads, that many bands are
+ * rendered at once into their own slots of the buffers, one a job (the test's runner takes the
+ * jobs in reverse order), and flushed in order: the full frame's bytes, every row once. */
+static void test_bands_in_flight(void **state)
+{
+    static const variant v[] = {{LUX_RGBA8888, 1, 2}, {LUX_RGBA8888, 7, 2}, {LUX_RGBA8888, 16, 3},
+                                {LUX_RGBA8888, 20, 2}, {LUX_RGB565, 9, 2}, {LUX_MONO1, 8, 3}, {LUX_RGB565, 5, 1}};
+    static const int buffers[] = {2, 3};
+    (void)state;
+    for (size_t k = 0; k < 2; k++) {
+        band_buffers = buffers[k];
+        render_variants(v, sizeof v / sizeof v[0]);
+    }
+    band_buffers = 1;
 }
 
 static void test_tiles_identical(void **state)
@@ -526,6 +546,7 @@ static void test_work_overflow(void **state)
 static const struct CMUnitTest tests[] = {
     T(test_bands_identical),
     T(test_bands_carry_setups),
+    T(test_bands_in_flight),
     T(test_tiles_identical),
     T(test_tiles_identical_long_list),
     T(test_tiles_divide_among_threads),

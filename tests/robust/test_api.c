@@ -250,6 +250,8 @@ static void test_init_status(void **state)
     BAD(d.depth_stride = 64 * 4 - 1, LUX_ERR_ARGUMENT);
     BAD(d.depth_stride = -4, LUX_ERR_ARGUMENT);
     BAD(d.band_rows = -1, LUX_ERR_ARGUMENT);
+    BAD(d.band_buffers = -1, LUX_ERR_ARGUMENT);
+    BAD(d.band_buffers = LUX_MAX_THREADS + 1, LUX_ERR_ARGUMENT);
     BAD(d.jobs.threads = -1, LUX_ERR_ARGUMENT);
     BAD(d.jobs.threads = 2, LUX_ERR_ARGUMENT); /* no run() */
     BAD((d.jobs.threads = LUX_MAX_THREADS + 1, d.jobs.run = rb_run_serial), LUX_ERR_ARGUMENT);
