@@ -19,30 +19,22 @@ for t in $targets; do
     continue
   fi
   neg=$build/$t/negative
-  if sh "$dir/check-no-float.sh" --prefix "$p" $fpu "$neg/libstray_float.a" 2>"$neg/check.txt" ||
-     ! grep -q 'soft-float or float-conversion helpers' "$neg/check.txt"; then
-    cat "$neg/check.txt" >&2
-    echo "cross: FAILED: the negative control $neg/libstray_float.a was not flagged by the symbol check" >&2
-    fail=1
-    continue
-  fi
+  # flagged CONTROL OUT PATTERN CHECK FLAGS...: the check must fail on the control, saying PATTERN
+  flagged() {
+    c=$1 o=$2 pat=$3 what_check=$4
+    shift 4
+    if sh "$dir/check-no-float.sh" --prefix "$p" "$@" "$neg/$c" 2>"$neg/$o" || ! grep -q "$pat" "$neg/$o"; then
+      cat "$neg/$o" >&2
+      echo "cross: FAILED: the negative control $neg/$c was not flagged by the $what_check check" >&2
+      return 1
+    fi
+  }
+  flagged libstray_float.a check.txt 'soft-float or float-conversion helpers' symbol $fpu || { fail=1; continue; }
   what="negative control flagged ($(grep -c '(referenced)' "$neg/check.txt") helper references)"
-  if sh "$dir/check-no-float.sh" --prefix "$p" --libc "$neg/libstray_libc.a" 2>"$neg/check_libc.txt" ||
-     ! grep -q 'strlen' "$neg/check_libc.txt"; then
-    cat "$neg/check_libc.txt" >&2
-    echo "cross: FAILED: the negative control $neg/libstray_libc.a was not flagged by the libc check" >&2
-    fail=1
-    continue
-  fi
+  flagged libstray_libc.a check_libc.txt strlen libc --libc || { fail=1; continue; }
   what="$what; libc negative control flagged (strlen)"
   if [ -n "$fpu" ]; then
-    if sh "$dir/check-no-float.sh" --prefix "$p" --fpu "$neg/libstray_fpu.a" 2>"$neg/check_fpu.txt" ||
-       ! grep -q 'FPU instructions' "$neg/check_fpu.txt"; then
-      cat "$neg/check_fpu.txt" >&2
-      echo "cross: FAILED: the negative control $neg/libstray_fpu.a was not flagged by the FPU check" >&2
-      fail=1
-      continue
-    fi
+    flagged libstray_fpu.a check_fpu.txt 'FPU instructions' FPU --fpu || { fail=1; continue; }
     what="$what; FPU negative control flagged ($(grep -c ': v' "$neg/check_fpu.txt") FPU instructions)"
   fi
   echo "cross: $t: $build/$t/liblux.a float-free, libc-free; $what"
