@@ -155,6 +155,19 @@ lux__wide lux__wd_muldiv(lux__wide a, lux__wide b, lux__wide c)
 
 lux__wide lux__wd_mul(lux__wide a, lux__wide b) { return lux__wd_muldiv(a, b, LUX__WIDE_ONE); }
 
+lux__wide lux__wd_add_sat(lux__wide a, lux__wide b)
+{
+    /* in unsigned arithmetic (no signed overflow), then the sign tells: both alike, result not */
+    lux__wide s = (lux__wide)((uint64_t)a + (uint64_t)b);
+    if ((a < 0) == (b < 0) && (s < 0) != (a < 0)) return a < 0 ? -LUX__WIDE_MAX : LUX__WIDE_MAX;
+    return s < -LUX__WIDE_MAX ? -LUX__WIDE_MAX : s;
+}
+
+lux__wide lux__wd_sub_sat(lux__wide a, lux__wide b)
+{
+    return lux__wd_add_sat(a, b < -LUX__WIDE_MAX ? LUX__WIDE_MAX : -b);
+}
+
 int lux__wd_normalize3(lux__wide v[3])
 {
     /* scaled so the largest component has 30 bits (its direction then to 2^-30), as

@@ -50,6 +50,8 @@ typedef int64_t lux__ratio_x;
 /* the builders' sums stay far inside int64 (inputs under 2^46, products saturated at 2^63) */
 #define M_ADD(a, b) ((a) + (b))
 #define M_SUB(a, b) ((a) - (b))
+#define M_ADD_SAT(a, b) lux__wd_add_sat(a, b) /* for sums of saturated products */
+#define M_SUB_SAT(a, b) lux__wd_sub_sat(a, b)
 #define M_MUL(a, b) lux__wd_mul(a, b)
 #define M_DIV(a, b) lux__wd_muldiv(a, LUX__WIDE_ONE, b)
 #define M_MULDIV(a, b, c) lux__wd_muldiv(a, b, c)

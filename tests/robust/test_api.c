@@ -764,6 +764,30 @@ static void test_fixed_extremes(void **state)
         for (int k = 0; k < 11; k += 5)
             if (fabs((double)m[k] - want) > 1) fail_msg("scalex(%d) scalex(%d): entry %d is %d, want %.0f", n, e, k, m[k], want);
         if (m[12] != es) fail_msg("translatex(%d) then scales: entry 12 is %d, want %d", e, m[12], es);
+        /* and lighting through such a matrix: the normal matrix's cofactors are sums of
+         * saturated products (they overflowed int64 once: UBSan, found by fuzz_raster) */
+        lux_enable(ctx, LUX_LIGHTING);
+        lux_enable(ctx, LUX_LIGHT0);
+        lux_fixed pos[4] = {LUX_FIXED_ONE, 0, 0, LUX_FIXED_ONE}, nrm[3] = {0, 0, LUX_FIXED_ONE}, fr[4], bk[4];
+        lux_lit_colorx(ctx, pos, nrm, fr, bk);
+        for (int k = 0; k < 4; k++)
+            if (fr[k] < 0 || fr[k] > LUX_FIXED_ONE) fail_msg("lit colour %d is %d, outside 0..1", k, fr[k]);
+        lux_disable(ctx, LUX_LIGHTING);
+    }
+    /* a dense matrix of huge entries (a rotation scaled 20000 times): its determinant's terms
+     * saturate, and summing them overflowed */
+    for (int flip = 0; flip < 2; flip++) {
+        const lux_fixed big = 20000 * LUX_FIXED_ONE, sx = flip ? -big : big;
+        lux_load_identity(ctx);
+        lux_rotatex(ctx, 30 * LUX_FIXED_ONE, LUX_FIXED_ONE, LUX_FIXED_ONE, LUX_FIXED_ONE);
+        lux_scalex(ctx, sx, big, sx);
+        lux_enable(ctx, LUX_LIGHTING);
+        lux_enable(ctx, LUX_LIGHT0);
+        lux_fixed pos[4] = {LUX_FIXED_ONE, 0, 0, LUX_FIXED_ONE}, nrm[3] = {0, 0, LUX_FIXED_ONE}, fr[4], bk[4];
+        lux_lit_colorx(ctx, pos, nrm, fr, bk);
+        for (int k = 0; k < 4; k++)
+            if (fr[k] < 0 || fr[k] > LUX_FIXED_ONE) fail_msg("lit colour %d is %d, outside 0..1", k, fr[k]);
+        lux_disable(ctx, LUX_LIGHTING);
     }
     assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
     close_ctx();
