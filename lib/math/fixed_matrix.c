@@ -155,17 +155,17 @@ lux__wide lux__wd_muldiv(lux__wide a, lux__wide b, lux__wide c)
 
 lux__wide lux__wd_mul(lux__wide a, lux__wide b) { return lux__wd_muldiv(a, b, LUX__WIDE_ONE); }
 
-lux__wide lux__wd_add_sat(lux__wide a, lux__wide b)
+lux__wide lux__wd_dot3(lux__wide a0, lux__wide b0, lux__wide a1, lux__wide b1, lux__wide a2, lux__wide b2)
 {
-    /* in unsigned arithmetic (no signed overflow), then the sign tells: both alike, result not */
-    lux__wide s = (lux__wide)((uint64_t)a + (uint64_t)b);
-    if ((a < 0) == (b < 0) && (s < 0) != (a < 0)) return a < 0 ? -LUX__WIDE_MAX : LUX__WIDE_MAX;
-    return s < -LUX__WIDE_MAX ? -LUX__WIDE_MAX : s;
-}
-
-lux__wide lux__wd_sub_sat(lux__wide a, lux__wide b)
-{
-    return lux__wd_add_sat(a, b < -LUX__WIDE_MAX ? LUX__WIDE_MAX : -b);
+    const lux__wide p[3] = {lux__wd_mul(a0, b0), lux__wd_mul(a1, b1), lux__wd_mul(a2, b2)};
+    lux__wide s = 0;
+    for (int i = 0; i < 3; i++) {
+        /* in unsigned arithmetic (no signed overflow), then the signs tell: alike, result not */
+        lux__wide t = (lux__wide)((uint64_t)s + (uint64_t)p[i]);
+        if ((s < 0) == (p[i] < 0) && (t < 0) != (s < 0)) t = s < 0 ? -LUX__WIDE_MAX : LUX__WIDE_MAX;
+        s = t < -LUX__WIDE_MAX ? -LUX__WIDE_MAX : t;
+    }
+    return s;
 }
 
 int lux__wd_normalize3(lux__wide v[3])

@@ -56,9 +56,8 @@ void lux__mx_apply(const lux__mat_x *m, const lux_fixed *v, lux_fixed *out, int 
 lux__wide lux__wd_muldiv(lux__wide a, lux__wide b, lux__wide c);
 /* round(a b 2^-30), saturated */
 lux__wide lux__wd_mul(lux__wide a, lux__wide b);
-/* a + b and a - b, saturated to +-LUX__WIDE_MAX (sums of saturated products: the normal matrix) */
-lux__wide lux__wd_add_sat(lux__wide a, lux__wide b);
-lux__wide lux__wd_sub_sat(lux__wide a, lux__wide b);
+/* a0 b0 + a1 b1 + a2 b2, each product and the sum saturated */
+lux__wide lux__wd_dot3(lux__wide a0, lux__wide b0, lux__wide a1, lux__wide b1, lux__wide a2, lux__wide b2);
 /* v to unit length (30 fraction bits) in place; 0 (v unchanged) for the zero vector */
 int lux__wd_normalize3(lux__wide v[3]);
 /* sin and cos of S15.16 degrees with 30 fraction bits (lux__fx_sincos_deg before its rounding) */

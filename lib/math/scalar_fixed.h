@@ -47,15 +47,14 @@ typedef int64_t lux__ratio_x;
 #define M_INT(i) ((lux__wide)(i) * LUX__WIDE_ONE)
 #define M_ZERO ((lux__wide)0)
 #define M_ONE LUX__WIDE_ONE
-/* the builders' sums stay far inside int64 (inputs under 2^46, products saturated at 2^63) */
+/* plain sums: the values summed stay under 2^61 (entries under 2^45, products of two under 2^60);
+ * only a dot product's terms can saturate (M_DOT3 saturates its sum too) */
 #define M_ADD(a, b) ((a) + (b))
 #define M_SUB(a, b) ((a) - (b))
-#define M_ADD_SAT(a, b) lux__wd_add_sat(a, b) /* for sums of saturated products */
-#define M_SUB_SAT(a, b) lux__wd_sub_sat(a, b)
 #define M_MUL(a, b) lux__wd_mul(a, b)
 #define M_DIV(a, b) lux__wd_muldiv(a, LUX__WIDE_ONE, b)
 #define M_MULDIV(a, b, c) lux__wd_muldiv(a, b, c)
-#define M_DOT3(a0, b0, a1, b1, a2, b2) (lux__wd_mul(a0, b0) + lux__wd_mul(a1, b1) + lux__wd_mul(a2, b2))
+#define M_DOT3(a0, b0, a1, b1, a2, b2) lux__wd_dot3(a0, b0, a1, b1, a2, b2)
 #define M_ALL_FINITE(v, n) ((void)(v), (void)(n), 1) /* integers, always finite */
 #define M_NORMALIZE3(v) lux__wd_normalize3(v)
 #define M_SINCOS_DEG(deg, s, c) lux__wd_sincos_deg(deg, s, c)

@@ -53,8 +53,6 @@ typedef double lux__ratio_f;
 #define M_ONE S_ONE
 #define M_ADD(a, b) S_ADD(a, b)
 #define M_SUB(a, b) S_SUB(a, b)
-#define M_ADD_SAT(a, b) S_ADD(a, b)
-#define M_SUB_SAT(a, b) S_SUB(a, b)
 #define M_MUL(a, b) S_MUL(a, b)
 #define M_DIV(a, b) S_DIV(a, b)
 #define M_MULDIV(a, b, c) S_MULDIV(a, b, c)

@@ -183,10 +183,9 @@ static void TAG(validate)(lux_context *ctx)
         MAT_SCALAR cof[9];
         for (int i = 0; i < 9; i++) {
             const uint8_t *k = cofactor[i];
-            cof[i] = M_SUB_SAT(M_MUL(m[k[0]], m[k[1]]), M_MUL(m[k[2]], m[k[3]]));
+            cof[i] = M_SUB(M_MUL(m[k[0]], m[k[1]]), M_MUL(m[k[2]], m[k[3]]));
         }
-        MAT_SCALAR det = M_ZERO; /* along the first row: the same sum as a dot product */
-        for (int c = 0; c < 3; c++) det = M_ADD_SAT(det, M_MUL(m[4 * c], cof[c]));
+        MAT_SCALAR det = M_DOT3(m[0], cof[0], m[4], cof[1], m[8], cof[2]); /* along the first row */
         if (det == M_ZERO) det = M_ONE; /* singular: the cofactors as they are */
         for (int i = 0; i < 9; i++) st->_normal_matrix[i] = M_TO_S(M_DIV(cof[i], det));
         /* GL_RESCALE_NORMAL: 1 / length of the third row of the inverse = third column of N */
