@@ -41,6 +41,9 @@ static int error_back(lux_context *ctx, lux_enum before)
     if (before != LUX_NO_ERROR) ctx->error = before;
     return ok;
 }
+/* get writes tmp_ (16 of type), convert copies it out */
+#define GET_CONVERTED(ctx, type, get, convert) do { \
+        type tmp_[16] = {0}; lux_enum e_ = error_aside(ctx); get; if (error_back(ctx, e_)) convert; } while (0)
 #endif
 
 /* Values a light, light-model or material parameter takes (0: an unknown name, rejected later). */
@@ -186,13 +189,7 @@ void lux_get_matrixx(lux_context *ctx, lux_enum which, lux_fixed m[16])
     LUX__CHECK(ctx);
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
 #ifndef LUX_NO_FLOAT
-    if (IS_FLOAT(ctx)) {
-        float f[16] = {0};
-        lux_enum e = error_aside(ctx);
-        lux__get_matrix_f(ctx, which, f);
-        if (error_back(ctx, e)) to_x(f, m, 16);
-        return;
-    }
+    if (IS_FLOAT(ctx)) { GET_CONVERTED(ctx, float, lux__get_matrix_f(ctx, which, tmp_), to_x(tmp_, m, 16)); return; }
 #endif
     lux__get_matrix_x(ctx, which, m);
 }
@@ -218,13 +215,7 @@ void lux_get_lightxv(lux_context *ctx, lux_enum light, lux_enum pname, lux_fixed
     LUX__CHECK(ctx);
     if (!p) { lux__error(ctx, LUX_INVALID_VALUE); return; }
 #ifndef LUX_NO_FLOAT
-    if (IS_FLOAT(ctx)) {
-        float f[4] = {0};
-        lux_enum e = error_aside(ctx);
-        lux__get_light_f(ctx, light, pname, f);
-        if (error_back(ctx, e)) to_x(f, p, light_count(pname));
-        return;
-    }
+    if (IS_FLOAT(ctx)) { GET_CONVERTED(ctx, float, lux__get_light_f(ctx, light, pname, tmp_), to_x(tmp_, p, light_count(pname))); return; }
 #endif
     lux__get_light_x(ctx, light, pname, p);
 }
@@ -266,13 +257,7 @@ void lux_get_materialxv(lux_context *ctx, lux_enum face, lux_enum pname, lux_fix
     LUX__CHECK(ctx);
     if (!p) { lux__error(ctx, LUX_INVALID_VALUE); return; }
 #ifndef LUX_NO_FLOAT
-    if (IS_FLOAT(ctx)) {
-        float f[4] = {0};
-        lux_enum e = error_aside(ctx);
-        lux__get_material_f(ctx, face, pname, f);
-        if (error_back(ctx, e)) to_x(f, p, material_count(pname));
-        return;
-    }
+    if (IS_FLOAT(ctx)) { GET_CONVERTED(ctx, float, lux__get_material_f(ctx, face, pname, tmp_), to_x(tmp_, p, material_count(pname))); return; }
 #endif
     lux__get_material_x(ctx, face, pname, p);
 }
@@ -432,10 +417,7 @@ void lux_get_matrixf(lux_context *ctx, lux_enum which, float m[16])
     LUX__CHECK(ctx);
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     if (IS_FLOAT(ctx)) { lux__get_matrix_f(ctx, which, m); return; }
-    lux_fixed x[16] = {0};
-    lux_enum e = error_aside(ctx);
-    lux__get_matrix_x(ctx, which, x);
-    if (error_back(ctx, e)) to_f(x, m, 16);
+    GET_CONVERTED(ctx, lux_fixed, lux__get_matrix_x(ctx, which, tmp_), to_f(tmp_, m, 16));
 }
 
 void lux_lightf(lux_context *ctx, lux_enum light, lux_enum pname, float param)
@@ -461,10 +443,7 @@ void lux_get_lightfv(lux_context *ctx, lux_enum light, lux_enum pname, float *p)
     LUX__CHECK(ctx);
     if (!p) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     if (IS_FLOAT(ctx)) { lux__get_light_f(ctx, light, pname, p); return; }
-    lux_fixed x[4] = {0};
-    lux_enum e = error_aside(ctx);
-    lux__get_light_x(ctx, light, pname, x);
-    if (error_back(ctx, e)) to_f(x, p, light_count(pname));
+    GET_CONVERTED(ctx, lux_fixed, lux__get_light_x(ctx, light, pname, tmp_), to_f(tmp_, p, light_count(pname)));
 }
 
 void lux_light_modelf(lux_context *ctx, lux_enum pname, float param)
@@ -506,10 +485,7 @@ void lux_get_materialfv(lux_context *ctx, lux_enum face, lux_enum pname, float *
     LUX__CHECK(ctx);
     if (!p) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     if (IS_FLOAT(ctx)) { lux__get_material_f(ctx, face, pname, p); return; }
-    lux_fixed x[4] = {0};
-    lux_enum e = error_aside(ctx);
-    lux__get_material_x(ctx, face, pname, x);
-    if (error_back(ctx, e)) to_f(x, p, material_count(pname));
+    GET_CONVERTED(ctx, lux_fixed, lux__get_material_x(ctx, face, pname, tmp_), to_f(tmp_, p, material_count(pname)));
 }
 
 void lux_normal3f(lux_context *ctx, float nx, float ny, float nz)
