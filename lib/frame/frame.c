@@ -24,14 +24,21 @@ static size_t records_end(const lux_context *ctx)
     return last < 0 ? ctx->sink.count : (size_t)ctx->pend_start[last] + ctx->pend_count[last];
 }
 
-void *lux__work_borrow(lux_context *ctx, size_t bytes, size_t records)
+/* The first byte a borrow may take: behind the records in use (deferred mode), one spare and
+ * `records` that the borrower may still produce; NULL when even those do not fit. */
+static uint8_t *work_free(const lux_context *ctx, size_t records)
 {
     if (!ctx->work) return NULL;
-    /* in deferred mode the records the borrower may still produce must fit in front of it */
-    size_t keep = ctx->deferred ? records_end(ctx) + 1 + records : 0;
-    if (keep > (size_t)(ctx->work_end - ctx->work) / sizeof(lux__rtri)) return NULL;
-    uint8_t *used = ctx->deferred ? (uint8_t *)(ctx->sink.rec + keep) : ctx->work;
-    if (bytes > (size_t)(ctx->work_end - used)) return NULL;
+    if (!ctx->deferred) return ctx->work;
+    size_t keep = records_end(ctx) + 1 + records;
+    if (keep > (size_t)(ctx->work_end - (uint8_t *)ctx->sink.rec) / sizeof(lux__rtri)) return NULL;
+    return (uint8_t *)(ctx->sink.rec + keep);
+}
+
+void *lux__work_borrow(lux_context *ctx, size_t bytes, size_t records)
+{
+    uint8_t *used = work_free(ctx, records);
+    if (!used || bytes > (size_t)(ctx->work_end - used)) return NULL;
     uint8_t *p = (uint8_t *)((uintptr_t)(ctx->work_end - bytes) & ~(uintptr_t)7u);
     if (p < used) return NULL;
     if (ctx->deferred) ctx->sink.cap = (size_t)(p - (uint8_t *)ctx->sink.rec) / sizeof(lux__rtri);
@@ -41,11 +48,8 @@ void *lux__work_borrow(lux_context *ctx, size_t bytes, size_t records)
 /* Bytes a borrow could take in all (what lux__work_borrow would grant, records = 0). */
 static size_t work_room(const lux_context *ctx)
 {
-    if (!ctx->work) return 0;
-    size_t keep = ctx->deferred ? records_end(ctx) + 1 : 0;
-    size_t total = (size_t)(ctx->work_end - ctx->work);
-    if (ctx->deferred) total -= (size_t)((uint8_t *)ctx->sink.rec - ctx->work);
-    return keep * sizeof(lux__rtri) > total ? 0 : total - keep * sizeof(lux__rtri);
+    const uint8_t *used = work_free(ctx, 0);
+    return used ? (size_t)(ctx->work_end - used) : 0;
 }
 
 void lux__work_return(lux_context *ctx)
