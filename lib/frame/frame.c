@@ -271,6 +271,13 @@ static void bin_pass_job(void *arg, int job)
     }
 }
 
+/* Every range's pass: as jobs when there are records enough to pay for them */
+static void bin_pass_run(const lux_context *ctx, bin_pass *p, int parallel)
+{
+    if (parallel) lux__run_jobs(ctx, bin_pass_job, p, p->ranges);
+    else for (int q = 0; q < p->ranges; q++) bin_pass_job(p, q);
+}
+
 static void add_range(bin_pass *p, size_t lo, size_t hi)
 {
     p->lo[p->ranges] = (uint32_t)lo;
@@ -323,8 +330,7 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
     p.cursor = start + count + 1;
     if (parallel) p.cursor += (16u - ((uintptr_t)p.cursor / 4u) % 16u) % 16u;
     p.entry = NULL;
-    if (parallel) lux__run_jobs(ctx, bin_pass_job, &p, p.ranges);
-    else for (int q = 0; q < p.ranges; q++) bin_pass_job(&p, q);
+    bin_pass_run(ctx, &p, parallel);
     /* the counts become where each bin starts and where each range's entries go in it; their sum
      * is the number of entries (too many for 32-bit indices: no bins, every tile scans) */
     size_t total = 0;
@@ -341,8 +347,7 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
     p.entry = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * (total + head) + 8u, 0);
     if (!p.entry) return;
     b->borrowed = sizeof(uint32_t) * (total + head) + 8u;
-    if (parallel) lux__run_jobs(ctx, bin_pass_job, &p, p.ranges);
-    else for (int q = 0; q < p.ranges; q++) bin_pass_job(&p, q);
+    bin_pass_run(ctx, &p, parallel);
     b->start = start;
     b->entry = p.entry;
 }
@@ -482,9 +487,9 @@ static int starts_with_clear(const bins *b, int index)
     return first && (first->flags & both) == both;
 }
 
-/* Band k into its target (rows k band_rows ..., in buffer slot `slot` of the colour and depth
- * buffers), from a black frame with depth 1 unless it starts with a clear of both */
-static void band_target(const lux_context *ctx, const bins *b, int k, int slot, lux__target *t)
+/* Band k's target: its rows (k band_rows ...) in buffer slot `slot` of the colour and depth
+ * buffers */
+static void band_place(const lux_context *ctx, int k, int slot, lux__target *t)
 {
     const lux_desc *d = &ctx->desc;
     *t = ctx->full;
@@ -492,6 +497,12 @@ static void band_target(const lux_context *ctx, const bins *b, int k, int slot, 
     t->y1 = t->y0 + d->band_rows < d->height ? t->y0 + d->band_rows : d->height;
     t->color += (size_t)slot * (size_t)d->band_rows * (size_t)d->color_stride;
     if (t->depth) t->depth += (size_t)slot * (size_t)d->band_rows * (size_t)d->depth_stride;
+}
+
+/* ... made ready: black with depth 1 unless the band starts with a clear of both */
+static void band_target(const lux_context *ctx, const bins *b, int k, int slot, lux__target *t)
+{
+    band_place(ctx, k, slot, t);
     /* a band starts as GL's initial frame, black with depth 1, whatever the last band left,
      * unless its first record is a clear of both anyway (clears cover the whole band) */
     if (!starts_with_clear(b, k)) {
@@ -552,8 +563,9 @@ lux_status lux_finish(lux_context *ctx)
                 int n = count - k < inflight ? count - k : inflight;
                 lux__run_jobs(ctx, band_job, &p, n);
                 for (int j = 0; j < n; j++) {
-                    int y = (k + j) * d->band_rows, rows = y + d->band_rows < d->height ? d->band_rows : d->height - y;
-                    flush(ctx, y, rows, ctx->full.color + (size_t)j * (size_t)d->band_rows * (size_t)d->color_stride);
+                    lux__target t;
+                    band_place(ctx, k + j, j, &t);
+                    flush(ctx, t.y0, t.y1 - t.y0, t.color);
                 }
             }
         } else {
