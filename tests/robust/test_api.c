@@ -721,6 +721,19 @@ static void test_nan_arguments(void **state)
 
 /* NaN through the fixed-point entry points cannot happen, but the extreme S15.16 values must not
  * wrap: saturated arithmetic keeps the matrix finite and the call succeeds or is refused. */
+/* A vertex lit through the current modelview: its colour in 0..1 (with the determinant's terms
+ * saturated, their sum once overflowed int64: UBSan, found by fuzz_raster) */
+static void lit_in_range(lux_context *ctx)
+{
+    lux_enable(ctx, LUX_LIGHTING);
+    lux_enable(ctx, LUX_LIGHT0);
+    lux_fixed pos[4] = {LUX_FIXED_ONE, 0, 0, LUX_FIXED_ONE}, nrm[3] = {0, 0, LUX_FIXED_ONE}, fr[4], bk[4];
+    lux_lit_colorx(ctx, pos, nrm, fr, bk);
+    for (int k = 0; k < 4; k++)
+        if (fr[k] < 0 || fr[k] > LUX_FIXED_ONE) fail_msg("lit colour %d is %d, outside 0..1", k, fr[k]);
+    lux_disable(ctx, LUX_LIGHTING);
+}
+
 static void test_fixed_extremes(void **state)
 {
     (void)state;
@@ -764,15 +777,8 @@ static void test_fixed_extremes(void **state)
         for (int k = 0; k < 11; k += 5)
             if (fabs((double)m[k] - want) > 1) fail_msg("scalex(%d) scalex(%d): entry %d is %d, want %.0f", n, e, k, m[k], want);
         if (m[12] != es) fail_msg("translatex(%d) then scales: entry 12 is %d, want %d", e, m[12], es);
-        /* and lighting through such a matrix: the normal matrix's cofactors are sums of
-         * saturated products (they overflowed int64 once: UBSan, found by fuzz_raster) */
-        lux_enable(ctx, LUX_LIGHTING);
-        lux_enable(ctx, LUX_LIGHT0);
-        lux_fixed pos[4] = {LUX_FIXED_ONE, 0, 0, LUX_FIXED_ONE}, nrm[3] = {0, 0, LUX_FIXED_ONE}, fr[4], bk[4];
-        lux_lit_colorx(ctx, pos, nrm, fr, bk);
-        for (int k = 0; k < 4; k++)
-            if (fr[k] < 0 || fr[k] > LUX_FIXED_ONE) fail_msg("lit colour %d is %d, outside 0..1", k, fr[k]);
-        lux_disable(ctx, LUX_LIGHTING);
+        /* and lighting through such a matrix: the normal matrix sums products that saturate */
+        lit_in_range(ctx);
     }
     /* a dense matrix of huge entries (a rotation scaled 20000 times): its determinant's terms
      * saturate, and summing them overflowed */
@@ -781,13 +787,7 @@ static void test_fixed_extremes(void **state)
         lux_load_identity(ctx);
         lux_rotatex(ctx, 30 * LUX_FIXED_ONE, LUX_FIXED_ONE, LUX_FIXED_ONE, LUX_FIXED_ONE);
         lux_scalex(ctx, sx, big, sx);
-        lux_enable(ctx, LUX_LIGHTING);
-        lux_enable(ctx, LUX_LIGHT0);
-        lux_fixed pos[4] = {LUX_FIXED_ONE, 0, 0, LUX_FIXED_ONE}, nrm[3] = {0, 0, LUX_FIXED_ONE}, fr[4], bk[4];
-        lux_lit_colorx(ctx, pos, nrm, fr, bk);
-        for (int k = 0; k < 4; k++)
-            if (fr[k] < 0 || fr[k] > LUX_FIXED_ONE) fail_msg("lit colour %d is %d, outside 0..1", k, fr[k]);
-        lux_disable(ctx, LUX_LIGHTING);
+        lit_in_range(ctx);
     }
     assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
     close_ctx();
