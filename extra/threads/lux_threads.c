@@ -67,8 +67,7 @@ struct lux_thread_pool {
 #define SPIN_NS 0L
 #endif
 
-/* Poll while *p equals `value`: 1 once it differs, 0 when the time runs out. Called without the
- * mutex. */
+/* Nanoseconds since t0 */
 static long elapsed_ns(const struct timespec *t0)
 {
     struct timespec t;
@@ -76,6 +75,8 @@ static long elapsed_ns(const struct timespec *t0)
     return (long)(t.tv_sec - t0->tv_sec) * 1000000000L + (t.tv_nsec - t0->tv_nsec);
 }
 
+/* Poll while *p equals `value`: 1 once it differs, 0 when the time runs out. Called without the
+ * mutex. */
 static int spin_while(const unsigned *p, unsigned value)
 {
     struct timespec t0;

@@ -797,7 +797,7 @@ LUX__INLINE_FAST void small_rows(const span_ctx *s, const lux__rtri *t, int x0, 
             T e0 = k0, e1 = k1, e2 = k2;                                                  \
             SMALL_SCAN                                                                    \
             if (lo < hi) {                                                                \
-                if (phong) span_phong(s, &pc, &vy, back, row, lo, hi);                         \
+                if (phong) span_phong(s, &pc, &vy, back, row, lo, hi);                  \
                 else s->draw(s, row, lo, hi);                                             \
             }                                                                             \
         }                                                                                 \
