@@ -7,46 +7,75 @@
  * that would outgrow them (only rounding at extreme coordinates makes one non-convex) is dropped. */
 #define LUX__MAX_CLIP_VERTS 12
 
-/* Signed distance of v to clip plane i (inside >= 0): w + x, w - x, w + y, w - y, w + z, w - z. */
+#if !S_IS_FIXED
+/* Signed distance of v to view plane i (inside >= 0): w + x, w - x, w + y, w - y, w + z, w - z. */
 static SCALAR TAG(plane_dist)(const SCALAR c[4], int plane)
 {
     SCALAR a = c[plane >> 1];
     return (plane & 1) ? S_SUB(c[3], a) : S_ADD(c[3], a);
 }
+#endif
 
-/* Outcode bits: 0..5 outside clip plane i (plane_dist < 0), 6 at the eye point (w = 0), 7 outside
- * the guard band |x|, |y| <= 2 w. Triangles inside the near and far planes and the guard band are
- * not clipped: the rasteriser only visits the pixels of its target, and window coordinates from
- * the guard band (within half a viewport of it, and a viewport within LUX_MAX_SIZE of the frame)
- * stay inside its +-4 LUX_MAX_SIZE. A clipped triangle becomes a fan of up to seven: a quad that
- * overlaps the view on every side (S3) was six triangles for every tile to set up. */
+/* Outcode bits: 0..5 outside view plane i (w + x, w - x, ... < 0), 6 at the eye point (w = 0), 8..11
+ * outside a side of the guard band |x|, |y| <= 2 w (2w + x, 2w - x, 2w + y, 2w - y < 0).
+ * Triangles inside the near and far planes and the guard band are not clipped: the rasteriser
+ * only visits the pixels of its target, and window coordinates from the guard band (within half a
+ * viewport of it, and a viewport within LUX_MAX_SIZE of the frame) stay inside its +-4
+ * LUX_MAX_SIZE. A clipped triangle becomes a fan of up to seven: a quad that overlaps the view on
+ * every side (S3) was six triangles for every tile to set up. */
 #define LUX__OUT_EYE (1u << 6)
-#define LUX__OUT_GUARD (1u << 7)
+#define LUX__OUT_GUARD (0xfu << 8)
 #define LUX__OUT_CLIP (0x30u | LUX__OUT_EYE | LUX__OUT_GUARD) /* what makes a triangle clipped */
 static uint32_t TAG(outcode)(const SCALAR c[4])
 {
     uint32_t code = 0;
 #if S_IS_FIXED
-    /* the exact sums' signs, which plane_dist's saturated sums keep, without six calls */
+    /* the exact sums' signs (S15.16 sums would saturate) */
     int64_t w = c[3];
     for (int k = 0; k < 3; k++) {
         if (w + c[k] < 0) code |= 1u << (2 * k);
         if (w - c[k] < 0) code |= 2u << (2 * k);
     }
     /* inside the sides of the view volume is inside the guard band */
-    if ((code & 0xfu) && (2 * w + c[0] < 0 || 2 * w - c[0] < 0 || 2 * w + c[1] < 0 || 2 * w - c[1] < 0))
-        code |= LUX__OUT_GUARD;
+    if (code & 0xfu)
+        for (int k = 0; k < 2; k++) {
+            if (2 * w + c[k] < 0) code |= 0x100u << (2 * k);
+            if (2 * w - c[k] < 0) code |= 0x200u << (2 * k);
+        }
 #else
     for (int p = 0; p < 6; p++)
         if (!(TAG(plane_dist)(c, p) >= S_ZERO)) code |= 1u << p; /* NaN counts as outside */
     if (code & 0xfu) { /* inside the sides of the view volume is inside the guard band */
         SCALAR w2 = S_ADD(c[3], c[3]);
-        if (!(S_ADD(w2, c[0]) >= S_ZERO && S_SUB(w2, c[0]) >= S_ZERO && S_ADD(w2, c[1]) >= S_ZERO &&
-              S_SUB(w2, c[1]) >= S_ZERO))
-            code |= LUX__OUT_GUARD;
+        for (int k = 0; k < 2; k++) {
+            if (!(S_ADD(w2, c[k]) >= S_ZERO)) code |= 0x100u << (2 * k);
+            if (!(S_SUB(w2, c[k]) >= S_ZERO)) code |= 0x200u << (2 * k);
+        }
     }
 #endif
     return code;
+}
+
+/* Clipping cuts against plane p (inside >= 0): the guard band's sides 2w + x, 2w - x, 2w + y,
+ * 2w - y (p < 4), then near and far, w + z and w - z; never against the view volume's sides. An
+ * edge a clipped triangle shares with an unclipped neighbour lies inside the guard band, so it
+ * stays whole: cut at a side of the view, its new end would snap off the neighbour's edge and
+ * leave a pixel centre uncovered or covered twice. Fixed point in 64 bits (2w + x needs 18 integer
+ * bits), with the outcodes' exact signs. */
+#if S_IS_FIXED
+typedef int64_t TAG(lux__cdist);
+#else
+typedef SCALAR TAG(lux__cdist);
+#endif
+static TAG(lux__cdist) TAG(clip_dist)(const SCALAR c[4], int p)
+{
+#if S_IS_FIXED
+    int64_t w = p < 4 ? 2 * (int64_t)c[3] : c[3], a = c[p >> 1];
+    return (p & 1) ? w - a : w + a;
+#else
+    SCALAR w = p < 4 ? S_ADD(c[3], c[3]) : c[3], a = c[p >> 1];
+    return (p & 1) ? S_SUB(w, a) : S_ADD(w, a);
+#endif
 }
 
 /* The point of edge in -> out on plane p; always interpolated from the inside vertex so that two
@@ -57,8 +86,13 @@ static uint32_t TAG(outcode)(const SCALAR c[4])
 static void TAG(intersect)(const TAG(lux__lit_vertex) *in, const TAG(lux__lit_vertex) *out, int p,
                            TAG(lux__lit_vertex) *res, int varyings)
 {
-    SCALAR di = TAG(plane_dist)(in->clip, p), dout = TAG(plane_dist)(out->clip, p);
+    TAG(lux__cdist) di = TAG(clip_dist)(in->clip, p), dout = TAG(clip_dist)(out->clip, p);
+#if S_IS_FIXED
+    /* di >= 0 > dout, di < 3 2^31: di 2^30 fits 63 bits */
+    int64_t t = di - dout > 0 ? di * ((int64_t)1 << 30) / (di - dout) : 0;
+#else
     TAG(lux__ratio) t = S_RATIO(di, dout);
+#endif
     for (int k = 0; k < 4; k++) res->clip[k] = S_LERP(in->clip[k], out->clip[k], t);
     for (int f = 0; f < 2; f++)
         for (int k = 0; k < 4; k++) res->color[f][k] = S_LERP(in->color[f][k], out->color[f][k], t);
@@ -69,7 +103,8 @@ static void TAG(intersect)(const TAG(lux__lit_vertex) *in, const TAG(lux__lit_ve
 #if !S_IS_FIXED
     /* float coordinates can be 1e30 away; fixed ones are bounded and their Q30 interpolation
      * already lands within an ulp, where moving it could give a collinear triangle some area */
-    res->clip[p >> 1] = (p & 1) ? res->clip[3] : -res->clip[3];
+    SCALAR on = p < 4 ? S_ADD(res->clip[3], res->clip[3]) : res->clip[3];
+    res->clip[p >> 1] = (p & 1) ? on : -on;
 #endif
 }
 
@@ -82,7 +117,7 @@ static int TAG(clip_polygon)(TAG(lux__lit_vertex) *poly, int n, uint32_t planes,
         int m = 0;
         for (int i = 0; i < n; i++) {
             const TAG(lux__lit_vertex) *a = &src[i], *b = &src[(i + 1) % n];
-            int ain = TAG(plane_dist)(a->clip, p) >= S_ZERO, bin = TAG(plane_dist)(b->clip, p) >= S_ZERO;
+            int ain = TAG(clip_dist)(a->clip, p) >= 0, bin = TAG(clip_dist)(b->clip, p) >= 0;
             if (m + 2 > LUX__MAX_CLIP_VERTS) return 0;
             if (ain) dst[m++] = *a;
             if (ain != bin) {
@@ -273,7 +308,7 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
 }
 
 static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
-                                  const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking, uint32_t planes, int phong);
+                                  const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking, uint32_t out, int phong);
 
 /* A triangle of lit vertices, with the provoking vertex's colours for flat shading. */
 static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
@@ -304,17 +339,20 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
         return;
     }
     if ((oa | ob | oc) & LUX__OUT_EYE) return; /* a vertex at the eye point itself */
-    TAG(triangle_clipped)(ctx, sink, a, b, c, provoking, (oa | ob | oc) & 0x3fu, phong);
+    TAG(triangle_clipped)(ctx, sink, a, b, c, provoking, oa | ob | oc, phong);
 }
 
-/* A triangle crossing the view volume's boundary: clipped, projected, emitted. Apart from
- * triangle(), so the common unclipped path does not carry its 3 KB of clip buffers. */
+/* A triangle crossing the near or far plane or the guard band (its vertices' outcodes or'ed in
+ * `out`): clipped, projected, emitted. Apart from triangle(), so the common unclipped path does not
+ * carry its 3 KB of clip buffers. */
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
 static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
-                                  const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking, uint32_t planes, int phong)
+                                  const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking, uint32_t out, int phong)
 {
+    /* the guard band's sides that a vertex lies outside (planes 0..3), near and far (4, 5) */
+    const uint32_t planes = ((out & LUX__OUT_GUARD) >> 8) | (out & 0x30u);
     int flat = ctx->shade_model == LUX_FLAT;
     const lux__rvert *rvp[LUX__MAX_CLIP_VERTS];
     const uint16_t *backp[LUX__MAX_CLIP_VERTS];
@@ -343,7 +381,9 @@ static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(l
         rvp[i] = &rv[i];
         backp[i] = back16[i];
     }
-    TAG(emit_polygon)(ctx, sink, rvp, backp, NULL, w, n, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL, 0u);
+    /* a vertex outside a side of the view volume: the polygon may reach into the guard band */
+    TAG(emit_polygon)(ctx, sink, rvp, backp, NULL, w, n, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL,
+                      (out & 0xfu) ? LUX__R_CUT : 0u);
 }
 
 /* The triangle k of a primitive of `count` vertices, as positions in the vertex list (GL's rules;

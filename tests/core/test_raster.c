@@ -439,6 +439,110 @@ static void test_watertight_perspective(void **state)
     }
 }
 
+/* Fans reaching past the guard band (a vertex beyond twice the view's half-width from its centre
+ * is clipped) next to triangles that stay inside it (drawn whole): the clipped triangle must keep
+ * the edge they share whole. When clipping cut it at a side of the view, the cut point's snap
+ * moved that edge off its neighbour's by up to half a sub-pixel unit: of 3000 such fans in a
+ * 37 x 29 window, 28 left a pixel centre uncovered and 34 covered one twice. Two of those cases as
+ * they were found, then a sweep of fans of 5 to 10 triangles, radius 28 to 44 pixels around a
+ * centre in the window: every pixel hit at most once, every centre inside the fan by 1/20 pixel
+ * hit. */
+static int fan_hits(const float (*pts)[2], int k, float cx, float cy, unsigned char *hits)
+{
+    int i, x, y, bad = 0;
+    memset(hits, 0, W * H);
+    for (i = 0; i < k; i++) {
+        lux_context *ctx = win(&tu_fb0, W, H);
+        lux_begin(ctx, LUX_TRIANGLES);
+        lux_vertex2f(ctx, cx, cy);
+        lux_vertex2f(ctx, pts[i][0], pts[i][1]);
+        lux_vertex2f(ctx, pts[(i + 1) % k][0], pts[(i + 1) % k][1]);
+        lux_end(ctx);
+        lux_finish(ctx);
+        assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+        for (y = 0; y < H; y++)
+            for (x = 0; x < W; x++)
+                if (covered(&tu_fb0, x, y)) hits[y * W + x]++;
+    }
+    for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++) {
+            double px = x + 0.5, py = y + 0.5;
+            int inside = 1;
+            for (i = 0; i < k && inside; i++) {
+                const float *a = pts[i], *b = pts[(i + 1) % k];
+                double ex = b[0] - a[0], ey = b[1] - a[1];
+                /* the fan winds counter-clockwise: inside is on each edge's left */
+                if ((ex * (py - a[1]) - ey * (px - a[0])) / sqrt(ex * ex + ey * ey) < 0.05) inside = 0;
+            }
+            if (hits[y * W + x] > 1 || (inside && hits[y * W + x] == 0)) bad++;
+        }
+    return bad;
+}
+
+/* Hits of two triangles in a w x h window: at pixel (px, py), and the most of any pixel */
+static void pair_hits(int w, int h, const float (*t)[3][2], int px, int py, int *at, int *most)
+{
+    static unsigned char hits[TU_MAX_W * TU_MAX_H];
+    int i, j, x, y;
+    memset(hits, 0, sizeof hits);
+    for (i = 0; i < 2; i++) {
+        lux_context *ctx = win(&tu_fb0, w, h);
+        lux_begin(ctx, LUX_TRIANGLES);
+        for (j = 0; j < 3; j++) lux_vertex2f(ctx, t[i][j][0], t[i][j][1]);
+        lux_end(ctx);
+        lux_finish(ctx);
+        for (y = 0; y < h; y++)
+            for (x = 0; x < w; x++)
+                if (covered(&tu_fb0, x, y)) hits[y * w + x]++;
+    }
+    *at = hits[py * w + px];
+    for (*most = 0, i = 0; i < w * h; i++)
+        if (hits[i] > *most) *most = hits[i];
+}
+
+static void test_watertight_guard_band(void **state)
+{
+    /* as found, in a 37 x 29 window: the edge A-B shared by a triangle clipped (its third vertex
+     * 2.5 half-heights below the centre) and one drawn whole; pixel (21, 3) lies on it, inside
+     * both together, and was left uncovered; in the second pair pixel (4, 21) was covered twice */
+    static const float crack[2][3][2] = {
+        {{20.1938896f, 4.42150021f}, {29.1776505f, -22.0333595f}, {44.3977737f, -12.6797495f}},
+        {{20.1938896f, 4.42150021f}, {44.3977737f, -12.6797495f}, {47.1766548f, 4.77796316f}}};
+    static const float twice[2][3][2] = {
+        {{29.48f, 18.0f}, {9.12049103f, 52.430954f}, {-10.1331444f, 23.5496655f}},
+        {{29.48f, 18.0f}, {-10.1331444f, 23.5496655f}, {0.442710876f, -9.51065063f}}};
+    static unsigned char hits[W * H];
+    float pts[10][2];
+    int trial, i, bad, at, most, worst = 0, failed = 0;
+    (void)state;
+    pair_hits(37, 29, crack, 21, 3, &at, &most);
+    if (at != 1 || most > 1)
+        fail_msg("the crack as found: pixel (21, 3) hit %d times, some pixel %d times [%s]", at, most, tu_numeric_label());
+    pair_hits(37, 29, twice, 4, 21, &at, &most);
+    if (at != 1 || most > 1)
+        fail_msg("the double hit as found: pixel (4, 21) hit %d times, some pixel %d times [%s]", at, most,
+                 tu_numeric_label());
+    lcg_state = 4242;
+    for (trial = 0; trial < 1200; trial++) {
+        int k = 5 + trial % 6;
+        float cx = 2 + (float)(lcg() % 10000) / 10000 * (W - 4), cy = 2 + (float)(lcg() % 10000) / 10000 * (H - 4);
+        float r0 = 28 + (float)(trial % 17), a0 = (float)(lcg() % 10000) / 10000 * 6.2831853f;
+        for (i = 0; i < k; i++) {
+            float a = a0 + 6.2831853f * (float)i / (float)k, r = r0 * (0.8f + 0.4f * (float)(lcg() % 10000) / 10000);
+            pts[i][0] = cx + r * cosf(a);
+            pts[i][1] = cy + r * sinf(a);
+        }
+        bad = fan_hits((const float (*)[2])pts, k, cx, cy, hits);
+        if (bad) {
+            failed++;
+            if (bad > worst) worst = bad;
+        }
+    }
+    if (failed)
+        fail_msg("%d of 1200 fans across the guard band hit pixels other than once (up to %d pixels) [%s]", failed,
+                 worst, tu_numeric_label());
+}
+
 /* ---- golden masks ----------------------------------------------------------------------------- */
 
 static int golden(const char *name, tri t)
@@ -1527,6 +1631,7 @@ static const struct CMUnitTest tests[] = {
     T(test_watertight_grids),
     T(test_watertight_fans_strips),
     T(test_watertight_perspective),
+    T(test_watertight_guard_band),
     T(test_degenerate),
     T(test_near_plane_clipping),
     T(test_huge_triangles),
