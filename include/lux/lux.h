@@ -371,7 +371,9 @@ const char *lux_error_string(lux_enum error);    /* "invalid enum", ... */
  * Viewport, clearing
  * ------------------------------------------------------------------------------------------- */
 void lux_viewport(lux_context *ctx, int x, int y, int width, int height); /* GL: y from the bottom */
-void lux_clear(lux_context *ctx, lux_bitfield mask);   /* LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT */
+void lux_clear(lux_context *ctx, lux_bitfield mask);   /* LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT;
+                                                          as GL, lux_depth_mask(0) keeps the depth and
+                                                          LUX_DITHER dithers the colour */
 void lux_clear_colorx(lux_context *ctx, lux_fixed r, lux_fixed g, lux_fixed b, lux_fixed a);
 void lux_clear_depthx(lux_context *ctx, lux_fixed depth);  /* clamped to [0, 1]; default 1 */
 

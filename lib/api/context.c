@@ -322,9 +322,12 @@ void lux_clear(lux_context *ctx, lux_bitfield mask)
     if (mask & ~(lux_bitfield)(LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     lux__rtri c;
     memset(&c, 0, sizeof c);
+    /* GL: the depth write mask and dithering apply to clears too */
     if (mask & LUX_COLOR_BUFFER_BIT) c.flags |= LUX__R_CLEAR_COLOR;
-    if ((mask & LUX_DEPTH_BUFFER_BIT) && ctx->desc.depth_format != LUX_DEPTH_NONE) c.flags |= LUX__R_CLEAR_DEPTH;
+    if ((mask & LUX_DEPTH_BUFFER_BIT) && ctx->desc.depth_format != LUX_DEPTH_NONE && ctx->depth_write)
+        c.flags |= LUX__R_CLEAR_DEPTH;
     if (!c.flags) return;
+    if (ctx->enabled & LUX__EN_DITHER) c.flags |= LUX__R_DITHER;
     for (int k = 0; k < 4; k++) c.v[0].c[k] = ctx->clear_color[k];
     c.v[0].z = ctx->clear_depth;
     lux__frame_settle(ctx);

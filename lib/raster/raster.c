@@ -989,6 +989,11 @@ void lux__raster_clear(const lux__target *t, const lux__rtri *clear)
     /* MONO1 packs 8 pixels a byte: its first row pixel by pixel, the others copied from it (x0 is
      * 0, or a multiple of 8 for narrower targets, so whole bytes line up) */
     int mono = t->format == LUX_MONO1, mono_partial = mono && (x0 % 8 != 0);
+    /* dithering (GL dithers clears too) matters where a channel has under 8 bits; the ordered
+     * dither repeats every 4 pixels, so a row is its first 4 pixels copied along (mono: pixel by
+     * pixel, 8 to a byte) */
+    const int dither = (clear->flags & LUX__R_DITHER) &&
+                       (t->format == LUX_RGB565 || t->format == LUX_RGB565BE || t->format == LUX_RGB332 || mono);
     if (!mono)
         for (int k = 0; k < (int)(96u / bits); k++) lux__put_pixel(t->format, cp.b, k, c[0], c[1], c[2], c[3], 0, 0);
     size_t zb = t->depth_format == LUX_DEPTH16 ? 2u : 4u;
@@ -997,7 +1002,13 @@ void lux__raster_clear(const lux__target *t, const lux__rtri *clear)
     for (int row = t->y0; row < t->y1; row++) {
         if (clear->flags & LUX__R_CLEAR_COLOR) {
             uint8_t *crow = t->color + (size_t)(row - t->buf_y0) * (size_t)t->color_stride;
-            if (!mono) {
+            if (dither && !mono) {
+                size_t px = bits / 8u, n = (size_t)(x1 - x0) * px, done = 4u * px < n ? 4u * px : n;
+                for (int x = x0; x < x0 + 4 && x < x1; x++) lux__put_pixel(t->format, crow, x, c[0], c[1], c[2], c[3], 1, row);
+                for (; done < n; done *= 2u) memcpy(crow + c0 + done, crow + c0, done < n - done ? done : n - done);
+            } else if (dither) {
+                for (int x = x0; x < x1; x++) lux__put_pixel(t->format, crow, x, c[0], c[1], c[2], c[3], 1, row);
+            } else if (!mono) {
                 fill_pattern(crow + c0, c1 - c0, &cp);
             } else if (row == t->y0 || mono_partial) {
                 for (int x = x0; x < x1; x++) lux__put_pixel(t->format, crow, x, c[0], c[1], c[2], c[3], 0, row);

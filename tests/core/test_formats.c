@@ -482,6 +482,58 @@ static void test_dithering(void **state)
     }
 }
 
+/* A clear dithers as a triangle does (GL: dithering applies to glClear): with LUX_DITHER on, a
+ * clear gives the very bytes of a quad over the whole frame in the same colour (colours of whole
+ * 8-bit levels, between the format's levels); with it off, one flat value. Widths not a multiple
+ * of the dither's 4 pixels. */
+static void test_dithered_clear(void **state)
+{
+    static const lux_format fmts[] = {LUX_RGB565, LUX_RGB565BE, LUX_RGB332, LUX_MONO1};
+    static const int widths[] = {DW, 13, 5};
+    (void)state;
+    for (size_t f = 0; f < sizeof fmts / sizeof fmts[0]; f++)
+        for (size_t wi = 0; wi < sizeof widths / sizeof widths[0]; wi++)
+            for (int dither = 0; dither < 2; dither++) {
+                int w = widths[wi], h = 11;
+                float c[3] = {87 / 255.0f, 161 / 255.0f, 210 / 255.0f};
+                if (fmts[f] == LUX_MONO1) c[0] = c[1] = c[2] = 77 / 255.0f;
+                lux_context *a = tu_open_fmt(&tu_fb0, w, h, fmts[f], tu_numeric);
+                lux_context *b = tu_open_fmt(&tu_fb1, w, h, fmts[f], tu_numeric);
+                tu_window_coords(b, w, h);
+                if (dither) {
+                    lux_enable(a, LUX_DITHER);
+                    lux_enable(b, LUX_DITHER);
+                }
+                lux_clear_color(a, c[0], c[1], c[2], 1);
+                lux_clear(a, LUX_COLOR_BUFFER_BIT);
+                lux_color4f(b, c[0], c[1], c[2], 1);
+                lux_begin(b, LUX_QUADS);
+                lux_vertex2f(b, 0, 0);
+                lux_vertex2f(b, (float)w, 0);
+                lux_vertex2f(b, (float)w, (float)h);
+                lux_vertex2f(b, 0, (float)h);
+                lux_end(b);
+                lux_finish(a);
+                lux_finish(b);
+                size_t row = lux_format_row_bytes(fmts[f], w);
+                for (int y = 0; y < h; y++)
+                    if (memcmp(tu_fb0.color.bytes + (size_t)y * row, tu_fb1.color.bytes + (size_t)y * row, row) != 0)
+                        fail_msg("%s %dx%d, dither %s: the clear's row %d differs from the quad's [%s]",
+                                 lux_format_name(fmts[f]), w, h, dither ? "on" : "off", y, tu_numeric_label());
+                /* and the pattern is not flat when dithered (the quad's dithering: test_dithering) */
+                int distinct = 0, bits = lux_format_bits(fmts[f]);
+                for (int y = 0; y < h; y++)
+                    for (int x = 0; x < w; x++) {
+                        const unsigned char *p = tu_fb0.color.bytes + (size_t)y * row, *q = tu_fb0.color.bytes;
+                        if (bits == 1) distinct |= ((p[x / 8] >> (7 - x % 8)) & 1) != ((q[0] >> 7) & 1);
+                        else distinct |= memcmp(p + (size_t)x * (size_t)(bits / 8), q, (size_t)(bits / 8)) != 0;
+                    }
+                if (dither != distinct)
+                    fail_msg("%s %dx%d: dither %s but the clear is %s [%s]", lux_format_name(fmts[f]), w, h,
+                             dither ? "on" : "off", distinct ? "patterned" : "flat", tu_numeric_label());
+            }
+}
+
 #define T(f) cmocka_unit_test(f)
 static const struct CMUnitTest tests[] = {
     T(test_format_sizes),
@@ -491,6 +543,7 @@ static const struct CMUnitTest tests[] = {
     T(test_to_rgba8),
     T(test_round_trip),
     T(test_dithering),
+    T(test_dithered_clear),
 };
 
 int main(void)

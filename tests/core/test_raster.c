@@ -854,6 +854,24 @@ static void test_depth_ordering(void **state)
         quad(ctx, 2, 2, 20, 20, -0.5, 0, 1, 0);
         lux_finish(ctx);
         expect_px("depth mask off: the far quad overwrites", 10, 10, 0, 255, 0);
+        /* ... and a clear of the depth buffer changes nothing (GL: the write mask applies to
+         * glClear): the depth of 0.25 stays, so a quad at 0.5 fails LESS; with the mask on the
+         * clear to 1 lets it through */
+        ctx = win(&tu_fb0, W, H);
+        lux_enable(ctx, LUX_DEPTH_TEST);
+        lux_clear_depth(ctx, 0.25f);
+        lux_clear(ctx, LUX_DEPTH_BUFFER_BIT);
+        lux_depth_mask(ctx, 0);
+        lux_clear_depth(ctx, 1.0f);
+        lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
+        quad(ctx, 2, 2, 20, 20, 0.0, 1, 0, 0); /* window depth 0.5 */
+        lux_finish(ctx);
+        expect_px("depth mask off: a depth clear leaves the depth", 10, 10, 0, 0, 0);
+        lux_depth_mask(ctx, 1);
+        lux_clear(ctx, LUX_DEPTH_BUFFER_BIT);
+        quad(ctx, 2, 2, 20, 20, 0.0, 1, 0, 0);
+        lux_finish(ctx);
+        expect_px("depth mask on: the depth clear lets the quad through", 10, 10, 255, 0, 0);
         /* depth test off: painter's order */
         ctx = win(&tu_fb0, W, H);
         quad(ctx, 2, 2, 20, 20, 0.5, 1, 0, 0);
