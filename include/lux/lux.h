@@ -26,7 +26,10 @@
  *   - Deferred (desc.band_rows > 0, or desc.jobs with more than one thread): clears and triangles are
  *     recorded into desc.work; lux_finish() rasterises the recorded frame band by band (calling
  *     desc.flush with each finished band) or tile by tile on the caller's job runner. The bytes are
- *     identical to the immediate mode's, whatever the band height or thread count.
+ *     identical to the immediate mode's, whatever the band height or thread count, for a frame
+ *     that starts with a clear of colour and depth (the usual frame). Without one, immediate and
+ *     tile modes draw over what the buffers hold, as GL does, but each band starts black with depth
+ *     1: the band buffer holds the band before.
  *
  * NUMBERS
  *   A context is float (LUX_FLOAT) or fixed point (LUX_FIXED), chosen at lux_init. Both run the same
