@@ -47,8 +47,10 @@
  *   - normals: any length (NORMALIZE keeps 30 bits of direction for very short ones);
  *   - shininess and spot exponent 0..128, spot cutoff 0..90 or 180, attenuations >= 0: outside,
  *     LUX_INVALID_VALUE and no change;
- *   - float calls on a fixed context: NaN, infinities and values beyond the range are refused with
- *     LUX_INVALID_VALUE for matrices, lights and materials; colours, normals and vertices saturate.
+ *   - float calls on a fixed context: NaN, infinities and values beyond the range (-32768 up to,
+ *     not including, 32768) are refused with LUX_INVALID_VALUE for matrices, lights, the light
+ *     model and materials, and the ranges above are checked on the float before it is rounded;
+ *     colours, normals and vertices saturate.
  *   Internally: unit vectors and colours S15.16, dot products with one rounding of a 64-bit sum,
  *   the shininess power from a 258-entry table of x^s built when the shininess changes, other
  *   powers from 66- and 34-entry log2 and exp2 tables (errors measured in
@@ -328,7 +330,8 @@ typedef struct lux_desc {
 size_t lux_context_size(void);
 #define LUX_CONTEXT_SIZE_MAX 16384
 /* Bytes of desc.work for the deferred modes to record a frame of up to `triangles` post-clip
- * triangles and clears: LUX_RECORD_BYTES * triangles + 16. For binning, lux_finish also borrows
+ * triangles and clears: LUX_RECORD_BYTES * triangles + 16 (triangles 0 counts as 1: lux_init wants
+ * room for one record). For binning, lux_finish also borrows
  * 4 bytes per record and tile (or band) it touches, 4 (tiles + 17) bytes, and 4 bytes per tile for
  * each range of records it counts: one with one thread; with threads up to 2 x threads + 8 (the
  * recorded frame in 2 x threads pieces from 4096 records, and each share of the last parallel
@@ -365,7 +368,9 @@ const char *lux_numeric_name(const lux_context *ctx);
 lux_status lux_finish(lux_context *ctx);
 
 /* ---------------------------------------------------------------------------------------------
- * Errors (GL's rules: the first error sticks until read; a failing call changes no state)
+ * Errors (GL's rules: the first error sticks until read; a failing call changes no state, and a
+ * failing getter writes nothing; between lux_begin and lux_end only vertex attributes, materials
+ * and lux_end are taken, every other call, getters included, sets LUX_INVALID_OPERATION)
  * ------------------------------------------------------------------------------------------- */
 lux_enum lux_get_error(lux_context *ctx);        /* returns and clears the error */
 const char *lux_error_string(lux_enum error);    /* "invalid enum", ... */

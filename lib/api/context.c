@@ -15,6 +15,7 @@ size_t lux_work_size(const lux_desc *desc, size_t triangles)
 {
     (void)desc; /* the record size is the same for every configuration */
     if (triangles > (SIZE_MAX - 16) / sizeof(lux__rtri)) return SIZE_MAX;
+    if (triangles == 0) triangles = 1; /* lux_init wants room for one record */
     return triangles * sizeof(lux__rtri) + 16; /* 16: room to align the start */
 }
 
@@ -245,6 +246,7 @@ void lux_disable(lux_context *ctx, lux_enum cap) { set_cap(ctx, cap, 0); }
 int lux_is_enabled(lux_context *ctx, lux_enum cap)
 {
     LUX__CHECK_RET(ctx, 0);
+    if (ctx->prim_mode) { lux__error(ctx, LUX_INVALID_OPERATION); return 0; } /* as GL, between begin and end */
     if (cap >= LUX_LIGHT0 && cap < LUX_LIGHT0 + LUX_MAX_LIGHTS) return (ctx->lights_on >> (cap - LUX_LIGHT0)) & 1u;
     uint32_t bit = cap_bit(cap);
     if (!bit) { lux__error(ctx, LUX_INVALID_ENUM); return 0; }

@@ -12,13 +12,27 @@ static void to_x(const float *s, lux_fixed *d, int n) { for (int i = 0; i < n; i
 static void to_wide(const float *s, lux__wide *d, int n) { for (int i = 0; i < n; i++) d[i] = lux__float_to_wide(s[i]); }
 #define IS_FLOAT(ctx) (!lux__is_fixed(ctx))
 /* NaN would convert to a fixed 0 and pass the range checks, and a value beyond S15.16 would
- * saturate into range: state-setting float calls on a fixed context refuse both */
+ * saturate into range: state-setting float calls on a fixed context refuse both (S15.16 holds
+ * -32768 .. 32767.99998; the largest float below 32768 is 32767.996) */
 static int finite_all(const float *v, int n)
 {
-    for (int i = 0; i < n; i++) if (!isfinite(v[i]) || v[i] > 32767.0f || v[i] < -32767.0f) return 0;
+    for (int i = 0; i < n; i++) if (!(v[i] >= -32768.0f && v[i] < 32768.0f)) return 0;
     return 1;
 }
 #define REJECT_NONFINITE(ctx, v, n) do { if (!IS_FLOAT(ctx) && !finite_all((v), (n))) { \
+        lux__error((ctx), LUX_INVALID_VALUE); return; } } while (0)
+/* The ranges GL gives a light's and a material's scalars, on the float itself: rounded to S15.16
+ * first, -1e-6 would pass as 0 and 90.00001 as 90 (the fixed pipeline checks them again after) */
+static int scalar_in_range(lux_enum pname, float v)
+{
+    switch (pname) {
+    case LUX_SPOT_EXPONENT: case LUX_SHININESS: return v >= 0.0f && v <= 128.0f;
+    case LUX_SPOT_CUTOFF: return (v >= 0.0f && v <= 90.0f) || v == 180.0f;
+    case LUX_CONSTANT_ATTENUATION: case LUX_LINEAR_ATTENUATION: case LUX_QUADRATIC_ATTENUATION: return v >= 0.0f;
+    default: return 1;
+    }
+}
+#define REJECT_OUT_OF_RANGE(ctx, pname, v) do { if (!IS_FLOAT(ctx) && !scalar_in_range((pname), (v)[0])) { \
         lux__error((ctx), LUX_INVALID_VALUE); return; } } while (0)
 #endif
 
@@ -186,7 +200,7 @@ void lux_look_atx(lux_context *ctx, lux_fixed ex, lux_fixed ey, lux_fixed ez, lu
 
 void lux_get_matrixx(lux_context *ctx, lux_enum which, lux_fixed m[16])
 {
-    LUX__CHECK(ctx);
+    LUX__OUTSIDE_BEGIN(ctx); /* GL: INVALID_OPERATION between begin and end */
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
 #ifndef LUX_NO_FLOAT
     if (IS_FLOAT(ctx)) { GET_CONVERTED(ctx, float, lux__get_matrix_f(ctx, which, tmp_), to_x(tmp_, m, 16)); return; }
@@ -212,7 +226,7 @@ void lux_lightxv(lux_context *ctx, lux_enum light, lux_enum pname, const lux_fix
 
 void lux_get_lightxv(lux_context *ctx, lux_enum light, lux_enum pname, lux_fixed *p)
 {
-    LUX__CHECK(ctx);
+    LUX__OUTSIDE_BEGIN(ctx); /* GL: INVALID_OPERATION between begin and end */
     if (!p) { lux__error(ctx, LUX_INVALID_VALUE); return; }
 #ifndef LUX_NO_FLOAT
     if (IS_FLOAT(ctx)) { GET_CONVERTED(ctx, float, lux__get_light_f(ctx, light, pname, tmp_), to_x(tmp_, p, light_count(pname))); return; }
@@ -254,7 +268,7 @@ void lux_materialxv(lux_context *ctx, lux_enum face, lux_enum pname, const lux_f
 
 void lux_get_materialxv(lux_context *ctx, lux_enum face, lux_enum pname, lux_fixed *p)
 {
-    LUX__CHECK(ctx);
+    LUX__OUTSIDE_BEGIN(ctx); /* GL: INVALID_OPERATION between begin and end */
     if (!p) { lux__error(ctx, LUX_INVALID_VALUE); return; }
 #ifndef LUX_NO_FLOAT
     if (IS_FLOAT(ctx)) { GET_CONVERTED(ctx, float, lux__get_material_f(ctx, face, pname, tmp_), to_x(tmp_, p, material_count(pname))); return; }
@@ -414,7 +428,7 @@ void lux_look_atf(lux_context *ctx, float ex, float ey, float ez, float cx, floa
 
 void lux_get_matrixf(lux_context *ctx, lux_enum which, float m[16])
 {
-    LUX__CHECK(ctx);
+    LUX__OUTSIDE_BEGIN(ctx); /* GL: INVALID_OPERATION between begin and end */
     if (!m) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     if (IS_FLOAT(ctx)) { lux__get_matrix_f(ctx, which, m); return; }
     GET_CONVERTED(ctx, lux_fixed, lux__get_matrix_x(ctx, which, tmp_), to_f(tmp_, m, 16));
@@ -434,13 +448,14 @@ void lux_lightfv(lux_context *ctx, lux_enum light, lux_enum pname, const float *
     float v[4] = {0};
     memcpy(v, p, sizeof(float) * (size_t)light_count(pname));
     REJECT_NONFINITE(ctx, v, light_count(pname));
+    REJECT_OUT_OF_RANGE(ctx, pname, v);
     /* range checks are the pipeline's, but a float outside S15.16 must not saturate into range */
     DISPATCH_F(ctx, 4, v, lux__light_f(ctx, light, pname, v), lux__light_x(ctx, light, pname, x_));
 }
 
 void lux_get_lightfv(lux_context *ctx, lux_enum light, lux_enum pname, float *p)
 {
-    LUX__CHECK(ctx);
+    LUX__OUTSIDE_BEGIN(ctx); /* GL: INVALID_OPERATION between begin and end */
     if (!p) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     if (IS_FLOAT(ctx)) { lux__get_light_f(ctx, light, pname, p); return; }
     GET_CONVERTED(ctx, lux_fixed, lux__get_light_x(ctx, light, pname, tmp_), to_f(tmp_, p, light_count(pname)));
@@ -477,12 +492,13 @@ void lux_materialfv(lux_context *ctx, lux_enum face, lux_enum pname, const float
     float v[4] = {0};
     memcpy(v, p, sizeof(float) * (size_t)material_count(pname));
     REJECT_NONFINITE(ctx, v, material_count(pname));
+    REJECT_OUT_OF_RANGE(ctx, pname, v);
     DISPATCH_F(ctx, 4, v, lux__material_f(ctx, face, pname, v), lux__material_x(ctx, face, pname, x_));
 }
 
 void lux_get_materialfv(lux_context *ctx, lux_enum face, lux_enum pname, float *p)
 {
-    LUX__CHECK(ctx);
+    LUX__OUTSIDE_BEGIN(ctx); /* GL: INVALID_OPERATION between begin and end */
     if (!p) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     if (IS_FLOAT(ctx)) { lux__get_material_f(ctx, face, pname, p); return; }
     GET_CONVERTED(ctx, lux_fixed, lux__get_material_x(ctx, face, pname, tmp_), to_f(tmp_, p, material_count(pname)));

@@ -326,8 +326,12 @@ void TAG(lux__light_model)(lux_context *ctx, lux_enum pname, const SCALAR *p)
         TAG(copy4)(ST(ctx)->model_ambient, p);
         ctx->dirty |= LUX__DIRTY_LIGHTS; /* the scene colour (emission + ambient x model ambient) */
         break;
-    case LUX_LIGHT_MODEL_LOCAL_VIEWER: ctx->local_viewer = p[0] != S_ZERO; ctx->dirty |= LUX__DIRTY_LIGHTS; break;
-    case LUX_LIGHT_MODEL_TWO_SIDE: ctx->two_side = p[0] != S_ZERO; break;
+    case LUX_LIGHT_MODEL_LOCAL_VIEWER: case LUX_LIGHT_MODEL_TWO_SIDE:
+        if (!S_FINITE(p[0])) { lux__error(ctx, LUX_INVALID_VALUE); return; } /* NaN is no boolean */
+        if (pname == LUX_LIGHT_MODEL_TWO_SIDE) { ctx->two_side = p[0] != S_ZERO; break; }
+        ctx->local_viewer = p[0] != S_ZERO;
+        ctx->dirty |= LUX__DIRTY_LIGHTS;
+        break;
     default: lux__error(ctx, LUX_INVALID_ENUM); break;
     }
 }

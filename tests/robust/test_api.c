@@ -492,6 +492,26 @@ static void test_begin_end(void **state)
     INSIDE(lux_enable_client_state(ctx, LUX_VERTEX_ARRAY));
     INSIDE(lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, m16));
     INSIDE(lux_draw_arrays(ctx, LUX_TRIANGLES, 0, 3));
+    /* and getters (GL's glGet*, glIsEnabled), which then write nothing */
+    {
+        float gf[16];
+        lux_fixed gx[16];
+        memset(gf, 0x5a, sizeof gf);
+        memset(gx, 0x5a, sizeof gx);
+        INSIDE(lux_get_matrixf(ctx, LUX_MODELVIEW_MATRIX, gf));
+        INSIDE(lux_get_lightfv(ctx, LUX_LIGHT0, LUX_DIFFUSE, gf));
+        INSIDE(lux_get_materialfv(ctx, LUX_FRONT, LUX_DIFFUSE, gf));
+        INSIDE(lux_get_matrixx(ctx, LUX_PROJECTION_MATRIX, gx));
+        INSIDE(lux_get_lightxv(ctx, LUX_LIGHT0, LUX_POSITION, gx));
+        INSIDE(lux_get_materialxv(ctx, LUX_BACK, LUX_SHININESS, gx));
+        INSIDE(assert_int_equal(lux_is_enabled(ctx, LUX_LIGHTING), 0));
+        for (int i = 0; i < 16; i++) {
+            uint32_t wf, wx;
+            memcpy(&wf, &gf[i], 4);
+            memcpy(&wx, &gx[i], 4);
+            if (wf != 0x5a5a5a5au || wx != 0x5a5a5a5au) fail_msg("a getter refused inside begin/end wrote element %d", i);
+        }
+    }
     assert_int_equal(lux_finish(ctx), LUX_ERR_ARGUMENT); EXPECT_ERR(ctx, LUX_INVALID_OPERATION);
     (void)v;
     /* allowed inside */
@@ -683,6 +703,8 @@ static void test_nan_arguments(void **state)
                 NAN_CALL(lux_lightf(ctx, LUX_LIGHT1, LUX_LINEAR_ATTENUATION, v));
                 NAN_CALL(lux_lightf(ctx, LUX_LIGHT1, LUX_QUADRATIC_ATTENUATION, v));
                 NAN_CALL(lux_materialf(ctx, LUX_FRONT_AND_BACK, LUX_SHININESS, v));
+                NAN_CALL(lux_light_modelf(ctx, LUX_LIGHT_MODEL_TWO_SIDE, v));
+                NAN_CALL(lux_light_modelf(ctx, LUX_LIGHT_MODEL_LOCAL_VIEWER, v));
             }
         }
     }
@@ -690,7 +712,13 @@ static void test_nan_arguments(void **state)
     static const float out_of_range[][2] = {{LUX_SPOT_EXPONENT, -1}, {LUX_SPOT_EXPONENT, 128.5f}, {LUX_SPOT_EXPONENT, 1e30f},
                                             {LUX_SPOT_CUTOFF, -1}, {LUX_SPOT_CUTOFF, 90.5f}, {LUX_SPOT_CUTOFF, 179},
                                             {LUX_SPOT_CUTOFF, 1e30f}, {LUX_CONSTANT_ATTENUATION, -1e-3f},
-                                            {LUX_LINEAR_ATTENUATION, -1e30f}, {LUX_QUADRATIC_ATTENUATION, -1}};
+                                            {LUX_LINEAR_ATTENUATION, -1e30f}, {LUX_QUADRATIC_ATTENUATION, -1},
+                                            /* just outside, where S15.16 rounds onto the bound (a fixed
+                                             * context took them until the float itself was checked) */
+                                            {LUX_SPOT_EXPONENT, -1e-6f}, {LUX_SPOT_EXPONENT, 128.00002f},
+                                            {LUX_SPOT_CUTOFF, -1e-6f}, {LUX_SPOT_CUTOFF, 90.00001f},
+                                            {LUX_SPOT_CUTOFF, 179.99998f}, {LUX_CONSTANT_ATTENUATION, -1e-6f},
+                                            {LUX_LINEAR_ATTENUATION, -1e-6f}, {LUX_QUADRATIC_ATTENUATION, -1e-7f}};
     for (size_t i = 0; i < sizeof out_of_range / sizeof out_of_range[0]; i++) {
         char what[64];
         snprintf(what, sizeof what, "%g", (double)out_of_range[i][1]);
@@ -701,6 +729,8 @@ static void test_nan_arguments(void **state)
         NAN_CALL(lux_materialf(ctx, LUX_FRONT, LUX_SHININESS, -0.5f));
         NAN_CALL(lux_materialf(ctx, LUX_FRONT, LUX_SHININESS, 129));
         NAN_CALL(lux_materialf(ctx, LUX_FRONT, LUX_SHININESS, 1e30f));
+        NAN_CALL(lux_materialf(ctx, LUX_FRONT, LUX_SHININESS, -1e-6f));
+        NAN_CALL(lux_materialf(ctx, LUX_FRONT, LUX_SHININESS, 128.00002f));
         NAN_CALL(lux_materialx(ctx, LUX_FRONT, LUX_SHININESS, INT32_MIN));
         NAN_CALL(lux_lightx(ctx, LUX_LIGHT1, LUX_SPOT_CUTOFF, INT32_MAX));
         NAN_CALL(lux_frustumf(ctx, -1, 1, -1, 1, 0, 10));
@@ -715,6 +745,18 @@ static void test_nan_arguments(void **state)
         NAN_CALL(lux_look_atf(ctx, 0, 0, 0, 0, 1, 0, 0, 1, 0));
     }
 #undef NAN_CALL
+    /* inside the ranges, up to the S15.16 limit (-32768 .. 32767.99998): taken on both contexts */
+    lux_lightf(ctx, LUX_LIGHT1, LUX_SPOT_CUTOFF, 90.0f); EXPECT_ERR(ctx, LUX_NO_ERROR);
+    lux_lightf(ctx, LUX_LIGHT1, LUX_SPOT_CUTOFF, 180.0f); EXPECT_ERR(ctx, LUX_NO_ERROR);
+    lux_lightf(ctx, LUX_LIGHT1, LUX_SPOT_EXPONENT, 128.0f); EXPECT_ERR(ctx, LUX_NO_ERROR);
+    lux_lightf(ctx, LUX_LIGHT1, LUX_LINEAR_ATTENUATION, 0.0f); EXPECT_ERR(ctx, LUX_NO_ERROR);
+    lux_lightf(ctx, LUX_LIGHT1, LUX_CONSTANT_ATTENUATION, 32767.5f); EXPECT_ERR(ctx, LUX_NO_ERROR);
+    lux_lightf(ctx, LUX_LIGHT1, LUX_CONSTANT_ATTENUATION, 1.0f); EXPECT_ERR(ctx, LUX_NO_ERROR);
+    lux_materialf(ctx, LUX_FRONT, LUX_SHININESS, 0.0f); EXPECT_ERR(ctx, LUX_NO_ERROR);
+    lux_push_matrix(ctx);
+    lux_translatef(ctx, 32767.5f, -32768.0f, 0); EXPECT_ERR(ctx, LUX_NO_ERROR);
+    lux_pop_matrix(ctx);
+    lux_light_modelf(ctx, LUX_LIGHT_MODEL_TWO_SIDE, 0.0f); EXPECT_ERR(ctx, LUX_NO_ERROR);
     close_ctx();
     if (failures) fail_msg("%d calls with NaN, infinite or out-of-range arguments did not set LUX_INVALID_VALUE or changed the state", failures);
 }
@@ -888,6 +930,27 @@ static void test_work_overflow(void **state)
     close_ctx();
 }
 
+/* lux_work_size(desc, 0), for a frame of clears only, is work that lux_init takes */
+static void test_work_size_zero(void **state)
+{
+    (void)state;
+    static unsigned char mem[LUX_CONTEXT_SIZE_MAX], color[16 * 12 * 4], work[256];
+    static uint32_t depth[16 * 12];
+    lux_desc d;
+    memset(&d, 0, sizeof d);
+    d.width = 16; d.height = 12; d.numeric = numeric; d.color = color; d.depth = depth; d.band_rows = 4;
+    d.work = work;
+    d.work_size = lux_work_size(&d, 0);
+    assert_true(d.work_size <= sizeof work);
+    lux_context *ctx = NULL;
+    assert_int_equal(lux_init(&ctx, mem, sizeof mem, &d), LUX_OK);
+    lux_clear_color(ctx, 1, 0, 0, 1);
+    lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
+    assert_int_equal(lux_finish(ctx), LUX_OK);
+    assert_int_equal(color[0], 255);
+    assert_int_equal(lux_work_size(&d, 0), lux_work_size(&d, 1));
+}
+
 #define TF(f) cmocka_unit_test_setup_teardown(f, setup_float, teardown)
 #define TX(f) cmocka_unit_test_setup_teardown(f, setup_fixed, teardown)
 int main(void)
@@ -904,6 +967,7 @@ int main(void)
         TF(test_getters_write_nothing_on_error), TX(test_getters_write_nothing_on_error),
         TF(test_format_to_rgba8_arguments),
         TF(test_work_overflow), TX(test_work_overflow),
+        TF(test_work_size_zero), TX(test_work_size_zero),
     };
     return cmocka_run_group_tests_name("robust api", tests, NULL, NULL);
 }
