@@ -978,6 +978,18 @@ static void fill_pattern(uint8_t *d, size_t n, const pattern *pat)
     for (unsigned j = 0; j < n; j++) d[j] = r.b[j];
 }
 
+/* One row of a dithered clear: its first 4 pixels (the ordered dither's period) copied along the
+ * row; MONO1, 8 pixels a byte, pixel by pixel. Out of line: clears dither rarely. */
+__attribute__((noinline)) static void clear_row_dithered(const lux__target *t, uint8_t *crow, int row, const uint16_t *c)
+{
+    const int mono = t->format == LUX_MONO1, x0 = t->x0, x1 = t->x1;
+    for (int x = x0; x < x1 && (mono || x < x0 + 4); x++) lux__put_pixel(t->format, crow, x, c[0], c[1], c[2], c[3], 1, row);
+    if (mono) return;
+    size_t px = (size_t)lux_format_bits(t->format) / 8u, n = (size_t)(x1 - x0) * px, done = 4u * px < n ? 4u * px : n;
+    uint8_t *p = crow + (size_t)x0 * px;
+    for (; done < n; done *= 2u) memcpy(p + done, p, done < n - done ? done : n - done);
+}
+
 void lux__raster_clear(const lux__target *t, const lux__rtri *clear)
 {
     int x0 = t->x0, x1 = t->x1;
@@ -1002,12 +1014,8 @@ void lux__raster_clear(const lux__target *t, const lux__rtri *clear)
     for (int row = t->y0; row < t->y1; row++) {
         if (clear->flags & LUX__R_CLEAR_COLOR) {
             uint8_t *crow = t->color + (size_t)(row - t->buf_y0) * (size_t)t->color_stride;
-            if (dither && !mono) {
-                size_t px = bits / 8u, n = (size_t)(x1 - x0) * px, done = 4u * px < n ? 4u * px : n;
-                for (int x = x0; x < x0 + 4 && x < x1; x++) lux__put_pixel(t->format, crow, x, c[0], c[1], c[2], c[3], 1, row);
-                for (; done < n; done *= 2u) memcpy(crow + c0 + done, crow + c0, done < n - done ? done : n - done);
-            } else if (dither) {
-                for (int x = x0; x < x1; x++) lux__put_pixel(t->format, crow, x, c[0], c[1], c[2], c[3], 1, row);
+            if (dither) {
+                clear_row_dithered(t, crow, row, c);
             } else if (!mono) {
                 fill_pattern(crow + c0, c1 - c0, &cp);
             } else if (row == t->y0 || mono_partial) {
