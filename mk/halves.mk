@@ -1,0 +1,23 @@
+# mk/halves.mk: the Cortex-M0 formulations (LUX__MUL_HALVES: products from 16-bit halves, the
+# perspective reciprocal by Newton steps, 32-bit edge functions for small boxes, ...) give the
+# bytes of the host's plain 64-bit arithmetic. test-cross compares the firmware's one frame with
+# the host's; this renders every conformance and benchmark scene, float and fixed, RGBA8888 and
+# RGB565, with lux-render built as usual and built with -DLUX__MUL_HALVES=1 -DLUX_NO_SIMD (into
+# $(BUILD)/halves), and fails unless every checksum is equal.
+HALVES_BUILD := $(BUILD)/halves
+HALVES_SCENES = $(sort $(wildcard tests/conformance/*.scene)) $(sort $(wildcard bench/scenes/*.scene))
+
+TESTS += test-halves
+
+test-halves: $(RENDER_BIN)
+	$(Q)$(MAKE) --no-print-directory BUILD=$(HALVES_BUILD) CFLAGS="$(CFLAGS) -DLUX__MUL_HALVES=1 -DLUX_NO_SIMD" \
+	  $(HALVES_BUILD)/bin/lux-render
+	$(Q)n=0; for s in $(HALVES_SCENES); do for opt in "" --fixed; do for fmt in rgba8888 rgb565; do \
+	  a=$$($(RENDER_BIN) $$s --bench 1 --threads 1 --format $$fmt $$opt | sed -n 's/^checksum: //p'); \
+	  b=$$($(HALVES_BUILD)/bin/lux-render $$s --bench 1 --threads 1 --format $$fmt $$opt | sed -n 's/^checksum: //p'); \
+	  if [ -z "$$a" ] || [ "$$a" != "$$b" ]; then \
+	    echo "test-halves: FAILED: $$s $$opt --format $$fmt: '$$a' as usual, '$$b' with the halves" >&2; exit 1; fi; \
+	  n=$$((n + 1)); done; done; done; \
+	echo "test-halves: $$n renders byte-identical with the Cortex-M0 arithmetic on the host"
+
+.PHONY: test-halves
