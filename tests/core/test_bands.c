@@ -502,14 +502,16 @@ static void test_memory_figures(void **state)
     assert_int_equal(lux_color_buffer_size(&d), 16 * 5);
     d.band_rows = 0;
     assert_int_equal(lux_color_buffer_size(&d), BH * 5);
-    /* the documented formula: LUX_RECORD_BYTES t + 16 */
+    /* the documented formula: LUX_RECORD_BYTES t + 16, t = 0 counting as 1 */
     d.band_rows = 16;
     {
         size_t t;
-        for (t = 0; t <= 100; t += 10)
-            if (lux_work_size(&d, t) != LUX_RECORD_BYTES * t + 16)
+        for (t = 0; t <= 100; t += 10) {
+            size_t want = (size_t)LUX_RECORD_BYTES * (t ? t : 1) + 16;
+            if (lux_work_size(&d, t) != want)
                 fail_msg("lux_work_size(band_rows 16, one thread, %zu triangles) = %zu; <lux/lux.h> documents "
-                         "LUX_RECORD_BYTES t + 16 = %zu", t, lux_work_size(&d, t), (size_t)LUX_RECORD_BYTES * t + 16);
+                         "LUX_RECORD_BYTES t + 16 = %zu", t, lux_work_size(&d, t), want);
+        }
     }
 }
 
