@@ -706,7 +706,8 @@ int lux_scene_parse(const char *text, size_t size, const char *name, const char 
                 fail(&p, "binary data (byte 0x%02x): not a scene script", ch);
                 goto failed;
             }
-            if (n == LUX_SCENE_MAX_LINE) {
+            /* (the limit leaves out the line's end, a CR LF one included) */
+            if (n == LUX_SCENE_MAX_LINE && !(ch == '\r' && (i + 1 == size || text[i + 1] == '\n'))) {
                 fail(&p, "line longer than %d bytes", LUX_SCENE_MAX_LINE);
                 goto failed;
             }
@@ -760,7 +761,8 @@ int lux_scene_load(const char *path, lux_scene **out, char *err, size_t err_size
     for (;;) {
         if (len == cap) {
             char *n;
-            if (cap >= LUX_SCENE_MAX_FILE_SIZE) {
+            /* room for one byte past the limit: a file of exactly the limit is read whole */
+            if (cap > LUX_SCENE_MAX_FILE_SIZE) {
                 fclose(f);
                 free(buf);
                 errf(err, err_size, path, 0, "file larger than %zu MiB",
@@ -768,6 +770,7 @@ int lux_scene_load(const char *path, lux_scene **out, char *err, size_t err_size
                 return -1;
             }
             cap = cap ? 2 * cap : 65536;
+            if (cap > LUX_SCENE_MAX_FILE_SIZE) cap = LUX_SCENE_MAX_FILE_SIZE + 1;
             n = (char *)realloc(buf, cap);
             if (!n) {
                 fclose(f);

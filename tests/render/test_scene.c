@@ -273,6 +273,15 @@ static void test_parse_errors(void **state)
     longline[LUX_SCENE_MAX_LINE + 1] = '\n';
     longline[LUX_SCENE_MAX_LINE + 2] = '\0';
     expect_parse_error(longline, strlen(longline), 1, "line longer than 4096 bytes");
+    /* the limit leaves out the line's end, CR LF as LF (a 4096-byte line then CR LF was refused);
+     * a CR that does not end the line still counts */
+    longline[LUX_SCENE_MAX_LINE] = '\r';
+    longline[LUX_SCENE_MAX_LINE + 1] = '\n';
+    lux_scene_free(parse_ok(longline));
+    longline[LUX_SCENE_MAX_LINE + 1] = ' ';
+    longline[LUX_SCENE_MAX_LINE + 2] = '\n';
+    longline[LUX_SCENE_MAX_LINE + 3] = '\0';
+    expect_parse_error(longline, strlen(longline), 1, "line longer than 4096 bytes");
 
     /* UTF-16 with and without a byte-order mark, and a NUL byte */
     expect_parse_error("\xFF\xFEs\0i\0z\0e\0", 10, 1, "UTF-16 text");
@@ -294,6 +303,31 @@ static void test_load_errors(void **state)
     assert_non_null(strstr(err, "e.scene:3: unknown command 'bogus'"));
     assert_int_equal(strncmp(err, tmp_path("e.scene"), strlen(tmp_path("e.scene"))), 0);
     assert_int_equal(lux_scene_load(NULL, &s, err, sizeof err), -1);
+    /* a script of exactly LUX_SCENE_MAX_FILE_SIZE bytes is read (it was refused), one more is not */
+    {
+        FILE *f = fopen(tmp_path("big.scene"), "wb");
+        static char chunk[1 << 16];
+        size_t left = LUX_SCENE_MAX_FILE_SIZE - 9;
+        assert_non_null(f);
+        fputs("size 8 8\n", f);
+        memset(chunk, ' ', sizeof chunk);
+        for (size_t i = 0; i < sizeof chunk; i += 64) chunk[i] = '\n';
+        while (left > 0) {
+            size_t n = left < sizeof chunk ? left : sizeof chunk;
+            assert_int_equal(fwrite(chunk, 1, n, f), n);
+            left -= n;
+        }
+        fclose(f);
+        assert_int_equal(lux_scene_load(tmp_path("big.scene"), &s, err, sizeof err), 0);
+        lux_scene_free(s);
+        f = fopen(tmp_path("big.scene"), "ab");
+        assert_non_null(f);
+        fputc('\n', f);
+        fclose(f);
+        assert_int_equal(lux_scene_load(tmp_path("big.scene"), &s, err, sizeof err), -1);
+        assert_non_null(strstr(err, "file larger than 64 MiB"));
+        remove(tmp_path("big.scene"));
+    }
 }
 
 typedef struct check_case {
