@@ -65,7 +65,7 @@ int tu_count_tmp(const char *dir)
         return -1;
     struct dirent *e;
     while ((e = readdir(d)) != NULL)
-        n += strstr(e->d_name, ".tmp-") != NULL;
+        n += strncmp(e->d_name, ".lux-", 5) == 0 && strstr(e->d_name, ".tmp") != NULL; /* lux_png's */
     closedir(d);
     return n;
 }

@@ -16,7 +16,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "lux/png.h"
@@ -612,6 +615,62 @@ static void test_permissions_follow_umask(void **state)
     assert_int_equal(st2.st_mode & 0777, 0600);
 }
 
+/* An existing output that is no regular file is written to, not replaced: a FIFO (as /dev/null
+ * would be; writing through a rename had replaced /dev/null by a file, as root) stays a FIFO and
+ * its reader gets the PNG. */
+static void test_write_to_fifo(void **state)
+{
+    char path[4096], err[256];
+    tu_join(path, sizeof path, *state, "pipe.png");
+    assert_int_equal(mkfifo(path, 0600), 0);
+    pid_t child = fork();
+    assert_true(child >= 0);
+    if (child == 0) {
+        /* the reader: opened without waiting for a writer, then up to 10 s for the data (a FIFO
+         * replaced by a file never gets any: the test fails instead of hanging), the PNG
+         * signature, and everything to the end */
+        int fd = open(path, O_RDONLY | O_NONBLOCK);
+        if (fd < 0 || fcntl(fd, F_SETFL, 0) != 0) _exit(2);
+        struct pollfd pfd = {fd, POLLIN, 0};
+        if (poll(&pfd, 1, 10000) != 1) _exit(3);
+        unsigned char sig[8], c;
+        size_t got = 0;
+        ssize_t n;
+        while (got < 8 && (n = read(fd, sig + got, 8 - got)) > 0) got += (size_t)n;
+        while (read(fd, &c, 1) > 0) {
+        }
+        _exit(got == 8 && memcmp(sig, "\x89PNG\r\n\x1a\n", 8) == 0 ? 0 : 1);
+    }
+    uint8_t px[4] = {1, 2, 3, 4};
+    int r = lux_png_write_rgba8(path, px, 1, 1, 0, err, sizeof err);
+    int status = 0;
+    waitpid(child, &status, 0);
+    if (r != 0) fail_msg("writing to a FIFO: %s", err);
+    assert_true(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    struct stat st;
+    assert_int_equal(lstat(path, &st), 0);
+    assert_true(S_ISFIFO(st.st_mode));
+    assert_int_equal(tu_count_tmp(*state), 0);
+}
+
+/* A name as long as a name may be (NAME_MAX) is written: the temporary file has a short name of
+ * its own (PATH with a suffix was too long) */
+static void test_longest_name(void **state)
+{
+    char name[512], path[4096], err[256];
+    long max = pathconf((const char *)*state, _PC_NAME_MAX);
+    if (max <= 8 || max >= (long)sizeof name) max = 255;
+    memset(name, 'a', (size_t)max - 4);
+    memcpy(name + max - 4, ".png", 5);
+    tu_join(path, sizeof path, *state, name);
+    uint8_t px[4] = {1, 2, 3, 4};
+    if (lux_png_write_rgba8(path, px, 1, 1, 0, err, sizeof err) != 0) fail_msg("a %ld-byte name: %s", max, err);
+    struct stat st;
+    assert_int_equal(stat(path, &st), 0);
+    assert_true(S_ISREG(st.st_mode) && st.st_size > 8);
+    assert_int_equal(tu_count_tmp(*state), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -623,6 +682,8 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_bad_arguments, setup, teardown),
         cmocka_unit_test_setup_teardown(test_failed_write_keeps_existing, setup, teardown),
         cmocka_unit_test_setup_teardown(test_permissions_follow_umask, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_write_to_fifo, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_longest_name, setup, teardown),
     };
     return cmocka_run_group_tests_name("lux_png", tests, NULL, NULL);
 }

@@ -164,9 +164,13 @@ static uint64_t mix64(uint64_t x)
     return x;
 }
 
-/* Create "PATH.tmp-XXXXXX" with O_EXCL (never an existing file), mode 0666 minus the umask. */
+/* Create ".lux-XXXXXX.tmp" in PATH's directory with O_EXCL (never an existing file), mode 0666
+ * minus the umask. A short name of its own, not PATH with a suffix: PATH may be as long as a name
+ * can be (NAME_MAX). */
 static FILE *create_temp(const char *path, char *tmp, size_t tmp_size, int *error)
 {
+    const char *slash = strrchr(path, '/');
+    int dir = slash ? (int)(slash - path + 1) : 0;
     static const char digits[] = "0123456789abcdefghijklmnopqrstuvwxyz";
     struct timespec ts = {0, 0};
     clock_gettime(CLOCK_REALTIME, &ts);
@@ -178,7 +182,7 @@ static FILE *create_temp(const char *path, char *tmp, size_t tmp_size, int *erro
         for (int i = 0; i < TEMP_SUFFIX_LEN; i++, r /= 36)
             suffix[i] = digits[r % 36];
         suffix[TEMP_SUFFIX_LEN] = '\0';
-        snprintf(tmp, tmp_size, "%s.tmp-%s", path, suffix);
+        snprintf(tmp, tmp_size, "%.*s.lux-%s.tmp", dir, path, suffix);
         int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (fd < 0) {
             if (errno == EEXIST)
@@ -198,10 +202,11 @@ static FILE *create_temp(const char *path, char *tmp, size_t tmp_size, int *erro
     return NULL;
 }
 
-/* Write src to path atomically. */
+/* Write src to path atomically; an existing path that is no regular file (a device such as
+ * /dev/null, a FIFO) is written to directly: replacing it by a file would destroy it. */
 static int write_png(const char *path, row_source *src, char *err, size_t err_size)
 {
-    size_t tmp_size = strlen(path) + sizeof ".tmp-" + TEMP_SUFFIX_LEN;
+    size_t tmp_size = strlen(path) + sizeof ".lux-.tmp" + TEMP_SUFFIX_LEN;
     char *tmp = malloc(tmp_size);
     if (!tmp)
         return fail(err, err_size, "%s: out of memory", path);
@@ -209,7 +214,22 @@ static int write_png(const char *path, row_source *src, char *err, size_t err_si
     int error = 0;
     png_job job;
     memset(&job, 0, sizeof job);
-    job.fp = create_temp(path, tmp, tmp_size, &error);
+    struct stat st;
+    int direct = stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+    if (direct) {
+        int fd = open(path, O_WRONLY | O_CLOEXEC);
+        job.fp = fd >= 0 ? fdopen(fd, "wb") : NULL;
+        if (!job.fp) {
+            error = errno;
+            if (fd >= 0) close(fd);
+            fail(err, err_size, "%s: cannot open: %s", path, strerror(error));
+            free(tmp);
+            return -1;
+        }
+        snprintf(tmp, tmp_size, "%s", path);
+    } else {
+        job.fp = create_temp(path, tmp, tmp_size, &error);
+    }
     if (!job.fp) {
         fail(err, err_size, "%s: cannot create %s: %s", path, tmp, strerror(error));
         free(tmp);
@@ -228,7 +248,7 @@ static int write_png(const char *path, row_source *src, char *err, size_t err_si
             fail(err, err_size, "%s: %s", path, job.msg);
     } else if ((errno = 0, fflush(job.fp)) == EOF) {
         fail(err, err_size, "%s: cannot write %s: %s", path, tmp, strerror(errno ? errno : EIO));
-    } else if (fsync(fileno(job.fp)) != 0 && errno != EINVAL) {
+    } else if (!direct && fsync(fileno(job.fp)) != 0 && errno != EINVAL) {
         /* EINVAL: the file system cannot sync (the data is written all the same) */
         fail(err, err_size, "%s: cannot sync %s: %s", path, tmp, strerror(errno));
     } else {
@@ -243,11 +263,11 @@ static int write_png(const char *path, row_source *src, char *err, size_t err_si
         fail(err, err_size, "%s: cannot write %s: %s", path, tmp, strerror(errno ? errno : EIO));
         ok = 0;
     }
-    if (ok && rename(tmp, path) != 0) {
+    if (ok && !direct && rename(tmp, path) != 0) {
         fail(err, err_size, "%s: cannot rename %s to it: %s", path, tmp, strerror(errno));
         ok = 0;
     }
-    if (!ok)
+    if (!ok && !direct)
         unlink(tmp);
     free(tmp);
     return ok ? 0 : -1;

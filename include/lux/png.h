@@ -9,10 +9,11 @@
  * file) in err, which may be NULL. Nothing here crashes on bad arguments: NULL pointers, sizes
  * outside 1..LUX_PNG_MAX_SIZE and strides shorter than a row are errors.
  *
- * Writing is atomic: the PNG goes to "PATH.tmp-XXXXXX" beside PATH, is flushed to disk (fsync) and
- * then rename()d over PATH. A failure (disk full, unwritable directory, a directory named PATH)
- * removes the temporary file and leaves an existing PATH untouched. The new file's permissions are
- * 0666 minus the umask, as fopen() would give. Link with liblux_png.a, liblux.a and `pkg-config
+ * Writing is atomic: the PNG goes to ".lux-XXXXXX.tmp" in PATH's directory, is flushed to disk
+ * (fsync) and then rename()d over PATH. A failure (disk full, unwritable directory, a directory
+ * named PATH) removes the temporary file and leaves an existing PATH untouched. An existing PATH
+ * that is no regular file (a device such as /dev/null, a FIFO) is written to directly, never
+ * replaced. The new file's permissions are 0666 minus the umask, as fopen() would give. Link with liblux_png.a, liblux.a and `pkg-config
  * --libs libpng`.
  */
 #ifndef LUX_PNG_H

@@ -82,7 +82,7 @@ expect 0 "$R" "$T/tri.scene" -o "$T/big.png" --size 64x48 && is_png "$T/big.png"
 [ "$(png_size "$T/big.png")" = "64 48" ] || fail "--size: $(png_size "$T/big.png")"
 expect 2 "$R" "$T/tri.scene" --output="$T/eq.png" && stderr_has "unknown option '--output"
 expect 0 "$R" "$T/tri.scene" -o "$T/eq.png" --threads=1 --format=rgb565 && is_png "$T/eq.png"
-[ -z "$(ls "$T" | grep -e '\.tmp' -e '\.part')" ] || fail "temporary files left: $(ls "$T")"
+[ -z "$(ls -A "$T" | grep -e '\.tmp' -e '\.part')" ] || fail "temporary files left: $(ls "$T")"
 
 # ---- errors: FILE:LINE: message, status 1, nothing written, an existing file untouched ----------
 printf 'size 16 16\nclear\ntranslate 1 2\n' >"$T/bad.scene"
@@ -126,7 +126,7 @@ expect 1 "$R" "$T/lf.scene" -o "$T/lf.png" --frames 9 &&
 absent "$T/lf-0000.png"
 expect 0 "$R" "$T/lf.scene" -o "$T/lf.png" --frames 8
 is_png "$T/lf-0007.png"
-[ -z "$(ls "$T" | grep -e '\.part' -e '\.tmp')" ] || fail "temporary files left: $(ls "$T")"
+[ -z "$(ls -A "$T" | grep -e '\.part' -e '\.tmp')" ] || fail "temporary files left: $(ls "$T")"
 
 # ---- bench: the three lines; the same checksum for every thread count and band height ----------
 bench() { # prints the checksum

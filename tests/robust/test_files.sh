@@ -50,7 +50,7 @@ run() {
         fail "$scene $*: status $st (a crash, a signal, a sanitizer report or a hang): $(head -c 300 "$T/stderr")" ;;
     esac
     leftover=$(ls -a "$T" | grep -e '\.part' -e '\.tmp')
-    [ -z "$leftover" ] || { fail "$scene $*: temporary files left: $leftover"; rm -f "$T"/*.part "$T"/*.tmp*; }
+    [ -z "$leftover" ] || { fail "$scene $*: temporary files left: $leftover"; rm -f "$T"/*.part "$T"/*.tmp* "$T"/.lux-*; }
 }
 
 # ---- every assimp model file, whatever its kind ------------------------------------------------
