@@ -7,10 +7,12 @@
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <limits.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -406,49 +408,142 @@ static void progress(int done, int total)
     fflush(stderr);
 }
 
+/* --frames writes every frame to a temporary file of its own (".lux-frame-XXXXXX" beside the
+ * output, made with O_EXCL: never a file of the user's), then renames them all into place; if a
+ * rename fails, the ones before it are undone (an output that existed is restored from a hard
+ * link kept as a backup), so a failed run leaves the files as they were. On SIGINT, SIGTERM or
+ * SIGHUP the temporary files are removed before the signal takes its course. */
+static char **cleanup_paths;
+static volatile sig_atomic_t cleanup_count;
+
+static void cleanup_on_signal(int sig)
+{
+    for (sig_atomic_t i = 0; i < cleanup_count; i++)
+        if (cleanup_paths[i])
+            unlink(cleanup_paths[i]);
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+/* A new, empty file "DIR/.lux-frame-XXXXXX" (DIR: that of out): its malloc'ed path, or NULL */
+static char *new_temp(const char *out)
+{
+    const char *slash = strrchr(out, '/');
+    int dir = slash ? (int)(slash - out + 1) : 0;
+    size_t n = (size_t)dir + sizeof ".lux-frame-XXXXXX";
+    char *p = (char *)malloc(n);
+    int fd;
+    if (!p)
+        return NULL;
+    snprintf(p, n, "%.*s.lux-frame-XXXXXX", dir, out);
+    fd = mkstemp(p);
+    if (fd < 0) {
+        free(p);
+        return NULL;
+    }
+    close(fd);
+    return p;
+}
+
+/* write_png with the signals held: lux_png's own temporary file is renamed onto `path` (which
+ * the handler knows) before a signal is taken */
+static int write_png_held(renderer *r, const char *path, const int sigs[3])
+{
+    sigset_t hold, old;
+    sigemptyset(&hold);
+    for (int i = 0; i < 3; i++)
+        sigaddset(&hold, sigs[i]);
+    sigprocmask(SIG_BLOCK, &hold, &old);
+    int rc = write_png(r, path);
+    sigprocmask(SIG_SETMASK, &old, NULL);
+    return rc;
+}
+
 static int run_frames(renderer *r)
 {
     const options *o = r->opt;
-    char **final = (char **)calloc((size_t)o->frames, sizeof *final);
-    char **part = (char **)calloc((size_t)o->frames, sizeof *part);
-    int f, rc = 0, bar = isatty(2);
-    if (!final || !part) {
+    const int n = o->frames;
+    char **final = (char **)calloc((size_t)n, sizeof *final);
+    char **temp = (char **)calloc(2 * (size_t)n, sizeof *temp); /* n parts, then n backups */
+    int f, rc = 0, bar = isatty(2), placed = 0;
+    struct sigaction sa, old[3];
+    static const int sigs[3] = {SIGINT, SIGTERM, SIGHUP};
+    if (!final || !temp) {
         free(final);
-        free(part);
+        free(temp);
         snprintf(r->err, sizeof r->err, "out of memory");
         return -1;
     }
-    for (f = 0; f < o->frames && rc == 0; f++) {
+    cleanup_paths = temp;
+    cleanup_count = 0;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = cleanup_on_signal;
+    sigemptyset(&sa.sa_mask);
+    for (f = 0; f < 3; f++)
+        sigaction(sigs[f], &sa, &old[f]);
+    for (f = 0; f < n && rc == 0; f++) {
         final[f] = frame_path(o->out, f);
-        part[f] = final[f] ? (char *)malloc(strlen(final[f]) + 16) : NULL;
-        if (!part[f]) {
-            snprintf(r->err, sizeof r->err, "out of memory");
+        temp[f] = final[f] ? new_temp(o->out) : NULL;
+        cleanup_count = f + 1;
+        if (!temp[f]) {
+            snprintf(r->err, sizeof r->err, "%s: cannot create a temporary file beside it: %s",
+                     final[f] ? final[f] : o->out, final[f] ? strerror(errno) : "out of memory");
             rc = -1;
-            break;
-        }
-        sprintf(part[f], "%s.part", final[f]);
-        if (render_frame(r, f) != 0 || write_png(r, part[f]) != 0) {
+        } else if (render_frame(r, f) != 0 || write_png_held(r, temp[f], sigs) != 0) {
             rc = -1;
-            break;
+        } else if (bar) {
+            progress(f + 1, n);
         }
-        if (bar)
-            progress(f + 1, o->frames);
     }
     if (bar && rc != 0)
         fputc('\n', stderr);
-    for (f = 0; f < o->frames; f++) {
-        if (part[f] && rc == 0 && rename(part[f], final[f]) != 0) {
-            snprintf(r->err, sizeof r->err, "%s: cannot rename into place: %s", final[f],
+    /* an output that exists is kept as a hard link until every frame is in place; one that is no
+     * regular file is not replaced at all */
+    for (f = 0; f < n && rc == 0; f++) {
+        struct stat st;
+        if (lstat(final[f], &st) != 0)
+            continue;
+        if (!S_ISREG(st.st_mode)) {
+            snprintf(r->err, sizeof r->err, "%s: exists and is not a regular file", final[f]);
+            rc = -1;
+            break;
+        }
+        temp[n + f] = new_temp(o->out);
+        cleanup_count = n + f + 1;
+        if (!temp[n + f] || unlink(temp[n + f]) != 0 || link(final[f], temp[n + f]) != 0) {
+            snprintf(r->err, sizeof r->err, "%s: cannot keep a copy while replacing it: %s", final[f],
                      strerror(errno));
             rc = -1;
         }
-        if (rc != 0 && part[f])
-            remove(part[f]);
-        free(part[f]);
-        free(final[f]);
     }
-    free(part);
+    for (f = 0; f < n && rc == 0; f++, placed++)
+        if (rename(temp[f], final[f]) != 0) {
+            snprintf(r->err, sizeof r->err, "%s: cannot rename into place: %s", final[f],
+                     strerror(errno));
+            rc = -1;
+            break;
+        }
+    if (rc != 0)
+        for (f = 0; f < placed; f++) { /* undo: the old file back, or none */
+            if (temp[n + f])
+                rename(temp[n + f], final[f]);
+            else
+                unlink(final[f]);
+        }
+    for (f = 0; f < 2 * n; f++) {
+        if (temp[f] && (f >= n ? 1 : rc != 0 || f >= placed))
+            unlink(temp[f]); /* parts not placed, and the backups (restored ones are gone) */
+    }
+    for (f = 0; f < 3; f++)
+        sigaction(sigs[f], &old[f], NULL);
+    cleanup_count = 0;
+    cleanup_paths = NULL;
+    for (f = 0; f < n; f++)
+        free(final[f]);
+    for (f = 0; f < 2 * n; f++)
+        free(temp[f]);
     free(final);
+    free(temp);
     return rc;
 }
 
@@ -468,11 +563,16 @@ static int run_bench(renderer *r)
     t1 = now_seconds();
     if (t1 <= t0)
         t1 = t0 + 1e-9;
-    if (o->out && write_png(r, o->out) != 0)
-        return -1;
     printf("frames/s: %.2f\n", (double)o->bench / (t1 - t0));
     printf("triangles/s: %.0f\n", triangles / (t1 - t0));
     printf("checksum: %016llx\n", (unsigned long long)checksum(r));
+    /* the figures first: when they cannot be written, no PNG is left behind either */
+    if (fflush(stdout) != 0) {
+        snprintf(r->err, sizeof r->err, PROG ": cannot write to stdout: %s", strerror(errno));
+        return -1;
+    }
+    if (o->out && write_png(r, o->out) != 0)
+        return -1;
     return 0;
 }
 
@@ -485,6 +585,10 @@ int main(int argc, char **argv)
     char err[1024];
 
     rc = parse_args(argc, argv, &o);
+    if (rc == 1 && fflush(stdout) != 0) { /* --help, --version: they too must reach stdout */
+        fprintf(stderr, PROG ": cannot write to stdout: %s\n", strerror(errno));
+        return 1;
+    }
     if (rc != 0)
         return rc == 1 ? 0 : rc;
 

@@ -27,6 +27,7 @@
 
 #include <errno.h>
 #include <pthread.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -227,6 +228,12 @@ lux_thread_pool *lux_thread_pool_create(int threads, char *err, size_t err_size)
     pthread_mutex_init(&pool->run_lock, NULL);
     pthread_cond_init(&pool->work, NULL);
     pthread_cond_init(&pool->done, NULL);
+    /* the workers start with every signal blocked, so that signals go to the caller's threads
+     * (a program's handler then runs where the program expects it, e.g. not in the middle of a
+     * frame's job) */
+    sigset_t all, old_mask;
+    sigfillset(&all);
+    pthread_sigmask(SIG_SETMASK, &all, &old_mask);
     for (i = 0; i < threads - 1; i++) {
         worker_arg *wa = (worker_arg *)malloc(sizeof *wa);
         rc = wa ? 0 : ENOMEM;
@@ -238,6 +245,7 @@ lux_thread_pool *lux_thread_pool_create(int threads, char *err, size_t err_size)
                 free(wa);
         }
         if (rc != 0) {
+            pthread_sigmask(SIG_SETMASK, &old_mask, NULL);
             stop_workers(pool);
             lux_thread_pool_destroy(pool);
             set_err(err, err_size, "cannot start a worker thread", rc);
@@ -245,6 +253,7 @@ lux_thread_pool *lux_thread_pool_create(int threads, char *err, size_t err_size)
         }
         pool->started++;
     }
+    pthread_sigmask(SIG_SETMASK, &old_mask, NULL);
     return pool;
 }
 

@@ -82,7 +82,7 @@ expect 0 "$R" "$T/tri.scene" -o "$T/big.png" --size 64x48 && is_png "$T/big.png"
 [ "$(png_size "$T/big.png")" = "64 48" ] || fail "--size: $(png_size "$T/big.png")"
 expect 2 "$R" "$T/tri.scene" --output="$T/eq.png" && stderr_has "unknown option '--output"
 expect 0 "$R" "$T/tri.scene" -o "$T/eq.png" --threads=1 --format=rgb565 && is_png "$T/eq.png"
-[ -z "$(ls -A "$T" | grep -e '\.tmp' -e '\.part')" ] || fail "temporary files left: $(ls "$T")"
+[ -z "$(ls -A "$T" | grep -e '\.tmp' -e '\.part' -e '^\.lux-')" ] || fail "temporary files left: $(ls "$T")"
 
 # ---- errors: FILE:LINE: message, status 1, nothing written, an existing file untouched ----------
 printf 'size 16 16\nclear\ntranslate 1 2\n' >"$T/bad.scene"
@@ -126,7 +126,48 @@ expect 1 "$R" "$T/lf.scene" -o "$T/lf.png" --frames 9 &&
 absent "$T/lf-0000.png"
 expect 0 "$R" "$T/lf.scene" -o "$T/lf.png" --frames 8
 is_png "$T/lf-0007.png"
-[ -z "$(ls -A "$T" | grep -e '\.part' -e '\.tmp')" ] || fail "temporary files left: $(ls "$T")"
+[ -z "$(ls -A "$T" | grep -e '\.part' -e '\.tmp' -e '^\.lux-')" ] || fail "temporary files left: $(ls "$T")"
+# a run that fails while putting its frames in place leaves every file as it was: frame 1's name is
+# a directory, frame 0's old file comes back (it was replaced by the new frame 0 and kept)
+mkdir "$T/tx"
+echo old >"$T/tx/a-0000.png"
+mkdir "$T/tx/a-0001.png"
+expect 1 "$R" "$T/anim.scene" -o "$T/tx/a.png" --frames 3 && stderr_has "a-0001.png"
+[ "$(cat "$T/tx/a-0000.png")" = old ] || fail "a failed --frames run replaced an existing frame"
+absent "$T/tx/a-0002.png"
+[ -z "$(ls -A "$T/tx" | grep -e '\.part' -e '\.tmp' -e '^\.lux-')" ] || fail "temporary files left: $(ls -A "$T/tx")"
+# a file named like a temporary one is the user's: never written or removed
+echo precious >"$T/tx/b-0000.png.part"
+printf 'size 8 8\ntranslate 40000 0 0\n' >"$T/fx.scene"
+expect 1 "$R" "$T/fx.scene" -o "$T/tx/b.png" --frames 2 --fixed
+[ "$(cat "$T/tx/b-0000.png.part")" = precious ] || fail "a --frames run removed or wrote a file of the user's"
+# interrupted: the temporary files go with it
+"$R" "$T/anim.scene" -o "$T/tx/c.png" --frames 100000 --size 512x512 >/dev/null 2>&1 &
+pid=$!
+sleep 1
+kill -INT $pid 2>/dev/null
+wait $pid 2>/dev/null
+[ -z "$(ls -A "$T/tx" | grep -e '^\.lux-' -e '^c-')" ] || fail "an interrupted --frames run left: $(ls -A "$T/tx" | head -5)"
+
+# ---- output that cannot be written: an error, and no PNG left behind ----------------------------
+if [ -w /dev/full ]; then
+    "$R" --help >/dev/full 2>"$T/err"; [ $? -eq 1 ] || fail "--help to a full stdout did not fail"
+    "$R" --version >/dev/full 2>"$T/err"; [ $? -eq 1 ] || fail "--version to a full stdout did not fail"
+    "$R" "$T/tri.scene" --bench 2 -o "$T/bf.png" >/dev/full 2>"$T/err"
+    [ $? -eq 1 ] || fail "--bench to a full stdout did not fail"
+    absent "$T/bf.png"
+fi
+# an existing output that is no regular file is written to, never replaced
+mkfifo "$T/fifo.png"
+timeout 20 cat "$T/fifo.png" >"$T/fifo.out" &   # (a FIFO replaced by a file never gets a writer)
+expect 0 "$R" "$T/tri.scene" -o "$T/fifo.png"
+wait
+[ -p "$T/fifo.png" ] || fail "the FIFO output was replaced by a file"
+is_png "$T/fifo.out"
+# an output name as long as a name may be
+long=$(printf '%0251d' 0 | tr 0 a).png
+expect 0 "$R" "$T/tri.scene" -o "$T/$long" && is_png "$T/$long"
+rm -f "$T/$long" "$T/fifo.png" "$T/fifo.out"
 
 # ---- bench: the three lines; the same checksum for every thread count and band height ----------
 bench() { # prints the checksum

@@ -49,7 +49,7 @@ run() {
     *)
         fail "$scene $*: status $st (a crash, a signal, a sanitizer report or a hang): $(head -c 300 "$T/stderr")" ;;
     esac
-    leftover=$(ls -a "$T" | grep -e '\.part' -e '\.tmp')
+    leftover=$(ls -a "$T" | grep -e '\.part' -e '\.tmp' -e '^\.lux-')
     [ -z "$leftover" ] || { fail "$scene $*: temporary files left: $leftover"; rm -f "$T"/*.part "$T"/*.tmp* "$T"/.lux-*; }
 }
 
@@ -166,7 +166,7 @@ st=$?
 [ $st -eq 1 ] || fail "write past the file size limit: status $st, expected 1: $(head -c 300 "$T/stderr")"
 [ "$(wc -l <"$T/stderr")" -eq 1 ] || fail "write past the file size limit: message: $(head -c 300 "$T/stderr")"
 cmp -s "$T/marker" "$T/big.png" || fail "write past the file size limit changed the existing output"
-leftover=$(ls -a "$T" | grep -e '\.part' -e '\.tmp')
+leftover=$(ls -a "$T" | grep -e '\.part' -e '\.tmp' -e '^\.lux-')
 [ -z "$leftover" ] || fail "write past the file size limit left: $leftover"
 
 rm -rf "$T"
