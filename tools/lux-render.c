@@ -288,12 +288,18 @@ static int size_buffers(renderer *r, int width, int height)
     return 0;
 }
 
-static int grow_work(renderer *r, const lux_desc *d, size_t triangles)
+/* A draw of more vertices than this is lit through lux's vertex cache instead (the same bytes):
+ * 453 MB of lit vertices at most */
+#define LIT_VERTICES_MAX ((size_t)1 << 22)
+
+static int grow_work(renderer *r, const lux_desc *d, size_t triangles, size_t vertices)
 {
     /* records for every triangle (deferred mode only: immediate mode draws them at once), and
-     * room for an array draw of as many vertices as three a triangle to be lit once per vertex
-     * (a mesh has fewer: it shares them); without it vertices go through the small vertex cache */
-    size_t need = (deferred(d) ? lux_work_size(d, triangles) : 0) + lux_draw_work_size(d, 3 * triangles);
+     * room for the largest array draw to be lit once per vertex, up to LIT_VERTICES_MAX (three
+     * vertices a triangle reserved for a sphere of 4096 x 4096 was 13.6 GB) */
+    if (vertices > LIT_VERTICES_MAX)
+        vertices = LIT_VERTICES_MAX;
+    size_t need = (deferred(d) ? lux_work_size(d, triangles) : 0) + lux_draw_work_size(d, vertices);
     void *w;
     if (need <= r->work_size && r->work)
         return 0;
@@ -331,7 +337,7 @@ static int render_frame(renderer *r, int frame)
         fill_desc(r, &d);
         d.color = d.band_rows > 0 ? r->band_color : (void *)r->image;
         d.depth = r->depth;
-        if (grow_work(r, &d, r->work_triangles) != 0)
+        if (grow_work(r, &d, r->work_triangles, (size_t)lux_scene_largest_draw(r->scene, frame)) != 0)
             return -1;
         d.work = r->work;
         d.work_size = r->work_size;

@@ -1036,6 +1036,35 @@ long lux_scene_triangles(const lux_scene *s, int frame)
     return total;
 }
 
+long lux_scene_largest_draw(const lux_scene *s, int frame)
+{
+    long most = 0;
+    int k;
+    if (!s)
+        return 0;
+    for (k = 0; k < s->count; k++) {
+        const cmd *c = &s->cmds[k];
+        long b = c->n > 1 ? count_of(val(c, 1, frame)) : 0;
+        long x = c->n > 2 ? count_of(val(c, 2, frame)) : 0, y = c->n > 3 ? count_of(val(c, 3, frame)) : 0;
+        long v = 0;
+        /* a shape's grid of (slices + 1) x (stacks + 1) vertices at most (shared ones are merged),
+         * with the cone's and the cylinder's caps */
+        switch (c->op) {
+        case OP_OBJ: v = s->meshes[c->mesh]->vertex_count; break;
+        case OP_SPHERE: v = (b + 1) * (x + 1); break;
+        case OP_CUBE: v = 24; break;
+        case OP_CONE: v = (x + 1) * (y + 1) + x + 2; break;
+        case OP_CYLINDER: v = (x + 1) * (y + 1) + 2 * (x + 2); break;
+        case OP_TORUS: v = (x + 1) * (y + 1); break;
+        case OP_TEAPOT: v = 32 * (b + 1) * (b + 1); break;
+        default: break;
+        }
+        if (v > most)
+            most = v;
+    }
+    return most;
+}
+
 /* ------------------------------------------------------------------------------------------- */
 
 /* Shapes go through a sink that forwards to lux and remembers the last normal, so that `obj`

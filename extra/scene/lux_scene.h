@@ -55,6 +55,9 @@ void lux_scene_size(const lux_scene *scene, int frame, int *width, int *height);
 /* Triangles the script submits for `frame` (begin/end, shapes and OBJ meshes, before culling and
  * clipping): the figure of lux-render --bench and the first guess for desc.work. */
 long lux_scene_triangles(const lux_scene *scene, int frame);
+/* An upper bound on the vertices of the scene's largest array draw at `frame` (a shape or an OBJ),
+ * for sizing the work memory that lights each vertex once (lux_draw_work_size). */
+long lux_scene_largest_draw(const lux_scene *scene, int frame);
 
 /* Replay the script for `frame` on ctx, which must be freshly initialised (lux_init): sets the
  * viewport to the whole desc size, clears to opaque black with depth 1, restores GL's clear colour

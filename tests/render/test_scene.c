@@ -330,6 +330,87 @@ static void test_load_errors(void **state)
     }
 }
 
+/* ---- the largest draw's vertices: a bound that holds ----------------------------------------- */
+
+typedef struct vcount {
+    float (*v)[6]; /* position and normal of every vertex sent */
+    size_t n, cap;
+    float normal[3];
+} vcount;
+
+static void vc_begin(void *u, unsigned mode) { (void)u; (void)mode; }
+static void vc_end(void *u) { (void)u; }
+static void vc_normal(void *u, float x, float y, float z)
+{
+    vcount *c = (vcount *)u;
+    c->normal[0] = x; c->normal[1] = y; c->normal[2] = z;
+}
+static void vc_vertex(void *u, float x, float y, float z)
+{
+    vcount *c = (vcount *)u;
+    if (c->n == c->cap) {
+        c->cap = c->cap ? 2 * c->cap : 1024;
+        c->v = (float (*)[6])realloc(c->v, c->cap * sizeof *c->v);
+        assert_non_null(c->v);
+    }
+    float *p = c->v[c->n++];
+    p[0] = x; p[1] = y; p[2] = z; p[3] = c->normal[0]; p[4] = c->normal[1]; p[5] = c->normal[2];
+}
+static int vc_cmp(const void *a, const void *b) { return memcmp(a, b, 6 * sizeof(float)); }
+
+/* Distinct (position, normal) pairs the sink saw: what a batch keeps (lux_shapes_lux.c merges
+ * equal ones) */
+static size_t vc_distinct(vcount *c)
+{
+    size_t d = 0;
+    qsort(c->v, c->n, sizeof *c->v, vc_cmp);
+    for (size_t i = 0; i < c->n; i++)
+        if (i == 0 || memcmp(c->v[i], c->v[i - 1], sizeof *c->v) != 0) d++;
+    return d;
+}
+
+/* lux-render sizes the memory that lights each vertex once by lux_scene_largest_draw: for every
+ * shape it must be at least the vertices the shape's batch holds (else that draw falls back to
+ * the vertex cache), and not far above (it replaced three vertices a triangle: 13.6 GB of work
+ * memory for a sphere of 4096 x 4096) */
+static void test_largest_draw(void **state)
+{
+    static const struct { const char *line; int kind; float a, b; int i, j; } shapes[] = {
+        {"sphere 1 7 5", 0, 1, 0, 7, 5},       {"sphere 2 3 2", 0, 2, 0, 3, 2},
+        {"cone 1 2 9 4", 1, 1, 2, 9, 4},       {"cylinder 1 2 6 3", 2, 1, 2, 6, 3},
+        {"torus 0.3 1 10 7", 3, 0.3f, 1, 10, 7}, {"teapot 1 3", 4, 1, 0, 3, 0},
+        {"cube 1", 5, 1, 0, 0, 0},
+    };
+    (void)state;
+    for (size_t k = 0; k < sizeof shapes / sizeof shapes[0]; k++) {
+        vcount c;
+        memset(&c, 0, sizeof c);
+        lux_shape_sink sink = {&c, vc_begin, vc_normal, vc_vertex, vc_end};
+        switch (shapes[k].kind) {
+        case 0: assert_int_equal(lux_shape_sphere(&sink, shapes[k].a, shapes[k].i, shapes[k].j), 0); break;
+        case 1: assert_int_equal(lux_shape_cone(&sink, shapes[k].a, shapes[k].b, shapes[k].i, shapes[k].j), 0); break;
+        case 2: assert_int_equal(lux_shape_cylinder(&sink, shapes[k].a, shapes[k].b, shapes[k].i, shapes[k].j), 0); break;
+        case 3: assert_int_equal(lux_shape_torus(&sink, shapes[k].a, shapes[k].b, shapes[k].i, shapes[k].j), 0); break;
+        case 4: assert_int_equal(lux_shape_teapot(&sink, shapes[k].a, shapes[k].i), 0); break;
+        default: assert_int_equal(lux_shape_cube(&sink, shapes[k].a), 0); break;
+        }
+        size_t have = vc_distinct(&c);
+        free(c.v);
+        char text[128];
+        snprintf(text, sizeof text, "size 8 8\n%s\n", shapes[k].line);
+        lux_scene *sc = parse_ok(text);
+        long bound = lux_scene_largest_draw(sc, 0);
+        lux_scene_free(sc);
+        if (bound < (long)have || bound > 2 * (long)have + 64)
+            fail_msg("%s: largest draw bound %ld for a batch of %zu vertices", shapes[k].line, bound, have);
+    }
+    /* an OBJ: its vertices */
+    write_file("ld.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
+    lux_scene *sc = parse_ok("size 8 8\nobj ld.obj\nsphere 1 3 2\n");
+    assert_int_equal(lux_scene_largest_draw(sc, 0), 12); /* the sphere's 4 x 3 over the OBJ's 4 */
+    lux_scene_free(sc);
+}
+
 typedef struct check_case {
     const char *text;
     int frame;
@@ -1197,6 +1278,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_parse_errors),
         cmocka_unit_test(test_load_errors),
+        cmocka_unit_test(test_largest_draw),
         cmocka_unit_test(test_check_errors),
         cmocka_unit_test(test_syntax),
         cmocka_unit_test(test_triangle_count),
