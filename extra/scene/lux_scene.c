@@ -1010,57 +1010,43 @@ static long count_of(float v)
     return (long)v;
 }
 
+/* What command c draws at `frame`: its triangles, and a bound on the vertices of its array draw
+ * (a shape's grid of (slices + 1) x (stacks + 1) vertices at most, shared ones being merged, with
+ * the cone's and the cylinder's caps; begin/end draws no array) */
+static void cmd_size(const lux_scene *s, const cmd *c, int frame, long *tris, long *verts)
+{
+    long b = c->n > 1 ? count_of(val(c, 1, frame)) : 0;
+    long x = c->n > 2 ? count_of(val(c, 2, frame)) : 0, y = c->n > 3 ? count_of(val(c, 3, frame)) : 0;
+    *tris = *verts = 0;
+    switch (c->op) {
+    case OP_BEGIN: *tris = c->tris; break;
+    case OP_OBJ: *tris = s->meshes[c->mesh]->triangle_count; *verts = s->meshes[c->mesh]->vertex_count; break;
+    case OP_SPHERE: *tris = 2 * b * (x - 1); *verts = (b + 1) * (x + 1); break;
+    case OP_CUBE: *tris = 12; *verts = 24; break;
+    case OP_CONE: *tris = 2 * x * y; *verts = (x + 1) * (y + 1) + x + 2; break;
+    case OP_CYLINDER: *tris = 2 * x * (y + 1); *verts = (x + 1) * (y + 1) + 2 * (x + 2); break;
+    case OP_TORUS: *tris = 2 * x * y; *verts = (x + 1) * (y + 1); break;
+    case OP_TEAPOT: *tris = 64 * b * b; *verts = 32 * (b + 1) * (b + 1); break;
+    default: break;
+    }
+}
+
 long lux_scene_triangles(const lux_scene *s, int frame)
 {
-    long total = 0;
-    int k;
-    if (!s)
-        return 0;
-    for (k = 0; k < s->count; k++) {
-        const cmd *c = &s->cmds[k];
-        long a = c->n > 0 ? count_of(val(c, 0, frame)) : 0, b = c->n > 1 ? count_of(val(c, 1, frame)) : 0;
-        long x = c->n > 2 ? count_of(val(c, 2, frame)) : 0, y = c->n > 3 ? count_of(val(c, 3, frame)) : 0;
-        (void)a;
-        switch (c->op) {
-        case OP_BEGIN: total += c->tris; break;
-        case OP_OBJ: total += s->meshes[c->mesh]->triangle_count; break;
-        case OP_SPHERE: total += 2 * b * (x - 1); break;
-        case OP_CUBE: total += 12; break;
-        case OP_CONE: total += 2 * x * y; break;
-        case OP_CYLINDER: total += 2 * x * (y + 1); break;
-        case OP_TORUS: total += 2 * x * y; break;
-        case OP_TEAPOT: total += 64 * b * b; break;
-        default: break;
-        }
+    long total = 0, t, v;
+    for (int k = 0; s && k < s->count; k++) {
+        cmd_size(s, &s->cmds[k], frame, &t, &v);
+        total += t;
     }
     return total;
 }
 
 long lux_scene_largest_draw(const lux_scene *s, int frame)
 {
-    long most = 0;
-    int k;
-    if (!s)
-        return 0;
-    for (k = 0; k < s->count; k++) {
-        const cmd *c = &s->cmds[k];
-        long b = c->n > 1 ? count_of(val(c, 1, frame)) : 0;
-        long x = c->n > 2 ? count_of(val(c, 2, frame)) : 0, y = c->n > 3 ? count_of(val(c, 3, frame)) : 0;
-        long v = 0;
-        /* a shape's grid of (slices + 1) x (stacks + 1) vertices at most (shared ones are merged),
-         * with the cone's and the cylinder's caps */
-        switch (c->op) {
-        case OP_OBJ: v = s->meshes[c->mesh]->vertex_count; break;
-        case OP_SPHERE: v = (b + 1) * (x + 1); break;
-        case OP_CUBE: v = 24; break;
-        case OP_CONE: v = (x + 1) * (y + 1) + x + 2; break;
-        case OP_CYLINDER: v = (x + 1) * (y + 1) + 2 * (x + 2); break;
-        case OP_TORUS: v = (x + 1) * (y + 1); break;
-        case OP_TEAPOT: v = 32 * (b + 1) * (b + 1); break;
-        default: break;
-        }
-        if (v > most)
-            most = v;
+    long most = 0, t, v;
+    for (int k = 0; s && k < s->count; k++) {
+        cmd_size(s, &s->cmds[k], frame, &t, &v);
+        most = v > most ? v : most;
     }
     return most;
 }
