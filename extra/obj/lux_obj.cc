@@ -22,11 +22,16 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <new>
 #include <sstream>
 #include <string>
 #include <unordered_map>
 #include <vector>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace {
 
@@ -378,31 +383,176 @@ std::string dir_of(const std::string &path)
     return slash == std::string::npos ? std::string(".") : path.substr(0, slash == 0 ? 1 : slash);
 }
 
+// An MTL file, read only if it is a regular file (a FIFO would block, /dev/zero never ends) of at
+// most LUX_OBJ_MAX_MTL_SIZE bytes. 1: read; 0: not readable, which the caller treats like a
+// missing file (a warning); -1: too large (an error).
+int read_mtl(const std::string &path, std::string *out, LoadError *e)
+{
+    e->line = 0;
+    struct stat st;
+    // stat first: opening a device or FIFO just to look at it could block or have side effects
+    if (stat(path.c_str(), &st) != 0) {
+        e->message = std::string("cannot open: ") + std::strerror(errno);
+        return 0;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        e->message = "not a regular file";
+        return 0;
+    }
+    const char *too_large = "MTL file larger than 64 MiB";
+    if (static_cast<unsigned long long>(st.st_size) > LUX_OBJ_MAX_MTL_SIZE) {
+        e->message = too_large;
+        return -1;
+    }
+    // O_NONBLOCK and fstat: the name may have been replaced by a FIFO since the stat
+    int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) {
+        e->message = std::string("cannot open: ") + std::strerror(errno);
+        return 0;
+    }
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        close(fd);
+        e->message = "not a regular file";
+        return 0;
+    }
+    out->clear();
+    char buf[65536];
+    for (;;) {
+        ssize_t n = read(fd, buf, sizeof buf);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0) {
+            e->message = std::string("read error: ") + std::strerror(errno);
+            close(fd);
+            return 0;
+        }
+        if (n == 0)
+            break;
+        if (out->size() + static_cast<size_t>(n) > LUX_OBJ_MAX_MTL_SIZE) {  // it grew
+            close(fd);
+            e->message = too_large;
+            return -1;
+        }
+        out->append(buf, static_cast<size_t>(n));
+    }
+    close(fd);
+    return 1;
+}
+
+bool finite3(const tinyobj::real_t v[3])
+{
+    return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+
+// A trimmed MTL line starting with `key` and a blank, as tinyobjloader's LoadMtl matches it.
+bool mtl_key(const Line &l, const char *key)
+{
+    size_t n = l.n, k = std::strlen(key);
+    while (n > 0 && is_space(l.p[n - 1]))
+        n--;
+    return n > k && std::memcmp(l.p, key, k) == 0 && is_space(l.p[k]);
+}
+
+// The line that gave material `index` (0-based within this file) its `key` value: LoadMtl makes
+// one material per `newmtl` (or one for the whole file if there is none), and the last such
+// statement in the material's block wins. 0 if not found.
+size_t mtl_line(const std::string &text, size_t index, const char *key)
+{
+    bool any_newmtl = false;
+    for_each_line(text.data(), text.size(), [&](const Line &l) {
+        any_newmtl = mtl_key(l, "newmtl");
+        return !any_newmtl;
+    });
+    long block = any_newmtl ? -1 : 0, want = static_cast<long>(index);
+    size_t found = 0;
+    for_each_line(text.data(), text.size(), [&](const Line &l) {
+        if (mtl_key(l, "newmtl"))
+            block++;
+        else if (block == want && mtl_key(l, key))
+            found = l.no;
+        return block <= want;
+    });
+    return found;
+}
+
+// A material must have finite colours and Ns (tinyobjloader turns 1e39 into inf and 0e999 into
+// nan). The message names the statement; e->line is its line in the MTL, or 0.
+bool check_material(const tinyobj::material_t &m, const std::string &text, size_t index,
+                    LoadError *e)
+{
+    const char *key = nullptr;
+    if (!finite3(m.ambient))
+        key = "Ka";
+    else if (!finite3(m.diffuse))
+        key = "Kd";
+    else if (!finite3(m.specular))
+        key = "Ks";
+    else if (!finite3(m.emission))
+        key = "Ke";
+    else if (!std::isfinite(m.shininess))
+        key = "Ns";
+    else if (!std::isfinite(m.dissolve))  // from the last `d`; without one, the last `Tr`
+        key = mtl_line(text, index, "d") ? "d" : "Tr";
+    if (!key)
+        return true;
+    e->line = mtl_line(text, index, key);
+    e->message = "material " + quote(m.name.data(), m.name.size()) + ": " + key +
+                 " is not a finite number";
+    return false;
+}
+
 // `mtllib` files relative to the OBJ's folder (tinyobjloader's own reader splits its search path
-// at ':' and would misread such folder names).
+// at ':' and would misread such folder names). A missing or unreadable MTL is a warning; one that
+// is too large or holds a bad value is an error, kept here (LoadObj has no way to stop) and
+// reported after LoadObj under the MTL's name.
 class MtlReader : public tinyobj::MaterialReader {
   public:
-    explicit MtlReader(const std::string &dir) : dir_(dir) {}
+    explicit MtlReader(const std::string &dir) : dir_(dir), failed_(false) {}
     bool operator()(const std::string &id, std::vector<tinyobj::material_t> *materials,
                     std::map<std::string, int> *map, std::string *warn,
                     std::string *err) override
     {
+        if (failed_)
+            return false;  // no more reading: the load fails anyway
         std::string path = (!id.empty() && id[0] == '/') ? id : dir_ + "/" + id;
         std::string text;
         LoadError e;
         size_t skip = 0;
-        if (!read_file(path, &text, &e) || !check_encoding(text, &skip, &e)) {
+        int r = read_mtl(path, &text, &e);
+        if (r < 0)
+            return fail(path, e);
+        if (r == 0 || !check_encoding(text, &skip, &e)) {
             if (warn)
                 *warn += path + ": " + e.message + " (materials not loaded)\n";
             return false;
         }
-        std::istringstream in(text.substr(skip));
-        tinyobj::LoadMtl(map, materials, &in, warn, err);
+        text.erase(0, skip);
+        size_t first = materials->size();
+        {
+            std::istringstream in(text);
+            tinyobj::LoadMtl(map, materials, &in, warn, err);
+        }
+        for (size_t k = first; k < materials->size(); k++)
+            if (!check_material((*materials)[k], text, k - first, &e))
+                return fail(path, e);
         return true;
     }
+    bool failed() const { return failed_; }
+    const std::string &error_path() const { return error_path_; }
+    const LoadError &error() const { return error_; }
 
   private:
+    bool fail(const std::string &path, const LoadError &e)
+    {
+        failed_ = true;
+        error_path_ = path;
+        error_ = e;
+        return false;
+    }
     std::string dir_;
+    bool failed_;
+    std::string error_path_;
+    LoadError error_;
 };
 
 // "line 12" in a tinyobjloader message, or 0.
@@ -434,11 +584,6 @@ void copy4(float dst[4], const tinyobj::real_t src[3], float alpha)
     dst[3] = alpha;
 }
 
-bool finite4(const float v[4])
-{
-    return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
-}
-
 int load(const char *data, size_t size, const std::string &name, const char *mtl_dir,
          lux_obj_mesh **out, char *err, size_t err_size)
 {
@@ -452,6 +597,7 @@ int load(const char *data, size_t size, const std::string &name, const char *mtl
         set_err(err, err_size, name, e);
         return -1;
     }
+    e.line = 0;  // later messages have no OBJ line (not the last one check_text looked at)
 
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
@@ -460,11 +606,13 @@ int load(const char *data, size_t size, const std::string &name, const char *mtl
     std::istringstream in(text.substr(skip));
     text.clear();
     MtlReader mtl(mtl_dir ? mtl_dir : "");
-    std::istringstream empty_mtl("");
-    tinyobj::MaterialStreamReader no_mtl(empty_mtl);
+    // no reader: LoadObj skips `mtllib` without opening anything
     bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &terr, &in,
-                               mtl_dir ? static_cast<tinyobj::MaterialReader *>(&mtl) : &no_mtl,
-                               false, false);
+                               mtl_dir ? &mtl : nullptr, false, false);
+    if (mtl.failed()) {
+        set_err(err, err_size, mtl.error_path(), mtl.error());
+        return -1;
+    }
     if (!ok) {
         e.line = line_in(terr);
         e.message = "tinyobjloader: " + first_line(terr);
@@ -503,13 +651,7 @@ int load(const char *data, size_t size, const std::string &name, const char *mtl
         copy4(d->diffuse, s.diffuse, s.dissolve);
         copy4(d->specular, s.specular, 1.0f);
         copy4(d->emission, s.emission, 1.0f);
-        float ns = s.shininess;
-        if (!finite4(d->ambient) || !finite4(d->diffuse) || !finite4(d->specular) ||
-            !finite4(d->emission) || !std::isfinite(ns)) {
-            e.message = "material '" + s.name + "': a value is not a finite number";
-            set_err(err, err_size, name, e);
-            return -1;
-        }
+        float ns = s.shininess;  // finite, like the colours: MtlReader checked them
         d->shininess = ns < 0 ? 0 : ns > 128 ? 128 : ns;
     }
 
@@ -638,10 +780,192 @@ uint32_t bits(float f)
     return u;
 }
 
+// The crease test of one pair, written exactly as the original per-pair loop had it, so that the
+// faster search below keeps every decision (and so every normal) the same.
+inline bool within_crease(const double *ft, double lt, const double *fu, double lu, double cosc)
+{
+    double d = ft[0] * fu[0] + ft[1] * fu[1] + ft[2] * fu[2];
+    return !(d < cosc * lt * lu);
+}
+
+// One distinct face normal at a position: corners whose triangles have bit-identical normals
+// (degenerate fans repeat one face thousands of times) are tested once and counted `w` times.
+struct NormalGroup {
+    const double *n;
+    double len;  // |n| as the pair test computes it
+    double w;
+    double u[3]; // n / len, for the cone tree
+};
+
+double angle_between(const double *a, const double *b)
+{
+    double c[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    return std::atan2(std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]),
+                      a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+}
+
+// Sums, for one query normal, the weighted normals within the crease among many distinct ones at a
+// position. Each node bounds its unit normals by a cone (axis c, half-angle r plus a margin, kept as
+// cos and sin) and holds their weighted sum: a node surely inside the crease is added whole, one
+// surely outside is skipped, and only normals near the crease boundary get the exact pair test.
+// "Surely" leaves a margin of 1e-12 in cosine, far above the rounding of the exact test (~1e-15),
+// so the result is that of testing every pair, up to summation order. Building is O(D log D); a
+// query is O(log D) plus the normals near its boundary: few for the fan around a surface vertex,
+// whose normals trace a curve. Junk (very many unrelated faces at one point: O(D^1.5)) or contrived
+// files (many normals at almost exactly the crease angle apart: O(D^2)) could take long, so the
+// work is bounded by `budget`; once it is spent, undecided nodes below kCoarseDepth count as inside
+// when their axis is (approximate normals, in bounded time).
+class ConeTree {
+  public:
+    ConeTree(const std::vector<NormalGroup> &g, const std::vector<uint32_t> &items, double cosc)
+        : g_(g), item_(items), where_(g.size()), cosc_(cosc)
+    {
+        nodes_.reserve(2 * items.size() / kLeaf + 2);
+        build(0, static_cast<uint32_t>(item_.size()));
+        for (uint32_t i = 0; i < item_.size(); i++)
+            where_[item_[i]] = i;
+    }
+
+    // Every pair at the position within the crease? (All normals within half the crease of one axis.)
+    bool all_within() const
+    {
+        const Node &r = nodes_[0];
+        return r.cr > 0 && r.cr * r.cr - r.sr * r.sr >= cosc_ + kMargin;
+    }
+
+    // s += the sum for group q: others within the crease with their weight; q itself with its
+    // weight if it passes its own test (it always does unless crease ~ 0), else once (the corner's
+    // own triangle always counts).
+    void query(uint32_t q, double s[3], long long *budget) const
+    {
+        const NormalGroup &gq = g_[q];
+        uint32_t stack[64][2];  // node, depth (the depth is at most log2(2^26 / kLeaf) + 1)
+        int top = 0;
+        stack[top][0] = 0, stack[top++][1] = 0;
+        while (top > 0) {
+            --top;
+            const Node &nd = nodes_[stack[top][0]];
+            const uint32_t depth = stack[top][1];
+            double ca = gq.u[0] * nd.c[0] + gq.u[1] * nd.c[1] + gq.u[2] * nd.c[2];
+            double x[3] = {gq.u[1] * nd.c[2] - gq.u[2] * nd.c[1],
+                           gq.u[2] * nd.c[0] - gq.u[0] * nd.c[2],
+                           gq.u[0] * nd.c[1] - gq.u[1] * nd.c[0]};
+            double sa = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+            // inside: cos(a + r) >= cosc with a + r <= pi (r < pi/2 keeps that test simple)
+            if (nd.cr > 0 && sa * nd.cr + ca * nd.sr >= 0 &&
+                ca * nd.cr - sa * nd.sr >= cosc_ + kMargin) {
+                add(s, nd.sum, 1.0);
+                continue;
+            }
+            // outside: a > r and cos(a - r) < cosc
+            if (sa * nd.cr - ca * nd.sr > 0 && ca * nd.cr + sa * nd.sr < cosc_ - kMargin)
+                continue;
+            if (*budget <= 0 && depth >= kCoarseDepth) {
+                if (ca >= cosc_)
+                    add(s, nd.sum, 1.0);
+                else if (where_[q] >= nd.lo && where_[q] < nd.hi)
+                    add(s, gq.n, 1.0);  // the corner's own triangle
+                continue;
+            }
+            --*budget;
+            if (nd.kid[0] == 0) {
+                *budget -= nd.hi - nd.lo;
+                for (uint32_t i = nd.lo; i < nd.hi; i++) {
+                    const NormalGroup &h = g_[item_[i]];
+                    if (within_crease(gq.n, gq.len, h.n, h.len, cosc_))
+                        add(s, h.n, h.w);
+                    else if (item_[i] == q)
+                        add(s, h.n, 1.0);
+                }
+                continue;
+            }
+            stack[top][0] = nd.kid[1], stack[top++][1] = depth + 1;
+            stack[top][0] = nd.kid[0], stack[top++][1] = depth + 1;
+        }
+    }
+
+  private:
+    static const uint32_t kLeaf = 8;
+    static const uint32_t kCoarseDepth = 6;  // out of budget: at most 2^7 nodes per query
+    static constexpr double kMargin = 1e-12;
+    struct Node {
+        double c[3], cr, sr, sum[3];
+        uint32_t lo, hi, kid[2];  // kid[0] == 0: a leaf
+    };
+
+    static void add(double s[3], const double *v, double w)
+    {
+        s[0] += w * v[0], s[1] += w * v[1], s[2] += w * v[2];
+    }
+
+    uint32_t build(uint32_t lo, uint32_t hi)
+    {
+        Node nd;
+        nd.lo = lo, nd.hi = hi, nd.kid[0] = nd.kid[1] = 0;
+        double m[3] = {0, 0, 0}, bmin[3] = {2, 2, 2}, bmax[3] = {-2, -2, -2};
+        nd.sum[0] = nd.sum[1] = nd.sum[2] = 0;
+        for (uint32_t i = lo; i < hi; i++) {
+            const NormalGroup &h = g_[item_[i]];
+            add(nd.sum, h.n, h.w);
+            for (int k = 0; k < 3; k++) {
+                m[k] += h.u[k];
+                bmin[k] = std::min(bmin[k], h.u[k]);
+                bmax[k] = std::max(bmax[k], h.u[k]);
+            }
+        }
+        double ml = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+        const double *axis = g_[item_[lo]].u;  // any axis is valid; the mean is the tightest guess
+        if (ml > 1e-9 * (hi - lo))
+            for (int k = 0; k < 3; k++)
+                nd.c[k] = m[k] / ml;
+        else
+            for (int k = 0; k < 3; k++)
+                nd.c[k] = axis[k];
+        double r = 0;
+        for (uint32_t i = lo; i < hi; i++)
+            r = std::max(r, angle_between(nd.c, g_[item_[i]].u));
+        r = std::min(r + 1e-9, 3.14159265358979323846);
+        nd.cr = std::cos(r), nd.sr = std::sin(r);
+        uint32_t self = static_cast<uint32_t>(nodes_.size());
+        nodes_.push_back(nd);
+        if (hi - lo > kLeaf) {
+            int ax = 0;
+            for (int k = 1; k < 3; k++)
+                if (bmax[k] - bmin[k] > bmax[ax] - bmin[ax])
+                    ax = k;
+            uint32_t mid = lo + (hi - lo) / 2;
+            std::nth_element(item_.begin() + lo, item_.begin() + mid, item_.begin() + hi,
+                             [&](uint32_t a, uint32_t b) { return g_[a].u[ax] < g_[b].u[ax]; });
+            uint32_t a = build(lo, mid);
+            uint32_t b = build(mid, hi);
+            nodes_[self].kid[0] = a, nodes_[self].kid[1] = b;
+        }
+        return self;
+    }
+
+    const std::vector<NormalGroup> &g_;
+    std::vector<uint32_t> item_;   // group ids, in tree order
+    std::vector<uint32_t> where_;  // group id -> place in item_
+    std::vector<Node> nodes_;
+    double cosc_;
+};
+
+// Smooth normals. For each corner: the sum of the face normals at its OBJ position that pass the
+// crease test against its own face (see within_crease), normalised. Comparing every pair of the C
+// corners at a position is O(C^2) (34 s for a degenerate fan), so, per position:
+//   1. corners are grouped by bit-identical face normal, in order of first appearance: O(C log C);
+//   2. crease >= 180, or a zero face normal (which passes every test): the plain sum of all, in
+//      corner order (what the pairwise loop added);
+//   3. up to kDirect distinct normals: every pair of groups, O(kDirect) per corner; with no
+//      repeated normal this adds the same terms in the same order as the pairwise loop;
+//   4. more: a ConeTree (all pairs within the crease: the plain sum, as in 2), which may add in
+//      another order (results differ in the last bits at most).
+// So the whole is O(n log n) in the n corners, plus ConeTree queries within a work budget.
 int smooth(lux_obj_mesh *m, float crease, char *err, size_t err_size)
 {
     const size_t T = static_cast<size_t>(m->triangle_count);
     const size_t P = static_cast<size_t>(m->position_count);
+    const size_t kDirect = 64;
     std::vector<double> fn(3 * T);
     for (size_t t = 0; t < T; t++) {
         const float *a = m->positions + 3 * m->indices[3 * t];
@@ -653,19 +977,141 @@ int smooth(lux_obj_mesh *m, float crease, char *err, size_t err_size)
         fn[3 * t + 1] = u[2] * v[0] - u[0] * v[2];
         fn[3 * t + 2] = u[0] * v[1] - u[1] * v[0];
     }
-    // triangles around each OBJ position (compressed rows)
+    // corners around each OBJ position (compressed rows), in corner order
     std::vector<uint32_t> start(P + 1, 0), around(3 * T);
     for (size_t i = 0; i < 3 * T; i++)
         start[static_cast<size_t>(m->vertex_position[m->indices[i]]) + 1]++;
     for (size_t p = 0; p < P; p++)
         start[p + 1] += start[p];
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (size_t i = 0; i < 3 * T; i++)
-        around[fill[static_cast<size_t>(m->vertex_position[m->indices[i]])]++] =
-            static_cast<uint32_t>(i / 3);
+    {
+        std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+        for (size_t i = 0; i < 3 * T; i++)
+            around[fill[static_cast<size_t>(m->vertex_position[m->indices[i]])]++] =
+                static_cast<uint32_t>(i);
+    }
 
     const bool all = crease >= 180.0f;
     const double cosc = std::cos(double(crease < 0 ? 0 : crease) * 3.14159265358979323846 / 180.0);
+    long long budget = (1LL << 26) + 16LL * static_cast<long long>(3 * T);
+    std::vector<float> cn(9 * T, 0.0f);  // the new normal of each corner to smooth
+    struct Key {
+        uint64_t b[3];
+        uint32_t slot;
+        bool operator<(const Key &o) const
+        {
+            if (b[0] != o.b[0])
+                return b[0] < o.b[0];
+            if (b[1] != o.b[1])
+                return b[1] < o.b[1];
+            if (b[2] != o.b[2])
+                return b[2] < o.b[2];
+            return slot < o.slot;
+        }
+    };
+    std::vector<Key> keys;
+    std::vector<std::pair<uint32_t, uint32_t> > runs;  // (first slot, first key) of each group
+    std::vector<uint32_t> slot_group, nonzero;
+    std::vector<NormalGroup> groups;
+    std::vector<double> gsum;
+    std::vector<unsigned char> wanted;
+    for (size_t p = 0; p < P; p++) {
+        const uint32_t b = start[p], e = start[p + 1];
+        bool any = false;
+        for (uint32_t k = b; k < e && !any; k++)
+            any = !m->triangle_normals[around[k] / 3];
+        if (!any)
+            continue;
+        double total[3] = {0, 0, 0};
+        for (uint32_t k = b; k < e; k++) {
+            const double *f = &fn[3 * (around[k] / 3)];
+            total[0] += f[0], total[1] += f[1], total[2] += f[2];
+        }
+        // 1. groups of identical normals, numbered in order of first appearance
+        keys.clear();
+        for (uint32_t k = b; k < e; k++) {
+            Key key;
+            std::memcpy(key.b, &fn[3 * (around[k] / 3)], sizeof key.b);
+            key.slot = k - b;
+            keys.push_back(key);
+        }
+        std::sort(keys.begin(), keys.end());
+        runs.clear();
+        for (size_t i = 0; i < keys.size(); i++)
+            if (i == 0 || std::memcmp(keys[i].b, keys[i - 1].b, sizeof keys[i].b) != 0)
+                runs.push_back(std::make_pair(keys[i].slot, static_cast<uint32_t>(i)));
+        std::sort(runs.begin(), runs.end());
+        slot_group.assign(e - b, 0);
+        groups.assign(runs.size(), NormalGroup());
+        wanted.assign(runs.size(), 0);
+        nonzero.clear();
+        for (size_t g = 0; g < runs.size(); g++) {
+            NormalGroup &ng = groups[g];
+            size_t i = runs[g].second;
+            ng.n = &fn[3 * (around[b + keys[i].slot] / 3)];
+            ng.len = std::sqrt(ng.n[0] * ng.n[0] + ng.n[1] * ng.n[1] + ng.n[2] * ng.n[2]);
+            ng.w = 0;
+            for (; i < keys.size() && std::memcmp(keys[i].b, ng.n, sizeof keys[i].b) == 0; i++) {
+                slot_group[keys[i].slot] = static_cast<uint32_t>(g);
+                ng.w += 1;
+                wanted[g] |= !m->triangle_normals[around[b + keys[i].slot] / 3];
+            }
+            if (ng.len > 0) {
+                for (int k = 0; k < 3; k++)
+                    ng.u[k] = ng.n[k] / ng.len;
+                nonzero.push_back(static_cast<uint32_t>(g));
+            }
+        }
+        // 2-4. the sum for each group that has corners to smooth
+        gsum.assign(3 * groups.size(), 0.0);
+        bool plain = all;
+        std::unique_ptr<ConeTree> tree;
+        if (!plain && nonzero.size() > kDirect) {
+            tree.reset(new ConeTree(groups, nonzero, cosc));
+            plain = tree->all_within();
+        }
+        for (size_t g = 0; g < groups.size(); g++) {
+            if (!wanted[g])
+                continue;
+            double *s = &gsum[3 * g];
+            const NormalGroup &ng = groups[g];
+            if (plain || !(ng.len > 0)) {
+                s[0] = total[0], s[1] = total[1], s[2] = total[2];
+            } else if (tree) {
+                tree->query(static_cast<uint32_t>(g), s, &budget);
+            } else {
+                for (size_t j = 0; j < nonzero.size(); j++) {
+                    const NormalGroup &h = groups[nonzero[j]];
+                    // the corner's own triangle counts even if its group fails its own test
+                    double w = within_crease(ng.n, ng.len, h.n, h.len, cosc) ? h.w
+                               : nonzero[j] == g ? 1.0 : 0.0;
+                    if (w > 0)  // w * x is x exactly for w = 1
+                        s[0] += w * h.n[0], s[1] += w * h.n[1], s[2] += w * h.n[2];
+                }
+            }
+        }
+        for (uint32_t k = b; k < e; k++) {
+            uint32_t i = around[k];
+            if (m->triangle_normals[i / 3])
+                continue;
+            const double *ft = &fn[3 * (i / 3)];
+            double s[3];
+            std::memcpy(s, &gsum[3 * slot_group[k - b]], sizeof s);
+            double l = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+            if (!(l > 0) || !std::isfinite(l)) {
+                double lt = std::sqrt(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]);
+                s[0] = ft[0], s[1] = ft[1], s[2] = ft[2], l = lt;
+                if (!(l > 0) || !std::isfinite(l))
+                    s[0] = 0, s[1] = 0, s[2] = 1, l = 1;
+            }
+            for (int c = 0; c < 3; c++)
+                cn[3 * i + static_cast<size_t>(c)] = float(s[c] / l);
+        }
+    }
+
+    std::vector<double>().swap(fn);  // room for the vertex arrays below
+    std::vector<uint32_t>().swap(around);
+
+    // one vertex per distinct (position, normal), numbered in triangle order
     std::vector<float> pos(m->positions, m->positions + 3 * static_cast<size_t>(m->vertex_count));
     std::vector<float> nrm(3 * static_cast<size_t>(m->vertex_count), 0.0f);
     if (m->normals)
@@ -676,29 +1122,10 @@ int smooth(lux_obj_mesh *m, float crease, char *err, size_t err_size)
     for (size_t t = 0; t < T; t++) {
         if (m->triangle_normals[t])
             continue;
-        const double *ft = &fn[3 * t];
-        double lt = std::sqrt(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]);
         for (int c = 0; c < 3; c++) {
             uint32_t vtx = m->indices[3 * t + static_cast<size_t>(c)];
             int p = m->vertex_position[vtx];
-            double s[3] = {0, 0, 0};
-            for (uint32_t k = start[static_cast<size_t>(p)]; k < start[static_cast<size_t>(p) + 1]; k++) {
-                const double *fu = &fn[3 * around[k]];
-                if (!all) {
-                    double lu = std::sqrt(fu[0] * fu[0] + fu[1] * fu[1] + fu[2] * fu[2]);
-                    double d = ft[0] * fu[0] + ft[1] * fu[1] + ft[2] * fu[2];
-                    if (around[k] != t && d < cosc * lt * lu)
-                        continue;
-                }
-                s[0] += fu[0], s[1] += fu[1], s[2] += fu[2];
-            }
-            double l = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-            if (!(l > 0) || !std::isfinite(l)) {
-                s[0] = ft[0], s[1] = ft[1], s[2] = ft[2], l = lt;
-                if (!(l > 0) || !std::isfinite(l))
-                    s[0] = 0, s[1] = 0, s[2] = 1, l = 1;
-            }
-            float n[3] = {float(s[0] / l), float(s[1] / l), float(s[2] / l)};
+            const float *n = &cn[9 * t + 3 * static_cast<size_t>(c)];
             NormalKey key = {p, bits(n[0]), bits(n[1]), bits(n[2])};
             auto it = ids.find(key);
             if (it == ids.end()) {
@@ -784,7 +1211,8 @@ void restore_material(lux_context *ctx, const SavedMaterial *s)
 
 extern "C" {
 
-int lux_obj_load(const char *path, lux_obj_mesh **mesh, char *err, size_t err_size)
+int lux_obj_load_flags(const char *path, unsigned flags, lux_obj_mesh **mesh, char *err,
+                       size_t err_size)
 {
     if (mesh)
         *mesh = nullptr;
@@ -800,12 +1228,19 @@ int lux_obj_load(const char *path, lux_obj_mesh **mesh, char *err, size_t err_si
             set_err(err, err_size, path, e);
             return -1;
         }
-        return load(text.data(), text.size(), path, dir_of(path).c_str(), mesh, err, err_size);
+        std::string dir = dir_of(path);
+        return load(text.data(), text.size(), path, (flags & LUX_OBJ_MTL) ? dir.c_str() : nullptr,
+                    mesh, err, err_size);
     } catch (const std::exception &x) {
         if (err && err_size)
             std::snprintf(err, err_size, "%s: out of memory (%s)", path, x.what());
         return -1;
     }
+}
+
+int lux_obj_load(const char *path, lux_obj_mesh **mesh, char *err, size_t err_size)
+{
+    return lux_obj_load_flags(path, LUX_OBJ_MTL, mesh, err, err_size);
 }
 
 int lux_obj_load_memory(const char *data, size_t size, const char *name, const char *mtl_dir,

@@ -11,16 +11,20 @@
  * What is read: `v` positions (x y z; a w or vertex colours after them are ignored), `vn` normals,
  * `f` faces of 3..255 corners `v`, `v/vt`, `v/vt/vn` or `v//vn` (indices from 1, or negative:
  * relative to the last one defined), split as fans (0,1,2), (0,2,3), ...; `usemtl` with the
- * `mtllib` files beside the OBJ (Ka, Kd, Ks, Ke, Ns, d). Texture coordinates, lines (`l`), points
- * (`p`), groups and smoothing groups are accepted and not drawn.
+ * `mtllib` files beside the OBJ (Ka, Kd, Ks, Ke, Ns, d), when materials are asked for (otherwise
+ * `mtllib` opens nothing). Texture coordinates, lines (`l`), points (`p`), groups and smoothing
+ * groups are accepted and not drawn.
  *
  * What is refused, with "FILE:LINE: message" (or "FILE: message" when no line applies): a missing
  * or unreadable file, NUL bytes (binary data), UTF-16 text, a `v` or `vn` line without 3 numbers, a
  * number that is not decimal ("nan", "inf", "1.0+e2", hex) or does not fit a float, an index that is
  * 0, not an integer, or out of range (including negative indices reaching before the first vertex),
  * a face with fewer than 3 or more than 255 corners, more than LUX_OBJ_MAX_COUNT positions, normals
- * or triangles, and a file with no face at all. A missing MTL file or an unknown `usemtl` name is not
- * an error: those faces keep the current material (listed in mesh->warnings).
+ * or triangles, and a file with no face at all. In an MTL read, refused as "MTL:LINE: message" (or
+ * "MTL: message"): more than LUX_OBJ_MAX_MTL_SIZE bytes, and a Ka, Kd, Ks, Ke, Ns, d or Tr value that
+ * is not a finite number. A missing or unreadable MTL file, one that is not a regular file (a
+ * directory, FIFO or device: never opened) or an unknown `usemtl` name is not an error: those faces
+ * keep the current material (listed in mesh->warnings).
  */
 #ifndef LUX_OBJ_H
 #define LUX_OBJ_H
@@ -39,6 +43,11 @@ extern "C" {
 #define LUX_OBJ_MAX_COUNT (1 << 24)
 /* The largest file read (bytes). */
 #define LUX_OBJ_MAX_FILE_SIZE ((size_t)1 << 30)
+/* The largest MTL file read (bytes). */
+#define LUX_OBJ_MAX_MTL_SIZE ((size_t)64 << 20)
+
+/* Flags of lux_obj_load_flags and lux_obj_draw */
+#define LUX_OBJ_MTL 1u  /* load: read the `mtllib` files; draw: set each face's MTL material */
 
 typedef struct lux_obj_material {
     char name[64];          /* truncated if longer */
@@ -67,8 +76,13 @@ typedef struct lux_obj_mesh {
     int *vertex_position;            /* vertex_count: the OBJ position (0-based) of each vertex */
 } lux_obj_mesh;
 
-/* Load an OBJ file and its MTL files (found beside it). 0 and *mesh set, or -1, *mesh NULL and a
+/* Load an OBJ file, and with LUX_OBJ_MTL in flags its MTL files (found beside it); without it the
+ * mesh has no materials and no MTL file is opened. 0 and *mesh set, or -1, *mesh NULL and a
  * one-line message (no newline) in err (may be NULL). Never crashes on bad input. */
+int lux_obj_load_flags(const char *path, unsigned flags, lux_obj_mesh **mesh, char *err,
+                       size_t err_size);
+
+/* lux_obj_load_flags(path, LUX_OBJ_MTL, ...): the OBJ and its MTL files. */
 int lux_obj_load(const char *path, lux_obj_mesh **mesh, char *err, size_t err_size);
 
 /* The same from memory: `name` is used in messages, MTL files are looked for in `mtl_dir` (NULL:
@@ -83,11 +97,10 @@ void lux_obj_free(lux_obj_mesh *mesh);
  * face normal is within crease_degrees of this triangle's own, normalised. crease_degrees >= 180
  * averages all of them; 0 gives flat facets. A corner whose sum is zero (degenerate faces) gets its
  * face normal, or (0, 0, 1). Triangles with normals from the file are not changed. 0 or -1 with a
- * message (out of memory, crease not a number). */
+ * message (out of memory, crease not a number). Time about O(n log n) in the corners; only where
+ * very many unrelated faces meet at one position (junk) may the normals there be approximate,
+ * once a fixed work budget is spent. */
 int lux_obj_smooth_normals(lux_obj_mesh *mesh, float crease_degrees, char *err, size_t err_size);
-
-/* lux_obj_draw flags */
-#define LUX_OBJ_MTL 1u  /* set each face's MTL material (front and back) while drawing it */
 
 /* Draw the mesh with lux_draw_elements (LUX_TRIANGLES, LUX_UNSIGNED_INT), one call for each run of
  * consecutive triangles with the same material and normal kind, in file order. Triangles with

@@ -361,7 +361,7 @@ static int load_obj(parser *p, cmd *c)
         snprintf(path, sizeof path, "%s/%s", p->base_dir, file);
     if (strlen(path) >= sizeof path - 1)
         return fail(p, "obj: path too long");
-    if (lux_obj_load(path, &mesh, oerr, sizeof oerr) != 0)
+    if (lux_obj_load_flags(path, c->obj_flags & LUX_OBJ_MTL, &mesh, oerr, sizeof oerr) != 0)
         return fail(p, "obj: %s", oerr);
     if (smooth && lux_obj_smooth_normals(mesh, crease, oerr, sizeof oerr) != 0) {
         lux_obj_free(mesh);

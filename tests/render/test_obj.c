@@ -1,5 +1,6 @@
-/* lux_obj: loading (counts, fans, vertex sharing, materials), every refusal with its line, smooth
- * normals (area weights, crease angle), the real models of assimp-testmodels, and drawing through
+/* lux_obj: loading (counts, fans, vertex sharing, materials), every refusal with its line, MTL
+ * errors and special files, smooth normals (area weights, crease angle, fans of many triangles at
+ * one position), the real models of assimp-testmodels, and drawing through
  * lux (colours where expected, the material restored). */
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
@@ -225,6 +226,146 @@ static void test_materials(void **state)
     lux_obj_free(m);
 }
 
+/* A growing text buffer for the large generated files below. */
+typedef struct text {
+    char *p;
+    size_t n, cap;
+} text;
+
+static void appendf(text *t, const char *fmt, ...)
+{
+    for (;;) {
+        va_list ap;
+        int k;
+        va_start(ap, fmt);
+        k = vsnprintf(t->p ? t->p + t->n : NULL, t->p ? t->cap - t->n : 0, fmt, ap);
+        va_end(ap);
+        assert_true(k >= 0);
+        if (t->p && t->n + (size_t)k < t->cap) {
+            t->n += (size_t)k;
+            return;
+        }
+        t->cap = 2 * (t->cap + (size_t)k) + 4096;
+        t->p = (char *)realloc(t->p, t->cap);
+        assert_non_null(t->p);
+    }
+}
+
+/* Load tmp_path(obj) with lux_obj_load_flags; the message must start with `prefix` (a path under
+ * the temporary folder) and contain `want`. */
+static void expect_mtl_refusal(const char *obj, const char *prefix, const char *want)
+{
+    lux_obj_mesh *m = (lux_obj_mesh *)1;
+    char err[1024], path[1024], pre[1024];
+    snprintf(path, sizeof path, "%s", tmp_path(obj));
+    snprintf(pre, sizeof pre, "%s", tmp_path(prefix));
+    assert_int_equal(lux_obj_load_flags(path, LUX_OBJ_MTL, &m, err, sizeof err), -1);
+    assert_null(m);
+    if (strncmp(err, pre, strlen(pre)) != 0 || !strstr(err, want))
+        fail_msg("message '%s', expected '%s...%s'", err, pre, want);
+}
+
+/* MTL errors name the MTL and its line, never the OBJ's (which once got the blame, with the
+ * OBJ's last checked line). */
+static void test_mtl_errors(void **state)
+{
+    (void)state;
+    write_file("m.mtl", "newmtl red\nKd 1e39 0 0\n", strlen("newmtl red\nKd 1e39 0 0\n"));
+    write_file("m.obj", "mtllib m.mtl\n" TRI "f 1 2 3\n# c\n# c\n",
+               strlen("mtllib m.mtl\n" TRI "f 1 2 3\n# c\n# c\n"));
+    expect_mtl_refusal("m.obj", "m.mtl:2: ", "material 'red': Kd is not a finite number");
+
+    /* the second material's block, the last Ns in it (tinyobjloader reads 0e999 as nan); the
+     * first mtllib file that loads is used, a later one still read */
+    write_file("m2.mtl", "# two\nnewmtl a\nKd 1 1 1\nNs 5\nnewmtl b\r\nNs 1\r\n  Ns\t0e999 \r\nKa 0 0 0\n",
+               strlen("# two\nnewmtl a\nKd 1 1 1\nNs 5\nnewmtl b\r\nNs 1\r\n  Ns\t0e999 \r\nKa 0 0 0\n"));
+    write_file("m2.obj", "mtllib gone.mtl m2.mtl\n" TRI "f 1 2 3\n",
+               strlen("mtllib gone.mtl m2.mtl\n" TRI "f 1 2 3\n"));
+    expect_mtl_refusal("m2.obj", "m2.mtl:7: ", "material 'b': Ns is not a finite number");
+
+    /* dissolve: a `Tr` when there is no `d`; with a `d` the `d` (Tr is then ignored) */
+    write_file("m3.mtl", "newmtl t\nTr -1e39\n", strlen("newmtl t\nTr -1e39\n"));
+    write_file("m3.obj", "mtllib m3.mtl\n" TRI "f 1 2 3\n", strlen("mtllib m3.mtl\n" TRI "f 1 2 3\n"));
+    expect_mtl_refusal("m3.obj", "m3.mtl:2: ", "material 't': Tr is not a finite number");
+    write_file("m3.mtl", "newmtl t\nd 1e40\nTr 0.5\n", strlen("newmtl t\nd 1e40\nTr 0.5\n"));
+    expect_mtl_refusal("m3.obj", "m3.mtl:2: ", "material 't': d is not a finite number");
+
+    /* no newmtl at all: the whole file is one (unnamed) material */
+    write_file("m3.mtl", "\nKe 0 1e39 0\n", strlen("\nKe 0 1e39 0\n"));
+    expect_mtl_refusal("m3.obj", "m3.mtl:2: ", "material '': Ke is not a finite number");
+
+    /* the same through lux_obj_load (which reads materials) and from memory */
+    {
+        lux_obj_mesh *m = NULL;
+        char err[1024], want[1024];
+        const char *obj = "mtllib m.mtl\n" TRI "f 1 2 3\n";
+        snprintf(want, sizeof want, "%s/m.mtl:2: material 'red'", tmpdir);
+        assert_int_equal(lux_obj_load(tmp_path("m.obj"), &m, err, sizeof err), -1);
+        assert_non_null(strstr(err, "m.mtl:2: material 'red'"));
+        assert_int_equal(lux_obj_load_memory(obj, strlen(obj), "t.obj", tmpdir, &m, err, sizeof err),
+                         -1);
+        assert_int_equal(strncmp(err, want, strlen(want)), 0);
+    }
+}
+
+/* Without LUX_OBJ_MTL no MTL file is opened: not a bad one, not a FIFO (which would block), not
+ * /dev/zero (endless); with it, what is not a regular file is skipped like a missing MTL, without
+ * opening it, and an MTL over LUX_OBJ_MAX_MTL_SIZE is refused without reading it. */
+static void test_mtl_only_when_asked(void **state)
+{
+    lux_obj_mesh *m = NULL;
+    char err[1024];
+    const char *obj = "mtllib m.mtl\nmtllib fifo.mtl\nmtllib /dev/zero\nmtllib /dev/zero\n"
+                      "mtllib sub.mtl\nusemtl red\n" TRI "f 1 2 3\n";
+    FILE *f;
+    (void)state;
+    write_file("m.mtl", "newmtl red\nKd 1e39 0 0\n", strlen("newmtl red\nKd 1e39 0 0\n"));
+    write_file("special.obj", obj, strlen(obj));
+    assert_int_equal(mkdir(tmp_path("sub.mtl"), 0700), 0);
+    assert_int_equal(mkfifo(tmp_path("fifo.mtl"), 0600), 0);
+    alarm(60); /* if a FIFO is ever opened again, fail (SIGALRM) instead of hanging */
+
+    if (lux_obj_load_flags(tmp_path("special.obj"), 0, &m, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    assert_int_equal(m->material_count, 0);
+    assert_int_equal(m->triangle_material[0], -1);
+    /* nothing opened, so nothing to report (only the unknown `usemtl red`) */
+    assert_null(strstr(m->warnings, "m.mtl"));
+    assert_null(strstr(m->warnings, "fifo.mtl"));
+    assert_null(strstr(m->warnings, "sub.mtl"));
+    assert_null(strstr(m->warnings, "/dev/zero"));
+    lux_obj_free(m);
+    /* the same from memory without a folder (no default materials either) */
+    assert_int_equal(lux_obj_load_memory(obj, strlen(obj), "t.obj", NULL, &m, err, sizeof err), 0);
+    assert_int_equal(m->material_count, 0);
+    lux_obj_free(m);
+
+    /* with materials: the bad MTL is an error; the special files alone are warnings */
+    expect_mtl_refusal("special.obj", "m.mtl:2: ", "Kd is not a finite number");
+    write_file("m.mtl", "newmtl red\nKd 1 0 0\n", strlen("newmtl red\nKd 1 0 0\n"));
+    if (lux_obj_load_flags(tmp_path("special.obj"), LUX_OBJ_MTL, &m, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    assert_int_equal(m->material_count, 1);
+    assert_int_equal(m->triangle_material[0], 0);
+    assert_non_null(strstr(m->warnings, "fifo.mtl: not a regular file (materials not loaded)"));
+    assert_non_null(strstr(m->warnings, "/dev/zero: not a regular file"));
+    assert_non_null(strstr(m->warnings, "sub.mtl: not a regular file"));
+    lux_obj_free(m);
+    alarm(0);
+
+    /* one byte over the limit (a sparse file): refused, naming the MTL */
+    f = fopen(tmp_path("big.mtl"), "wb");
+    assert_non_null(f);
+    fclose(f);
+    assert_int_equal(truncate(tmp_path("big.mtl"), (off_t)LUX_OBJ_MAX_MTL_SIZE + 1), 0);
+    write_file("big.obj", "mtllib big.mtl\n" TRI "f 1 2 3\n", strlen("mtllib big.mtl\n" TRI "f 1 2 3\n"));
+    expect_mtl_refusal("big.obj", "big.mtl: ", "MTL file larger than 64 MiB");
+    if (lux_obj_load_flags(tmp_path("big.obj"), 0, &m, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    lux_obj_free(m);
+    assert_int_equal(unlink(tmp_path("big.mtl")), 0);
+}
+
 /* ---- smooth normals ------------------------------------------------------------------------- */
 
 static const char *cube_text =
@@ -291,6 +432,147 @@ static void test_smooth_normals(void **state)
     assert_float_equal(m->normals[3 * m->indices[3] + 2], 1.0f, 0);
     assert_int_equal(lux_obj_smooth_normals(m, NAN, err, sizeof err), -1);
     lux_obj_free(m);
+}
+
+/* ---- smooth normals at scale: no longer quadratic in the corners at one position ------------ */
+
+/* The audit's degenerate fan: faces `f 1 2 3 1 2 3 ...` of 255 corners, fanned into triangles that
+ * repeat (1,2,3) and degenerate ones like (1,3,1), about 420,000 corners at position 1. Comparing
+ * every pair of corners there took about 10 minutes (400 such lines: 34 s). Every corner gets
+ * the one face normal, (0,0,1), also the degenerate triangles (whose zero normal takes them all). */
+static void test_smooth_degenerate_fan(void **state)
+{
+    text t = {NULL, 0, 0};
+    lux_obj_mesh *m = NULL;
+    char err[256];
+    int i, k;
+    (void)state;
+    appendf(&t, TRI);
+    for (i = 0; i < 1000; i++) {
+        appendf(&t, "f");
+        for (k = 0; k < 85; k++)
+            appendf(&t, " 1 2 3");
+        appendf(&t, "\n");
+    }
+    if (lux_obj_load_memory(t.p, t.n, "fan.obj", NULL, &m, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    free(t.p);
+    assert_int_equal(m->triangle_count, 1000 * 253);
+    assert_int_equal(lux_obj_smooth_normals(m, 30, err, sizeof err), 0);
+    {
+        uint32_t used[3] = {UINT32_MAX, UINT32_MAX, UINT32_MAX};
+        for (i = 0; i < 3 * m->triangle_count; i++) {
+            uint32_t v = m->indices[i];
+            int p = m->vertex_position[v];
+            assert_float_equal(m->normals[3 * v], 0.0f, 0);
+            assert_float_equal(m->normals[3 * v + 1], 0.0f, 0);
+            assert_float_equal(m->normals[3 * v + 2], 1.0f, 0);
+            if (used[p] == UINT32_MAX)
+                used[p] = v;
+            assert_int_equal(used[p], v); /* one vertex per position */
+        }
+    }
+    lux_obj_free(m);
+}
+
+/* A flat disc in the plane y = z (exactly, in floats), fanned around its centre: 300,000 face
+ * normals of one direction whose lengths all differ, so 300,000 distinct normals at one position,
+ * all within the crease of each other. The pairwise comparison took about 4 minutes here. */
+static void test_smooth_wide_fan(void **state)
+{
+    const int n = 300000;
+    text t = {NULL, 0, 0};
+    lux_obj_mesh *m = NULL;
+    char err[256];
+    int i, centre_vertex = -1;
+    (void)state;
+    appendf(&t, "v 0 0 0\n");
+    for (i = 0; i < n; i++) {
+        double a = 6.283185307179586 * i / n;
+        appendf(&t, "v %.7f %.7f %.7f\n", cos(a), sin(a), sin(a));
+    }
+    for (i = 0; i < n; i++)
+        appendf(&t, "f 1 %d %d\n", 2 + i, 2 + (i + 1) % n);
+    if (lux_obj_load_memory(t.p, t.n, "disc.obj", NULL, &m, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    free(t.p);
+    assert_int_equal(lux_obj_smooth_normals(m, 60, err, sizeof err), 0);
+    for (i = 0; i < 3 * m->triangle_count; i++) {
+        uint32_t v = m->indices[i];
+        const float *nv = m->normals + 3 * v;
+        /* the plane's normal: (1,0,0) x (0,1,1), normalised */
+        assert_float_equal(nv[0], 0.0f, 0);
+        assert_float_equal(nv[1], -0.70710678f, 1e-6f);
+        assert_float_equal(nv[2], 0.70710678f, 1e-6f);
+        if (m->vertex_position[v] == 0) {
+            if (centre_vertex < 0)
+                centre_vertex = (int)v;
+            assert_int_equal(v, centre_vertex); /* the same sum for every corner there */
+        }
+    }
+    lux_obj_free(m);
+}
+
+/* The apex of a cone of 5000 sides: 5000 normals on a circle, most pairs beyond the crease, so
+ * each corner sums only its neighbours within the crease (the search for them is no longer a scan
+ * of all triangles). A few corners are checked against that scan done here. */
+static void test_smooth_many_normals(void **state)
+{
+    const int n = 5000;
+    static const float creases[] = {0, 1, 30, 90, 120};
+    text t = {NULL, 0, 0};
+    char err[256];
+    int i, c;
+    (void)state;
+    appendf(&t, "v 0 0 0.7\n");
+    for (i = 0; i < n; i++) {
+        double a = 6.283185307179586 * i / n;
+        appendf(&t, "v %.7f %.7f 0\n", cos(a), sin(a));
+    }
+    for (i = 0; i < n; i++)
+        appendf(&t, "f 1 %d %d\n", 2 + i, 2 + (i + 1) % n);
+    for (c = 0; c < (int)(sizeof creases / sizeof creases[0]); c++) {
+        lux_obj_mesh *m = NULL;
+        double (*fn)[3];
+        double cosc = cos(creases[c] * 3.14159265358979323846 / 180.0);
+        if (lux_obj_load_memory(t.p, t.n, "cone.obj", NULL, &m, err, sizeof err) != 0)
+            fail_msg("%s", err);
+        fn = (double (*)[3])malloc((size_t)n * sizeof *fn);
+        assert_non_null(fn);
+        for (i = 0; i < n; i++) {
+            const float *a = m->positions + 3 * m->indices[3 * i];
+            const float *b = m->positions + 3 * m->indices[3 * i + 1];
+            const float *d = m->positions + 3 * m->indices[3 * i + 2];
+            double u[3] = {(double)b[0] - a[0], (double)b[1] - a[1], (double)b[2] - a[2]};
+            double v[3] = {(double)d[0] - a[0], (double)d[1] - a[1], (double)d[2] - a[2]};
+            fn[i][0] = u[1] * v[2] - u[2] * v[1];
+            fn[i][1] = u[2] * v[0] - u[0] * v[2];
+            fn[i][2] = u[0] * v[1] - u[1] * v[0];
+        }
+        assert_int_equal(lux_obj_smooth_normals(m, creases[c], err, sizeof err), 0);
+        for (i = 0; i < n; i += 97) {
+            const float *got = m->normals + 3 * m->indices[3 * i]; /* the apex corner */
+            double s[3] = {0, 0, 0}, l;
+            double lt = sqrt(fn[i][0] * fn[i][0] + fn[i][1] * fn[i][1] + fn[i][2] * fn[i][2]);
+            int j, k;
+            for (j = 0; j < n; j++) {
+                double lu = sqrt(fn[j][0] * fn[j][0] + fn[j][1] * fn[j][1] + fn[j][2] * fn[j][2]);
+                double d = fn[i][0] * fn[j][0] + fn[i][1] * fn[j][1] + fn[i][2] * fn[j][2];
+                if (j != i && d < cosc * lt * lu)
+                    continue;
+                for (k = 0; k < 3; k++)
+                    s[k] += fn[j][k];
+            }
+            l = sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+            for (k = 0; k < 3; k++)
+                if (fabs(got[k] - s[k] / l) > 1e-6)
+                    fail_msg("crease %g, triangle %d: normal[%d] %.9g, expected %.9g",
+                             (double)creases[c], i, k, (double)got[k], s[k] / l);
+        }
+        free(fn);
+        lux_obj_free(m);
+    }
+    free(t.p);
 }
 
 /* ---- the real models ------------------------------------------------------------------------ */
@@ -494,7 +776,12 @@ int main(void)
         cmocka_unit_test(test_refusals),
         cmocka_unit_test(test_missing_file),
         cmocka_unit_test(test_materials),
+        cmocka_unit_test(test_mtl_errors),
+        cmocka_unit_test(test_mtl_only_when_asked),
         cmocka_unit_test(test_smooth_normals),
+        cmocka_unit_test(test_smooth_degenerate_fan),
+        cmocka_unit_test(test_smooth_wide_fan),
+        cmocka_unit_test(test_smooth_many_normals),
         cmocka_unit_test(test_assimp_models),
         cmocka_unit_test(test_assimp_specific),
         cmocka_unit_test(test_draw),
