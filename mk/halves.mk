@@ -5,15 +5,16 @@
 # RGB565, with lux-render built as usual and built with -DLUX__MUL_HALVES=1 -DLUX_NO_SIMD (into
 # $(BUILD)/halves), and fails unless every checksum is equal.
 HALVES_BUILD := $(BUILD)/halves
+# (lux-render named by path: mk/render.mk, which names RENDER_BIN, is read after this file)
 HALVES_SCENES = $(sort $(wildcard tests/conformance/*.scene)) $(sort $(wildcard bench/scenes/*.scene))
 
 TESTS += test-halves
 
-test-halves: $(RENDER_BIN)
+test-halves: $(BUILD)/bin/lux-render
 	$(Q)$(MAKE) --no-print-directory BUILD=$(HALVES_BUILD) CFLAGS="$(CFLAGS) -DLUX__MUL_HALVES=1 -DLUX_NO_SIMD" \
 	  $(HALVES_BUILD)/bin/lux-render
 	$(Q)n=0; for s in $(HALVES_SCENES); do for opt in "" --fixed; do for fmt in rgba8888 rgb565; do \
-	  a=$$($(RENDER_BIN) $$s --bench 1 --threads 1 --format $$fmt $$opt | sed -n 's/^checksum: //p'); \
+	  a=$$($(BUILD)/bin/lux-render $$s --bench 1 --threads 1 --format $$fmt $$opt | sed -n 's/^checksum: //p'); \
 	  b=$$($(HALVES_BUILD)/bin/lux-render $$s --bench 1 --threads 1 --format $$fmt $$opt | sed -n 's/^checksum: //p'); \
 	  if [ -z "$$a" ] || [ "$$a" != "$$b" ]; then \
 	    echo "test-halves: FAILED: $$s $$opt --format $$fmt: '$$a' as usual, '$$b' with the halves" >&2; exit 1; fi; \
