@@ -7,14 +7,28 @@
  * that would outgrow them (only rounding at extreme coordinates makes one non-convex) is dropped. */
 #define LUX__MAX_CLIP_VERTS 12
 
-#if !S_IS_FIXED
-/* Signed distance of v to view plane i (inside >= 0): w + x, w - x, w + y, w - y, w + z, w - z. */
-static SCALAR TAG(plane_dist)(const SCALAR c[4], int plane)
-{
-    SCALAR a = c[plane >> 1];
-    return (plane & 1) ? S_SUB(c[3], a) : S_ADD(c[3], a);
-}
+/* Signed distance of clip-space point c to plane p with w scaled by g (inside >= 0): g w + x,
+ * g w - x, g w + y, g w - y, g w + z, g w - z; g = 1 for the view volume's planes, 2 for the
+ * guard band's sides. Clipping cuts against the guard band's sides and near and far (clip_dist),
+ * never against the view volume's sides: an edge a clipped triangle shares with an unclipped
+ * neighbour lies inside the guard band, so it stays whole (cut at a side of the view, its new end
+ * would snap off the neighbour's edge and leave a pixel centre uncovered or covered twice). Fixed
+ * point in 64 bits, exact (2w + x needs 18 integer bits; S15.16 sums would saturate). */
+#if S_IS_FIXED
+typedef int64_t TAG(lux__cdist);
+#else
+typedef SCALAR TAG(lux__cdist);
 #endif
+static TAG(lux__cdist) TAG(plane_dist)(const SCALAR c[4], int p, int g)
+{
+#if S_IS_FIXED
+    int64_t w = (int64_t)c[3] * g, a = c[p >> 1];
+#else
+    SCALAR w = g == 2 ? c[3] + c[3] : c[3], a = c[p >> 1];
+#endif
+    return (p & 1) ? w - a : w + a;
+}
+static TAG(lux__cdist) TAG(clip_dist)(const SCALAR c[4], int p) { return TAG(plane_dist)(c, p, p < 4 ? 2 : 1); }
 
 /* Outcode bits: 0..5 outside view plane i (w + x, w - x, ... < 0), 6 at the eye point (w = 0), 8..11
  * outside a side of the guard band |x|, |y| <= 2 w (2w + x, 2w - x, 2w + y, 2w - y < 0).
@@ -30,52 +44,21 @@ static uint32_t TAG(outcode)(const SCALAR c[4])
 {
     uint32_t code = 0;
 #if S_IS_FIXED
-    /* the exact sums' signs (S15.16 sums would saturate) */
+    /* (the six view-plane signs unrolled: a loop over plane_dist measured 1.6% more of S2) */
     int64_t w = c[3];
     for (int k = 0; k < 3; k++) {
         if (w + c[k] < 0) code |= 1u << (2 * k);
         if (w - c[k] < 0) code |= 2u << (2 * k);
     }
-    /* inside the sides of the view volume is inside the guard band */
-    if (code & 0xfu)
-        for (int k = 0; k < 2; k++) {
-            if (2 * w + c[k] < 0) code |= 0x100u << (2 * k);
-            if (2 * w - c[k] < 0) code |= 0x200u << (2 * k);
-        }
 #else
     for (int p = 0; p < 6; p++)
-        if (!(TAG(plane_dist)(c, p) >= S_ZERO)) code |= 1u << p; /* NaN counts as outside */
-    if (code & 0xfu) { /* inside the sides of the view volume is inside the guard band */
-        SCALAR w2 = S_ADD(c[3], c[3]);
-        for (int k = 0; k < 2; k++) {
-            if (!(S_ADD(w2, c[k]) >= S_ZERO)) code |= 0x100u << (2 * k);
-            if (!(S_SUB(w2, c[k]) >= S_ZERO)) code |= 0x200u << (2 * k);
-        }
-    }
+        if (!(TAG(plane_dist)(c, p, 1) >= 0)) code |= 1u << p; /* NaN counts as outside */
 #endif
+    /* inside the sides of the view volume is inside the guard band */
+    if (code & 0xfu)
+        for (int p = 0; p < 4; p++)
+            if (!(TAG(plane_dist)(c, p, 2) >= 0)) code |= 0x100u << p;
     return code;
-}
-
-/* Clipping cuts against plane p (inside >= 0): the guard band's sides 2w + x, 2w - x, 2w + y,
- * 2w - y (p < 4), then near and far, w + z and w - z; never against the view volume's sides. An
- * edge a clipped triangle shares with an unclipped neighbour lies inside the guard band, so it
- * stays whole: cut at a side of the view, its new end would snap off the neighbour's edge and
- * leave a pixel centre uncovered or covered twice. Fixed point in 64 bits (2w + x needs 18 integer
- * bits), with the outcodes' exact signs. */
-#if S_IS_FIXED
-typedef int64_t TAG(lux__cdist);
-#else
-typedef SCALAR TAG(lux__cdist);
-#endif
-static TAG(lux__cdist) TAG(clip_dist)(const SCALAR c[4], int p)
-{
-#if S_IS_FIXED
-    int64_t w = p < 4 ? 2 * (int64_t)c[3] : c[3], a = c[p >> 1];
-    return (p & 1) ? w - a : w + a;
-#else
-    SCALAR w = p < 4 ? S_ADD(c[3], c[3]) : c[3], a = c[p >> 1];
-    return (p & 1) ? S_SUB(w, a) : S_ADD(w, a);
-#endif
 }
 
 /* The point of edge in -> out on plane p; always interpolated from the inside vertex so that two
