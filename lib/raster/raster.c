@@ -1026,9 +1026,7 @@ void lux__raster_clear(const lux__target *t, const lux__rtri *clear)
     /* MONO1 packs 8 pixels a byte: its first row pixel by pixel, the others copied from it (x0 is
      * 0, or a multiple of 8 for narrower targets, so whole bytes line up) */
     int mono = t->format == LUX_MONO1, mono_partial = mono && (x0 % 8 != 0);
-    /* dithering (GL dithers clears too) matters where a channel has under 8 bits; the ordered
-     * dither repeats every 4 pixels, so a row is its first 4 pixels copied along (mono: pixel by
-     * pixel, 8 to a byte) */
+    /* (GL dithers clears too; it matters where a channel has under 8 bits: clear_row_dithered) */
     const int dither = (clear->flags & LUX__R_DITHER) &&
                        (t->format == LUX_RGB565 || t->format == LUX_RGB565BE || t->format == LUX_RGB332 || mono);
     if (!mono)
