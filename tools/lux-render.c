@@ -536,10 +536,10 @@ static int run_frames(renderer *r)
             else
                 unlink(final[f]);
         }
-    for (f = 0; f < 2 * n; f++) {
-        if (temp[f] && (f >= n ? 1 : rc != 0 || f >= placed))
-            unlink(temp[f]); /* parts not placed, and the backups (restored ones are gone) */
-    }
+    /* the backups, and after a failure the parts (those placed and undone are gone already) */
+    for (f = 0; f < 2 * n; f++)
+        if (temp[f] && (f >= n || rc != 0))
+            unlink(temp[f]);
     for (f = 0; f < 3; f++)
         sigaction(sigs[f], &old[f], NULL);
     cleanup_count = 0;
