@@ -382,10 +382,23 @@ static double now_seconds(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
+/* The signals that end a render early and whose end must leave no temporary file behind */
+static const int stop_signals[3] = {SIGINT, SIGTERM, SIGHUP};
+
+/* The frame as a PNG at `path`, with the stop signals held while lux_png writes its temporary
+ * file and renames it onto `path`: a signal meanwhile is taken after the rename, so an
+ * interrupted run leaves the whole new file or the old one, never a temporary (or half) file */
 static int write_png(renderer *r, const char *path)
 {
-    return lux_png_write(path, r->opt->format, r->image, (int)r->row_bytes, r->width, r->height,
-                         r->err, sizeof r->err);
+    sigset_t hold, old;
+    sigemptyset(&hold);
+    for (int i = 0; i < 3; i++)
+        sigaddset(&hold, stop_signals[i]);
+    sigprocmask(SIG_BLOCK, &hold, &old);
+    int rc = lux_png_write(path, r->opt->format, r->image, (int)r->row_bytes, r->width, r->height,
+                           r->err, sizeof r->err);
+    sigprocmask(SIG_SETMASK, &old, NULL);
+    return rc;
 }
 
 /* OUT.png -> OUT-0007.png */
@@ -451,20 +464,6 @@ static char *new_temp(const char *out)
     return p;
 }
 
-/* write_png with the signals held: lux_png's own temporary file is renamed onto `path` (which
- * the handler knows) before a signal is taken */
-static int write_png_held(renderer *r, const char *path, const int sigs[3])
-{
-    sigset_t hold, old;
-    sigemptyset(&hold);
-    for (int i = 0; i < 3; i++)
-        sigaddset(&hold, sigs[i]);
-    sigprocmask(SIG_BLOCK, &hold, &old);
-    int rc = write_png(r, path);
-    sigprocmask(SIG_SETMASK, &old, NULL);
-    return rc;
-}
-
 static int run_frames(renderer *r)
 {
     const options *o = r->opt;
@@ -473,7 +472,7 @@ static int run_frames(renderer *r)
     char **temp = (char **)calloc(2 * (size_t)n, sizeof *temp); /* n parts, then n backups */
     int f, rc = 0, bar = isatty(2), placed = 0;
     struct sigaction sa, old[3];
-    static const int sigs[3] = {SIGINT, SIGTERM, SIGHUP};
+    memset(old, 0, sizeof old); /* (SIG_DFL, should sigaction fail to read one) */
     if (!final || !temp) {
         free(final);
         free(temp);
@@ -485,8 +484,10 @@ static int run_frames(renderer *r)
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = cleanup_on_signal;
     sigemptyset(&sa.sa_mask);
+    /* a signal the caller ignores stays ignored (a shell's background job ignores SIGINT) */
     for (f = 0; f < 3; f++)
-        sigaction(sigs[f], &sa, &old[f]);
+        if (sigaction(stop_signals[f], NULL, &old[f]) == 0 && old[f].sa_handler != SIG_IGN)
+            sigaction(stop_signals[f], &sa, NULL);
     for (f = 0; f < n && rc == 0; f++) {
         final[f] = frame_path(o->out, f);
         temp[f] = final[f] ? new_temp(o->out) : NULL;
@@ -495,7 +496,7 @@ static int run_frames(renderer *r)
             snprintf(r->err, sizeof r->err, "%s: cannot create a temporary file beside it: %s",
                      final[f] ? final[f] : o->out, final[f] ? strerror(errno) : "out of memory");
             rc = -1;
-        } else if (render_frame(r, f) != 0 || write_png_held(r, temp[f], sigs) != 0) {
+        } else if (render_frame(r, f) != 0 || write_png(r, temp[f]) != 0) {
             rc = -1;
         } else if (bar) {
             progress(f + 1, n);
@@ -541,7 +542,7 @@ static int run_frames(renderer *r)
         if (temp[f] && (f >= n || rc != 0))
             unlink(temp[f]);
     for (f = 0; f < 3; f++)
-        sigaction(sigs[f], &old[f], NULL);
+        sigaction(stop_signals[f], &old[f], NULL);
     cleanup_count = 0;
     cleanup_paths = NULL;
     for (f = 0; f < n; f++)

@@ -35,6 +35,13 @@ is_png() {
         fail "$1 is not a PNG"
     else ok; fi
 }
+# is_whole_png FILE: a PNG that ends with its IEND chunk (not cut short)
+is_whole_png() {
+    is_png "$1"
+    if [ "$(tail -c 12 "$1" | od -An -tx1 | tr -d ' \n')" != "0000000049454e44ae426082" ]; then
+        fail "$1 does not end with IEND"
+    else ok; fi
+}
 png_size() { # WIDTH HEIGHT of a PNG's IHDR
     od -An -tu1 -j16 -N8 "$1" | awk '{ print $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'
 }
@@ -141,13 +148,30 @@ echo precious >"$T/tx/b-0000.png.part"
 printf 'size 8 8\ntranslate 40000 0 0\n' >"$T/fx.scene"
 expect 1 "$R" "$T/fx.scene" -o "$T/tx/b.png" --frames 2 --fixed
 [ "$(cat "$T/tx/b-0000.png.part")" = precious ] || fail "a --frames run removed or wrote a file of the user's"
-# interrupted: the temporary files go with it
+# interrupted: the temporary files go with it. (A background job of this script ignores SIGINT,
+# and lux-render must leave an ignored signal ignored: it is still running after one.)
 "$R" "$T/anim.scene" -o "$T/tx/c.png" --frames 100000 --size 512x512 >/dev/null 2>&1 &
 pid=$!
 sleep 1
 kill -INT $pid 2>/dev/null
+sleep 0.2
+kill -0 $pid 2>/dev/null || fail "a SIGINT that the caller ignores ended a --frames run"
+kill -TERM $pid 2>/dev/null
 wait $pid 2>/dev/null
 [ -z "$(ls -A "$T/tx" | grep -e '^\.lux-' -e '^c-')" ] || fail "an interrupted --frames run left: $(ls -A "$T/tx" | head -5)"
+# a single image interrupted at various times (rendering or writing its 8192 x 8192 PNG, which
+# takes a second or two): the whole image or none, and no temporary file
+printf 'size 8192 8192\nclear\n' >"$T/huge.scene"
+for d in 0.3 0.8 1.3 1.8; do
+    "$R" "$T/huge.scene" -o "$T/tx/h.png" --threads 1 >/dev/null 2>&1 &
+    pid=$!
+    sleep $d
+    kill -TERM $pid 2>/dev/null
+    wait $pid 2>/dev/null
+    [ -z "$(ls -A "$T/tx" | grep -e '^\.lux-')" ] || fail "a single render interrupted after ${d}s left: $(ls -A "$T/tx" | head -5)"
+    [ ! -e "$T/tx/h.png" ] || is_whole_png "$T/tx/h.png"
+    rm -f "$T/tx/h.png"
+done
 
 # ---- output that cannot be written: an error, and no PNG left behind ----------------------------
 if [ -w /dev/full ]; then
