@@ -132,7 +132,7 @@ light_text=$(awk -v l="$light_srcs" 'BEGIN { n = split(l, a, " "); for (i = 1; i
 # --- stack -------------------------------------------------------------------------------------
 cifiles=$(find "$build/cortex-m0plus/lib" -name '*.ci' 2>/dev/null | sort)
 if [ -n "$cifiles" ]; then
-  awk -f "$dir/stack-depth.awk" $cifiles >"$work/stack"
+  awk -v targets="$dir/stack-targets.txt" -f "$dir/stack-depth.awk" $cifiles >"$work/stack" || true
 else
   echo "depth ?" >"$work/stack"
 fi
@@ -271,14 +271,20 @@ bands + measured stack = $(( ${context:-0} + ${work_min:-0} + 15360 + ${stack_me
 ## Stack depth (static, Cortex-M0+)
 
 From \`-fstack-usage\` and \`-fcallgraph-info=su\` (\`embedded/stack-depth.awk\`): frame sizes summed along
-the deepest call chain from a public entry point. Indirect calls are bounded by the deepest function
-that could be a pointer target (one nobody calls directly), iterated; the application's flush
-callback comes on top of this.
+the deepest call chain from a public entry point. GCC's call graph does not follow a call through a
+function pointer, so \`embedded/stack-targets.txt\` says where each of the core's four can go (the
+job functions, the span loops, the per-pixel shading; the application's job runner and flush
+callback), and the analysis refuses to give a bound if a pointer or a pointer target is missing
+from it (\`make test-cross\` checks that, with negative controls, and that the bound is not below
+the measured stack). The bound is context-insensitive (any job may follow any call of the job
+runner), so it is safe, not tight. On top of it: the application's job runner and flush callback,
+and libgcc's helpers (the external functions below).
 
-- worst case: **$(sget depth) bytes**, from \`$(sget root)\`
+- worst case: **$(sget depth) bytes**, from \`$(sget root)\` (measured for the bunny: $stack_meas)
 - chain: $(sget chain)
-- bound used for an indirect call: $(sget indirect_bound) bytes; unbounded (recursion through pointers possible): $(sget unbounded)
-- direct recursion: $(sget recursion); dynamic (unbounded) frames: $(sget dynamic)
+- a bound (every indirect call's targets known, no recursion): $(sget bounded); problems: $(sget errors)
+- recursion: $(sget recursion); dynamic (unbounded) frames: $(sget dynamic)
+- indirect calls into the application: $(sget outside)
 - largest single frame: $(sget max_frame)
 - functions called but not defined in the core (libgcc, memset...): $(sget external)
 

@@ -1,19 +1,35 @@
 # stack-depth.awk: worst-case stack depth from GCC's call graphs (-fcallgraph-info=su, *.ci files).
 #
-#   awk -f embedded/stack-depth.awk build/cortex-m0plus/lib/*.ci build/cortex-m0plus/lib/*/*.ci
+#   awk -v targets=embedded/stack-targets.txt -f embedded/stack-depth.awk build/cortex-m0plus/lib/*.ci ...
 #
 # Each function's frame (bytes, from -fstack-usage) plus the deepest of its callees, summed along the
-# deepest chain. Indirect calls (function pointers) cannot be followed by the compiler; they are
-# bounded here by the deepest function that could be a pointer target: any function nobody calls
-# directly that is not a public entry point (lux_ followed by a letter). That bound is iterated
-# (pointer targets may call through pointers again) until it stops changing; if it keeps growing,
-# recursion through pointers is possible and is reported. Direct recursion is reported too.
-# Output: lines "key value" (depth, chain, root, unbounded, dynamic, missing), read by report.sh.
+# deepest chain from a root. GCC records a call through a function pointer only as a call to
+# "__indirect_call"; the targets file says, for each function that makes one, which functions the
+# pointer can hold (or that it is the application's, `outside`), so an indirect call costs the
+# deepest of those. Roots: the public entry points (lux_ followed by a letter) and the functions
+# the targets file names as roots. The file must be complete, or the result is no bound: every
+# indirect call needs a line, every pattern must match a function, and every function that nothing
+# calls directly must be a root or a listed target; what is missing is reported under `errors`
+# (and the exit status is 1). Recursion (direct, or through pointers) is reported too.
+# Output: lines "key value" (depth, root, chain, bounded, errors, recursion, dynamic, outside,
+# external, max_frame), read by report.sh.
 function field(s, key,    i, r) {
     i = index(s, key ": \"")
     if (i == 0) return ""
     r = substr(s, i + length(key) + 3)
     return substr(r, 1, index(r, "\"") - 1)
+}
+BEGIN {
+    if (targets == "") { print "errors no targets file (-v targets=FILE)"; exit 1 }
+    nt = 0
+    while ((getline line < targets) > 0) {
+        if (line ~ /^[ \t]*(#|$)/) continue
+        n = split(line, w, /[ \t]+/)
+        if (w[2] == "outside") { outside[w[1]] = 1; continue }
+        nt++; t_caller[nt] = w[1]; t_pat[nt] = w[2]; t_hits[nt] = 0
+        has_line[w[1]] = 1
+    }
+    close(targets)
 }
 /^node:/ {
     t = field($0, "title"); l = field($0, "label")
@@ -33,18 +49,32 @@ function field(s, key,    i, r) {
     key = s SUBSEP d
     if (!(key in edge)) { edge[key] = 1; ncallee[s]++; callee[s, ncallee[s]] = d }
     if (d != "__indirect_call") called[d] = 1
+    else indirect[s] = 1
     next
 }
-# depth(f) with indirect calls bounded by `ind`; memo per round; cycles flagged.
+function add_error(msg) { errors = errors (errors == "" ? "" : "; ") msg }
+# deepest function the pointer of `f` can hold (its callee of most depth in tchild[f])
+function indirect_depth(f,    i, g, d, best, bg) {
+    best = 0; bg = ""
+    for (i = 1; i <= nt; i++) {
+        if (t_caller[i] != f) continue
+        for (g in defined)
+            if (g ~ t_pat[i]) {
+                d = depth(g)
+                if (d > best || bg == "") { best = d; bg = g }
+            }
+    }
+    tchild[f] = bg
+    return best
+}
 function depth(f,    i, c, d, best, bc) {
-    if (f == "__indirect_call") { via[f] = ind_via; return ind }
     if (f in memo) return memo[f]
     if (f in onpath) { recursion = recursion " " f; return 0 }
     onpath[f] = 1
     best = 0; bc = ""
     for (i = 1; i <= ncallee[f]; i++) {
         c = callee[f, i]
-        d = depth(c)
+        d = c == "__indirect_call" ? indirect_depth(f) : depth(c)
         if (d > best) { best = d; bc = c }
     }
     delete onpath[f]
@@ -55,32 +85,36 @@ function depth(f,    i, c, d, best, bc) {
 function chain(f,    s, n) {
     s = ""; n = 0
     while (f != "" && n < 64) {
-        if (f == "__indirect_call") { s = s " -> (indirect) " ind_via_chain; break }
         s = s (s == "" ? "" : " -> ") f "(" frame[f] ")"
-        f = next_of[f]; n++
+        if (next_of[f] == "__indirect_call") { s = s " -> (indirect)"; f = tchild[f] }
+        else f = next_of[f]
+        n++
     }
     return s
 }
 END {
-    ind = 0; ind_via = ""; unbounded = 0
-    for (round = 1; round <= 8; round++) {
-        delete memo; recursion = ""
-        best = -1; bestf = ""
-        for (f in defined)
-            if (!(f in called) && f !~ /^lux_[a-z]/) {
-                d = depth(f)
-                if (d > best) { best = d; bestf = f }
-            }
-        if (best < 0) best = 0
-        if (best == ind) break
-        ind = best; ind_via = bestf
-        ind_via_chain = chain(bestf)
+    if (errors != "") { print "errors " errors; exit 1 }
+    # the table: complete for this build
+    for (f in indirect)
+        if (!(f in has_line) && !(f in outside)) add_error("indirect call in " f " has no line in " targets)
+    for (i = 1; i <= nt; i++) {
+        if (t_caller[i] == "root") continue
+        if (!(t_caller[i] in indirect) && (t_caller[i] in defined))
+            add_error(t_caller[i] " makes no indirect call (a stale line)")
     }
-    if (round > 8) unbounded = 1
-    delete memo
+    for (g in defined) {
+        hit = 0
+        for (i = 1; i <= nt; i++)
+            if (g ~ t_pat[i]) { t_hits[i]++; hit = 1; if (t_caller[i] == "root") root_fn[g] = 1 }
+        if (!hit && !(g in called) && g !~ /^lux_[a-z]/)
+            add_error(g " is called by nothing directly: a pointer target missing from " targets "?")
+    }
+    for (i = 1; i <= nt; i++)
+        if (!t_hits[i]) add_error("pattern for " t_caller[i] " matches no function: " t_pat[i])
+    recursion = ""
     top = -1; root = ""
     for (f in defined)
-        if (f ~ /^lux_[a-z]/) {
+        if (f ~ /^lux_[a-z]/ || (f in root_fn)) {
             d = depth(f)
             if (d > top) { top = d; root = f }
         }
@@ -88,14 +122,17 @@ END {
     print "depth " top
     print "root " root
     print "chain " chain(root)
-    print "indirect_bound " ind
-    print "unbounded " unbounded
+    print "bounded " (errors == "" && recursion == "" ? "yes" : "no")
+    print "errors " (errors == "" ? "none" : errors)
     print "recursion " (recursion == "" ? "none" : recursion)
     dyn = ""; for (f in dynamic) dyn = dyn " " f
     print "dynamic " (dyn == "" ? "none" : dyn)
+    out = ""; for (f in outside) if (f in indirect) out = out " " f
+    print "outside " (out == "" ? "none" : out)
     miss = ""; for (f in frame) if (!(f in defined) && f != "__indirect_call") miss = miss " " f
     print "external " (miss == "" ? "none" : miss)
     maxf = 0; maxn = ""
     for (f in defined) if (frame[f] > maxf) { maxf = frame[f]; maxn = f }
     print "max_frame " maxf " " maxn
+    if (errors != "" || recursion != "") exit 1
 }

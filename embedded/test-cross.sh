@@ -49,5 +49,32 @@ for v in 0 1; do
     fail=1
   fi
 done
+# the static stack bound (Cortex-M0+): every indirect call's targets known (embedded/stack-targets.txt),
+# no recursion, and not below what the bunny firmware measured (painted stack); the analysis must
+# also refuse a table that forgets a pointer (negative controls)
+ci=$(find "$build/cortex-m0plus/lib" -name '*.ci' | sort)
+table=$dir/stack-targets.txt
+if awk -v targets="$table" -f "$dir/stack-depth.awk" $ci >"$out/stack.txt"; then
+  bound=$(sed -n 's/^depth //p' "$out/stack.txt")
+  meas=$(sed -n 's/.* stack=\([0-9]*\).*/\1/p' "$out/cortex-m0plus.txt")
+  if [ -n "$meas" ] && [ "$meas" -le "$bound" ]; then
+    echo "test-cross: static stack bound $bound bytes (Cortex-M0+ core), measured $meas"
+  else
+    echo "test-cross: FAILED: static stack bound '$bound' below the measured '$meas'" >&2
+    fail=1
+  fi
+else
+  cat "$out/stack.txt" >&2
+  echo "test-cross: FAILED: no static stack bound" >&2
+  fail=1
+fi
+for drop in 'lib/raster/raster.c:span_phong ' 'lux__run_jobs ' 'root '; do
+  grep -v "^$drop" "$table" >"$out/stack-neg.txt"
+  if awk -v targets="$out/stack-neg.txt" -f "$dir/stack-depth.awk" $ci >"$out/stack-neg.out" ||
+     ! grep -q '^errors .*[a-z]' "$out/stack-neg.out" || grep -q '^errors none' "$out/stack-neg.out"; then
+    echo "test-cross: FAILED: the stack analysis accepted a table without '$drop'" >&2
+    fail=1
+  fi
+done
 [ $fail = 0 ] && echo "test-cross: every target's checksum equals the host's ($ref)"
 exit $fail
