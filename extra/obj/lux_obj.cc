@@ -25,8 +25,12 @@
 #include <memory>
 #include <new>
 #include <sstream>
+#include <set>
+#include <streambuf>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include <fcntl.h>
@@ -385,8 +389,9 @@ std::string dir_of(const std::string &path)
 
 // An MTL file, read only if it is a regular file (a FIFO would block, /dev/zero never ends) of at
 // most LUX_OBJ_MAX_MTL_SIZE bytes. 1: read; 0: not readable, which the caller treats like a
-// missing file (a warning); -1: too large (an error).
-int read_mtl(const std::string &path, std::string *out, LoadError *e)
+// missing file (a warning); -1: too large (an error); 2: its *id is in `done` (not read again).
+int read_mtl(const std::string &path, std::string *out, LoadError *e, std::pair<dev_t, ino_t> *id,
+             const std::set<std::pair<dev_t, ino_t> > &done)
 {
     e->line = 0;
     struct stat st;
@@ -399,6 +404,9 @@ int read_mtl(const std::string &path, std::string *out, LoadError *e)
         e->message = "not a regular file";
         return 0;
     }
+    *id = std::make_pair(st.st_dev, st.st_ino);
+    if (done.count(*id))
+        return 2;
     const char *too_large = "MTL file larger than 64 MiB";
     if (static_cast<unsigned long long>(st.st_size) > LUX_OBJ_MAX_MTL_SIZE) {
         e->message = too_large;
@@ -415,6 +423,7 @@ int read_mtl(const std::string &path, std::string *out, LoadError *e)
         e->message = "not a regular file";
         return 0;
     }
+    *id = std::make_pair(st.st_dev, st.st_ino);
     out->clear();
     char buf[65536];
     for (;;) {
@@ -501,13 +510,91 @@ bool check_material(const tinyobj::material_t &m, const std::string &text, size_
     return false;
 }
 
+// The warnings of a load, bounded: tinyobjloader appends a line for every unknown `usemtl`, so a
+// large OBJ could build a string several times its own size (1,000,000 such lines: 40 MB, kept
+// with the mesh). Kept: the first kMaxLines distinct lines (kMaxBytes at most); repeats are
+// dropped, the rest only counted.
+class Warnings {
+  public:
+    Warnings() : more_(0) {}
+    bool full() const { return seen_.size() >= kMaxLines; }
+    void drop() { more_++; }
+    // Take the lines added to w since the last call (all of it if `all`, else its whole lines).
+    void take(std::string *w, bool all)
+    {
+        size_t end = all ? w->size() : w->rfind('\n') + 1;  // npos + 1 == 0: nothing yet
+        for (size_t i = 0; i < end;) {
+            size_t e = w->find('\n', i);
+            e = (e == std::string::npos || e >= end) ? end : e + 1;
+            std::string line = w->substr(i, e - i);
+            if (line.back() != '\n')
+                line += '\n';
+            i = e;
+            if (seen_.count(line))
+                continue;  // a repeat says nothing new
+            if (full() || kept_.size() + line.size() > kMaxBytes) {
+                more_++;
+                continue;
+            }
+            seen_.insert(line);
+            kept_ += line;
+        }
+        w->erase(0, end);
+    }
+    std::string text() const
+    {
+        if (!more_)
+            return kept_;
+        return kept_ + std::to_string(more_) +
+               " more warning lines not listed (beyond the first " + std::to_string(kMaxLines) +
+               " different ones)\n";
+    }
+
+  private:
+    static const size_t kMaxLines = 100, kMaxBytes = 16384;
+    std::string kept_;
+    std::set<std::string> seen_;
+    size_t more_;
+};
+
+// LoadObj's input: the text in place, 64 KiB at a time; before each piece the warnings of the
+// previous one are taken into `warnings` (LoadObj only appends to its warning string).
+class ChunkBuf : public std::streambuf {
+  public:
+    ChunkBuf(const char *p, size_t n, std::string *warn, Warnings *w)
+        : p_(p), n_(n), at_(0), warn_(warn), w_(w) {}
+
+  protected:
+    int_type underflow() override
+    {
+        if (gptr() < egptr())
+            return traits_type::to_int_type(*gptr());
+        if (at_ == n_)
+            return traits_type::eof();
+        w_->take(warn_, false);
+        size_t k = std::min<size_t>(65536, n_ - at_);
+        char *b = const_cast<char *>(p_ + at_);  // never written: no putback area is set
+        setg(b, b, b + k);
+        at_ += k;
+        return traits_type::to_int_type(*b);
+    }
+
+  private:
+    const char *p_;
+    size_t n_, at_;
+    std::string *warn_;
+    Warnings *w_;
+};
+
 // `mtllib` files relative to the OBJ's folder (tinyobjloader's own reader splits its search path
 // at ':' and would misread such folder names). A missing or unreadable MTL is a warning; one that
 // is too large or holds a bad value is an error, kept here (LoadObj has no way to stop) and
-// reported after LoadObj under the MTL's name.
+// reported after LoadObj under the MTL's name. A file already read under another name (a.mtl,
+// ./a.mtl) is not read again: that only added copies no `usemtl` could reach, and cost a read of
+// up to LUX_OBJ_MAX_MTL_SIZE each time.
 class MtlReader : public tinyobj::MaterialReader {
   public:
-    explicit MtlReader(const std::string &dir) : dir_(dir), failed_(false) {}
+    MtlReader(const std::string &dir, Warnings *w) : dir_(dir), w_(w), failed_(false) {}
     bool operator()(const std::string &id, std::vector<tinyobj::material_t> *materials,
                     std::map<std::string, int> *map, std::string *warn,
                     std::string *err) override
@@ -518,16 +605,37 @@ class MtlReader : public tinyobj::MaterialReader {
         std::string text;
         LoadError e;
         size_t skip = 0;
-        int r = read_mtl(path, &text, &e);
+        std::pair<dev_t, ino_t> id_read(0, 0);
+        int r = read_mtl(path, &text, &e, &id_read, read_);
+        if (r == 2)
+            return true;  // read already
         if (r < 0)
             return fail(path, e);
         if (r == 0 || !check_encoding(text, &skip, &e)) {
-            if (warn)
+            // one line per name: a single `mtllib` line may list very many
+            if (w_->full())
+                w_->drop();
+            else if (warn)
                 *warn += path + ": " + e.message + " (materials not loaded)\n";
             return false;
         }
         text.erase(0, skip);
         size_t first = materials->size();
+        // count first: LoadMtl keeps about 2 KB per material (a 4 MiB MTL took 1 GB)
+        size_t count = first;
+        for_each_line(text.data(), text.size(), [&](const Line &l) {
+            if (mtl_key(l, "newmtl") && ++count > LUX_OBJ_MAX_MATERIALS) {
+                e.line = l.no;
+                return false;
+            }
+            return true;
+        });
+        if (count == first)
+            count++;  // no `newmtl`: the whole file is one material
+        if (count > LUX_OBJ_MAX_MATERIALS) {
+            e.message = "more than " + std::to_string(LUX_OBJ_MAX_MATERIALS) + " materials";
+            return fail(path, e);
+        }
         {
             std::istringstream in(text);
             tinyobj::LoadMtl(map, materials, &in, warn, err);
@@ -535,6 +643,7 @@ class MtlReader : public tinyobj::MaterialReader {
         for (size_t k = first; k < materials->size(); k++)
             if (!check_material((*materials)[k], text, k - first, &e))
                 return fail(path, e);
+        read_.insert(id_read);
         return true;
     }
     bool failed() const { return failed_; }
@@ -550,6 +659,8 @@ class MtlReader : public tinyobj::MaterialReader {
         return false;
     }
     std::string dir_;
+    Warnings *w_;
+    std::set<std::pair<dev_t, ino_t> > read_;
     bool failed_;
     std::string error_path_;
     LoadError error_;
@@ -603,12 +714,16 @@ int load(const char *data, size_t size, const std::string &name, const char *mtl
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
     std::string warn, terr;
-    std::istringstream in(text.substr(skip));
-    text.clear();
-    MtlReader mtl(mtl_dir ? mtl_dir : "");
+    Warnings warnings;
+    ChunkBuf buf(text.data() + skip, text.size() - skip, &warn, &warnings);
+    std::istream in(&buf);
+    MtlReader mtl(mtl_dir ? mtl_dir : "", &warnings);
     // no reader: LoadObj skips `mtllib` without opening anything
     bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &terr, &in,
                                mtl_dir ? &mtl : nullptr, false, false);
+    std::string().swap(text);
+    warnings.take(&warn, true);
+    warn = warnings.text();
     if (mtl.failed()) {
         set_err(err, err_size, mtl.error_path(), mtl.error());
         return -1;
@@ -1111,38 +1226,40 @@ int smooth(lux_obj_mesh *m, float crease, char *err, size_t err_size)
     std::vector<double>().swap(fn);  // room for the vertex arrays below
     std::vector<uint32_t>().swap(around);
 
-    // one vertex per distinct (position, normal), numbered in triangle order
-    std::vector<float> pos(m->positions, m->positions + 3 * static_cast<size_t>(m->vertex_count));
-    std::vector<float> nrm(3 * static_cast<size_t>(m->vertex_count), 0.0f);
-    if (m->normals)
-        nrm.assign(m->normals, m->normals + 3 * static_cast<size_t>(m->vertex_count));
-    std::vector<int> vp(m->vertex_position, m->vertex_position + m->vertex_count);
+    // one vertex per distinct (position, normal) the triangles use, numbered in triangle order:
+    // triangles with normals keep their vertices, the others get new ones; vertices only they used
+    // are dropped (kept, they broke that rule and could take the mesh past LUX_OBJ_MAX_COUNT)
+    std::vector<float> pos, nrm;
+    std::vector<int> vp;
+    std::vector<uint32_t> kept(static_cast<size_t>(m->vertex_count), UINT32_MAX);
     std::unordered_map<NormalKey, uint32_t, NormalKeyHash> ids;
-    std::vector<uint32_t> idx(m->indices, m->indices + 3 * T);
+    std::vector<uint32_t> idx(3 * T);
     for (size_t t = 0; t < T; t++) {
-        if (m->triangle_normals[t])
-            continue;
         for (int c = 0; c < 3; c++) {
             uint32_t vtx = m->indices[3 * t + static_cast<size_t>(c)];
             int p = m->vertex_position[vtx];
-            const float *n = &cn[9 * t + 3 * static_cast<size_t>(c)];
-            NormalKey key = {p, bits(n[0]), bits(n[1]), bits(n[2])};
-            auto it = ids.find(key);
-            if (it == ids.end()) {
-                if (pos.size() / 3 >= static_cast<size_t>(LUX_OBJ_MAX_COUNT)) {
+            const float *n = m->triangle_normals[t] ? m->normals + 3 * static_cast<size_t>(vtx)
+                                                    : &cn[9 * t + 3 * static_cast<size_t>(c)];
+            uint32_t *id = &kept[vtx];
+            if (!m->triangle_normals[t]) {
+                NormalKey key = {p, bits(n[0]), bits(n[1]), bits(n[2])};
+                id = &ids.emplace(key, UINT32_MAX).first->second;
+            }
+            if (*id == UINT32_MAX) {
+                if (vp.size() >= static_cast<size_t>(LUX_OBJ_MAX_COUNT)) {
                     if (err && err_size)
                         std::snprintf(err, err_size, "smooth normals: more than %d vertices",
                                       LUX_OBJ_MAX_COUNT);
                     return -1;
                 }
-                it = ids.emplace(key, static_cast<uint32_t>(pos.size() / 3)).first;
+                *id = static_cast<uint32_t>(vp.size());
                 for (int k = 0; k < 3; k++) {
-                    pos.push_back(m->positions[3 * vtx + static_cast<uint32_t>(k)]);
+                    pos.push_back(m->positions[3 * static_cast<size_t>(vtx) + static_cast<size_t>(k)]);
                     nrm.push_back(n[k]);
                 }
                 vp.push_back(p);
             }
-            idx[3 * t + static_cast<size_t>(c)] = it->second;
+            idx[3 * t + static_cast<size_t>(c)] = *id;
         }
     }
     // commit (all allocations first, so a failure leaves the mesh as it was)

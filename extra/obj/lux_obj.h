@@ -21,8 +21,8 @@
  * 0, not an integer, or out of range (including negative indices reaching before the first vertex),
  * a face with fewer than 3 or more than 255 corners, more than LUX_OBJ_MAX_COUNT positions, normals
  * or triangles, and a file with no face at all. In an MTL read, refused as "MTL:LINE: message" (or
- * "MTL: message"): more than LUX_OBJ_MAX_MTL_SIZE bytes, and a Ka, Kd, Ks, Ke, Ns, d or Tr value that
- * is not a finite number. A missing or unreadable MTL file, one that is not a regular file (a
+ * "MTL: message"): more than LUX_OBJ_MAX_MTL_SIZE bytes, more than LUX_OBJ_MAX_MATERIALS materials
+ * in the mesh, and a Ka, Kd, Ks, Ke, Ns, d or Tr value that is not a finite number. A missing or unreadable MTL file, one that is not a regular file (a
  * directory, FIFO or device: never opened) or an unknown `usemtl` name is not an error: those faces
  * keep the current material (listed in mesh->warnings).
  */
@@ -45,6 +45,8 @@ extern "C" {
 #define LUX_OBJ_MAX_FILE_SIZE ((size_t)1 << 30)
 /* The largest MTL file read (bytes). */
 #define LUX_OBJ_MAX_MTL_SIZE ((size_t)64 << 20)
+/* The most materials of a mesh, all its MTL files together (tinyobjloader keeps about 2 KB each). */
+#define LUX_OBJ_MAX_MATERIALS 65536
 
 /* Flags of lux_obj_load_flags and lux_obj_draw */
 #define LUX_OBJ_MTL 1u  /* load: read the `mtllib` files; draw: set each face's MTL material */
@@ -97,9 +99,12 @@ void lux_obj_free(lux_obj_mesh *mesh);
  * face normal is within crease_degrees of this triangle's own, normalised. crease_degrees >= 180
  * averages all of them; 0 gives flat facets. A corner whose sum is zero (degenerate faces) gets its
  * face normal, or (0, 0, 1). Triangles with normals from the file are not changed. 0 or -1 with a
- * message (out of memory, crease not a number). Time about O(n log n) in the corners; only where
- * very many unrelated faces meet at one position (junk) may the normals there be approximate,
- * once a fixed work budget is spent. */
+ * message (out of memory, crease not a number, more than LUX_OBJ_MAX_COUNT vertices). Time about
+ * O(n log n) in the corners, within a fixed work budget for the whole mesh (2^26 + 48 steps per
+ * triangle: the same on every run). Only junk spends it (very many unrelated faces meeting at one
+ * position); from then on, at positions of more than 64 distinct face normals (in position order,
+ * so possibly good ones after the junk) normals may be approximate: near the crease angle, faces
+ * are counted in or out a few dozen at a time. */
 int lux_obj_smooth_normals(lux_obj_mesh *mesh, float crease_degrees, char *err, size_t err_size);
 
 /* Draw the mesh with lux_draw_elements (LUX_TRIANGLES, LUX_UNSIGNED_INT), one call for each run of

@@ -366,6 +366,90 @@ static void test_mtl_only_when_asked(void **state)
     assert_int_equal(unlink(tmp_path("big.mtl")), 0);
 }
 
+/* An MTL's materials are bounded by count, not only by bytes (tinyobjloader keeps about 2 KB per
+ * `newmtl`: a 4 MiB MTL took 1 GB); one file named twice (a.mtl, ./a.mtl) is read once. */
+static void test_mtl_limits(void **state)
+{
+    text t = {NULL, 0, 0};
+    lux_obj_mesh *m = NULL;
+    char err[1024], where[64];
+    int i;
+    (void)state;
+    for (i = 0; i < LUX_OBJ_MAX_MATERIALS; i++)
+        appendf(&t, "newmtl m%d\nKd 1 0 0\n", i);
+    write_file("lim.mtl", t.p, t.n);
+    write_file("lim.obj", "mtllib lim.mtl\nusemtl m65535\n" TRI "f 1 2 3\n",
+               strlen("mtllib lim.mtl\nusemtl m65535\n" TRI "f 1 2 3\n"));
+    if (lux_obj_load(tmp_path("lim.obj"), &m, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    assert_int_equal(m->material_count, LUX_OBJ_MAX_MATERIALS);
+    assert_int_equal(m->triangle_material[0], LUX_OBJ_MAX_MATERIALS - 1);
+    lux_obj_free(m);
+    appendf(&t, "newmtl one_more\n");
+    write_file("lim.mtl", t.p, t.n);
+    snprintf(where, sizeof where, "lim.mtl:%d: ", 2 * LUX_OBJ_MAX_MATERIALS + 1);
+    expect_mtl_refusal("lim.obj", where, "more than 65536 materials");
+    free(t.p);
+
+    /* the limit is on the whole mesh: two files of 40000 each */
+    t.p = NULL, t.n = t.cap = 0;
+    for (i = 0; i < 40000; i++)
+        appendf(&t, "newmtl m%d\n", i);
+    write_file("lim2.mtl", t.p, t.n);
+    write_file("lim3.mtl", t.p, t.n);
+    free(t.p);
+    write_file("lim2.obj", "mtllib lim2.mtl\nmtllib lim3.mtl\n" TRI "f 1 2 3\n",
+               strlen("mtllib lim2.mtl\nmtllib lim3.mtl\n" TRI "f 1 2 3\n"));
+    expect_mtl_refusal("lim2.obj", "lim3.mtl:25537: ", "more than 65536 materials");
+
+    /* the same file under three names: read once (a second read only added unreachable copies) */
+    write_file("one.mtl", "newmtl a\nKd 1 0 0\nnewmtl b\n", strlen("newmtl a\nKd 1 0 0\nnewmtl b\n"));
+    write_file("one.obj", "mtllib one.mtl\nmtllib ./one.mtl\nmtllib .//one.mtl\nusemtl b\n" TRI "f 1 2 3\n",
+               strlen("mtllib one.mtl\nmtllib ./one.mtl\nmtllib .//one.mtl\nusemtl b\n" TRI "f 1 2 3\n"));
+    if (lux_obj_load(tmp_path("one.obj"), &m, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    assert_int_equal(m->material_count, 2);
+    assert_int_equal(m->triangle_material[0], 1);
+    lux_obj_free(m);
+}
+
+/* tinyobjloader adds a warning line for every unknown `usemtl`: 1,000,000 such lines (14 MB) made
+ * 40 MB of warnings, kept with the mesh. Now repeats are dropped and at most the first 100 lines
+ * kept, with a count of the rest; a later, different warning (a missing MTL) is still listed. */
+static void test_warnings_bounded(void **state)
+{
+    text t = {NULL, 0, 0};
+    lux_obj_mesh *m = NULL;
+    char err[1024];
+    int i;
+    (void)state;
+    appendf(&t, TRI "f 1 2 3\n");
+    for (i = 0; i < 1000000; i++)
+        appendf(&t, "usemtl nosuch\n");
+    appendf(&t, "mtllib gone.mtl\n");
+    for (i = 0; i < 300000; i++)
+        appendf(&t, "usemtl n%d\nf 1 2 3\n", i);
+    write_file("warn.obj", t.p, t.n);
+    free(t.p);
+    if (lux_obj_load(tmp_path("warn.obj"), &m, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    assert_int_equal(m->triangle_count, 300001);
+    assert_true(strlen(m->warnings) <= 20000);
+    assert_non_null(strstr(m->warnings, "material [ 'nosuch' ] not found"));
+    assert_null(strstr(strstr(m->warnings, "'nosuch'") + 1, "'nosuch'")); /* once */
+    assert_non_null(strstr(m->warnings, "gone.mtl: cannot open"));
+    assert_non_null(strstr(m->warnings, "material [ 'n0' ] not found"));
+    assert_non_null(strstr(m->warnings, "more warning lines not listed"));
+    assert_int_equal(m->warnings[strlen(m->warnings) - 1], '\n');
+    lux_obj_free(m);
+
+    /* a few warnings are all kept, as they were */
+    m = load_text("usemtl a\nusemtl b\nusemtl a\n" TRI "f 1 2 3\n");
+    assert_string_equal(m->warnings, "material [ 'a' ] not found in .mtl\n"
+                                     "material [ 'b' ] not found in .mtl\n");
+    lux_obj_free(m);
+}
+
 /* ---- smooth normals ------------------------------------------------------------------------- */
 
 static const char *cube_text =
@@ -400,11 +484,14 @@ static void test_smooth_normals(void **state)
             assert_int_equal(first[pos], v); /* one vertex per position */
         }
     }
+    /* and no other: the vertices without normals the triangles used before are gone */
+    assert_int_equal(m->vertex_count, 8);
     lux_obj_free(m);
 
     /* crease 60: the faces meet at 90 degrees, so every corner keeps its face's normal */
     m = load_text(cube_text);
     assert_int_equal(lux_obj_smooth_normals(m, 60, err, sizeof err), 0);
+    assert_int_equal(m->vertex_count, 24); /* 8 corners of 3 faces each */
     for (i = 0; i < 3 * m->triangle_count; i += 3) {
         const float *n = m->normals + 3 * m->indices[i];
         assert_float_equal(fabsf(n[0]) + fabsf(n[1]) + fabsf(n[2]), 1.0f, 1e-6f);
@@ -778,6 +865,8 @@ int main(void)
         cmocka_unit_test(test_materials),
         cmocka_unit_test(test_mtl_errors),
         cmocka_unit_test(test_mtl_only_when_asked),
+        cmocka_unit_test(test_mtl_limits),
+        cmocka_unit_test(test_warnings_bounded),
         cmocka_unit_test(test_smooth_normals),
         cmocka_unit_test(test_smooth_degenerate_fan),
         cmocka_unit_test(test_smooth_wide_fan),
