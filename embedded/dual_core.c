@@ -2,9 +2,10 @@
 #include "dual_core.h"
 
 /* A full barrier: the other core sees every store before it sees the next (GCC's builtin: dmb on
- * Armv6-M and v7-M, fence on RISC-V, mfence on x86-64). */
+ * Armv6-M and v7-M, fence on RISC-V, memw on Xtensa, mfence on x86-64). */
 #ifndef LUX_DUAL_FENCE
 #define LUX_DUAL_FENCE() __sync_synchronize()
+#define LUX_DUAL_ATOMIC 1
 #endif
 #ifndef LUX_DUAL_IDLE
 #define LUX_DUAL_IDLE() ((void)0)
@@ -13,10 +14,38 @@
 #define LUX_DUAL_WAKE() ((void)0)
 #endif
 
+/* The words one core writes while the other reads them: a word load followed by the barrier, the
+ * barrier followed by a word store. GCC's atomic builtins compile to exactly that (ldr + dmb,
+ * dmb + str on Arm, lw + fence / fence + sw on rv32imc: no exclusive or AMO instruction, no
+ * library call) and also tell the C memory model, and ThreadSanitizer in the host test, that the
+ * words hand the batch over; plain volatile accesses would be a data race there. With a
+ * LUX_DUAL_FENCE of the caller's, its barrier around volatile accesses. */
+static uint32_t get(const volatile uint32_t *p)
+{
+#ifdef LUX_DUAL_ATOMIC
+    return __atomic_load_n(p, __ATOMIC_ACQUIRE);
+#else
+    uint32_t v = *p;
+    LUX_DUAL_FENCE();
+    return v;
+#endif
+}
+
+static void put(volatile uint32_t *p, uint32_t v)
+{
+#ifdef LUX_DUAL_ATOMIC
+    __atomic_store_n(p, v, __ATOMIC_RELEASE);
+#else
+    LUX_DUAL_FENCE();
+    *p = v;
+#endif
+}
+
 void lux_dual_core_init(lux_dual_core *dc)
 {
     dc->posted = dc->done = 0;
     dc->quit = 0;
+    dc->busy = 0;
     dc->fn = 0;
     dc->arg = 0;
     dc->count = 0;
@@ -27,45 +56,48 @@ void lux_dual_core_run(void *runner, lux_job_fn fn, void *arg, int count)
 {
     lux_dual_core *dc = (lux_dual_core *)runner;
     if (count <= 0) return;
-    if (count == 1) { fn(arg, 0); return; } /* nothing for core 1 */
+    /* count 1: nothing for core 1; busy: a job of the batch in flight (on either core) runs a
+     * batch of its own, which runs on that core alone (posting it would overwrite the batch core 1
+     * is reading, and its waits would never end) */
+    if (count == 1 || dc->busy) {
+        for (int i = 0; i < count; i++) fn(arg, i);
+        return;
+    }
+    dc->busy = 1;
     dc->fn = fn;
     dc->arg = arg;
     dc->count = count;
     uint32_t batch = dc->posted + 1u;
-    LUX_DUAL_FENCE(); /* the batch is written before its number */
-    dc->posted = batch;
+    put(&dc->posted, batch); /* the batch is written before its number */
     LUX_DUAL_WAKE();
     for (int i = 0; i < count; i += 2) fn(arg, i);
-    while (dc->done != batch) LUX_DUAL_IDLE();
-    LUX_DUAL_FENCE(); /* core 1's results are seen before what core 0 does next */
+    while (get(&dc->done) != batch) LUX_DUAL_IDLE(); /* core 1's results are seen after it */
+    dc->busy = 0;
 }
 
 void lux_dual_core_worker(lux_dual_core *dc)
 {
     /* from the last batch done, not the last posted: a core started late still runs a batch
      * posted before it looked (core 0 waits for each batch before it posts the next) */
-    uint32_t seen = dc->done;
+    uint32_t seen = dc->done, posted;
     for (;;) {
-        while (dc->posted == seen) {
-            if (dc->quit) return;
+        while ((posted = get(&dc->posted)) == seen) { /* the batch after its number */
+            if (get(&dc->quit)) return;
             LUX_DUAL_IDLE();
         }
-        seen = dc->posted;
-        LUX_DUAL_FENCE(); /* the batch after its number */
+        seen = posted;
         lux_job_fn fn = dc->fn;
         void *arg = dc->arg;
         int count = dc->count;
         for (int i = 1; i < count; i += 2) fn(arg, i);
-        LUX_DUAL_FENCE(); /* the results before the word that says so */
-        dc->done = seen;
+        put(&dc->done, seen); /* the results before the word that says so */
         LUX_DUAL_WAKE();
     }
 }
 
 void lux_dual_core_stop(lux_dual_core *dc)
 {
-    LUX_DUAL_FENCE();
-    dc->quit = 1;
+    put(&dc->quit, 1);
     LUX_DUAL_WAKE();
 }
 

@@ -5,7 +5,8 @@
  * (the caller of lux_finish / the draws) takes jobs 0, 2, 4, ... and core 1 jobs 1, 3, 5, ...;
  * the same index lands on the same core every frame, as lux's home indices ask (lux.h,
  * lux_jobs). Two words hand batches over: `posted` (written by core 0 only) and `done` (by core 1
- * only), each a batch number, with a full memory barrier around them.
+ * only), each a batch number, with a full memory barrier around them. A job that runs a batch
+ * itself (on either core) gets it run on its own core alone, every job once.
  *
  *   static lux_dual_core dc;                    // in RAM both cores reach
  *   lux_dual_core_init(&dc);
@@ -15,8 +16,10 @@
  *   ... lux_init, frames ...
  *   lux_dual_core_stop(&dc);                    // core 1's loop returns
  *
- * Core 1 spins between batches (LUX_DUAL_IDLE(), empty by default; define it as __WFE() with a
- * __SEV() in LUX_DUAL_WAKE() on Arm to sleep instead). Outside the core library: lux itself never
+ * Core 1 spins between batches (LUX_DUAL_IDLE(), empty by default; define it as __WFE() with
+ * __DSB(); __SEV() in LUX_DUAL_WAKE() on Arm to sleep instead: the DSB makes the word stored just
+ * before visible before the event, else the other core may wake, still read the old word and
+ * sleep again for good). Outside the core library: lux itself never
  * starts a core. Tested on the host with a thread standing in for core 1
  * (tests/render/test_dual_core.c); compiled for every cross target by `make cross`. */
 #ifndef LUX_DUAL_CORE_H
@@ -29,7 +32,8 @@
 typedef struct lux_dual_core {
     volatile uint32_t posted; /* number of the last batch core 0 handed over */
     volatile uint32_t done;   /* number of the last batch core 1 finished */
-    volatile int quit;
+    volatile uint32_t quit;
+    int busy;                 /* core 0 has a batch in flight (written by core 0 only) */
     lux_job_fn fn;            /* the posted batch */
     void *arg;
     int count;

@@ -230,9 +230,15 @@ lux_thread_pool *lux_thread_pool_create(int threads, char *err, size_t err_size)
     pthread_cond_init(&pool->done, NULL);
     /* the workers start with every signal blocked, so that signals go to the caller's threads
      * (a program's handler then runs where the program expects it, e.g. not in the middle of a
-     * frame's job) */
+     * frame's job); but not the ones a fault in a job raises, which only the faulting thread
+     * can take: blocked, POSIX leaves them undefined and Linux kills the process without calling
+     * the program's handler */
     sigset_t all, old_mask;
     sigfillset(&all);
+    sigdelset(&all, SIGSEGV);
+    sigdelset(&all, SIGBUS);
+    sigdelset(&all, SIGFPE);
+    sigdelset(&all, SIGILL);
     pthread_sigmask(SIG_SETMASK, &all, &old_mask);
     for (i = 0; i < threads - 1; i++) {
         worker_arg *wa = (worker_arg *)malloc(sizeof *wa);

@@ -38,7 +38,7 @@ int lux_thread_cpu_count(void);
 
 /* A pool of `threads` threads (1..LUX_THREADS_MAX; 0 = lux_thread_cpu_count()). A pool of 1 runs
  * every job on the caller and starts no thread. The workers block every signal (signals go to the
- * program's own threads). NULL and a message in err (may be NULL) when the count is out of range or
+ * program's own threads) but those of a fault (SIGSEGV, SIGBUS, SIGFPE, SIGILL). NULL and a message in err (may be NULL) when the count is out of range or
  * the system refuses memory or threads. */
 lux_thread_pool *lux_thread_pool_create(int threads, char *err, size_t err_size);
 

@@ -4,11 +4,13 @@
  * the batch waiting for it, and lux's tiles rendered through it give the bytes of one thread. */
 #include <pthread.h>
 #include <setjmp.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 #include <cmocka.h>
 
 #include "lux/lux.h"
@@ -64,6 +66,50 @@ static void test_batches(void **state)
         if (count == 1) { assert_int_equal(r.times[0], 1); continue; } /* (the caller's alone) */
         check_batch(&r, count, self, b);
     }
+    lux_dual_core_stop(&dc);
+    assert_int_equal(pthread_join(t, NULL), 0);
+}
+
+/* A job that runs a batch itself (on core 0 and on core 1): the inner batch runs on the calling
+ * core alone, every job once, and the outer batch still completes (it used to overwrite the
+ * posted batch under core 1 and then wait forever for a batch number already passed). */
+static ran inner[4];
+static void outer_job(void *arg, int i)
+{
+    job(arg, i);
+    if (i < 4) lux_dual_core_run(&dc, job, &inner[i], 5);
+}
+
+static void on_alarm(int sig)
+{
+    static const char msg[] = "test_dual_core: a nested batch hung\n";
+    (void)sig;
+    if (write(2, msg, sizeof msg - 1) < 0) { /* nothing more to do */ }
+    _exit(1);
+}
+
+static void test_nested(void **state)
+{
+    (void)state;
+    pthread_t t;
+    lux_dual_core_init(&dc);
+    assert_int_equal(pthread_create(&t, NULL, core1, NULL), 0);
+    signal(SIGALRM, on_alarm);
+    alarm(20);
+    for (int b = 0; b < 200; b++) {
+        ran r;
+        memset(&r, 0, sizeof r);
+        memset(inner, 0, sizeof inner);
+        lux_dual_core_run(&dc, outer_job, &r, 7);
+        check_batch(&r, 7, pthread_self(), b);
+        for (int i = 0; i < 4; i++)
+            for (int k = 0; k < 5; k++)
+                if (inner[i].times[k] != 1 || !pthread_equal(inner[i].who[k], r.who[i]))
+                    fail_msg("batch %d, outer job %d: inner job %d ran %d times (on its caller's core: %d)", b, i,
+                             k, inner[i].times[k], pthread_equal(inner[i].who[k], r.who[i]) != 0);
+        lux_dual_core_run(&dc, job, &r, 2); /* and the runner still works */
+    }
+    alarm(0);
     lux_dual_core_stop(&dc);
     assert_int_equal(pthread_join(t, NULL), 0);
 }
@@ -147,6 +193,7 @@ static void test_tiles_same_bytes(void **state)
 
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(test_batches), cmocka_unit_test(test_tiles_same_bytes)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(test_batches), cmocka_unit_test(test_nested),
+                                       cmocka_unit_test(test_tiles_same_bytes)};
     return cmocka_run_group_tests_name("dual_core (embedded/dual_core.c, a thread as core 1)", tests, NULL, NULL);
 }

@@ -5,13 +5,18 @@
 #include <dirent.h>
 #include <pthread.h>
 #include <setjmp.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <cmocka.h>
 
@@ -216,6 +221,159 @@ static void test_jobs_and_errors(void **state)
     free_counts(c);
 }
 
+/* Runs from two threads at once on one pool are serialised (every index of each once, no two
+ * batches' jobs at the same time), and a pause between runs around the 0.3 ms the threads poll
+ * for (so that they sometimes poll, sometimes sleep, sometimes fall asleep just as a batch comes)
+ * loses no wake-up. */
+typedef struct caller_arg {
+    lux_thread_pool *pool;
+    int seed, bad;
+} caller_arg;
+
+typedef struct batch {
+    int count, calls[64];
+} batch;
+
+static pthread_mutex_t batch_lock = PTHREAD_MUTEX_INITIALIZER;
+static const batch *batch_now; /* the batch whose jobs are running, with batch_left not returned */
+static int batch_left, batches_overlapped;
+
+static void batch_job(void *arg, int i)
+{
+    batch *b = (batch *)arg;
+    pthread_mutex_lock(&batch_lock);
+    if (batch_left == 0) {
+        batch_now = b;
+        batch_left = b->count;
+    } else if (batch_now != b) {
+        batches_overlapped++;
+    }
+    pthread_mutex_unlock(&batch_lock);
+    b->calls[i]++;
+    pthread_mutex_lock(&batch_lock);
+    if (batch_now == b) batch_left--;
+    pthread_mutex_unlock(&batch_lock);
+}
+
+static void *caller_main(void *p)
+{
+    caller_arg *a = (caller_arg *)p;
+    unsigned r = (unsigned)a->seed;
+    for (int run = 0; run < 300; run++) {
+        batch b;
+        memset(&b, 0, sizeof b);
+        r = r * 1103515245u + 12345u;
+        b.count = 2 + (int)((r >> 16) % 62);
+        lux_thread_pool_run(a->pool, batch_job, &b, b.count);
+        for (int i = 0; i < 64; i++)
+            a->bad += b.calls[i] != (i < b.count ? 1 : 0);
+        struct timespec gap = {0, (long)((r >> 8) % 600) * 1000L}; /* 0 to 0.6 ms */
+        nanosleep(&gap, NULL);
+    }
+    return NULL;
+}
+
+static void test_two_callers(void **state)
+{
+    (void)state;
+    for (int threads = 2; threads <= 3; threads++) {
+        lux_thread_pool *pool = lux_thread_pool_create(threads, NULL, 0);
+        pthread_t t[2];
+        caller_arg a[2] = {{pool, 1, 0}, {pool, 2, 0}};
+        assert_non_null(pool);
+        batch_left = batches_overlapped = 0;
+        for (int k = 0; k < 2; k++) assert_int_equal(pthread_create(&t[k], NULL, caller_main, &a[k]), 0);
+        for (int k = 0; k < 2; k++) assert_int_equal(pthread_join(t[k], NULL), 0);
+        lux_thread_pool_destroy(pool);
+        if (a[0].bad || a[1].bad) fail_msg("%d threads: %d and %d indices ran other than once", threads, a[0].bad, a[1].bad);
+        assert_int_equal(batches_overlapped, 0);
+    }
+}
+
+/* The workers block every signal; the caller's mask is as it was. */
+static int worker_blocks_all = 1;
+static void mask_job(void *arg, int i)
+{
+    sigset_t m;
+    (void)i;
+    if (pthread_equal(*(const pthread_t *)arg, pthread_self())) return;
+    pthread_sigmask(SIG_BLOCK, NULL, &m);
+    if (!sigismember(&m, SIGINT) || !sigismember(&m, SIGTERM) || !sigismember(&m, SIGUSR1))
+        worker_blocks_all = 0;
+    struct timespec ms = {0, 1000000}; /* so that every worker takes one */
+    nanosleep(&ms, NULL);
+}
+
+static void test_signal_masks(void **state)
+{
+    sigset_t before, after;
+    pthread_t self = pthread_self();
+    (void)state;
+    pthread_sigmask(SIG_BLOCK, NULL, &before);
+    lux_thread_pool *pool = lux_thread_pool_create(3, NULL, 0);
+    assert_non_null(pool);
+    pthread_sigmask(SIG_BLOCK, NULL, &after);
+    assert_int_equal(sigismember(&after, SIGINT), sigismember(&before, SIGINT));
+    assert_int_equal(sigismember(&after, SIGUSR1), sigismember(&before, SIGUSR1));
+    lux_thread_pool_run(pool, mask_job, &self, 12);
+    assert_true(worker_blocks_all);
+    lux_thread_pool_destroy(pool);
+}
+
+/* A job that faults in a worker reaches the program's SIGSEGV handler: the workers block every
+ * signal but the ones a fault raises (a fault while its signal is blocked is undefined in POSIX;
+ * Linux then kills the process without calling the handler). In a child process. */
+static pthread_t fault_caller;
+static void on_segv(int sig)
+{
+    (void)sig;
+    _exit(42);
+}
+
+static void fault_job(void *arg, int i)
+{
+    if (pthread_equal(fault_caller, pthread_self())) {
+        if (i != 0) _exit(43); /* the worker never came for its index: inconclusive */
+        struct timespec t = {0, 300000000}; /* 0.3 s for the worker to take index 1 */
+        nanosleep(&t, NULL);
+        return;
+    }
+    *(volatile char *)arg = 1; /* a PROT_NONE page */
+}
+
+static void test_fault_in_worker(void **state)
+{
+    (void)state;
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        struct rlimit no_core = {0, 0};
+        setrlimit(RLIMIT_CORE, &no_core);
+        struct sigaction sa;
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_segv;
+        sigemptyset(&sa.sa_mask);
+        sigaction(SIGSEGV, &sa, NULL);
+        long size = sysconf(_SC_PAGESIZE);
+        void *page = NULL;
+        if (size <= 0 || posix_memalign(&page, (size_t)size, (size_t)size) != 0 ||
+            mprotect(page, (size_t)size, PROT_NONE) != 0)
+            _exit(44);
+        lux_thread_pool *pool = lux_thread_pool_create(2, NULL, 0);
+        if (!pool) _exit(44);
+        fault_caller = pthread_self();
+        lux_thread_pool_run(pool, fault_job, page, 2);
+        _exit(45); /* no fault */
+    }
+    int status = 0;
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 43) skip();
+    if (WIFSIGNALED(status))
+        fail_msg("a fault in a worker killed the process by signal %d, the handler was not called", WTERMSIG(status));
+    assert_true(WIFEXITED(status));
+    assert_int_equal(WEXITSTATUS(status), 42);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -224,6 +382,9 @@ int main(void)
         cmocka_unit_test(test_home_indices),
         cmocka_unit_test(test_persistent_workers),
         cmocka_unit_test(test_jobs_and_errors),
+        cmocka_unit_test(test_two_callers),
+        cmocka_unit_test(test_signal_masks),
+        cmocka_unit_test(test_fault_in_worker),
     };
     return cmocka_run_group_tests_name("lux_threads", tests, NULL, NULL);
 }
