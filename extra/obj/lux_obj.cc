@@ -802,6 +802,15 @@ int load(const char *data, size_t size, const std::string &name, const char *mtl
                                static_cast<uint32_t>(ix.normal_index + 1);
                 auto it = ids.find(key);
                 if (it == ids.end()) {
+                    // a vertex per distinct (position, normal) pair: up to 3 a triangle, so the
+                    // positions' and normals' limits do not bound their number
+                    if (vpos.size() >= static_cast<size_t>(LUX_OBJ_MAX_COUNT)) {
+                        e.line = 0;
+                        e.message = "more than " + std::to_string(LUX_OBJ_MAX_COUNT) +
+                                    " vertices (distinct position and normal pairs)";
+                        set_err(err, err_size, name, e);
+                        return -1;
+                    }
                     it = ids.emplace(key, static_cast<uint32_t>(vpos.size())).first;
                     vpos.push_back(ix.vertex_index);
                     vnrm.push_back(ix.normal_index);

@@ -19,8 +19,8 @@
  * or unreadable file, NUL bytes (binary data), UTF-16 text, a `v` or `vn` line without 3 numbers, a
  * number that is not decimal ("nan", "inf", "1.0+e2", hex) or does not fit a float, an index that is
  * 0, not an integer, or out of range (including negative indices reaching before the first vertex),
- * a face with fewer than 3 or more than 255 corners, more than LUX_OBJ_MAX_COUNT positions, normals
- * or triangles, and a file with no face at all. In an MTL read, refused as "MTL:LINE: message" (or
+ * a face with fewer than 3 or more than 255 corners, more than LUX_OBJ_MAX_COUNT positions, normals,
+ * triangles or vertices (distinct position and normal pairs), and a file with no face at all. In an MTL read, refused as "MTL:LINE: message" (or
  * "MTL: message"): more than LUX_OBJ_MAX_MTL_SIZE bytes, more than LUX_OBJ_MAX_MATERIALS materials
  * in the mesh, and a Ka, Kd, Ks, Ke, Ns, d or Tr value that is not a finite number. A missing or unreadable MTL file, one that is not a regular file (a
  * directory, FIFO or device: never opened) or an unknown `usemtl` name is not an error: those faces
