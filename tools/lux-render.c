@@ -44,7 +44,7 @@ static void usage(FILE *f)
         "                    rgb332, gray8, mono1; the PNG shows what that buffer holds\n"
         "  --band ROWS       render in bands of ROWS rows through the band interface\n"
         "                    (desc.band_rows and desc.flush), assembled into the full image\n"
-        "  --threads N       render on N threads (default: the number of online CPUs, here %d)\n"
+        "  --threads N       render on N threads (default: the CPUs it may run on, here %d)\n"
         "  --size WxH        override the script's size (1..%d each)\n"
         "  --frames N        render frames 0..N-1 (the word frame in the script is the index) to\n"
         "                    OUT-0000.png ...; a progress bar on stderr when it is a terminal\n"

@@ -22,11 +22,12 @@
  * before. Those counters are
  * also read without the mutex, so every access to them is atomic (GCC/clang builtins).
  */
-#define _POSIX_C_SOURCE 200809L
+#define _GNU_SOURCE /* sched_getaffinity */
 #include "lux/threads.h"
 
 #include <errno.h>
 #include <pthread.h>
+#include <sched.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -108,6 +109,13 @@ static void set_err(char *err, size_t err_size, const char *msg, int code)
 int lux_thread_cpu_count(void)
 {
     long n = sysconf(_SC_NPROCESSORS_ONLN);
+#ifdef CPU_COUNT
+    /* the CPUs this process may run on (taskset, cgroups' cpusets): more threads than those
+     * would only take turns */
+    cpu_set_t allowed;
+    if (sched_getaffinity(0, sizeof allowed, &allowed) == 0 && CPU_COUNT(&allowed) > 0 && CPU_COUNT(&allowed) < n)
+        n = CPU_COUNT(&allowed);
+#endif
     if (n < 1)
         return 1;
     if (n > LUX_THREADS_MAX)

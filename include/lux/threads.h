@@ -33,7 +33,8 @@ extern "C" {
 
 typedef struct lux_thread_pool lux_thread_pool;
 
-/* Online CPUs (sysconf(_SC_NPROCESSORS_ONLN)), at least 1, at most LUX_THREADS_MAX. */
+/* Online CPUs (sysconf(_SC_NPROCESSORS_ONLN)), or fewer if the process may run on fewer (Linux:
+ * sched_getaffinity, as set by taskset or a cpuset), at least 1, at most LUX_THREADS_MAX. */
 int lux_thread_cpu_count(void);
 
 /* A pool of `threads` threads (1..LUX_THREADS_MAX; 0 = lux_thread_cpu_count()). A pool of 1 runs

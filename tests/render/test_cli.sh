@@ -64,6 +64,11 @@ expect 0 "$R" --help && for o in -o --fixed --format --band --threads --size --f
         --help --version rgba8888 rgb888 rgb565 rgb565be rgb332 gray8 mono1 frames/s: triangles/s: checksum:; do
     grep -qF -- "$o" "$T/out" || fail "--help does not mention $o"
 done
+# the default thread count is the CPUs the process may run on (taskset: one)
+if command -v taskset >/dev/null 2>&1; then
+    taskset -c 0 "$R" --help >"$T/out" 2>&1
+    grep -qF "here 1)" "$T/out" || fail "--help under taskset -c 0: $(grep -F -- --threads "$T/out")"
+fi
 expect 0 "$R" --version && { grep -qx "lux-render 0.1.0 (lux 0.1.0)" "$T/out" || fail "--version: $(cat "$T/out")"; }
 expect 2 "$R" && stderr_has "no scene given"
 expect 2 "$R" "$T/tri.scene" && stderr_has "no output file"
