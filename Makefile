@@ -54,9 +54,12 @@ $(LIB): $(CORE_OBJ)
 	@$(if $(Q),echo "  AR      $@")
 	$(Q)rm -f $@ && $(AR) rcs $@ $^
 
+# The shared library's soname names its major version (0 while the API may still change):
+# installed as liblux.so.VERSION with the links liblux.so.0 and liblux.so.
+SONAME := liblux.so.$(firstword $(subst ., ,$(VERSION)))
 $(SHLIB): $(CORE_OBJ)
 	@$(if $(Q),echo "  LD      $@")
-	$(Q)$(CC) -shared -o $@ $^ $(LIBM)
+	$(Q)$(CC) -shared -Wl,-soname,$(SONAME) -o $@ $^ $(LIBM)
 
 $(BUILD)/lux.pc: FORCE
 	@mkdir -p $(dir $@)
@@ -78,12 +81,31 @@ test:
 test-all: $(LIB) $(TESTS) $(CHECKS)
 	@echo "make test: all tests passed"
 
-install: $(LIB) $(SHLIB) $(BUILD)/lux.pc $(TOOLS)
+# The companion libraries of the installed headers (include/lux/NAME.h -> liblux_NAME.a, built by
+# mk/*.mk, and lux-NAME.pc, which requires lux.pc): what each needs besides liblux.
+COMPANIONS := gl color png threads
+PC_DESC_gl := classic OpenGL 1.x names over a current lux context
+PC_DESC_color := colour models and colour-vision simulation for lux
+PC_DESC_png := PNG output of lux frames (libpng)
+PC_REQ_png := , libpng
+PC_DESC_threads := a pthreads job runner for lux
+PC_LIBS_threads := -pthread
+COMPANION_LIBS := $(foreach c,$(COMPANIONS),$(BUILD)/liblux_$(c).a)
+COMPANION_PCS := $(foreach c,$(COMPANIONS),$(BUILD)/lux-$(c).pc)
+
+$(COMPANION_PCS): $(BUILD)/lux-%.pc: FORCE
+	@mkdir -p $(dir $@)
+	$(Q)printf 'prefix=%s\nlibdir=$${prefix}/lib\nincludedir=$${prefix}/include\n\nName: lux-%s\nDescription: %s\nVersion: %s\nRequires: lux = %s\nLibs: -L$${libdir} -llux_%s %s\nCflags: -I$${includedir}\n' \
+	  '$(PREFIX)' '$*' '$(PC_DESC_$*)' '$(VERSION)' '$(VERSION)$(PC_REQ_$*)' '$*' '$(PC_LIBS_$*)' > $@
+
+install: $(LIB) $(SHLIB) $(BUILD)/lux.pc $(COMPANION_LIBS) $(COMPANION_PCS) $(TOOLS)
 	install -d $(DESTDIR)$(PREFIX)/include/lux $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/bin
 	install -m 644 include/lux/*.h $(DESTDIR)$(PREFIX)/include/lux/
-	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/
-	install -m 755 $(SHLIB) $(DESTDIR)$(PREFIX)/lib/
-	install -m 644 $(BUILD)/lux.pc $(DESTDIR)$(PREFIX)/lib/pkgconfig/
+	install -m 644 $(LIB) $(COMPANION_LIBS) $(DESTDIR)$(PREFIX)/lib/
+	install -m 755 $(SHLIB) $(DESTDIR)$(PREFIX)/lib/liblux.so.$(VERSION)
+	ln -sf liblux.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(PREFIX)/lib/liblux.so
+	install -m 644 $(BUILD)/lux.pc $(COMPANION_PCS) $(DESTDIR)$(PREFIX)/lib/pkgconfig/
 	$(if $(TOOLS),install -m 755 $(TOOLS) $(DESTDIR)$(PREFIX)/bin/)
 
 clean:

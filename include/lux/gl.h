@@ -6,7 +6,7 @@
  *   glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
  *   glBegin(GL_TRIANGLES); glNormal3f(0, 0, 1); glVertex3f(...); ... glEnd();
  *   glFinish();                               // lux_finish: renders (deferred modes) and flushes
- *   // link: build/liblux_gl.a build/liblux.a -lm
+ *   // link: pkg-config --libs lux-gl (installed), or build/liblux_gl.a build/liblux.a -lm
  *
  * THE ONE PIECE OF GLOBAL STATE IN LUX
  *   GL calls name no context, so this header keeps one: luxgl_make_current() stores a pointer in

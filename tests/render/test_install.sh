@@ -17,6 +17,18 @@ for f in include/lux/lux.h include/lux/threads.h include/lux/png.h lib/liblux.a 
          lib/pkgconfig/lux.pc bin/lux-render; do
     [ -e "$P/$f" ] || fail "$f not installed"
 done
+# the shared library under its soname (the name a program records), linked from liblux.so
+[ "$(readelf -d "$P/lib/liblux.so" | sed -n 's/.*(SONAME).*\[\(.*\)\]/\1/p')" = liblux.so.0 ] ||
+    fail "liblux.so has no soname liblux.so.0: $(readelf -d "$P/lib/liblux.so" | grep SONAME)"
+[ -L "$P/lib/liblux.so" ] && [ -L "$P/lib/liblux.so.0" ] && [ -f "$P/lib/liblux.so.$(sed -n 's/^#define LUX_VERSION "\(.*\)"/\1/p' include/lux/lux.h)" ] ||
+    fail "liblux.so, liblux.so.0 and liblux.so.VERSION not installed as file and links: $(ls "$P/lib")"
+# every installed header's library, and its pkg-config file
+for h in "$P"/include/lux/*.h; do
+    n=$(basename "$h" .h)
+    [ "$n" = lux ] && continue
+    f=lib/liblux_$n.a; [ -e "$P/$f" ] || fail "include/lux/$n.h is installed but not $f"
+    f=lib/pkgconfig/lux-$n.pc; [ -e "$P/$f" ] || fail "include/lux/$n.h is installed but not $f"
+done
 grep -qx "prefix=$P" "$P/lib/pkgconfig/lux.pc" || fail "lux.pc does not name prefix $P: $(head -1 "$P/lib/pkgconfig/lux.pc")"
 
 export PKG_CONFIG_PATH="$P/lib/pkgconfig"
@@ -61,6 +73,53 @@ out=$(LD_LIBRARY_PATH="$P/lib" "$T/prog") || fail "the program did not run"
 $CC -std=c99 -o "$T/prog-static" "$T/prog.c" $(pkg-config --cflags lux) "$P/lib/liblux.a" -lm >"$T/log" 2>&1 ||
     { cat "$T/log" >&2; fail "static link"; }
 [ "$("$T/prog-static")" = "$out" ] || fail "the static program differs"
+
+# the companions through their pkg-config files: classic GL names on a context whose frame the
+# pthreads pool renders in tiles, written with lux_png (lux-gl, lux-threads, lux-png)
+cat >"$T/gl.c" <<'EOF'
+#include <lux/gl.h>
+#include <lux/png.h>
+#include <lux/threads.h>
+#include <stdio.h>
+#include <string.h>
+int main(int argc, char **argv)
+{
+    static union { unsigned char bytes[LUX_CONTEXT_SIZE_MAX]; double align; } mem;
+    static unsigned char color[16 * 16 * 4], work[1 << 16];
+    static unsigned int depth[16 * 16];
+    char err[256];
+    lux_thread_pool *pool = lux_thread_pool_create(2, err, sizeof err);
+    lux_desc d;
+    lux_context *ctx;
+    if (argc < 2 || !pool) return 1;
+    memset(&d, 0, sizeof d);
+    d.width = d.height = 16;
+    d.color = color;
+    d.depth = depth;
+    d.jobs = lux_thread_pool_jobs(pool);
+    d.work = work;
+    d.work_size = sizeof work;
+    if (lux_init(&ctx, mem.bytes, sizeof mem.bytes, &d) != LUX_OK) return 1;
+    luxgl_make_current(ctx);
+    glClearColor(0, 0, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glColor3f(1, 1, 0);
+    glBegin(GL_TRIANGLES);
+    glVertex3f(-1, -1, 0); glVertex3f(3, -1, 0); glVertex3f(-1, 3, 0);
+    glEnd();
+    glFinish();
+    if (glGetError() != GL_NO_ERROR) return 1;
+    if (lux_png_write(argv[1], LUX_RGBA8888, color, 16 * 4, 16, 16, err, sizeof err) != 0) return 1;
+    printf("%u %u %u\n", color[0], color[1], color[2]);
+    lux_thread_pool_destroy(pool);
+    return 0;
+}
+EOF
+$CC -std=c99 -o "$T/gl" "$T/gl.c" $(pkg-config --cflags --libs lux-gl lux-threads lux-png lux-color) >"$T/log" 2>&1 ||
+    { cat "$T/log" >&2; fail "building with lux-gl, lux-threads and lux-png"; }
+out=$(LD_LIBRARY_PATH="$P/lib" "$T/gl" "$T/gl.png") || fail "the GL program did not run"
+[ "$out" = "255 255 0" ] || fail "the GL program printed '$out'"
+[ "$(head -c 4 "$T/gl.png" | od -An -c | tr -d ' ')" = "211PNG" ] || fail "the GL program wrote no PNG"
 
 # the installed renderer
 printf 'size 8 8\ncolor 0 0 1\nbegin quads\nvertex -1 -1 0\nvertex 1 -1 0\nvertex 1 1 0\nvertex -1 1 0\nend\n' >"$T/s.scene"
