@@ -60,9 +60,10 @@ $(BUILD)/examples/classic_gl: $(BUILD)/examples/classic_gl.o $(EXTRA_GL_LIB) $(E
 
 TOOLS += $(BUILD)/bin/lux-demo
 
-# `make demo`: install what is missing (as root), build, and render demo.png in the top folder.
+# `make demo`: install what is missing (as root; only what the demo needs: a C compiler and
+# libpng), build, and render demo.png in the top folder.
 demo:
-	$(Q)sh tools/install-deps
+	$(Q)sh tools/install-deps --demo
 	$(Q)$(MAKE) --no-print-directory $(BUILD)/bin/lux-demo
 	$(Q)$(BUILD)/bin/lux-demo -o demo.png
 

@@ -127,5 +127,19 @@ printf 'size 8 8\ncolor 0 0 1\nbegin quads\nvertex -1 -1 0\nvertex 1 -1 0\nverte
 [ -s "$T/s.png" ] || fail "installed lux-render wrote nothing"
 "$P/bin/lux-render" --version | grep -q "^lux-render " || fail "installed lux-render --version"
 
+# tools/install-deps on a machine with nothing installed, not as root (fake dpkg-query and id):
+# it names the missing packages and fails; --demo (make demo) names only the demo's three
+mkdir "$T/fake"
+printf '#!/bin/sh\nexit 1\n' >"$T/fake/dpkg-query"
+printf '#!/bin/sh\necho 1000\n' >"$T/fake/id"
+chmod +x "$T/fake/dpkg-query" "$T/fake/id"
+PATH="$T/fake:$PATH" sh tools/install-deps --demo 2>"$T/deps" && fail "install-deps --demo succeeded with nothing installed"
+[ "$(sed -n 's/^ *apt-get install//p' "$T/deps")" = " build-essential pkg-config libpng-dev" ] ||
+    fail "install-deps --demo: $(cat "$T/deps")"
+PATH="$T/fake:$PATH" sh tools/install-deps 2>"$T/deps" && fail "install-deps succeeded with nothing installed"
+for p in libcmocka-dev libtinyobjloader-dev libosmesa6-dev qemu-system-arm gcc-arm-none-eabi; do
+    grep -q " $p" "$T/deps" || fail "install-deps does not ask for $p: $(cat "$T/deps")"
+done
+
 rm -rf "$T"
 echo "test_install: make install, pkg-config lux, shared and static builds and lux-render all work"
