@@ -484,6 +484,64 @@ size_t mtl_line(const std::string &text, size_t index, const char *key)
     return found;
 }
 
+// The numbers of the MTL statements whose values lux uses (Ka Kd Ks Ke: 1 or 3, Ns d Tr: 1), read
+// as strictly as the OBJ's numbers: tinyobjloader reads "nan", "x" or "1,5" as 0 without a word.
+// `single` gets the lines of colours given by one number (the MTL rule: g and b equal r; for
+// tinyobjloader they are 0). The message names the material and the statement.
+bool check_mtl_numbers(const std::string &text, std::set<size_t> *single, LoadError *e)
+{
+    static const char *const keys[] = {"Ka", "Kd", "Ks", "Ke", "Ns", "d", "Tr"};
+    std::string name;
+    return for_each_line(text.data(), text.size(), [&](const Line &l) {
+        size_t n = l.n;
+        while (n > 0 && is_space(l.p[n - 1]))
+            n--;
+        if (mtl_key(l, "newmtl")) {
+            size_t a = 6;
+            while (a < n && is_space(l.p[a]))
+                a++;
+            name.assign(l.p + a, n - a);
+            return true;
+        }
+        for (const char *key : keys) {
+            // (a bare key too, which tinyobjloader skips: it gives no number at all)
+            if (!mtl_key(l, key) && !(n == std::strlen(key) && std::memcmp(l.p, key, n) == 0))
+                continue;
+            const bool colour = key[0] == 'K';
+            const std::string what = "material " + quote(name.data(), name.size()) + ": " + key;
+            int count = 0;
+            for (size_t i = std::strlen(key); i < n;) {
+                while (i < n && is_space(l.p[i]))
+                    i++;
+                size_t j = i;
+                while (j < n && !is_space(l.p[j]))
+                    j++;
+                if (j == i)
+                    break;
+                float v;
+                std::string why;
+                if (!parse_number(l.p + i, j - i, &v, &why)) {
+                    e->line = l.no;
+                    e->message = why.compare(0, 6, "number") == 0 ? what + " is not a finite number"
+                                                                  : what + ": " + why;
+                    return false;
+                }
+                count++;
+                i = j;
+            }
+            if (colour ? count != 1 && count != 3 : count != 1) {
+                e->line = l.no;
+                e->message = what + (colour ? " takes 1 or 3 numbers" : " takes 1 number");
+                return false;
+            }
+            if (colour && count == 1)
+                single->insert(l.no);
+            return true;
+        }
+        return true;
+    });
+}
+
 // A material must have finite colours and Ns (tinyobjloader turns 1e39 into inf and 0e999 into
 // nan). The message names the statement; e->line is its line in the MTL, or 0.
 bool check_material(const tinyobj::material_t &m, const std::string &text, size_t index,
@@ -636,13 +694,26 @@ class MtlReader : public tinyobj::MaterialReader {
             e.message = "more than " + std::to_string(LUX_OBJ_MAX_MATERIALS) + " materials";
             return fail(path, e);
         }
+        std::set<size_t> single;
+        if (!check_mtl_numbers(text, &single, &e))
+            return fail(path, e);
         {
             std::istringstream in(text);
             tinyobj::LoadMtl(map, materials, &in, warn, err);
         }
-        for (size_t k = first; k < materials->size(); k++)
-            if (!check_material((*materials)[k], text, k - first, &e))
+        for (size_t k = first; k < materials->size(); k++) {
+            tinyobj::material_t &mt = (*materials)[k];
+            if (!check_material(mt, text, k - first, &e))
                 return fail(path, e);
+            // a colour given by one number is grey: `Kd 0.5` is 0.5 0.5 0.5
+            if (!single.empty()) {
+                tinyobj::real_t *colours[4] = {mt.ambient, mt.diffuse, mt.specular, mt.emission};
+                const char *ckeys[4] = {"Ka", "Kd", "Ks", "Ke"};
+                for (int c = 0; c < 4; c++)
+                    if (single.count(mtl_line(text, k - first, ckeys[c])))
+                        colours[c][1] = colours[c][2] = colours[c][0];
+            }
+        }
         read_.insert(id_read);
         return true;
     }

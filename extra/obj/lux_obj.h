@@ -22,7 +22,9 @@
  * a face with fewer than 3 or more than 255 corners, more than LUX_OBJ_MAX_COUNT positions, normals,
  * triangles or vertices (distinct position and normal pairs), and a file with no face at all. In an MTL read, refused as "MTL:LINE: message" (or
  * "MTL: message"): more than LUX_OBJ_MAX_MTL_SIZE bytes, more than LUX_OBJ_MAX_MATERIALS materials
- * in the mesh, and a Ka, Kd, Ks, Ke, Ns, d or Tr value that is not a finite number. A missing or unreadable MTL file, one that is not a regular file (a
+ * in the mesh, a Ka, Kd, Ks, Ke, Ns, d or Tr value that is not a decimal number within float range
+ * (read as strictly as the OBJ's), and a colour of other than 1 or 3 numbers (one number is grey,
+ * as the MTL format says: `Kd 0.5` is 0.5 0.5 0.5). A missing or unreadable MTL file, one that is not a regular file (a
  * directory, FIFO or device: never opened) or an unknown `usemtl` name is not an error: those faces
  * keep the current material (listed in mesh->warnings).
  */

@@ -308,6 +308,53 @@ static void test_mtl_errors(void **state)
     }
 }
 
+/* MTL numbers are read as strictly as the OBJ's (tinyobjloader read "nan", "x", "1,5" or "0x1" as
+ * 0 and ignored missing or extra numbers), and a colour of one number is grey, as the MTL format
+ * says (tinyobjloader made Kd 0.5 red: 0.5 0 0). */
+static void test_mtl_numbers(void **state)
+{
+    static const struct { const char *line, *want; } bad[] = {
+        {"Kd 1 nan 0", "material 'a': Kd: bad number 'nan'"},
+        {"Kd 1 inf 0", "material 'a': Kd: bad number 'inf'"},
+        {"Ka x 0 0", "material 'a': Ka: bad number 'x'"},
+        {"Ks 1,5 0 0", "material 'a': Ks: bad number '1,5'"},
+        {"Ke 0x1 0 0", "material 'a': Ke: bad number '0x1'"},
+        {"Kd 1 2", "material 'a': Kd takes 1 or 3 numbers"},
+        {"Kd 1 0 0 0", "material 'a': Kd takes 1 or 3 numbers"},
+        {"Kd", "material 'a': Kd takes 1 or 3 numbers"},
+        {"Ns abc", "material 'a': Ns: bad number 'abc'"},
+        {"Ns 10 20", "material 'a': Ns takes 1 number"},
+        {"d nan", "material 'a': d: bad number 'nan'"},
+        {"Tr -", "material 'a': Tr: bad number '-'"},
+        {"Kd 1 1e999 0", "material 'a': Kd is not a finite number"},
+    };
+    char mtl[128];
+    lux_obj_mesh *m = NULL;
+    char err[1024];
+    (void)state;
+    write_file("n.obj", "mtllib n.mtl\nusemtl a\n" TRI "f 1 2 3\n", strlen("mtllib n.mtl\nusemtl a\n" TRI "f 1 2 3\n"));
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        /* the statement on line 3, after a good one: a bad statement is refused even if a later
+         * one would win */
+        snprintf(mtl, sizeof mtl, "newmtl a\nKd 1 1 1\n%s\nKd 0 0 0\n", bad[i].line);
+        write_file("n.mtl", mtl, strlen(mtl));
+        expect_mtl_refusal("n.obj", "n.mtl:3: ", bad[i].want);
+    }
+    /* grey from one number; three are taken as they are; blanks and tabs around them */
+    snprintf(mtl, sizeof mtl, "newmtl a\nKd 0.5\nKa\t0.25 \nKs 1 0.5 0\nNs 8\n");
+    write_file("n.mtl", mtl, strlen(mtl));
+    if (lux_obj_load(tmp_path("n.obj"), &m, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    assert_int_equal(m->material_count, 1);
+    assert_float_equal(m->materials[0].diffuse[1], 0.5f, 0.0f);
+    assert_float_equal(m->materials[0].diffuse[2], 0.5f, 0.0f);
+    assert_float_equal(m->materials[0].ambient[2], 0.25f, 0.0f);
+    assert_float_equal(m->materials[0].specular[1], 0.5f, 0.0f);
+    assert_float_equal(m->materials[0].specular[2], 0.0f, 0.0f);
+    assert_float_equal(m->materials[0].shininess, 8.0f, 0.0f);
+    lux_obj_free(m);
+}
+
 /* Without LUX_OBJ_MTL no MTL file is opened: not a bad one, not a FIFO (which would block), not
  * /dev/zero (endless); with it, what is not a regular file is skipped like a missing MTL, without
  * opening it, and an MTL over LUX_OBJ_MAX_MTL_SIZE is refused without reading it. */
@@ -864,6 +911,7 @@ int main(void)
         cmocka_unit_test(test_missing_file),
         cmocka_unit_test(test_materials),
         cmocka_unit_test(test_mtl_errors),
+        cmocka_unit_test(test_mtl_numbers),
         cmocka_unit_test(test_mtl_only_when_asked),
         cmocka_unit_test(test_mtl_limits),
         cmocka_unit_test(test_warnings_bounded),
