@@ -630,7 +630,7 @@ static int tokenise(parser *p, char *s)
         if (*s == '\0' || *s == '#')
             return 0;
         if (p->ntok == MAX_TOKENS)
-            return fail(p, "too many arguments (at most %d words on a line)", MAX_TOKENS - 1);
+            return fail(p, "too many arguments (at most %d after the command)", MAX_TOKENS - 1);
         if (*s == '"') {
             char *close = strchr(s + 1, '"');
             if (!close)
@@ -883,7 +883,7 @@ int lux_scene_check(const lux_scene *s, int frame, char *err, size_t err_size)
         switch (c->op) {
         case OP_SIZE:
             if (!(a >= 1 && a <= LUX_MAX_SIZE && b >= 1 && b <= LUX_MAX_SIZE))
-                snprintf(msg, sizeof msg, "size %gx%g outside 1..%d", (double)a, (double)b,
+                snprintf(msg, sizeof msg, "size %g %g: width and height must be within 1..%d", (double)a, (double)b,
                          LUX_MAX_SIZE);
             break;
         case OP_PERSPECTIVE:
@@ -900,11 +900,11 @@ int lux_scene_check(const lux_scene *s, int frame, char *err, size_t err_size)
         case OP_FRUSTUM: {
             float n = val(c, 4, frame), f = val(c, 5, frame);
             if (a == b)
-                bad = "L and R must differ";
+                bad = c->op == OP_ORTHO ? "ortho: L and R must differ" : "frustum: L and R must differ";
             else if (x == y)
-                bad = "B and T must differ";
+                bad = c->op == OP_ORTHO ? "ortho: B and T must differ" : "frustum: B and T must differ";
             else if (n == f)
-                bad = "N and F must differ";
+                bad = c->op == OP_ORTHO ? "ortho: N and F must differ" : "frustum: N and F must differ";
             else if (c->op == OP_FRUSTUM && !(n > 0 && f > 0))
                 bad = "frustum: N and F must be > 0";
             break;
@@ -1282,8 +1282,11 @@ static int render(const lux_scene *s, lux_context *ctx, int frame, char *err, si
         }
         /* lux_get_error inside begin/end would itself be an error, as in GL: check at `end` */
         if (!in_begin && (e = lux_get_error(ctx)) != LUX_NO_ERROR) {
-            errf(err, err_size, s->name, c->line, "'%s' failed in lux: %s",
-                 op_info[c->op].name, lux_error_string(e));
+            /* on a fixed-point context the usual cause: a value beyond S15.16 (lux.h) */
+            int fixed = lux_get_desc(ctx) && lux_get_desc(ctx)->numeric == LUX_FIXED;
+            errf(err, err_size, s->name, c->line, "'%s' failed in lux: %s%s", op_info[c->op].name,
+                 lux_error_string(e),
+                 fixed && e == LUX_INVALID_VALUE ? " (on a fixed-point context every value must also lie within -32768..32767)" : "");
             return -1;
         }
     }

@@ -153,6 +153,9 @@ echo precious >"$T/tx/b-0000.png.part"
 printf 'size 8 8\ntranslate 40000 0 0\n' >"$T/fx.scene"
 expect 1 "$R" "$T/fx.scene" -o "$T/tx/b.png" --frames 2 --fixed
 [ "$(cat "$T/tx/b-0000.png.part")" = precious ] || fail "a --frames run removed or wrote a file of the user's"
+# the message says why a value the float pipeline takes fails in fixed point
+expect 1 "$R" "$T/fx.scene" -o "$T/fx.png" --fixed &&
+    stderr_is "$T/fx.scene:2: 'translate' failed in lux: invalid value (on a fixed-point context every value must also lie within -32768..32767)"
 # interrupted: the temporary files go with it. (A background job of this script ignores SIGINT,
 # and lux-render must leave an ignored signal ignored: it is still running after one.)
 "$R" "$T/anim.scene" -o "$T/tx/c.png" --frames 100000 --size 512x512 >/dev/null 2>&1 &

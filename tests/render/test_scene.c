@@ -237,7 +237,8 @@ static void test_parse_errors(void **state)
         {"obj \"sq.obj\"mtl\n", 1, "a quoted word must be followed by a blank"},
         {"translate 1 0 0\x01\n", 1, "binary data (byte 0x01)"},
         {"# fine\nclear\x7f\n", 2, "binary data (byte 0x7f)"},
-        {"a b c d e f g h i j k l m n o p q\n", 1, "too many arguments"},
+        {"a b c d e f g h i j k l m n o p q\n", 1, "too many arguments (at most 15 after the command)"},
+        {"a b c d e f g h i j k l m n o p\n", 1, "unknown command 'a'"}, /* 15 arguments: split */
         {"translate 1 0 0\rscale 1 1 1\n", 1, "stray carriage return"},
     };
     size_t i;
@@ -421,8 +422,8 @@ typedef struct check_case {
 static void test_check_errors(void **state)
 {
     static const check_case cases[] = {
-        {"size 0 10\n", 0, 1, "size 0x10 outside 1..8192"},
-        {"size 10 8193\n", 0, 1, "size 10x8193 outside 1..8192"},
+        {"size 0 10\n", 0, 1, "size 0 10: width and height must be within 1..8192"},
+        {"size 10 8193\n", 0, 1, "size 10 8193: width and height must be within 1..8192"},
         {"size 8192 1\n", 0, 0, NULL},
         {"material front shininess 129\n", 0, 1, "shininess 129 outside 0..128"},
         {"material back shininess -1\n", 0, 1, "shininess -1 outside 0..128"},
@@ -443,9 +444,9 @@ static void test_check_errors(void **state)
         {"perspective 45 0 1 10\n", 0, 1, "ASPECT must not be 0"},
         {"perspective 45 1 0 10\n", 0, 1, "NEAR and FAR must be > 0"},
         {"perspective 45 1 1 1\n", 0, 1, "NEAR and FAR must differ"},
-        {"ortho 1 1 0 1 0 1\n", 0, 1, "L and R must differ"},
-        {"ortho 0 1 1 1 0 1\n", 0, 1, "B and T must differ"},
-        {"ortho 0 1 0 1 1 1\n", 0, 1, "N and F must differ"},
+        {"ortho 1 1 0 1 0 1\n", 0, 1, "ortho: L and R must differ"},
+        {"ortho 0 1 1 1 0 1\n", 0, 1, "ortho: B and T must differ"},
+        {"ortho 0 1 0 1 1 1\n", 0, 1, "ortho: N and F must differ"},
         {"ortho -1 1 -1 1 1 -1\n", 0, 0, NULL},
         {"frustum -1 1 -1 1 0 10\n", 0, 1, "frustum: N and F must be > 0"},
         {"lookat 1 2 3 1 2 3 0 1 0\n", 0, 1, "the eye and the centre are the same point"},
@@ -469,7 +470,7 @@ static void test_check_errors(void **state)
         {"light frame diffuse 1 1 1\n", 8, 1, "light index 8 outside 0..7 (frame 8)"},
         {"material front shininess frame\n", 128, 0, NULL},
         {"material front shininess frame\n", 129, 1, "shininess 129 outside 0..128 (frame 129)"},
-        {"size frame 10\n", 0, 1, "size 0x10 outside 1..8192 (frame 0)"},
+        {"size frame 10\n", 0, 1, "size 0 10: width and height must be within 1..8192 (frame 0)"},
         {"rotate 30 frame 0 0\n", 0, 1, "rotate: the axis is zero (frame 0)"},
         {"rotate 30 frame 0 0\n", 1, 0, NULL},
         {"sphere 1 frame 4\n", 2, 1, "(frame 2)"},
