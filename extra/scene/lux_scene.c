@@ -620,6 +620,28 @@ static int parse_line(parser *p)
     return push_cmd(p, &c);
 }
 
+/* The offset of the first byte of s[0..n) that is not well-formed UTF-8 (Unicode 15, table 3-7:
+ * no overlong forms, no surrogates, nothing above U+10FFFF), or n if there is none. */
+static size_t utf8_bad(const unsigned char *s, size_t n)
+{
+    size_t i = 0;
+    while (i < n) {
+        unsigned c = s[i], lo = 0x80, hi = 0xBF;
+        size_t k;
+        if (c < 0x80) { i++; continue; }
+        if (c >= 0xC2 && c <= 0xDF) k = 1;
+        else if (c >= 0xE0 && c <= 0xEF) { k = 2; if (c == 0xE0) lo = 0xA0; if (c == 0xED) hi = 0x9F; }
+        else if (c >= 0xF0 && c <= 0xF4) { k = 3; if (c == 0xF0) lo = 0x90; if (c == 0xF4) hi = 0x8F; }
+        else return i;
+        for (size_t j = 1; j <= k; j++) {
+            unsigned d = i + j < n ? s[i + j] : 0;
+            if (d < (j == 1 ? lo : 0x80) || d > (j == 1 ? hi : 0xBF)) return i;
+        }
+        i += k + 1;
+    }
+    return n;
+}
+
 /* Split p's line buffer into tokens: blanks separate, `#` starts a comment, "..." quotes. */
 static int tokenise(parser *p, char *s)
 {
@@ -721,6 +743,12 @@ int lux_scene_parse(const char *text, size_t size, const char *name, const char 
         line[n] = '\0';
         if (memchr(line, '\r', n)) {
             fail(&p, "stray carriage return (line ends must be LF or CR LF)");
+            goto failed;
+        }
+        size_t bad = utf8_bad((const unsigned char *)line, n);
+        if (bad < n) {
+            fail(&p, "not UTF-8 text (byte 0x%02x at column %zu; save the script as UTF-8 or ASCII)",
+                 (unsigned char)line[bad], bad + 1);
             goto failed;
         }
         if (tokenise(&p, line) != 0)

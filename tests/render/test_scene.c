@@ -237,6 +237,12 @@ static void test_parse_errors(void **state)
         {"obj \"sq.obj\"mtl\n", 1, "a quoted word must be followed by a blank"},
         {"translate 1 0 0\x01\n", 1, "binary data (byte 0x01)"},
         {"# fine\nclear\x7f\n", 2, "binary data (byte 0x7f)"},
+        {"size 8 8\n# caf\xe9\n", 2, "not UTF-8 text (byte 0xe9 at column 6"}, /* Latin-1 */
+        {"# \xc0\xaf overlong\n", 1, "not UTF-8 text (byte 0xc0 at column 3"},
+        {"# \xed\xa0\x80 surrogate\n", 1, "not UTF-8 text (byte 0xed at column 3"},
+        {"# \xf4\x90\x80\x80 above U+10FFFF\n", 1, "not UTF-8 text (byte 0xf4 at column 3"},
+        {"# cut \xe2\x82\n", 1, "not UTF-8 text (byte 0xe2 at column 7"},
+        {"\x89PNG\r\n\x1a\n", 1, "not UTF-8 text (byte 0x89 at column 1"}, /* a PNG */
         {"a b c d e f g h i j k l m n o p q\n", 1, "too many arguments (at most 15 after the command)"},
         {"a b c d e f g h i j k l m n o p\n", 1, "unknown command 'a'"}, /* 15 arguments: split */
         {"translate 1 0 0\rscale 1 1 1\n", 1, "stray carriage return"},
@@ -511,7 +517,8 @@ static void test_syntax(void **state)
     lux_scene_free(s);
 
     s = parse_ok("\xEF\xBB\xBF# a comment\r\n\r\n  \tsize 64 48 # trailing comment\r\n"
-                 "translate +1 -.5 2.e1\ntranslate 1E2 .25 -0\nclear_color 1 1 1#c\n");
+                 "translate +1 -.5 2.e1\ntranslate 1E2 .25 -0\nclear_color 1 1 1#c\n"
+                 "# UTF-8: caf\xc3\xa9, \xe2\x82\xac, \xed\x9f\xbf, \xef\xbf\xbd, \xf0\x9f\x98\x80, \xf4\x8f\xbf\xbf\n");
     assert_int_equal(lux_scene_command_count(s), 4);
     lux_scene_size(s, 0, &w, &h);
     assert_int_equal(w, 64);
