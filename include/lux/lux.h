@@ -70,7 +70,9 @@
  *          with LUX_PHONG_SPECULAR enabled, (n.h) is replaced by (r.v), r = 2(n.L)n - L, the course
  *          notes' Phong model
  *   f_i    1 if n.L > 0, else 0
- *   att_i  1 / (k0 + k1 d + k2 d^2) for positional lights (d the distance), 1 for directional ones
+ *   att_i  1 / (k0 + k1 d + k2 d^2) for positional lights (d the distance), 1 for directional ones;
+ *          where k0 + k1 d + k2 d^2 is 0 (all three 0, or the light at the vertex with k0 = 0), GL
+ *          leaves the result undefined: lux takes att_i = 1 (Mesa divides by zero and saturates)
  *   spot_i 1 when the cutoff is 180; else (max(-L.dir, 0))^exponent inside the cone, 0 outside
  *   Each product is component-wise on R, G, B. Light colours may be negative (the course notes:
  *   shadows by subtracting light); only the sum is clamped to [0, 1]. Colour material replaces the

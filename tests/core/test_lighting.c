@@ -301,6 +301,7 @@ static void test_attenuation(void **state)
         {0, 0, 1, 0.25},          /* quadratic: 1 / d^2 */
         {1, 1, 1, 1.0 / 7},       /* 1 / (1 + 2 + 4) */
         {0.5, 0.25, 0.125, 1.0 / 1.5}, /* 1 / (0.5 + 0.5 + 0.5) */
+        {0, 0, 0, 1.0},           /* 1 / 0: GL leaves it undefined, lux takes 1 (lux.h) */
     };
     float f[4], b[4];
     char what[128];
