@@ -94,6 +94,7 @@ typedef struct options {
     int width, height;  /* 0: the script's */
     int frames;         /* 0: a single render */
     int bench;          /* 0: no benchmark */
+    int threads_given;  /* --threads was on the command line */
 } options;
 
 static int parse_args(int argc, char **argv, options *o)
@@ -167,6 +168,7 @@ static int parse_args(int argc, char **argv, options *o)
             if (parse_int(val, 1, LUX_THREADS_MAX, &n) != 0)
                 return usage_error("--threads: '%s' is not a thread count 1..256", val);
             o->threads = (int)n;
+            o->threads_given = 1;
         } else if (strcmp(a, "--size") == 0) {
             const char *x = strchr(val, 'x');
             char w[16];
@@ -611,6 +613,14 @@ int main(int argc, char **argv)
             return 1;
         }
 
+    /* per-pixel shading is immediate mode's (lux.h): one thread, no bands, unless asked otherwise */
+    if (lux_scene_per_pixel(scene)) {
+        if (!o.threads_given && !o.band)
+            o.threads = 1;
+        else if (o.threads > 1 || o.band)
+            fprintf(stderr, PROG ": %s: shade_model phong shades as smooth with %s (use --threads 1 "
+                    "without --band for per-pixel shading)\n", o.scene, o.band ? "--band" : "more than one thread");
+    }
     memset(&r, 0, sizeof r);
     r.opt = &o;
     r.scene = scene;

@@ -54,7 +54,7 @@ static const struct {
     {"scale", "scale X Y Z"},
     {"enable", "enable CAP"},
     {"disable", "disable CAP"},
-    {"shade_model", "shade_model smooth|flat"},
+    {"shade_model", "shade_model smooth|flat|phong"},
     {"front_face", "front_face ccw|cw"},
     {"cull_face", "cull_face front|back|front_and_back"},
     {"light", "light N PARAM VALUES (see docs/scene-format.md)"},
@@ -91,7 +91,7 @@ static const keyword caps[] = {
     {"light6", LUX_LIGHT0 + 6}, {"light7", LUX_LIGHT0 + 7}, {NULL, 0}};
 static const keyword matrix_modes[] = {
     {"modelview", LUX_MODELVIEW}, {"projection", LUX_PROJECTION}, {NULL, 0}};
-static const keyword shade_models[] = {{"smooth", LUX_SMOOTH}, {"flat", LUX_FLAT}, {NULL, 0}};
+static const keyword shade_models[] = {{"smooth", LUX_SMOOTH}, {"flat", LUX_FLAT}, {"phong", LUX_PHONG}, {NULL, 0}};
 static const keyword front_faces[] = {{"ccw", LUX_CCW}, {"cw", LUX_CW}, {NULL, 0}};
 static const keyword faces[] = {
     {"front", LUX_FRONT}, {"back", LUX_BACK}, {"front_and_back", LUX_FRONT_AND_BACK}, {NULL, 0}};
@@ -860,6 +860,13 @@ void lux_scene_free(lux_scene *s)
 int lux_scene_command_count(const lux_scene *s)
 {
     return s ? s->count : 0;
+}
+
+int lux_scene_per_pixel(const lux_scene *s)
+{
+    for (int i = 0; s && i < s->count; i++)
+        if (s->cmds[i].op == OP_SHADE_MODEL && s->cmds[i].e0 == LUX_PHONG) return 1;
+    return 0;
 }
 
 /* ------------------------------------------------------------------------------------------- */

@@ -67,6 +67,10 @@ long lux_scene_largest_draw(const lux_scene *scene, int frame);
 int lux_scene_render(const lux_scene *scene, lux_context *ctx, int frame, char *err,
                      size_t err_size);
 
+/* Whether the script selects per-pixel shading (`shade_model phong`), which lux does in immediate
+ * mode only (lux.h, LUX_PHONG): a renderer then wants one thread and no bands. */
+int lux_scene_per_pixel(const lux_scene *scene);
+
 /* Number of commands (for tests). */
 int lux_scene_command_count(const lux_scene *scene);
 

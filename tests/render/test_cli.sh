@@ -153,6 +153,36 @@ echo precious >"$T/tx/b-0000.png.part"
 printf 'size 8 8\ntranslate 40000 0 0\n' >"$T/fx.scene"
 expect 1 "$R" "$T/fx.scene" -o "$T/tx/b.png" --frames 2 --fixed
 [ "$(cat "$T/tx/b-0000.png.part")" = precious ] || fail "a --frames run removed or wrote a file of the user's"
+# shade_model phong: per-pixel shading, which lux does in immediate mode: lux-render takes one
+# thread for it (a spot whose cone misses the quad's corners lights its middle only per pixel);
+# asked for two threads it shades smooth and says so
+cat >"$T/phong.scene" <<'EOF'
+size 32 32
+matrix_mode projection
+perspective 45 1 0.1 100
+matrix_mode modelview
+lookat 0 3 3  0 0 0  0 1 0
+enable lighting
+enable light0
+enable depth_test
+light 0 position 0 2 0 1
+light 0 spot_direction 0 -1 0
+light 0 spot_cutoff 30
+shade_model phong
+begin quads
+normal 0 1 0
+vertex -2 0 -2
+vertex -2 0 2
+vertex 2 0 2
+vertex 2 0 -2
+end
+EOF
+sed 's/^shade_model phong/shade_model smooth/' "$T/phong.scene" >"$T/smooth.scene"
+expect 0 "$R" "$T/phong.scene" -o "$T/phong.png" && [ ! -s "$T/err" ] || fail "phong: stderr $(cat "$T/err")"
+expect 0 "$R" "$T/smooth.scene" -o "$T/smooth.png"
+cmp -s "$T/phong.png" "$T/smooth.png" && fail "shade_model phong rendered as smooth"
+expect 0 "$R" "$T/phong.scene" -o "$T/phong2.png" --threads 2 && stderr_has "shade_model phong shades as smooth"
+cmp -s "$T/phong2.png" "$T/smooth.png" || fail "phong on 2 threads is not the smooth image"
 # the message says why a value the float pipeline takes fails in fixed point
 expect 1 "$R" "$T/fx.scene" -o "$T/fx.png" --fixed &&
     stderr_is "$T/fx.scene:2: 'translate' failed in lux: invalid value (on a fixed-point context every value must also lie within -32768..32767)"
