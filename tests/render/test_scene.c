@@ -178,7 +178,7 @@ static void test_parse_errors(void **state)
         {"enable fog\n", 1, "unknown capability 'fog'"},
         {"disable\n", 1, "wrong number of arguments to 'disable'"},
         {"matrix_mode texture\n", 1, "unknown matrix mode 'texture'"},
-        {"shade_model phong\n", 1, "unknown shade model 'phong'"},
+        {"shade_model glossy\n", 1, "unknown shade model 'glossy' (one of: smooth, flat, phong)"},
         {"front_face left\n", 1, "unknown front face 'left'"},
         {"cull_face none\n", 1, "unknown face 'none'"},
         {"perspective 45 1 1\n", 1, "wrong number of arguments to 'perspective'"},
@@ -523,6 +523,14 @@ static void test_syntax(void **state)
     lux_scene_size(s, 0, &w, &h);
     assert_int_equal(w, 64);
     assert_int_equal(h, 48);
+    lux_scene_free(s);
+
+    /* per-pixel shading is asked for by any `shade_model phong` (lux-render: immediate mode) */
+    s = parse_ok("shade_model flat\nshade_model phong\nshade_model smooth\n");
+    assert_int_equal(lux_scene_per_pixel(s), 1);
+    lux_scene_free(s);
+    s = parse_ok("shade_model flat\n");
+    assert_int_equal(lux_scene_per_pixel(s), 0);
     lux_scene_free(s);
 
     s = parse_ok("size frame 16\n");
