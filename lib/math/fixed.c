@@ -199,7 +199,10 @@ int lux__fx_normalize3(lux_fixed v[3])
         /* the unit component times 2^62: w inv as w inv_lo + w inv_hi 2^32, inv_hi <= 2 */
         int64_t hi = inv_hi == 0 ? 0 : inv_hi == 1 ? (int64_t)w[i] : 2 * (int64_t)w[i];
         int64_t p = lux__mulsu32(w[i], inv_lo) + hi * 4294967296;
-        v[i] = (lux_fixed)((p + ((int64_t)1 << 45)) / ((int64_t)1 << 46));
+        /* rounded to nearest, ties up, for either sign (a division would truncate a negative
+         * component toward zero: (0, 0, -1) came out (0, 0, -65535)); >> of a negative value is
+         * the arithmetic shift here, as everywhere in lux (GCC and Clang document it) */
+        v[i] = (lux_fixed)((p + ((int64_t)1 << 45)) >> 46);
     }
     return 1;
 }

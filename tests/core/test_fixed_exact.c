@@ -207,7 +207,7 @@ static int ref_normalize3(lux_fixed v[3])
     int64_t r = (int64_t)ref_isqrt(ssum);
     if (r == 0) return 0;
     int64_t inv = (((int64_t)1 << 62) + r / 2) / r;
-    for (int i = 0; i < 3; i++) v[i] = (lux_fixed)((w[i] * inv + ((int64_t)1 << 45)) / ((int64_t)1 << 46));
+    for (int i = 0; i < 3; i++) v[i] = (lux_fixed)((w[i] * inv + ((int64_t)1 << 45)) >> 46);
     return 1;
 }
 static void check_normalize(int32_t x, int32_t y, int32_t z)
