@@ -671,6 +671,52 @@ static void test_longest_name(void **state)
     assert_int_equal(tu_count_tmp(*state), 0);
 }
 
+/* A symbolic link is followed: the file it names gets the new PNG and stays where it is, the link
+ * stays a link (the link itself was replaced by the file; as root, -o /dev/stdout with stdout
+ * redirected to a file replaced /dev/stdout); the temporary file goes in the target's folder. A
+ * dangling link is replaced, as before. */
+static void test_write_through_symlink(void **state)
+{
+    char sub[4096], target[4096], link1[4096], link2[4096], dangling[4096], err[256];
+    tu_join(sub, sizeof sub, *state, "sub");
+    assert_int_equal(mkdir(sub, 0700), 0);
+    tu_join(target, sizeof target, sub, "real.png");
+    tu_join(link1, sizeof link1, *state, "link.png");
+    tu_join(link2, sizeof link2, *state, "link2.png");
+    FILE *f = fopen(target, "wb");
+    assert_non_null(f);
+    fputs("old", f);
+    fclose(f);
+    assert_int_equal(symlink("sub/real.png", link1), 0);
+    assert_int_equal(symlink("link.png", link2), 0); /* a link to a link */
+    uint8_t px[4] = {9, 8, 7, 255};
+    if (lux_png_write_rgba8(link2, px, 1, 1, 0, err, sizeof err) != 0) fail_msg("through a symlink: %s", err);
+    struct stat st;
+    assert_int_equal(lstat(link1, &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+    assert_int_equal(lstat(link2, &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+    uint8_t *rgba = NULL;
+    int w = 0, h = 0;
+    if (lux_png_read_rgba8(target, &rgba, &w, &h, err, sizeof err) != 0) fail_msg("the target: %s", err);
+    assert_int_equal(w, 1);
+    assert_memory_equal(rgba, px, 4);
+    free(rgba);
+    assert_int_equal(tu_count_tmp(*state), 0);
+    assert_int_equal(tu_count_tmp(sub), 0);
+    /* dangling: the link becomes the file */
+    tu_join(dangling, sizeof dangling, *state, "dangling.png");
+    assert_int_equal(symlink("sub/none/x.png", dangling), 0);
+    if (lux_png_write_rgba8(dangling, px, 1, 1, 0, err, sizeof err) != 0) fail_msg("a dangling link: %s", err);
+    assert_int_equal(lstat(dangling, &st), 0);
+    assert_true(S_ISREG(st.st_mode));
+    unlink(dangling);
+    unlink(link2);
+    unlink(link1);
+    unlink(target);
+    rmdir(sub);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -684,6 +730,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_permissions_follow_umask, setup, teardown),
         cmocka_unit_test_setup_teardown(test_write_to_fifo, setup, teardown),
         cmocka_unit_test_setup_teardown(test_longest_name, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_write_through_symlink, setup, teardown),
     };
     return cmocka_run_group_tests_name("lux_png", tests, NULL, NULL);
 }

@@ -38,7 +38,8 @@ static void usage(FILE *f)
         "on stderr, exits with status 1 and writes no file.\n"
         "\n"
         "options:\n"
-        "  -o OUT.png        the output file (with --frames: OUT-0000.png, OUT-0001.png, ...)\n"
+        "  -o OUT.png        the output file (with --frames: OUT-0000.png, OUT-0001.png, ...);\n"
+        "                    - for standard output\n"
         "  --fixed           use the fixed-point pipeline (default: float)\n"
         "  --format FMT      colour buffer format: rgba8888 (default), rgb888, rgb565, rgb565be,\n"
         "                    rgb332, gray8, mono1; the PNG shows what that buffer holds\n"
@@ -148,7 +149,7 @@ static int parse_args(int argc, char **argv, options *o)
         if (strcmp(a, "-o") == 0) {
             if (!*val)
                 return usage_error("'-o' needs a file name%s", "");
-            o->out = val;
+            o->out = strcmp(val, "-") == 0 ? "/dev/stdout" : val; /* lux_png follows the link */
         } else if (strcmp(a, "--format") == 0) {
             int f;
             for (f = 1; f < LUX_FORMAT_COUNT; f++) {
@@ -197,6 +198,12 @@ static int parse_args(int argc, char **argv, options *o)
         return usage_error("--frames and --bench cannot be combined%s", "");
     if (!o->out && !o->bench)
         return usage_error("no output file (-o OUT.png)%s", "");
+    if (o->out && strcmp(o->out, "/dev/stdout") == 0) {
+        if (o->frames || o->bench)
+            return usage_error("-o - (standard output) takes one image, not --frames or --bench%s", "");
+        if (isatty(1))
+            return usage_error("-o -: standard output is a terminal, not a place for a PNG%s", "");
+    }
     return 0;
 }
 

@@ -5,7 +5,7 @@
  * must survive it (open file, buffers, the message) lives in a struct owned by the caller, so no
  * variable is left indeterminate by the jump (C99 7.13.2.1) and nothing needs `volatile`.
  */
-#define _POSIX_C_SOURCE 200809L /* open, fdopen, fsync, clock_gettime: POSIX.1-2008 */
+#define _XOPEN_SOURCE 700 /* open, fdopen, fsync, clock_gettime (POSIX.1-2008) and realpath (XSI) */
 
 #include "lux/png.h"
 
@@ -203,36 +203,45 @@ static FILE *create_temp(const char *path, char *tmp, size_t tmp_size, int *erro
 }
 
 /* Write src to path atomically; an existing path that is no regular file (a device such as
- * /dev/null, a FIFO) is written to directly: replacing it by a file would destroy it. */
+ * /dev/null, a FIFO) is written to directly: replacing it by a file would destroy it. A symbolic
+ * link is followed: the file it names is replaced, never the link (as root, -o /dev/stdout with
+ * stdout a file had replaced the link /dev/stdout itself). Messages name the caller's path. */
 static int write_png(const char *path, row_source *src, char *err, size_t err_size)
 {
-    size_t tmp_size = strlen(path) + sizeof ".lux-.tmp" + TEMP_SUFFIX_LEN;
+    struct stat lst;
+    char *real = lstat(path, &lst) == 0 && S_ISLNK(lst.st_mode) ? realpath(path, NULL) : NULL;
+    const char *target = real ? real : path; /* a dangling link (no realpath): replaced */
+    size_t tmp_size = strlen(target) + sizeof ".lux-.tmp" + TEMP_SUFFIX_LEN;
     char *tmp = malloc(tmp_size);
-    if (!tmp)
+    if (!tmp) {
+        free(real);
         return fail(err, err_size, "%s: out of memory", path);
+    }
 
     int error = 0;
     png_job job;
     memset(&job, 0, sizeof job);
     struct stat st;
-    int direct = stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+    int direct = stat(target, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
     if (direct) {
-        int fd = open(path, O_WRONLY | O_CLOEXEC);
+        int fd = open(target, O_WRONLY | O_CLOEXEC);
         job.fp = fd >= 0 ? fdopen(fd, "wb") : NULL;
         if (!job.fp) {
             error = errno;
             if (fd >= 0) close(fd);
             fail(err, err_size, "%s: cannot open: %s", path, strerror(error));
             free(tmp);
+            free(real);
             return -1;
         }
-        snprintf(tmp, tmp_size, "%s", path);
+        snprintf(tmp, tmp_size, "%s", target);
     } else {
-        job.fp = create_temp(path, tmp, tmp_size, &error);
+        job.fp = create_temp(target, tmp, tmp_size, &error);
     }
     if (!job.fp) {
         fail(err, err_size, "%s: cannot create %s: %s", path, tmp, strerror(error));
         free(tmp);
+        free(real);
         return -1;
     }
 
@@ -263,13 +272,14 @@ static int write_png(const char *path, row_source *src, char *err, size_t err_si
         fail(err, err_size, "%s: cannot write %s: %s", path, tmp, strerror(errno ? errno : EIO));
         ok = 0;
     }
-    if (ok && !direct && rename(tmp, path) != 0) {
+    if (ok && !direct && rename(tmp, target) != 0) {
         fail(err, err_size, "%s: cannot rename %s to it: %s", path, tmp, strerror(errno));
         ok = 0;
     }
     if (!ok && !direct)
         unlink(tmp);
     free(tmp);
+    free(real);
     return ok ? 0 : -1;
 }
 

@@ -13,7 +13,8 @@
  * (fsync) and then rename()d over PATH. A failure (disk full, unwritable directory, a directory
  * named PATH) removes the temporary file and leaves an existing PATH untouched. An existing PATH
  * that is no regular file (a device such as /dev/null, a FIFO) is written to directly, never
- * replaced. The new file's permissions are 0666 minus the umask, as fopen() would give. Link with liblux_png.a, liblux.a and `pkg-config
+ * replaced. A symbolic link is followed: the file it names is replaced in its own directory and
+ * the link stays (a dangling link is replaced by the file). The new file's permissions are 0666 minus the umask, as fopen() would give. Link with liblux_png.a, liblux.a and `pkg-config
  * --libs libpng`.
  */
 #ifndef LUX_PNG_H

@@ -183,6 +183,14 @@ expect 0 "$R" "$T/smooth.scene" -o "$T/smooth.png"
 cmp -s "$T/phong.png" "$T/smooth.png" && fail "shade_model phong rendered as smooth"
 expect 0 "$R" "$T/phong.scene" -o "$T/phong2.png" --threads 2 && stderr_has "shade_model phong shades as smooth"
 cmp -s "$T/phong2.png" "$T/smooth.png" || fail "phong on 2 threads is not the smooth image"
+# -o -: the PNG on standard output, a pipe or a file (the same bytes as -o FILE); not with --frames
+"$R" "$T/tri.scene" -o - | cat >"$T/piped.png" || fail "-o - into a pipe"
+"$R" "$T/tri.scene" -o - >"$T/redir.png" || fail "-o - into a file"
+expect 0 "$R" "$T/tri.scene" -o "$T/direct.png"
+cmp -s "$T/piped.png" "$T/direct.png" || fail "-o - into a pipe differs from -o FILE"
+cmp -s "$T/redir.png" "$T/direct.png" || fail "-o - into a file differs from -o FILE"
+[ ! -e /dev/stdout ] || [ -L /dev/stdout ] || [ -c /dev/stdout ] || fail "/dev/stdout was replaced: $(ls -l /dev/stdout)"
+expect 2 "$R" "$T/tri.scene" -o - --frames 2 && stderr_has "standard output"
 # the message says why a value the float pipeline takes fails in fixed point
 expect 1 "$R" "$T/fx.scene" -o "$T/fx.png" --fixed &&
     stderr_is "$T/fx.scene:2: 'translate' failed in lux: invalid value (on a fixed-point context every value must also lie within -32768..32767)"
