@@ -147,6 +147,19 @@ static int claim(lux_thread_pool *pool, int self)
     return victim + t * --pool->tail[victim];
 }
 
+/* The pool whose job this thread is running, if any: a job that starts a batch on the same pool
+ * gets it run on its own thread (waiting for the pool from inside it would never end). */
+#if defined(__GNUC__)
+static __thread const lux_thread_pool *running_job_of;
+#define IN_JOB_OF(pool) (running_job_of == (pool))
+#define ENTER_JOB(pool, outer) ((outer) = running_job_of, running_job_of = (pool))
+#define LEAVE_JOB(outer) (running_job_of = (outer))
+#else
+#define IN_JOB_OF(pool) 0 /* without thread-local storage: the rule in threads.h */
+#define ENTER_JOB(pool, outer) ((void)(pool), (outer) = NULL)
+#define LEAVE_JOB(outer) ((void)(outer))
+#endif
+
 /* Claim and run jobs of the current batch until none is left unclaimed. Called with the lock held;
  * returns with it held. */
 static void take_jobs(lux_thread_pool *pool, int self)
@@ -155,8 +168,11 @@ static void take_jobs(lux_thread_pool *pool, int self)
         int index = claim(pool, self);
         lux_job_fn fn = pool->fn;
         void *arg = pool->arg;
+        const lux_thread_pool *outer;
         pthread_mutex_unlock(&pool->lock);
+        ENTER_JOB(pool, outer);
         fn(arg, index);
+        LEAVE_JOB(outer);
         pthread_mutex_lock(&pool->lock);
         unsigned unfinished = LOAD(&pool->unfinished) - 1;
         STORE(&pool->unfinished, unfinished);
@@ -296,7 +312,7 @@ void lux_thread_pool_run(void *runner, lux_job_fn fn, void *arg, int count)
 
     if (!fn || count <= 0)
         return;
-    if (!pool || pool->started == 0 || count == 1) {
+    if (!pool || pool->started == 0 || count == 1 || IN_JOB_OF(pool)) {
         for (i = 0; i < count; i++)
             fn(arg, i);
         return;

@@ -14,7 +14,9 @@
  * index lands on the same thread from run to run (its data stays in that core's cache), and long
  * and short jobs still balance.
  *
- * Rules: a job must not call lux_thread_pool_run on its own pool (the pool is not re-entrant).
+ * Rules: a job that calls lux_thread_pool_run on its own pool gets that batch run on its own
+ * thread, every job once (with GCC or Clang, which have thread-local storage; elsewhere it must
+ * not, since waiting for the pool from inside one of its jobs would never end).
  * Runs from several threads on one pool are serialised. Link with liblux_threads.a and -pthread.
  */
 #ifndef LUX_THREADS_H

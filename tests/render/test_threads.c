@@ -273,6 +273,55 @@ static void *caller_main(void *p)
     return NULL;
 }
 
+/* A job that runs a batch on its own pool (on the caller's thread or a worker's): the inner batch
+ * runs on that thread, every index once, and both batches finish (it used to deadlock: the caller
+ * re-locked the pool's run lock, a worker waited for a lock the outer run held). In a child with
+ * an alarm, so that a hang fails instead of stopping the suite. */
+typedef struct nested {
+    lux_thread_pool *pool;
+    int inner[8][5];
+} nested;
+
+static void inner_job(void *arg, int i)
+{
+    int *row = (int *)arg;
+    __atomic_fetch_add(&row[i], 1, __ATOMIC_RELAXED);
+}
+
+static void outer_job(void *arg, int i)
+{
+    nested *n = (nested *)arg;
+    lux_thread_pool_run(n->pool, inner_job, n->inner[i], 5);
+}
+
+static void test_nested_run(void **state)
+{
+    (void)state;
+    pid_t child = fork();
+    assert_true(child >= 0);
+    if (child == 0) {
+        alarm(20);
+        static nested n;
+        char err[128];
+        n.pool = lux_thread_pool_create(2, err, sizeof err);
+        if (!n.pool) _exit(2);
+        for (int round = 0; round < 200; round++) {
+            memset(n.inner, 0, sizeof n.inner);
+            lux_thread_pool_run(n.pool, outer_job, &n, 8);
+            for (int i = 0; i < 8; i++)
+                for (int k = 0; k < 5; k++)
+                    if (n.inner[i][k] != 1) _exit(3);
+        }
+        lux_thread_pool_destroy(n.pool);
+        _exit(0);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    if (WIFSIGNALED(status)) fail_msg("a nested batch hung or crashed (signal %d)", WTERMSIG(status));
+    assert_true(WIFEXITED(status));
+    if (WEXITSTATUS(status) != 0) fail_msg("a nested batch: exit %d (3: an index not run once)", WEXITSTATUS(status));
+}
+
 static void test_two_callers(void **state)
 {
     (void)state;
@@ -383,6 +432,7 @@ int main(void)
         cmocka_unit_test(test_persistent_workers),
         cmocka_unit_test(test_jobs_and_errors),
         cmocka_unit_test(test_two_callers),
+        cmocka_unit_test(test_nested_run),
         cmocka_unit_test(test_signal_masks),
         cmocka_unit_test(test_fault_in_worker),
     };
