@@ -336,8 +336,12 @@ static int load_obj(parser *p, cmd *c)
 
     for (i = 2; i < p->ntok; i++) {
         if (strcmp(p->tok[i], "mtl") == 0) {
+            if (c->obj_flags & LUX_OBJ_MTL)
+                return fail(p, "obj: 'mtl' given twice");
             c->obj_flags |= LUX_OBJ_MTL;
         } else if (strcmp(p->tok[i], "smooth") == 0) {
+            if (smooth)
+                return fail(p, "obj: 'smooth' given twice");
             smooth = 1;
             if (i + 1 < p->ntok && strcmp(p->tok[i + 1], "mtl") != 0) {
                 const char *t = p->tok[++i];

@@ -223,6 +223,8 @@ static void test_parse_errors(void **state)
         {"\nobj missing.obj\n", 2, "obj: "},
         {"obj missing.obj\n", 1, "missing.obj: cannot open: No such file or directory"},
         {"obj sq.obj glossy\n", 1, "obj: unknown option 'glossy'"},
+        {"obj sq.obj mtl mtl\n", 1, "obj: 'mtl' given twice"},
+        {"obj sq.obj smooth 30 mtl smooth\n", 1, "obj: 'smooth' given twice"},
         {"obj sq.obj smooth 200\n", 1, "obj: crease angle 200 outside 0..180"},
         {"obj sq.obj smooth frame\n", 1, "cannot be 'frame'"},
         {"obj bad.obj\n", 1, "obj: "},
