@@ -209,7 +209,10 @@ int lux__fx_normalize3(lux_fixed v[3])
 
 /* Quadratic interpolation through t[0..2] at u = f 2^-k (Newton's forward differences):
  * t0 + u (d1 + (u - 1) d2 / 2). Against linear interpolation it lets the tables have a quarter
- * (log2) and an eighth (exp2) of the entries at a smaller error (7e-7 and 1e-7). */
+ * (log2) and an eighth (exp2) of the entries at a smaller error (7e-7 and 1e-7 for the
+ * interpolation itself; with the inputs' rounding, measured: exp2 9.8e-7 relative, log2 2.3e-5
+ * for bases above 2, whose low bits log2_q30 shifts away; such bases come only from
+ * unnormalised vectors, and tests/core/test_light_powers.c holds the powers lighting uses). */
 static int64_t quad_interp(const uint32_t *t, uint32_t f, int k)
 {
     int64_t d1 = (int64_t)t[1] - t[0], d2 = (int64_t)t[2] - t[1] - d1;
@@ -257,7 +260,8 @@ lux_fixed lux__fx_pow(lux_fixed x, lux_fixed s)
     return exp2_q30(y);
 }
 
-/* sin and cos of x radians, x in [0, pi/4], Q2.30, by their Taylor series (error < 1e-9). */
+/* sin and cos of x radians, x in [0, pi/4], Q2.30, by their Taylor series (series error < 1e-9;
+ * with the truncated degrees-to-radians product before it, measured up to 2.02 units of 2^-30). */
 static void sincos_q30(int64_t x, int64_t *s, int64_t *c)
 {
     const int64_t one = (int64_t)1 << 30;

@@ -1,7 +1,8 @@
 /* Fixed-point arithmetic of the fixed pipeline: S15.16 values (lux_fixed), integer code only.
  *
- * Rounding: every operation rounds to nearest (ties away from zero is not guaranteed; ties go up),
- * and saturates to [INT32_MIN + 1, INT32_MAX] instead of wrapping, so an out-of-range intermediate
+ * Rounding: every operation rounds to nearest unless its comment says otherwise (ties: up for
+ * the products and dot products, away from zero for the divisions lux__fx_div, lux__fx_muldiv and
+ * lux__wd_muldiv; lux__fx_lerp truncates toward zero), and saturates to [INT32_MIN + 1, INT32_MAX] instead of wrapping, so an out-of-range intermediate
  * becomes a large value, never a sign flip. Products and quotients use 64-bit intermediates. */
 #ifndef LUX_MATH_FIXED_H
 #define LUX_MATH_FIXED_H
@@ -359,7 +360,8 @@ static inline int64_t lux__fx_recip_hi(lux_fixed k)
     if (k <= 0) return (int64_t)1 << 30;
     return (int64_t)((((uint64_t)1 << 46) + (uint32_t)(k / 2)) / (uint32_t)k);
 }
-/* a * r for r in [0, 2^46] (lux__fx_recip_hi's range), rounded, saturated. */
+/* a * r for r in [0, 2^46] (lux__fx_recip_hi's range), saturated: rounded for r <= 2^32; above
+ * (k < 1/4) the low 16 bits of r are dropped first, within 2^-16 of the product relatively. */
 static inline lux_fixed lux__fx_mul_hi(lux_fixed a, int64_t r)
 {
     if (r <= ((int64_t)1 << 32)) {
@@ -377,6 +379,7 @@ static inline int64_t lux__fx_ratio(lux_fixed din, lux_fixed dout)
     int64_t d = (int64_t)din - dout;
     return d > 0 ? ((int64_t)din * ((int64_t)1 << 30)) / d : 0;
 }
+/* a + t (b - a) for t in Q2.30, truncated toward zero, saturated */
 static inline lux_fixed lux__fx_lerp(lux_fixed a, lux_fixed b, int64_t t)
 {
     return lux__fx_sat64((int64_t)a + ((int64_t)b - a) * t / ((int64_t)1 << 30));
