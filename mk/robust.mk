@@ -34,6 +34,13 @@ $(BUILD)/tests/robust/%: tests/robust/%.c tests/robust/rb.c tests/robust/rb.h in
 	@$(if $(Q),echo "  CC      $@")
 	$(Q)$(CC) $(ROBUST_CFLAGS) -o $@ $< tests/robust/rb.c $(LIB) $(ROBUST_CMOCKA_LIBS) -pthread $(LIBM)
 
+# Large frames (tests/robust/test_large.c) also run on extra/threads' pthreads pool.
+$(BUILD)/tests/robust/test_large: tests/robust/test_large.c tests/robust/rb.c tests/robust/rb.h include/lux/lux.h \
+		include/lux/threads.h $(RENDER_THREADS_LIB) $(LIB)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC      $@")
+	$(Q)$(CC) $(ROBUST_CFLAGS) -o $@ $< tests/robust/rb.c $(RENDER_THREADS_LIB) $(LIB) $(ROBUST_CMOCKA_LIBS) -pthread $(LIBM)
+
 # Run every binary even after a failure, then fail if any failed.
 test-robust: $(ROBUST_BIN)
 	$(Q)failed=""; for t in $(ROBUST_BIN); do \
