@@ -81,7 +81,9 @@
  *
  * DEPTH
  *   Window depth is interpolated linearly in screen space with 30 fractional bits and stored as 16
- *   bits (LUX_DEPTH16: z * 65535) or 32 bits (LUX_DEPTH32: z * 2^30, the full precision).
+ *   bits (LUX_DEPTH16: z * 65535 rounded down, exactly (Z - Z / 2^16) / 2^14 in integers for
+ *   Z = z * 2^30, which is 1 more than the floor for 1 in 2^14 depths) or 32 bits (LUX_DEPTH32:
+ *   z * 2^30, the full precision).
  *
  * RASTERISATION
  *   Pixel centres at +0.5, 8 bits of sub-pixel precision, the top-left fill rule: triangles sharing an
