@@ -293,12 +293,62 @@ static void test_edges_and_interior(void **state)
     assert_int_equal(r.max_diff_interior, 10);
     /* the same error next to the edge but outside the colours around it is not excused either */
     b[4 * (3 * EW + 10) + 1] = 200;
-    b[4 * (4 * EW + 7)] = 100; /* on the edge, red 100: between 20 and 200, so explained */
+    /* on the edge (column 6, where a is bright and b dark), red 100: between 20 and 200 in both
+     * images' neighbourhoods, so explained */
+    b[4 * (4 * EW + 6)] = 100;
+    r = compare(a, b, EW, EH);
+    assert_int_equal(r.max_diff_interior, 0);
+    /* one pixel further (column 7) a is bright all around: b's red 100 there is a wrong colour
+     * beside the edge, which a's neighbourhood does not explain */
+    b[4 * (4 * EW + 6)] = 20;
+    b[4 * (4 * EW + 7)] = 100;
+    r = compare(a, b, EW, EH);
+    assert_int_equal(r.max_diff_interior, 100);
+    b[4 * (4 * EW + 7)] = 200;
     r = compare(a, b, EW, EH);
     assert_int_equal(r.max_diff_interior, 0);
     b[4 * (6 * EW + 10) + 2] = 240; /* inside the bright area, brighter than anything near it */
     r = compare(a, b, EW, EH);
     assert_int_equal(r.max_diff_interior, 40);
+}
+
+/* A wrong line or stripe one or two pixels wide inside a flat area is not an edge: the wrong
+ * image's own pixels make its neighbourhood look "steep", so an excuse that asks only whether
+ * either image's pixel lies within the other's neighbourhood range excused it whole (every pixel
+ * of a 2-pixel stripe has a correct neighbour). Both pixels must be explained by the other image's
+ * neighbourhood; a real edge moved by a pixel still is (test_edges_and_interior). */
+static void test_thin_error_in_flat_area(void **state)
+{
+    (void)state;
+    enum { EW = 12, EH = 8 };
+    static uint8_t a[EW * EH * 4], b[EW * EH * 4];
+    for (int w = 1; w <= 2; w++) {
+        for (int i = 0; i < EW * EH; i++) {
+            a[4 * i] = a[4 * i + 1] = a[4 * i + 2] = 100;
+            b[4 * i] = b[4 * i + 1] = b[4 * i + 2] = 100;
+            a[4 * i + 3] = b[4 * i + 3] = 255;
+        }
+        /* a: a vertical stripe w pixels wide, 50 levels too bright, in the middle of the flat area */
+        for (int y = 0; y < EH; y++)
+            for (int x = 5; x < 5 + w; x++)
+                a[4 * (y * EW + x)] = a[4 * (y * EW + x) + 1] = a[4 * (y * EW + x) + 2] = 150;
+        lux_imgdiff_result r = compare(a, b, EW, EH);
+        assert_int_equal(r.max_diff, 50);
+        assert_int_equal(r.max_diff_interior, 50);
+        assert_int_equal(r.beyond4_at_edges, 0);
+        r = compare(b, a, EW, EH); /* and with the images swapped */
+        assert_int_equal(r.max_diff_interior, 50);
+        assert_int_equal(r.beyond4_at_edges, 0);
+    }
+    /* a 2x2 block 30 levels off: not an edge either */
+    for (int i = 0; i < EW * EH; i++)
+        a[4 * i] = a[4 * i + 1] = a[4 * i + 2] = 100;
+    for (int y = 3; y < 5; y++)
+        for (int x = 5; x < 7; x++)
+            a[4 * (y * EW + x) + 1] = 70;
+    lux_imgdiff_result r = compare(a, b, EW, EH);
+    assert_int_equal(r.max_diff_interior, 30);
+    assert_int_equal(r.beyond4_at_edges, 0);
 }
 
 static void test_parse_rgb(void **state)
@@ -564,6 +614,7 @@ int main(void)
         cmocka_unit_test(test_heatmap),
         cmocka_unit_test(test_print_format),
         cmocka_unit_test(test_edges_and_interior),
+        cmocka_unit_test(test_thin_error_in_flat_area),
         cmocka_unit_test(test_parse_rgb),
         cmocka_unit_test(test_bad_arguments),
         cmocka_unit_test_setup_teardown(test_compare_files, setup_dir, teardown_dir),

@@ -64,7 +64,10 @@ int lux_imgdiff_compare(const uint8_t *a, const uint8_t *b, int width, int heigh
             r.max_diff = d;
         if (d > 4 || d > r.max_diff_interior) {
             int x = (int)(i % (uint64_t)width), y = (int)(i / (uint64_t)width);
-            int edge = neighbourhood_explains(a, b, width, height, x, y) || neighbourhood_explains(b, a, width, height, x, y);
+            /* both ways: each image's pixel must be one the other image has around it. With only
+             * one of the two (||), a wrong line or stripe 1-2 pixels wide in a flat area excused
+             * itself: its own pixels made its neighbourhood "steep" for the other image's pixel. */
+            int edge = neighbourhood_explains(a, b, width, height, x, y) && neighbourhood_explains(b, a, width, height, x, y);
             if (!edge && d > r.max_diff_interior) r.max_diff_interior = d;
             if (edge && d > 4) r.beyond4_at_edges++;
         }

@@ -31,9 +31,10 @@ typedef struct lux_imgdiff_result {
     uint64_t within1, within2, within4;
     uint64_t coverage_mismatch;
     int max_diff;                 /* 0..255 */
-    /* Edge pixels: where one image's pixel lies within 4 levels of the range the other image takes
-     * over the 8 pixels around it, and that range is not flat: what a triangle edge or silhouette
-     * placed a sub-pixel apart produces. The largest difference elsewhere (in flat or smooth
+    /* Edge pixels: where each image's pixel lies within 4 levels of the range the other image takes
+     * over the 8 pixels around it, and that range is not flat (both ways, so a wrong line in a flat
+     * area cannot excuse itself): what a triangle edge or silhouette placed a sub-pixel apart
+     * produces. The largest difference elsewhere (in flat or smooth
      * regions), and the count of pixels beyond 4 levels that are edge pixels. */
     int max_diff_interior;
     uint64_t beyond4_at_edges;

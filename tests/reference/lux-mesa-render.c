@@ -765,7 +765,7 @@ static void play(const scene *s, int frame)
             r = lux_shape_cylinder(&sink, v[0], v[1], (int)v[2], (int)v[3]);
             break;
         case OP_TEAPOT:
-            r = lux_shape_teapot(&sink, v[0], c->nargs > 1 ? (int)v[1] : 10);
+            r = lux_shape_teapot(&sink, v[0], c->nargs > 1 ? (int)v[1] : 8); /* lux_scene: TEAPOT_DEFAULT_GRID */
             break;
         }
         if (r != 0)
