@@ -51,15 +51,16 @@ centre, a sub-pixel matter, and the pixel then shows the neighbouring triangle's
 background's) colour, however different. lux's fixed pipeline snaps its vertices a 1/256-pixel
 step apart from float and Mesa now and then, and gives a few such pixels to the other side. So the
 largest difference is enforced over every pixel *except* those a sub-pixel shift could explain
-(\`lux-imgdiff --max-diff-interior\`): a pixel whose value in one image lies within 4 levels of the
-range the other image takes over the 8 pixels around it, where that range spans more than 4
-levels. That excuses edges, and also steep gradients (the rim of a small specular highlight);
+(\`lux-imgdiff --max-diff-interior\`): a pixel whose value in each image lies within 4 levels of
+the range the other image takes over the 8 pixels around it, where that range spans more than 4
+levels (both ways: a wrong line one or two pixels wide would otherwise excuse itself). That excuses edges, and also steep gradients (the rim of a small specular highlight);
 lux-imgdiff counts the excused pixels beyond 4 (\`beyond4_at_edges\`, in its output and in the logs
 in \`build/conformance/\`). A wrong colour in a flat area or a gentle gradient is never excused
 (tests/test_imgdiff.c checks both).
 
 "Within 1": every channel (R, G, B, A) of the pixel differs by at most 1 of 255. "Covered": the
-pixel's RGB differs from the black background. Against llvmpipe every scene is enforced. Against
+pixel's RGB differs from the background (the clear colour of the scene's last \`clear\`, black
+if it has none). Against llvmpipe every scene is enforced. Against
 softpipe a scene is enforced when softpipe and llvmpipe agree with each other within the same
 thresholds (the noise floor, below); where they do not, it is measured and marked *not enforced*:
 the two drivers split smooth quads along different diagonals (GL leaves the split to the

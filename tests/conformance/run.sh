@@ -78,11 +78,18 @@ if [ "${1:-}" = "--one" ]; then
     ok_fixed=1
     "$LUX_RENDER" --fixed "$scene" -o "$o-fixed.png" >>"$log" 2>&1 || ok_fixed=0
 
+    # the background for "covered": the clear colour of the scene's last `clear` (black if none),
+    # as lux-render and the Mesa player put it in 8 bits; without it a scene clearing to another
+    # colour counted every pixel as covered in both images
+    bg=$(awk '$1 == "clear_color" { c = sprintf("%d,%d,%d", $2 * 255 + 0.5, $3 * 255 + 0.5, $4 * 255 + 0.5) }
+              $1 == "clear" { bg = c }
+              BEGIN { c = "0,0,0"; bg = "0,0,0" } END { print bg }' "$scene")
+
     # diff A B THRESHOLDS -> "within1 within2 max_diff psnr covmis covpct rc"
     diff_line() {
         a=$1 b=$2 heat=$3
         shift 3
-        res=$("$IMGDIFF" "$a" "$b" --heatmap "$heat" "$@" 2>>"$log")
+        res=$("$IMGDIFF" "$a" "$b" --heatmap "$heat" --background "$bg" "$@" 2>>"$log")
         rc=$?
         printf '%s vs %s:\n%s\n' "$a" "$b" "$res" >>"$log" # (beyond4_at_edges and all: the log keeps them)
         echo "$res" | awk -v rc=$rc -F': *' '
