@@ -58,6 +58,13 @@ lux-imgdiff counts the excused pixels beyond 4 (\`beyond4_at_edges\`, in its out
 in \`build/conformance/\`). A wrong colour in a flat area or a gentle gradient is never excused
 (tests/test_imgdiff.c checks both).
 
+What the thresholds catch, measured by rendering deliberately wrong copies of scenes with lux
+only (24 December 2026): every widespread error of 2 levels or more fails both pipelines' checks
+(a uniform +2, the light's specular 2% low, linear attenuation 1% high, shininess 3% high); a
+uniform +1 passes both. The fixed-point thresholds are looser where errors are local: a tight
+highlight drawn with shininess up to about 17% off (up to 13 levels at its rim) passes them, the
+float ones catch it.
+
 "Within 1": every channel (R, G, B, A) of the pixel differs by at most 1 of 255. "Covered": the
 pixel's RGB differs from the background (the clear colour of the scene's last \`clear\`, black
 if it has none). Against llvmpipe every scene is enforced. Against
