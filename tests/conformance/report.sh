@@ -40,7 +40,7 @@ are written to \`build/conformance/\`.
 
 | pipeline | within 1 level | largest difference | covered by one image only |
 |---|---|---|---|
-| float | at least 99.9% of pixels | - | at most 0.1% of pixels |
+| float | at least 99.9% of pixels | at most 2, away from edges | at most 0.1% of pixels |
 | fixed | at least 99% of pixels | at most 4, away from edges (below) | - |
 | fixed against lux float (issue 5) | at least 99.95% of pixels | at most 2, away from edges | - |
 
@@ -57,6 +57,10 @@ levels (both ways: a wrong line one or two pixels wide would otherwise excuse it
 lux-imgdiff counts the excused pixels beyond 4 (\`beyond4_at_edges\`, in its output and in the logs
 in \`build/conformance/\`). A wrong colour in a flat area or a gentle gradient is never excused
 (tests/test_imgdiff.c checks both).
+
+The float check's largest difference (at most 2 away from edges, added on 24 December 2026, when
+every float comparison against llvmpipe was within 1 there) keeps the 0.1% of pixels the other
+two allow from being wrong by any amount in a flat area.
 
 What the thresholds catch, measured by rendering deliberately wrong copies of scenes with lux
 only (24 December 2026): every widespread error of 2 levels or more fails both pipelines' checks

@@ -42,7 +42,7 @@ IMGDIFF=${IMGDIFF:-$BUILD/bin/lux-imgdiff}
 CONTACT=${CONTACT:-$BUILD/bin/lux-contact}
 PROBE=${PROBE:-$BUILD/bin/lux-png-probe}
 
-FLOAT_THRESH="--min-within1 99.9 --max-coverage-pct 0.1"
+FLOAT_THRESH="--min-within1 99.9 --max-coverage-pct 0.1 --max-diff-interior 2"
 FIXED_THRESH="--min-within1 99 --max-diff-interior 4"
 FX_FLOAT_THRESH="--min-within1 99.95 --max-diff-interior 2"
 
