@@ -29,7 +29,6 @@
 #include <streambuf>
 #include <string>
 #include <unordered_map>
-#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -484,62 +483,80 @@ size_t mtl_line(const std::string &text, size_t index, const char *key)
     return found;
 }
 
-// The numbers of the MTL statements whose values lux uses (Ka Kd Ks Ke: 1 or 3, Ns d Tr: 1), read
-// as strictly as the OBJ's numbers: tinyobjloader reads "nan", "x" or "1,5" as 0 without a word.
-// `single` gets the lines of colours given by one number (the MTL rule: g and b equal r; for
-// tinyobjloader they are 0). The message names the material and the statement.
-bool check_mtl_numbers(const std::string &text, std::set<size_t> *single, LoadError *e)
+// One pass over an MTL's statements before LoadMtl reads them: counts its materials (refused past
+// LUX_OBJ_MAX_MATERIALS with `first` already loaded: LoadMtl keeps about 2 KB each, a 4 MiB MTL
+// took 1 GB) and reads the numbers of the statements whose values lux uses (Ka Kd Ks Ke: 1 or 3,
+// Ns d Tr: 1) as strictly as the OBJ's: tinyobjloader reads "nan", "x" or "1,5" as 0 without a
+// word. grey[m] gets, for material m of the file, bit c set when colour c (Ka, Kd, Ks, Ke) is
+// given by one number in its last statement (the MTL rule: g and b equal r; tinyobjloader makes
+// them 0). Materials as LoadMtl makes them: one per `newmtl`, statements before the first one
+// belong to none, and a file without `newmtl` is one material. The message names the material.
+bool scan_mtl(const std::string &text, size_t first, std::vector<uint8_t> *grey, LoadError *e)
 {
     static const char *const keys[] = {"Ka", "Kd", "Ks", "Ke", "Ns", "d", "Tr"};
     std::string name;
-    return for_each_line(text.data(), text.size(), [&](const Line &l) {
+    size_t count = first;
+    uint8_t before = 0; // the flags of statements before any `newmtl`
+    std::vector<std::pair<const char *, size_t> > tok;
+    grey->clear();
+    bool ok = for_each_line(text.data(), text.size(), [&](const Line &l) {
         size_t n = l.n;
         while (n > 0 && is_space(l.p[n - 1]))
             n--;
         if (mtl_key(l, "newmtl")) {
+            if (++count > LUX_OBJ_MAX_MATERIALS) {
+                e->line = l.no;
+                e->message = "more than " + std::to_string(LUX_OBJ_MAX_MATERIALS) + " materials";
+                return false;
+            }
             size_t a = 6;
             while (a < n && is_space(l.p[a]))
                 a++;
             name.assign(l.p + a, n - a);
+            grey->push_back(0);
             return true;
         }
-        for (const char *key : keys) {
+        for (int k = 0; k < 7; k++) {
+            const char *key = keys[k];
             // (a bare key too, which tinyobjloader skips: it gives no number at all)
             if (!mtl_key(l, key) && !(n == std::strlen(key) && std::memcmp(l.p, key, n) == 0))
                 continue;
-            const bool colour = key[0] == 'K';
+            const bool colour = k < 4;
             const std::string what = "material " + quote(name.data(), name.size()) + ": " + key;
-            int count = 0;
-            for (size_t i = std::strlen(key); i < n;) {
-                while (i < n && is_space(l.p[i]))
-                    i++;
-                size_t j = i;
-                while (j < n && !is_space(l.p[j]))
-                    j++;
-                if (j == i)
-                    break;
+            tokens(l.p, n, &tok); // the key, then its numbers
+            const int numbers = static_cast<int>(tok.size()) - 1;
+            for (size_t t = 1; t < tok.size(); t++) {
                 float v;
                 std::string why;
-                if (!parse_number(l.p + i, j - i, &v, &why)) {
+                if (!parse_number(tok[t].first, tok[t].second, &v, &why)) {
                     e->line = l.no;
                     e->message = why.compare(0, 6, "number") == 0 ? what + " is not a finite number"
                                                                   : what + ": " + why;
                     return false;
                 }
-                count++;
-                i = j;
             }
-            if (colour ? count != 1 && count != 3 : count != 1) {
+            if (colour ? numbers != 1 && numbers != 3 : numbers != 1) {
                 e->line = l.no;
                 e->message = what + (colour ? " takes 1 or 3 numbers" : " takes 1 number");
                 return false;
             }
-            if (colour && count == 1)
-                single->insert(l.no);
+            if (colour) { // the last statement of a colour wins
+                uint8_t &flags = grey->empty() ? before : grey->back();
+                flags = static_cast<uint8_t>(numbers == 1 ? flags | (1u << k) : flags & ~(1u << k));
+            }
             return true;
         }
         return true;
     });
+    if (ok && grey->empty()) {
+        grey->push_back(before); // no `newmtl`: the whole file is one material
+        if (++count > LUX_OBJ_MAX_MATERIALS) {
+            e->line = 0;
+            e->message = "more than " + std::to_string(LUX_OBJ_MAX_MATERIALS) + " materials";
+            ok = false;
+        }
+    }
+    return ok;
 }
 
 // A material must have finite colours and Ns (tinyobjloader turns 1e39 into inf and 0e999 into
@@ -679,23 +696,8 @@ class MtlReader : public tinyobj::MaterialReader {
         }
         text.erase(0, skip);
         size_t first = materials->size();
-        // count first: LoadMtl keeps about 2 KB per material (a 4 MiB MTL took 1 GB)
-        size_t count = first;
-        for_each_line(text.data(), text.size(), [&](const Line &l) {
-            if (mtl_key(l, "newmtl") && ++count > LUX_OBJ_MAX_MATERIALS) {
-                e.line = l.no;
-                return false;
-            }
-            return true;
-        });
-        if (count == first)
-            count++;  // no `newmtl`: the whole file is one material
-        if (count > LUX_OBJ_MAX_MATERIALS) {
-            e.message = "more than " + std::to_string(LUX_OBJ_MAX_MATERIALS) + " materials";
-            return fail(path, e);
-        }
-        std::set<size_t> single;
-        if (!check_mtl_numbers(text, &single, &e))
+        std::vector<uint8_t> grey;
+        if (!scan_mtl(text, first, &grey, &e))
             return fail(path, e);
         {
             std::istringstream in(text);
@@ -706,13 +708,11 @@ class MtlReader : public tinyobj::MaterialReader {
             if (!check_material(mt, text, k - first, &e))
                 return fail(path, e);
             // a colour given by one number is grey: `Kd 0.5` is 0.5 0.5 0.5
-            if (!single.empty()) {
-                tinyobj::real_t *colours[4] = {mt.ambient, mt.diffuse, mt.specular, mt.emission};
-                const char *ckeys[4] = {"Ka", "Kd", "Ks", "Ke"};
-                for (int c = 0; c < 4; c++)
-                    if (single.count(mtl_line(text, k - first, ckeys[c])))
-                        colours[c][1] = colours[c][2] = colours[c][0];
-            }
+            tinyobj::real_t *colours[4] = {mt.ambient, mt.diffuse, mt.specular, mt.emission};
+            uint8_t flags = k - first < grey.size() ? grey[k - first] : 0;
+            for (int c = 0; c < 4; c++)
+                if (flags & (1u << c))
+                    colours[c][1] = colours[c][2] = colours[c][0];
         }
         read_.insert(id_read);
         return true;
