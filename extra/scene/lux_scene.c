@@ -938,12 +938,9 @@ int lux_scene_check(const lux_scene *s, int frame, char *err, size_t err_size)
         case OP_ORTHO:
         case OP_FRUSTUM: {
             float n = val(c, 4, frame), f = val(c, 5, frame);
-            if (a == b)
-                bad = c->op == OP_ORTHO ? "ortho: L and R must differ" : "frustum: L and R must differ";
-            else if (x == y)
-                bad = c->op == OP_ORTHO ? "ortho: B and T must differ" : "frustum: B and T must differ";
-            else if (n == f)
-                bad = c->op == OP_ORTHO ? "ortho: N and F must differ" : "frustum: N and F must differ";
+            const char *pair = a == b ? "L and R" : x == y ? "B and T" : n == f ? "N and F" : NULL;
+            if (pair)
+                snprintf(msg, sizeof msg, "%s: %s must differ", op_info[c->op].name, pair);
             else if (c->op == OP_FRUSTUM && !(n > 0 && f > 0))
                 bad = "frustum: N and F must be > 0";
             break;
