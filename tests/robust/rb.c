@@ -1,9 +1,37 @@
 /* The guarded-context harness: see rb.h. */
+#define _POSIX_C_SOURCE 200809L /* sigaction, alarm */
 #include "rb.h"
 
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
+
+static char watchdog_msg[128];
+static size_t watchdog_len;
+
+static void on_alarm(int sig)
+{
+    (void)sig;
+    if (write(2, watchdog_msg, watchdog_len) < 0) { /* nothing more to do */ }
+    _exit(1);
+}
+
+void rb_watchdog(const char *name, unsigned seconds)
+{
+    if (seconds == 0) {
+        alarm(0);
+        return;
+    }
+    int n = snprintf(watchdog_msg, sizeof watchdog_msg, "%s: a test ran longer than its bound (a hang?)\n", name);
+    watchdog_len = n > 0 && (size_t)n < sizeof watchdog_msg ? (size_t)n : 0;
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_alarm;
+    sigaction(SIGALRM, &sa, NULL);
+    alarm(seconds);
+}
 
 static int region_alloc(rb_region *r, size_t size)
 {

@@ -59,6 +59,11 @@ size_t rb_count_not(const rb_fb *fb, unsigned char v);
 /* Pixels of the frame whose colour (expanded to RGBA8888) is not black. */
 size_t rb_count_lit(const rb_fb *fb);
 
+/* A hang fails the test instead of stopping the suite: rb_watchdog(name, seconds) arms SIGALRM
+ * (after `seconds` it prints "NAME: a test ran longer than its bound (a hang?)" and exits 1);
+ * rb_watchdog(name, 0) disarms it. For cmocka setup and teardown functions. */
+void rb_watchdog(const char *name, unsigned seconds);
+
 /* A sequential job runner (for threads > 1 without real threads): run() calls fn in index order. */
 void rb_run_serial(void *runner, lux_job_fn fn, void *arg, int count);
 

@@ -5,14 +5,12 @@
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <setjmp.h>
-#include <signal.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include <cmocka.h>
 
@@ -20,19 +18,12 @@
 
 #define TEST_SECONDS 30
 
-static void on_alarm(int sig)
-{
-    static const char msg[] = "test_api: a test ran longer than its bound (a hang?)\n";
-    (void)sig;
-    if (write(2, msg, sizeof msg - 1) < 0) { /* nothing more to do */ }
-    _exit(1);
-}
 
 static lux_numeric numeric = LUX_FLOAT;
 
-static int setup_float(void **state) { (void)state; numeric = LUX_FLOAT; signal(SIGALRM, on_alarm); alarm(TEST_SECONDS); return 0; }
-static int setup_fixed(void **state) { (void)state; numeric = LUX_FIXED; signal(SIGALRM, on_alarm); alarm(TEST_SECONDS); return 0; }
-static int teardown(void **state) { (void)state; alarm(0); return 0; }
+static int setup_float(void **state) { (void)state; numeric = LUX_FLOAT; rb_watchdog("test_api", TEST_SECONDS); return 0; }
+static int setup_fixed(void **state) { (void)state; numeric = LUX_FIXED; rb_watchdog("test_api", TEST_SECONDS); return 0; }
+static int teardown(void **state) { (void)state; rb_watchdog("test_api", 0); return 0; }
 
 static rb_fb fb;
 

@@ -7,13 +7,11 @@
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <setjmp.h>
-#include <signal.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
-#include <unistd.h>
 
 #include <cmocka.h>
 
@@ -38,31 +36,8 @@ enum expect { ANY, NOTHING, SOMETHING, ALL };
 
 typedef void (*draw_fn)(lux_context *ctx, int w, int h);
 
-static void on_alarm(int sig)
-{
-    static const char msg[] = "test_geometry: a test ran longer than its bound (a hang?)\n";
-    (void)sig;
-    if (write(2, msg, sizeof msg - 1) < 0) { /* nothing more to do */ }
-    _exit(1);
-}
-
-static int setup(void **state)
-{
-    (void)state;
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_alarm;
-    sigaction(SIGALRM, &sa, NULL);
-    alarm(TEST_SECONDS);
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    alarm(0);
-    return 0;
-}
+static int setup(void **state) { (void)state; rb_watchdog("test_geometry", TEST_SECONDS); return 0; }
+static int teardown(void **state) { (void)state; rb_watchdog("test_geometry", 0); return 0; }
 
 static const char *cfg_name(const rb_config *c, char *buf, size_t n)
 {

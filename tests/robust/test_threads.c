@@ -7,14 +7,12 @@
 #include <math.h>
 #include <pthread.h>
 #include <setjmp.h>
-#include <signal.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include <cmocka.h>
 
@@ -23,15 +21,8 @@
 #define TEST_SECONDS 120
 #define FRAMES 6
 
-static void on_alarm(int sig)
-{
-    static const char msg[] = "test_threads: a test ran longer than its bound (a hang or a deadlock?)\n";
-    (void)sig;
-    if (write(2, msg, sizeof msg - 1) < 0) { /* nothing more to do */ }
-    _exit(1);
-}
-static int setup(void **state) { (void)state; signal(SIGALRM, on_alarm); alarm(TEST_SECONDS); return 0; }
-static int teardown(void **state) { (void)state; alarm(0); return 0; }
+static int setup(void **state) { (void)state; rb_watchdog("test_threads", TEST_SECONDS); return 0; }
+static int teardown(void **state) { (void)state; rb_watchdog("test_threads", 0); return 0; }
 
 /* A pthreads job runner: each run() starts `threads` workers that take indices from a counter. */
 typedef struct pool_run {
