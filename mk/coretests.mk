@@ -8,7 +8,7 @@ CORETEST_CFLAGS := $(WARN) -Iinclude -Ilib -Itests/core $(shell pkg-config --cfl
 
 TESTS += test-core
 
-$(BUILD)/tests/core/%: tests/core/%.c $(CORETEST_UTIL) tests/core/util.h include/lux/lux.h $(LIB)
+$(BUILD)/tests/core/%: tests/core/%.c $(CORETEST_UTIL) tests/core/util.h tests/core/splitmix.h include/lux/lux.h $(LIB)
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $@")
 	$(Q)$(CC) $(CORETEST_CFLAGS) -o $@ $< $(CORETEST_UTIL) $(LIB) $(CORETEST_LIBS)

@@ -13,6 +13,8 @@
 #include <math.h>
 #include <cmocka.h>
 
+#include "splitmix.h"
+
 /* ---- the Armv6-M formulation of lib/math, renamed so it links beside the host's ------------- */
 #define LUX__MUL_HALVES 1
 #define lux__divisor_init m0_divisor_init
@@ -92,15 +94,8 @@ void lux__mx_apply(const lux__mat_x *m, const lux_fixed *v, lux_fixed *out, int 
 lux__wide lux__wd_muldiv(lux__wide a, lux__wide b, lux__wide c);
 int lux__wd_normalize3(lux__wide v[3]);
 
-/* splitmix64 */
 static uint64_t rng_state = 0x0ddba11cafef00d5ull;
-static uint64_t rnd64(void)
-{
-    uint64_t z = (rng_state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-}
+static uint64_t rnd64(void) { return splitmix64(&rng_state); }
 /* every magnitude and sign, now and then a full word or INT32_MIN */
 static int32_t rnd32(void)
 {

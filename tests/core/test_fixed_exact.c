@@ -9,17 +9,12 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#include "splitmix.h"
+
 #include "math/fixed.h"
 
-/* splitmix64 (Steele, Lea, Flood: "Fast splittable pseudorandom number generators", 2014) */
 static uint64_t rng_state = 0x5eed1e55c0ffee01ull;
-static uint64_t rnd64(void)
-{
-    uint64_t z = (rng_state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-}
+static uint64_t rnd64(void) { return splitmix64(&rng_state); }
 /* values of every magnitude: a random word shifted down a random amount, random sign */
 static int32_t rnd32(void)
 {
