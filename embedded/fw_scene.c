@@ -171,6 +171,10 @@ static int fw_scene_setup(lux_context **out, fw_hash *hash, size_t work_size)
     lux_enable(ctx, LUX_LIGHT0 + 1);
     lux_enable(ctx, LUX_DEPTH_TEST);
     lux_enable(ctx, LUX_CULL_FACE);
+#ifdef FW_SCENE_HINT
+    /* the report's variant: lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT, FW_SCENE_HINT) */
+    lux_hint(ctx, LUX_PERSPECTIVE_CORRECTION_HINT, FW_SCENE_HINT);
+#endif
     lux_clear_colorx(ctx, LUX_FX(0.1), LUX_FX(0.12), LUX_FX(0.16), LUX_FIXED_ONE);
 
     /* The model: turned 25 degrees about y, standing on the origin. */

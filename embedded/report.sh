@@ -41,6 +41,8 @@ done
 count "$build/cortex-m0plus/fw-bench.elf" "$work/bench-m0" cortex-m0plus
 # the two-core estimate: the same frame with two threads' jobs, each core's share counted alone
 for v in 0 1; do count "$build/cortex-m0plus/fw-scene_split$v.elf" "$work/split$v-m0" cortex-m0plus; done
+# and the frame drawn with lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT, LUX_FASTEST)
+count "$build/cortex-m0plus/fw-scene_fastest.elf" "$work/fastest-m0" cortex-m0plus
 frame_m0=$(awk '$1 == "window" { print $2; exit }' "$work/scene-cortex-m0plus.cnt")
 cycles_m0=$(awk '$1 == "cycles" { print $2; exit }' "$work/scene-cortex-m0plus.cnt")
 field() { sed -n "s/.* $1=\([0-9a-f]*\).*/\1/p" "$2"; }
@@ -155,6 +157,12 @@ for v in 0 1; do
   [ "$got" = "$host_sum" ] || { echo "report.sh: the two-thread frame (split $v) has checksum '$got', not $host_sum" >&2; exit 1; }
 done
 two_core=$(awk -v a="$split0" -v b="$split1" 'BEGIN { print (a > b ? a : b) }')
+fastest=$(awk '$1 == "window" { print $2; exit }' "$work/fastest-m0.cnt")
+fastest_sum=$("$build/bin/fw-scene-host-fastest" | sed -n 's/.*checksum=\([0-9a-f]*\).*/\1/p')
+[ -n "$fastest_sum" ] && [ "$(field checksum "$work/fastest-m0.txt")" = "$fastest_sum" ] ||
+  { echo "report.sh: the LUX_FASTEST frame's checksum is not the host's '$fastest_sum'" >&2; exit 1; }
+fastest_gain=$(awk -v a="$frame_m0" -v f="$fastest" 'BEGIN { printf "%.1f", (a - f) * 100 / a }')
+fps_fastest=$(awk -v f="$fastest" 'BEGIN { printf "%.1f", 133e6 / f }')
 fps_two=$(awk -v f="$two_core" 'BEGIN { printf "%.1f", 133e6 / f }')
 speedup_two=$(awk -v a="$frame_m0" -v f="$two_core" 'BEGIN { printf "%.2f", a / f }')
 met() { [ "$1" -le "$2" ] && echo "**met**" || echo "**not met**"; }
@@ -307,6 +315,11 @@ done
 cat <<EOF
 
 Target of issue 5, at most 3.5 million Cortex-M0 instructions per frame: $frame_m0: $(met "$frame_m0" 3500000).
+
+The same frame drawn with \`lux_hint(ctx, LUX_PERSPECTIVE_CORRECTION_HINT, LUX_FASTEST)\` (a triangle's
+colours go affine when that moves them by under 1 level instead of 1/8, far below RGB565's steps
+of 8 and 4 levels; \`fw-scene_fastest\`, its checksum \`$fastest_sum\` the host's): $fastest
+Cortex-M0+ instructions, $fastest_gain% fewer (about $fps_fastest frames/s at 133 MHz, one instruction a cycle).
 
 Where the bunny frame's Cortex-M0+ instructions go (flat profile of the counting window by the
 plugin's \`profile=\` option: instructions executed inside each function, callees not included;

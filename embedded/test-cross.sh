@@ -49,6 +49,19 @@ for v in 0 1; do
     fail=1
   fi
 done
+# the frame drawn with lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT, LUX_FASTEST): the host's bytes too,
+# and not the default's (the hint reaches the firmware's frame)
+elf=$build/cortex-m0plus/fw-scene_fastest.elf
+"$build/bin/fw-scene-host-fastest" >"$out/host-fastest.txt" || { cat "$out/host-fastest.txt"; echo "test-cross: FAILED: fw-scene-host-fastest" >&2; exit 1; }
+ref_fast=$(checksum "$out/host-fastest.txt")
+if [ -n "$ref_fast" ] && [ "$ref_fast" != "$ref" ] && sh "$dir/run-qemu.sh" mps2-an385 "$elf" >"$out/fastest.txt" 2>"$out/fastest.err" &&
+   [ "$(checksum "$out/fastest.txt")" = "$ref_fast" ]; then
+  echo "test-cross: cortex-m0plus, LUX_FASTEST perspective hint: checksum $ref_fast (host's; the default's is $ref)"
+else
+  cat "$out/host-fastest.txt" "$out/fastest.txt" "$out/fastest.err" >&2 2>/dev/null
+  echo "test-cross: FAILED: the LUX_FASTEST frame (fw-scene_fastest) is not the host's '$ref_fast', or equals the default's" >&2
+  fail=1
+fi
 # the static stack bound (Cortex-M0+): every indirect call's targets known (embedded/stack-targets.txt),
 # no recursion, and not below what the bunny firmware measured (painted stack); the analysis must
 # also refuse a table that forgets a pointer (negative controls)

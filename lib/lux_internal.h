@@ -13,6 +13,10 @@
 #define LUX__VCACHE_SIZE 32           /* draw_elements cache without work memory (power of two) */
 #define LUX__TILE_ROWS 64             /* rows of a tile job when rendering with threads, at most */
 #define LUX__TILE_ROWS_MIN 16         /* and at least (each tile a triangle touches sets it up again) */
+/* lux_hint's bounds on the affine error, as log2 of 4 x the bound in 1/256 level (set_weights):
+ * 1/8 level (128 = 2^7) and 1 level (1024 = 2^10); LUX_NICEST is -1 */
+#define LUX__PERSP_SLACK_DONT_CARE 7
+#define LUX__PERSP_SLACK_FASTEST 10
 #define LUX__MAX_PARTS 32             /* jobs one draw is split into at most */
 #define LUX__PEND_MAX 8               /* a parallel draw's parts left where they were filled */
 
@@ -104,6 +108,9 @@ struct lux_context {
 #endif
         lux__state_x x;
     } s;
+    /* after the pipelines' state, so that adding it moved no offset into s (Thumb-1 loads reach
+     * 124 bytes from a base: a shift costs code in every accessor) */
+    int persp_slack;               /* lux_hint: log2 of 4 x the affine error allowed, in 1/256 level (-1: none) */
 };
 
 static inline int lux__is_fixed(const lux_context *ctx)

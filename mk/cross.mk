@@ -98,6 +98,11 @@ $(BUILD)/cortex-m0plus/embedded/fw_scene_split%.o: embedded/fw_scene.c embedded/
 	@mkdir -p $(dir $@)
 	$(Q)$(CROSS_PREFIX_cortex-m0plus)gcc $(CROSS_ARCH_cortex-m0plus) $(CROSS_CFLAGS) $(CROSS_FW_INC) -DFW_SCENE_SPLIT=$* -c $< -o $@
 FW_SPLIT_ELFS := $(BUILD)/cortex-m0plus/fw-scene_split0.elf $(BUILD)/cortex-m0plus/fw-scene_split1.elf
+# and the variant drawn with lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT, LUX_FASTEST) (FW_SCENE_HINT)
+$(BUILD)/cortex-m0plus/embedded/fw_scene_fastest.o: embedded/fw_scene.c embedded/fw.h embedded/fw_mesh.h include/lux/lux.h
+	@mkdir -p $(dir $@)
+	$(Q)$(CROSS_PREFIX_cortex-m0plus)gcc $(CROSS_ARCH_cortex-m0plus) $(CROSS_CFLAGS) $(CROSS_FW_INC) -DFW_SCENE_HINT=LUX_FASTEST -c $< -o $@
+FW_SPLIT_ELFS += $(BUILD)/cortex-m0plus/fw-scene_fastest.elf
 
 # The RISC-V startup file needs Zicsr (see above).
 $(BUILD)/rv32imc/embedded/startup_rv32.o: CROSS_ARCH_rv32imc := $(FW_START_ARCH_rv32imc)
@@ -153,6 +158,9 @@ $(BUILD)/bin/fw-scene-host: embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) em
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $@")
 	$(Q)$(CC) $(TOOL_CFLAGS) -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) -o $@ $(LIBM)
+$(BUILD)/bin/fw-scene-host-fastest: embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) embedded/fw.h embedded/fw_mesh.h
+	@mkdir -p $(dir $@)
+	$(Q)$(CC) $(TOOL_CFLAGS) -DFW_SCENE_HINT=LUX_FASTEST -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) -o $@ $(LIBM)
 $(BUILD)/host-nofloat/fw-scene: embedded/fw_scene.c $(FW_HOST_SRC) $(BUILD)/host-nofloat/liblux.a embedded/fw.h embedded/fw_mesh.h
 	$(Q)$(CC) $(TOOL_CFLAGS) -DLUX_NO_FLOAT -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c $(FW_HOST_SRC) $(BUILD)/host-nofloat/liblux.a -o $@
 
@@ -161,7 +169,7 @@ $(BUILD)/embedded/fw-scene-worksearch: embedded/fw_scene.c $(FW_HOST_SRC) $(FW_H
 	$(Q)$(CC) $(TOOL_CFLAGS) -DFW_SCENE_WORK_SEARCH -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) -o $@ $(LIBM)
 
 # Firmware checksums under QEMU must equal the host's.
-test-cross: cross $(CROSS_ELFS) $(FW_SPLIT_ELFS) $(BUILD)/bin/fw-scene-host $(BUILD)/host-nofloat/fw-scene $(BUILD)/embedded/insn-count.so
+test-cross: cross $(CROSS_ELFS) $(FW_SPLIT_ELFS) $(BUILD)/bin/fw-scene-host $(BUILD)/bin/fw-scene-host-fastest $(BUILD)/host-nofloat/fw-scene $(BUILD)/embedded/insn-count.so
 	$(Q)for t in $(CROSS_TARGETS); do \
 	  case $$t in rv32*) p=$(RV_PREFIX);; *) p=$(ARM_PREFIX);; esac; \
 	  fpu=; [ $$t = cortex-m4f ] && fpu=--fpu; \
@@ -171,7 +179,7 @@ test-cross: cross $(CROSS_ELFS) $(FW_SPLIT_ELFS) $(BUILD)/bin/fw-scene-host $(BU
 	  "cortex-m0plus=$(CROSS_MACHINE_cortex-m0plus) cortex-m3=$(CROSS_MACHINE_cortex-m3) cortex-m4f=$(CROSS_MACHINE_cortex-m4f) rv32imc=$(CROSS_MACHINE_rv32imc)"
 
 cross-report: cross $(CROSS_ELFS) $(FW_SPLIT_ELFS) $(BUILD)/cortex-m0plus/fw-bench.elf \
-		$(BUILD)/bin/fw-scene-host $(BUILD)/embedded/fw-scene-worksearch $(BUILD)/embedded/insn-count.so
+		$(BUILD)/bin/fw-scene-host $(BUILD)/bin/fw-scene-host-fastest $(BUILD)/embedded/fw-scene-worksearch $(BUILD)/embedded/insn-count.so
 	$(Q)$(QEMU_ENV) ARM_PREFIX=$(ARM_PREFIX) RV_PREFIX=$(RV_PREFIX) sh embedded/report.sh $(BUILD) docs/embedded.md
 
 # CMake and PlatformIO (issue 6): the library through CMake with the arm-none-eabi toolchain file.

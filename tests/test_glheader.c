@@ -70,6 +70,7 @@ static void scene_gl(int shininess)
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
     glShadeModel(GL_SMOOTH);
+    glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
     glViewport(0, 0, W, H);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
@@ -287,7 +288,8 @@ static void test_enum_values(void **state)
         E(GL_COLOR_ARRAY, 0x8076), E(GL_UNSIGNED_BYTE, 0x1401), E(GL_UNSIGNED_SHORT, 0x1403),
         E(GL_UNSIGNED_INT, 0x1405), E(GL_FLOAT, 0x1406), E(GL_FIXED, 0x140C),
         E(GL_FRONT, 0x0404), E(GL_BACK, 0x0405), E(GL_FRONT_AND_BACK, 0x0408), E(GL_CW, 0x0900),
-        E(GL_CCW, 0x0901), E(GL_FLAT, 0x1D00), E(GL_SMOOTH, 0x1D01), E(GL_NEVER, 0x0200),
+        E(GL_CCW, 0x0901), E(GL_PERSPECTIVE_CORRECTION_HINT, 0x0C50), E(GL_DONT_CARE, 0x1100),
+        E(GL_FASTEST, 0x1101), E(GL_NICEST, 0x1102), E(GL_FLAT, 0x1D00), E(GL_SMOOTH, 0x1D01), E(GL_NEVER, 0x0200),
         E(GL_LESS, 0x0201), E(GL_EQUAL, 0x0202), E(GL_LEQUAL, 0x0203), E(GL_GREATER, 0x0204),
         E(GL_NOTEQUAL, 0x0205), E(GL_GEQUAL, 0x0206), E(GL_ALWAYS, 0x0207),
         E(GL_MODELVIEW, 0x1700), E(GL_PROJECTION, 0x1701), E(GL_MODELVIEW_MATRIX, 0x0BA6),

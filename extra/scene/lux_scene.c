@@ -28,7 +28,7 @@
 enum op {
     OP_SIZE, OP_CLEAR_COLOR, OP_CLEAR, OP_MATRIX_MODE, OP_IDENTITY, OP_PUSH, OP_POP,
     OP_PERSPECTIVE, OP_ORTHO, OP_FRUSTUM, OP_LOOKAT, OP_TRANSLATE, OP_ROTATE, OP_SCALE,
-    OP_ENABLE, OP_DISABLE, OP_SHADE_MODEL, OP_FRONT_FACE, OP_CULL_FACE, OP_LIGHT, OP_LIGHT_MODEL,
+    OP_ENABLE, OP_DISABLE, OP_SHADE_MODEL, OP_FRONT_FACE, OP_CULL_FACE, OP_HINT, OP_LIGHT, OP_LIGHT_MODEL,
     OP_MATERIAL, OP_COLOR_MATERIAL, OP_BEGIN, OP_END, OP_COLOR, OP_NORMAL, OP_VERTEX, OP_OBJ,
     OP_SPHERE, OP_CUBE, OP_CONE, OP_CYLINDER, OP_TORUS, OP_TEAPOT, OP_COUNT
 };
@@ -57,6 +57,7 @@ static const struct {
     {"shade_model", "shade_model smooth|flat|phong"},
     {"front_face", "front_face ccw|cw"},
     {"cull_face", "cull_face front|back|front_and_back"},
+    {"hint", "hint perspective_correction dont_care|fastest|nicest"},
     {"light", "light N PARAM VALUES (see docs/scene-format.md)"},
     {"light_model", "light_model ambient R G B [A] | local_viewer 0|1 | two_side 0|1"},
     {"material", "material FACE ambient|diffuse|specular|emission|ambient_and_diffuse R G B [A] | "
@@ -92,6 +93,8 @@ static const keyword caps[] = {
 static const keyword matrix_modes[] = {
     {"modelview", LUX_MODELVIEW}, {"projection", LUX_PROJECTION}, {NULL, 0}};
 static const keyword shade_models[] = {{"smooth", LUX_SMOOTH}, {"flat", LUX_FLAT}, {"phong", LUX_PHONG}, {NULL, 0}};
+static const keyword hint_targets[] = {{"perspective_correction", LUX_PERSPECTIVE_CORRECTION_HINT}, {NULL, 0}};
+static const keyword hint_modes[] = {{"dont_care", LUX_DONT_CARE}, {"fastest", LUX_FASTEST}, {"nicest", LUX_NICEST}, {NULL, 0}};
 static const keyword front_faces[] = {{"ccw", LUX_CCW}, {"cw", LUX_CW}, {NULL, 0}};
 static const keyword faces[] = {
     {"front", LUX_FRONT}, {"back", LUX_BACK}, {"front_and_back", LUX_FRONT_AND_BACK}, {NULL, 0}};
@@ -480,6 +483,12 @@ static int parse_line(parser *p)
         if (args != 1)
             return usage_error(p, op);
         if (word(p, shade_models, p->tok[1], &c.e0, "shade model") != 0)
+            return -1;
+        break;
+    case OP_HINT:
+        if (args != 2)
+            return usage_error(p, op);
+        if (word(p, hint_targets, p->tok[1], &c.e0, "hint") != 0 || word(p, hint_modes, p->tok[2], &c.e1, "hint mode") != 0)
             return -1;
         break;
     case OP_FRONT_FACE:
@@ -1226,6 +1235,7 @@ static int render(const lux_scene *s, lux_context *ctx, int frame, char *err, si
         case OP_SHADE_MODEL: lux_shade_model(ctx, c->e0); break;
         case OP_FRONT_FACE: lux_front_face(ctx, c->e0); break;
         case OP_CULL_FACE: lux_cull_face(ctx, c->e0); break;
+        case OP_HINT: lux_hint(ctx, c->e0, c->e1); break;
         case OP_LIGHT: {
             lux_enum light = LUX_LIGHT0 + (lux_enum)v[0];
             if (c->e0 == LUX_AMBIENT || c->e0 == LUX_DIFFUSE || c->e0 == LUX_SPECULAR) {

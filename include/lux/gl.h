@@ -127,6 +127,10 @@ typedef lux_fixed GLclampx;
 #define GL_CCW LUX_CCW
 #define GL_FLAT LUX_FLAT
 #define GL_SMOOTH LUX_SMOOTH
+#define GL_PERSPECTIVE_CORRECTION_HINT LUX_PERSPECTIVE_CORRECTION_HINT
+#define GL_DONT_CARE LUX_DONT_CARE
+#define GL_FASTEST LUX_FASTEST
+#define GL_NICEST LUX_NICEST
 #define GL_NEVER LUX_NEVER
 #define GL_LESS LUX_LESS
 #define GL_EQUAL LUX_EQUAL
@@ -230,6 +234,7 @@ static inline void glViewport(GLint x, GLint y, GLsizei width, GLsizei height)
 }
 static inline void glClear(GLbitfield mask) { LUXGL_CALL_(lux_clear(luxgl_ctx_, mask)); }
 static inline void glShadeModel(GLenum mode) { LUXGL_CALL_(lux_shade_model(luxgl_ctx_, mode)); }
+static inline void glHint(GLenum target, GLenum mode) { LUXGL_CALL_(lux_hint(luxgl_ctx_, target, mode)); }
 static inline void glFrontFace(GLenum mode) { LUXGL_CALL_(lux_front_face(luxgl_ctx_, mode)); }
 static inline void glCullFace(GLenum mode) { LUXGL_CALL_(lux_cull_face(luxgl_ctx_, mode)); }
 static inline void glDepthFunc(GLenum func) { LUXGL_CALL_(lux_depth_func(luxgl_ctx_, func)); }

@@ -89,7 +89,9 @@
  *   Pixel centres at +0.5, 8 bits of sub-pixel precision, the top-left fill rule: triangles sharing an
  *   edge touch each pixel exactly once. Colours are interpolated perspective-correct (GL's rule); a
  *   triangle whose perspective error would stay under 1/8 of a colour level is interpolated affinely
- *   (cheaper, and within rounding of the exact result). LUX_AFFINE forces affine interpolation.
+ *   (cheaper, and within rounding of the exact result); lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT)
+ *   moves that bound to 1 level (LUX_FASTEST) or to exact only (LUX_NICEST). LUX_AFFINE forces
+ *   affine interpolation everywhere.
  */
 #ifndef LUX_LUX_H
 #define LUX_LUX_H
@@ -197,6 +199,11 @@ typedef unsigned int lux_bitfield;
  * Immediate mode only: in the deferred modes (bands, threads) it shades as LUX_SMOOTH, because
  * pixels are shaded at lux_finish, when the lighting state may have changed. */
 #define LUX_PHONG 0x10003
+/* lux_hint: GL's perspective-correction hint and its modes */
+#define LUX_PERSPECTIVE_CORRECTION_HINT 0x0C50
+#define LUX_DONT_CARE 0x1100
+#define LUX_FASTEST 0x1101
+#define LUX_NICEST 0x1102
 #define LUX_NEVER 0x0200
 #define LUX_LESS 0x0201
 #define LUX_EQUAL 0x0202
@@ -421,6 +428,17 @@ void lux_front_face(lux_context *ctx, lux_enum mode);    /* LUX_CCW (default) or
 void lux_cull_face(lux_context *ctx, lux_enum mode);     /* LUX_BACK (default), LUX_FRONT, LUX_FRONT_AND_BACK */
 void lux_depth_func(lux_context *ctx, lux_enum func);    /* LUX_LESS (default) ... LUX_ALWAYS */
 void lux_depth_mask(lux_context *ctx, int write);        /* default 1 */
+/* glHint(GL_PERSPECTIVE_CORRECTION_HINT, mode): how colours are interpolated across a triangle
+ * drawn in perspective. Each triangle is drawn either perspective-correct (a reciprocal per pixel)
+ * or with screen-linear (affine) colours, which costs half the instructions a pixel on a Cortex-M0;
+ * the rasteriser takes the affine loop when its error, estimated per triangle as
+ * (colour range) (w_max / w_min - 1) / 4, stays under the mode's bound:
+ *   LUX_DONT_CARE (default)  1/8 of an 8-bit level
+ *   LUX_FASTEST              1 level (below the steps of RGB565, 8 and 4 levels)
+ *   LUX_NICEST               never, unless every vertex has the same w (then affine is exact)
+ * Depth is always interpolated exactly (it is linear in the window). Read at draw time: a
+ * triangle keeps the mode it was drawn with. Other targets: LUX_INVALID_ENUM. */
+void lux_hint(lux_context *ctx, lux_enum target, lux_enum mode);
 
 /* ---------------------------------------------------------------------------------------------
  * Lights, light model, materials

@@ -146,6 +146,7 @@ lux_status lux_init(lux_context **out, void *mem, size_t mem_size, const lux_des
     ctx->cull_mode = LUX_BACK;
     ctx->depth_func = LUX_LESS;
     ctx->depth_write = 1;
+    ctx->persp_slack = LUX__PERSP_SLACK_DONT_CARE;
     ctx->cm_face = LUX_FRONT_AND_BACK;
     ctx->cm_mode = LUX_AMBIENT_AND_DIFFUSE;
     ctx->viewport[2] = d.width;
@@ -260,6 +261,18 @@ void lux_shade_model(lux_context *ctx, lux_enum mode)
     LUX__OUTSIDE_BEGIN(ctx);
     if (mode != LUX_FLAT && mode != LUX_SMOOTH && mode != LUX_PHONG) { lux__error(ctx, LUX_INVALID_ENUM); return; }
     ctx->shade_model = mode;
+}
+
+void lux_hint(lux_context *ctx, lux_enum target, lux_enum mode)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (target != LUX_PERSPECTIVE_CORRECTION_HINT) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    switch (mode) {
+    case LUX_DONT_CARE: ctx->persp_slack = LUX__PERSP_SLACK_DONT_CARE; break;
+    case LUX_FASTEST: ctx->persp_slack = LUX__PERSP_SLACK_FASTEST; break;
+    case LUX_NICEST: ctx->persp_slack = -1; break;
+    default: lux__error(ctx, LUX_INVALID_ENUM); break;
+    }
 }
 
 void lux_front_face(lux_context *ctx, lux_enum mode)

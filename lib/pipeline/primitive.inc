@@ -172,10 +172,11 @@ static void TAG(finish_vertex)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
 }
 
 /* Perspective weights w_min / w of one triangle, in units of 2^-30, or the affine flag when
- * perspective correction would change no colour by 1/8 of a level: the affine error is about
- * (colour range) (w_max / w_min - 1) / 4, and range is in 1/256 level, so the test is
- * range (w_max - w_min) < 128 w_min. */
-static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, uint32_t flags)
+ * perspective correction would change no colour by more than lux_hint's bound: the affine error
+ * is about (colour range) (w_max / w_min - 1) / 4, and range is in 1/256 level, so with 2^slack = 4
+ * x the bound in 1/256 level the test is range (w_max - w_min) < 2^slack w_min (1/8 level: 2^7).
+ * Slack -1 (LUX_NICEST): affine only when every w is the same, where it is exact. */
+static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, uint32_t flags, int slack)
 {
     int32_t range = 0;
     for (int k = 0; k < 4; k++) {
@@ -187,9 +188,9 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
     SCALAR wmin = w0 < w1 ? (w0 < w2 ? w0 : w2) : (w1 < w2 ? w1 : w2);
     SCALAR wmax = w0 > w1 ? (w0 > w2 ? w0 : w2) : (w1 > w2 ? w1 : w2);
 #if S_IS_FIXED
-    int affine = lux__muls32(range, wmax - wmin) < (int64_t)wmin * 128;
+    int affine = slack < 0 ? wmax == wmin : lux__muls32(range, wmax - wmin) < (int64_t)wmin << slack;
 #else
-    int affine = (double)range * (double)(wmax - wmin) < (double)wmin * 128.0;
+    int affine = slack < 0 ? wmax == wmin : (double)range * (double)(wmax - wmin) < (double)wmin * (double)(1 << slack);
 #endif
     if (affine || (flags & LUX__R_AFFINE)) {
         for (int i = 0; i < 3; i++) t->v[i].q = LUX__Q_ONE;
@@ -277,7 +278,7 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
          * triangle (emit_polygon's sum), else this fan triangle's */
         int64_t a2 = n == 3 ? (area < 0 ? -area : area) : lux__area2(&t->v[0], &t->v[1], &t->v[2]);
         if (TAG(sliver)(t, a2)) continue; /* degenerate, or thinner than the snapping's precision */
-        t->flags = TAG(set_weights)(t, w[0], w[i1], w[i2], flags);
+        t->flags = TAG(set_weights)(t, w[0], w[i1], w[i2], flags, ctx->persp_slack);
         if (!var) {
             lux__frame_emit(ctx, sink, t);
             continue;

@@ -1235,6 +1235,94 @@ static void test_perspective_interpolation(void **state)
     perspective_case(1);
 }
 
+/* lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT): a triangle under mild perspective (w 1.5 and 1.52) with
+ * the full colour range, whose affine error, range (w_max / w_min - 1) / 4, is 0.85 of a level:
+ * above DONT_CARE's bound (1/8 level), under FASTEST's (1 level). Each mode's image is checked
+ * against its own analytic value (equation 3.9, or screen-linear barycentrics), and the two differ. */
+static unsigned hint_case(lux_enum mode, int want_affine, unsigned char *image)
+{
+    static const double V[3][3] = {{-1.4, -1.4, -1.5}, {1.4, -1.4, -1.5}, {0, 1.4, -1.52}};
+    lux_context *ctx = perspective_window();
+    double sx[3], sy[3], w[3], maxdiff = 0;
+    int x, y, k, worst = 0, wx = 0, wy = 0, tol = tu_numeric == LUX_FIXED ? 2 : 1;
+    unsigned n = 0;
+    if (mode) { /* 0: the context's default */
+        lux_hint(ctx, LUX_PERSPECTIVE_CORRECTION_HINT, mode);
+        tu_expect_error(ctx, LUX_NO_ERROR, "lux_hint");
+    }
+    for (k = 0; k < 3; k++) {
+        w[k] = -V[k][2];
+        sx[k] = (V[k][0] / w[k] + 1) * W / 2.0;
+        sy[k] = (V[k][1] / w[k] + 1) * H / 2.0;
+    }
+    lux_begin(ctx, LUX_TRIANGLES);
+    for (k = 0; k < 3; k++) {
+        lux_color4f(ctx, k == 0, k == 1, k == 2, 1);
+        lux_vertex3f(ctx, (float)V[k][0], (float)V[k][1], (float)V[k][2]);
+    }
+    lux_end(ctx);
+    lux_finish(ctx);
+    for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++) {
+            double cx = x + 0.5, cy = y + 0.5, a[3], area, s = 0;
+            const unsigned char *p = tu_px(&tu_fb0, x, y);
+            memcpy(image + 4 * (y * W + x), p, 4);
+            area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sy[1] - sy[0]) * (sx[2] - sx[0]);
+            a[0] = ((sx[1] - cx) * (sy[2] - cy) - (sy[1] - cy) * (sx[2] - cx)) / area;
+            a[1] = ((sx[2] - cx) * (sy[0] - cy) - (sy[2] - cy) * (sx[0] - cx)) / area;
+            a[2] = 1 - a[0] - a[1];
+            if (a[0] < 0.02 || a[1] < 0.02 || a[2] < 0.02)
+                continue;
+            n++;
+            for (k = 0; k < 3; k++)
+                s += a[k] / w[k];
+            for (k = 0; k < 3; k++) {
+                double persp = a[k] / w[k] / s, e = want_affine ? a[k] : persp;
+                int d = abs(p[k] - (int)floor(e * 255 + 0.5));
+                if (fabs(persp - a[k]) > maxdiff)
+                    maxdiff = fabs(persp - a[k]);
+                if (d > worst) {
+                    worst = d;
+                    wx = x, wy = y;
+                }
+            }
+        }
+    /* the two interpolations differ by more than half a level somewhere, by at most one */
+    assert_true(maxdiff * 255 > 0.5 && maxdiff * 255 < 1.0);
+    assert_true(n > 300);
+    if (worst > tol)
+        fail_msg("lux_hint 0x%x: pixel (%d,%d) is %d levels from the %s value (tolerance %d) [%s]", (unsigned)mode, wx,
+                 wy, worst, want_affine ? "affine" : "perspective-correct", tol, tu_numeric_label());
+    return n;
+}
+
+static void test_perspective_hint(void **state)
+{
+    static unsigned char dont_care[W * H * 4], fastest[W * H * 4], nicest[W * H * 4], def[W * H * 4];
+    (void)state;
+    hint_case(0, 0, def);
+    hint_case(LUX_DONT_CARE, 0, dont_care);
+    hint_case(LUX_FASTEST, 1, fastest);
+    hint_case(LUX_NICEST, 0, nicest);
+    /* FASTEST took the affine loop: its image is not DONT_CARE's (0.85 level apart flips many
+     * roundings); NICEST is perspective-correct where DONT_CARE already was */
+    int differ = 0;
+    for (int i = 0; i < W * H * 4; i++) differ += dont_care[i] != fastest[i];
+    if (differ < 10) fail_msg("LUX_FASTEST drew what LUX_DONT_CARE drew (%d bytes differ) [%s]", differ, tu_numeric_label());
+    assert_memory_equal(dont_care, nicest, sizeof nicest);
+    assert_memory_equal(dont_care, def, sizeof def);
+    /* bad targets and modes are refused, and so is a hint in begin/end */
+    lux_context *ctx = perspective_window();
+    lux_hint(ctx, 0x0C51 /* GL_POINT_SMOOTH_HINT */, LUX_FASTEST);
+    tu_expect_error(ctx, LUX_INVALID_ENUM, "lux_hint(bad target)");
+    lux_hint(ctx, LUX_PERSPECTIVE_CORRECTION_HINT, LUX_SMOOTH);
+    tu_expect_error(ctx, LUX_INVALID_ENUM, "lux_hint(bad mode)");
+    lux_begin(ctx, LUX_TRIANGLES);
+    lux_hint(ctx, LUX_PERSPECTIVE_CORRECTION_HINT, LUX_NICEST);
+    lux_end(ctx);
+    tu_expect_error(ctx, LUX_INVALID_OPERATION, "lux_hint in begin/end");
+}
+
 /* ---- vertex arrays ------------------------------------------------------------------------------------ */
 
 #define GN 5
@@ -1658,6 +1746,7 @@ static const struct CMUnitTest tests[] = {
     T(test_primitive_types),
     T(test_smooth_interpolation),
     T(test_perspective_interpolation),
+    T(test_perspective_hint),
     T(test_vertex_arrays),
     T(test_arrays_strip),
     T(test_lit_pixels),

@@ -40,7 +40,7 @@
 enum op {
     OP_SIZE, OP_CLEAR_COLOR, OP_CLEAR, OP_MATRIX_MODE, OP_IDENTITY, OP_PUSH, OP_POP, OP_PERSPECTIVE,
     OP_ORTHO, OP_FRUSTUM, OP_LOOKAT, OP_TRANSLATE, OP_ROTATE, OP_SCALE, OP_ENABLE, OP_DISABLE,
-    OP_SHADE_MODEL, OP_FRONT_FACE, OP_CULL_FACE, OP_LIGHT, OP_LIGHT_MODEL, OP_MATERIAL,
+    OP_SHADE_MODEL, OP_FRONT_FACE, OP_CULL_FACE, OP_HINT, OP_LIGHT, OP_LIGHT_MODEL, OP_MATERIAL,
     OP_COLOR_MATERIAL, OP_BEGIN, OP_COLOR, OP_NORMAL, OP_VERTEX, OP_END, OP_OBJ, OP_SPHERE, OP_CUBE,
     OP_CONE, OP_TORUS, OP_CYLINDER, OP_TEAPOT
 };
@@ -146,6 +146,8 @@ static const word w_caps[] = {
     {"light6", GL_LIGHT6}, {"light7", GL_LIGHT7}, {NULL, 0}};
 static const word w_matrix[] = {{"projection", GL_PROJECTION}, {"modelview", GL_MODELVIEW}, {NULL, 0}};
 static const word w_shade[] = {{"smooth", GL_SMOOTH}, {"flat", GL_FLAT}, {NULL, 0}};
+static const word w_hint_targets[] = {{"perspective_correction", GL_PERSPECTIVE_CORRECTION_HINT}, {NULL, 0}};
+static const word w_hint_modes[] = {{"dont_care", GL_DONT_CARE}, {"fastest", GL_FASTEST}, {"nicest", GL_NICEST}, {NULL, 0}};
 static const word w_winding[] = {{"ccw", GL_CCW}, {"cw", GL_CW}, {NULL, 0}};
 static const word w_faces[] = {
     {"front", GL_FRONT}, {"back", GL_BACK}, {"front_and_back", GL_FRONT_AND_BACK}, {NULL, 0}};
@@ -276,6 +278,11 @@ static void parse_line(scene *s, int line, char **tok, int ntok)
         want(s, line, k, ntok, 1, 1);
         c.op = OP_CULL_FACE;
         enum_arg(s, line, w_faces, tok[1], &c.e1, "face");
+    } else if (strcmp(k, "hint") == 0) {
+        want(s, line, k, ntok, 2, 2);
+        c.op = OP_HINT;
+        enum_arg(s, line, w_hint_targets, tok[1], &c.e1, "hint");
+        enum_arg(s, line, w_hint_modes, tok[2], &c.e2, "hint mode");
     } else if (strcmp(k, "light") == 0) {
         num idx;
         if (ntok < 3)
@@ -706,6 +713,9 @@ static void play(const scene *s, int frame)
             break;
         case OP_CULL_FACE:
             glCullFace(c->e1);
+            break;
+        case OP_HINT:
+            glHint(c->e1, c->e2);
             break;
         case OP_LIGHT:
             if (c->nargs == 1)

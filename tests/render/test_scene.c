@@ -180,6 +180,9 @@ static void test_parse_errors(void **state)
         {"matrix_mode texture\n", 1, "unknown matrix mode 'texture'"},
         {"shade_model glossy\n", 1, "unknown shade model 'glossy' (one of: smooth, flat, phong)"},
         {"front_face left\n", 1, "unknown front face 'left'"},
+        {"hint perspective_correction\n", 1, "wrong number of arguments to 'hint'"},
+        {"hint fog fastest\n", 1, "unknown hint 'fog' (one of: perspective_correction)"},
+        {"hint perspective_correction quick\n", 1, "unknown hint mode 'quick' (one of: dont_care, fastest, nicest)"},
         {"cull_face none\n", 1, "unknown face 'none'"},
         {"perspective 45 1 1\n", 1, "wrong number of arguments to 'perspective'"},
         {"ortho 0 1 0 1 0\n", 1, "wrong number of arguments to 'ortho'"},
@@ -958,6 +961,24 @@ static void test_shading_and_culling(void **state)
     render(text, 0, &im);
     expect_rgba(&im, 4, 11, 0, 0, 0, 255, 0);
     image_free(&im);
+    /* hint perspective_correction reaches lux_hint: under mild perspective (an affine error of 0.85
+     * level) fastest draws affine and differs from the default, nicest does not (tests/core's
+     * test_perspective_hint checks the values) */
+    const char *mild = "size 32 32\nmatrix_mode projection\nfrustum -1 1 -1 1 1 10\nmatrix_mode modelview\n%s"
+                       "begin triangles\ncolor 1 0 0\nvertex -1.4 -1.4 -1.5\ncolor 0 1 0\nvertex 1.4 -1.4 -1.5\n"
+                       "color 0 0 1\nvertex 0 1.4 -1.52\nend\n";
+    image def, fast, nice;
+    snprintf(text, sizeof text, mild, "");
+    render(text, 0, &def);
+    snprintf(text, sizeof text, mild, "hint perspective_correction fastest\n");
+    render(text, 0, &fast);
+    snprintf(text, sizeof text, mild, "hint perspective_correction nicest\n");
+    render(text, 0, &nice);
+    assert_memory_not_equal(def.color, fast.color, 32 * 32 * 4);
+    assert_memory_equal(def.color, nice.color, 32 * 32 * 4);
+    image_free(&def);
+    image_free(&fast);
+    image_free(&nice);
     snprintf(text, sizeof text, "size 16 16\nenable cull_face\ncull_face front\n%s", tri);
     render(text, 0, &im);
     expect_rgba(&im, 4, 11, 0, 0, 0, 255, 0);
