@@ -1166,6 +1166,36 @@ static void test_smooth_interpolation(void **state)
     }
 }
 
+/* An RGB triangle (red, green, blue vertices) at eye positions V under perspective_window(), drawn
+ * and finished; its window positions and clip w (frustum(-1,1,-1,1,1,10): w_clip = -z_eye, x_clip
+ * = x_eye) into sx, sy, w. */
+static void draw_rgb_eye_triangle(lux_context *ctx, const double V[3][3], double sx[3], double sy[3], double w[3])
+{
+    for (int k = 0; k < 3; k++) {
+        w[k] = -V[k][2];
+        sx[k] = (V[k][0] / w[k] + 1) * W / 2.0;
+        sy[k] = (V[k][1] / w[k] + 1) * H / 2.0;
+    }
+    lux_begin(ctx, LUX_TRIANGLES);
+    for (int k = 0; k < 3; k++) {
+        lux_color4f(ctx, k == 0, k == 1, k == 2, 1);
+        lux_vertex3f(ctx, (float)V[k][0], (float)V[k][1], (float)V[k][2]);
+    }
+    lux_end(ctx);
+    lux_finish(ctx);
+}
+
+/* Screen-space barycentrics a of pixel (x, y)'s centre; 0 near an edge (any a < 0.02) or outside. */
+static int interior_barycentrics(const double sx[3], const double sy[3], int x, int y, double a[3])
+{
+    double cx = x + 0.5, cy = y + 0.5;
+    double area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sy[1] - sy[0]) * (sx[2] - sx[0]);
+    a[0] = ((sx[1] - cx) * (sy[2] - cy) - (sy[1] - cy) * (sx[2] - cx)) / area;
+    a[1] = ((sx[2] - cx) * (sy[0] - cy) - (sy[2] - cy) * (sx[0] - cx)) / area;
+    a[2] = 1 - a[0] - a[1];
+    return a[0] >= 0.02 && a[1] >= 0.02 && a[2] >= 0.02;
+}
+
 /* Perspective-correct interpolation (GL 1.5 section 3.5.1, equation 3.9): with screen-space
  * barycentrics a_i and clip w_i, c = sum(a_i c_i / w_i) / sum(a_i / w_i). */
 static void perspective_case(int affine)
@@ -1178,27 +1208,12 @@ static void perspective_case(int affine)
     double wexp[3] = {0, 0, 0};
     if (affine)
         lux_enable(ctx, LUX_AFFINE);
-    for (k = 0; k < 3; k++) {
-        w[k] = -V[k][2];                         /* frustum: w_clip = -z_eye */
-        sx[k] = (V[k][0] / w[k] + 1) * W / 2.0;  /* x_clip = (2n/(r-l)) x = x, n = 1 */
-        sy[k] = (V[k][1] / w[k] + 1) * H / 2.0;
-    }
-    lux_begin(ctx, LUX_TRIANGLES);
-    for (k = 0; k < 3; k++) {
-        lux_color4f(ctx, k == 0, k == 1, k == 2, 1);
-        lux_vertex3f(ctx, (float)V[k][0], (float)V[k][1], (float)V[k][2]);
-    }
-    lux_end(ctx);
-    lux_finish(ctx);
+    draw_rgb_eye_triangle(ctx, V, sx, sy, w);
     for (y = 0; y < H; y++)
         for (x = 0; x < W; x++) {
-            double cx = x + 0.5, cy = y + 0.5, a[3], area, s = 0, e[3];
+            double a[3], s = 0, e[3];
             const unsigned char *p = tu_px(&tu_fb0, x, y);
-            area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sy[1] - sy[0]) * (sx[2] - sx[0]);
-            a[0] = ((sx[1] - cx) * (sy[2] - cy) - (sy[1] - cy) * (sx[2] - cx)) / area;
-            a[1] = ((sx[2] - cx) * (sy[0] - cy) - (sy[2] - cy) * (sx[0] - cx)) / area;
-            a[2] = 1 - a[0] - a[1];
-            if (a[0] < 0.02 || a[1] < 0.02 || a[2] < 0.02)
+            if (!interior_barycentrics(sx, sy, x, y, a))
                 continue;
             for (k = 0; k < 3; k++)
                 s += a[k] / w[k];
@@ -1250,28 +1265,13 @@ static unsigned hint_case(lux_enum mode, int want_affine, unsigned char *image)
         lux_hint(ctx, LUX_PERSPECTIVE_CORRECTION_HINT, mode);
         tu_expect_error(ctx, LUX_NO_ERROR, "lux_hint");
     }
-    for (k = 0; k < 3; k++) {
-        w[k] = -V[k][2];
-        sx[k] = (V[k][0] / w[k] + 1) * W / 2.0;
-        sy[k] = (V[k][1] / w[k] + 1) * H / 2.0;
-    }
-    lux_begin(ctx, LUX_TRIANGLES);
-    for (k = 0; k < 3; k++) {
-        lux_color4f(ctx, k == 0, k == 1, k == 2, 1);
-        lux_vertex3f(ctx, (float)V[k][0], (float)V[k][1], (float)V[k][2]);
-    }
-    lux_end(ctx);
-    lux_finish(ctx);
+    draw_rgb_eye_triangle(ctx, V, sx, sy, w);
     for (y = 0; y < H; y++)
         for (x = 0; x < W; x++) {
-            double cx = x + 0.5, cy = y + 0.5, a[3], area, s = 0;
+            double a[3], s = 0;
             const unsigned char *p = tu_px(&tu_fb0, x, y);
             memcpy(image + 4 * (y * W + x), p, 4);
-            area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sy[1] - sy[0]) * (sx[2] - sx[0]);
-            a[0] = ((sx[1] - cx) * (sy[2] - cy) - (sy[1] - cy) * (sx[2] - cx)) / area;
-            a[1] = ((sx[2] - cx) * (sy[0] - cy) - (sy[2] - cy) * (sx[0] - cx)) / area;
-            a[2] = 1 - a[0] - a[1];
-            if (a[0] < 0.02 || a[1] < 0.02 || a[2] < 0.02)
+            if (!interior_barycentrics(sx, sy, x, y, a))
                 continue;
             n++;
             for (k = 0; k < 3; k++)
