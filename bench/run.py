@@ -46,6 +46,7 @@ LUX_RENDER = os.path.join(BIN, "lux-render")
 MESA_RENDER = os.path.join(BIN, "lux-mesa-render")
 MICRO = os.path.join(BIN, "lux-bench-micro")
 PLOT = os.path.join(BIN, "lux-bench-plot")
+HANDOVER = os.path.join(BIN, "lux-bench-handover")
 SCENES_DIR = os.path.join(HERE, "scenes")
 
 # id, file, title, width, height, extra lux options, lux only (the plot's short names: PLOT_NAMES)
@@ -183,6 +184,18 @@ def cpu_balance(frames=150):
     return sorted(fps)
 
 
+def handover_ns():
+    """Round trip of a cache line between the first two CPUs (lux-bench-handover), in ns, or None.
+    On this VM it is about 400 ns in one placement of the vCPUs and the 2-thread figures of
+    every renderer move with the placement, so it is taken before each repetition."""
+    try:
+        out = subprocess.run([HANDOVER], capture_output=True, text=True, timeout=60).stdout
+    except (OSError, subprocess.SubprocessError):
+        return None
+    m = re.search(r"^handover round trip ns: (\d+)$", out, re.M)
+    return int(m.group(1)) if m else None
+
+
 def command(scene, cfg, frames):
     name, kind, numeric, threads, opts, colour = cfg
     path = os.path.join(SCENES_DIR, scene[1])
@@ -299,8 +312,10 @@ def bench(args):
     # timed runs, configurations in turn
     meta["machine"]["balance_before"] = cpu_balance()
     stat0, cpu0, wall0 = proc_stat(), CPU_SECONDS[0], time.monotonic()
+    meta["machine"]["handover_ns"] = []
     for rep in range(args.reps):
         log("repetition %d of %d" % (rep + 1, args.reps))
+        meta["machine"]["handover_ns"].append(handover_ns())
         for s, c in plan:
             r = res[(s[0], c[0])]
             if r["error"] or (c[0] == "softpipe" and rep >= args.softpipe_reps):
@@ -322,6 +337,7 @@ def bench(args):
                 r["checksums"].append(b["checksum"])
 
     stat1, cpu1, wall1 = proc_stat(), CPU_SECONDS[0], time.monotonic()
+    meta["machine"]["handover_ns"].append(handover_ns())
     meta["machine"]["balance_after"] = cpu_balance()
     if stat0 and stat1 and wall1 > wall0:
         cap = (os.cpu_count() or 1) * (wall1 - wall0)
@@ -483,7 +499,8 @@ def history_entry(meta, res):
             "load": round(max(meta["machine"]["load"][0], meta["machine"].get("load_after", [0])[0]), 2),
             "others_share": round(meta["machine"].get("others_share", -1), 3),
             "balance": [round(b[0] / b[1], 3) for b in (meta["machine"].get("balance_before"),
-                                                         meta["machine"].get("balance_after")) if b]}
+                                                         meta["machine"].get("balance_after")) if b],
+            "handover_ns": meta["machine"].get("handover_ns", [])}
 
 
 def read_history(path):
@@ -535,6 +552,12 @@ def results_markdown(meta, scenes, res, checks, micro, targets, failures, histor
                  "outside and every 2-thread number with it" % (
                      "; ".join("%.0f and %.0f" % (b[0], b[1]) for b in bal),
                      ", ".join("%.2f" % (b[0] / b[1]) for b in bal)))
+    ho = [h for h in m.get("handover_ns", []) if h]
+    if ho:
+        L.append("- the first two CPUs handing a cache line back and forth (lux-bench-handover), round trip "
+                 "before each repetition and after the last: %s ns; on this VM the placement of the vCPUs "
+                 "behind it changes, and every 2-thread figure (lux's and llvmpipe's, whose "
+                 "LP_NUM_THREADS=1 runs two threads too) with it" % ", ".join("%d" % h for h in ho))
     busy = max(m["load"][0], m.get("load_after", [0])[0])
     if (others if others is not None else busy / (m["cpus"] or 1)) > 0.15:
         L.append("- **warning**: other processes competed for the CPUs during this run (load average "

@@ -17,9 +17,12 @@
 #   make test-bench-scenes every bench scene renders at 64x48 (float, fixed, 2 threads, rgb565)
 #   build/bin/lux-bench-micro  ns per lit vertex (1, 2, 8 lights) and per shaded pixel (C API)
 #   build/bin/lux-bench-plot   the bar chart (PNG through liblux_png.a)
+#   build/bin/lux-bench-handover  ns for the first two CPUs to hand a cache line back and forth
+#                          (run.py prints it per repetition: a VM's vCPUs change placement)
 
 BENCH_MICRO := $(BUILD)/bin/lux-bench-micro
 BENCH_PLOT  := $(BUILD)/bin/lux-bench-plot
+BENCH_HANDOVER := $(BUILD)/bin/lux-bench-handover
 BENCH_PNG_LIBS := $(shell pkg-config --libs libpng 2>/dev/null || echo -lpng)
 BENCH_PYTHON ?= python3
 BENCH_ARGS ?=
@@ -35,12 +38,17 @@ $(BENCH_MICRO): bench/micro.c $(LIB) include/lux/lux.h
 	@$(if $(Q),echo "  CC      $@")
 	$(Q)$(CC) $(TOOL_CFLAGS) -o $@ $< $(LIB) $(LIBM)
 
+$(BENCH_HANDOVER): bench/handover.c
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC      $@")
+	$(Q)$(CC) $(TOOL_CFLAGS) -pthread -o $@ $<
+
 $(BENCH_PLOT): bench/plot.c $(BUILD)/liblux_png.a $(LIB) include/lux/png.h
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $@")
 	$(Q)$(CC) $(TOOL_CFLAGS) -o $@ $< $(BUILD)/liblux_png.a $(LIB) $(BENCH_PNG_LIBS) $(LIBM)
 
-bench: $(BUILD)/bin/lux-render $(BENCH_MESA) $(BENCH_MICRO) $(BENCH_PLOT)
+bench: $(BUILD)/bin/lux-render $(BENCH_MESA) $(BENCH_MICRO) $(BENCH_PLOT) $(BENCH_HANDOVER)
 	$(Q)BUILD=$(BUILD) $(BENCH_PYTHON) bench/run.py $(BENCH_ARGS) $(if $(BENCH_NOTE),--note "$(BENCH_NOTE)")
 
 bench-callgrind: $(BUILD)/bin/lux-render
@@ -55,8 +63,11 @@ bench-wallclock:
 
 # Each scene once at 64x48 with lux-render: float and fixed, 1 and 2 threads, and S5's options.
 # (the micro-benchmark and the plot tool are built here too, so that make test compiles them)
-test-bench-scenes: $(BUILD)/bin/lux-render $(BENCH_MICRO) $(BENCH_PLOT)
+test-bench-scenes: $(BUILD)/bin/lux-render $(BENCH_MICRO) $(BENCH_PLOT) $(BENCH_HANDOVER)
 	@mkdir -p $(BENCH_TMP)
+	$(Q)out=$$($(BENCH_HANDOVER) --rounds 2000 --samples 3) && echo "$$out" | grep -Eq '^handover round trip ns: [1-9][0-9]*$$' || \
+	  { echo "test-bench-scenes: lux-bench-handover printed '$$out'" >&2; exit 1; }
+	$(Q)! $(BENCH_HANDOVER) --rounds 0 2>/dev/null || { echo "test-bench-scenes: lux-bench-handover took --rounds 0" >&2; exit 1; }
 	$(Q)tmp=$$(mktemp -d $(BENCH_TMP)/smoke.XXXXXX) || exit 1; failed=""; n=0; \
 	for s in bench/scenes/*.scene; do \
 	  b=$$(basename $$s .scene); \
