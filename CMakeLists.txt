@@ -47,6 +47,9 @@ endif()
 
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(lux PRIVATE -Wall -Wextra)
+  # as the Makefile's LUX_FP_FLAGS: lets the float pipeline's lanes vectorise, changes no result
+  set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/lib/pipe_float.c PROPERTIES
+    COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
   if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
     # Bare metal: one section per function and object (so --gc-sections keeps only what is used),
     # and no libc calls invented from loops.

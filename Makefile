@@ -23,6 +23,11 @@ CXXFLAGS ?= $(OPT) -g
 ifeq ($(WERROR),1)
 WARN += -Werror
 endif
+# The float pipeline neither reads errno nor traps on floating-point exceptions: saying so lets
+# the compiler vectorise its lanes (sqrtf, and selects over values it computes anyway), which
+# changes no result (IEEE operations either way; no reassociation, no contraction). Only there:
+# the rasteriser measured slower with them.
+LUX_FP_FLAGS := -fno-math-errno -fno-trapping-math
 LUX_CFLAGS := $(WARN) -Iinclude -Ilib $(CFLAGS) -fPIC
 TOOL_CFLAGS := $(WARN) -Iinclude -Iextra $(CFLAGS)
 
@@ -48,6 +53,7 @@ $(BUILD)/lib/%.o: lib/%.c $(wildcard lib/*.h lib/*/*.h lib/*/*.inc include/lux/*
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $<")
 	$(Q)$(CC) $(LUX_CFLAGS) -c $< -o $@
+$(BUILD)/lib/pipe_float.o: LUX_CFLAGS += $(LUX_FP_FLAGS)
 
 $(LIB): $(CORE_OBJ)
 	@mkdir -p $(dir $@)

@@ -419,6 +419,230 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
         TAG(light_vertex_with)(ctx, eye, n, vc, out, faces, cm, phong);
 }
 
+#if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
+/* ---- the same lighting for LUX__LANES vertices at once (structure of arrays) ----
+ *
+ * light_vertex_with's common case (one face, material colours, Blinn) lane by lane: each lane takes
+ * the very operations of the one-vertex code in the same order, so its colours are the same bits
+ * (tests/core/test_light_lanes.c). Where that code branches on a vertex's values (a light behind
+ * the surface, outside its cone, k <= 0), every lane computes and a mask keeps what it would have;
+ * a light whose mask is empty for all the lanes is left there, as the one-vertex code leaves it per
+ * vertex. The loops over lanes have a constant count and no branch, for the compiler to vectorise.
+ * Float only: the fixed-point pipeline's products need 64 bits, which no vector unit of its
+ * targets has, and its Cortex-M0 code must stay small. */
+#define LUX__LANES 8
+typedef struct TAG(lux__lanes) {
+    float ex[LUX__LANES], ey[LUX__LANES], ez[LUX__LANES]; /* eye position (Cartesian) */
+    float nx[LUX__LANES], ny[LUX__LANES], nz[LUX__LANES]; /* eye normal, as the normal stage left it */
+    float out[4][LUX__LANES];                             /* the front (and only) colour */
+} TAG(lux__lanes);
+
+/* Whether light_lanes computes what light_vertex would for this state. */
+static int TAG(lanes_apply)(const lux_context *ctx)
+{
+    return !ctx->two_side && !(ctx->enabled & (LUX__EN_COLOR_MATERIAL | LUX__EN_PHONG));
+}
+
+static int TAG(any_lane)(const int32_t *m)
+{
+    int32_t a = 0;
+    for (int i = 0; i < LUX__LANES; i++) a |= m[i];
+    return a != 0;
+}
+
+/* |v| and 1/|v| per lane as length_recip: the common range in the loop, the rest one by one. */
+static void TAG(length_recip_lanes)(const float *x, const float *y, const float *z, float *len, float *inv)
+{
+    int32_t slow[LUX__LANES];
+    for (int i = 0; i < LUX__LANES; i++) {
+        float q = x[i] * x[i] + y[i] * y[i] + z[i] * z[i];
+        int32_t fast = (q > 1e-30f) & (q < 1e30f);
+        float d = sqrtf(fast ? q : 1.0f), r = 1.0f / d; /* (every operation before the selects) */
+        len[i] = fast ? d : 0.0f;
+        inv[i] = r;
+        slow[i] = !fast;
+    }
+    if (TAG(any_lane)(slow))
+        for (int i = 0; i < LUX__LANES; i++)
+            if (slow[i]) len[i] = TAG(length_recip)(x[i], y[i], z[i], &inv[i]);
+}
+
+/* v to unit length per lane as lux__normalize3 (a lane it leaves unchanged: ok 0) */
+static void TAG(normalize_lanes)(float *x, float *y, float *z, int32_t *ok)
+{
+    int32_t slow[LUX__LANES];
+    for (int i = 0; i < LUX__LANES; i++) {
+        float len2 = x[i] * x[i] + y[i] * y[i] + z[i] * z[i];
+        int32_t fast = (len2 > 1e-30f) & (len2 < 1e30f);
+        float inv = 1.0f / sqrtf(fast ? len2 : 1.0f), ux = x[i] * inv, uy = y[i] * inv, uz = z[i] * inv;
+        x[i] = fast ? ux : x[i];
+        y[i] = fast ? uy : y[i];
+        z[i] = fast ? uz : z[i];
+        ok[i] = fast;
+        slow[i] = !fast;
+    }
+    if (TAG(any_lane)(slow))
+        for (int i = 0; i < LUX__LANES; i++)
+            if (slow[i]) {
+                float v[3] = {x[i], y[i], z[i]};
+                ok[i] = TAG(lux__normalize3)(v);
+                x[i] = v[0]; y[i] = v[1]; z[i] = v[2];
+            }
+}
+
+/* x^s per lane, as power (its mode is the state's, the same for every lane) */
+static void TAG(power_lanes)(const TAG(lux__power) *p, const float *x, float *out)
+{
+    enum { B = LUX__LANES };
+    switch (p->mode) {
+    case LUX__POW_ONE:
+        for (int i = 0; i < B; i++) out[i] = S_ONE;
+        return;
+    case LUX__POW_LINEAR:
+        for (int i = 0; i < B; i++) out[i] = x[i] > S_ZERO ? x[i] : S_ZERO;
+        return;
+    case LUX__POW_SQUARING: {
+        float b[B];
+        for (int i = 0; i < B; i++) { out[i] = 1.0f; b[i] = x[i]; }
+        for (int n = p->n;;) {
+            if (n & 1) for (int i = 0; i < B; i++) out[i] *= b[i];
+            n >>= 1;
+            if (!n) break;
+            for (int i = 0; i < B; i++) b[i] *= b[i];
+        }
+        for (int i = 0; i < B; i++) out[i] = x[i] > S_ZERO ? out[i] : S_ZERO;
+        return;
+    }
+    default:
+        for (int i = 0; i < B; i++) out[i] = TAG(power)(p, NULL, x[i]);
+        return;
+    }
+}
+
+/* Light the lanes' vertices (TAG(lanes_apply) holds). */
+static void TAG(light_lanes)(const lux_context *ctx, TAG(lux__lanes) *v)
+{
+    enum { B = LUX__LANES };
+    const TAG(lux__state) *st = &ctx->s.TAG(sel);
+    float acc0[B], acc1[B], acc2[B];
+    for (int i = 0; i < B; i++) { acc0[i] = st->_base[0][0]; acc1[i] = st->_base[0][1]; acc2[i] = st->_base[0][2]; }
+    /* the unit vector to the eye (local viewer) and n.e */
+    float tx[B], ty[B], tz[B], nde[B];
+    if (ctx->local_viewer) {
+        int32_t ok[B];
+        for (int i = 0; i < B; i++) { tx[i] = -v->ex[i]; ty[i] = -v->ey[i]; tz[i] = -v->ez[i]; }
+        TAG(normalize_lanes)(tx, ty, tz, ok);
+        for (int i = 0; i < B; i++) {
+            tx[i] = ok[i] ? tx[i] : S_ZERO; ty[i] = ok[i] ? ty[i] : S_ZERO; tz[i] = ok[i] ? tz[i] : S_ONE;
+            nde[i] = S_DOT3(v->nx[i], tx[i], v->ny[i], ty[i], v->nz[i], tz[i]);
+        }
+    } else {
+        for (int i = 0; i < B; i++) { tx[i] = S_ZERO; ty[i] = S_ZERO; tz[i] = S_ONE; nde[i] = v->nz[i]; }
+    }
+    uint32_t on = ctx->lights_on;
+    for (int li = 0; on; li++, on >>= 1) {
+        if (!(on & 1u)) continue;
+        const TAG(lux__light_params) *L = &st->light[li];
+        const uint32_t kind = L->_kind;
+        const int32_t amb = (L->_amb_faces[0] & 1u) != 0;
+        const int spec_on = (L->_spec_faces[0] & 1u) != 0, directional = (kind & LUX__LIGHT_DIRECTIONAL) != 0;
+        float px[B], py[B], pz[B], d[B], ndotl[B], spot[B], att[B], ws[B];
+        int32_t keep[B], attok[B]; /* the lanes this light adds to; those scaled by 1/k */
+        if (directional) {
+            for (int i = 0; i < B; i++) {
+                px[i] = L->_vp_unit[0]; py[i] = L->_vp_unit[1]; pz[i] = L->_vp_unit[2];
+                d[i] = S_ZERO; keep[i] = 1;
+            }
+        } else {
+            float inv_d[B];
+            for (int i = 0; i < B; i++) {
+                px[i] = L->_point[0] - v->ex[i]; py[i] = L->_point[1] - v->ey[i]; pz[i] = L->_point[2] - v->ez[i];
+                /* (light_vertex_with leaves a vertex the light does not face before the root) */
+                keep[i] = amb | (S_DOT3(v->nx[i], px[i], v->ny[i], py[i], v->nz[i], pz[i]) > S_ZERO);
+            }
+            if (!TAG(any_lane)(keep)) continue;
+            TAG(length_recip_lanes)(px, py, pz, d, inv_d);
+            for (int i = 0; i < B; i++) {
+                int32_t some = d[i] > S_ZERO;
+                float ux = px[i] * inv_d[i], uy = py[i] * inv_d[i], uz = pz[i] * inv_d[i];
+                px[i] = some ? ux : S_ZERO;
+                py[i] = some ? uy : S_ZERO;
+                pz[i] = some ? uz : S_ONE;
+            }
+        }
+        for (int i = 0; i < B; i++) {
+            ndotl[i] = S_DOT3(v->nx[i], px[i], v->ny[i], py[i], v->nz[i], pz[i]);
+            keep[i] &= (ndotl[i] > S_ZERO) | amb;
+            spot[i] = S_ONE;
+            attok[i] = 0;
+            att[i] = S_ZERO;
+            ws[i] = S_ZERO;
+        }
+        if (!TAG(any_lane)(keep)) continue;
+        if (kind & LUX__LIGHT_SPOT) {
+            float c[B];
+            for (int i = 0; i < B; i++) {
+                c[i] = -S_DOT3(px[i], L->_spot_unit[0], py[i], L->_spot_unit[1], pz[i], L->_spot_unit[2]);
+                keep[i] &= !(c[i] < L->_cos_cutoff);
+            }
+            if (!TAG(any_lane)(keep)) continue;
+            TAG(power_lanes)(&L->_spot_pow, c, spot);
+        }
+        if (kind & LUX__LIGHT_ATTENUATED)
+            for (int i = 0; i < B; i++) {
+                float k = S_ADD(S_ADD(L->attenuation[0], S_MUL(L->attenuation[1], d[i])), S_MUL(S_MUL(L->attenuation[2], d[i]), d[i]));
+                attok[i] = k > S_ZERO; /* k = 0: GL leaves it undefined */
+                float kk = attok[i] ? k : 1.0f;
+                att[i] = 1.0f / kk;
+            }
+        if (spec_on) {
+            float ndoth[B];
+            if (directional && !ctx->local_viewer) {
+                for (int i = 0; i < B; i++)
+                    ndoth[i] = S_DOT3(v->nx[i], L->_h_infinite[0], v->ny[i], L->_h_infinite[1], v->nz[i], L->_h_infinite[2]);
+            } else {
+                float hx[B], hy[B], hz[B], hlen[B], inv_h[B];
+                for (int i = 0; i < B; i++) { hx[i] = px[i] + tx[i]; hy[i] = py[i] + ty[i]; hz[i] = pz[i] + tz[i]; }
+                TAG(length_recip_lanes)(hx, hy, hz, hlen, inv_h);
+                /* h = 0: GL leaves it undefined; (0, 0, 1) */
+                for (int i = 0; i < B; i++) {
+                    float h = (ndotl[i] + nde[i]) * inv_h[i];
+                    ndoth[i] = hlen[i] > S_ZERO ? h : v->nz[i];
+                }
+            }
+            TAG(power_lanes)(&st->_shine[0], ndoth, ws);
+        }
+        const SCALAR *cpa = L->_prod[0][0], *cpd = L->_prod[0][1], *cps = L->_prod[0][2];
+        const int spotted = (kind & LUX__LIGHT_SPOT) != 0;
+        for (int i = 0; i < B; i++) {
+            int32_t lit = ndotl[i] > S_ZERO;
+            float wa = amb ? spot[i] : S_ZERO, wd = lit ? ndotl[i] : S_ZERO, w_s = lit ? ws[i] : S_ZERO;
+            float wd_spot = wd * spot[i], ws_spot = w_s * spot[i];
+            wd = spotted ? wd_spot : wd;
+            w_s = spotted ? ws_spot : w_s;
+            float c0 = S_DOT3(wa, cpa[0], wd, cpd[0], w_s, cps[0]);
+            float c1 = S_DOT3(wa, cpa[1], wd, cpd[1], w_s, cps[1]);
+            float c2 = S_DOT3(wa, cpa[2], wd, cpd[2], w_s, cps[2]);
+            float a0 = c0 * att[i], a1 = c1 * att[i], a2 = c2 * att[i];
+            c0 = attok[i] ? a0 : c0;
+            c1 = attok[i] ? a1 : c1;
+            c2 = attok[i] ? a2 : c2;
+            float s0 = acc0[i] + c0, s1 = acc1[i] + c1, s2 = acc2[i] + c2;
+            acc0[i] = keep[i] ? s0 : acc0[i];
+            acc1[i] = keep[i] ? s1 : acc1[i];
+            acc2[i] = keep[i] ? s2 : acc2[i];
+        }
+    }
+    const float alpha = TAG(clamp01)(st->material[0].diffuse[3]);
+    for (int i = 0; i < B; i++) {
+        v->out[0][i] = TAG(clamp01)(acc0[i]);
+        v->out[1][i] = TAG(clamp01)(acc1[i]);
+        v->out[2][i] = TAG(clamp01)(acc2[i]);
+        v->out[3][i] = alpha;
+    }
+}
+#endif
+
 /* Per-pixel shading is on: the vertex stage only transforms, the raster lights each pixel. */
 static int TAG(per_pixel)(const lux_context *ctx)
 {

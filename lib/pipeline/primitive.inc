@@ -520,12 +520,81 @@ typedef struct TAG(draw_job) {
     lux__sink part[LUX__MAX_PARTS];
 } TAG(draw_job);
 
+#if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
+/* Vertices a .. b - 1 of the job as array_vertex would light them (light_job has checked that
+ * light_lanes applies), LUX__LANES at a time: fetched one by one, transformed and lit as
+ * structures of arrays (process_vertex's and eye_and_normal's operations in their order), then
+ * finished one by one. */
+static void TAG(light_range_lanes)(TAG(draw_job) *j, int a, int b)
+{
+    enum { B = LUX__LANES };
+    const lux_context *ctx = j->ctx;
+    const TAG(lux__state) *st = ST(ctx);
+    const float *M = st->modelview[ctx->mv_top].m, *P = st->projection[ctx->proj_top].m, *N = st->_normal_matrix;
+    const int normalize = (ctx->enabled & LUX__EN_NORMALIZE) != 0, rescale = (ctx->enabled & LUX__EN_RESCALE) != 0;
+    TAG(lux__lanes) v;
+    for (int i0 = a; i0 < b; i0 += B) {
+        int n = b - i0 < B ? b - i0 : B;
+        float p[4][B], q[3][B], e[4][B], c[4][B];
+        for (int k = 0; k < B; k++) {
+            /* a short last block repeats its first vertex in the lanes past its end */
+            int i = i0 + (k < n ? k : 0);
+            if (k < n && i + 4 < b) LUX__PREFETCH(&j->lit[i + 4], sizeof *j->lit, 1); /* as light_job */
+            SCALAR pos[4] = {S_ZERO, S_ZERO, S_ZERO, S_ONE}, nrm[3];
+            TAG(fetch)(&ctx->array[0], j->lo + i, 4, pos);
+            const SCALAR *pn = st->current_normal;
+            if (ctx->array[1].enabled) { TAG(fetch)(&ctx->array[1], j->lo + i, 3, nrm); pn = nrm; }
+            for (int r = 0; r < 4; r++) p[r][k] = pos[r];
+            for (int r = 0; r < 3; r++) q[r][k] = pn[r];
+        }
+        for (int r = 0; r < 4; r++)
+            for (int k = 0; k < B; k++) e[r][k] = S_DOT4(M[r], p[0][k], M[4 + r], p[1][k], M[8 + r], p[2][k], M[12 + r], p[3][k]);
+        for (int r = 0; r < 4; r++)
+            for (int k = 0; k < B; k++) c[r][k] = S_DOT4(P[r], e[0][k], P[4 + r], e[1][k], P[8 + r], e[2][k], P[12 + r], e[3][k]);
+        for (int k = 0; k < B; k++) {
+            v.nx[k] = S_DOT3(N[0], q[0][k], N[1], q[1][k], N[2], q[2][k]);
+            v.ny[k] = S_DOT3(N[3], q[0][k], N[4], q[1][k], N[5], q[2][k]);
+            v.nz[k] = S_DOT3(N[6], q[0][k], N[7], q[1][k], N[8], q[2][k]);
+        }
+        if (normalize) {
+            int32_t ok[B];
+            TAG(normalize_lanes)(v.nx, v.ny, v.nz, ok);
+        } else if (rescale) {
+            for (int k = 0; k < B; k++) { v.nx[k] *= st->_rescale; v.ny[k] *= st->_rescale; v.nz[k] *= st->_rescale; }
+        }
+        for (int k = 0; k < B; k++) {
+            float w = e[3][k];
+            int32_t divide = (w != S_ONE) & (w != S_ZERO);
+            float x = e[0][k] / w, y = e[1][k] / w, z = e[2][k] / w;
+            v.ex[k] = divide ? x : e[0][k];
+            v.ey[k] = divide ? y : e[1][k];
+            v.ez[k] = divide ? z : e[2][k];
+        }
+        TAG(light_lanes)(ctx, &v);
+        for (int k = 0; k < n; k++) {
+            TAG(lux__lit_vertex) *out = &j->lit[i0 + k];
+            for (int r = 0; r < 4; r++) {
+                out->clip[r] = c[r][k];
+                out->color[0][r] = out->color[1][r] = v.out[r][k];
+            }
+            TAG(finish_vertex)(ctx, out);
+        }
+    }
+}
+#endif
+
 static void TAG(light_job)(void *arg, int part)
 {
     TAG(draw_job) *j = (TAG(draw_job) *)arg;
     int64_t lo, hi;
     lux__part_range(j->nverts, j->parts, part, &lo, &hi);
     int a = (int)lo, b = (int)hi;
+#if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
+    if ((j->ctx->enabled & LUX__EN_LIGHTING) && !TAG(per_pixel)(j->ctx) && TAG(lanes_apply)(j->ctx)) {
+        TAG(light_range_lanes)(j, a, b);
+        return;
+    }
+#endif
     for (int i = a; i < b; i++) {
         /* the lit vertex four ahead, for writing: last frame's assembly on the other core may
          * still hold it */
@@ -533,6 +602,35 @@ static void TAG(light_job)(void *arg, int part)
         TAG(array_vertex)(j->ctx, j->lo + i, &j->lit[i]);
     }
 }
+
+#if !S_IS_FIXED
+int TAG(lux__light_arrays)(lux_context *ctx, int first, int count, int lanes, SCALAR (*front)[4])
+{
+    if (ctx->dirty) TAG(validate)(ctx);
+    if (!(ctx->enabled & LUX__EN_LIGHTING) || TAG(per_pixel)(ctx) || first < 0 || count < 0) return 0;
+#if !defined(__OPTIMIZE_SIZE__)
+    if (lanes && !TAG(lanes_apply)(ctx)) return 0;
+#else
+    if (lanes) return 0;
+#endif
+    TAG(lux__lit_vertex) lit[16];
+    TAG(draw_job) j;
+    memset(&j, 0, sizeof j);
+    j.ctx = ctx;
+    j.lit = lit;
+    for (int at = 0; at < count; at += 16) {
+        int n = count - at < 16 ? count - at : 16;
+        j.lo = first + at;
+#if !defined(__OPTIMIZE_SIZE__)
+        if (lanes) TAG(light_range_lanes)(&j, 0, n);
+        else
+#endif
+            for (int i = 0; i < n; i++) TAG(array_vertex)(ctx, j.lo + i, &lit[i]);
+        for (int i = 0; i < n; i++) memcpy(front[at + i], lit[i].color[0], sizeof front[0]);
+    }
+    return 1;
+}
+#endif
 
 /* Triangles k0 .. k1 - 1 of an index list of LUX_TRIANGLES (16- or 32-bit indices, as index_at). */
 static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, const void *ix, int k0, int k1)

@@ -22,6 +22,11 @@ const char *tu_numeric_label(void)
 
 lux_context *tu_open_fmt(tu_fb *fb, int w, int h, lux_format format, lux_numeric numeric)
 {
+    return tu_open_work(fb, w, h, format, numeric, NULL, 0);
+}
+
+lux_context *tu_open_work(tu_fb *fb, int w, int h, lux_format format, lux_numeric numeric, void *work, size_t work_size)
+{
     lux_status st;
     assert_true(w > 0 && w <= TU_MAX_W && h > 0 && h <= TU_MAX_H);
     memset(fb, 0, sizeof *fb);
@@ -32,6 +37,8 @@ lux_context *tu_open_fmt(tu_fb *fb, int w, int h, lux_format format, lux_numeric
     fb->desc.color = fb->color.bytes;
     fb->desc.depth_format = LUX_DEPTH32;
     fb->desc.depth = fb->depth;
+    fb->desc.work = work;
+    fb->desc.work_size = work_size;
     fb->ctx = NULL;
     st = lux_init(&fb->ctx, fb->mem.bytes, sizeof fb->mem.bytes, &fb->desc);
     if (st != LUX_OK || fb->ctx == NULL)

@@ -57,6 +57,8 @@ extern tu_fb tu_fb0, tu_fb1;
 lux_context *tu_open(tu_fb *fb, int w, int h);
 /* Open with a given format and numeric. */
 lux_context *tu_open_fmt(tu_fb *fb, int w, int h, lux_format format, lux_numeric numeric);
+/* ... and work memory (desc.work: immediate mode then lights an array draw's vertices once). */
+lux_context *tu_open_work(tu_fb *fb, int w, int h, lux_format format, lux_numeric numeric, void *work, size_t work_size);
 
 /* Projection = glOrtho(0, w, 0, h, -1, 1), modelview = identity, viewport = the window: object x, y
  * are then window coordinates (GL's: y up from the bottom), object z = 0 is window depth 0.5. */
