@@ -3,7 +3,9 @@
  *   vertex: ns per lit vertex, unlit (transform only) and with 1, 2 and 8 lights. Triangles of
  *           lux_draw_arrays whose vertices all lie behind the eye (outside the near plane): each
  *           vertex is transformed and lit, then the triangle is rejected by its outcodes
- *           (lib/pipeline/primitive.inc), so no rasterisation is counted.
+ *           (lib/pipeline/primitive.inc), so no rasterisation is counted. The context has work
+ *           memory for a draw's vertices, as lux-render's: each is lit once into it (in float
+ *           eight at a time, light_lanes), not through the vertex cache.
  *   pixel:  ns per shaded pixel: screen-covering quads drawn back to front (every fragment passes
  *           the depth test and is written), minus a frame with only the clear; also ns per
  *           depth-rejected pixel (front to back) and ns per cleared pixel.
@@ -79,6 +81,7 @@ static void fail(const char *what, const char *detail)
 typedef struct bench_ctx {
     lux_context *ctx;
     void *mem;
+    void *work;
     void *color;
     uint32_t *depth;
     size_t color_size;
@@ -100,9 +103,14 @@ static int bench_open(bench_ctx *b, lux_numeric numeric, lux_format format)
     b->color = calloc(1, b->color_size);
     b->depth = calloc(1, lux_depth_buffer_size(&d));
     b->mem = malloc(lux_context_size());
+    /* work memory for one draw's vertices, as lux-render gives it: each vertex is then lit once
+     * into it (in float eight at a time), not through the vertex cache */
+    d.work_size = lux_draw_work_size(&d, VERTS) + lux_work_size(&d, 64);
+    b->work = malloc(d.work_size);
+    d.work = b->work;
     d.color = b->color;
     d.depth = b->depth;
-    if (!b->color || !b->depth || !b->mem) {
+    if (!b->color || !b->depth || !b->mem || !b->work) {
         fail("setup", "out of memory");
         return -1;
     }
@@ -121,6 +129,7 @@ static void bench_close(bench_ctx *b)
     free(b->color);
     free(b->depth);
     free(b->mem);
+    free(b->work);
     memset(b, 0, sizeof *b);
 }
 
