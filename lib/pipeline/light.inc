@@ -422,7 +422,7 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
 #if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
 /* ---- the same lighting for LUX__LANES vertices at once (structure of arrays) ----
  *
- * light_vertex_with's common case (one face, material colours, Blinn) lane by lane: each lane takes
+ * light_vertex_with's common case (one face, Blinn; colour material or not) lane by lane: each lane takes
  * the very operations of the one-vertex code in the same order, so its colours are the same bits
  * (tests/core/test_light_lanes.c). Where that code branches on a vertex's values (a light behind
  * the surface, outside its cone, k <= 0), every lane computes and a mask keeps what it would have;
@@ -434,13 +434,14 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
 typedef struct TAG(lux__lanes) {
     float ex[LUX__LANES], ey[LUX__LANES], ez[LUX__LANES]; /* eye position (Cartesian) */
     float nx[LUX__LANES], ny[LUX__LANES], nz[LUX__LANES]; /* eye normal, as the normal stage left it */
+    float vc[4][LUX__LANES];                              /* vertex colour (colour material only) */
     float out[4][LUX__LANES];                             /* the front (and only) colour */
 } TAG(lux__lanes);
 
 /* Whether light_lanes computes what light_vertex would for this state. */
 static int TAG(lanes_apply)(const lux_context *ctx)
 {
-    return !ctx->two_side && !(ctx->enabled & (LUX__EN_COLOR_MATERIAL | LUX__EN_PHONG));
+    return !ctx->two_side && !(ctx->enabled & LUX__EN_PHONG);
 }
 
 static int TAG(any_lane)(const int32_t *m)
@@ -519,13 +520,40 @@ static void TAG(power_lanes)(const TAG(lux__power) *p, const float *x, float *ou
     }
 }
 
-/* Light the lanes' vertices (TAG(lanes_apply) holds). */
-static void TAG(light_lanes)(const lux_context *ctx, TAG(lux__lanes) *v)
+/* Light the lanes' vertices (TAG(lanes_apply) holds); cm: colour material is on (a constant in
+ * each of light_lanes' two calls, so that without it no lane array of material is made). */
+LUX__ALWAYS_INLINE void TAG(light_lanes_with)(const lux_context *ctx, TAG(lux__lanes) *v, const int cm)
 {
     enum { B = LUX__LANES };
     const TAG(lux__state) *st = &ctx->s.TAG(sel);
+    /* the front material, per lane: colour material puts the vertex colour in some of it
+     * (face_material_for), and the sums then start from that face's e + a a_s (scene_colour) */
+    const TAG(lux__material_params) *M = &st->material[0];
+    float mat[4][4][B]; /* ambient, diffuse, specular, emission */
+    const SCALAR *src[4] = {M->ambient, M->diffuse, M->specular, M->emission};
+    if (cm && ctx->cm_face != LUX_BACK) {
+        switch (ctx->cm_mode) {
+        case LUX_AMBIENT: src[0] = NULL; break;
+        case LUX_DIFFUSE: src[1] = NULL; break;
+        case LUX_SPECULAR: src[2] = NULL; break;
+        case LUX_EMISSION: src[3] = NULL; break;
+        default: src[0] = src[1] = NULL; break;
+        }
+    }
+    if (cm)
+        for (int m = 0; m < 4; m++)
+            for (int k = 0; k < 4; k++)
+                for (int i = 0; i < B; i++) mat[m][k][i] = src[m] ? src[m][k] : v->vc[k][i];
     float acc0[B], acc1[B], acc2[B];
-    for (int i = 0; i < B; i++) { acc0[i] = st->_base[0][0]; acc1[i] = st->_base[0][1]; acc2[i] = st->_base[0][2]; }
+    if (cm) {
+        for (int i = 0; i < B; i++) {
+            acc0[i] = S_ADD(mat[3][0][i], S_MUL(mat[0][0][i], st->model_ambient[0]));
+            acc1[i] = S_ADD(mat[3][1][i], S_MUL(mat[0][1][i], st->model_ambient[1]));
+            acc2[i] = S_ADD(mat[3][2][i], S_MUL(mat[0][2][i], st->model_ambient[2]));
+        }
+    } else {
+        for (int i = 0; i < B; i++) { acc0[i] = st->_base[0][0]; acc1[i] = st->_base[0][1]; acc2[i] = st->_base[0][2]; }
+    }
     /* the unit vector to the eye (local viewer) and n.e */
     float tx[B], ty[B], tz[B], nde[B];
     if (ctx->local_viewer) {
@@ -544,8 +572,8 @@ static void TAG(light_lanes)(const lux_context *ctx, TAG(lux__lanes) *v)
         if (!(on & 1u)) continue;
         const TAG(lux__light_params) *L = &st->light[li];
         const uint32_t kind = L->_kind;
-        const int32_t amb = (L->_amb_faces[0] & 1u) != 0;
-        const int spec_on = (L->_spec_faces[0] & 1u) != 0, directional = (kind & LUX__LIGHT_DIRECTIONAL) != 0;
+        const int32_t amb = (L->_amb_faces[cm] & 1u) != 0;
+        const int spec_on = (L->_spec_faces[cm] & 1u) != 0, directional = (kind & LUX__LIGHT_DIRECTIONAL) != 0;
         float px[B], py[B], pz[B], d[B], ndotl[B], spot[B], att[B], ws[B];
         int32_t keep[B], attok[B]; /* the lanes this light adds to; those scaled by 1/k */
         if (directional) {
@@ -612,7 +640,15 @@ static void TAG(light_lanes)(const lux_context *ctx, TAG(lux__lanes) *v)
             }
             TAG(power_lanes)(&st->_shine[0], ndoth, ws);
         }
-        const SCALAR *cpa = L->_prod[0][0], *cpd = L->_prod[0][1], *cps = L->_prod[0][2];
+        /* material x light colours: the state's products, or per lane under colour material */
+        float pr[3][3][B]; /* ambient, diffuse, specular; channel; lane */
+        if (cm)
+            for (int t = 0; t < 3; t++) {
+                const SCALAR *lc = t == 0 ? L->ambient : t == 1 ? L->diffuse : L->specular;
+                for (int k = 0; k < 3; k++)
+                    for (int i = 0; i < B; i++) pr[t][k][i] = S_MUL(mat[t][k][i], lc[k]);
+            }
+#define LUX__PR(t, k) (cm ? pr[t][k][i] : L->_prod[0][t][k])
         const int spotted = (kind & LUX__LIGHT_SPOT) != 0;
         for (int i = 0; i < B; i++) {
             int32_t lit = ndotl[i] > S_ZERO;
@@ -620,9 +656,9 @@ static void TAG(light_lanes)(const lux_context *ctx, TAG(lux__lanes) *v)
             float wd_spot = wd * spot[i], ws_spot = w_s * spot[i];
             wd = spotted ? wd_spot : wd;
             w_s = spotted ? ws_spot : w_s;
-            float c0 = S_DOT3(wa, cpa[0], wd, cpd[0], w_s, cps[0]);
-            float c1 = S_DOT3(wa, cpa[1], wd, cpd[1], w_s, cps[1]);
-            float c2 = S_DOT3(wa, cpa[2], wd, cpd[2], w_s, cps[2]);
+            float c0 = S_DOT3(wa, LUX__PR(0, 0), wd, LUX__PR(1, 0), w_s, LUX__PR(2, 0));
+            float c1 = S_DOT3(wa, LUX__PR(0, 1), wd, LUX__PR(1, 1), w_s, LUX__PR(2, 1));
+            float c2 = S_DOT3(wa, LUX__PR(0, 2), wd, LUX__PR(1, 2), w_s, LUX__PR(2, 2));
             float a0 = c0 * att[i], a1 = c1 * att[i], a2 = c2 * att[i];
             c0 = attok[i] ? a0 : c0;
             c1 = attok[i] ? a1 : c1;
@@ -632,14 +668,20 @@ static void TAG(light_lanes)(const lux_context *ctx, TAG(lux__lanes) *v)
             acc1[i] = keep[i] ? s1 : acc1[i];
             acc2[i] = keep[i] ? s2 : acc2[i];
         }
+#undef LUX__PR
     }
-    const float alpha = TAG(clamp01)(st->material[0].diffuse[3]);
     for (int i = 0; i < B; i++) {
         v->out[0][i] = TAG(clamp01)(acc0[i]);
         v->out[1][i] = TAG(clamp01)(acc1[i]);
         v->out[2][i] = TAG(clamp01)(acc2[i]);
-        v->out[3][i] = alpha;
+        v->out[3][i] = TAG(clamp01)(cm ? mat[1][3][i] : M->diffuse[3]);
     }
+}
+
+static void TAG(light_lanes)(const lux_context *ctx, TAG(lux__lanes) *v)
+{
+    if (ctx->enabled & LUX__EN_COLOR_MATERIAL) TAG(light_lanes_with)(ctx, v, 1);
+    else TAG(light_lanes_with)(ctx, v, 0);
 }
 #endif
 

@@ -532,6 +532,7 @@ static void TAG(light_range_lanes)(TAG(draw_job) *j, int a, int b)
     const TAG(lux__state) *st = ST(ctx);
     const float *M = st->modelview[ctx->mv_top].m, *P = st->projection[ctx->proj_top].m, *N = st->_normal_matrix;
     const int normalize = (ctx->enabled & LUX__EN_NORMALIZE) != 0, rescale = (ctx->enabled & LUX__EN_RESCALE) != 0;
+    const int cm = (ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0;
     TAG(lux__lanes) v;
     for (int i0 = a; i0 < b; i0 += B) {
         int n = b - i0 < B ? b - i0 : B;
@@ -546,6 +547,12 @@ static void TAG(light_range_lanes)(TAG(draw_job) *j, int a, int b)
             if (ctx->array[1].enabled) { TAG(fetch)(&ctx->array[1], j->lo + i, 3, nrm); pn = nrm; }
             for (int r = 0; r < 4; r++) p[r][k] = pos[r];
             for (int r = 0; r < 3; r++) q[r][k] = pn[r];
+            if (cm) { /* the vertex colour, for colour material (read as array_vertex reads it) */
+                SCALAR col[4];
+                const SCALAR *pc = st->current_color;
+                if (ctx->array[2].enabled) { col[3] = S_ONE; TAG(fetch)(&ctx->array[2], j->lo + i, 4, col); pc = col; }
+                for (int r = 0; r < 4; r++) v.vc[r][k] = pc[r];
+            }
         }
         for (int r = 0; r < 4; r++)
             for (int k = 0; k < B; k++) e[r][k] = S_DOT4(M[r], p[0][k], M[4 + r], p[1][k], M[8 + r], p[2][k], M[12 + r], p[3][k]);

@@ -3,7 +3,8 @@
  * cache of a context without work memory, begin/end). The lanes must give the very same bits: this
  * draws the same vertex arrays on a context with work memory and on one without, under random
  * lighting states (every kind of light, attenuation, spot cones and exponents, local viewer,
- * shininess 0, 1, integer and not, normalize, rescale, w != 1, zero and huge normals), and
+ * shininess 0, 1, integer and not, normalize, rescale, colour material of every face and mode,
+ * w != 1, zero and huge normals), and
  * compares the frames byte for byte (dithering on, so a colour's fraction of a level reaches the
  * bytes), and the lit colours themselves bit for bit (lux__light_arrays_f, the library's internal
  * entry for this test: a frame shows a relative difference of 1e-5 in every vertex's red, not one
@@ -30,7 +31,7 @@ static union {
     uint64_t align;
     unsigned char bytes[1 << 20];
 } work;
-static float pos[NV][4], nrm[NV][3], lit_lanes[NV][4], lit_one[NV][4];
+static float pos[NV][4], nrm[NV][3], col[NV][4], lit_lanes[NV][4], lit_one[NV][4];
 
 static lux_context *open_ctx(tu_fb *fb, int with_work)
 {
@@ -89,6 +90,15 @@ static void set_state(lux_context *ctx, uint64_t seed)
     rgba(c, 1); lux_materialfv(ctx, LUX_FRONT_AND_BACK, LUX_DIFFUSE, c);
     rgba(c, 1); lux_materialfv(ctx, LUX_FRONT_AND_BACK, LUX_SPECULAR, c);
     rgba(c, 0.2); lux_materialfv(ctx, LUX_FRONT_AND_BACK, LUX_EMISSION, c);
+    /* colour material in half the cases: any face and mode, from a colour array or the current colour */
+    int use_cm = pick(2), colour_array = pick(2);
+    if (use_cm) {
+        static const lux_enum faces[] = {LUX_FRONT, LUX_BACK, LUX_FRONT_AND_BACK};
+        static const lux_enum modes[] = {LUX_AMBIENT, LUX_DIFFUSE, LUX_SPECULAR, LUX_EMISSION, LUX_AMBIENT_AND_DIFFUSE};
+        lux_color_material(ctx, faces[pick(3)], modes[pick(5)]);
+        lux_enable(ctx, LUX_COLOR_MATERIAL);
+        lux_color4f(ctx, (float)range(0, 1), (float)range(0, 1), (float)range(0, 1), (float)range(0.3, 1));
+    }
     static const float shine[] = {0, 1, 5, 32, 17.3f, 128};
     lux_materialf(ctx, LUX_FRONT_AND_BACK, LUX_SHININESS, shine[pick(6)]);
     int nm = pick(3);
@@ -117,6 +127,7 @@ static void set_state(lux_context *ctx, uint64_t seed)
                 int odd = pick(40);
                 double m = odd == 0 ? 0.0 : odd == 1 ? 1e25 : odd == 2 ? 1e-25 : range(0.3, 3);
                 for (int k2 = 0; k2 < 3; k2++) nrm[v][k2] = (float)(n[k2] * m);
+                for (int k2 = 0; k2 < 4; k2++) col[v][k2] = (float)range(-0.1, 1.1); /* (clamped by GL's rules) */
             }
         }
     if (special) {
@@ -130,6 +141,10 @@ static void set_state(lux_context *ctx, uint64_t seed)
     lux_enable_client_state(ctx, LUX_NORMAL_ARRAY);
     lux_vertex_pointer(ctx, 4, LUX_FLOAT_TYPE, 0, pos);
     lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, nrm);
+    if (colour_array) {
+        lux_enable_client_state(ctx, LUX_COLOR_ARRAY);
+        lux_color_pointer(ctx, 4, LUX_FLOAT_TYPE, 0, col);
+    }
     rng = keep;
 }
 
