@@ -522,9 +522,10 @@ typedef struct TAG(draw_job) {
 
 #if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
 /* Vertices a .. b - 1 of the job as array_vertex would light them (light_job has checked that
- * light_lanes applies), LUX__LANES at a time: fetched one by one, transformed and lit as
- * structures of arrays (process_vertex's and eye_and_normal's operations in their order), then
- * finished one by one. */
+ * light_lanes applies, or that lighting is off), LUX__LANES at a time: fetched one by one,
+ * transformed and lit as structures of arrays (process_vertex's and eye_and_normal's operations
+ * in their order), then finished one by one. Unlit, a vertex keeps its colour, as in
+ * process_vertex. */
 static void TAG(light_range_lanes)(TAG(draw_job) *j, int a, int b)
 {
     enum { B = LUX__LANES };
@@ -532,7 +533,8 @@ static void TAG(light_range_lanes)(TAG(draw_job) *j, int a, int b)
     const TAG(lux__state) *st = ST(ctx);
     const float *M = st->modelview[ctx->mv_top].m, *P = st->projection[ctx->proj_top].m, *N = st->_normal_matrix;
     const int normalize = (ctx->enabled & LUX__EN_NORMALIZE) != 0, rescale = (ctx->enabled & LUX__EN_RESCALE) != 0;
-    const int cm = (ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0;
+    const int lit = (ctx->enabled & LUX__EN_LIGHTING) != 0;
+    const int cm = (ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0 || !lit; /* (v.vc wanted) */
     TAG(lux__lanes) v;
     for (int i0 = a; i0 < b; i0 += B) {
         int n = b - i0 < B ? b - i0 : B;
@@ -547,7 +549,7 @@ static void TAG(light_range_lanes)(TAG(draw_job) *j, int a, int b)
             if (ctx->array[1].enabled) { TAG(fetch)(&ctx->array[1], j->lo + i, 3, nrm); pn = nrm; }
             for (int r = 0; r < 4; r++) p[r][k] = pos[r];
             for (int r = 0; r < 3; r++) q[r][k] = pn[r];
-            if (cm) { /* the vertex colour, for colour material (read as array_vertex reads it) */
+            if (cm) { /* the vertex colour, for colour material or unlit (read as array_vertex reads it) */
                 SCALAR col[4];
                 const SCALAR *pc = st->current_color;
                 if (ctx->array[2].enabled) { col[3] = S_ONE; TAG(fetch)(&ctx->array[2], j->lo + i, 4, col); pc = col; }
@@ -558,6 +560,17 @@ static void TAG(light_range_lanes)(TAG(draw_job) *j, int a, int b)
             for (int k = 0; k < B; k++) e[r][k] = S_DOT4(M[r], p[0][k], M[4 + r], p[1][k], M[8 + r], p[2][k], M[12 + r], p[3][k]);
         for (int r = 0; r < 4; r++)
             for (int k = 0; k < B; k++) c[r][k] = S_DOT4(P[r], e[0][k], P[4 + r], e[1][k], P[8 + r], e[2][k], P[12 + r], e[3][k]);
+        if (!lit) {
+            for (int k = 0; k < n; k++) {
+                TAG(lux__lit_vertex) *out = &j->lit[i0 + k];
+                for (int r = 0; r < 4; r++) {
+                    out->clip[r] = c[r][k];
+                    out->color[0][r] = out->color[1][r] = v.vc[r][k];
+                }
+                TAG(finish_vertex)(ctx, out);
+            }
+            continue;
+        }
         for (int k = 0; k < B; k++) {
             v.nx[k] = S_DOT3(N[0], q[0][k], N[1], q[1][k], N[2], q[2][k]);
             v.ny[k] = S_DOT3(N[3], q[0][k], N[4], q[1][k], N[5], q[2][k]);
@@ -597,7 +610,7 @@ static void TAG(light_job)(void *arg, int part)
     lux__part_range(j->nverts, j->parts, part, &lo, &hi);
     int a = (int)lo, b = (int)hi;
 #if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
-    if ((j->ctx->enabled & LUX__EN_LIGHTING) && !TAG(per_pixel)(j->ctx) && TAG(lanes_apply)(j->ctx)) {
+    if (!(j->ctx->enabled & LUX__EN_LIGHTING) || (!TAG(per_pixel)(j->ctx) && TAG(lanes_apply)(j->ctx))) {
         TAG(light_range_lanes)(j, a, b);
         return;
     }
@@ -611,12 +624,12 @@ static void TAG(light_job)(void *arg, int part)
 }
 
 #if !S_IS_FIXED
-int TAG(lux__light_arrays)(lux_context *ctx, int first, int count, int lanes, SCALAR (*front)[4])
+int TAG(lux__light_arrays)(lux_context *ctx, int first, int count, int lanes, SCALAR (*front)[4], SCALAR (*clip)[4])
 {
     if (ctx->dirty) TAG(validate)(ctx);
-    if (!(ctx->enabled & LUX__EN_LIGHTING) || TAG(per_pixel)(ctx) || first < 0 || count < 0) return 0;
+    if (TAG(per_pixel)(ctx) || first < 0 || count < 0) return 0;
 #if !defined(__OPTIMIZE_SIZE__)
-    if (lanes && !TAG(lanes_apply)(ctx)) return 0;
+    if (lanes && (ctx->enabled & LUX__EN_LIGHTING) && !TAG(lanes_apply)(ctx)) return 0;
 #else
     if (lanes) return 0;
 #endif
@@ -633,7 +646,10 @@ int TAG(lux__light_arrays)(lux_context *ctx, int first, int count, int lanes, SC
         else
 #endif
             for (int i = 0; i < n; i++) TAG(array_vertex)(ctx, j.lo + i, &lit[i]);
-        for (int i = 0; i < n; i++) memcpy(front[at + i], lit[i].color[0], sizeof front[0]);
+        for (int i = 0; i < n; i++) {
+            memcpy(front[at + i], lit[i].color[0], sizeof front[0]);
+            memcpy(clip[at + i], lit[i].clip, sizeof clip[0]);
+        }
     }
     return 1;
 }

@@ -1,4 +1,4 @@
-/* The float pipeline lights a draw's vertices eight at a time (light_lanes, lib/pipeline/light.inc)
+/* The float pipeline transforms and lights a draw's vertices eight at a time (light_lanes, lib/pipeline/light.inc)
  * when it has work memory to light each vertex once, and one at a time otherwise (the vertex
  * cache of a context without work memory, begin/end). The lanes must give the very same bits: this
  * draws the same vertex arrays on a context with work memory and on one without, under random
@@ -31,7 +31,7 @@ static union {
     uint64_t align;
     unsigned char bytes[1 << 20];
 } work;
-static float pos[NV][4], nrm[NV][3], col[NV][4], lit_lanes[NV][4], lit_one[NV][4];
+static float pos[NV][4], nrm[NV][3], col[NV][4], lit_lanes[NV][4], lit_one[NV][4], clip_lanes[NV][4], clip_one[NV][4];
 
 static lux_context *open_ctx(tu_fb *fb, int with_work)
 {
@@ -57,7 +57,7 @@ static void set_state(lux_context *ctx, uint64_t seed)
     lux_frustumf(ctx, -1, 1, -1, 1, 1, 20);
     lux_matrix_mode(ctx, LUX_MODELVIEW);
     lux_load_identity(ctx);
-    lux_enable(ctx, LUX_LIGHTING);
+    if (pick(8)) lux_enable(ctx, LUX_LIGHTING); /* unlit: transformed eight at a time too */
     lux_enable(ctx, LUX_DITHER);
     int lights = 1 + pick(8);
     float at_light[4] = {1, 1, 1, 1}; /* a positional light's place (eye space) */
@@ -170,13 +170,18 @@ static void test_lanes_same_bytes(void **state)
         assert_int_equal(lux_finish(b), LUX_OK);
         tu_expect_error(b, LUX_NO_ERROR, "draw (no work memory)");
         /* the colours, bit for bit */
-        assert_int_equal(lux__light_arrays_f(b, 0, NV, 1, lit_lanes), 1);
-        assert_int_equal(lux__light_arrays_f(b, 0, NV, 0, lit_one), 1);
-        for (int i = 0; i < NV; i++)
+        assert_int_equal(lux__light_arrays_f(b, 0, NV, 1, lit_lanes, clip_lanes), 1);
+        assert_int_equal(lux__light_arrays_f(b, 0, NV, 0, lit_one, clip_one), 1);
+        for (int i = 0; i < NV; i++) {
+            if (memcmp(clip_lanes[i], clip_one[i], sizeof clip_one[i]) != 0)
+                fail_msg("case %d (seed %016llx): vertex %d at clip (%.9g,%.9g,%.9g,%.9g) eight at a time and (%.9g,%.9g,%.9g,%.9g) "
+                         "one at a time", n, (unsigned long long)seed, i, clip_lanes[i][0], clip_lanes[i][1], clip_lanes[i][2],
+                         clip_lanes[i][3], clip_one[i][0], clip_one[i][1], clip_one[i][2], clip_one[i][3]);
             if (memcmp(lit_lanes[i], lit_one[i], sizeof lit_one[i]) != 0)
                 fail_msg("case %d (seed %016llx): vertex %d lit (%.9g,%.9g,%.9g,%.9g) eight at a time and (%.9g,%.9g,%.9g,%.9g) "
                          "one at a time", n, (unsigned long long)seed, i, lit_lanes[i][0], lit_lanes[i][1], lit_lanes[i][2],
                          lit_lanes[i][3], lit_one[i][0], lit_one[i][1], lit_one[i][2], lit_one[i][3]);
+        }
         for (int i = 0; i < W * H; i++) {
             const unsigned char *p = lanes + 4 * i, *q = tu_fb1.color.bytes + 4 * i;
             if (memcmp(p, q, 4) != 0)
