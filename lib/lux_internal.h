@@ -182,12 +182,12 @@ void lux__index_range(const lux_context *ctx, lux_enum type, int first, const in
 /* frame.c: the flags word of a triangle record under the current state. */
 uint32_t lux__frame_flags(const lux_context *ctx);
 
-/* For the tests (tests/core/test_light_lanes.c): the front colours and clip coordinates a float
- * draw would give vertices first .. first + count - 1 of the arrays, eight at a time (lanes; 0
- * when light_lanes does not apply to the state or is not compiled in) or one at a time; 1 when
- * done. */
+/* For the tests (tests/core/test_light_lanes.c): the front and back colours and the clip
+ * coordinates a float draw would give vertices first .. first + count - 1 of the arrays, eight at
+ * a time (lanes; 0 when light_lanes does not apply to the state or is not compiled in) or one at
+ * a time; 1 when done. */
 #ifndef LUX_NO_FLOAT
-int lux__light_arrays_f(lux_context *ctx, int first, int count, int lanes, float (*front)[4], float (*clip)[4]);
+int lux__light_arrays_f(lux_context *ctx, int first, int count, int lanes, float (*colors)[2][4], float (*clip)[4]);
 #endif
 
 /* The two pipelines' functions (pipe_float.c, pipe_fixed.c). */

@@ -422,9 +422,9 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
 #if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
 /* ---- the same lighting for LUX__LANES vertices at once (structure of arrays) ----
  *
- * light_vertex_with's common case (one face, Blinn; colour material or not) lane by lane: each lane takes
- * the very operations of the one-vertex code in the same order, so its colours are the same bits
- * (tests/core/test_light_lanes.c). Where that code branches on a vertex's values (a light behind
+ * light_vertex_with with Blinn's specular (one face or two, colour material or not) lane by lane:
+ * each lane takes the very operations of the one-vertex code in the same order, so its colours
+ * are the same bits (tests/core/test_light_lanes.c). Where that code branches on a vertex's values (a light behind
  * the surface, outside its cone, k <= 0), every lane computes and a mask keeps what it would have;
  * a light whose mask is empty for all the lanes is left there, as the one-vertex code leaves it per
  * vertex. The loops over lanes have a constant count and no branch, for the compiler to vectorise.
@@ -434,14 +434,15 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
 typedef struct TAG(lux__lanes) {
     float ex[LUX__LANES], ey[LUX__LANES], ez[LUX__LANES]; /* eye position (Cartesian) */
     float nx[LUX__LANES], ny[LUX__LANES], nz[LUX__LANES]; /* eye normal, as the normal stage left it */
-    float vc[4][LUX__LANES];                              /* vertex colour (colour material only) */
-    float out[4][LUX__LANES];                             /* the front (and only) colour */
+    float vc[4][LUX__LANES];                              /* vertex colour (colour material, unlit) */
+    float out[4][LUX__LANES];                             /* the front colour */
+    float back[4][LUX__LANES];                            /* the back colour (two-sided lighting) */
 } TAG(lux__lanes);
 
 /* Whether light_lanes computes what light_vertex would for this state. */
 static int TAG(lanes_apply)(const lux_context *ctx)
 {
-    return !ctx->two_side && !(ctx->enabled & LUX__EN_PHONG);
+    return !(ctx->enabled & LUX__EN_PHONG);
 }
 
 static int TAG(any_lane)(const int32_t *m)
@@ -520,39 +521,39 @@ static void TAG(power_lanes)(const TAG(lux__power) *p, const float *x, float *ou
     }
 }
 
-/* Light the lanes' vertices (TAG(lanes_apply) holds); cm: colour material is on (a constant in
- * each of light_lanes' two calls, so that without it no lane array of material is made). */
-LUX__ALWAYS_INLINE void TAG(light_lanes_with)(const lux_context *ctx, TAG(lux__lanes) *v, const int cm)
+/* Light the lanes' vertices (TAG(lanes_apply) holds). cm: colour material is on; faces: 2 with
+ * two-sided lighting (the back face sees -n), else 1. Both are constants in each of
+ * light_lanes' four calls, so that a copy makes no lane array it does not read. */
+LUX__ALWAYS_INLINE void TAG(light_lanes_with)(const lux_context *ctx, TAG(lux__lanes) *v, const int cm, const int faces)
 {
     enum { B = LUX__LANES };
     const TAG(lux__state) *st = &ctx->s.TAG(sel);
-    /* the front material, per lane: colour material puts the vertex colour in some of it
-     * (face_material_for), and the sums then start from that face's e + a a_s (scene_colour) */
-    const TAG(lux__material_params) *M = &st->material[0];
-    float mat[4][4][B]; /* ambient, diffuse, specular, emission */
-    const SCALAR *src[4] = {M->ambient, M->diffuse, M->specular, M->emission};
-    if (cm && ctx->cm_face != LUX_BACK) {
-        switch (ctx->cm_mode) {
-        case LUX_AMBIENT: src[0] = NULL; break;
-        case LUX_DIFFUSE: src[1] = NULL; break;
-        case LUX_SPECULAR: src[2] = NULL; break;
-        case LUX_EMISSION: src[3] = NULL; break;
-        default: src[0] = src[1] = NULL; break;
+    /* each face's material, per lane: colour material puts the vertex colour in some of it
+     * (face_material_for), and that face's sums then start from its e + a a_s (scene_colour) */
+    float mat[2][4][4][B]; /* face; ambient, diffuse, specular, emission; channel; lane */
+    float acc[2][3][B];
+    for (int f = 0; f < faces; f++) {
+        const TAG(lux__material_params) *M = &st->material[f];
+        if (cm) {
+            const SCALAR *src[4] = {M->ambient, M->diffuse, M->specular, M->emission};
+            if (ctx->cm_face == LUX_FRONT_AND_BACK || (ctx->cm_face == LUX_BACK) == (f == 1)) {
+                switch (ctx->cm_mode) {
+                case LUX_AMBIENT: src[0] = NULL; break;
+                case LUX_DIFFUSE: src[1] = NULL; break;
+                case LUX_SPECULAR: src[2] = NULL; break;
+                case LUX_EMISSION: src[3] = NULL; break;
+                default: src[0] = src[1] = NULL; break;
+                }
+            }
+            for (int m = 0; m < 4; m++)
+                for (int k = 0; k < 4; k++)
+                    for (int i = 0; i < B; i++) mat[f][m][k][i] = src[m] ? src[m][k] : v->vc[k][i];
+            for (int k = 0; k < 3; k++)
+                for (int i = 0; i < B; i++) acc[f][k][i] = S_ADD(mat[f][3][k][i], S_MUL(mat[f][0][k][i], st->model_ambient[k]));
+        } else {
+            for (int k = 0; k < 3; k++)
+                for (int i = 0; i < B; i++) acc[f][k][i] = st->_base[f][k];
         }
-    }
-    if (cm)
-        for (int m = 0; m < 4; m++)
-            for (int k = 0; k < 4; k++)
-                for (int i = 0; i < B; i++) mat[m][k][i] = src[m] ? src[m][k] : v->vc[k][i];
-    float acc0[B], acc1[B], acc2[B];
-    if (cm) {
-        for (int i = 0; i < B; i++) {
-            acc0[i] = S_ADD(mat[3][0][i], S_MUL(mat[0][0][i], st->model_ambient[0]));
-            acc1[i] = S_ADD(mat[3][1][i], S_MUL(mat[0][1][i], st->model_ambient[1]));
-            acc2[i] = S_ADD(mat[3][2][i], S_MUL(mat[0][2][i], st->model_ambient[2]));
-        }
-    } else {
-        for (int i = 0; i < B; i++) { acc0[i] = st->_base[0][0]; acc1[i] = st->_base[0][1]; acc2[i] = st->_base[0][2]; }
     }
     /* the unit vector to the eye (local viewer) and n.e */
     float tx[B], ty[B], tz[B], nde[B];
@@ -567,15 +568,17 @@ LUX__ALWAYS_INLINE void TAG(light_lanes_with)(const lux_context *ctx, TAG(lux__l
     } else {
         for (int i = 0; i < B; i++) { tx[i] = S_ZERO; ty[i] = S_ZERO; tz[i] = S_ONE; nde[i] = v->nz[i]; }
     }
+    const uint32_t face_bits = faces == 2 ? 3u : 1u;
     uint32_t on = ctx->lights_on;
     for (int li = 0; on; li++, on >>= 1) {
         if (!(on & 1u)) continue;
         const TAG(lux__light_params) *L = &st->light[li];
         const uint32_t kind = L->_kind;
-        const int32_t amb = (L->_amb_faces[cm] & 1u) != 0;
-        const int spec_on = (L->_spec_faces[cm] & 1u) != 0, directional = (kind & LUX__LIGHT_DIRECTIONAL) != 0;
-        float px[B], py[B], pz[B], d[B], ndotl[B], spot[B], att[B], ws[B];
-        int32_t keep[B], attok[B]; /* the lanes this light adds to; those scaled by 1/k */
+        /* the faces whose ambient and specular products can be non-zero */
+        const uint32_t amb = L->_amb_faces[cm] & face_bits, spec_on = L->_spec_faces[cm] & face_bits;
+        const int directional = (kind & LUX__LIGHT_DIRECTIONAL) != 0;
+        float px[B], py[B], pz[B], d[B], ndotl[B], spot[B], att[B];
+        int32_t keep[B], attok[B]; /* the lanes this light may add to; those scaled by 1/k */
         if (directional) {
             for (int i = 0; i < B; i++) {
                 px[i] = L->_vp_unit[0]; py[i] = L->_vp_unit[1]; pz[i] = L->_vp_unit[2];
@@ -586,7 +589,8 @@ LUX__ALWAYS_INLINE void TAG(light_lanes_with)(const lux_context *ctx, TAG(lux__l
             for (int i = 0; i < B; i++) {
                 px[i] = L->_point[0] - v->ex[i]; py[i] = L->_point[1] - v->ey[i]; pz[i] = L->_point[2] - v->ez[i];
                 /* (light_vertex_with leaves a vertex the light does not face before the root) */
-                keep[i] = amb | (S_DOT3(v->nx[i], px[i], v->ny[i], py[i], v->nz[i], pz[i]) > S_ZERO);
+                float side = S_DOT3(v->nx[i], px[i], v->ny[i], py[i], v->nz[i], pz[i]);
+                keep[i] = (amb != 0) | (side > S_ZERO) | (faces == 2 && side < S_ZERO);
             }
             if (!TAG(any_lane)(keep)) continue;
             TAG(length_recip_lanes)(px, py, pz, d, inv_d);
@@ -600,11 +604,10 @@ LUX__ALWAYS_INLINE void TAG(light_lanes_with)(const lux_context *ctx, TAG(lux__l
         }
         for (int i = 0; i < B; i++) {
             ndotl[i] = S_DOT3(v->nx[i], px[i], v->ny[i], py[i], v->nz[i], pz[i]);
-            keep[i] &= (ndotl[i] > S_ZERO) | amb;
+            keep[i] &= (ndotl[i] > S_ZERO) | (faces == 2 && ndotl[i] < S_ZERO) | (amb != 0);
             spot[i] = S_ONE;
             attok[i] = 0;
             att[i] = S_ZERO;
-            ws[i] = S_ZERO;
         }
         if (!TAG(any_lane)(keep)) continue;
         if (kind & LUX__LIGHT_SPOT) {
@@ -623,8 +626,8 @@ LUX__ALWAYS_INLINE void TAG(light_lanes_with)(const lux_context *ctx, TAG(lux__l
                 float kk = attok[i] ? k : 1.0f;
                 att[i] = 1.0f / kk;
             }
+        float ndoth[B];
         if (spec_on) {
-            float ndoth[B];
             if (directional && !ctx->local_viewer) {
                 for (int i = 0; i < B; i++)
                     ndoth[i] = S_DOT3(v->nx[i], L->_h_infinite[0], v->ny[i], L->_h_infinite[1], v->nz[i], L->_h_infinite[2]);
@@ -638,50 +641,67 @@ LUX__ALWAYS_INLINE void TAG(light_lanes_with)(const lux_context *ctx, TAG(lux__l
                     ndoth[i] = hlen[i] > S_ZERO ? h : v->nz[i];
                 }
             }
-            TAG(power_lanes)(&st->_shine[0], ndoth, ws);
         }
-        /* material x light colours: the state's products, or per lane under colour material */
-        float pr[3][3][B]; /* ambient, diffuse, specular; channel; lane */
-        if (cm)
-            for (int t = 0; t < 3; t++) {
-                const SCALAR *lc = t == 0 ? L->ambient : t == 1 ? L->diffuse : L->specular;
-                for (int k = 0; k < 3; k++)
-                    for (int i = 0; i < B; i++) pr[t][k][i] = S_MUL(mat[t][k][i], lc[k]);
-            }
-#define LUX__PR(t, k) (cm ? pr[t][k][i] : L->_prod[0][t][k])
         const int spotted = (kind & LUX__LIGHT_SPOT) != 0;
-        for (int i = 0; i < B; i++) {
-            int32_t lit = ndotl[i] > S_ZERO;
-            float wa = amb ? spot[i] : S_ZERO, wd = lit ? ndotl[i] : S_ZERO, w_s = lit ? ws[i] : S_ZERO;
-            float wd_spot = wd * spot[i], ws_spot = w_s * spot[i];
-            wd = spotted ? wd_spot : wd;
-            w_s = spotted ? ws_spot : w_s;
-            float c0 = S_DOT3(wa, LUX__PR(0, 0), wd, LUX__PR(1, 0), w_s, LUX__PR(2, 0));
-            float c1 = S_DOT3(wa, LUX__PR(0, 1), wd, LUX__PR(1, 1), w_s, LUX__PR(2, 1));
-            float c2 = S_DOT3(wa, LUX__PR(0, 2), wd, LUX__PR(1, 2), w_s, LUX__PR(2, 2));
-            float a0 = c0 * att[i], a1 = c1 * att[i], a2 = c2 * att[i];
-            c0 = attok[i] ? a0 : c0;
-            c1 = attok[i] ? a1 : c1;
-            c2 = attok[i] ? a2 : c2;
-            float s0 = acc0[i] + c0, s1 = acc1[i] + c1, s2 = acc2[i] + c2;
-            acc0[i] = keep[i] ? s0 : acc0[i];
-            acc1[i] = keep[i] ? s1 : acc1[i];
-            acc2[i] = keep[i] ? s2 : acc2[i];
-        }
+        for (int f = 0; f < faces; f++) {
+            const int32_t amb_f = (amb >> f) & 1u, spec_f = (spec_on >> f) & 1u;
+            float ws[B]; /* (n.h)^s of this face (the back face sees -n) */
+            if (spec_f) {
+                float x[B];
+                for (int i = 0; i < B; i++) x[i] = f ? -ndoth[i] : ndoth[i];
+                TAG(power_lanes)(&st->_shine[f], x, ws);
+            } else {
+                for (int i = 0; i < B; i++) ws[i] = S_ZERO;
+            }
+            /* material x light colours: the state's products, or per lane under colour material */
+            float pr[3][3][B]; /* ambient, diffuse, specular; channel; lane */
+            if (cm)
+                for (int t = 0; t < 3; t++) {
+                    const SCALAR *lc = t == 0 ? L->ambient : t == 1 ? L->diffuse : L->specular;
+                    for (int k = 0; k < 3; k++)
+                        for (int i = 0; i < B; i++) pr[t][k][i] = S_MUL(mat[f][t][k][i], lc[k]);
+                }
+#define LUX__PR(t, k) (cm ? pr[t][k][i] : L->_prod[f][t][k])
+            for (int i = 0; i < B; i++) {
+                float nl = f ? -ndotl[i] : ndotl[i];
+                int32_t lit = nl > S_ZERO, keep_f = keep[i] & (lit | amb_f);
+                float wa = amb_f ? spot[i] : S_ZERO, wd = lit ? nl : S_ZERO, w_s = lit ? ws[i] : S_ZERO;
+                float wd_spot = wd * spot[i], ws_spot = w_s * spot[i];
+                wd = spotted ? wd_spot : wd;
+                w_s = spotted ? ws_spot : w_s;
+                float c0 = S_DOT3(wa, LUX__PR(0, 0), wd, LUX__PR(1, 0), w_s, LUX__PR(2, 0));
+                float c1 = S_DOT3(wa, LUX__PR(0, 1), wd, LUX__PR(1, 1), w_s, LUX__PR(2, 1));
+                float c2 = S_DOT3(wa, LUX__PR(0, 2), wd, LUX__PR(1, 2), w_s, LUX__PR(2, 2));
+                float a0 = c0 * att[i], a1 = c1 * att[i], a2 = c2 * att[i];
+                c0 = attok[i] ? a0 : c0;
+                c1 = attok[i] ? a1 : c1;
+                c2 = attok[i] ? a2 : c2;
+                float s0 = acc[f][0][i] + c0, s1 = acc[f][1][i] + c1, s2 = acc[f][2][i] + c2;
+                acc[f][0][i] = keep_f ? s0 : acc[f][0][i];
+                acc[f][1][i] = keep_f ? s1 : acc[f][1][i];
+                acc[f][2][i] = keep_f ? s2 : acc[f][2][i];
+            }
 #undef LUX__PR
+        }
     }
-    for (int i = 0; i < B; i++) {
-        v->out[0][i] = TAG(clamp01)(acc0[i]);
-        v->out[1][i] = TAG(clamp01)(acc1[i]);
-        v->out[2][i] = TAG(clamp01)(acc2[i]);
-        v->out[3][i] = TAG(clamp01)(cm ? mat[1][3][i] : M->diffuse[3]);
+    for (int f = 0; f < faces; f++) {
+        float (*out)[B] = f ? v->back : v->out;
+        for (int k = 0; k < 3; k++)
+            for (int i = 0; i < B; i++) out[k][i] = TAG(clamp01)(acc[f][k][i]);
+        for (int i = 0; i < B; i++) out[3][i] = TAG(clamp01)(cm ? mat[f][1][3][i] : st->material[f].diffuse[3]);
     }
 }
 
 static void TAG(light_lanes)(const lux_context *ctx, TAG(lux__lanes) *v)
 {
-    if (ctx->enabled & LUX__EN_COLOR_MATERIAL) TAG(light_lanes_with)(ctx, v, 1);
-    else TAG(light_lanes_with)(ctx, v, 0);
+    const int cm = (ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0;
+    if (ctx->two_side) {
+        if (cm) TAG(light_lanes_with)(ctx, v, 1, 2);
+        else TAG(light_lanes_with)(ctx, v, 0, 2);
+    } else {
+        if (cm) TAG(light_lanes_with)(ctx, v, 1, 1);
+        else TAG(light_lanes_with)(ctx, v, 0, 1);
+    }
 }
 #endif
 

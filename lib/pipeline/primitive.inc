@@ -595,7 +595,8 @@ static void TAG(light_range_lanes)(TAG(draw_job) *j, int a, int b)
             TAG(lux__lit_vertex) *out = &j->lit[i0 + k];
             for (int r = 0; r < 4; r++) {
                 out->clip[r] = c[r][k];
-                out->color[0][r] = out->color[1][r] = v.out[r][k];
+                out->color[0][r] = v.out[r][k];
+                out->color[1][r] = ctx->two_side ? v.back[r][k] : v.out[r][k];
             }
             TAG(finish_vertex)(ctx, out);
         }
@@ -624,7 +625,7 @@ static void TAG(light_job)(void *arg, int part)
 }
 
 #if !S_IS_FIXED
-int TAG(lux__light_arrays)(lux_context *ctx, int first, int count, int lanes, SCALAR (*front)[4], SCALAR (*clip)[4])
+int TAG(lux__light_arrays)(lux_context *ctx, int first, int count, int lanes, SCALAR (*colors)[2][4], SCALAR (*clip)[4])
 {
     if (ctx->dirty) TAG(validate)(ctx);
     if (TAG(per_pixel)(ctx) || first < 0 || count < 0) return 0;
@@ -647,7 +648,7 @@ int TAG(lux__light_arrays)(lux_context *ctx, int first, int count, int lanes, SC
 #endif
             for (int i = 0; i < n; i++) TAG(array_vertex)(ctx, j.lo + i, &lit[i]);
         for (int i = 0; i < n; i++) {
-            memcpy(front[at + i], lit[i].color[0], sizeof front[0]);
+            memcpy(colors[at + i], lit[i].color, sizeof colors[0]);
             memcpy(clip[at + i], lit[i].clip, sizeof clip[0]);
         }
     }

@@ -4,6 +4,7 @@
  * draws the same vertex arrays on a context with work memory and on one without, under random
  * lighting states (every kind of light, attenuation, spot cones and exponents, local viewer,
  * shininess 0, 1, integer and not, normalize, rescale, colour material of every face and mode,
+ * two-sided lighting with different front and back materials,
  * w != 1, zero and huge normals), and
  * compares the frames byte for byte (dithering on, so a colour's fraction of a level reaches the
  * bytes), and the lit colours themselves bit for bit (lux__light_arrays_f, the library's internal
@@ -31,7 +32,7 @@ static union {
     uint64_t align;
     unsigned char bytes[1 << 20];
 } work;
-static float pos[NV][4], nrm[NV][3], col[NV][4], lit_lanes[NV][4], lit_one[NV][4], clip_lanes[NV][4], clip_one[NV][4];
+static float pos[NV][4], nrm[NV][3], col[NV][4], lit_lanes[NV][2][4], lit_one[NV][2][4], clip_lanes[NV][4], clip_one[NV][4];
 
 static lux_context *open_ctx(tu_fb *fb, int with_work)
 {
@@ -86,10 +87,14 @@ static void set_state(lux_context *ctx, uint64_t seed)
     }
     rgba(c, 0.3); lux_light_modelfv(ctx, LUX_LIGHT_MODEL_AMBIENT, c);
     lux_light_modelf(ctx, LUX_LIGHT_MODEL_LOCAL_VIEWER, (float)pick(2));
-    rgba(c, 1); lux_materialfv(ctx, LUX_FRONT_AND_BACK, LUX_AMBIENT, c);
-    rgba(c, 1); lux_materialfv(ctx, LUX_FRONT_AND_BACK, LUX_DIFFUSE, c);
-    rgba(c, 1); lux_materialfv(ctx, LUX_FRONT_AND_BACK, LUX_SPECULAR, c);
-    rgba(c, 0.2); lux_materialfv(ctx, LUX_FRONT_AND_BACK, LUX_EMISSION, c);
+    lux_light_modelf(ctx, LUX_LIGHT_MODEL_TWO_SIDE, (float)pick(2));
+    for (int f = 0; f < 2; f++) { /* front and back apart (two-sided lighting shows both) */
+        lux_enum face = f ? LUX_BACK : LUX_FRONT;
+        rgba(c, 1); lux_materialfv(ctx, face, LUX_AMBIENT, c);
+        rgba(c, 1); lux_materialfv(ctx, face, LUX_DIFFUSE, c);
+        rgba(c, 1); lux_materialfv(ctx, face, LUX_SPECULAR, c);
+        rgba(c, 0.2); lux_materialfv(ctx, face, LUX_EMISSION, c);
+    }
     /* colour material in half the cases: any face and mode, from a colour array or the current colour */
     int use_cm = pick(2), colour_array = pick(2);
     if (use_cm) {
@@ -100,7 +105,8 @@ static void set_state(lux_context *ctx, uint64_t seed)
         lux_color4f(ctx, (float)range(0, 1), (float)range(0, 1), (float)range(0, 1), (float)range(0.3, 1));
     }
     static const float shine[] = {0, 1, 5, 32, 17.3f, 128};
-    lux_materialf(ctx, LUX_FRONT_AND_BACK, LUX_SHININESS, shine[pick(6)]);
+    lux_materialf(ctx, LUX_FRONT, LUX_SHININESS, shine[pick(6)]);
+    lux_materialf(ctx, LUX_BACK, LUX_SHININESS, shine[pick(6)]);
     int nm = pick(3);
     if (nm == 1) lux_enable(ctx, LUX_NORMALIZE);
     if (nm == 2) lux_enable(ctx, LUX_RESCALE_NORMAL);
@@ -177,10 +183,12 @@ static void test_lanes_same_bytes(void **state)
                 fail_msg("case %d (seed %016llx): vertex %d at clip (%.9g,%.9g,%.9g,%.9g) eight at a time and (%.9g,%.9g,%.9g,%.9g) "
                          "one at a time", n, (unsigned long long)seed, i, clip_lanes[i][0], clip_lanes[i][1], clip_lanes[i][2],
                          clip_lanes[i][3], clip_one[i][0], clip_one[i][1], clip_one[i][2], clip_one[i][3]);
-            if (memcmp(lit_lanes[i], lit_one[i], sizeof lit_one[i]) != 0)
-                fail_msg("case %d (seed %016llx): vertex %d lit (%.9g,%.9g,%.9g,%.9g) eight at a time and (%.9g,%.9g,%.9g,%.9g) "
-                         "one at a time", n, (unsigned long long)seed, i, lit_lanes[i][0], lit_lanes[i][1], lit_lanes[i][2],
-                         lit_lanes[i][3], lit_one[i][0], lit_one[i][1], lit_one[i][2], lit_one[i][3]);
+            for (int f = 0; f < 2; f++)
+                if (memcmp(lit_lanes[i][f], lit_one[i][f], sizeof lit_one[i][f]) != 0)
+                    fail_msg("case %d (seed %016llx): vertex %d's %s colour (%.9g,%.9g,%.9g,%.9g) eight at a time and "
+                             "(%.9g,%.9g,%.9g,%.9g) one at a time", n, (unsigned long long)seed, i, f ? "back" : "front",
+                             lit_lanes[i][f][0], lit_lanes[i][f][1], lit_lanes[i][f][2], lit_lanes[i][f][3], lit_one[i][f][0],
+                             lit_one[i][f][1], lit_one[i][f][2], lit_one[i][f][3]);
         }
         for (int i = 0; i < W * H; i++) {
             const unsigned char *p = lanes + 4 * i, *q = tu_fb1.color.bytes + 4 * i;
