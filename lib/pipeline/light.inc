@@ -424,12 +424,13 @@ static void TAG(light_vertex)(const lux_context *ctx, const SCALAR eye[3], const
  *
  * light_vertex_with with Blinn's specular (one face or two, colour material or not) lane by lane:
  * each lane takes the very operations of the one-vertex code in the same order, so its colours
- * are the same bits (tests/core/test_light_lanes.c). Where that code branches on a vertex's values (a light behind
- * the surface, outside its cone, k <= 0), every lane computes and a mask keeps what it would have;
- * a light whose mask is empty for all the lanes is left there, as the one-vertex code leaves it per
- * vertex. The loops over lanes have a constant count and no branch, for the compiler to vectorise.
- * Float only: the fixed-point pipeline's products need 64 bits, which no vector unit of its
- * targets has, and its Cortex-M0 code must stay small. */
+ * are the same bits (tests/core/test_light_lanes.c). Where that code branches on a vertex's
+ * values (a light behind the surface, outside its cone, k <= 0), every lane computes and a mask
+ * keeps what it would have; a light whose mask is empty for all the lanes is left there, as the
+ * one-vertex code leaves it per vertex. The loops over lanes have a constant count and no branch,
+ * for the compiler to vectorise (pipe_float.c's flags in the Makefile let it: sqrtf without errno,
+ * selects over values computed anyway). Float only: the fixed-point pipeline's products need 64
+ * bits, which no vector unit of its targets has, and its Cortex-M0 code must stay small. */
 #define LUX__LANES 8
 typedef struct TAG(lux__lanes) {
     float ex[LUX__LANES], ey[LUX__LANES], ez[LUX__LANES]; /* eye position (Cartesian) */
