@@ -3,6 +3,7 @@
 #include "math/fixed.h"
 #include "math/fixed_matrix.h"
 
+#if !LUX__NATIVE_DIV64 /* (only the reciprocal of lux__divisor_init needs it) */
 /* high word of a b (32 x 32 -> 64); on Armv6-M from 16-bit halves, all in 32-bit words */
 static uint32_t umulhi32(uint32_t a, uint32_t b)
 {
@@ -15,11 +16,17 @@ static uint32_t umulhi32(uint32_t a, uint32_t b)
     return ah * bh + (lh >> 16) + (hl >> 16) + (mid >> 16);
 #endif
 }
+#endif
 
 void lux__divisor_init(lux__divisor *dv, uint32_t d)
 {
     int sh = lux__clz32(d);
     uint32_t dn = d << sh;
+#if LUX__NATIVE_DIV64
+    dv->dn = dn;
+    dv->v = 0;
+    dv->shift = sh;
+#else
     uint32_t v = UINT32_MAX; /* dn = 2^31: 2^64 / dn - 2^32 is 2^32 itself, v one below */
     if (dn != 0x80000000u) {
         /* f ~ 2^32 (1 / D - 1), D = dn 2^-32, from below: with w = 2 - 2D in (0, 1), the cubic
@@ -45,10 +52,17 @@ void lux__divisor_init(lux__divisor *dv, uint32_t d)
     dv->dn = dn;
     dv->v = v;
     dv->shift = sh;
+#endif
 }
 
 uint64_t lux__udiv64_by(uint64_t n, const lux__divisor *dv, uint32_t *rem)
 {
+#if LUX__NATIVE_DIV64
+    uint32_t d = dv->dn >> dv->shift;
+    uint64_t q = n / d;
+    if (rem) *rem = (uint32_t)(n - q * d);
+    return q;
+#else
     int sh = dv->shift;
     uint32_t hi = (uint32_t)(n >> 32), lo = (uint32_t)n;
     /* n << sh as three words n2 n1 n0; n2 < 2^sh <= dn */
@@ -61,6 +75,7 @@ uint64_t lux__udiv64_by(uint64_t n, const lux__divisor *dv, uint32_t *rem)
     ql = lux__div_2by1(dv, r, n0, &r);
     if (rem) *rem = r >> sh;
     return ((uint64_t)qh << 32) | ql;
+#endif
 }
 
 lux_fixed lux__fx_div(lux_fixed a, lux_fixed b)

@@ -155,6 +155,17 @@ static inline int lux__bit_length64(uint64_t x)
  * It serves divisors used more than once (projection, perspective weights): for a single quotient
  * libgcc's __udivmoddi4 measured cheaper on the Cortex-M0 bunny (59.24 M against 59.56 M
  * instructions per frame), so single divisions stay plain `/`. */
+/* 64-bit hosts divide 64 by 32 bits in an instruction, which there costs less than the reciprocal
+ * (fixed S2 12% faster on x86-64): lux__divisor_init and lux__udiv64_by then divide plainly, the
+ * same quotients (v is 0). Not where the Armv6-M forms are asked for (LUX__MUL_HALVES), so the
+ * host's test of the Cortex-M0 build (tests/core/test_fixed_edges.c) still runs the reciprocals. */
+#ifndef LUX__NATIVE_DIV64
+#if !LUX__MUL_HALVES && (defined(__x86_64__) || defined(__aarch64__))
+#define LUX__NATIVE_DIV64 1
+#else
+#define LUX__NATIVE_DIV64 0
+#endif
+#endif
 /* A divisor d > 0 made ready: dn = d << shift has its top bit set, v = floor((2^64 - 1) / dn) - 2^32. */
 typedef struct lux__divisor {
     uint32_t dn, v;

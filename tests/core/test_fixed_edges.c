@@ -164,7 +164,10 @@ static void check_div_m0(uint32_t d, uint64_t n)
     lux__divisor a, b;
     lux__divisor_init(&a, d);
     m0_divisor_init(&b, d);
-    if (a.dn != b.dn || a.v != b.v || a.shift != b.shift) fail_msg("divisor_init(%u): v %u, Cortex-M0 %u", d, a.v, b.v);
+    /* the Cortex-M0's reciprocal against its definition, floor((2^64 - 1) / dn) - 2^32 (a 64-bit host
+     * divides plainly and keeps no v: LUX__NATIVE_DIV64, lib/math/fixed.h) */
+    uint32_t v = (uint32_t)(~(uint64_t)0 / b.dn - ((uint64_t)1 << 32));
+    if (a.dn != b.dn || a.shift != b.shift || b.v != v) fail_msg("divisor_init(%u): v %u, Cortex-M0 %u", d, v, b.v);
     uint32_t ra, rb;
     uint64_t qa = lux__udiv64_by(n, &a, &ra), qb = m0_udiv64_by(n, &b, &rb);
     if (qa != n / d || qb != qa || ra != n % d || rb != ra) fail_msg("udiv64_by(%llu, %u)", (unsigned long long)n, d);
