@@ -68,7 +68,7 @@ static void band_flush(void *user, const lux_band *b)
     fb->flushes++;
     if (!fb->frame || !b || !b->color) return;
     size_t stride = (size_t)fb->desc.color_stride;
-    if (b->y < 0 || b->rows < 0 || (size_t)(b->y + b->rows) * stride > fb->frame_size) {
+    if (b->y < 0 || b->rows <= 0 || (size_t)(b->y + b->rows) * stride > fb->frame_size) {
         fprintf(stderr, "rb: flush of a band outside the frame (y %d, rows %d)\n", b->y, b->rows);
         abort();
     }
@@ -92,6 +92,7 @@ lux_status rb_open(rb_fb *fb, const rb_config *cfg)
     d->format = cfg->format;
     d->depth_format = cfg->depth_format;
     d->band_rows = cfg->band_rows;
+    d->band_buffers = cfg->band_buffers;
     d->jobs = cfg->jobs;
     size_t csize = lux_color_buffer_size(d), zsize = lux_depth_buffer_size(d);
     if (!region_alloc(&fb->mem, lux_context_size()) || !region_alloc(&fb->color, csize ? csize : 1))

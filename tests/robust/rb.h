@@ -31,6 +31,7 @@ typedef struct rb_config {
     int band_rows;             /* 0: immediate (or threaded, if jobs.threads > 1) */
     size_t work_triangles;     /* deferred modes: work memory for this many triangles */
     lux_jobs jobs;
+    int band_buffers;          /* desc.band_buffers (0: lux's default, one) */
 } rb_config;
 
 typedef struct rb_fb {

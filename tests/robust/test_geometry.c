@@ -22,13 +22,13 @@
 #define TEST_SECONDS 30
 
 static const rb_config configs[] = {
-    {LUX_FLOAT, LUX_RGBA8888, LUX_DEPTH32, W, H, 0, 0, {0}},
-    {LUX_FIXED, LUX_RGBA8888, LUX_DEPTH32, W, H, 0, 0, {0}},
-    {LUX_FLOAT, LUX_RGB565, LUX_DEPTH16, W, H, 5, 20000, {0}},
-    {LUX_FIXED, LUX_MONO1, LUX_DEPTH_NONE, 29, 17, 0, 0, {0}},
-    {LUX_FIXED, LUX_RGB888, LUX_DEPTH16, W, 70, 0, 20000, {rb_run_serial, NULL, 3}},
-    {LUX_FLOAT, LUX_GRAY8, LUX_DEPTH32, 31, H, 7, 20000, {0}},
-    {LUX_FIXED, LUX_RGB332, LUX_DEPTH32, W, H, 1, 20000, {0}},
+    {LUX_FLOAT, LUX_RGBA8888, LUX_DEPTH32, W, H, 0, 0, {0}, 0},
+    {LUX_FIXED, LUX_RGBA8888, LUX_DEPTH32, W, H, 0, 0, {0}, 0},
+    {LUX_FLOAT, LUX_RGB565, LUX_DEPTH16, W, H, 5, 20000, {0}, 0},
+    {LUX_FIXED, LUX_MONO1, LUX_DEPTH_NONE, 29, 17, 0, 0, {0}, 0},
+    {LUX_FIXED, LUX_RGB888, LUX_DEPTH16, W, 70, 0, 20000, {rb_run_serial, NULL, 3}, 0},
+    {LUX_FLOAT, LUX_GRAY8, LUX_DEPTH32, 31, H, 7, 20000, {0}, 0},
+    {LUX_FIXED, LUX_RGB332, LUX_DEPTH32, W, H, 1, 20000, {0}, 0},
 };
 #define NCONFIG (sizeof configs / sizeof configs[0])
 

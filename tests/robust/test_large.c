@@ -81,59 +81,10 @@ static const char *mode_name(mode m, char *buf, size_t n)
     return buf;
 }
 
-/* rb.h's guarded region, for the contexts rb_open cannot make (band_buffers) */
-static void region_make(rb_region *r, size_t size)
-{
-    r->block = (unsigned char *)malloc(size + 2 * RB_GUARD + 8);
-    assert_non_null(r->block);
-    memset(r->block, RB_GUARD_BYTE, size + 2 * RB_GUARD + 8);
-    r->p = (unsigned char *)(((uintptr_t)r->block + RB_GUARD + 7u) & ~(uintptr_t)7u);
-    r->size = size;
-    memset(r->p, 0x3C, size);
-}
-
-static void frame_flush(void *user, const lux_band *b)
-{
-    rb_fb *fb = (rb_fb *)user;
-    size_t stride = (size_t)fb->desc.color_stride;
-    fb->flushes++;
-    if (b->y < 0 || b->rows <= 0 || (size_t)(b->y + b->rows) * stride > fb->frame_size) {
-        fprintf(stderr, "test_large: flush of a band outside the frame (y %d, rows %d)\n", b->y, b->rows);
-        abort();
-    }
-    memcpy(fb->frame + (size_t)b->y * stride, b->color, (size_t)b->rows * stride);
-}
-
-/* bands with band_buffers > 1 on a pool: as rb_open, guards included */
-static void open_buffers(rb_fb *fb, lux_numeric num, lux_format fmt, lux_depth_format df, int w, int h, mode m,
-                         size_t tris)
-{
-    memset(fb, 0, sizeof *fb);
-    lux_desc *d = &fb->desc;
-    d->width = w; d->height = h; d->numeric = num; d->format = fmt; d->depth_format = df;
-    d->band_rows = m.band; d->band_buffers = m.buffers;
-    d->jobs = lux_thread_pool_jobs(pools[m.threads]);
-    region_make(&fb->mem, lux_context_size());
-    region_make(&fb->color, lux_color_buffer_size(d));
-    d->color = fb->color.p;
-    if (df != LUX_DEPTH_NONE) { region_make(&fb->depth, lux_depth_buffer_size(d)); d->depth = fb->depth.p; }
-    size_t ws = lux_work_size(d, tris);
-    region_make(&fb->work, ws);
-    d->work = fb->work.p; d->work_size = ws;
-    fb->frame_size = lux_format_row_bytes(fmt, w) * (size_t)h;
-    fb->frame = (unsigned char *)calloc(1, fb->frame_size);
-    assert_non_null(fb->frame);
-    d->flush = frame_flush;
-    d->user = fb;
-    lux_status st = lux_init(&fb->ctx, fb->mem.p, fb->mem.size, d);
-    assert_int_equal(st, LUX_OK);
-    fb->desc = *lux_get_desc(fb->ctx);
-}
-
+/* A guarded context of rb.h in mode m, with work memory for tris triangles */
 static void open_fb(rb_fb *fb, lux_numeric num, lux_format fmt, lux_depth_format df, int w, int h, mode m,
                     size_t tris)
 {
-    if (m.buffers > 1) { open_buffers(fb, num, fmt, df, w, h, m, tris); return; }
     rb_config c;
     memset(&c, 0, sizeof c);
     c.numeric = num;
@@ -142,6 +93,7 @@ static void open_fb(rb_fb *fb, lux_numeric num, lux_format fmt, lux_depth_format
     c.width = w;
     c.height = h;
     c.band_rows = m.band;
+    c.band_buffers = m.buffers;
     c.work_triangles = tris;
     if (m.threads > 1) c.jobs = lux_thread_pool_jobs(pools[m.threads]);
     lux_status st = rb_open(fb, &c);

@@ -169,14 +169,14 @@ static void test_threads_same_bytes(void **state)
     (void)state;
     lux_jobs pool = {pool_run_jobs, &pool_threads, 4};
     const rb_config cfgs[] = {
-        {LUX_FLOAT, LUX_RGBA8888, LUX_DEPTH32, 96, 72, 0, 0, {0}},
-        {LUX_FIXED, LUX_RGBA8888, LUX_DEPTH32, 96, 72, 0, 0, {0}},
-        {LUX_FLOAT, LUX_RGB565, LUX_DEPTH16, 80, 61, 9, 8000, {0}},
-        {LUX_FIXED, LUX_RGB565BE, LUX_DEPTH16, 80, 61, 0, 8000, {0}},
-        {LUX_FLOAT, LUX_RGB888, LUX_DEPTH32, 70, 100, 0, 8000, {pool_run_jobs, &pool_threads, 4}},
-        {LUX_FIXED, LUX_GRAY8, LUX_DEPTH32, 70, 100, 0, 8000, {pool_run_jobs, &pool_threads, 4}},
-        {LUX_FIXED, LUX_MONO1, LUX_DEPTH_NONE, 77, 33, 4, 8000, {0}},
-        {LUX_FLOAT, LUX_RGB332, LUX_DEPTH32, 64, 64, 0, 0, {0}},
+        {LUX_FLOAT, LUX_RGBA8888, LUX_DEPTH32, 96, 72, 0, 0, {0}, 0},
+        {LUX_FIXED, LUX_RGBA8888, LUX_DEPTH32, 96, 72, 0, 0, {0}, 0},
+        {LUX_FLOAT, LUX_RGB565, LUX_DEPTH16, 80, 61, 9, 8000, {0}, 0},
+        {LUX_FIXED, LUX_RGB565BE, LUX_DEPTH16, 80, 61, 0, 8000, {0}, 0},
+        {LUX_FLOAT, LUX_RGB888, LUX_DEPTH32, 70, 100, 0, 8000, {pool_run_jobs, &pool_threads, 4}, 0},
+        {LUX_FIXED, LUX_GRAY8, LUX_DEPTH32, 70, 100, 0, 8000, {pool_run_jobs, &pool_threads, 4}, 0},
+        {LUX_FIXED, LUX_MONO1, LUX_DEPTH_NONE, 77, 33, 4, 8000, {0}, 0},
+        {LUX_FLOAT, LUX_RGB332, LUX_DEPTH32, 64, 64, 0, 0, {0}, 0},
     };
     (void)pool;
     enum { NJ = sizeof cfgs / sizeof cfgs[0] };
