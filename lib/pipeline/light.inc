@@ -534,18 +534,11 @@ LUX__ALWAYS_INLINE void TAG(light_lanes_with)(const lux_context *ctx, TAG(lux__l
     float mat[2][4][4][B]; /* face; ambient, diffuse, specular, emission; channel; lane */
     float acc[2][3][B];
     for (int f = 0; f < faces; f++) {
-        const TAG(lux__material_params) *M = &st->material[f];
         if (cm) {
-            const SCALAR *src[4] = {M->ambient, M->diffuse, M->specular, M->emission};
-            if (ctx->cm_face == LUX_FRONT_AND_BACK || (ctx->cm_face == LUX_BACK) == (f == 1)) {
-                switch (ctx->cm_mode) {
-                case LUX_AMBIENT: src[0] = NULL; break;
-                case LUX_DIFFUSE: src[1] = NULL; break;
-                case LUX_SPECULAR: src[2] = NULL; break;
-                case LUX_EMISSION: src[3] = NULL; break;
-                default: src[0] = src[1] = NULL; break;
-                }
-            }
+            /* face_material_for's rule, with no colour: what it takes from the vertex comes out NULL */
+            TAG(face_material) fm;
+            TAG(face_material_for)(ctx, f, NULL, &fm);
+            const SCALAR *src[4] = {fm.ambient, fm.diffuse, fm.specular, fm.emission};
             for (int m = 0; m < 4; m++)
                 for (int k = 0; k < 4; k++)
                     for (int i = 0; i < B; i++) mat[f][m][k][i] = src[m] ? src[m][k] : v->vc[k][i];

@@ -486,15 +486,27 @@ static void TAG(fetch)(const lux__array *a, int32_t i, int n, SCALAR *out)
     }
 }
 
+/* Vertex i of the arrays: its position into p, and where its normal and colour are (the arrays'
+ * values in nrm and col, or the current ones); the colour only when pc is not NULL. */
+LUX__ALWAYS_INLINE void TAG(fetch_vertex)(const lux_context *ctx, int32_t i, SCALAR p[4], SCALAR nrm[3],
+                                          const SCALAR **pn, SCALAR col[4], const SCALAR **pc)
+{
+    const TAG(lux__state) *st = ST(ctx);
+    p[0] = p[1] = p[2] = S_ZERO;
+    p[3] = S_ONE;
+    TAG(fetch)(&ctx->array[0], i, 4, p);
+    *pn = st->current_normal;
+    if (ctx->array[1].enabled) { TAG(fetch)(&ctx->array[1], i, 3, nrm); *pn = nrm; }
+    if (!pc) return;
+    *pc = st->current_color;
+    if (ctx->array[2].enabled) { col[3] = S_ONE; TAG(fetch)(&ctx->array[2], i, 4, col); *pc = col; }
+}
+
 static void TAG(array_vertex)(lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *out)
 {
-    TAG(lux__state) *st = ST(ctx);
-    SCALAR p[4] = {S_ZERO, S_ZERO, S_ZERO, S_ONE};
-    SCALAR nrm[3], col[4];
-    TAG(fetch)(&ctx->array[0], i, 4, p);
-    const SCALAR *pn = st->current_normal, *pc = st->current_color;
-    if (ctx->array[1].enabled) { TAG(fetch)(&ctx->array[1], i, 3, nrm); pn = nrm; }
-    if (ctx->array[2].enabled) { col[3] = S_ONE; TAG(fetch)(&ctx->array[2], i, 4, col); pc = col; }
+    SCALAR p[4], nrm[3], col[4];
+    const SCALAR *pn, *pc;
+    TAG(fetch_vertex)(ctx, i, p, nrm, &pn, col, &pc);
     TAG(process_vertex)(ctx, p, pn, pc, out);
     TAG(finish_vertex)(ctx, out);
 }
@@ -534,7 +546,8 @@ static void TAG(light_range_lanes)(TAG(draw_job) *j, int a, int b)
     const float *M = st->modelview[ctx->mv_top].m, *P = st->projection[ctx->proj_top].m, *N = st->_normal_matrix;
     const int normalize = (ctx->enabled & LUX__EN_NORMALIZE) != 0, rescale = (ctx->enabled & LUX__EN_RESCALE) != 0;
     const int lit = (ctx->enabled & LUX__EN_LIGHTING) != 0;
-    const int cm = (ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0 || !lit; /* (v.vc wanted) */
+    /* the vertex colour is read for colour material, or unlit to keep */
+    const int want_colour = (ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0 || !lit;
     TAG(lux__lanes) v;
     for (int i0 = a; i0 < b; i0 += B) {
         int n = b - i0 < B ? b - i0 : B;
@@ -543,60 +556,49 @@ static void TAG(light_range_lanes)(TAG(draw_job) *j, int a, int b)
             /* a short last block repeats its first vertex in the lanes past its end */
             int i = i0 + (k < n ? k : 0);
             if (k < n && i + 4 < b) LUX__PREFETCH(&j->lit[i + 4], sizeof *j->lit, 1); /* as light_job */
-            SCALAR pos[4] = {S_ZERO, S_ZERO, S_ZERO, S_ONE}, nrm[3];
-            TAG(fetch)(&ctx->array[0], j->lo + i, 4, pos);
-            const SCALAR *pn = st->current_normal;
-            if (ctx->array[1].enabled) { TAG(fetch)(&ctx->array[1], j->lo + i, 3, nrm); pn = nrm; }
+            SCALAR pos[4], nrm[3], col[4];
+            const SCALAR *pn, *pc;
+            TAG(fetch_vertex)(ctx, j->lo + i, pos, nrm, &pn, col, want_colour ? &pc : NULL);
             for (int r = 0; r < 4; r++) p[r][k] = pos[r];
             for (int r = 0; r < 3; r++) q[r][k] = pn[r];
-            if (cm) { /* the vertex colour, for colour material or unlit (read as array_vertex reads it) */
-                SCALAR col[4];
-                const SCALAR *pc = st->current_color;
-                if (ctx->array[2].enabled) { col[3] = S_ONE; TAG(fetch)(&ctx->array[2], j->lo + i, 4, col); pc = col; }
+            if (want_colour)
                 for (int r = 0; r < 4; r++) v.vc[r][k] = pc[r];
-            }
         }
         for (int r = 0; r < 4; r++)
             for (int k = 0; k < B; k++) e[r][k] = S_DOT4(M[r], p[0][k], M[4 + r], p[1][k], M[8 + r], p[2][k], M[12 + r], p[3][k]);
         for (int r = 0; r < 4; r++)
             for (int k = 0; k < B; k++) c[r][k] = S_DOT4(P[r], e[0][k], P[4 + r], e[1][k], P[8 + r], e[2][k], P[12 + r], e[3][k]);
-        if (!lit) {
-            for (int k = 0; k < n; k++) {
-                TAG(lux__lit_vertex) *out = &j->lit[i0 + k];
-                for (int r = 0; r < 4; r++) {
-                    out->clip[r] = c[r][k];
-                    out->color[0][r] = out->color[1][r] = v.vc[r][k];
-                }
-                TAG(finish_vertex)(ctx, out);
+        float (*front)[B] = v.vc, (*back)[B] = v.vc; /* unlit: the vertex colour, as process_vertex */
+        if (lit) {
+            for (int k = 0; k < B; k++) {
+                v.nx[k] = S_DOT3(N[0], q[0][k], N[1], q[1][k], N[2], q[2][k]);
+                v.ny[k] = S_DOT3(N[3], q[0][k], N[4], q[1][k], N[5], q[2][k]);
+                v.nz[k] = S_DOT3(N[6], q[0][k], N[7], q[1][k], N[8], q[2][k]);
             }
-            continue;
+            if (normalize) {
+                int32_t ok[B];
+                TAG(normalize_lanes)(v.nx, v.ny, v.nz, ok);
+            } else if (rescale) {
+                for (int k = 0; k < B; k++) { v.nx[k] *= st->_rescale; v.ny[k] *= st->_rescale; v.nz[k] *= st->_rescale; }
+            }
+            for (int k = 0; k < B; k++) {
+                float w = e[3][k];
+                int32_t divide = (w != S_ONE) & (w != S_ZERO);
+                float x = e[0][k] / w, y = e[1][k] / w, z = e[2][k] / w;
+                v.ex[k] = divide ? x : e[0][k];
+                v.ey[k] = divide ? y : e[1][k];
+                v.ez[k] = divide ? z : e[2][k];
+            }
+            TAG(light_lanes)(ctx, &v);
+            front = v.out;
+            back = ctx->two_side ? v.back : v.out;
         }
-        for (int k = 0; k < B; k++) {
-            v.nx[k] = S_DOT3(N[0], q[0][k], N[1], q[1][k], N[2], q[2][k]);
-            v.ny[k] = S_DOT3(N[3], q[0][k], N[4], q[1][k], N[5], q[2][k]);
-            v.nz[k] = S_DOT3(N[6], q[0][k], N[7], q[1][k], N[8], q[2][k]);
-        }
-        if (normalize) {
-            int32_t ok[B];
-            TAG(normalize_lanes)(v.nx, v.ny, v.nz, ok);
-        } else if (rescale) {
-            for (int k = 0; k < B; k++) { v.nx[k] *= st->_rescale; v.ny[k] *= st->_rescale; v.nz[k] *= st->_rescale; }
-        }
-        for (int k = 0; k < B; k++) {
-            float w = e[3][k];
-            int32_t divide = (w != S_ONE) & (w != S_ZERO);
-            float x = e[0][k] / w, y = e[1][k] / w, z = e[2][k] / w;
-            v.ex[k] = divide ? x : e[0][k];
-            v.ey[k] = divide ? y : e[1][k];
-            v.ez[k] = divide ? z : e[2][k];
-        }
-        TAG(light_lanes)(ctx, &v);
         for (int k = 0; k < n; k++) {
             TAG(lux__lit_vertex) *out = &j->lit[i0 + k];
             for (int r = 0; r < 4; r++) {
                 out->clip[r] = c[r][k];
-                out->color[0][r] = v.out[r][k];
-                out->color[1][r] = ctx->two_side ? v.back[r][k] : v.out[r][k];
+                out->color[0][r] = front[r][k];
+                out->color[1][r] = back[r][k];
             }
             TAG(finish_vertex)(ctx, out);
         }
