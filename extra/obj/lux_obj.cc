@@ -498,17 +498,22 @@ bool scan_mtl(const std::string &text, size_t first, std::vector<uint8_t> *grey,
     size_t count = first;
     uint8_t before = 0; // the flags of statements before any `newmtl`
     std::vector<std::pair<const char *, size_t> > tok;
+    // one more material at line `no` (0: the file as a whole); false past the limit
+    auto another = [&](size_t no) {
+        if (++count <= LUX_OBJ_MAX_MATERIALS)
+            return true;
+        e->line = no;
+        e->message = "more than " + std::to_string(LUX_OBJ_MAX_MATERIALS) + " materials";
+        return false;
+    };
     grey->clear();
     bool ok = for_each_line(text.data(), text.size(), [&](const Line &l) {
         size_t n = l.n;
         while (n > 0 && is_space(l.p[n - 1]))
             n--;
         if (mtl_key(l, "newmtl")) {
-            if (++count > LUX_OBJ_MAX_MATERIALS) {
-                e->line = l.no;
-                e->message = "more than " + std::to_string(LUX_OBJ_MAX_MATERIALS) + " materials";
+            if (!another(l.no))
                 return false;
-            }
             size_t a = 6;
             while (a < n && is_space(l.p[a]))
                 a++;
@@ -516,7 +521,7 @@ bool scan_mtl(const std::string &text, size_t first, std::vector<uint8_t> *grey,
             grey->push_back(0);
             return true;
         }
-        for (int k = 0; k < 7; k++) {
+        for (int k = 0; k < static_cast<int>(sizeof keys / sizeof keys[0]); k++) {
             const char *key = keys[k];
             // (a bare key too, which tinyobjloader skips: it gives no number at all)
             if (!mtl_key(l, key) && !(n == std::strlen(key) && std::memcmp(l.p, key, n) == 0))
@@ -550,11 +555,7 @@ bool scan_mtl(const std::string &text, size_t first, std::vector<uint8_t> *grey,
     });
     if (ok && grey->empty()) {
         grey->push_back(before); // no `newmtl`: the whole file is one material
-        if (++count > LUX_OBJ_MAX_MATERIALS) {
-            e->line = 0;
-            e->message = "more than " + std::to_string(LUX_OBJ_MAX_MATERIALS) + " materials";
-            ok = false;
-        }
+        ok = another(0);
     }
     return ok;
 }
