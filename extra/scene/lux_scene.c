@@ -57,7 +57,7 @@ static const struct {
     {"shade_model", "shade_model smooth|flat|phong"},
     {"front_face", "front_face ccw|cw"},
     {"cull_face", "cull_face front|back|front_and_back"},
-    {"hint", "hint perspective_correction dont_care|fastest|nicest"},
+    {"hint", "hint perspective_correction|point_smooth|line_smooth|polygon_smooth|fog|generate_mipmap dont_care|fastest|nicest"},
     {"light", "light N PARAM VALUES (see docs/scene-format.md)"},
     {"light_model", "light_model ambient R G B [A] | local_viewer 0|1 | two_side 0|1"},
     {"material", "material FACE ambient|diffuse|specular|emission|ambient_and_diffuse R G B [A] | "
@@ -93,7 +93,13 @@ static const keyword caps[] = {
 static const keyword matrix_modes[] = {
     {"modelview", LUX_MODELVIEW}, {"projection", LUX_PROJECTION}, {NULL, 0}};
 static const keyword shade_models[] = {{"smooth", LUX_SMOOTH}, {"flat", LUX_FLAT}, {"phong", LUX_PHONG}, {NULL, 0}};
-static const keyword hint_targets[] = {{"perspective_correction", LUX_PERSPECTIVE_CORRECTION_HINT}, {NULL, 0}};
+static const keyword hint_targets[] = {{"perspective_correction", LUX_PERSPECTIVE_CORRECTION_HINT},
+                                       {"point_smooth", LUX_POINT_SMOOTH_HINT},
+                                       {"line_smooth", LUX_LINE_SMOOTH_HINT},
+                                       {"polygon_smooth", LUX_POLYGON_SMOOTH_HINT},
+                                       {"fog", LUX_FOG_HINT},
+                                       {"generate_mipmap", LUX_GENERATE_MIPMAP_HINT},
+                                       {NULL, 0}};
 static const keyword hint_modes[] = {{"dont_care", LUX_DONT_CARE}, {"fastest", LUX_FASTEST}, {"nicest", LUX_NICEST}, {NULL, 0}};
 static const keyword front_faces[] = {{"ccw", LUX_CCW}, {"cw", LUX_CW}, {NULL, 0}};
 static const keyword faces[] = {

@@ -201,6 +201,11 @@ typedef unsigned int lux_bitfield;
 #define LUX_PHONG 0x10003
 /* lux_hint: GL's perspective-correction hint and its modes */
 #define LUX_PERSPECTIVE_CORRECTION_HINT 0x0C50
+#define LUX_POINT_SMOOTH_HINT 0x0C51   /* accepted and ignored (lux_hint) */
+#define LUX_LINE_SMOOTH_HINT 0x0C52
+#define LUX_POLYGON_SMOOTH_HINT 0x0C53
+#define LUX_FOG_HINT 0x0C54
+#define LUX_GENERATE_MIPMAP_HINT 0x8192
 #define LUX_DONT_CARE 0x1100
 #define LUX_FASTEST 0x1101
 #define LUX_NICEST 0x1102
@@ -437,7 +442,11 @@ void lux_depth_mask(lux_context *ctx, int write);        /* default 1 */
  *   LUX_FASTEST              1 level (below the steps of RGB565, 8 and 4 levels)
  *   LUX_NICEST               never, unless every vertex has the same w (then affine is exact)
  * Depth is always interpolated exactly (it is linear in the window). Read at draw time: a
- * triangle keeps the mode it was drawn with. Other targets: LUX_INVALID_ENUM. */
+ * triangle keeps the mode it was drawn with. GL's other hint targets (LUX_POINT_SMOOTH_HINT,
+ * LUX_LINE_SMOOTH_HINT, LUX_POLYGON_SMOOTH_HINT, LUX_FOG_HINT, LUX_GENERATE_MIPMAP_HINT) are
+ * accepted with any of the three modes and change nothing, as GL allows: lux draws no points,
+ * lines, fog or textures, and its polygons are not antialiased. Other targets or modes:
+ * LUX_INVALID_ENUM, and nothing changes. */
 void lux_hint(lux_context *ctx, lux_enum target, lux_enum mode);
 
 /* ---------------------------------------------------------------------------------------------

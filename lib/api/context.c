@@ -266,11 +266,18 @@ void lux_shade_model(lux_context *ctx, lux_enum mode)
 void lux_hint(lux_context *ctx, lux_enum target, lux_enum mode)
 {
     LUX__OUTSIDE_BEGIN(ctx);
-    if (target != LUX_PERSPECTIVE_CORRECTION_HINT) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    int slack;
     switch (mode) {
-    case LUX_DONT_CARE: ctx->persp_slack = LUX__PERSP_SLACK_DONT_CARE; break;
-    case LUX_FASTEST: ctx->persp_slack = LUX__PERSP_SLACK_FASTEST; break;
-    case LUX_NICEST: ctx->persp_slack = -1; break;
+    case LUX_DONT_CARE: slack = LUX__PERSP_SLACK_DONT_CARE; break;
+    case LUX_FASTEST: slack = LUX__PERSP_SLACK_FASTEST; break;
+    case LUX_NICEST: slack = -1; break;
+    default: lux__error(ctx, LUX_INVALID_ENUM); return;
+    }
+    switch (target) {
+    case LUX_PERSPECTIVE_CORRECTION_HINT: ctx->persp_slack = slack; break;
+    /* GL's hints for what lux does not draw: accepted, nothing to change */
+    case LUX_POINT_SMOOTH_HINT: case LUX_LINE_SMOOTH_HINT: case LUX_POLYGON_SMOOTH_HINT:
+    case LUX_FOG_HINT: case LUX_GENERATE_MIPMAP_HINT: break;
     default: lux__error(ctx, LUX_INVALID_ENUM); break;
     }
 }

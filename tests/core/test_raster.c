@@ -1254,7 +1254,8 @@ static void test_perspective_interpolation(void **state)
  * the full colour range, whose affine error, range (w_max / w_min - 1) / 4, is 0.85 of a level:
  * above DONT_CARE's bound (1/8 level), under FASTEST's (1 level). Each mode's image is checked
  * against its own analytic value (equation 3.9, or screen-linear barycentrics), and the two differ. */
-static unsigned hint_case(lux_enum mode, int want_affine, unsigned char *image)
+static unsigned hint_case_then(lux_enum mode, lux_enum then_target, lux_enum then_mode, lux_enum then_error,
+                               int want_affine, unsigned char *image)
 {
     static const double V[3][3] = {{-1.4, -1.4, -1.5}, {1.4, -1.4, -1.5}, {0, 1.4, -1.52}};
     lux_context *ctx = perspective_window();
@@ -1264,6 +1265,10 @@ static unsigned hint_case(lux_enum mode, int want_affine, unsigned char *image)
     if (mode) { /* 0: the context's default */
         lux_hint(ctx, LUX_PERSPECTIVE_CORRECTION_HINT, mode);
         tu_expect_error(ctx, LUX_NO_ERROR, "lux_hint");
+    }
+    if (then_target) { /* a second hint, which must not change the first's */
+        lux_hint(ctx, then_target, then_mode);
+        tu_expect_error(ctx, then_error, "a second lux_hint");
     }
     draw_rgb_eye_triangle(ctx, V, sx, sy, w);
     for (y = 0; y < H; y++)
@@ -1296,6 +1301,11 @@ static unsigned hint_case(lux_enum mode, int want_affine, unsigned char *image)
     return n;
 }
 
+static unsigned hint_case(lux_enum mode, int want_affine, unsigned char *image)
+{
+    return hint_case_then(mode, 0, 0, LUX_NO_ERROR, want_affine, image);
+}
+
 static void test_perspective_hint(void **state)
 {
     static unsigned char dont_care[W * H * 4], fastest[W * H * 4], nicest[W * H * 4], def[W * H * 4];
@@ -1311,9 +1321,26 @@ static void test_perspective_hint(void **state)
     if (differ < 10) fail_msg("LUX_FASTEST drew what LUX_DONT_CARE drew (%d bytes differ) [%s]", differ, tu_numeric_label());
     assert_memory_equal(dont_care, nicest, sizeof nicest);
     assert_memory_equal(dont_care, def, sizeof def);
-    /* bad targets and modes are refused, and so is a hint in begin/end */
+    /* GL's other hints are accepted and change nothing; a bad target or mode is refused and leaves
+     * the perspective hint as it was */
+    static const lux_enum others[] = {LUX_POINT_SMOOTH_HINT, LUX_LINE_SMOOTH_HINT, LUX_POLYGON_SMOOTH_HINT, LUX_FOG_HINT,
+                                      LUX_GENERATE_MIPMAP_HINT};
+    static unsigned char again[W * H * 4];
+    for (size_t i = 0; i < sizeof others / sizeof others[0]; i++) {
+        hint_case_then(LUX_DONT_CARE, others[i], i % 2 ? LUX_FASTEST : LUX_NICEST, LUX_NO_ERROR, 0, again);
+        assert_memory_equal(dont_care, again, sizeof again);
+        hint_case_then(LUX_FASTEST, others[i], LUX_DONT_CARE, LUX_NO_ERROR, 1, again);
+        assert_memory_equal(fastest, again, sizeof again);
+    }
+    hint_case_then(LUX_FASTEST, LUX_FOG_HINT, LUX_SMOOTH, LUX_INVALID_ENUM, 1, again);
+    assert_memory_equal(fastest, again, sizeof again);
+    hint_case_then(LUX_FASTEST, LUX_PERSPECTIVE_CORRECTION_HINT, 0, LUX_INVALID_ENUM, 1, again);
+    assert_memory_equal(fastest, again, sizeof again);
+    hint_case_then(LUX_FASTEST, 0x0C55 /* GL_FOG_HINT + 1 */, LUX_NICEST, LUX_INVALID_ENUM, 1, again);
+    assert_memory_equal(fastest, again, sizeof again);
+    /* a hint in begin/end is refused too */
     lux_context *ctx = perspective_window();
-    lux_hint(ctx, 0x0C51 /* GL_POINT_SMOOTH_HINT */, LUX_FASTEST);
+    lux_hint(ctx, 0x0C4F /* below GL's first hint */, LUX_FASTEST);
     tu_expect_error(ctx, LUX_INVALID_ENUM, "lux_hint(bad target)");
     lux_hint(ctx, LUX_PERSPECTIVE_CORRECTION_HINT, LUX_SMOOTH);
     tu_expect_error(ctx, LUX_INVALID_ENUM, "lux_hint(bad mode)");

@@ -146,7 +146,13 @@ static const word w_caps[] = {
     {"light6", GL_LIGHT6}, {"light7", GL_LIGHT7}, {NULL, 0}};
 static const word w_matrix[] = {{"projection", GL_PROJECTION}, {"modelview", GL_MODELVIEW}, {NULL, 0}};
 static const word w_shade[] = {{"smooth", GL_SMOOTH}, {"flat", GL_FLAT}, {NULL, 0}};
-static const word w_hint_targets[] = {{"perspective_correction", GL_PERSPECTIVE_CORRECTION_HINT}, {NULL, 0}};
+static const word w_hint_targets[] = {{"perspective_correction", GL_PERSPECTIVE_CORRECTION_HINT},
+                                      {"point_smooth", GL_POINT_SMOOTH_HINT},
+                                      {"line_smooth", GL_LINE_SMOOTH_HINT},
+                                      {"polygon_smooth", GL_POLYGON_SMOOTH_HINT},
+                                      {"fog", GL_FOG_HINT},
+                                      {"generate_mipmap", GL_GENERATE_MIPMAP_HINT},
+                                      {NULL, 0}};
 static const word w_hint_modes[] = {{"dont_care", GL_DONT_CARE}, {"fastest", GL_FASTEST}, {"nicest", GL_NICEST}, {NULL, 0}};
 static const word w_winding[] = {{"ccw", GL_CCW}, {"cw", GL_CW}, {NULL, 0}};
 static const word w_faces[] = {

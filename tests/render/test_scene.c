@@ -181,7 +181,8 @@ static void test_parse_errors(void **state)
         {"shade_model glossy\n", 1, "unknown shade model 'glossy' (one of: smooth, flat, phong)"},
         {"front_face left\n", 1, "unknown front face 'left'"},
         {"hint perspective_correction\n", 1, "wrong number of arguments to 'hint'"},
-        {"hint fog fastest\n", 1, "unknown hint 'fog' (one of: perspective_correction)"},
+        {"hint shade fastest\n", 1,
+         "unknown hint 'shade' (one of: perspective_correction, point_smooth, line_smooth, polygon_smooth, fog, generate_mipmap)"},
         {"hint perspective_correction quick\n", 1, "unknown hint mode 'quick' (one of: dont_care, fastest, nicest)"},
         {"cull_face none\n", 1, "unknown face 'none'"},
         {"perspective 45 1 1\n", 1, "wrong number of arguments to 'perspective'"},
@@ -976,6 +977,18 @@ static void test_shading_and_culling(void **state)
     render(text, 0, &nice);
     assert_memory_not_equal(def.color, fast.color, 32 * 32 * 4);
     assert_memory_equal(def.color, nice.color, 32 * 32 * 4);
+    /* GL's other hints parse and change nothing, before or after the perspective one */
+    image other;
+    snprintf(text, sizeof text, mild, "hint fog fastest\nhint point_smooth nicest\n");
+    render(text, 0, &other);
+    assert_memory_equal(def.color, other.color, 32 * 32 * 4);
+    image_free(&other);
+    snprintf(text, sizeof text, mild,
+             "hint perspective_correction fastest\nhint line_smooth nicest\nhint polygon_smooth dont_care\n"
+             "hint generate_mipmap nicest\n");
+    render(text, 0, &other);
+    assert_memory_equal(fast.color, other.color, 32 * 32 * 4);
+    image_free(&other);
     image_free(&def);
     image_free(&fast);
     image_free(&nice);
