@@ -80,7 +80,8 @@ $(BUILD)/tests/render/test_scene: tests/render/test_scene.c $(RENDER_LIBS) extra
 $(BUILD)/tests/render/test_threads: tests/render/test_threads.c $(RENDER_THREADS_LIB) include/lux/threads.h
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $@")
-	$(Q)$(CC) $(RENDER_TEST_CFLAGS) -o $@ $< $(RENDER_THREADS_LIB) $(RENDER_CMOCKA_LIBS) -pthread
+	$(Q)$(CC) $(RENDER_TEST_CFLAGS) -o $@ $< $(RENDER_THREADS_LIB) $(RENDER_CMOCKA_LIBS) -pthread \
+	    -Wl,--wrap=pthread_mutex_init -Wl,--wrap=pthread_cond_init
 
 # The microcontroller two-core runner, with a thread as core 1
 $(BUILD)/tests/render/test_dual_core: tests/render/test_dual_core.c embedded/dual_core.c embedded/dual_core.h $(LIB)

@@ -248,10 +248,25 @@ lux_thread_pool *lux_thread_pool_create(int threads, char *err, size_t err_size)
             return NULL;
         }
     }
-    pthread_mutex_init(&pool->lock, NULL);
-    pthread_mutex_init(&pool->run_lock, NULL);
-    pthread_cond_init(&pool->work, NULL);
-    pthread_cond_init(&pool->done, NULL);
+    /* (each can fail with EAGAIN or ENOMEM; what was made is undone) */
+    rc = pthread_mutex_init(&pool->lock, NULL);
+    if (rc == 0 && (rc = pthread_mutex_init(&pool->run_lock, NULL)) != 0)
+        pthread_mutex_destroy(&pool->lock);
+    if (rc == 0 && (rc = pthread_cond_init(&pool->work, NULL)) != 0) {
+        pthread_mutex_destroy(&pool->run_lock);
+        pthread_mutex_destroy(&pool->lock);
+    }
+    if (rc == 0 && (rc = pthread_cond_init(&pool->done, NULL)) != 0) {
+        pthread_cond_destroy(&pool->work);
+        pthread_mutex_destroy(&pool->run_lock);
+        pthread_mutex_destroy(&pool->lock);
+    }
+    if (rc != 0) {
+        free(pool->workers);
+        free(pool);
+        set_err(err, err_size, "cannot make the thread pool's locks", rc);
+        return NULL;
+    }
     /* the workers start with every signal blocked, so that signals go to the caller's threads
      * (a program's handler then runs where the program expects it, e.g. not in the middle of a
      * frame's job); but not the ones a fault in a job raises, which only the faulting thread

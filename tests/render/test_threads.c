@@ -3,6 +3,7 @@
  * once (none per run). */
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
+#include <errno.h>
 #include <pthread.h>
 #include <setjmp.h>
 #include <signal.h>
@@ -187,6 +188,50 @@ static void test_persistent_workers(void **state)
         assert_true(pthread_equal(c->who[4], pthread_self()));
         free_counts(c);
     }
+    lux_thread_pool_destroy(pool);
+}
+
+/* The pool's locks, made through these (the link wraps pthread_mutex_init and pthread_cond_init):
+ * with lock_inits_left >= 0, that many succeed and the next fails as the system may fail it. */
+static int lock_inits_left = -1;
+int __real_pthread_mutex_init(pthread_mutex_t *m, const pthread_mutexattr_t *a);
+int __real_pthread_cond_init(pthread_cond_t *c, const pthread_condattr_t *a);
+int __wrap_pthread_mutex_init(pthread_mutex_t *m, const pthread_mutexattr_t *a);
+int __wrap_pthread_cond_init(pthread_cond_t *c, const pthread_condattr_t *a);
+static int lock_init_fails(void)
+{
+    if (lock_inits_left < 0) return 0;
+    return lock_inits_left-- == 0;
+}
+int __wrap_pthread_mutex_init(pthread_mutex_t *m, const pthread_mutexattr_t *a)
+{
+    return lock_init_fails() ? EAGAIN : __real_pthread_mutex_init(m, a);
+}
+int __wrap_pthread_cond_init(pthread_cond_t *c, const pthread_condattr_t *a)
+{
+    return lock_init_fails() ? ENOMEM : __real_pthread_cond_init(c, a);
+}
+
+/* A lock the system cannot make: no pool, and the reason, at each of the four */
+static void test_lock_init_fails(void **state)
+{
+    char err[128];
+    (void)state;
+    for (int k = 0; k < 4; k++) {
+        lock_inits_left = k;
+        err[0] = 0;
+        lux_thread_pool *pool = lux_thread_pool_create(2, err, sizeof err);
+        lock_inits_left = -1;
+        if (pool) {
+            lux_thread_pool_destroy(pool);
+            fail_msg("lock %d of 4 failed, yet the pool was made", k + 1);
+        }
+        assert_non_null(strstr(err, "cannot make the thread pool's locks: "));
+    }
+    lock_inits_left = 4; /* all four succeed */
+    lux_thread_pool *pool = lux_thread_pool_create(2, err, sizeof err);
+    lock_inits_left = -1;
+    assert_non_null(pool);
     lux_thread_pool_destroy(pool);
 }
 
@@ -431,6 +476,7 @@ int main(void)
         cmocka_unit_test(test_home_indices),
         cmocka_unit_test(test_persistent_workers),
         cmocka_unit_test(test_jobs_and_errors),
+        cmocka_unit_test(test_lock_init_fails),
         cmocka_unit_test(test_two_callers),
         cmocka_unit_test(test_nested_run),
         cmocka_unit_test(test_signal_masks),
