@@ -70,7 +70,7 @@ $(BUILD)/tests/render/test_obj: tests/render/test_obj.c $(RENDER_OBJ_LIB) $(LIB)
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $@")
 	$(Q)$(CC) $(RENDER_TEST_CFLAGS) -o $@ $< $(RENDER_OBJ_LIB) $(LIB) $(RENDER_CMOCKA_LIBS) \
-		$(RENDER_OBJ_LIBS) $(LIBM)
+		$(RENDER_OBJ_LIBS) $(LIBM) -Wl,--wrap=stat
 
 $(BUILD)/tests/render/test_scene: tests/render/test_scene.c $(RENDER_LIBS) extra/scene/lux_scene.h
 	@mkdir -p $(dir $@)

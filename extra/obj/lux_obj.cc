@@ -663,7 +663,8 @@ class ChunkBuf : public std::streambuf {
 };
 
 // `mtllib` files relative to the OBJ's folder (tinyobjloader's own reader splits its search path
-// at ':' and would misread such folder names). A missing or unreadable MTL is a warning; one that
+// at ':' and would misread such folder names). A missing or unreadable MTL is a warning (once a
+// name: it is not looked up again); one that
 // is too large or holds a bad value is an error, kept here (LoadObj has no way to stop) and
 // reported after LoadObj under the MTL's name. A file already read under another name (a.mtl,
 // ./a.mtl) is not read again: that only added copies no `usemtl` could reach, and cost a read of
@@ -678,6 +679,8 @@ class MtlReader : public tinyobj::MaterialReader {
         if (failed_)
             return false;  // no more reading: the load fails anyway
         std::string path = (!id.empty() && id[0] == '/') ? id : dir_ + "/" + id;
+        if (unreadable_.count(path))
+            return false;  // warned already: not looked up again (an OBJ may name it on every line)
         std::string text;
         LoadError e;
         size_t skip = 0;
@@ -688,6 +691,8 @@ class MtlReader : public tinyobj::MaterialReader {
         if (r < 0)
             return fail(path, e);
         if (r == 0 || !check_encoding(text, &skip, &e)) {
+            if (unreadable_bytes_ + path.size() <= kUnreadableBytes && unreadable_.insert(path).second)
+                unreadable_bytes_ += path.size();
             // one line per name: a single `mtllib` line may list very many
             if (w_->full())
                 w_->drop();
@@ -720,6 +725,8 @@ class MtlReader : public tinyobj::MaterialReader {
     }
     bool failed() const { return failed_; }
     const std::string &error_path() const { return error_path_; }
+    // bytes of names remembered as unreadable, at most (beyond, a name is looked up each time)
+    static const size_t kUnreadableBytes = 1u << 20;
     const LoadError &error() const { return error_; }
 
   private:
@@ -733,6 +740,8 @@ class MtlReader : public tinyobj::MaterialReader {
     std::string dir_;
     Warnings *w_;
     std::set<std::pair<dev_t, ino_t> > read_;
+    std::set<std::string> unreadable_;  // missing or not regular files (warned once each)
+    size_t unreadable_bytes_ = 0;
     bool failed_;
     std::string error_path_;
     LoadError error_;

@@ -32,6 +32,19 @@ static const char *tmp_path(const char *name)
     return path;
 }
 
+/* The loader's stat calls, through this (the link wraps stat): how many named a file ending in
+ * stat_watch */
+static const char *stat_watch = "";
+static int stat_watched;
+int __real_stat(const char *path, struct stat *st);
+int __wrap_stat(const char *path, struct stat *st);
+int __wrap_stat(const char *path, struct stat *st)
+{
+    size_t n = strlen(path), k = strlen(stat_watch);
+    if (k && n >= k && strcmp(path + n - k, stat_watch) == 0) stat_watched++;
+    return __real_stat(path, st);
+}
+
 static void write_file(const char *name, const char *text, size_t size)
 {
     FILE *f = fopen(tmp_path(name), "wb");
@@ -399,6 +412,24 @@ static void test_mtl_only_when_asked(void **state)
     assert_non_null(strstr(m->warnings, "sub.mtl: not a regular file"));
     lux_obj_free(m);
     alarm(0);
+
+    /* a missing MTL named again and again is looked up and reported once */
+    {
+        const char *again = "mtllib gone.mtl\nmtllib gone.mtl\n" TRI "mtllib gone.mtl also-gone.mtl gone.mtl\nf 1 2 3\n";
+        write_file("again.obj", again, strlen(again));
+        stat_watch = "/gone.mtl";
+        stat_watched = 0;
+        if (lux_obj_load_flags(tmp_path("again.obj"), LUX_OBJ_MTL, &m, err, sizeof err) != 0)
+            fail_msg("%s", err);
+        stat_watch = "";
+        if (stat_watched != 1) fail_msg("gone.mtl looked up %d times", stat_watched);
+        int gone = 0, also = 0;
+        for (const char *w = m->warnings; (w = strstr(w, "gone.mtl: cannot open")) != NULL; w++)
+            gone += w == m->warnings || w[-1] == '/';
+        for (const char *w = m->warnings; (w = strstr(w, "also-gone.mtl: cannot open")) != NULL; w++) also++;
+        if (gone != 1 || also != 1) fail_msg("warned %d and %d times:\n%s", gone, also, m->warnings);
+        lux_obj_free(m);
+    }
 
     /* one byte over the limit (a sparse file): refused, naming the MTL */
     f = fopen(tmp_path("big.mtl"), "wb");
