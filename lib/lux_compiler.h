@@ -42,4 +42,15 @@
 #else
 #define LUX__PREFETCH(p, bytes, rw) ((void)0)
 #endif
+/* Whether each thread takes one stretch of a draw's parts (lux__job_part, for its caches) or every
+ * T-th part: microcontrollers (Arm's M profile, bare-metal RISC-V, Xtensa) have no data cache to
+ * keep warm, and embedded/dual_core.c gives each core half of a batch's jobs without taking from
+ * the other, so alternate parts balance their cores better (the bunny's two Cortex-M0+ cores:
+ * 11.41 M and 11.13 M instructions alternating, 11.54 M and 11.02 M in halves). */
+#if (defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M') || (defined(__riscv) && !defined(__linux__)) || \
+    defined(__XTENSA__)
+#define LUX__STRETCHED_JOBS 0
+#else
+#define LUX__STRETCHED_JOBS 1
+#endif
 #endif

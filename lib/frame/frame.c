@@ -72,11 +72,13 @@ typedef struct close_up {
     lux__rtri *rec;
     const uint32_t *from, *n;
     uint32_t to[LUX__MAX_PARTS];
+    int parts, threads;
 } close_up;
 
-static void close_up_job(void *arg, int part)
+static void close_up_job(void *arg, int job)
 {
     const close_up *c = (const close_up *)arg;
+    const int part = lux__job_part(job, c->parts, c->threads); /* moved by the core that wrote it */
     if (c->n[part] && c->to[part] != c->from[part])
         memcpy(c->rec + c->to[part], c->rec + c->from[part], c->n[part] * sizeof(lux__rtri));
 }
@@ -87,6 +89,8 @@ static void close_up_parts(lux_context *ctx, const uint32_t *from, const uint32_
     c.rec = ctx->sink.rec;
     c.from = from;
     c.n = n;
+    c.parts = parts;
+    c.threads = lux__threads(ctx);
     size_t at = ctx->sink.count;
     for (int p = 0; p < parts; p++) {
         c.to[p] = (uint32_t)at;
@@ -254,9 +258,12 @@ typedef struct bin_pass {
 static void bin_pass_job(void *arg, int job)
 {
     bin_pass *p = (bin_pass *)arg;
-    /* job j takes range (j + first_job) mod ranges: the pending parts' ranges come first, in
-     * the jobs numbered as the parts were, so that a part is binned where it was assembled */
-    int q = job + p->first_job < p->ranges ? job + p->first_job : job + p->first_job - p->ranges;
+    /* job j takes range (j + first_job) mod ranges: the pending parts' ranges come first, each
+     * in the job numbered as the job that assembled it (lux__job_part), so that a part is binned
+     * where it was assembled */
+    int pending = p->first_job ? p->ranges - p->first_job : 0;
+    int q = job < pending ? p->first_job + lux__job_part(job, pending, lux__threads(p->b->ctx))
+          : job + p->first_job < p->ranges ? job + p->first_job : job + p->first_job - p->ranges;
     uint32_t *cur = p->cursor + (size_t)q * p->stride;
     if (!p->entry) memset(cur, 0, sizeof(uint32_t) * (size_t)p->b->count);
     for (uint32_t i = p->lo[q]; i < p->hi[q]; i++) {

@@ -606,9 +606,10 @@ static void TAG(light_range_lanes)(TAG(draw_job) *j, int a, int b)
 }
 #endif
 
-static void TAG(light_job)(void *arg, int part)
+static void TAG(light_job)(void *arg, int job)
 {
     TAG(draw_job) *j = (TAG(draw_job) *)arg;
+    const int part = lux__job_part(job, j->parts, lux__threads(j->ctx));
     int64_t lo, hi;
     lux__part_range(j->nverts, j->parts, part, &lo, &hi);
     int a = (int)lo, b = (int)hi;
@@ -721,9 +722,10 @@ static void TAG(assemble_list)(TAG(draw_job) *j, lux__sink *sink, const void *ix
     TAG(assemble_range)(j, sink, ix, count, k0, k1, j->mode, j->type);
 }
 
-static void TAG(assemble_job)(void *arg, int part)
+static void TAG(assemble_job)(void *arg, int job)
 {
     TAG(draw_job) *j = (TAG(draw_job) *)arg;
+    const int part = lux__job_part(job, j->parts, lux__threads(j->ctx));
     int64_t lo, hi;
     lux__part_range(j->ntris, j->parts, part, &lo, &hi);
     int a = (int)lo, b = (int)hi;

@@ -3,6 +3,7 @@
  * tile on a job runner, assembled from the flush callbacks, must give the same bytes. For both
  * numerics and for several formats. Also the memory figures and the work-overflow report. */
 #include "util.h"
+#include "lux_internal.h" /* lux__job_part */
 
 #include <math.h>
 #include <stdio.h>
@@ -545,7 +546,32 @@ static void test_work_overflow(void **state)
 }
 
 #define T(f) cmocka_unit_test(f)
+/* Which part of a draw each job lights and assembles (lux__job_part): every part once, and with
+ * runners that give thread t the jobs t, t + T ..., each thread one stretch of parts in order. */
+static void test_job_parts(void **state)
+{
+    (void)state;
+    for (int threads = 1; threads <= 8; threads++)
+        for (int parts = 1; parts <= LUX__MAX_PARTS; parts++) {
+            int seen[LUX__MAX_PARTS] = {0};
+            for (int job = 0; job < parts; job++) {
+                int p = lux__job_part(job, parts, threads);
+                if (p < 0 || p >= parts || seen[p]++)
+                    fail_msg("%d parts on %d threads: job %d takes part %d twice or out of range", parts, threads, job, p);
+            }
+            if (!LUX__STRETCHED_JOBS || threads < 2 || parts % threads != 0) continue;
+            for (int t = 0; t < threads; t++)
+                for (int k = 0; t + k * threads < parts; k++) {
+                    int p = lux__job_part(t + k * threads, parts, threads);
+                    if (p != t * (parts / threads) + k)
+                        fail_msg("%d parts on %d threads: thread %d's job %d takes part %d, not part %d of its stretch",
+                                 parts, threads, t, k, p, t * (parts / threads) + k);
+                }
+        }
+}
+
 static const struct CMUnitTest tests[] = {
+    T(test_job_parts),
     T(test_bands_identical),
     T(test_bands_carry_setups),
     T(test_bands_in_flight),
