@@ -218,6 +218,7 @@ static void replay_rect(const lux_context *ctx, const lux__target *target)
  * box touches (clears in all), in recording order, so a bin reads only its own triangles. The bins
  * live in borrowed work memory, 4 bytes per bin and per record in a bin; without the room every
  * bin scans all records (the same pixels, more time). */
+#define LUX__BIN_RANGES (LUX__MAX_PARTS + LUX__PEND_MAX)
 typedef struct bins {
     const lux_context *ctx;
     int rows;                    /* rows of a bin (the last one may be shorter) */
@@ -226,6 +227,14 @@ typedef struct bins {
     const uint32_t *start;       /* bin i lists entry[start[i]] .. entry[start[i + 1] - 1] */
     const uint32_t *entry;       /* NULL: no memory for bins */
     size_t borrowed;             /* bytes of work memory the bins took (lux__work_borrow) */
+#if !defined(__OPTIMIZE_SIZE__)
+    /* binned in one pass (start NULL): range q's records in bin i are entry[first] .. entry[end - 1],
+     * first = count (lo[0] + ... + lo[q - 1] lengths) + i (its length), end = end[q stride + i] */
+    int ranges;
+    size_t stride;
+    const uint32_t *end;
+    uint32_t len[LUX__BIN_RANGES];
+#endif
 } bins;
 
 /* The bins a record touches, first and last (last < first: none). */
@@ -242,7 +251,6 @@ static void bin_span(const bins *b, const lux__rtri *r, int *first, int *last)
  * counts its records per bin (into its cursors), the counts are turned into each range's place in
  * each bin (bin by bin, range by range, so a bin still lists its records in recording order), and
  * each range fills in its entries. With threads and many records the ranges run as jobs. */
-#define LUX__BIN_RANGES (LUX__MAX_PARTS + LUX__PEND_MAX)
 typedef struct bin_pass {
     bins *b;
     const lux__rtri *rec;
@@ -331,6 +339,36 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
      * them) first; the entries then below them: a larger borrow from the same end of the work
      * memory leaves the first where it is (8 bytes for its alignment) */
     size_t head = (size_t)count + 1u + 16u + (size_t)p.ranges * p.stride;
+#if !defined(__OPTIMIZE_SIZE__)
+    /* Tiles on threads, with room: one pass. Each range lists its records for every bin in a block
+     * of its own (its length entries a bin), so nothing is counted first: one batch of jobs and
+     * one read of every record fewer, for 4 bytes per record and bin of memory (only when it is
+     * spare: the counting sort below needs 4 per record in a bin). */
+    if (parallel && ctx->desc.band_rows == 0 && records <= (UINT32_MAX / 4u - head - 4u) / (size_t)count) {
+        uint32_t *mem = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * (head + records * (size_t)count) + 8u, 0);
+        if (mem) {
+            p.cursor = mem + count + 1;
+            p.cursor += (16u - ((uintptr_t)p.cursor / 4u) % 16u) % 16u;
+            p.entry = mem + head;
+            uint32_t first = 0;
+            for (int q = 0; q < p.ranges; q++) {
+                b->len[q] = p.hi[q] - p.lo[q];
+                for (int k = 0; k < count; k++) p.cursor[(size_t)q * p.stride + (size_t)k] = first + (uint32_t)k * b->len[q];
+                first += (uint32_t)count * b->len[q];
+            }
+            bin_pass_run(ctx, &p, 1);
+            b->borrowed = sizeof(uint32_t) * (head + records * (size_t)count) + 8u;
+            b->entry = p.entry;
+            b->ranges = p.ranges;
+            b->stride = p.stride;
+            b->end = p.cursor;
+            return;
+        }
+    }
+#endif
+    /* every record is in one bin at least: without room for that many entries, counting them
+     * would be in vain */
+    if (records > (UINT32_MAX / 4u - head - 4u) || work_room(ctx) < sizeof(uint32_t) * (head + records) + 8u) return;
     uint32_t *start = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * head, 0);
     if (!start) return;
     b->borrowed = sizeof(uint32_t) * head;
@@ -450,6 +488,20 @@ static void replay_bin(const bins *b, const lux__target *t, int index, carry *c)
 {
     const lux_context *ctx = b->ctx;
     if (!b->entry) { replay_rect(ctx, t); return; }
+#if !defined(__OPTIMIZE_SIZE__)
+    if (!b->start) { /* one pass: each range's list for this bin, range by range */
+        uint32_t first = 0;
+        for (int q = 0; q < b->ranges; q++) {
+            const uint32_t end = b->end[(size_t)q * b->stride + (size_t)index];
+            for (uint32_t i = first + (uint32_t)index * b->len[q]; i < end; i++) {
+                if (i + 10 < end) LUX__PREFETCH(&ctx->sink.rec[b->entry[i + 10]], sizeof(lux__rtri), 0);
+                replay(t, &ctx->sink.rec[b->entry[i]]);
+            }
+            first += (uint32_t)b->count * b->len[q];
+        }
+        return;
+    }
+#endif
     const uint32_t end = b->start[index + 1];
     for (uint32_t i = b->start[index]; i < end; i++) {
         /* the record ten ahead, while this one is drawn: another core assembled most of them (four

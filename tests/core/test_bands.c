@@ -3,6 +3,7 @@
  * tile on a job runner, assembled from the flush callbacks, must give the same bytes. For both
  * numerics and for several formats. Also the memory figures and the work-overflow report. */
 #include "util.h"
+#include "splitmix.h"
 #include "lux_internal.h" /* lux__job_part */
 
 #include <math.h>
@@ -546,6 +547,135 @@ static void test_work_overflow(void **state)
 }
 
 #define T(f) cmocka_unit_test(f)
+/* ---- many records on threads: the parallel binning, in one pass or two, or none --------------- */
+
+/* DENSE_TRIS small random triangles (a few pixels each, most inside one tile), depth-tested, in one
+ * draw: more than 4096 records, so that lux_finish bins them as jobs. */
+#define DENSE_TRIS 6000
+static float dense_pos[3 * DENSE_TRIS][3];
+static uint8_t dense_col[3 * DENSE_TRIS][4];
+
+static void draw_dense(lux_context *ctx)
+{
+    static int made;
+    if (!made) {
+        uint64_t seed = 0x5eedu;
+        for (int t = 0; t < DENSE_TRIS; t++) {
+            /* a centre in the frame (window units), corners within 2.5 pixels of it */
+            double cx = (double)(splitmix64(&seed) % (BW * 100)) / 100, cy = (double)(splitmix64(&seed) % (BH * 100)) / 100;
+            double z = (double)(splitmix64(&seed) % 1800) / 1000 - 0.9;
+            for (int k = 0; k < 3; k++) {
+                double x = cx + (double)(splitmix64(&seed) % 500) / 100 - 2.5, y = cy + (double)(splitmix64(&seed) % 500) / 100 - 2.5;
+                dense_pos[3 * t + k][0] = (float)(2 * x / BW - 1);
+                dense_pos[3 * t + k][1] = (float)(2 * y / BH - 1);
+                dense_pos[3 * t + k][2] = (float)(z + (double)k * 0.01);
+                for (int c = 0; c < 4; c++) dense_col[3 * t + k][c] = (uint8_t)splitmix64(&seed);
+                dense_col[3 * t + k][3] = 255;
+            }
+        }
+        made = 1;
+    }
+    lux_viewport(ctx, 0, 0, BW, BH);
+    lux_clear_color(ctx, 0.2f, 0.1f, 0.3f, 1);
+    lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
+    lux_enable(ctx, LUX_DEPTH_TEST);
+    lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, dense_pos);
+    lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, dense_col);
+    lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
+    lux_enable_client_state(ctx, LUX_COLOR_ARRAY);
+    lux_draw_arrays(ctx, LUX_TRIANGLES, 0, 3 * DENSE_TRIS);
+}
+
+static int counting_batches, batches;
+static void jobs_count_batches(void *runner, lux_job_fn fn, void *arg, int count)
+{
+    if (counting_batches) batches++;
+    jobs_serial_reversed(runner, fn, arg, count);
+}
+
+/* The dense draw on `threads` with `work_size` bytes of work memory (SIZE_MAX: the records' room
+ * and the room to light the draw's vertices once) must give the immediate mode's bytes; returns how
+ * many batches of jobs lux_finish ran (-1: the records did not fit, LUX_ERR_WORK). */
+static int render_dense(int threads, size_t work_size, const unsigned char *ref)
+{
+    static unsigned char color[BH * BW * 4];
+    static uint32_t depth[BH * BW];
+    lux_desc d = base_desc(LUX_RGBA8888, color, depth, NULL);
+    d.flush = NULL;
+    d.jobs.run = jobs_count_batches;
+    d.jobs.threads = threads;
+    if (work_size == SIZE_MAX) work_size = lux_work_size(&d, DENSE_TRIS + 2) + lux_draw_work_size(&d, 3 * DENSE_TRIS);
+    void *work = malloc(work_size);
+    assert_non_null(work);
+    d.work = work;
+    d.work_size = work_size;
+    lux_context *ctx = NULL;
+    assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+    draw_dense(ctx);
+    counting_batches = 1;
+    batches = 0;
+    lux_status st = lux_finish(ctx);
+    counting_batches = 0;
+    free(work);
+    if (st == LUX_ERR_WORK) return -1;
+    assert_int_equal(st, LUX_OK);
+    assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+    for (int i = 0; i < BW * BH * 4; i++)
+        if (color[i] != ref[i])
+            fail_msg("%d threads, %zu bytes of work memory: byte %d is 0x%02x, immediate mode's 0x%02x [%s]", threads,
+                     work_size, i, color[i], ref[i], tu_numeric_label());
+    return batches;
+}
+
+/* As the work memory grows past the records' room, lux_finish scans (no room for bins: the tiles'
+ * batch alone), then counts and fills bins (three batches), then fills them in one pass (two); the
+ * same bytes throughout. With room to light the draw's vertices once, the draw records in parallel
+ * parts and the bins take the room the vertices leave: one pass. */
+static void test_tiles_many_records(void **state)
+{
+    static unsigned char ref[BH * BW * 4];
+    static uint32_t depth[BH * BW];
+    (void)state;
+    lux_desc d = base_desc(LUX_RGBA8888, ref, depth, NULL);
+    d.flush = NULL;
+    lux_context *ctx = NULL;
+    assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+    draw_dense(ctx);
+    assert_int_equal(lux_finish(ctx), LUX_OK);
+    for (int threads = 2; threads <= 4; threads++) {
+        assert_int_equal(render_dense(threads, SIZE_MAX, ref), 2);
+        /* the smallest work memory that holds the records */
+        size_t lo = 1024, hi = lux_work_size(&d, DENSE_TRIS + 2);
+        assert_int_equal(render_dense(threads, lo, ref), -1);
+        assert_true(render_dense(threads, hi, ref) > 0);
+        while (hi - lo > 1) {
+            size_t mid = lo + (hi - lo) / 2;
+            if (render_dense(threads, mid, ref) < 0) lo = mid;
+            else hi = mid;
+        }
+        if (hi < 4096 * LUX_RECORD_BYTES) fail_msg("only %zu bytes of records: fewer than 4096", hi);
+        /* phase 0: scans (1 batch; 2 when the counts ran but the entries then did not fit),
+         * 1: counted and filled (3), 2: one pass (2), never back */
+        int phase = 0, seen[4] = {0}, n = 0;
+        for (size_t extra = 0; extra <= 96 * 1024; extra += 1024) {
+            n = render_dense(threads, hi + extra, ref);
+            if (n < 1 || n > 3) fail_msg("%d threads, %zu bytes more: %d batches", threads, extra, n);
+            if (extra == 0 && n != 1) fail_msg("%d threads, no room for bins: %d batches, not 1", threads, n);
+            if (n == 3) {
+                if (phase == 2) fail_msg("%d threads, %zu bytes more: counted again after one pass", threads, extra);
+                phase = 1;
+            } else if (n == 2 && phase >= 1) {
+                phase = 2;
+            } else if (n == 1 && phase > 0) {
+                fail_msg("%d threads, %zu bytes more: no bins after bins", threads, extra);
+            }
+            seen[n]++;
+        }
+        if (!seen[1] || !seen[3] || phase != 2)
+            fail_msg("%d threads: scanned %d times, counted %d, ended in phase %d", threads, seen[1], seen[3], phase);
+    }
+}
+
 /* Which part of a draw each job lights and assembles (lux__job_part): every part once, and with
  * runners that give thread t the jobs t, t + T ..., each thread one stretch of parts in order. */
 static void test_job_parts(void **state)
@@ -572,6 +702,7 @@ static void test_job_parts(void **state)
 
 static const struct CMUnitTest tests[] = {
     T(test_job_parts),
+    T(test_tiles_many_records),
     T(test_bands_identical),
     T(test_bands_carry_setups),
     T(test_bands_in_flight),
