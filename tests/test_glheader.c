@@ -137,7 +137,7 @@ static void scene_gl(int shininess)
     glVertexPointer(3, GL_FLOAT, 0, quad_v);
     glNormalPointer(GL_FLOAT, 0, quad_n);
     glColorPointer(4, GL_UNSIGNED_BYTE, 0, quad_c);
-    glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_SHORT, quad_i);
+    glDrawRangeElements(GL_TRIANGLES, 0, 3, 6, GL_UNSIGNED_SHORT, quad_i); /* the lux scene: lux_draw_elements */
     glTranslatef(2.5f, 0, 0);
     glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
     glDisableClientState(GL_COLOR_ARRAY);

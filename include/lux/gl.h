@@ -361,6 +361,11 @@ static inline void glDrawElements(GLenum mode, GLsizei count, GLenum type, const
 {
     LUXGL_CALL_(lux_draw_elements(luxgl_ctx_, mode, count, type, indices));
 }
+static inline void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+                                       const GLvoid *indices)
+{
+    LUXGL_CALL_(lux_draw_range_elements(luxgl_ctx_, mode, start, end, count, type, indices));
+}
 
 /* OpenGL ES 1.1 fixed-point forms */
 static inline void glClearColorx(GLclampx r, GLclampx g, GLclampx b, GLclampx a)

@@ -493,6 +493,14 @@ void lux_color_pointer(lux_context *ctx, int size, lux_enum type, int stride, co
 void lux_draw_arrays(lux_context *ctx, lux_enum mode, int first, int count);
 /* type: LUX_UNSIGNED_BYTE, LUX_UNSIGNED_SHORT or LUX_UNSIGNED_INT */
 void lux_draw_elements(lux_context *ctx, lux_enum mode, int count, lux_enum type, const void *indices);
+/* glDrawRangeElements (GL 1.2): lux_draw_elements with the caller's word that every index lies in
+ * start .. end, so that lux does not search the list for its smallest and largest index (a pass over
+ * the indices, as jobs with threads). With work memory lux lights every vertex of the range, so the
+ * arrays must hold them all, as in GL. Indices outside the range leave the result undefined, as in
+ * GL: lux reads the arrays only where indices point (as lux_draw_elements does) and leaves out the
+ * triangles it cannot take from the range it lit. end < start or count < 0: LUX_INVALID_VALUE. */
+void lux_draw_range_elements(lux_context *ctx, lux_enum mode, unsigned start, unsigned end, int count, lux_enum type,
+                             const void *indices);
 /* glMultiDrawElements (GL 1.4): drawcount index lists of one primitive type drawn as one batch, so
  * a mesh made of many strips is transformed and lit once per vertex and assembled in parallel. */
 void lux_multi_draw_elements(lux_context *ctx, lux_enum mode, const int *counts, lux_enum type,

@@ -438,15 +438,15 @@ void lux_color_pointer(lux_context *ctx, int size, lux_enum type, int stride, co
 }
 
 static void draw(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
-                 const void *const *lists, int drawcount)
+                 const void *const *lists, int drawcount, const int32_t *range)
 {
     for (int i = 0; i < 3; i++)
         if (ctx->array[i].enabled && !ctx->array[i].pointer) { lux__error(ctx, LUX_INVALID_OPERATION); return; }
     if (!ctx->array[0].enabled || drawcount == 0) return; /* GL: nothing is drawn without vertices */
 #ifndef LUX_NO_FLOAT
-    if (!lux__is_fixed(ctx)) { lux__draw_f(ctx, mode, first, counts, type, lists, drawcount); return; }
+    if (!lux__is_fixed(ctx)) { lux__draw_f(ctx, mode, first, counts, type, lists, drawcount, range); return; }
 #endif
-    lux__draw_x(ctx, mode, first, counts, type, lists, drawcount);
+    lux__draw_x(ctx, mode, first, counts, type, lists, drawcount, range);
 }
 
 void lux_draw_arrays(lux_context *ctx, lux_enum mode, int first, int count)
@@ -454,7 +454,7 @@ void lux_draw_arrays(lux_context *ctx, lux_enum mode, int first, int count)
     LUX__OUTSIDE_BEGIN(ctx);
     if (!valid_mode(mode)) { lux__error(ctx, LUX_INVALID_ENUM); return; }
     if (count < 0 || first < 0 || first > INT32_MAX - count) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    if (count > 0) draw(ctx, mode, first, &count, 0, NULL, 1);
+    if (count > 0) draw(ctx, mode, first, &count, 0, NULL, 1, NULL);
 }
 
 static int valid_index_type(lux_enum type)
@@ -467,7 +467,18 @@ void lux_draw_elements(lux_context *ctx, lux_enum mode, int count, lux_enum type
     LUX__OUTSIDE_BEGIN(ctx);
     if (!valid_mode(mode) || !valid_index_type(type)) { lux__error(ctx, LUX_INVALID_ENUM); return; }
     if (count < 0 || (count > 0 && !indices)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    if (count > 0) draw(ctx, mode, 0, &count, type, &indices, 1);
+    if (count > 0) draw(ctx, mode, 0, &count, type, &indices, 1, NULL);
+}
+
+void lux_draw_range_elements(lux_context *ctx, lux_enum mode, unsigned start, unsigned end, int count, lux_enum type,
+                             const void *indices)
+{
+    LUX__OUTSIDE_BEGIN(ctx);
+    if (!valid_mode(mode) || !valid_index_type(type)) { lux__error(ctx, LUX_INVALID_ENUM); return; }
+    if (end < start || count < 0 || (count > 0 && !indices)) { lux__error(ctx, LUX_INVALID_VALUE); return; }
+    /* (indices are read as 31-bit numbers, as lux_draw_elements reads them) */
+    const int32_t range[2] = {start > INT32_MAX ? INT32_MAX : (int32_t)start, end > INT32_MAX ? INT32_MAX : (int32_t)end};
+    if (count > 0) draw(ctx, mode, 0, &count, type, &indices, 1, range);
 }
 
 void lux_multi_draw_elements(lux_context *ctx, lux_enum mode, const int *counts, lux_enum type,
@@ -478,5 +489,5 @@ void lux_multi_draw_elements(lux_context *ctx, lux_enum mode, const int *counts,
     if (drawcount < 0 || (drawcount > 0 && (!counts || !indices))) { lux__error(ctx, LUX_INVALID_VALUE); return; }
     for (int d = 0; d < drawcount; d++)
         if (counts[d] < 0 || (counts[d] > 0 && !indices[d])) { lux__error(ctx, LUX_INVALID_VALUE); return; }
-    draw(ctx, mode, 0, counts, type, indices, drawcount);
+    draw(ctx, mode, 0, counts, type, indices, drawcount, NULL);
 }

@@ -27,7 +27,7 @@ void TAG(lux__normal)(lux_context *ctx, const SCALAR n[3]);
 void TAG(lux__color)(lux_context *ctx, const SCALAR c[4]);
 void TAG(lux__vertex)(lux_context *ctx, const SCALAR v[4]);
 void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
-                    const void *const *lists, int drawcount);
+                    const void *const *lists, int drawcount, const int32_t *range);
 void TAG(lux__lit_color)(lux_context *ctx, const SCALAR pos[4], const SCALAR n[3], SCALAR front[4], SCALAR back[4]);
 void TAG(lux__shade_pixel)(const void *user, const int32_t var[LUX__VARYINGS], const int64_t color[4], int back,
                            unsigned out[4]);

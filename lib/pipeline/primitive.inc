@@ -528,6 +528,8 @@ typedef struct TAG(draw_job) {
     const int *counts;
     const void *const *lists;     /* NULL: one list of consecutive vertices from `first` */
     int drawcount, first, lo, nverts, ntris, parts;
+    int checked;                  /* the range was the caller's (lux_draw_range_elements): test
+                                     every index against it */
     TAG(lux__lit_vertex) *lit;
     lux__sink part[LUX__MAX_PARTS];
 } TAG(draw_job);
@@ -659,11 +661,33 @@ int TAG(lux__light_arrays)(lux_context *ctx, int first, int count, int lanes, SC
 }
 #endif
 
+/* Whether vertex i of the draw's range was lit: always, unless the range was the caller's
+ * (lux_draw_range_elements), which an index may leave; GL leaves such triangles undefined, lux
+ * skips them. */
+static inline int TAG(lit_has)(const TAG(draw_job) *j, int32_t i)
+{
+    return !j->checked || (uint32_t)i < (uint32_t)j->nverts;
+}
+
 /* Triangles k0 .. k1 - 1 of an index list of LUX_TRIANGLES (16- or 32-bit indices, as index_at). */
 static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, const void *ix, int k0, int k1)
 {
     const TAG(lux__lit_vertex) *lit = j->lit;
     const int32_t lo = j->lo;
+    if (j->checked) { /* the caller's range: one test a triangle, in a loop of its own */
+        for (int k = k0; k < k1; k++) {
+            if (k + 6 < k1 && j->type == LUX_UNSIGNED_INT) /* (as below) */
+                for (int i = 3 * k + 18; i < 3 * k + 21; i++) {
+                    int32_t at = TAG(index_at)(LUX_UNSIGNED_INT, ix, 0, i) - lo;
+                    if (TAG(lit_has)(j, at)) LUX__PREFETCH(&lit[at], sizeof *lit, 0);
+                }
+            int32_t i0 = TAG(index_at)(j->type, ix, 0, 3 * k) - lo, i1 = TAG(index_at)(j->type, ix, 0, 3 * k + 1) - lo,
+                    i2 = TAG(index_at)(j->type, ix, 0, 3 * k + 2) - lo;
+            if (TAG(lit_has)(j, i0) && TAG(lit_has)(j, i1) && TAG(lit_has)(j, i2))
+                TAG(triangle)(j->ctx, sink, &lit[i0], &lit[i1], &lit[i2], &lit[i2]);
+        }
+        return;
+    }
     if (j->type == LUX_UNSIGNED_SHORT) {
         const uint16_t *q = (const uint16_t *)ix + 3 * (size_t)k0;
         for (int k = k0; k < k1; k++, q += 3) {
@@ -691,10 +715,14 @@ LUX__INLINE_FAST void TAG(assemble_range)(TAG(draw_job) *j, lux__sink *sink, con
     for (int k = k0; k < k1; k++) {
         int p[4];
         if (!TAG(prim_triangle)(mode, count, k, p)) break;
-        const TAG(lux__lit_vertex) *v[4];
-        for (int i = 0; i < 3; i++) v[i] = &j->lit[TAG(index_at)(type, ix, j->first, p[i]) - j->lo];
+        int32_t at[4];
+        for (int i = 0; i < 3; i++) at[i] = TAG(index_at)(type, ix, j->first, p[i]) - j->lo;
         /* the provoking vertex: the third or the first but in half of the quads (GL: a quad's last) */
-        v[3] = p[3] == p[2] ? v[2] : p[3] == p[0] ? v[0] : &j->lit[TAG(index_at)(type, ix, j->first, p[3]) - j->lo];
+        at[3] = p[3] == p[2] ? at[2] : p[3] == p[0] ? at[0] : TAG(index_at)(type, ix, j->first, p[3]) - j->lo;
+        if (j->checked && !(TAG(lit_has)(j, at[0]) && TAG(lit_has)(j, at[1]) && TAG(lit_has)(j, at[2]) && TAG(lit_has)(j, at[3])))
+            continue;
+        const TAG(lux__lit_vertex) *v[4];
+        for (int i = 0; i < 4; i++) v[i] = &j->lit[at[i]];
         TAG(triangle)(j->ctx, sink, v[0], v[1], v[2], v[3]);
     }
 }
@@ -744,7 +772,7 @@ static void TAG(assemble_job)(void *arg, int job)
 }
 
 static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
-                              const void *const *lists, int drawcount)
+                              const void *const *lists, int drawcount, const int32_t *range)
 {
     int32_t lo, hi;
     int64_t ntris = 0, nindices = 0;
@@ -753,7 +781,8 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
         ntris += TAG(prim_triangles)(mode, counts[d]);
     }
     int threads = lux__threads(ctx);
-    lux__index_range(ctx, type, first, counts, lists, drawcount, nindices, &lo, &hi);
+    if (range) lo = range[0], hi = range[1];
+    else lux__index_range(ctx, type, first, counts, lists, drawcount, nindices, &lo, &hi);
     if (hi < lo || ntris == 0) return 1;
     if (ntris > INT32_MAX) return 0;
     size_t nverts = (size_t)(hi - lo) + 1;
@@ -764,7 +793,7 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
     j.lit = (TAG(lux__lit_vertex) *)lux__work_borrow(ctx, nverts * sizeof(TAG(lux__lit_vertex)), (size_t)ntris);
     if (!j.lit) return 0;
     j.ctx = ctx; j.mode = mode; j.type = type; j.counts = counts; j.lists = lists; j.drawcount = drawcount;
-    j.first = first; j.lo = lo; j.nverts = (int)nverts; j.ntris = (int)ntris;
+    j.first = first; j.lo = lo; j.nverts = (int)nverts; j.ntris = (int)ntris; j.checked = range != NULL;
     /* enough work per job to pay for handing it out */
     j.parts = threads > 1 && j.nverts >= 1024 ? (threads * 4 < LUX__MAX_PARTS ? threads * 4 : LUX__MAX_PARTS) : 1;
     lux__run_jobs(ctx, TAG(light_job), &j, j.parts);
@@ -803,11 +832,11 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
 /* Arguments are checked by the entry points (api/context.c). lists == NULL: one list of `counts[0]`
  * consecutive vertices from `first` (draw_arrays). */
 void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
-                    const void *const *lists, int drawcount)
+                    const void *const *lists, int drawcount, const int32_t *range)
 {
     if (ctx->dirty) TAG(validate)(ctx);
     lux__frame_settle(ctx); /* the last draw's parts, before this one records */
-    if (TAG(draw_lit_once)(ctx, mode, first, counts, type, lists, drawcount)) return;
+    if (TAG(draw_lit_once)(ctx, mode, first, counts, type, lists, drawcount, range)) return;
     /* no work memory for the whole vertex range: stream through a direct-mapped vertex cache, the
      * largest power of two (up to 4096 vertices) that the spare work memory holds beside the
      * records, else the context's own 32 entries */

@@ -27,9 +27,8 @@ typedef struct tri {
     sv v[3];
 } tri;
 
-static lux_context *win(tu_fb *fb, int w, int h)
+static lux_context *win_setup(lux_context *ctx, int w, int h)
 {
-    lux_context *ctx = tu_open(fb, w, h);
     tu_window_coords(ctx, w, h);
     lux_clear_color(ctx, 0, 0, 0, 0);
     lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
@@ -37,6 +36,8 @@ static lux_context *win(tu_fb *fb, int w, int h)
     assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
     return ctx;
 }
+
+static lux_context *win(tu_fb *fb, int w, int h) { return win_setup(tu_open(fb, w, h), w, h); }
 
 static void clear_all(lux_context *ctx)
 {
@@ -1386,9 +1387,8 @@ static void make_grid(void)
     gnidx = k;
 }
 
-static lux_context *lit_scene(void)
+static lux_context *lit_setup(lux_context *ctx)
 {
-    lux_context *ctx = win(&tu_fb0, W, H);
     const float lp[4] = {1, 2, 3, 0}, spec[4] = {0.6f, 0.6f, 0.6f, 1};
     lux_matrix_mode(ctx, LUX_PROJECTION);
     lux_load_identity(ctx);
@@ -1404,6 +1404,8 @@ static lux_context *lit_scene(void)
     lux_rotatef(ctx, 10, 0, 1, 0);
     return ctx;
 }
+
+static lux_context *lit_scene(void) { return lit_setup(win(&tu_fb0, W, H)); }
 
 static void compare_frames(const char *what, const unsigned char *c0, const uint32_t *d0)
 {
@@ -1551,6 +1553,140 @@ static void test_vertex_arrays(void **state)
     lux_finish(ctx);
     assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
     compare_frames("fixed-point arrays vs lux_vertex3x", c0, d0);
+}
+
+/* lux_draw_range_elements: the frames of lux_draw_elements for any range that holds the indices,
+ * each index type, with work memory (the vertices lit once, over the given range) and without (the
+ * vertex cache); with work memory a range that leaves out the largest index leaves out exactly the
+ * triangles that name it; and GL's errors. */
+static void test_draw_range_elements(void **state)
+{
+    static unsigned char c0[W * H * 4], c1[W * H * 4];
+    static uint32_t d0[W * H], d1[W * H];
+    static uint8_t idx8[96], work[160 * 1024];
+    static uint32_t idx32[96];
+    static uint16_t inside[96];
+    /* the grid's arrays with room for the loose range's vertices after them (lux lights every vertex
+     * of the range: the arrays must hold them, as GL's) */
+    enum { ROOM = GN * GN + 300 };
+    static float pos[ROOM][3], nrm[ROOM][3];
+    static uint8_t col[ROOM][4];
+    (void)state;
+    make_grid();
+    memcpy(pos, gpos, sizeof gpos);
+    memcpy(nrm, gnrm, sizeof gnrm);
+    memcpy(col, gcol, sizeof gcol);
+    int lo = 1 << 30, hi = -1;
+    for (int i = 0; i < gnidx; i++) {
+        idx8[i] = (uint8_t)gidx16[i];
+        idx32[i] = gidx16[i];
+        lo = gidx16[i] < lo ? gidx16[i] : lo;
+        hi = gidx16[i] > hi ? gidx16[i] : hi;
+    }
+    static const lux_enum types[3] = {LUX_UNSIGNED_BYTE, LUX_UNSIGNED_SHORT, LUX_UNSIGNED_INT};
+    const void *ptrs[3] = {idx8, gidx16, idx32};
+    for (int with_work = 0; with_work < 2; with_work++) {
+        for (int pass = 0; pass < 5; pass++) {
+            /* pass 0: lux_draw_elements (the reference); 1-3: ranges holding every index; 4: one
+             * leaving out the largest */
+            static const int extra_end[5] = {0, 0, 0, 300, -1};
+            for (int t = 0; t < 3; t++) {
+                lux_context *ctx = with_work ? lit_setup(win_setup(tu_open_work(&tu_fb0, W, H, LUX_RGBA8888, tu_numeric, work, sizeof work), W, H))
+                                             : lit_scene();
+                lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
+                lux_enable_client_state(ctx, LUX_NORMAL_ARRAY);
+                lux_enable_client_state(ctx, LUX_COLOR_ARRAY);
+                lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, pos);
+                lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, nrm);
+                lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, col);
+                unsigned start = pass == 2 ? 0u : (unsigned)lo, end = (unsigned)(hi + extra_end[pass]);
+                if (pass == 0) lux_draw_elements(ctx, LUX_TRIANGLES, gnidx, types[t], ptrs[t]);
+                else lux_draw_range_elements(ctx, LUX_TRIANGLES, start, end, gnidx, types[t], ptrs[t]);
+                lux_finish(ctx);
+                assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+                char what[96];
+                snprintf(what, sizeof what, "draw_range_elements %u..%u, index type 0x%x, %s", start, end, types[t],
+                         with_work ? "lit once" : "vertex cache");
+                if (pass == 0 && t == 0) {
+                    memcpy(c0, tu_fb0.color.bytes, sizeof c0);
+                    memcpy(d0, tu_fb0.depth, sizeof d0);
+                } else if (pass < 4) {
+                    compare_frames(what, c0, d0);
+                } else if (with_work) {
+                    memcpy(c1, tu_fb0.color.bytes, sizeof c1);
+                    memcpy(d1, tu_fb0.depth, sizeof d1);
+                    /* the reference: the triangles without the largest index, drawn as elements */
+                    int n = 0;
+                    for (int k = 0; k < gnidx; k += 3)
+                        if (gidx16[k] != hi && gidx16[k + 1] != hi && gidx16[k + 2] != hi) {
+                            memcpy(&inside[n], &gidx16[k], 3 * sizeof inside[0]);
+                            n += 3;
+                        }
+                    assert_true(n > 0 && n < gnidx);
+                    ctx = lit_setup(win_setup(tu_open_work(&tu_fb0, W, H, LUX_RGBA8888, tu_numeric, work, sizeof work), W, H));
+                    lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
+                    lux_enable_client_state(ctx, LUX_NORMAL_ARRAY);
+                    lux_enable_client_state(ctx, LUX_COLOR_ARRAY);
+                    lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, pos);
+                    lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, nrm);
+                    lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, col);
+                    lux_draw_elements(ctx, LUX_TRIANGLES, n, LUX_UNSIGNED_SHORT, inside);
+                    lux_finish(ctx);
+                    compare_frames(what, c1, d1);
+                    if (!memcmp(c0, c1, sizeof c0)) fail_msg("%s: drew the triangles of the largest index", what);
+                }
+            }
+        }
+    }
+    /* GL's errors, each leaving the frame alone */
+    lux_context *ctx = lit_scene();
+    lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
+    lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, pos);
+    lux_draw_range_elements(ctx, LUX_TRIANGLES, 5, 4, gnidx, LUX_UNSIGNED_SHORT, gidx16);
+    tu_expect_error(ctx, LUX_INVALID_VALUE, "draw_range_elements(end < start)");
+    lux_draw_range_elements(ctx, LUX_TRIANGLES, 0, 24, -3, LUX_UNSIGNED_SHORT, gidx16);
+    tu_expect_error(ctx, LUX_INVALID_VALUE, "draw_range_elements(count < 0)");
+    lux_draw_range_elements(ctx, LUX_TRIANGLES, 0, 24, 3, LUX_UNSIGNED_SHORT, NULL);
+    tu_expect_error(ctx, LUX_INVALID_VALUE, "draw_range_elements(no indices)");
+    lux_draw_range_elements(ctx, LUX_TRIANGLES, 0, 24, gnidx, LUX_FLOAT_TYPE, gidx16);
+    tu_expect_error(ctx, LUX_INVALID_ENUM, "draw_range_elements(float indices)");
+    lux_draw_range_elements(ctx, 0x1234, 0, 24, gnidx, LUX_UNSIGNED_SHORT, gidx16);
+    tu_expect_error(ctx, LUX_INVALID_ENUM, "draw_range_elements(bad mode)");
+    lux_draw_range_elements(ctx, LUX_TRIANGLES, 0, 24, 0, LUX_UNSIGNED_SHORT, NULL);
+    tu_expect_error(ctx, LUX_NO_ERROR, "draw_range_elements(count 0)");
+    lux_begin(ctx, LUX_TRIANGLES);
+    lux_draw_range_elements(ctx, LUX_TRIANGLES, 0, 24, gnidx, LUX_UNSIGNED_SHORT, gidx16);
+    lux_end(ctx);
+    tu_expect_error(ctx, LUX_INVALID_OPERATION, "draw_range_elements in begin/end");
+    lux_finish(ctx);
+    for (int i = 0; i < W * H * 4; i++)
+        if (tu_fb0.color.bytes[i] != 0) fail_msg("a refused draw_range_elements drew pixel byte %d", i);
+}
+
+/* A strip by range with work memory: the range short of the last vertex leaves out the last
+ * triangle, the one that names it. */
+static void test_draw_range_strip(void **state)
+{
+    static const float v[8][2] = {{1, 2}, {3.5f, 29}, {9, 1.5f}, {12, 30.25f}, {18.75f, 3}, {22, 27}, {30, 1}, {31, 31}};
+    static const uint32_t ix[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+    static unsigned char full[W * H * 4], seven[W * H * 4];
+    static uint8_t work[64 * 1024];
+    (void)state;
+    for (int k = 0; k < 3; k++) {
+        lux_context *ctx = win_setup(tu_open_work(&tu_fb0, W, H, LUX_RGBA8888, tu_numeric, work, sizeof work), W, H);
+        lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
+        lux_vertex_pointer(ctx, 2, LUX_FLOAT_TYPE, 0, v);
+        if (k == 0) lux_draw_arrays(ctx, LUX_TRIANGLE_STRIP, 0, 8);
+        else if (k == 1) lux_draw_arrays(ctx, LUX_TRIANGLE_STRIP, 0, 7);
+        else lux_draw_range_elements(ctx, LUX_TRIANGLE_STRIP, 0, 6, 8, LUX_UNSIGNED_INT, ix);
+        lux_finish(ctx);
+        assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+        if (k == 0) memcpy(full, tu_fb0.color.bytes, sizeof full);
+        else if (k == 1) memcpy(seven, tu_fb0.color.bytes, sizeof seven);
+    }
+    assert_memory_not_equal(full, seven, sizeof full);
+    if (memcmp(seven, tu_fb0.color.bytes, sizeof seven))
+        fail_msg("draw_range_elements(strip, 0..6) is not the strip of the first seven vertices [%s]", tu_numeric_label());
 }
 
 static void test_arrays_strip(void **state)
@@ -1776,6 +1912,8 @@ static const struct CMUnitTest tests[] = {
     T(test_perspective_hint),
     T(test_vertex_arrays),
     T(test_arrays_strip),
+    T(test_draw_range_elements),
+    T(test_draw_range_strip),
     T(test_lit_pixels),
     T(test_depth_formats),
     T(test_viewport),
