@@ -768,6 +768,39 @@ template <class T> T *c_alloc(size_t n)
     return static_cast<T *>(p);
 }
 
+// The mesh's runs (lux_obj_run): a new run where the material or the kind of normals changes. Built
+// aside and then swapped in, so that a mesh keeps its old runs when memory runs out.
+void build_runs(lux_obj_mesh *m)
+{
+    size_t n = 0;
+    for (int t = 0; t < m->triangle_count; t++)
+        n += t == 0 || m->triangle_material[t] != m->triangle_material[t - 1] ||
+             m->triangle_normals[t] != m->triangle_normals[t - 1];
+    lux_obj_run *runs = c_alloc<lux_obj_run>(n);
+    lux_obj_run *r = runs - 1;
+    for (int t = 0; t < m->triangle_count; t++) {
+        if (t == 0 || m->triangle_material[t] != m->triangle_material[t - 1] ||
+            m->triangle_normals[t] != m->triangle_normals[t - 1]) {
+            ++r;
+            r->first = t;
+            r->count = 0;
+            r->material = m->triangle_material[t];
+            r->normals = m->triangle_normals[t];
+            r->min_index = UINT32_MAX;
+            r->max_index = 0;
+        }
+        r->count++;
+        for (int k = 0; k < 3; k++) {
+            uint32_t i = m->indices[3 * static_cast<size_t>(t) + static_cast<size_t>(k)];
+            r->min_index = i < r->min_index ? i : r->min_index;
+            r->max_index = i > r->max_index ? i : r->max_index;
+        }
+    }
+    std::free(m->runs);
+    m->runs = runs;
+    m->run_count = static_cast<int>(n);
+}
+
 void copy4(float dst[4], const tinyobj::real_t src[3], float alpha)
 {
     dst[0] = src[0];
@@ -954,6 +987,7 @@ int load(const char *data, size_t size, const std::string &name, const char *mtl
     m->normal_count = static_cast<int>(nvn);
     m->warnings = c_alloc<char>(warn.size() + 1);
     std::memcpy(m->warnings, warn.c_str(), warn.size() + 1);
+    build_runs(m);
     guard.m = nullptr;
     *out = m;
     return 0;
@@ -1375,6 +1409,7 @@ int smooth(lux_obj_mesh *m, float crease, char *err, size_t err_size)
     m->vertex_position = nvp;
     m->vertex_count = static_cast<int>(nvtx);
     std::memset(m->triangle_normals, 1, T);
+    build_runs(m);
     return 0;
 }
 
@@ -1483,6 +1518,7 @@ void lux_obj_free(lux_obj_mesh *mesh)
     std::free(mesh->materials);
     std::free(mesh->warnings);
     std::free(mesh->vertex_position);
+    std::free(mesh->runs);
     std::free(mesh);
 }
 
@@ -1517,14 +1553,17 @@ void lux_obj_draw(lux_context *ctx, const lux_obj_mesh *mesh, unsigned flags)
         lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, mesh->normals);
     int current = -1;  // the material set now: -1 = the caller's
     int normals_on = 0;
-    int t = 0;
-    while (t < mesh->triangle_count) {
-        int mat = mesh->triangle_material[t];
-        unsigned char nk = mesh->triangle_normals[t];
-        int end = t + 1;
-        while (end < mesh->triangle_count && mesh->triangle_normals[end] == nk &&
-               (!mtl || mesh->triangle_material[end] == mat))
-            end++;
+    // a draw per run, or per runs that differ only in a material that is not set
+    for (int r = 0; r < mesh->run_count;) {
+        const lux_obj_run *run = &mesh->runs[r];
+        int mat = run->material, count = run->count;
+        unsigned char nk = run->normals;
+        uint32_t lo = run->min_index, hi = run->max_index;
+        for (r++; r < mesh->run_count && mesh->runs[r].normals == nk && (!mtl || mesh->runs[r].material == mat); r++) {
+            count += mesh->runs[r].count;
+            lo = mesh->runs[r].min_index < lo ? mesh->runs[r].min_index : lo;
+            hi = mesh->runs[r].max_index > hi ? mesh->runs[r].max_index : hi;
+        }
         if (mtl && mat != current) {
             if (mat >= 0)
                 set_material(ctx, &mesh->materials[mat]);
@@ -1539,9 +1578,9 @@ void lux_obj_draw(lux_context *ctx, const lux_obj_mesh *mesh, unsigned flags)
             lux_disable_client_state(ctx, LUX_NORMAL_ARRAY);
             normals_on = 0;
         }
-        lux_draw_elements(ctx, LUX_TRIANGLES, 3 * (end - t), LUX_UNSIGNED_INT,
-                          mesh->indices + 3 * static_cast<size_t>(t));
-        t = end;
+        // the run's index range is known: lux need not search the list for it
+        lux_draw_range_elements(ctx, LUX_TRIANGLES, lo, hi, 3 * count, LUX_UNSIGNED_INT,
+                                mesh->indices + 3 * static_cast<size_t>(run->first));
     }
     lux_disable_client_state(ctx, LUX_NORMAL_ARRAY);
     lux_disable_client_state(ctx, LUX_VERTEX_ARRAY);

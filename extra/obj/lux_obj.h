@@ -63,6 +63,15 @@ typedef struct lux_obj_material {
 } lux_obj_material;
 
 /* A loaded mesh: one vertex for every distinct (position, normal) pair the faces use. */
+/* Consecutive triangles of one material and one kind of normals, and the smallest and largest
+ * vertex they name: what one lux_draw_range_elements draws (lux_obj_draw). */
+typedef struct lux_obj_run {
+    int first, count;                /* triangles first .. first + count - 1 */
+    int material;                    /* as triangle_material */
+    unsigned char normals;           /* as triangle_normals */
+    uint32_t min_index, max_index;
+} lux_obj_run;
+
 typedef struct lux_obj_mesh {
     int vertex_count;
     float *positions;                /* 3 * vertex_count: x, y, z */
@@ -78,6 +87,10 @@ typedef struct lux_obj_mesh {
     float bounds_min[3], bounds_max[3]; /* of the positions the faces use */
     char *warnings;                  /* what was not fatal (missing MTL ...), "" when none */
     int *vertex_position;            /* vertex_count: the OBJ position (0-based) of each vertex */
+    int run_count;                   /* the triangles in runs, in order: made by the loader, rebuilt
+                                        by lux_obj_smooth_normals (a mesh without them draws
+                                        nothing) */
+    lux_obj_run *runs;
 } lux_obj_mesh;
 
 /* Load an OBJ file, and with LUX_OBJ_MTL in flags its MTL files (found beside it); without it the

@@ -613,35 +613,30 @@ static void set_obj_material(const lux_obj_material *m)
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m->shininess);
 }
 
-/* The mesh as GL arrays: one glDrawElements per run of triangles with the same material and the
- * same kind of normals (from the file, or the current normal). With `mtl`, each run's MTL material
- * for front and back; the material, colour and normal from before are restored afterwards. */
+/* The mesh as GL arrays: one glDrawRangeElements per run of triangles with the same material and
+ * the same kind of normals (from the file, or the current normal), the mesh's runs, with their index
+ * ranges as lux-render draws them. With `mtl`, each run's MTL material for front and back; the
+ * material, colour and normal from before are restored afterwards. */
 static void draw_obj(const scene *s, const cmd *c)
 {
     const lux_obj_mesh *m = get_obj(s, c);
-    int t = 0;
     glPushAttrib(GL_CURRENT_BIT | GL_LIGHTING_BIT);
     glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
     glEnableClientState(GL_VERTEX_ARRAY);
     glVertexPointer(3, GL_FLOAT, 0, m->positions);
     if (m->normals)
         glNormalPointer(GL_FLOAT, 0, m->normals);
-    while (t < m->triangle_count) {
-        int mat = m->triangle_material ? m->triangle_material[t] : -1;
-        int has_n = m->normals && m->triangle_normals ? m->triangle_normals[t] : 0;
-        int e = t + 1;
-        while (e < m->triangle_count &&
-               (m->triangle_material ? m->triangle_material[e] : -1) == mat &&
-               (m->normals && m->triangle_normals ? m->triangle_normals[e] : 0) == has_n)
-            e++;
+    for (int r = 0; r < m->run_count; r++) {
+        const lux_obj_run *run = &m->runs[r];
+        int mat = run->material;
         if (c->mtl && mat >= 0 && mat < m->material_count)
             set_obj_material(&m->materials[mat]);
-        if (has_n)
+        if (m->normals && run->normals)
             glEnableClientState(GL_NORMAL_ARRAY);
         else
             glDisableClientState(GL_NORMAL_ARRAY);
-        glDrawElements(GL_TRIANGLES, 3 * (e - t), GL_UNSIGNED_INT, m->indices + 3 * (size_t)t);
-        t = e;
+        glDrawRangeElements(GL_TRIANGLES, run->min_index, run->max_index, 3 * run->count, GL_UNSIGNED_INT,
+                            m->indices + 3 * (size_t)run->first);
     }
     glPopClientAttrib();
     glPopAttrib();

@@ -80,6 +80,37 @@ static void expect_refusal(const char *text, size_t size, int line, const char *
 
 #define TRI "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
 
+/* The mesh's runs: every triangle once, in order, in runs as long as material and normals stay the
+ * same (each run's triangles share both, neighbouring runs differ in one), each with the smallest
+ * and largest index its triangles name; returns how many runs. */
+static int check_runs(const lux_obj_mesh *m)
+{
+    int t = 0;
+    for (int r = 0; r < m->run_count; r++) {
+        const lux_obj_run *run = &m->runs[r];
+        if (run->first != t || run->count < 1 || t + run->count > m->triangle_count)
+            fail_msg("run %d: triangles %d + %d, expected from %d of %d", r, run->first, run->count, t, m->triangle_count);
+        uint32_t lo = UINT32_MAX, hi = 0;
+        for (int k = t; k < t + run->count; k++) {
+            if (m->triangle_material[k] != run->material || m->triangle_normals[k] != run->normals)
+                fail_msg("run %d: triangle %d has material %d normals %d, the run %d and %d", r, k, m->triangle_material[k],
+                         m->triangle_normals[k], run->material, run->normals);
+            for (int c = 0; c < 3; c++) {
+                uint32_t i = m->indices[3 * k + c];
+                lo = i < lo ? i : lo;
+                hi = i > hi ? i : hi;
+            }
+        }
+        if (run->min_index != lo || run->max_index != hi)
+            fail_msg("run %d: indices %u .. %u, its triangles name %u .. %u", r, run->min_index, run->max_index, lo, hi);
+        if (r > 0 && m->runs[r - 1].material == run->material && m->runs[r - 1].normals == run->normals)
+            fail_msg("runs %d and %d could be one", r - 1, r);
+        t += run->count;
+    }
+    if (t != m->triangle_count) fail_msg("the runs hold %d of %d triangles", t, m->triangle_count);
+    return m->run_count;
+}
+
 /* ---- loading -------------------------------------------------------------------------------- */
 
 static void test_bunny(void **state)
@@ -102,6 +133,9 @@ static void test_bunny(void **state)
         assert_true(m->indices[i] < (uint32_t)m->vertex_count);
     assert_true(fabsf(m->bounds_min[1] - -0.003149f) < 1e-5f);
     assert_true(fabsf(m->bounds_max[1] - 9.654748f) < 1e-5f);
+    assert_int_equal(check_runs(m), 1);
+    assert_int_equal(m->runs[0].min_index, 0);
+    assert_int_equal(m->runs[0].max_index, 1838);
     lux_obj_free(m);
 }
 
@@ -226,6 +260,9 @@ static void test_materials(void **state)
     assert_int_equal(m->triangle_material[1], 1);
     assert_int_equal(m->triangle_material[2], -1);
     assert_non_null(strstr(m->warnings, "nothing"));
+    assert_int_equal(check_runs(m), 3);
+    assert_int_equal(m->runs[1].min_index, 1); /* f 2 4 3 */
+    assert_int_equal(m->runs[1].max_index, 3);
     lux_obj_free(m);
 
     /* a missing MTL file is a warning, not an error */
@@ -543,9 +580,11 @@ static void test_smooth_normals(void **state)
     /* crease 180: every corner at a position gets the same normal (the area-weighted sum of all
      * triangles there), pointing out into the position's octant */
     m = load_text(cube_text);
+    check_runs(m);
     assert_int_equal(lux_obj_smooth_normals(m, 180, err, sizeof err), 0);
     for (i = 0; i < m->triangle_count; i++)
         assert_int_equal(m->triangle_normals[i], 1);
+    assert_int_equal(check_runs(m), 1); /* rebuilt: the normals are all there now */
     {
         uint32_t first[8];
         for (i = 0; i < 8; i++)
@@ -929,6 +968,21 @@ static void test_draw_normals(void **state)
     lux_finish(t.ctx);
     assert_int_equal(pixel(&t, 12, 12)[0], 204);
     assert_int_equal(pixel(&t, 3, 3)[0], 0);
+    assert_int_equal(check_runs(m), 1);
+    lux_obj_free(m);
+    /* faces with and without normals take runs of their own, drawn with and without the array */
+    m = load_text("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 -1\nf 1//1 2//1 3//1\nf 1 3 4\n");
+    assert_int_equal(check_runs(m), 2);
+    init_target(&t);
+    lux_enable(t.ctx, LUX_LIGHTING);
+    lux_enable(t.ctx, LUX_LIGHT0);
+    lux_light_modelfv(t.ctx, LUX_LIGHT_MODEL_AMBIENT, zero);
+    lux_normal3f(t.ctx, 0, 0, 1);
+    lux_obj_draw(t.ctx, m, 0);
+    lux_finish(t.ctx);
+    assert_int_equal(lux_get_error(t.ctx), LUX_NO_ERROR);
+    assert_int_equal(pixel(&t, 12, 12)[0], 0); /* the file's normal faces away from the light */
+    assert_int_equal(pixel(&t, 3, 3)[0], 204); /* the current normal faces it */
     lux_obj_free(m);
 }
 
