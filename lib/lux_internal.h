@@ -11,7 +11,7 @@
 
 #define LUX__MAGIC 0x6c757821u        /* "lux!": catches an uninitialised or foreign pointer */
 #define LUX__VCACHE_SIZE 32           /* draw_elements cache without work memory (power of two) */
-#define LUX__TILE_ROWS 64             /* rows of a tile job when rendering with threads, at most */
+#define LUX__TILE_ROWS 128            /* rows of a tile job when rendering with threads, at most */
 #define LUX__TILE_ROWS_MIN 16         /* and at least (each tile a triangle touches sets it up again) */
 /* lux_hint's bounds on the affine error, as log2 of 4 x the bound in 1/256 level (set_weights):
  * 1/8 level (128 = 2^7) and 1 level (1024 = 2^10); LUX_NICEST is -1 */

@@ -446,9 +446,10 @@ static void jobs_counting(void *runner, lux_job_fn fn, void *arg, int count)
 }
 
 /* Tiles divide among the threads: when every tile costs the same (a full-screen fill), no thread
- * is left one tile behind: 1080 rows in tiles of 64 would be 17, 9 for one thread and 8 for the
- * other on 2 threads (lux makes them 18 of 60). Tiles stay at most 64 rows tall
- * (LUX__TILE_ROWS), so there are never fewer than that gives. */
+ * is left one tile behind: 1080 rows in tiles of 128 would be 9, 5 for one thread and 4 for the
+ * other on 2 threads (lux makes them 10 of 108). Tiles stay at most 128 rows tall
+ * (LUX__TILE_ROWS), so there are never fewer than that gives, and there are two a thread at least
+ * where the frame has the rows (16 a tile at least). */
 static void test_tiles_divide_among_threads(void **state)
 {
     static const int heights[] = {480, 240, 100, 1080, 37};
@@ -461,7 +462,8 @@ static void test_tiles_divide_among_threads(void **state)
             lux_desc d = base_desc(LUX_RGBA8888, color, depth, NULL);
             lux_context *ctx = NULL;
             void *work;
-            int min_tiles = (heights[h] + 63) / 64;
+            int min_tiles = (heights[h] + LUX__TILE_ROWS - 1) / LUX__TILE_ROWS;
+            if (heights[h] >= 32 * threads[t] && min_tiles < 2 * threads[t]) min_tiles = 2 * threads[t];
             d.width = 4;
             d.height = heights[h];
             d.flush = NULL;
