@@ -1420,6 +1420,17 @@ static void compare_frames(const char *what, const unsigned char *c0, const uint
                      tu_numeric_label());
 }
 
+/* Packed float positions and normals and RGBA8 colours as the context's arrays */
+static void lit_arrays(lux_context *ctx, const void *pos, const void *nrm, const void *col)
+{
+    lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
+    lux_enable_client_state(ctx, LUX_NORMAL_ARRAY);
+    lux_enable_client_state(ctx, LUX_COLOR_ARRAY);
+    lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, pos);
+    lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, nrm);
+    lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, col);
+}
+
 static void test_vertex_arrays(void **state)
 {
     static unsigned char c0[W * H * 4];
@@ -1467,12 +1478,7 @@ static void test_vertex_arrays(void **state)
         idx32[i] = gidx16[i];
     }
     ctx = lit_scene();
-    lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
-    lux_enable_client_state(ctx, LUX_NORMAL_ARRAY);
-    lux_enable_client_state(ctx, LUX_COLOR_ARRAY);
-    lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, flat_pos);
-    lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, flat_nrm);
-    lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, flat_col);
+    lit_arrays(ctx, flat_pos, flat_nrm, flat_col);
     lux_draw_arrays(ctx, LUX_TRIANGLES, 0, n);
     lux_finish(ctx);
     assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
@@ -1480,12 +1486,7 @@ static void test_vertex_arrays(void **state)
 
     /* draw_arrays in two parts with `first` */
     ctx = lit_scene();
-    lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
-    lux_enable_client_state(ctx, LUX_NORMAL_ARRAY);
-    lux_enable_client_state(ctx, LUX_COLOR_ARRAY);
-    lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, flat_pos);
-    lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, flat_nrm);
-    lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, flat_col);
+    lit_arrays(ctx, flat_pos, flat_nrm, flat_col);
     lux_draw_arrays(ctx, LUX_TRIANGLES, 0, 24);
     lux_draw_arrays(ctx, LUX_TRIANGLES, 24, n - 24);
     lux_finish(ctx);
@@ -1593,12 +1594,7 @@ static void test_draw_range_elements(void **state)
             for (int t = 0; t < 3; t++) {
                 lux_context *ctx = with_work ? lit_setup(win_setup(tu_open_work(&tu_fb0, W, H, LUX_RGBA8888, tu_numeric, work, sizeof work), W, H))
                                              : lit_scene();
-                lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
-                lux_enable_client_state(ctx, LUX_NORMAL_ARRAY);
-                lux_enable_client_state(ctx, LUX_COLOR_ARRAY);
-                lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, pos);
-                lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, nrm);
-                lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, col);
+                lit_arrays(ctx, pos, nrm, col);
                 unsigned start = pass == 2 ? 0u : (unsigned)lo, end = (unsigned)(hi + extra_end[pass]);
                 if (pass == 0) lux_draw_elements(ctx, LUX_TRIANGLES, gnidx, types[t], ptrs[t]);
                 else lux_draw_range_elements(ctx, LUX_TRIANGLES, start, end, gnidx, types[t], ptrs[t]);
@@ -1624,12 +1620,7 @@ static void test_draw_range_elements(void **state)
                         }
                     assert_true(n > 0 && n < gnidx);
                     ctx = lit_setup(win_setup(tu_open_work(&tu_fb0, W, H, LUX_RGBA8888, tu_numeric, work, sizeof work), W, H));
-                    lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
-                    lux_enable_client_state(ctx, LUX_NORMAL_ARRAY);
-                    lux_enable_client_state(ctx, LUX_COLOR_ARRAY);
-                    lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, pos);
-                    lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, nrm);
-                    lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, col);
+                    lit_arrays(ctx, pos, nrm, col);
                     lux_draw_elements(ctx, LUX_TRIANGLES, n, LUX_UNSIGNED_SHORT, inside);
                     lux_finish(ctx);
                     compare_frames(what, c1, d1);
