@@ -533,6 +533,8 @@ static int tile_rows(int height, int threads)
     int tiles = (height + LUX__TILE_ROWS - 1) / LUX__TILE_ROWS;
     if (tiles < 2 * threads) tiles = 2 * threads;
     tiles = (tiles + threads - 1) / threads * threads;
+    /* no tile under LUX__TILE_ROWS_MIN rows: fewer tiles, still a whole number per thread */
+    while (tiles > threads && (height + tiles - 1) / tiles < LUX__TILE_ROWS_MIN) tiles -= threads;
     int rows = (height + tiles - 1) / tiles;
     return rows < LUX__TILE_ROWS_MIN ? LUX__TILE_ROWS_MIN : rows;
 }
