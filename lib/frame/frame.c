@@ -228,8 +228,8 @@ typedef struct bins {
     const uint32_t *entry;       /* NULL: no memory for bins */
     size_t borrowed;             /* bytes of work memory the bins took (lux__work_borrow) */
 #if !defined(__OPTIMIZE_SIZE__)
-    /* binned in one pass (start NULL): range q's records in bin i are entry[first] .. entry[end - 1],
-     * first = count (lo[0] + ... + lo[q - 1] lengths) + i (its length), end = end[q stride + i] */
+    /* binned in one pass (start NULL): range q's records in bin i are entry[first] .. entry[last],
+     * first = count (len[0] + ... + len[q - 1]) + i len[q] and last = end[q stride + i] - 1 */
     int ranges;
     size_t stride;
     const uint32_t *end;
