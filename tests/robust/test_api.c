@@ -112,6 +112,7 @@ static void call_everything(lux_context *ctx)
     lux_color_pointer(ctx, 4, LUX_FLOAT_TYPE, 0, f16);
     lux_draw_arrays(ctx, LUX_TRIANGLES, 0, 3);
     lux_draw_elements(ctx, LUX_TRIANGLES, 3, LUX_UNSIGNED_SHORT, idx);
+    lux_draw_range_elements(ctx, LUX_TRIANGLES, 0, 2, 3, LUX_UNSIGNED_SHORT, idx);
     {
         const int counts[1] = {3};
         const void *lists[1] = {idx};
@@ -348,6 +349,10 @@ static void test_null_pointers(void **state)
     lux_draw_arrays(ctx, LUX_TRIANGLES, 0, -3); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
     lux_draw_arrays(ctx, LUX_TRIANGLES, INT32_MAX, 3); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
     lux_draw_elements(ctx, LUX_TRIANGLES, -1, LUX_UNSIGNED_BYTE, ib); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
+    lux_draw_range_elements(ctx, LUX_TRIANGLES, 2, 1, 3, LUX_UNSIGNED_BYTE, ib); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
+    lux_draw_range_elements(ctx, LUX_TRIANGLES, 0, 2, -3, LUX_UNSIGNED_BYTE, ib); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
+    lux_draw_range_elements(ctx, LUX_TRIANGLES, 0, 2, 3, LUX_UNSIGNED_BYTE, NULL); EXPECT_ERR(ctx, LUX_INVALID_VALUE);
+    lux_draw_range_elements(ctx, LUX_TRIANGLES, 0, UINT32_MAX, 3, LUX_UNSIGNED_BYTE, ib); EXPECT_ERR(ctx, LUX_NO_ERROR);
     {
         /* glMultiDrawElements: every list checked before anything is drawn */
         const int counts[3] = {3, 0, 3}, negative[2] = {3, -3};

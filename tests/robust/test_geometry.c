@@ -650,11 +650,18 @@ static void draw_random_arrays(lux_context *ctx, int w, int h)
         default: lux_color_pointer(ctx, 3, LUX_UNSIGNED_BYTE, 4, cb); break;
         }
         lux_enum mode = prims[round % 6];
-        switch ((round / 6) % 4) {
+        switch ((round / 6) % 5) {
         case 0: lux_draw_arrays(ctx, mode, 0, N); break;
         case 1: lux_draw_elements(ctx, mode, N, LUX_UNSIGNED_BYTE, ib); break;
         case 2: lux_draw_elements(ctx, mode, N, LUX_UNSIGNED_SHORT, is); break;
-        default: lux_draw_elements(ctx, mode, N, LUX_UNSIGNED_INT, ii); break;
+        case 3: lux_draw_elements(ctx, mode, N, LUX_UNSIGNED_INT, ii); break;
+        default: { /* a range the indices leave: those triangles left out, nothing read past it */
+            unsigned lo = rng() % N, hi = lo + rng() % (N - lo);
+            static const lux_enum types[3] = {LUX_UNSIGNED_BYTE, LUX_UNSIGNED_SHORT, LUX_UNSIGNED_INT};
+            const void *lists[3] = {ib, is, ii};
+            lux_draw_range_elements(ctx, mode, lo, hi, N, types[round % 3], lists[round % 3]);
+            break;
+        }
         }
         if (lux_get_error(ctx) != LUX_NO_ERROR) fail_msg("random arrays: round %d raised an error", round);
     }
