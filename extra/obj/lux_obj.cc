@@ -768,37 +768,43 @@ template <class T> T *c_alloc(size_t n)
     return static_cast<T *>(p);
 }
 
-// The mesh's runs (lux_obj_run): a new run where the material or the kind of normals changes. Built
-// aside and then swapped in, so that a mesh keeps its old runs when memory runs out.
-void build_runs(lux_obj_mesh *m)
+// The mesh's runs (lux_obj_run): a new run where the material or the kind of normals changes.
+std::vector<lux_obj_run> runs_of(const lux_obj_mesh *m)
 {
-    size_t n = 0;
-    for (int t = 0; t < m->triangle_count; t++)
-        n += t == 0 || m->triangle_material[t] != m->triangle_material[t - 1] ||
-             m->triangle_normals[t] != m->triangle_normals[t - 1];
-    lux_obj_run *runs = c_alloc<lux_obj_run>(n);
-    lux_obj_run *r = runs - 1;
+    std::vector<lux_obj_run> runs;
     for (int t = 0; t < m->triangle_count; t++) {
         if (t == 0 || m->triangle_material[t] != m->triangle_material[t - 1] ||
             m->triangle_normals[t] != m->triangle_normals[t - 1]) {
-            ++r;
-            r->first = t;
-            r->count = 0;
-            r->material = m->triangle_material[t];
-            r->normals = m->triangle_normals[t];
-            r->min_index = UINT32_MAX;
-            r->max_index = 0;
+            lux_obj_run r;
+            r.first = t;
+            r.count = 0;
+            r.material = m->triangle_material[t];
+            r.normals = m->triangle_normals[t];
+            r.min_index = UINT32_MAX;
+            r.max_index = 0;
+            runs.push_back(r);
         }
-        r->count++;
+        lux_obj_run &r = runs.back();
+        r.count++;
         for (int k = 0; k < 3; k++) {
             uint32_t i = m->indices[3 * static_cast<size_t>(t) + static_cast<size_t>(k)];
-            r->min_index = i < r->min_index ? i : r->min_index;
-            r->max_index = i > r->max_index ? i : r->max_index;
+            r.min_index = i < r.min_index ? i : r.min_index;
+            r.max_index = i > r.max_index ? i : r.max_index;
         }
     }
+    return runs;
+}
+
+// ... kept in the mesh: built aside and then swapped in, so that a mesh keeps its old runs when
+// memory runs out (bad_alloc, which the callers turn into an error)
+void build_runs(lux_obj_mesh *m)
+{
+    std::vector<lux_obj_run> runs = runs_of(m);
+    lux_obj_run *kept = c_alloc<lux_obj_run>(runs.size());
+    std::copy(runs.begin(), runs.end(), kept);
     std::free(m->runs);
-    m->runs = runs;
-    m->run_count = static_cast<int>(n);
+    m->runs = kept;
+    m->run_count = static_cast<int>(runs.size());
 }
 
 void copy4(float dst[4], const tinyobj::real_t src[3], float alpha)
@@ -1553,16 +1559,29 @@ void lux_obj_draw(lux_context *ctx, const lux_obj_mesh *mesh, unsigned flags)
         lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, mesh->normals);
     int current = -1;  // the material set now: -1 = the caller's
     int normals_on = 0;
+    // the loader's runs; a mesh made without them (by hand) has its runs found now
+    const lux_obj_run *runs = mesh->runs;
+    int run_count = mesh->run_count;
+    std::vector<lux_obj_run> found;
+    if (run_count <= 0 || !runs) {
+        try {
+            found = runs_of(mesh);
+        } catch (const std::exception &) {
+            return;  // out of memory: nothing drawn
+        }
+        runs = found.data();
+        run_count = static_cast<int>(found.size());
+    }
     // a draw per run, or per runs that differ only in a material that is not set
-    for (int r = 0; r < mesh->run_count;) {
-        const lux_obj_run *run = &mesh->runs[r];
+    for (int r = 0; r < run_count;) {
+        const lux_obj_run *run = &runs[r];
         int mat = run->material, count = run->count;
         unsigned char nk = run->normals;
         uint32_t lo = run->min_index, hi = run->max_index;
-        for (r++; r < mesh->run_count && mesh->runs[r].normals == nk && (!mtl || mesh->runs[r].material == mat); r++) {
-            count += mesh->runs[r].count;
-            lo = mesh->runs[r].min_index < lo ? mesh->runs[r].min_index : lo;
-            hi = mesh->runs[r].max_index > hi ? mesh->runs[r].max_index : hi;
+        for (r++; r < run_count && runs[r].normals == nk && (!mtl || runs[r].material == mat); r++) {
+            count += runs[r].count;
+            lo = runs[r].min_index < lo ? runs[r].min_index : lo;
+            hi = runs[r].max_index > hi ? runs[r].max_index : hi;
         }
         if (mtl && mat != current) {
             if (mat >= 0)

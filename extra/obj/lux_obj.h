@@ -88,8 +88,8 @@ typedef struct lux_obj_mesh {
     char *warnings;                  /* what was not fatal (missing MTL ...), "" when none */
     int *vertex_position;            /* vertex_count: the OBJ position (0-based) of each vertex */
     int run_count;                   /* the triangles in runs, in order: made by the loader, rebuilt
-                                        by lux_obj_smooth_normals (a mesh without them draws
-                                        nothing) */
+                                        by lux_obj_smooth_normals (a mesh made without them has
+                                        them found at each lux_obj_draw) */
     lux_obj_run *runs;
 } lux_obj_mesh;
 

@@ -983,6 +983,20 @@ static void test_draw_normals(void **state)
     assert_int_equal(lux_get_error(t.ctx), LUX_NO_ERROR);
     assert_int_equal(pixel(&t, 12, 12)[0], 0); /* the file's normal faces away from the light */
     assert_int_equal(pixel(&t, 3, 3)[0], 204); /* the current normal faces it */
+    /* the same mesh made by hand, without runs: lux_obj_draw finds them */
+    lux_obj_mesh bare = *m;
+    bare.runs = NULL;
+    bare.run_count = 0;
+    init_target(&t);
+    lux_enable(t.ctx, LUX_LIGHTING);
+    lux_enable(t.ctx, LUX_LIGHT0);
+    lux_light_modelfv(t.ctx, LUX_LIGHT_MODEL_AMBIENT, zero);
+    lux_normal3f(t.ctx, 0, 0, 1);
+    lux_obj_draw(t.ctx, &bare, 0);
+    lux_finish(t.ctx);
+    assert_int_equal(lux_get_error(t.ctx), LUX_NO_ERROR);
+    assert_int_equal(pixel(&t, 12, 12)[0], 0);
+    assert_int_equal(pixel(&t, 3, 3)[0], 204);
     lux_obj_free(m);
 }
 
