@@ -307,7 +307,8 @@ typedef void (*lux_flush_fn)(void *user, const lux_band *band);
  * work every frame (a vertex range, a band of tiles), so a runner that gives it to the same core
  * each time keeps that work's memory in the core's cache: core c of n taking c, c + n, c + 2n, ...
  * first and then helping with what the others have left (as extra/threads does) also balances
- * neighbouring tiles, which cost about the same. */
+ * neighbouring tiles, which cost about the same; lux numbers a draw's vertex ranges so that such a
+ * runner gives each core one stretch of the draw (its triangles' vertices then mostly lit there). */
 typedef void (*lux_job_fn)(void *arg, int index);
 typedef struct lux_jobs {
     void (*run)(void *runner, lux_job_fn fn, void *arg, int count);
