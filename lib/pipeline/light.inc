@@ -572,7 +572,7 @@ LUX__ALWAYS_INLINE void TAG(light_lanes_with)(const lux_context *ctx, TAG(lux__l
         const uint32_t amb = L->_amb_faces[cm] & face_bits, spec_on = L->_spec_faces[cm] & face_bits;
         const int directional = (kind & LUX__LIGHT_DIRECTIONAL) != 0;
         float px[B], py[B], pz[B], d[B], ndotl[B], spot[B], att[B];
-        int32_t keep[B], attok[B]; /* the lanes this light may add to; those scaled by 1/k */
+        int32_t keep[B]; /* the lanes this light may add to */
         if (directional) {
             for (int i = 0; i < B; i++) {
                 px[i] = L->_vp_unit[0]; py[i] = L->_vp_unit[1]; pz[i] = L->_vp_unit[2];
@@ -599,9 +599,9 @@ LUX__ALWAYS_INLINE void TAG(light_lanes_with)(const lux_context *ctx, TAG(lux__l
         for (int i = 0; i < B; i++) {
             ndotl[i] = S_DOT3(v->nx[i], px[i], v->ny[i], py[i], v->nz[i], pz[i]);
             keep[i] &= (ndotl[i] > S_ZERO) | (faces == 2 && ndotl[i] < S_ZERO) | (amb != 0);
+            /* 1 where the one-vertex code does not multiply: x 1 is x, bit for bit */
             spot[i] = S_ONE;
-            attok[i] = 0;
-            att[i] = S_ZERO;
+            att[i] = S_ONE;
         }
         if (!TAG(any_lane)(keep)) continue;
         if (kind & LUX__LIGHT_SPOT) {
@@ -616,9 +616,7 @@ LUX__ALWAYS_INLINE void TAG(light_lanes_with)(const lux_context *ctx, TAG(lux__l
         if (kind & LUX__LIGHT_ATTENUATED)
             for (int i = 0; i < B; i++) {
                 float k = S_ADD(S_ADD(L->attenuation[0], S_MUL(L->attenuation[1], d[i])), S_MUL(S_MUL(L->attenuation[2], d[i]), d[i]));
-                attok[i] = k > S_ZERO; /* k = 0: GL leaves it undefined */
-                float kk = attok[i] ? k : 1.0f;
-                att[i] = 1.0f / kk;
+                att[i] = 1.0f / (k > S_ZERO ? k : 1.0f); /* k = 0: GL leaves it undefined, not scaled */
             }
         float ndoth[B];
         if (spec_on) {
@@ -636,7 +634,6 @@ LUX__ALWAYS_INLINE void TAG(light_lanes_with)(const lux_context *ctx, TAG(lux__l
                 }
             }
         }
-        const int spotted = (kind & LUX__LIGHT_SPOT) != 0;
         for (int f = 0; f < faces; f++) {
             const int32_t amb_f = (amb >> f) & 1u, spec_f = (spec_on >> f) & 1u;
             float ws[B]; /* (n.h)^s of this face (the back face sees -n) */
@@ -659,17 +656,10 @@ LUX__ALWAYS_INLINE void TAG(light_lanes_with)(const lux_context *ctx, TAG(lux__l
             for (int i = 0; i < B; i++) {
                 float nl = f ? -ndotl[i] : ndotl[i];
                 int32_t lit = nl > S_ZERO, keep_f = keep[i] & (lit | amb_f);
-                float wa = amb_f ? spot[i] : S_ZERO, wd = lit ? nl : S_ZERO, w_s = lit ? ws[i] : S_ZERO;
-                float wd_spot = wd * spot[i], ws_spot = w_s * spot[i];
-                wd = spotted ? wd_spot : wd;
-                w_s = spotted ? ws_spot : w_s;
-                float c0 = S_DOT3(wa, LUX__PR(0, 0), wd, LUX__PR(1, 0), w_s, LUX__PR(2, 0));
-                float c1 = S_DOT3(wa, LUX__PR(0, 1), wd, LUX__PR(1, 1), w_s, LUX__PR(2, 1));
-                float c2 = S_DOT3(wa, LUX__PR(0, 2), wd, LUX__PR(1, 2), w_s, LUX__PR(2, 2));
-                float a0 = c0 * att[i], a1 = c1 * att[i], a2 = c2 * att[i];
-                c0 = attok[i] ? a0 : c0;
-                c1 = attok[i] ? a1 : c1;
-                c2 = attok[i] ? a2 : c2;
+                float wa = amb_f ? spot[i] : S_ZERO, wd = (lit ? nl : S_ZERO) * spot[i], w_s = (lit ? ws[i] : S_ZERO) * spot[i];
+                float c0 = S_DOT3(wa, LUX__PR(0, 0), wd, LUX__PR(1, 0), w_s, LUX__PR(2, 0)) * att[i];
+                float c1 = S_DOT3(wa, LUX__PR(0, 1), wd, LUX__PR(1, 1), w_s, LUX__PR(2, 1)) * att[i];
+                float c2 = S_DOT3(wa, LUX__PR(0, 2), wd, LUX__PR(1, 2), w_s, LUX__PR(2, 2)) * att[i];
                 float s0 = acc[f][0][i] + c0, s1 = acc[f][1][i] + c1, s2 = acc[f][2][i] + c2;
                 acc[f][0][i] = keep_f ? s0 : acc[f][0][i];
                 acc[f][1][i] = keep_f ? s1 : acc[f][1][i];
