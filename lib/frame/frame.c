@@ -356,7 +356,7 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
                 for (int k = 0; k < count; k++) p.cursor[(size_t)q * p.stride + (size_t)k] = first + (uint32_t)k * b->len[q];
                 first += (uint32_t)count * b->len[q];
             }
-            bin_pass_run(ctx, &p, 1);
+            bin_pass_run(ctx, &p, parallel);
             b->borrowed = sizeof(uint32_t) * (head + records * (size_t)count) + 8u;
             b->entry = p.entry;
             b->ranges = p.ranges;

@@ -661,12 +661,12 @@ int TAG(lux__light_arrays)(lux_context *ctx, int first, int count, int lanes, SC
 }
 #endif
 
-/* Whether vertex i of the draw's range was lit: always, unless the range was the caller's
- * (lux_draw_range_elements), which an index may leave; GL leaves such triangles undefined, lux
+/* Whether vertex i (from the range's first) is in the draw's lit range. Only a caller's range
+ * (lux_draw_range_elements, j->checked) can miss an index; GL leaves such triangles undefined, lux
  * skips them. */
 static inline int TAG(lit_has)(const TAG(draw_job) *j, int32_t i)
 {
-    return !j->checked || (uint32_t)i < (uint32_t)j->nverts;
+    return (uint32_t)i < (uint32_t)j->nverts;
 }
 
 /* Triangles k0 .. k1 - 1 of an index list of LUX_TRIANGLES (16- or 32-bit indices, as index_at). */
