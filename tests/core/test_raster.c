@@ -1420,15 +1420,19 @@ static void compare_frames(const char *what, const unsigned char *c0, const uint
                      tu_numeric_label());
 }
 
-/* Packed float positions and normals and RGBA8 colours as the context's arrays */
-static void lit_arrays(lux_context *ctx, const void *pos, const void *nrm, const void *col)
+/* Packed positions and normals of `type` (float or S15.16) and RGBA8 colours as the context's arrays */
+static void lit_arrays_of(lux_context *ctx, lux_enum type, const void *pos, const void *nrm, const void *col)
 {
     lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
     lux_enable_client_state(ctx, LUX_NORMAL_ARRAY);
     lux_enable_client_state(ctx, LUX_COLOR_ARRAY);
-    lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, pos);
-    lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, nrm);
+    lux_vertex_pointer(ctx, 3, type, 0, pos);
+    lux_normal_pointer(ctx, type, 0, nrm);
     lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, col);
+}
+static void lit_arrays(lux_context *ctx, const void *pos, const void *nrm, const void *col)
+{
+    lit_arrays_of(ctx, LUX_FLOAT_TYPE, pos, nrm, col);
 }
 
 static void test_vertex_arrays(void **state)
@@ -1544,12 +1548,7 @@ static void test_vertex_arrays(void **state)
     memcpy(c0, tu_fb0.color.bytes, sizeof c0);
     memcpy(d0, tu_fb0.depth, sizeof d0);
     ctx = lit_scene();
-    lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
-    lux_enable_client_state(ctx, LUX_NORMAL_ARRAY);
-    lux_enable_client_state(ctx, LUX_COLOR_ARRAY);
-    lux_vertex_pointer(ctx, 3, LUX_FIXED_TYPE, 0, xpos);
-    lux_normal_pointer(ctx, LUX_FIXED_TYPE, 0, xnrm);
-    lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, gcol);
+    lit_arrays_of(ctx, LUX_FIXED_TYPE, xpos, xnrm, gcol);
     lux_draw_elements(ctx, LUX_TRIANGLES, gnidx, LUX_UNSIGNED_SHORT, gidx16);
     lux_finish(ctx);
     assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
