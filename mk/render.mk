@@ -83,6 +83,23 @@ $(BUILD)/tests/render/test_threads: tests/render/test_threads.c $(RENDER_THREADS
 	$(Q)$(CC) $(RENDER_TEST_CFLAGS) -o $@ $< $(RENDER_THREADS_LIB) $(RENDER_CMOCKA_LIBS) -pthread \
 	    -Wl,--wrap=pthread_mutex_init -Wl,--wrap=pthread_cond_init
 
+# The pool's tests again under ThreadSanitizer (its claims and counts are lock-free atomics): the
+# pool built into the test itself with -fsanitize=thread, every report fatal.
+RENDER_TSAN_BIN := $(BUILD)/tests/render/test_threads_tsan
+$(RENDER_TSAN_BIN): tests/render/test_threads.c extra/threads/lux_threads.c include/lux/threads.h
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC      $@ (tsan)")
+	$(Q)$(CC) $(RENDER_TEST_CFLAGS) -O1 -fsanitize=thread -o $@ $< extra/threads/lux_threads.c \
+	    $(RENDER_CMOCKA_LIBS) -pthread -Wl,--wrap=pthread_mutex_init -Wl,--wrap=pthread_cond_init
+
+test-threads-tsan: $(RENDER_TSAN_BIN)
+	$(Q)TSAN_OPTIONS="halt_on_error=1 exitcode=66" $(RENDER_TSAN_BIN) > $(BUILD)/tests/render/tsan.log 2>&1 || \
+	  { cat $(BUILD)/tests/render/tsan.log >&2; echo "test-threads-tsan: FAILED" >&2; exit 1; }
+	@echo "test-threads-tsan: the thread pool's tests pass under ThreadSanitizer, no report"
+
+TESTS += test-threads-tsan
+.PHONY: test-threads-tsan
+
 # The microcontroller two-core runner, with a thread as core 1
 $(BUILD)/tests/render/test_dual_core: tests/render/test_dual_core.c embedded/dual_core.c embedded/dual_core.h $(LIB)
 	@mkdir -p $(dir $@)

@@ -1,11 +1,5 @@
 /* lux_threads: a persistent pthreads pool behind the core's lux_jobs interface (see lux/threads.h).
  *
- * One mutex guards the batch: fn, arg, the indices not yet handed out and how many calls have
- * not returned yet. Workers sleep on `work` until a batch has unclaimed indices (or the pool shuts
- * down); the caller takes jobs too, then sleeps on `done` until every call of the batch has
- * returned. A worker reads fn and arg under the mutex together with its index, so a late worker can
- * never run a finished batch's function: once nothing is left it only goes back to sleep.
- *
  * Which thread runs which index: thread t (the caller is 0) first takes its own indices t, t + T,
  * t + 2T, ... in order, then takes the last unclaimed index of the thread with most left. lux
  * gives an index the same work every frame (a vertex range, a tile's rows), so the same thread
@@ -14,13 +8,27 @@
  * slower (S2, 2 threads). Interleaving keeps neighbouring tiles, which cost about the same, on
  * different threads; taking from others keeps the load even.
  *
- * A renderer runs a few short batches a frame (lighting, assembly, tiles), so sleeping on a
- * condition variable between them would cost a wake-up each time (tens of microseconds on a VM,
- * several per cent of a 1 ms frame). Before sleeping, a worker polls the batch counter for 0.3 ms
- * (longer than a frame's serial parts usually are: on S2 with 4000 rounds, about 75 us here, a
- * worker slept in half the frames), and the caller polls `unfinished` as long; both then sleep as
- * before. Those counters are
- * also read without the mutex, so every access to them is atomic (GCC/clang builtins).
+ * No lock per job: a renderer runs a few short batches a frame (lighting, assembly, binning,
+ * tiles), and on this VM a cache line goes from one core to the other and back in 200 to 600 ns,
+ * so every line that moves costs. Thread t's unclaimed indices are one 64-bit word, head and tail
+ * (its own indices t + T j for head <= j < tail), alone in a cache line: the owner claims its next
+ * one by a compare-and-swap on its own line, a thread with nothing left takes another's last one
+ * by a compare-and-swap on that line. Each thread counts the calls it ran and takes them off
+ * `unfinished` once, when it finds nothing left to claim: one write to that shared line a thread
+ * and a batch, not two locked ones a job (an 8-job batch of short jobs took 2.0-3.2 us with the
+ * mutex, see the commit that made this change).
+ *
+ * A thread reads fn and arg only after it has claimed an index: the batch cannot end before that
+ * call returns and is counted, so the caller cannot yet have written the next batch's; and the
+ * caller publishes fn, arg and `unfinished` before it releases the indices, so a claim that sees
+ * an index sees them too.
+ *
+ * Between batches a worker polls the batch counter for 0.3 ms (longer than a frame's serial parts
+ * usually are: on S2 with 4000 rounds, about 75 us here, a worker slept in half the frames), and
+ * the caller polls `unfinished` as long; then each sleeps on a condition variable under the
+ * mutex, after saying so in `sleepers` or `caller_sleeps`. The other side writes its counter and
+ * then reads that flag, the sleeper the other way round (both sequentially consistent), so at
+ * least one of them sees the other's write and no wake-up is lost.
  */
 #define _GNU_SOURCE /* sched_getaffinity */
 #include "lux/threads.h"
@@ -29,31 +37,52 @@
 #include <pthread.h>
 #include <sched.h>
 #include <signal.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
 
+#if !defined(__GNUC__)
+#error "lux_threads needs the GCC/Clang __atomic builtins"
+#endif
+
+#define LINE 64 /* bytes of a cache line: what two threads write goes in lines of its own */
+
+/* Thread t's unclaimed own indices: head in the low word, tail in the high one */
+typedef struct own_range {
+    uint64_t ht;
+    char pad[LINE - sizeof(uint64_t)];
+} own_range;
+
 struct lux_thread_pool {
+    own_range own[LUX_THREADS_MAX]; /* first: the allocation is aligned to a line */
+    /* written by the caller when a batch starts, read by the workers */
+    lux_job_fn fn;
+    void *arg;
+    unsigned batch;           /* how many batches have started (and shutdown: one more) */
+    int shutdown;
+    char pad0[LINE];
+    unsigned unfinished;      /* calls of the batch not yet counted as returned */
+    unsigned caller_sleeps;   /* the caller waits on `done` */
+    char pad1[LINE];
+    unsigned sleepers;        /* workers waiting on `work` */
+    char pad2[LINE];
     int threads;              /* the caller included */
     int started;              /* workers actually running */
     pthread_t *workers;
-    pthread_mutex_t lock;     /* guards everything below */
+    pthread_mutex_t lock;     /* for the condition variables only */
     pthread_mutex_t run_lock; /* serialises lux_thread_pool_run callers */
-    pthread_cond_t work;      /* a batch has unclaimed jobs, or shutdown */
-    pthread_cond_t done;      /* the batch's last call returned */
-    lux_job_fn fn;
-    void *arg;
-    int head[LUX_THREADS_MAX], tail[LUX_THREADS_MAX]; /* thread t's own indices t + T j, head <= j < tail */
-    unsigned unfinished;      /* calls of the batch not yet returned; atomic: polled without the mutex */
-    unsigned batch;           /* atomic: how many batches have started */
-    int shutdown;
+    pthread_cond_t work;      /* a batch started, or shutdown */
+    pthread_cond_t done;      /* the batch's last call was counted */
 };
 
-#if defined(__GNUC__)
 #define LOAD(p) __atomic_load_n(p, __ATOMIC_ACQUIRE)
 #define STORE(p, v) __atomic_store_n(p, v, __ATOMIC_RELEASE)
+/* the two sides of a sleep: a write, then a read of the other's (see the top) */
+#define LOAD_SC(p) __atomic_load_n(p, __ATOMIC_SEQ_CST)
+#define STORE_SC(p, v) __atomic_store_n(p, v, __ATOMIC_SEQ_CST)
 #if defined(__x86_64__) || defined(__i386__)
 #define RELAX() __builtin_ia32_pause()
 #else
@@ -61,13 +90,6 @@ struct lux_thread_pool {
 #endif
 #define SPIN_ROUNDS 4000 /* of pause: some 10-100 microseconds, then sleep */
 #define SPIN_NS 300000L  /* and at least this long by the clock */
-#else /* no atomics: never poll, always sleep */
-#define LOAD(p) (*(p))
-#define STORE(p, v) (*(p) = (v))
-#define RELAX() ((void)0)
-#define SPIN_ROUNDS 0
-#define SPIN_NS 0L
-#endif
 
 /* Nanoseconds since t0 */
 static long elapsed_ns(const struct timespec *t0)
@@ -77,13 +99,11 @@ static long elapsed_ns(const struct timespec *t0)
     return (long)(t.tv_sec - t0->tv_sec) * 1000000000L + (t.tv_nsec - t0->tv_nsec);
 }
 
-/* Poll while *p equals `value`: 1 once it differs, 0 when the time runs out. Called without the
- * mutex. */
+/* Poll while *p equals `value`: 1 once it differs, 0 when the time runs out. */
 static int spin_while(const unsigned *p, unsigned value)
 {
     struct timespec t0;
-    if (SPIN_NS > 0)
-        clock_gettime(CLOCK_MONOTONIC, &t0);
+    clock_gettime(CLOCK_MONOTONIC, &t0);
     for (int i = 0;; i++) {
         if (LOAD(p) != value)
             return 1;
@@ -91,7 +111,7 @@ static int spin_while(const unsigned *p, unsigned value)
         /* a pause lasts from a few to over a hundred cycles depending on the core: rounds alone
          * would spin for 10 or for 100 microseconds; the clock, read every 256 rounds, keeps
          * the spin as long as a frame's serial parts usually are */
-        if (i >= SPIN_ROUNDS && (SPIN_NS <= 0 || ((i & 255) == 0 && elapsed_ns(&t0) >= SPIN_NS)))
+        if (i >= SPIN_ROUNDS && (i & 255) == 0 && elapsed_ns(&t0) >= SPIN_NS)
             return 0;
     }
 }
@@ -123,61 +143,68 @@ int lux_thread_cpu_count(void)
     return (int)n;
 }
 
-/* Whether some index of the batch is not handed out yet. Called with the lock held. */
-static int any_left(const lux_thread_pool *pool)
-{
-    for (int u = 0; u < pool->threads; u++)
-        if (pool->head[u] < pool->tail[u]) return 1;
-    return 0;
-}
+#define HT(head, tail) ((uint64_t)(uint32_t)(head) | (uint64_t)(uint32_t)(tail) << 32)
+#define HEAD(ht) ((int)(uint32_t)(ht))
+#define TAIL(ht) ((int)((ht) >> 32))
 
-/* The next index for thread `self`: its own next one, else the last one left of the thread with
- * most left. Called with the lock held and any_left(pool). */
+/* Claim an index of the batch for thread `self`: its own next one, else the last one left of the
+ * thread with most left. -1: none left (a thread may still be running one). */
 static int claim(lux_thread_pool *pool, int self)
 {
     const int t = pool->threads;
-    if (pool->head[self] < pool->tail[self])
-        return self + t * pool->head[self]++;
-    int victim = 0, most = 0;
-    for (int u = 0; u < t; u++)
-        if (pool->tail[u] - pool->head[u] > most) {
-            most = pool->tail[u] - pool->head[u];
-            victim = u;
+    uint64_t ht = LOAD(&pool->own[self].ht);
+    while (HEAD(ht) < TAIL(ht)) {
+        /* (acquire on success: the index comes with the batch's fn, arg and unfinished) */
+        if (__atomic_compare_exchange_n(&pool->own[self].ht, &ht, HT(HEAD(ht) + 1, TAIL(ht)), 0,
+                                        __ATOMIC_ACQUIRE, __ATOMIC_ACQUIRE))
+            return self + t * HEAD(ht);
+    }
+    for (;;) {
+        int victim = -1, most = 0;
+        for (int u = 0; u < t; u++) {
+            uint64_t v = LOAD(&pool->own[u].ht);
+            if (TAIL(v) - HEAD(v) > most) {
+                most = TAIL(v) - HEAD(v);
+                victim = u;
+                ht = v;
+            }
         }
-    return victim + t * --pool->tail[victim];
+        if (victim < 0)
+            return -1;
+        if (__atomic_compare_exchange_n(&pool->own[victim].ht, &ht, HT(HEAD(ht), TAIL(ht) - 1), 0,
+                                        __ATOMIC_ACQUIRE, __ATOMIC_ACQUIRE))
+            return victim + t * (TAIL(ht) - 1);
+    }
 }
 
 /* The pool whose job this thread is running, if any: a job that starts a batch on the same pool
  * gets it run on its own thread (waiting for the pool from inside it would never end). */
-#if defined(__GNUC__)
 static __thread const lux_thread_pool *running_job_of;
-#define IN_JOB_OF(pool) (running_job_of == (pool))
-#define ENTER_JOB(pool, outer) ((outer) = running_job_of, running_job_of = (pool))
-#define LEAVE_JOB(outer) (running_job_of = (outer))
-#else
-#define IN_JOB_OF(pool) 0 /* without thread-local storage: the rule in threads.h */
-#define ENTER_JOB(pool, outer) ((void)(pool), (outer) = NULL)
-#define LEAVE_JOB(outer) ((void)(outer))
-#endif
 
-/* Claim and run jobs of the current batch until none is left unclaimed. Called with the lock held;
- * returns with it held. */
+/* Claim and run jobs of the current batch until none is left unclaimed, then count them off. */
 static void take_jobs(lux_thread_pool *pool, int self)
 {
-    while (any_left(pool)) {
-        int index = claim(pool, self);
-        lux_job_fn fn = pool->fn;
-        void *arg = pool->arg;
-        const lux_thread_pool *outer;
-        pthread_mutex_unlock(&pool->lock);
-        ENTER_JOB(pool, outer);
+    int index = claim(pool, self);
+    if (index < 0)
+        return;
+    /* read after the claim: the batch cannot end (and the next one start) before this call is
+     * counted off */
+    lux_job_fn fn = pool->fn;
+    void *arg = pool->arg;
+    const lux_thread_pool *outer = running_job_of;
+    unsigned ran = 0;
+    running_job_of = pool;
+    do {
         fn(arg, index);
-        LEAVE_JOB(outer);
+        ran++;
+    } while ((index = claim(pool, self)) >= 0);
+    running_job_of = outer;
+    /* (release: what the jobs wrote is seen by the caller that sees unfinished reach 0) */
+    if (__atomic_sub_fetch(&pool->unfinished, ran, __ATOMIC_SEQ_CST) == 0 && self != 0 &&
+        LOAD_SC(&pool->caller_sleeps)) {
         pthread_mutex_lock(&pool->lock);
-        unsigned unfinished = LOAD(&pool->unfinished) - 1;
-        STORE(&pool->unfinished, unfinished);
-        if (unfinished == 0)
-            pthread_cond_signal(&pool->done);
+        pthread_cond_signal(&pool->done);
+        pthread_mutex_unlock(&pool->lock);
     }
 }
 
@@ -191,32 +218,40 @@ static void *worker_main(void *p)
     lux_thread_pool *pool = ((worker_arg *)p)->pool;
     const int self = ((worker_arg *)p)->self;
     free(p);
-    pthread_mutex_lock(&pool->lock);
+    unsigned seen = LOAD(&pool->batch);
     for (;;) {
-        while (!pool->shutdown && !any_left(pool)) {
-            unsigned seen = LOAD(&pool->batch);
-            pthread_mutex_unlock(&pool->lock);
-            int started = spin_while(&pool->batch, seen);
-            pthread_mutex_lock(&pool->lock);
-            if (!started && !pool->shutdown && !any_left(pool) && LOAD(&pool->batch) == seen)
-                pthread_cond_wait(&pool->work, &pool->lock);
-        }
-        if (pool->shutdown)
+        if (LOAD(&pool->shutdown))
             break;
         take_jobs(pool, self);
+        if (!spin_while(&pool->batch, seen)) {
+            pthread_mutex_lock(&pool->lock);
+            __atomic_add_fetch(&pool->sleepers, 1, __ATOMIC_SEQ_CST);
+            while (LOAD_SC(&pool->batch) == seen)
+                pthread_cond_wait(&pool->work, &pool->lock);
+            __atomic_sub_fetch(&pool->sleepers, 1, __ATOMIC_SEQ_CST);
+            pthread_mutex_unlock(&pool->lock);
+        }
+        seen = LOAD(&pool->batch);
     }
-    pthread_mutex_unlock(&pool->lock);
     return NULL;
+}
+
+/* A new batch (or shutdown) is out: wake the workers that sleep */
+static void wake_workers(lux_thread_pool *pool)
+{
+    if (LOAD_SC(&pool->sleepers) == 0)
+        return;
+    pthread_mutex_lock(&pool->lock);
+    pthread_cond_broadcast(&pool->work);
+    pthread_mutex_unlock(&pool->lock);
 }
 
 static void stop_workers(lux_thread_pool *pool)
 {
-    int i;
-    pthread_mutex_lock(&pool->lock);
-    pool->shutdown = 1;
-    pthread_cond_broadcast(&pool->work);
-    pthread_mutex_unlock(&pool->lock);
-    for (i = 0; i < pool->started; i++)
+    STORE(&pool->shutdown, 1);
+    __atomic_add_fetch(&pool->batch, 1, __ATOMIC_SEQ_CST);
+    wake_workers(pool);
+    for (int i = 0; i < pool->started; i++)
         pthread_join(pool->workers[i], NULL);
     pool->started = 0;
 }
@@ -234,7 +269,13 @@ lux_thread_pool *lux_thread_pool_create(int threads, char *err, size_t err_size)
         set_err(err, err_size, msg, 0);
         return NULL;
     }
-    pool = (lux_thread_pool *)calloc(1, sizeof *pool);
+    /* aligned to a cache line, so that each thread's indices have a line of their own */
+    void *mem = NULL;
+    if (posix_memalign(&mem, LINE, sizeof *pool) != 0)
+        mem = NULL;
+    pool = (lux_thread_pool *)mem;
+    if (pool)
+        memset(pool, 0, sizeof *pool);
     if (!pool) {
         set_err(err, err_size, "thread pool", ENOMEM);
         return NULL;
@@ -327,36 +368,33 @@ void lux_thread_pool_run(void *runner, lux_job_fn fn, void *arg, int count)
 
     if (!fn || count <= 0)
         return;
-    if (!pool || pool->started == 0 || count == 1 || IN_JOB_OF(pool)) {
+    if (!pool || pool->started == 0 || count == 1 || running_job_of == pool) {
         for (i = 0; i < count; i++)
             fn(arg, i);
         return;
     }
     pthread_mutex_lock(&pool->run_lock);
-    pthread_mutex_lock(&pool->lock);
+    /* the last batch is over: every call counted off, so no thread reads fn or arg now */
     pool->fn = fn;
     pool->arg = arg;
     STORE(&pool->unfinished, (unsigned)count);
-    for (i = 0; i < pool->threads; i++) { /* thread i's own indices: i, i + T, ... below count */
-        pool->head[i] = 0;
-        pool->tail[i] = i < count ? (count - 1 - i) / pool->threads + 1 : 0;
-    }
-    STORE(&pool->batch, pool->batch + 1);
-    pthread_cond_broadcast(&pool->work);
+    for (i = 0; i < pool->threads; i++) /* thread i's own indices: i, i + T, ... below count */
+        STORE(&pool->own[i].ht, HT(0, i < count ? (count - 1 - i) / pool->threads + 1 : 0));
+    __atomic_add_fetch(&pool->batch, 1, __ATOMIC_SEQ_CST);
+    wake_workers(pool);
     take_jobs(pool, 0);
-    if (LOAD(&pool->unfinished) != 0) {
-        /* poll for as long as calls keep returning within a round of polls, then sleep */
-        unsigned left;
-        pthread_mutex_unlock(&pool->lock);
-        while ((left = LOAD(&pool->unfinished)) != 0 && spin_while(&pool->unfinished, left)) {
-        }
-        pthread_mutex_lock(&pool->lock);
+    /* poll for as long as calls keep returning within a round of polls, then sleep */
+    unsigned left;
+    while ((left = LOAD(&pool->unfinished)) != 0 && spin_while(&pool->unfinished, left)) {
     }
-    while (LOAD(&pool->unfinished) != 0)
-        pthread_cond_wait(&pool->done, &pool->lock);
-    pool->fn = NULL;
-    pool->arg = NULL;
-    pthread_mutex_unlock(&pool->lock);
+    if (LOAD(&pool->unfinished) != 0) {
+        pthread_mutex_lock(&pool->lock);
+        STORE_SC(&pool->caller_sleeps, 1u);
+        while (LOAD_SC(&pool->unfinished) != 0)
+            pthread_cond_wait(&pool->done, &pool->lock);
+        STORE_SC(&pool->caller_sleeps, 0u);
+        pthread_mutex_unlock(&pool->lock);
+    }
     pthread_mutex_unlock(&pool->run_lock);
 }
 
