@@ -842,6 +842,57 @@ LUX__INLINE_FAST void small_rows(const span_ctx *s, const lux__rtri *t, int x0, 
 #undef SMALL_SCAN
 }
 
+#if LUX__SPAN_SIMD_HOST
+#define SIMD_TRI_WIDTH 16 /* two blocks of 8 lanes */
+/* A triangle whose box is at most 16 pixels wide (and 32 rows tall, so that its edge functions
+ * fit 32 bits, as in small_rows) through the vector unit whole (lux__tri_rgba_simd), where
+ * span_choose picked an RGBA8888 loop with 32-bit depth or none: 0 when it cannot (the caller
+ * draws it). The same bytes (test-simd); S1 on one thread 1500 -> 1900 frames/s (8 pixels: 1700;
+ * 24 or 32: no better), S2 +11%. */
+static int small_simd(const span_ctx *s, const lux__rtri *t, int x0, int x1, int y0, int y1)
+{
+    const lux__target *tg = s->t;
+    int with_depth = tg->depth && s->test;
+    if (!s->fast || s->format != LUX_RGBA8888 || x1 - x0 > SIMD_TRI_WIDTH || y1 - y0 > 32 ||
+        (with_depth && tg->depth_format == LUX_DEPTH16))
+        return 0;
+    lux__tri_rgba r;
+    const uint64_t big = (uint64_t)1 << 29;
+    for (int k = 0; k < 3; k++) {
+        int32_t ea, eb;
+        int64_t rowk;
+        edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea, &eb, &rowk);
+        /* small_rows' bounds: every value of the box below 2^31 */
+        if (!((uint64_t)rowk + big < 2 * big && (uint32_t)(ea + 0xffff) < 0x1ffffu && (uint32_t)(eb + 0xffff) < 0x1ffffu))
+            return 0;
+        r.e[k] = (int32_t)rowk;
+        r.ea[k] = (int32_t)times_sub(ea);
+        r.eb[k] = (int32_t)times_sub(eb);
+    }
+    r.color = tg->color + (size_t)(y0 - tg->buf_y0) * (size_t)tg->color_stride;
+    r.depth = with_depth ? (uint32_t *)(void *)(tg->depth + (size_t)(y0 - tg->buf_y0) * (size_t)tg->depth_stride) : NULL;
+    r.color_stride = (size_t)tg->color_stride;
+    r.depth_stride = (size_t)tg->depth_stride;
+    r.rows = y1 - y0;
+    lux__span_rgba *v = &r.span;
+    int32_t di = x0 - s->i_ref, dr = y0 - s->r_ref;
+    v->color = NULL; v->depth = NULL; v->x0 = x0; v->x1 = x1;
+    v->z = plane_at(&s->z, di, dr); v->gz = s->z.gx; r.zy = s->z.gy;
+    v->le = s->func == 3;
+    v->persp = s->perspective;
+    v->clamp = s->perspective || !s->in_range; /* span_choose's loops */
+    if (s->perspective) {
+        v->q = plane_at(&s->q, di, dr); v->gq = s->q.gx; r.qy = s->q.gy;
+        v->p1 = plane_at(&s->p1, di, dr); v->gp1 = s->p1.gx; r.p1y = s->p1.gy;
+        v->p2 = plane_at(&s->p2, di, dr); v->gp2 = s->p2.gx; r.p2y = s->p2.gy;
+        for (int k = 0; k < 4; k++) { v->base[k] = s->pbase[k]; v->d1[k] = s->pd1[k]; v->d2[k] = s->pd2[k]; }
+    } else {
+        for (int k = 0; k < 4; k++) { v->c[k] = plane_at(&s->c[k], di, dr); v->g[k] = s->c[k].gx; r.cy[k] = s->c[k].gy; }
+    }
+    return lux__tri_rgba_simd(&r);
+}
+#endif
+
 LUX__INLINE_FAST int raster_prepare(const lux__target *target, const lux__rtri *t, span_ctx *s)
 {
     int64_t area2 = lux__area2(&t->v[0], &t->v[1], &t->v[2]);
@@ -908,6 +959,9 @@ LUX__INLINE_FAST void raster_draw(const lux__target *target, const lux__rtri *t,
     int y1 = t->bbox[3] < target->y1 ? t->bbox[3] : target->y1;
     if (x0 >= x1 || y0 >= y1) return;
     s->t = target;
+#if LUX__SPAN_SIMD_HOST
+    if (x1 - x0 <= SIMD_TRI_WIDTH && small_simd(s, t, x0, x1, y0, y1)) return;
+#endif
     if (x1 - x0 <= SMALL_WIDTH || (t->flags & LUX__R_PHONG)) {
         small_rows(s, t, x0, x1, y0, y1);
         return;

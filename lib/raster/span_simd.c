@@ -76,6 +76,18 @@ int lux__span_rgba_simd_lanes(const lux__span_rgba *s, int lanes)
     return 0;
 }
 
+int lux__tri_rgba_simd(const lux__tri_rgba *t)
+{
+#if defined(LUX__SPAN_SIMD) && defined(__x86_64__)
+    if (__builtin_cpu_supports("avx2")) {
+        span_avx2_tri(t);
+        return 1;
+    }
+#endif
+    (void)t;
+    return 0;
+}
+
 int lux__span_rgba_simd(const lux__span_rgba *s)
 {
     int n = s->x1 - s->x0;

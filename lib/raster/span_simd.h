@@ -39,6 +39,26 @@ int lux__span_rgba_simd(const lux__span_rgba *s);
  * that width is not available. */
 int lux__span_rgba_simd_lanes(const lux__span_rgba *s, int lanes);
 
+/* A small triangle whole: its box, at most 16 pixels wide and 32 rows tall, row by row, each row
+ * one or two vector blocks whose lanes are the box's pixels, drawn where all three edge functions
+ * are >= 0 (raster.c's coverage: the same inequalities on the same integers as its row stepper
+ * and small_rows) and shaded as `span` (whose x0, x1 are the box's columns; z, c, q, p1, p2 at x0
+ * on the first row; color and depth unused) with the planes stepped a row by the row steps. It
+ * saves the row stepper's divisions and a span's set-up per row: most of a mesh's triangles are
+ * this small (the bunny's at 640 x 480). */
+typedef struct lux__tri_rgba {
+    uint8_t *color;               /* pixel 0 of the box's first row */
+    uint32_t *depth;              /* the same in the depth buffer, or NULL: no depth test */
+    size_t color_stride, depth_stride; /* bytes from a row to the next */
+    int rows;
+    int32_t e[3], ea[3], eb[3];   /* edge functions at (x0, first row), their steps a pixel, a row */
+    lux__span_rgba span;
+    uint32_t zy, cy[4], qy, p1y, p2y; /* the planes' steps a row */
+} lux__tri_rgba;
+
+/* 1 when drawn (AVX2), 0 without touching anything: the caller draws the triangle. */
+int lux__tri_rgba_simd(const lux__tri_rgba *t);
+
 /* Words w[0 .. k - 1] set to v, k <= n a multiple of the vector size (the clears' inner loop);
  * returns k (0 where there is no vector code). */
 size_t lux__fill32_simd(uint32_t *w, size_t n, uint32_t v);

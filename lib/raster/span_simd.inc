@@ -183,6 +183,92 @@ ATTR static inline __attribute__((always_inline)) int PFX(loop)(const lux__span_
     return x - s->x0;
 }
 
+#ifdef MASKSTORE
+/* A small triangle for one combination of the modes (lux__tri_rgba_simd): row by row, the box's
+ * pixels in the lanes of one block (or of two: `two`), live where covered and inside the box,
+ * through the masked block. (Up to four blocks in arrays measured 2% slower on S1, and boxes
+ * wider than two blocks gained nothing.) */
+ATTR static inline __attribute__((always_inline)) void PFX(tri_loop)(const lux__tri_rgba *t, const int two,
+                                                                       const int clamp, const int with_depth,
+                                                                       const int persp)
+{
+    typedef PFX(vu) vu;
+    typedef PFX(vs) vs;
+    const lux__span_rgba *s = &t->span;
+    vs lane;
+    for (int i = 0; i < W; i++) lane[i] = i;
+    const uint32_t round = clamp ? 0u : 0x8000u; /* as in PFX(loop) */
+    PFX(lanes) v[2];
+    PFX(fixed) f;
+    for (int h = 0; h <= two; h++) {
+        vu at = (vu)(lane + h * W);
+        v[h].z = s->z + at * s->gz;
+        if (persp) {
+            v[h].q = s->q + at * s->gq;
+            v[h].p1 = s->p1 + at * s->gp1;
+            v[h].p2 = s->p2 + at * s->gp2;
+        } else {
+            v[h].c0 = (s->c[0] + round) + at * s->g[0];
+            v[h].c1 = (s->c[1] + round) + at * s->g[1];
+            v[h].c2 = (s->c[2] + round) + at * s->g[2];
+            v[h].c3 = (s->c[3] + round) + at * s->g[3];
+        }
+    }
+    if (persp)
+        for (int k = 0; k < 4; k++) {
+            f.base[k] = (vu){0} + (uint32_t)s->base[k];
+            f.d1[k] = (vu){0} + (uint32_t)s->d1[k];
+            f.d2[k] = (vu){0} + (uint32_t)s->d2[k];
+        }
+    f.color = t->color;
+    f.depth = t->depth;
+    f.le_bias = s->le + 0x80000000u;
+    /* lanes past the box's right end stay dead; the edge functions stepped a pixel a lane */
+    const int width = s->x1 - s->x0;
+    const vs inside0 = lane < (vs){0} + width, inside1 = lane + W < (vs){0} + width;
+    vs e0 = t->e[0] + lane * t->ea[0], e1 = t->e[1] + lane * t->ea[1], e2 = t->e[2] + lane * t->ea[2];
+    const int32_t ew0 = t->ea[0] * W, ew1 = t->ea[1] * W, ew2 = t->ea[2] * W;
+    for (int row = 0; row < t->rows; row++) {
+        vs in = ~((e0 | e1 | e2) >> 31) & inside0;
+        if (MASK(in)) PFX(block)(&f, &v[0], s->x0, (vu)in, 1, clamp, with_depth, persp);
+        if (two) {
+            in = ~(((e0 + ew0) | (e1 + ew1) | (e2 + ew2)) >> 31) & inside1;
+            if (MASK(in)) PFX(block)(&f, &v[1], s->x0 + W, (vu)in, 1, clamp, with_depth, persp);
+        }
+        e0 += t->eb[0]; e1 += t->eb[1]; e2 += t->eb[2];
+        for (int h = 0; h <= two; h++) {
+            v[h].z += t->zy;
+            if (persp) {
+                v[h].q += t->qy; v[h].p1 += t->p1y; v[h].p2 += t->p2y;
+            } else {
+                v[h].c0 += t->cy[0]; v[h].c1 += t->cy[1]; v[h].c2 += t->cy[2]; v[h].c3 += t->cy[3];
+            }
+        }
+        f.color += t->color_stride;
+        if (with_depth) f.depth = (uint32_t *)(void *)((uint8_t *)f.depth + t->depth_stride);
+    }
+}
+
+ATTR static void PFX(tri)(const lux__tri_rgba *t)
+{
+    const lux__span_rgba *s = &t->span;
+    const int two = s->x1 - s->x0 > W;
+#define PFX_TRI(c, d, p) \
+    do { if (two) PFX(tri_loop)(t, 1, c, d, p); else PFX(tri_loop)(t, 0, c, d, p); } while (0)
+    if (s->persp) {
+        if (t->depth) PFX_TRI(1, 1, 1);
+        else PFX_TRI(1, 0, 1);
+    } else if (t->depth) {
+        if (s->clamp) PFX_TRI(1, 1, 0);
+        else PFX_TRI(0, 1, 0);
+    } else {
+        if (s->clamp) PFX_TRI(1, 0, 0);
+        else PFX_TRI(0, 0, 0);
+    }
+#undef PFX_TRI
+}
+#endif
+
 /* The clears' inner loop (lux__fill32_simd): words w[0 .. k - 1] set to v, two vectors a step;
  * returns k. */
 ATTR static size_t PFX(fill)(uint32_t *w, size_t n, uint32_t v)

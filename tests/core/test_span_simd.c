@@ -172,12 +172,98 @@ static void test_span_dispatch(void **state)
     assert_true(done == 0 || done == 2);
 }
 
+/* lux__tri_rgba_simd against its contract: pixel x0 + i of row r (i below the box's width) is
+ * drawn, as the one-pixel span of the model with every plane stepped i pixels and r rows, exactly
+ * where all three edge functions e + i ea + r eb are >= 0 (32-bit values); nothing else changes.
+ * Random boxes up to 16 x 32 pixels with random edges, planes and stored depths, each mode. */
+#define TRI_ROWS 34
+static void test_triangle(void **state)
+{
+    (void)state;
+    enum { STRIDE = N + 8 };
+    static uint8_t color[TRI_ROWS][4 * STRIDE], want_color[TRI_ROWS][4 * STRIDE];
+    static uint32_t depth[TRI_ROWS][STRIDE], want_depth[TRI_ROWS][STRIDE];
+    int drawn = 0, skipped = 0;
+    for (int iter = 0; iter < 6000; iter++) {
+        lux__tri_rgba t;
+        int with_depth = iter % 5 != 0;
+        /* the planes and modes of a random span, then a box of it */
+        random_span(&t.span, color[0], depth[0], with_depth);
+        for (int r = 0; r < TRI_ROWS; r++) {
+            for (int x = 0; x < STRIDE; x++) {
+                uint32_t v = next();
+                depth[r][x] = (v & 7u) == 0 ? 0xffffffffu : (v & 7u) == 1 ? 0u : next() % (LUX__Z_ONE + 1u);
+            }
+            for (int x = 0; x < 4 * STRIDE; x++) color[r][x] = (uint8_t)next();
+        }
+        int width = 1 + (int)(next() % 16u);
+        t.span.x0 = (int)(next() % (uint32_t)(N - 16));
+        t.span.x1 = t.span.x0 + width;
+        t.rows = 1 + (int)(next() % 32u);
+        t.color = color[1];
+        t.depth = with_depth ? depth[1] : NULL;
+        t.color_stride = sizeof color[0];
+        t.depth_stride = sizeof depth[0];
+        for (int k = 0; k < 3; k++) {
+            t.e[k] = (int32_t)(next() % (1u << 26)) - (1 << 25);
+            t.ea[k] = (int32_t)(next() % (1u << 22)) - (1 << 21);
+            t.eb[k] = (int32_t)(next() % (1u << 22)) - (1 << 21);
+        }
+        t.zy = next() % (1u << 24) - (1u << 23);
+        for (int k = 0; k < 4; k++) t.cy[k] = t.span.clamp ? next() % (8u << 16) - (4u << 16) : next() % 4096u - 2048u;
+        t.qy = next() % (1u << 22) - (1u << 21);
+        t.p1y = next() % (1u << 21) - (1u << 20);
+        t.p2y = next() % (1u << 21) - (1u << 20);
+        memcpy(want_color, color, sizeof color);
+        memcpy(want_depth, depth, sizeof depth);
+        if (!lux__tri_rgba_simd(&t)) {
+            skipped++;
+            assert_memory_equal(color, want_color, sizeof color);
+            continue;
+        }
+        for (int r = 0; r < t.rows; r++)
+            for (int i = 0; i < width; i++) {
+                uint32_t ui = (uint32_t)i, ur = (uint32_t)r;
+                int32_t e0 = (int32_t)((uint32_t)t.e[0] + ui * (uint32_t)t.ea[0] + ur * (uint32_t)t.eb[0]);
+                int32_t e1 = (int32_t)((uint32_t)t.e[1] + ui * (uint32_t)t.ea[1] + ur * (uint32_t)t.eb[1]);
+                int32_t e2 = (int32_t)((uint32_t)t.e[2] + ui * (uint32_t)t.ea[2] + ur * (uint32_t)t.eb[2]);
+                if (e0 < 0 || e1 < 0 || e2 < 0) continue;
+                lux__span_rgba m = t.span;
+                m.x0 = t.span.x0 + i;
+                m.color = want_color[1 + r];
+                m.depth = with_depth ? want_depth[1 + r] : NULL;
+                m.z = t.span.z + ui * t.span.gz + ur * t.zy;
+                for (int k = 0; k < 4; k++) m.c[k] = t.span.c[k] + ui * t.span.g[k] + ur * t.cy[k];
+                m.q = t.span.q + ui * t.span.gq + ur * t.qy;
+                m.p1 = t.span.p1 + ui * t.span.gp1 + ur * t.p1y;
+                m.p2 = t.span.p2 + ui * t.span.gp2 + ur * t.p2y;
+                /* model_span steps from x0; a span of one pixel is the pixel itself */
+                m.x0 = 0;
+                m.color += 4 * (t.span.x0 + i);
+                if (m.depth) m.depth += t.span.x0 + i;
+                model_span(&m, 1);
+                drawn++;
+            }
+        if (memcmp(color, want_color, sizeof color) != 0 || memcmp(depth, want_depth, sizeof depth) != 0) {
+            fprintf(stderr, "iter %d: box x %d + %d, %d rows, clamp %d le %u depth %d persp %d\n", iter, t.span.x0,
+                    width, t.rows, t.span.clamp, t.span.le, with_depth, t.span.persp);
+            fail();
+        }
+    }
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(LUX_NO_SIMD)
+    if (__builtin_cpu_supports("avx2")) assert_int_equal(skipped, 0);
+#endif
+    /* (else every call declined: nothing may change, which the loop checked) */
+    if (skipped == 0) assert_true(drawn > 10000);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_span_4_lanes),
         cmocka_unit_test(test_span_8_lanes),
         cmocka_unit_test(test_span_dispatch),
+        cmocka_unit_test(test_triangle),
     };
     return cmocka_run_group_tests_name("span_simd", tests, NULL, NULL);
 }
