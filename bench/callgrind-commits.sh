@@ -5,9 +5,9 @@
 # (Ir(3 frames) - Ir(1 frame)) / 2, on:
 #   S1 float, 1 thread; S1 fixed, 1 thread; S2 float, 2 threads (all threads' instructions, so
 #   the work that threading adds counts); S3 float, 1 thread.
-# Deterministic, so it may run beside other work. Rows go to $BUILD/cgc/rows.tsv (one line per
-# commit, kept between runs); bench/optimisations.md is then rewritten from them, and bench/run.py
-# puts that file at the end of bench/results.md.
+# Deterministic, so it may run beside other work. bench/optimisations.md keeps its rows: the
+# commits measured now get theirs (replacing an earlier row of the same commit) after them; the
+# counts are cached in $BUILD/cgc/. bench/run.py puts that file at the end of bench/results.md.
 #
 #   sh bench/callgrind-commits.sh COMMIT...      (e.g. $(git rev-list --reverse A..B))
 set -eu
@@ -40,8 +40,10 @@ counts() {
   cat "$work/counts-$c"
 }
 
+measured=""
 for commit in "$@"; do
   c=$(git -C "$repo" rev-parse --short=7 "$commit")
+  measured="$measured $c"
   p=$(git -C "$repo" rev-parse --short=7 "$commit^")
   echo "callgrind-commits: $c (parent $p)" >&2
   before=$(counts "$p")
@@ -69,10 +71,11 @@ out=$repo/bench/optimisations.md
   echo
   echo "| commit | date | change | S1 float 1t | S1 fixed 1t | S2 float 2t | S3 float 1t |"
   echo "|---|---|---|---|---|---|---|"
-  awk -F '\t' '
+  kept_rows "$out" "$measured"
+  awk -F '\t' -v measured=" $measured " '
     function cell(a, b) { if (a == b) return sprintf("%.2f M (same)", a / 1e6)
                           return sprintf("%.2f -> %.2f M (%+.1f%%)", a / 1e6, b / 1e6, 100 * (b - a) / a) }
-    { split($4, x, " "); split($5, y, " ")
+    index(measured, " " $1 " ") { split($4, x, " "); split($5, y, " ")
       printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, cell(x[1], y[1]), cell(x[2], y[2]), cell(x[3], y[3]), cell(x[4], y[4]) }' "$rows"
 } >"$out.tmp"
 mv "$out.tmp" "$out"

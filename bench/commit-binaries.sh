@@ -17,3 +17,13 @@ binary() {
   fi
   echo "$work/bin-$c"
 }
+
+# The table rows already in file $1 (the committed table: earlier rows are kept there, not only
+# in $work, which a fresh clone lacks), less those of the commits in $2 (measured again now).
+kept_rows() {
+  [ -f "$1" ] || return 0
+  grep '^| [0-9a-f]\{7,\} |' "$1" | while IFS= read -r line; do
+    c=$(printf '%s\n' "$line" | cut -d'|' -f2 | tr -d ' ')
+    case " $2 " in *" $c "*) ;; *) printf '%s\n' "$line" ;; esac
+  done
+}

@@ -6,8 +6,8 @@
 # times each (default 5), on S1 float, S2 float, S4 float and S2 fixed with 2 threads, each run
 # about half a second; a cell is the median frames/s of each side. Taking turns cancels slow drift
 # of the machine; a busy machine still spoils a row (`uptime` is printed): run it on a quiet one.
-# Rows go to $BUILD/cgc/wall.tsv (kept between runs); bench/wallclock.md is rewritten from them and
-# bench/run.py puts it at the end of bench/results.md.
+# bench/wallclock.md keeps its rows: the commits measured now get theirs (replacing an earlier row
+# of the same commit) after them. bench/run.py puts it at the end of bench/results.md.
 #
 #   sh bench/wallclock-commits.sh COMMIT...
 set -eu
@@ -39,8 +39,10 @@ pair() { # before-binary after-binary scene frames args...
   echo "$(median <"$work/wall-a") $(median <"$work/wall-b")"
 }
 
+measured=""
 for commit in "$@"; do
   c=$(git -C "$repo" rev-parse --short=7 "$commit")
+  measured="$measured $c"
   p=$(git -C "$repo" rev-parse --short=7 "$commit^")
   pb=$(binary "$p"); cb=$(binary "$c")
   echo "wallclock-commits: $c (parent $p); $(uptime)" >&2
@@ -67,9 +69,10 @@ out=$repo/bench/wallclock.md
   echo
   echo "| commit | date | change | S1 float 2t | S2 float 2t | S4 float 2t | S2 fixed 2t |"
   echo "|---|---|---|---|---|---|---|"
-  awk -F '\t' '
+  kept_rows "$out" "$measured"
+  awk -F '\t' -v measured=" $measured " '
     function cell(a, b) { return sprintf("%.0f -> %.0f (%+.1f%%)", a, b, 100 * (b - a) / a) }
-    { split($4, x, " ")
+    index(measured, " " $1 " ") { split($4, x, " ")
       printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, cell(x[1], x[2]), cell(x[3], x[4]), cell(x[5], x[6]), cell(x[7], x[8]) }' "$rows"
 } >"$out.tmp"
 mv "$out.tmp" "$out"
