@@ -390,7 +390,10 @@ lux_status lux_finish(lux_context *ctx);
  * failing getter writes nothing; between lux_begin and lux_end only vertex attributes, materials
  * and lux_end are taken, every other call, getters included, sets LUX_INVALID_OPERATION)
  * ------------------------------------------------------------------------------------------- */
-lux_enum lux_get_error(lux_context *ctx);        /* returns and clears the error */
+/* Returns and clears the error. It answers between lux_begin and lux_end too, where GL makes
+ * glGetError itself an INVALID_OPERATION (Mesa records it and returns 0): lux keeps the errors of
+ * the calls inside a primitive readable where they happen, and a GL program never asks there. */
+lux_enum lux_get_error(lux_context *ctx);
 const char *lux_error_string(lux_enum error);    /* "invalid enum", ... */
 
 /* ---------------------------------------------------------------------------------------------
