@@ -874,6 +874,7 @@ static int small_simd(const span_ctx *s, const lux__rtri *t, int x0, int x1, int
     r.color_stride = (size_t)tg->color_stride;
     r.depth_stride = (size_t)tg->depth_stride;
     r.rows = y1 - y0;
+    r.x_limit = tg->x1;
     lux__span_rgba *v = &r.span;
     int32_t di = x0 - s->i_ref, dr = y0 - s->r_ref;
     v->color = NULL; v->depth = NULL; v->x0 = x0; v->x1 = x1;

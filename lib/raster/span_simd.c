@@ -76,16 +76,29 @@ int lux__span_rgba_simd_lanes(const lux__span_rgba *s, int lanes)
     return 0;
 }
 
+int lux__tri_rgba_simd_lanes(const lux__tri_rgba *t, int lanes)
+{
+#ifdef LUX__SPAN_SIMD
+#if defined(__x86_64__)
+    if (lanes == 8 && __builtin_cpu_supports("avx2")) return span_avx2_tri(t);
+#endif
+    if (lanes == 4) return span_w4_tri(t);
+#endif
+    (void)t; (void)lanes;
+    return 0;
+}
+
 int lux__tri_rgba_simd(const lux__tri_rgba *t)
 {
-#if defined(LUX__SPAN_SIMD) && defined(__x86_64__)
-    if (__builtin_cpu_supports("avx2")) {
-        span_avx2_tri(t);
-        return 1;
-    }
+#ifdef LUX__SPAN_SIMD
+#if defined(__x86_64__)
+    if (__builtin_cpu_supports("avx2")) return span_avx2_tri(t);
 #endif
+    return span_w4_tri(t);
+#else
     (void)t;
     return 0;
+#endif
 }
 
 int lux__span_rgba_simd(const lux__span_rgba *s)

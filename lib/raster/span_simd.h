@@ -51,13 +51,18 @@ typedef struct lux__tri_rgba {
     uint32_t *depth;              /* the same in the depth buffer, or NULL: no depth test */
     size_t color_stride, depth_stride; /* bytes from a row to the next */
     int rows;
+    int x_limit;                  /* the target's right end: 4-lane code draws whole blocks before it */
     int32_t e[3], ea[3], eb[3];   /* edge functions at (x0, first row), their steps a pixel, a row */
     lux__span_rgba span;
     uint32_t zy, cy[4], qy, p1y, p2y; /* the planes' steps a row */
 } lux__tri_rgba;
 
-/* 1 when drawn (AVX2), 0 without touching anything: the caller draws the triangle. */
+/* 1 when drawn, 0 without touching anything: the caller draws the triangle. AVX2 draws boxes up
+ * to 16 pixels wide by masked loads and stores; the 4-lane code (SSE2, NEON) boxes up to 8 wide
+ * whose blocks end inside the target (writing the dead lanes' bytes back unchanged). */
 int lux__tri_rgba_simd(const lux__tri_rgba *t);
+/* The same with a given number of lanes (8: AVX2 where the CPU has it; 4), for the tests. */
+int lux__tri_rgba_simd_lanes(const lux__tri_rgba *t, int lanes);
 
 /* Words w[0 .. k - 1] set to v, k <= n a multiple of the vector size (the clears' inner loop);
  * returns k (0 where there is no vector code). */

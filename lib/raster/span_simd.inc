@@ -24,8 +24,10 @@ typedef struct PFX(fixed) {
 } PFX(fixed);
 
 /* One block of pixels. live: the lanes inside the span (all of them but in the last part block,
- * where `tail` is 1 and memory is reached through the masked loads and stores only). The mode
- * arguments are constants at every call, so each combination compiles to its own code. */
+ * where `tail` is 1 and memory is reached through the masked loads and stores only; `tail` 2:
+ * some lanes dead, whole-vector loads and stores that write the dead lanes' bytes back as they
+ * were, for a block the caller knows lies inside its target). The mode arguments are constants
+ * at every call, so each combination compiles to its own code. */
 ATTR static inline __attribute__((always_inline)) void PFX(block)(const PFX(fixed) *s, const PFX(lanes) *v,
                                                                     int x, PFX(vu) live, const int tail,
                                                                     const int clamp, const int with_depth,
@@ -48,7 +50,7 @@ ATTR static inline __attribute__((always_inline)) void PFX(block)(const PFX(fixe
         }
         vu stored;
 #ifdef MASKLOAD
-        if (tail) stored = (vu)MASKLOAD(s->depth + x, live);
+        if (tail == 1) stored = (vu)MASKLOAD(s->depth + x, live);
         else
 #endif
             memcpy(&stored, s->depth + x, sizeof stored);
@@ -59,7 +61,7 @@ ATTR static inline __attribute__((always_inline)) void PFX(block)(const PFX(fixe
         if (pass == 0) return;
         if (pass != all) zz = (zz & pass_v) | (stored & ~pass_v);
 #ifdef MASKSTORE
-        if (tail) MASKSTORE(s->depth + x, pass_v, zz);
+        if (tail == 1) MASKSTORE(s->depth + x, pass_v, zz);
         else
 #endif
             memcpy(s->depth + x, &zz, sizeof zz);
@@ -113,7 +115,7 @@ ATTR static inline __attribute__((always_inline)) void PFX(block)(const PFX(fixe
     }
     uint8_t *p = s->color + 4 * (size_t)x;
 #ifdef MASKSTORE
-    if (tail) {
+    if (tail == 1) {
         MASKSTORE((uint32_t *)(void *)p, pass_v, px);
         return;
     }
@@ -183,14 +185,13 @@ ATTR static inline __attribute__((always_inline)) int PFX(loop)(const lux__span_
     return x - s->x0;
 }
 
-#ifdef MASKSTORE
 /* A small triangle for one combination of the modes (lux__tri_rgba_simd): row by row, the box's
  * pixels in the lanes of one block (or of two: `two`), live where covered and inside the box,
  * through the masked block. (Up to four blocks in arrays measured 2% slower on S1, and boxes
  * wider than two blocks gained nothing.) */
 ATTR static inline __attribute__((always_inline)) void PFX(tri_loop)(const lux__tri_rgba *t, const int two,
-                                                                       const int clamp, const int with_depth,
-                                                                       const int persp)
+                                                                       const int tail, const int clamp,
+                                                                       const int with_depth, const int persp)
 {
     typedef PFX(vu) vu;
     typedef PFX(vs) vs;
@@ -230,10 +231,10 @@ ATTR static inline __attribute__((always_inline)) void PFX(tri_loop)(const lux__
     const int32_t ew0 = t->ea[0] * W, ew1 = t->ea[1] * W, ew2 = t->ea[2] * W;
     for (int row = 0; row < t->rows; row++) {
         vs in = ~((e0 | e1 | e2) >> 31) & inside0;
-        if (MASK(in)) PFX(block)(&f, &v[0], s->x0, (vu)in, 1, clamp, with_depth, persp);
+        if (MASK(in)) PFX(block)(&f, &v[0], s->x0, (vu)in, tail, clamp, with_depth, persp);
         if (two) {
             in = ~(((e0 + ew0) | (e1 + ew1) | (e2 + ew2)) >> 31) & inside1;
-            if (MASK(in)) PFX(block)(&f, &v[1], s->x0 + W, (vu)in, 1, clamp, with_depth, persp);
+            if (MASK(in)) PFX(block)(&f, &v[1], s->x0 + W, (vu)in, tail, clamp, with_depth, persp);
         }
         e0 += t->eb[0]; e1 += t->eb[1]; e2 += t->eb[2];
         for (int h = 0; h <= two; h++) {
@@ -249,12 +250,21 @@ ATTR static inline __attribute__((always_inline)) void PFX(tri_loop)(const lux__
     }
 }
 
-ATTR static void PFX(tri)(const lux__tri_rgba *t)
+/* With masked loads and stores, boxes up to two blocks wide; without, the same through whole
+ * blocks when they lie inside the target (t->x_limit), else 0: the caller draws the triangle. */
+ATTR static int PFX(tri)(const lux__tri_rgba *t)
 {
     const lux__span_rgba *s = &t->span;
-    const int two = s->x1 - s->x0 > W;
+    const int width = s->x1 - s->x0, two = width > W;
+    if (width > 2 * W) return 0;
+#ifdef MASKSTORE
+    const int tail = 1;
+#else
+    const int tail = 2;
+    if (s->x0 + (two ? 2 * W : W) > t->x_limit) return 0;
+#endif
 #define PFX_TRI(c, d, p) \
-    do { if (two) PFX(tri_loop)(t, 1, c, d, p); else PFX(tri_loop)(t, 0, c, d, p); } while (0)
+    do { if (two) PFX(tri_loop)(t, 1, tail, c, d, p); else PFX(tri_loop)(t, 0, tail, c, d, p); } while (0)
     if (s->persp) {
         if (t->depth) PFX_TRI(1, 1, 1);
         else PFX_TRI(1, 0, 1);
@@ -266,8 +276,8 @@ ATTR static void PFX(tri)(const lux__tri_rgba *t)
         else PFX_TRI(0, 0, 0);
     }
 #undef PFX_TRI
+    return 1;
 }
-#endif
 
 /* The clears' inner loop (lux__fill32_simd): words w[0 .. k - 1] set to v, two vectors a step;
  * returns k. */

@@ -174,12 +174,13 @@ static void test_span_dispatch(void **state)
 
 /* lux__tri_rgba_simd against its contract: pixel x0 + i of row r (i below the box's width) is
  * drawn, as the one-pixel span of the model with every plane stepped i pixels and r rows, exactly
- * where all three edge functions e + i ea + r eb are >= 0 (32-bit values); nothing else changes.
- * Random boxes up to 16 x 32 pixels with random edges, planes and stored depths, each mode. */
+ * where all three edge functions e + i ea + r eb are >= 0 (32-bit values); nothing else changes,
+ * not even a dead lane's bytes that the 4-lane code writes back. Random boxes up to 16 x 32
+ * pixels with random edges, planes, stored depths and target ends, each mode, both widths: 8
+ * lanes (AVX2) draw every box, 4 lanes those up to 8 wide whose blocks end inside the target. */
 #define TRI_ROWS 34
-static void test_triangle(void **state)
+static void check_triangles(int lanes)
 {
-    (void)state;
     enum { STRIDE = N + 8 };
     static uint8_t color[TRI_ROWS][4 * STRIDE], want_color[TRI_ROWS][4 * STRIDE];
     static uint32_t depth[TRI_ROWS][STRIDE], want_depth[TRI_ROWS][STRIDE];
@@ -200,6 +201,7 @@ static void test_triangle(void **state)
         t.span.x0 = (int)(next() % (uint32_t)(N - 16));
         t.span.x1 = t.span.x0 + width;
         t.rows = 1 + (int)(next() % 32u);
+        t.x_limit = t.span.x1 + (int)(next() % 12u);
         t.color = color[1];
         t.depth = with_depth ? depth[1] : NULL;
         t.color_stride = sizeof color[0];
@@ -216,11 +218,18 @@ static void test_triangle(void **state)
         t.p2y = next() % (1u << 21) - (1u << 20);
         memcpy(want_color, color, sizeof color);
         memcpy(want_depth, depth, sizeof depth);
-        if (!lux__tri_rgba_simd(&t)) {
+        int blocks = width > lanes ? 2 : 1;
+        if (!lux__tri_rgba_simd_lanes(&t, lanes)) {
             skipped++;
             assert_memory_equal(color, want_color, sizeof color);
+            assert_memory_equal(depth, want_depth, sizeof depth);
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__aarch64__)) && !defined(LUX_NO_SIMD)
+            /* declined only past two blocks, or (4 lanes) when its blocks would pass the target */
+            if (lanes == 4) assert_true(width > 8 || t.span.x0 + 4 * blocks > t.x_limit);
+#endif
             continue;
         }
+        if (lanes == 4) assert_true(width <= 8 && t.span.x0 + 4 * blocks <= t.x_limit);
         for (int r = 0; r < t.rows; r++)
             for (int i = 0; i < width; i++) {
                 uint32_t ui = (uint32_t)i, ur = (uint32_t)r;
@@ -250,12 +259,17 @@ static void test_triangle(void **state)
             fail();
         }
     }
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(LUX_NO_SIMD)
-    if (__builtin_cpu_supports("avx2")) assert_int_equal(skipped, 0);
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__aarch64__)) && !defined(LUX_NO_SIMD)
+#if defined(__x86_64__)
+    if (lanes == 8 && __builtin_cpu_supports("avx2")) assert_int_equal(skipped, 0);
 #endif
-    /* (else every call declined: nothing may change, which the loop checked) */
-    if (skipped == 0) assert_true(drawn > 10000);
+    if (lanes == 4) assert_true(drawn > 5000 && skipped > 0);
+#endif
+    (void)drawn;
 }
+
+static void test_triangle_8_lanes(void **state) { (void)state; check_triangles(8); }
+static void test_triangle_4_lanes(void **state) { (void)state; check_triangles(4); }
 
 int main(void)
 {
@@ -263,7 +277,8 @@ int main(void)
         cmocka_unit_test(test_span_4_lanes),
         cmocka_unit_test(test_span_8_lanes),
         cmocka_unit_test(test_span_dispatch),
-        cmocka_unit_test(test_triangle),
+        cmocka_unit_test(test_triangle_8_lanes),
+        cmocka_unit_test(test_triangle_4_lanes),
     };
     return cmocka_run_group_tests_name("span_simd", tests, NULL, NULL);
 }
