@@ -119,7 +119,11 @@ static int fw_scene_setup(lux_context **out, fw_hash *hash, size_t work_size)
 
     desc.width = FW_WIDTH;
     desc.height = FW_HEIGHT;
+#ifdef FW_SCENE_NUMERIC
+    desc.numeric = FW_SCENE_NUMERIC; /* the same scene in float (its x calls converted on entry) */
+#else
     desc.numeric = LUX_FIXED;
+#endif
     desc.format = LUX_RGB565;
     desc.color = fw_color_band;
     desc.depth_format = LUX_DEPTH16;
