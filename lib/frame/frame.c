@@ -512,9 +512,57 @@ static void replay_bin(const bins *b, const lux__target *t, int index, carry *c)
     }
 }
 
-static void tile_job(void *arg, int index)
+/* Records in bin i (what a tile costs, roughly) */
+static uint32_t bin_records_in(const bins *b, int i)
 {
-    const bins *b = (const bins *)arg;
+    if (!b->entry) return 0;
+#if !defined(__OPTIMIZE_SIZE__)
+    if (!b->start) {
+        uint32_t n = 0, first = 0;
+        for (int q = 0; q < b->ranges; q++) {
+            n += b->end[(size_t)q * b->stride + (size_t)i] - (first + (uint32_t)i * b->len[q]);
+            first += (uint32_t)b->count * b->len[q];
+        }
+        return n;
+    }
+#endif
+    return b->start[i + 1] - b->start[i];
+}
+
+/* Which tiles each thread takes (the runner gives thread t the jobs t, t + T, ...): tile = job
+ * (interleaved), or thread t's k tiles as one run of rows, t k .. t k + k - 1 ("halves" on two
+ * threads), chosen when their records split no worse between the threads. Interleaved tiles
+ * balance a frame whose records crowd into one half (S1's bunny: runs cost it 4%); the runs are
+ * faster where the records spread evenly (S3's full-screen quads: +7.6%, each thread's rows one
+ * stretch of memory), the same elsewhere (S1, S2, S4 within 0.4%, interleaved, 2 threads). */
+static int tile_order(const bins *b, int threads)
+{
+    int k = b->count / threads;
+    if (threads < 2 || k < 2 || k * threads != b->count || !b->entry) return 0;
+    uint32_t inter = 0, runs = 0;
+    for (int t = 0; t < threads; t++) {
+        uint32_t a = 0, c = 0;
+        for (int j = 0; j < k; j++) {
+            a += bin_records_in(b, t + threads * j);
+            c += bin_records_in(b, t * k + j);
+        }
+        inter = a > inter ? a : inter;
+        runs = c > runs ? c : runs;
+    }
+    return runs <= inter;
+}
+
+typedef struct tile_batch {
+    const bins *b;
+    int halves, threads;
+} tile_batch;
+
+static void tile_job(void *arg, int job)
+{
+    const tile_batch *p = (const tile_batch *)arg;
+    const bins *b = p->b;
+    int k = b->count / p->threads;
+    int index = p->halves ? (job % p->threads) * k + job / p->threads : job;
     lux__target t = b->ctx->full;
     t.y0 = index * b->rows;
     t.y1 = t.y0 + b->rows < b->ctx->desc.height ? t.y0 + b->rows : b->ctx->desc.height;
@@ -648,7 +696,9 @@ lux_status lux_finish(lux_context *ctx)
         int tiles = (d->height + rows - 1) / rows;
         bins b;
         bin_frame(ctx, &b, rows, tiles);
-        lux__run_jobs(ctx, tile_job, &b, tiles);
+        tile_batch tb = {&b, 0, lux__threads(ctx)};
+        tb.halves = tile_order(&b, tb.threads);
+        lux__run_jobs(ctx, tile_job, &tb, tiles);
         lux__work_return(ctx);
         flush(ctx, 0, d->height, ctx->full.color);
     }

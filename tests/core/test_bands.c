@@ -485,6 +485,73 @@ static void test_tiles_divide_among_threads(void **state)
         }
 }
 
+/* Which tile each job of the tile batch draws (tile_order in lib/frame/frame.c): a runner that
+ * claims `threads` threads runs the batch's jobs one by one, each into a colour buffer filled with
+ * a sentinel, and reads back which rows it wrote. With the records spread evenly (a clear alone)
+ * thread t (jobs t, t + T, ...) takes its tiles as one run of rows; with the records in the top
+ * half, interleaved tiles (tile = job), which split them better between the threads. */
+#define ORDER_ROWS 480
+static uint32_t order_color[ORDER_ROWS * 4];
+static int order_tile_of_job[16], order_jobs;
+static void jobs_tile_rows(void *runner, lux_job_fn fn, void *arg, int count)
+{
+    (void)runner;
+    order_jobs = count;
+    for (int j = 0; j < count; j++) {
+        for (size_t i = 0; i < sizeof order_color / sizeof order_color[0]; i++) order_color[i] = 0xababababu;
+        fn(arg, j);
+        int first = -1;
+        for (int r = 0; r < ORDER_ROWS && first < 0; r++)
+            if (order_color[4 * r] != 0xababababu) first = r;
+        order_tile_of_job[j < 16 ? j : 15] = first;
+    }
+}
+
+static void test_tile_order(void **state)
+{
+    static uint32_t depth[ORDER_ROWS * 4];
+    (void)state;
+    for (int threads = 2; threads <= 3; threads++)
+        for (int top = 0; top <= 1; top++) {
+            lux_desc d = base_desc(LUX_RGBA8888, order_color, depth, NULL);
+            d.width = 4;
+            d.height = ORDER_ROWS;
+            d.flush = NULL;
+            d.jobs.run = jobs_tile_rows;
+            d.jobs.threads = threads;
+            d.work_size = lux_work_size(&d, 64);
+            void *work = malloc(d.work_size);
+            assert_non_null(work);
+            d.work = work;
+            lux_context *ctx = NULL;
+            assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+            lux_viewport(ctx, 0, 0, 4, ORDER_ROWS);
+            lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
+            if (top) { /* 30 thin triangles across the top half (window y runs up: y > 0 is the top) */
+                lux_begin(ctx, LUX_TRIANGLES);
+                for (int i = 0; i < 30; i++) {
+                    float y = 0.05f + 0.03f * (float)i;
+                    lux_vertex3f(ctx, -1, y, 0);
+                    lux_vertex3f(ctx, 1, y, 0);
+                    lux_vertex3f(ctx, 0, y + 0.02f, 0);
+                }
+                lux_end(ctx);
+            }
+            order_jobs = 0;
+            assert_int_equal(lux_finish(ctx), LUX_OK);
+            free(work);
+            int tiles = order_jobs, k = tiles / threads, rows = ORDER_ROWS / tiles;
+            if (tiles < 2 * threads || tiles % threads != 0 || ORDER_ROWS % tiles != 0)
+                fail_msg("%d threads: %d tile jobs", threads, tiles);
+            for (int j = 0; j < tiles; j++) {
+                int want = top ? j : (j % threads) * k + j / threads;
+                if (order_tile_of_job[j] != want * rows)
+                    fail_msg("%d threads, records %s: job %d drew from row %d, not tile %d's row %d", threads,
+                             top ? "in the top half" : "spread evenly", j, order_tile_of_job[j], want, want * rows);
+            }
+        }
+}
+
 /* The figures documented in <lux/lux.h>: lux_work_size = LUX_RECORD_BYTES t + 16; colour and
  * depth buffers hold band_rows rows. */
 static void test_memory_figures(void **state)
@@ -705,6 +772,7 @@ static void test_job_parts(void **state)
 static const struct CMUnitTest tests[] = {
     T(test_job_parts),
     T(test_tiles_many_records),
+    T(test_tile_order),
     T(test_bands_identical),
     T(test_bands_carry_setups),
     T(test_bands_in_flight),
