@@ -64,7 +64,10 @@ out=$repo/bench/wallclock.md
   echo "each run about half a second; median frames/s of each side, measured on the day given."
   echo "On this shared VM, whose speed drifts by up to 1.5x within minutes, a row scatters by about"
   echo "5% either way (compare the rows' absolute values): the commit messages give the alternating"
-  echo "runs made when each change was written, usually on a quieter machine."
+  echo "runs made when each change was written, usually on a quieter machine. One cached binary ran"
+  echo "S2 fixed 28% slower than a byte-identical copy of itself in another file (where the page"
+  echo "cache put its code, not the code): a row far off the others is measured again from fresh"
+  echo "builds (delete \$BUILD/cgc/bin-*)."
   echo "Each cell: before -> after (change)."
   echo
   echo "| commit | date | change | S1 float 2t | S2 float 2t | S4 float 2t | S2 fixed 2t |"
