@@ -640,6 +640,22 @@ LUX__ALWAYS_INLINE void fast_store(uint8_t *crow, int x, unsigned r, unsigned g,
     }
 }
 
+/* The vector code's planes at pixel (i_ref + di, r_ref + dr) and their steps a pixel: perspective
+ * weights and persp_level's colour terms, or the affine colour planes; with le and the modes. */
+LUX__ALWAYS_INLINE void span_planes(lux__span_rgba *v, const span_ctx *s, int32_t di, int32_t dr, const int clamp,
+                                    const int persp)
+{
+    v->z = plane_at(&s->z, di, dr); v->gz = (uint32_t)s->z.gx;
+    v->le = s->func == 3; v->clamp = clamp; v->persp = persp;
+    if (persp) {
+        v->q = plane_at(&s->q, di, dr); v->p1 = plane_at(&s->p1, di, dr); v->p2 = plane_at(&s->p2, di, dr);
+        v->gq = (uint32_t)s->q.gx; v->gp1 = (uint32_t)s->p1.gx; v->gp2 = (uint32_t)s->p2.gx;
+        for (int k = 0; k < 4; k++) { v->base[k] = s->pbase[k]; v->d1[k] = s->pd1[k]; v->d2[k] = s->pd2[k]; }
+    } else {
+        for (int k = 0; k < 4; k++) { v->c[k] = plane_at(&s->c[k], di, dr); v->g[k] = (uint32_t)s->c[k].gx; }
+    }
+}
+
 /* The common cases in loops of their own: RGBA8888 or RGB565 (either byte order), 16- or 32-bit
  * depth LESS or LEQUAL and written (or no depth test), affine or (`persp`) perspective-correct
  * colours; spans too short for a vector block skip its set-up. `clamp` is 0 when the
@@ -657,15 +673,7 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
     if (LUX__SPAN_SIMD_HOST && format == LUX_RGBA8888 && !d16 && x1 - x0 >= 2) { /* the host's vector unit */
         lux__span_rgba v;
         v.color = crow; v.depth = z32; v.x0 = x0; v.x1 = x1;
-        v.z = plane_at(&s->z, di, dr); v.gz = (uint32_t)s->z.gx;
-        v.le = s->func == 3; v.clamp = clamp; v.persp = persp;
-        if (persp) {
-            v.q = plane_at(&s->q, di, dr); v.p1 = plane_at(&s->p1, di, dr); v.p2 = plane_at(&s->p2, di, dr);
-            v.gq = (uint32_t)s->q.gx; v.gp1 = (uint32_t)s->p1.gx; v.gp2 = (uint32_t)s->p2.gx;
-            for (int k = 0; k < 4; k++) { v.base[k] = s->pbase[k]; v.d1[k] = s->pd1[k]; v.d2[k] = s->pd2[k]; }
-        } else {
-            for (int k = 0; k < 4; k++) { v.c[k] = plane_at(&s->c[k], di, dr); v.g[k] = (uint32_t)s->c[k].gx; }
-        }
+        span_planes(&v, s, di, dr, clamp, persp);
         int done = lux__span_rgba_simd(&v);
         if (done == x1 - x0) return; /* the whole span (AVX2): no scalar planes to set up */
         x0 += done; di += done;
@@ -757,6 +765,16 @@ LUX__INLINE_FAST span_fn span_choose(const span_ctx *s)
     return span_none;
 }
 
+/* Whether an edge function E = rowk at a box's corner, stepped by ea SUB a pixel and eb SUB a row
+ * (edge_coeffs), stays within 32 bits over a box of up to 32 x 32 pixels: with |E| < 2^29 at the
+ * corner and steps below 2^24, every value stays below 2^29 + 2 x 2^24 x 32 < 2^31. Checked
+ * without a product (a 64-bit multiply is a library call on a Cortex-M0). */
+LUX__ALWAYS_INLINE int edge_fits32(int64_t rowk, int32_t ea, int32_t eb)
+{
+    const uint64_t big = (uint64_t)1 << 29;
+    return (uint64_t)rowk + big < 2 * big && (uint32_t)(ea + 0xffff) < 0x1ffffu && (uint32_t)(eb + 0xffff) < 0x1ffffu;
+}
+
 /* Narrow triangles (most of a dense mesh): the edge functions tested at every pixel of the bounding
  * box cost less than the divisions of the row stepper, and give the same coverage (the same
  * inequalities on the same integers). A row's covered pixels are contiguous (convexity). Where
@@ -786,11 +804,15 @@ LUX__INLINE_FAST void small_rows(const span_ctx *s, const lux__rtri *t, int x0, 
         }
     }
     int64_t a[3], rowk[3], bstep[3];
-    int32_t ea[3], eb[3];
+    /* 32-bit arithmetic where every edge allows it (edge_fits32, a box of up to 32 x 32 pixels):
+     * half the work on a 32-bit core and fewer registers everywhere */
+    int fits = x1 - x0 <= 32 && y1 - y0 <= 32;
     for (int k = 0; k < 3; k++) {
-        edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea[k], &eb[k], &rowk[k]);
-        a[k] = times_sub(ea[k]);
-        bstep[k] = times_sub(eb[k]);
+        int32_t ea, eb;
+        edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea, &eb, &rowk[k]);
+        a[k] = times_sub(ea);
+        bstep[k] = times_sub(eb);
+        fits &= edge_fits32(rowk[k], ea, eb);
     }
 #if NATIVE64
     /* the first and last covered pixels of a row by selects, not branches (where a span starts
@@ -827,15 +849,6 @@ LUX__INLINE_FAST void small_rows(const span_ctx *s, const lux__rtri *t, int x0, 
             }                                                                             \
         }                                                                                 \
     } while (0)
-    /* In a box of up to 32 x 32 pixels (checked below: fits) with |E| < 2^29 at
-     * its corner and steps below 2^24, every edge value stays below 2^29 + 2 x 2^24 x 32 < 2^31:
-     * 32-bit arithmetic, half the work on a 32-bit core and fewer registers everywhere. Checked
-     * without a product (a 64-bit multiply is a library call on a Cortex-M0). */
-    int fits = x1 - x0 <= 32 && y1 - y0 <= 32;
-    const uint64_t big = (uint64_t)1 << 29;
-    for (int k = 0; k < 3; k++) /* |K| < 2^29, |a|, |b| < 2^16 (steps a SUB, b SUB under 2^24) */
-        fits &= (uint64_t)rowk[k] + big < 2 * big && (uint32_t)(ea[k] + 0xffff) < 0x1ffffu &&
-                (uint32_t)(eb[k] + 0xffff) < 0x1ffffu;
     if (fits) SMALL_ROWS(int32_t);
     else SMALL_ROWS(int64_t);
 #undef SMALL_ROWS
@@ -857,14 +870,11 @@ static int small_simd(const span_ctx *s, const lux__rtri *t, int x0, int x1, int
         (with_depth && tg->depth_format == LUX_DEPTH16))
         return 0;
     lux__tri_rgba r;
-    const uint64_t big = (uint64_t)1 << 29;
     for (int k = 0; k < 3; k++) {
         int32_t ea, eb;
         int64_t rowk;
         edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea, &eb, &rowk);
-        /* small_rows' bounds: every value of the box below 2^31 */
-        if (!((uint64_t)rowk + big < 2 * big && (uint32_t)(ea + 0xffff) < 0x1ffffu && (uint32_t)(eb + 0xffff) < 0x1ffffu))
-            return 0;
+        if (!edge_fits32(rowk, ea, eb)) return 0;
         r.e[k] = (int32_t)rowk;
         r.ea[k] = (int32_t)times_sub(ea);
         r.eb[k] = (int32_t)times_sub(eb);
@@ -875,21 +885,12 @@ static int small_simd(const span_ctx *s, const lux__rtri *t, int x0, int x1, int
     r.depth_stride = (size_t)tg->depth_stride;
     r.rows = y1 - y0;
     r.x_limit = tg->x1;
-    lux__span_rgba *v = &r.span;
-    int32_t di = x0 - s->i_ref, dr = y0 - s->r_ref;
-    v->color = NULL; v->depth = NULL; v->x0 = x0; v->x1 = x1;
-    v->z = plane_at(&s->z, di, dr); v->gz = s->z.gx; r.zy = s->z.gy;
-    v->le = s->func == 3;
-    v->persp = s->perspective;
-    v->clamp = s->perspective || !s->in_range; /* span_choose's loops */
-    if (s->perspective) {
-        v->q = plane_at(&s->q, di, dr); v->gq = s->q.gx; r.qy = s->q.gy;
-        v->p1 = plane_at(&s->p1, di, dr); v->gp1 = s->p1.gx; r.p1y = s->p1.gy;
-        v->p2 = plane_at(&s->p2, di, dr); v->gp2 = s->p2.gx; r.p2y = s->p2.gy;
-        for (int k = 0; k < 4; k++) { v->base[k] = s->pbase[k]; v->d1[k] = s->pd1[k]; v->d2[k] = s->pd2[k]; }
-    } else {
-        for (int k = 0; k < 4; k++) { v->c[k] = plane_at(&s->c[k], di, dr); v->g[k] = s->c[k].gx; r.cy[k] = s->c[k].gy; }
-    }
+    r.span.color = NULL; r.span.depth = NULL; r.span.x0 = x0; r.span.x1 = x1;
+    /* span_choose's loops: perspective ones clamp depth, affine ones when not in range */
+    span_planes(&r.span, s, x0 - s->i_ref, y0 - s->r_ref, s->perspective || !s->in_range, s->perspective);
+    r.zy = s->z.gy;
+    if (s->perspective) { r.qy = s->q.gy; r.p1y = s->p1.gy; r.p2y = s->p2.gy; }
+    else for (int k = 0; k < 4; k++) r.cy[k] = s->c[k].gy;
     return lux__tri_rgba_simd(&r);
 }
 #endif

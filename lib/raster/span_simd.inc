@@ -128,6 +128,79 @@ ATTR static inline __attribute__((always_inline)) void PFX(block)(const PFX(fixe
     memcpy(p, &px, sizeof px);
 }
 
+/* The planes at the pixels `at` lanes right of the span's x0 (on the row of its values). Without
+ * the clamp an affine level is ((c + 2^15) >> 16) & 255: the rounding 2^15 is added once here (the
+ * same sum modulo 2^32); with it the clamp comes first. */
+ATTR static inline __attribute__((always_inline)) void PFX(planes_at)(PFX(lanes) *v, const lux__span_rgba *s,
+                                                                        PFX(vu) at, const int clamp, const int persp)
+{
+    const uint32_t round = clamp ? 0u : 0x8000u;
+    v->z = s->z + at * s->gz;
+    if (persp) { /* the affine colours are not set */
+        v->q = s->q + at * s->gq;
+        v->p1 = s->p1 + at * s->gp1;
+        v->p2 = s->p2 + at * s->gp2;
+    } else {
+        v->c0 = (s->c[0] + round) + at * s->g[0];
+        v->c1 = (s->c[1] + round) + at * s->g[1];
+        v->c2 = (s->c[2] + round) + at * s->g[2];
+        v->c3 = (s->c[3] + round) + at * s->g[3];
+    }
+}
+
+/* A step of every plane, n pixels right and r rows down (t: the rows' steps), taken once into a
+ * local: the pixel stores might alias the span's fields, so the loops must not read them */
+typedef struct PFX(steps) {
+    uint32_t z, c[4], q, p1, p2;
+} PFX(steps);
+ATTR static inline __attribute__((always_inline)) PFX(steps) PFX(steps_of)(const lux__span_rgba *s, const lux__tri_rgba *t,
+                                                                              uint32_t n, uint32_t r, const int persp)
+{
+    PFX(steps) st = {0, {0, 0, 0, 0}, 0, 0, 0};
+    st.z = s->gz * n + (t ? t->zy * r : 0u);
+    if (persp) {
+        st.q = s->gq * n + (t ? t->qy * r : 0u);
+        st.p1 = s->gp1 * n + (t ? t->p1y * r : 0u);
+        st.p2 = s->gp2 * n + (t ? t->p2y * r : 0u);
+    } else {
+        for (int k = 0; k < 4; k++) st.c[k] = s->g[k] * n + (t ? t->cy[k] * r : 0u);
+    }
+    return st;
+}
+ATTR static inline __attribute__((always_inline)) void PFX(planes_step)(PFX(lanes) *v, const PFX(steps) *st,
+                                                                          const int persp)
+{
+    v->z += st->z;
+    if (persp) {
+        v->q += st->q; v->p1 += st->p1; v->p2 += st->p2;
+    } else {
+        v->c0 += st->c[0]; v->c1 += st->c[1]; v->c2 += st->c[2]; v->c3 += st->c[3];
+    }
+}
+
+/* What every block reads, loaded once (the pixel stores might alias the span's fields) */
+ATTR static inline __attribute__((always_inline)) void PFX(fixed_of)(PFX(fixed) *f, const lux__span_rgba *s,
+                                                                       uint8_t *color, uint32_t *depth,
+                                                                       const int persp)
+{
+    f->color = color;
+    f->depth = depth;
+    f->le_bias = s->le + 0x80000000u;
+    if (persp)
+        for (int k = 0; k < 4; k++) {
+            f->base[k] = (PFX(vu)){0} + (uint32_t)s->base[k];
+            f->d1[k] = (PFX(vu)){0} + (uint32_t)s->d1[k];
+            f->d2[k] = (PFX(vu)){0} + (uint32_t)s->d2[k];
+        }
+}
+
+/* CALL(clamp, with_depth, persp) for the modes of span s and depth buffer d, each combination its
+ * own compiled copy (perspective colours need no clamp: persp_level) */
+#define PFX_BY_MODES(CALL, s, d)                                        \
+    ((s)->persp ? ((d) ? CALL(1, 1, 1) : CALL(1, 0, 1))                 \
+     : (d)      ? ((s)->clamp ? CALL(1, 1, 0) : CALL(0, 1, 0))          \
+                : ((s)->clamp ? CALL(1, 0, 0) : CALL(0, 0, 0)))
+
 /* The span for one combination of the modes (constants at each call). */
 ATTR static inline __attribute__((always_inline)) int PFX(loop)(const lux__span_rgba *s, const int clamp,
                                                                   const int with_depth, const int persp)
@@ -135,45 +208,17 @@ ATTR static inline __attribute__((always_inline)) int PFX(loop)(const lux__span_
     typedef PFX(vu) vu;
     vu lane;
     for (int i = 0; i < W; i++) lane[i] = (uint32_t)i;
-    /* without the clamp an affine level is ((c + 2^15) >> 16) & 255: the rounding 2^15 is added
-     * once here (the same sum modulo 2^32); with it the clamp comes first */
-    const uint32_t round = clamp ? 0u : 0x8000u;
     PFX(lanes) v;
     PFX(fixed) f;
-    uint32_t w0 = 0, w1 = 0, w2 = 0, w3 = 0, wq = 0, wp1 = 0, wp2 = 0; /* steps a block */
-    v.z = s->z + lane * s->gz;
-    if (persp) { /* the affine colours are not set */
-        v.q = s->q + lane * s->gq;
-        v.p1 = s->p1 + lane * s->gp1;
-        v.p2 = s->p2 + lane * s->gp2;
-        wq = s->gq * (uint32_t)W; wp1 = s->gp1 * (uint32_t)W; wp2 = s->gp2 * (uint32_t)W;
-        for (int k = 0; k < 4; k++) {
-            f.base[k] = (vu){0} + (uint32_t)s->base[k];
-            f.d1[k] = (vu){0} + (uint32_t)s->d1[k];
-            f.d2[k] = (vu){0} + (uint32_t)s->d2[k];
-        }
-    } else {
-        v.c0 = (s->c[0] + round) + lane * s->g[0];
-        v.c1 = (s->c[1] + round) + lane * s->g[1];
-        v.c2 = (s->c[2] + round) + lane * s->g[2];
-        v.c3 = (s->c[3] + round) + lane * s->g[3];
-        w0 = s->g[0] * (uint32_t)W; w1 = s->g[1] * (uint32_t)W; w2 = s->g[2] * (uint32_t)W; w3 = s->g[3] * (uint32_t)W;
-    }
-    const uint32_t wz = s->gz * (uint32_t)W;
-    f.color = s->color;
-    f.depth = s->depth;
-    f.le_bias = s->le + 0x80000000u;
+    PFX(planes_at)(&v, s, lane, clamp, persp);
+    PFX(fixed_of)(&f, s, s->color, s->depth, persp);
+    const PFX(steps) block = PFX(steps_of)(s, NULL, W, 0, persp);
     const vu all_lanes = ~(vu){0};
     const int x1 = s->x1;
     int x = s->x0;
     for (; x + W <= x1; x += W) {
         PFX(block)(&f, &v, x, all_lanes, 0, clamp, with_depth, persp);
-        v.z += wz;
-        if (persp) {
-            v.q += wq; v.p1 += wp1; v.p2 += wp2;
-        } else {
-            v.c0 += w0; v.c1 += w1; v.c2 += w2; v.c3 += w3;
-        }
+        PFX(planes_step)(&v, &block, persp);
     }
 #ifdef MASKSTORE
     if (x < x1) {
@@ -187,43 +232,22 @@ ATTR static inline __attribute__((always_inline)) int PFX(loop)(const lux__span_
 
 /* A small triangle for one combination of the modes (lux__tri_rgba_simd): row by row, the box's
  * pixels in the lanes of one block (or of two: `two`), live where covered and inside the box,
- * through the masked block. (Up to four blocks in arrays measured 2% slower on S1, and boxes
- * wider than two blocks gained nothing.) */
-ATTR static inline __attribute__((always_inline)) void PFX(tri_loop)(const lux__tri_rgba *t, const int two,
-                                                                       const int tail, const int clamp,
-                                                                       const int with_depth, const int persp)
+ * through the block (`tail` as there). (Up to four blocks in arrays measured 2% slower on S1, and
+ * boxes wider than two blocks gained nothing.) */
+ATTR static inline __attribute__((always_inline)) int PFX(tri_loop)(const lux__tri_rgba *t, const int two,
+                                                                      const int tail, const int clamp,
+                                                                      const int with_depth, const int persp)
 {
     typedef PFX(vu) vu;
     typedef PFX(vs) vs;
     const lux__span_rgba *s = &t->span;
     vs lane;
     for (int i = 0; i < W; i++) lane[i] = i;
-    const uint32_t round = clamp ? 0u : 0x8000u; /* as in PFX(loop) */
     PFX(lanes) v[2];
     PFX(fixed) f;
-    for (int h = 0; h <= two; h++) {
-        vu at = (vu)(lane + h * W);
-        v[h].z = s->z + at * s->gz;
-        if (persp) {
-            v[h].q = s->q + at * s->gq;
-            v[h].p1 = s->p1 + at * s->gp1;
-            v[h].p2 = s->p2 + at * s->gp2;
-        } else {
-            v[h].c0 = (s->c[0] + round) + at * s->g[0];
-            v[h].c1 = (s->c[1] + round) + at * s->g[1];
-            v[h].c2 = (s->c[2] + round) + at * s->g[2];
-            v[h].c3 = (s->c[3] + round) + at * s->g[3];
-        }
-    }
-    if (persp)
-        for (int k = 0; k < 4; k++) {
-            f.base[k] = (vu){0} + (uint32_t)s->base[k];
-            f.d1[k] = (vu){0} + (uint32_t)s->d1[k];
-            f.d2[k] = (vu){0} + (uint32_t)s->d2[k];
-        }
-    f.color = t->color;
-    f.depth = t->depth;
-    f.le_bias = s->le + 0x80000000u;
+    for (int h = 0; h <= two; h++) PFX(planes_at)(&v[h], s, (vu)(lane + h * W), clamp, persp);
+    PFX(fixed_of)(&f, s, t->color, t->depth, persp);
+    const PFX(steps) row_step = PFX(steps_of)(s, t, 0, 1, persp);
     /* lanes past the box's right end stay dead; the edge functions stepped a pixel a lane */
     const int width = s->x1 - s->x0;
     const vs inside0 = lane < (vs){0} + width, inside1 = lane + W < (vs){0} + width;
@@ -237,17 +261,11 @@ ATTR static inline __attribute__((always_inline)) void PFX(tri_loop)(const lux__
             if (MASK(in)) PFX(block)(&f, &v[1], s->x0 + W, (vu)in, tail, clamp, with_depth, persp);
         }
         e0 += t->eb[0]; e1 += t->eb[1]; e2 += t->eb[2];
-        for (int h = 0; h <= two; h++) {
-            v[h].z += t->zy;
-            if (persp) {
-                v[h].q += t->qy; v[h].p1 += t->p1y; v[h].p2 += t->p2y;
-            } else {
-                v[h].c0 += t->cy[0]; v[h].c1 += t->cy[1]; v[h].c2 += t->cy[2]; v[h].c3 += t->cy[3];
-            }
-        }
+        for (int h = 0; h <= two; h++) PFX(planes_step)(&v[h], &row_step, persp);
         f.color += t->color_stride;
         if (with_depth) f.depth = (uint32_t *)(void *)((uint8_t *)f.depth + t->depth_stride);
     }
+    return 1;
 }
 
 /* With masked loads and stores, boxes up to two blocks wide; without, the same through whole
@@ -263,20 +281,9 @@ ATTR static int PFX(tri)(const lux__tri_rgba *t)
     const int tail = 2;
     if (s->x0 + (two ? 2 * W : W) > t->x_limit) return 0;
 #endif
-#define PFX_TRI(c, d, p) \
-    do { if (two) PFX(tri_loop)(t, 1, tail, c, d, p); else PFX(tri_loop)(t, 0, tail, c, d, p); } while (0)
-    if (s->persp) {
-        if (t->depth) PFX_TRI(1, 1, 1);
-        else PFX_TRI(1, 0, 1);
-    } else if (t->depth) {
-        if (s->clamp) PFX_TRI(1, 1, 0);
-        else PFX_TRI(0, 1, 0);
-    } else {
-        if (s->clamp) PFX_TRI(1, 0, 0);
-        else PFX_TRI(0, 0, 0);
-    }
+#define PFX_TRI(c, d, p) (two ? PFX(tri_loop)(t, 1, tail, c, d, p) : PFX(tri_loop)(t, 0, tail, c, d, p))
+    return PFX_BY_MODES(PFX_TRI, s, t->depth);
 #undef PFX_TRI
-    return 1;
 }
 
 /* The clears' inner loop (lux__fill32_simd): words w[0 .. k - 1] set to v, two vectors a step;
@@ -294,7 +301,8 @@ ATTR static size_t PFX(fill)(uint32_t *w, size_t n, uint32_t v)
 
 ATTR static int FN(const lux__span_rgba *s)
 {
-    if (s->persp) return s->depth ? PFX(loop)(s, 1, 1, 1) : PFX(loop)(s, 1, 0, 1);
-    if (s->depth) return s->clamp ? PFX(loop)(s, 1, 1, 0) : PFX(loop)(s, 0, 1, 0);
-    return s->clamp ? PFX(loop)(s, 1, 0, 0) : PFX(loop)(s, 0, 0, 0);
+#define PFX_SPAN(c, d, p) PFX(loop)(s, c, d, p)
+    return PFX_BY_MODES(PFX_SPAN, s, s->depth);
+#undef PFX_SPAN
 }
+#undef PFX_BY_MODES
