@@ -228,14 +228,20 @@ typedef struct bins {
     const uint32_t *entry;       /* NULL: no memory for bins */
     size_t borrowed;             /* bytes of work memory the bins took (lux__work_borrow) */
 #if !defined(__OPTIMIZE_SIZE__)
-    /* binned in one pass (start NULL): range q's records in bin i are entry[first] .. entry[last],
-     * first = count (len[0] + ... + len[q - 1]) + i len[q] and last = end[q stride + i] - 1 */
+    /* binned in one pass (start NULL): range q's records in bin i are entry[pass_first(b, q, i)]
+     * .. entry[end[q stride + i] - 1]: its block of len[q] entries a bin starts at base[q] */
     int ranges;
     size_t stride;
     const uint32_t *end;
-    uint32_t len[LUX__BIN_RANGES];
+    uint32_t len[LUX__BIN_RANGES], base[LUX__BIN_RANGES];
 #endif
 } bins;
+
+#if !defined(__OPTIMIZE_SIZE__)
+/* One pass: where range q's entries for bin i begin, and one past the last */
+static uint32_t pass_first(const bins *b, int q, int i) { return b->base[q] + (uint32_t)i * b->len[q]; }
+static uint32_t pass_end(const bins *b, int q, int i) { return b->end[(size_t)q * b->stride + (size_t)i]; }
+#endif
 
 /* The bins a record touches, first and last (last < first: none). */
 static void bin_span(const bins *b, const lux__rtri *r, int *first, int *last)
@@ -350,11 +356,10 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
             p.cursor = mem + count + 1;
             p.cursor += (16u - ((uintptr_t)p.cursor / 4u) % 16u) % 16u;
             p.entry = mem + head;
-            uint32_t first = 0;
             for (int q = 0; q < p.ranges; q++) {
                 b->len[q] = p.hi[q] - p.lo[q];
-                for (int k = 0; k < count; k++) p.cursor[(size_t)q * p.stride + (size_t)k] = first + (uint32_t)k * b->len[q];
-                first += (uint32_t)count * b->len[q];
+                b->base[q] = q ? b->base[q - 1] + (uint32_t)count * b->len[q - 1] : 0u;
+                for (int k = 0; k < count; k++) p.cursor[(size_t)q * p.stride + (size_t)k] = pass_first(b, q, k);
             }
             bin_pass_run(ctx, &p, parallel);
             b->borrowed = sizeof(uint32_t) * (head + records * (size_t)count) + 8u;
@@ -490,14 +495,12 @@ static void replay_bin(const bins *b, const lux__target *t, int index, carry *c)
     if (!b->entry) { replay_rect(ctx, t); return; }
 #if !defined(__OPTIMIZE_SIZE__)
     if (!b->start) { /* one pass: each range's list for this bin, range by range */
-        uint32_t first = 0;
         for (int q = 0; q < b->ranges; q++) {
-            const uint32_t end = b->end[(size_t)q * b->stride + (size_t)index];
-            for (uint32_t i = first + (uint32_t)index * b->len[q]; i < end; i++) {
+            const uint32_t end = pass_end(b, q, index);
+            for (uint32_t i = pass_first(b, q, index); i < end; i++) {
                 if (i + 10 < end) LUX__PREFETCH(&ctx->sink.rec[b->entry[i + 10]], sizeof(lux__rtri), 0);
                 replay(t, &ctx->sink.rec[b->entry[i]]);
             }
-            first += (uint32_t)b->count * b->len[q];
         }
         return;
     }
@@ -518,11 +521,8 @@ static uint32_t bin_records_in(const bins *b, int i)
     if (!b->entry) return 0;
 #if !defined(__OPTIMIZE_SIZE__)
     if (!b->start) {
-        uint32_t n = 0, first = 0;
-        for (int q = 0; q < b->ranges; q++) {
-            n += b->end[(size_t)q * b->stride + (size_t)i] - (first + (uint32_t)i * b->len[q]);
-            first += (uint32_t)b->count * b->len[q];
-        }
+        uint32_t n = 0;
+        for (int q = 0; q < b->ranges; q++) n += pass_end(b, q, i) - pass_first(b, q, i);
         return n;
     }
 #endif
