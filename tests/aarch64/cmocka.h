@@ -1,4 +1,4 @@
-/* The part of cmocka's interface that tests/core uses, for the AArch64 run (mk/aarch64.mk): Debian's
+/* The part of cmocka's interface that tests/core uses, for the AArch64 run (mk/host-aarch64.mk): Debian's
  * cross toolchain has no arm64 libcmocka, so the core tests are built against this header there
  * and run under qemu-aarch64. Same meaning as cmocka's: a failed assertion prints where and why
  * and ends that test (a longjmp back to the runner); the runner reports each test and returns the

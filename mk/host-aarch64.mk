@@ -1,4 +1,4 @@
-# mk/aarch64.mk: the core on a second 64-bit host architecture, AArch64 (a Raspberry Pi class
+# mk/host-aarch64.mk: the core on a second 64-bit host architecture, AArch64 (a Raspberry Pi class
 # board): built with Debian's aarch64-linux-gnu cross compiler as the host library is (-O2, the
 # same warnings as errors, static), run under qemu-aarch64. Its vector spans are the 4-lane GNU
 # vector code that x86-64 never runs (NEON), and its float lanes are what gcc vectorises there.
@@ -11,9 +11,8 @@ A64_QEMU   ?= qemu-aarch64
 A64_BUILD  := $(BUILD)/aarch64
 A64_CFLAGS := $(WARN) -Werror -Iinclude -Ilib $(OPT) -static
 A64_OBJ    := $(patsubst %.c,$(A64_BUILD)/%.o,$(CORE_SRC))
-# (this file is read before coretests.mk and cross.mk: their lists are spelled out here)
-A64_TESTS  := $(patsubst tests/core/%.c,$(A64_BUILD)/tests/%,$(sort $(wildcard tests/core/test_*.c)))
-A64_FW_SRC := embedded/fw_common.c embedded/fw_host.c $(BUILD)/embedded/bunny_mesh.c
+# (read after coretests.mk and cross.mk: their lists of tests and firmware sources)
+A64_TESTS  := $(patsubst tests/core/%.c,$(A64_BUILD)/tests/%,$(CORETEST_SRC))
 
 $(A64_BUILD)/lib/%.o: lib/%.c $(wildcard lib/*.h lib/*/*.h lib/*/*.inc include/lux/*.h)
 	@mkdir -p $(dir $@)
@@ -22,24 +21,22 @@ $(A64_BUILD)/lib/pipe_float.o: A64_CFLAGS += $(LUX_FP_FLAGS)
 $(A64_BUILD)/liblux.a: $(A64_OBJ)
 	$(Q)rm -f $@ && $(AR) rcs $@ $^
 
-$(A64_BUILD)/tests/%: tests/core/%.c tests/core/util.c tests/core/util.h tests/core/splitmix.h tests/aarch64/cmocka.h $(A64_BUILD)/liblux.a
+$(A64_BUILD)/tests/%: tests/core/%.c $(CORETEST_UTIL) tests/core/util.h tests/core/splitmix.h tests/aarch64/cmocka.h $(A64_BUILD)/liblux.a
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $@ (aarch64)")
-	$(Q)$(A64_CC) $(A64_CFLAGS) -Itests/aarch64 -Itests/core -o $@ $< tests/core/util.c $(A64_BUILD)/liblux.a -lm
+	$(Q)$(A64_CC) $(A64_CFLAGS) -Itests/aarch64 -Itests/core -o $@ $< $(CORETEST_UTIL) $(A64_BUILD)/liblux.a -lm
 
-$(A64_BUILD)/fw-scene: embedded/fw_scene.c $(A64_FW_SRC) embedded/fw.h embedded/fw_mesh.h $(A64_BUILD)/liblux.a
+# the bunny frame in fixed point, and in float (its x calls converted on entry)
+$(A64_BUILD)/fw-scene-float: A64_FW_DEFS := -DFW_SCENE_NUMERIC=LUX_FLOAT
+$(A64_BUILD)/fw-scene $(A64_BUILD)/fw-scene-float: embedded/fw_scene.c $(FW_HOST_SRC) embedded/fw.h embedded/fw_mesh.h \
+		$(A64_BUILD)/liblux.a
 	@mkdir -p $(dir $@)
-	$(Q)$(A64_CC) $(A64_CFLAGS) -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c $(A64_FW_SRC) \
+	$(Q)$(A64_CC) $(A64_CFLAGS) $(A64_FW_DEFS) -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c $(FW_HOST_SRC) \
 	    $(A64_BUILD)/liblux.a -o $@ -lm
-
-$(A64_BUILD)/fw-scene-float: embedded/fw_scene.c $(A64_FW_SRC) embedded/fw.h embedded/fw_mesh.h $(A64_BUILD)/liblux.a
-	@mkdir -p $(dir $@)
-	$(Q)$(A64_CC) $(A64_CFLAGS) -DFW_SCENE_NUMERIC=LUX_FLOAT -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c \
-	    $(A64_FW_SRC) $(A64_BUILD)/liblux.a -o $@ -lm
-$(A64_BUILD)/fw-scene-float-host: embedded/fw_scene.c $(A64_FW_SRC) embedded/fw.h embedded/fw_mesh.h $(LIB)
+$(A64_BUILD)/fw-scene-float-host: embedded/fw_scene.c $(FW_HOST_SRC) embedded/fw.h embedded/fw_mesh.h $(LIB)
 	@mkdir -p $(dir $@)
 	$(Q)$(CC) $(TOOL_CFLAGS) -DFW_SCENE_NUMERIC=LUX_FLOAT -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c \
-	    $(A64_FW_SRC) $(LIB) -o $@ $(LIBM)
+	    $(FW_HOST_SRC) $(LIB) -o $@ $(LIBM)
 
 test-aarch64: $(A64_TESTS) $(A64_BUILD)/fw-scene $(BUILD)/bin/fw-scene-host $(A64_BUILD)/fw-scene-float \
 		$(A64_BUILD)/fw-scene-float-host
