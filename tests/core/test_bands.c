@@ -445,6 +445,26 @@ static void jobs_counting(void *runner, lux_job_fn fn, void *arg, int count)
         fn(arg, i);
 }
 
+/* d (base_desc's) on a runner `run` that claims `threads` threads, without flushes; then lux_init
+ * with `work_size` bytes of work memory, put in *work for the caller to free */
+typedef void (*runner_fn)(void *runner, lux_job_fn fn, void *arg, int count);
+static void on_runner(lux_desc *d, runner_fn run, int threads)
+{
+    d->flush = NULL;
+    d->jobs.run = run;
+    d->jobs.threads = threads;
+}
+static lux_context *open_with_work(lux_desc *d, size_t work_size, void **work)
+{
+    lux_context *ctx = NULL;
+    *work = malloc(work_size);
+    assert_non_null(*work);
+    d->work = *work;
+    d->work_size = work_size;
+    assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, d), LUX_OK);
+    return ctx;
+}
+
 /* Tiles divide among the threads: when every tile costs the same (a full-screen fill), no thread
  * is left one tile behind: 1080 rows in tiles of 128 would be 9, 5 for one thread and 4 for the
  * other on 2 threads (lux makes them 10 of 108). Tiles stay at most 128 rows tall
@@ -460,20 +480,13 @@ static void test_tiles_divide_among_threads(void **state)
     for (h = 0; h < sizeof heights / sizeof heights[0]; h++)
         for (t = 0; t < sizeof threads / sizeof threads[0]; t++) {
             lux_desc d = base_desc(LUX_RGBA8888, color, depth, NULL);
-            lux_context *ctx = NULL;
             void *work;
             int min_tiles = (heights[h] + LUX__TILE_ROWS - 1) / LUX__TILE_ROWS;
             if (heights[h] >= 32 * threads[t] && min_tiles < 2 * threads[t]) min_tiles = 2 * threads[t];
             d.width = 4;
             d.height = heights[h];
-            d.flush = NULL;
-            d.jobs.run = jobs_counting;
-            d.jobs.threads = threads[t];
-            d.work_size = lux_work_size(&d, 16);
-            work = malloc(d.work_size);
-            assert_non_null(work);
-            d.work = work;
-            assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+            on_runner(&d, jobs_counting, threads[t]);
+            lux_context *ctx = open_with_work(&d, lux_work_size(&d, 16), &work);
             lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
             jobs_seen = 0;
             assert_int_equal(lux_finish(ctx), LUX_OK);
@@ -514,17 +527,11 @@ static void test_tile_order(void **state)
     for (int threads = 2; threads <= 3; threads++)
         for (int top = 0; top <= 1; top++) {
             lux_desc d = base_desc(LUX_RGBA8888, order_color, depth, NULL);
+            void *work;
             d.width = 4;
             d.height = ORDER_ROWS;
-            d.flush = NULL;
-            d.jobs.run = jobs_tile_rows;
-            d.jobs.threads = threads;
-            d.work_size = lux_work_size(&d, 64);
-            void *work = malloc(d.work_size);
-            assert_non_null(work);
-            d.work = work;
-            lux_context *ctx = NULL;
-            assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+            on_runner(&d, jobs_tile_rows, threads);
+            lux_context *ctx = open_with_work(&d, lux_work_size(&d, 64), &work);
             lux_viewport(ctx, 0, 0, 4, ORDER_ROWS);
             lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
             if (top) { /* 30 thin triangles across the top half (window y runs up: y > 0 is the top) */
@@ -670,16 +677,10 @@ static int render_dense(int threads, size_t work_size, const unsigned char *ref)
     static unsigned char color[BH * BW * 4];
     static uint32_t depth[BH * BW];
     lux_desc d = base_desc(LUX_RGBA8888, color, depth, NULL);
-    d.flush = NULL;
-    d.jobs.run = jobs_count_batches;
-    d.jobs.threads = threads;
+    void *work;
+    on_runner(&d, jobs_count_batches, threads);
     if (work_size == SIZE_MAX) work_size = lux_work_size(&d, DENSE_TRIS + 2) + lux_draw_work_size(&d, 3 * DENSE_TRIS);
-    void *work = malloc(work_size);
-    assert_non_null(work);
-    d.work = work;
-    d.work_size = work_size;
-    lux_context *ctx = NULL;
-    assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+    lux_context *ctx = open_with_work(&d, work_size, &work);
     draw_dense(ctx);
     counting_batches = 1;
     batches = 0;
