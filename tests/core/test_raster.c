@@ -1406,6 +1406,11 @@ static lux_context *lit_setup(lux_context *ctx)
 }
 
 static lux_context *lit_scene(void) { return lit_setup(win(&tu_fb0, W, H)); }
+/* the same with work memory (a draw's vertices lit once) */
+static lux_context *lit_scene_work(void *work, size_t size)
+{
+    return lit_setup(win_setup(tu_open_work(&tu_fb0, W, H, LUX_RGBA8888, tu_numeric, work, size), W, H));
+}
 
 static void compare_frames(const char *what, const unsigned char *c0, const uint32_t *d0)
 {
@@ -1591,8 +1596,7 @@ static void test_draw_range_elements(void **state)
              * leaving out the largest */
             static const int extra_end[5] = {0, 0, 0, 300, -1};
             for (int t = 0; t < 3; t++) {
-                lux_context *ctx = with_work ? lit_setup(win_setup(tu_open_work(&tu_fb0, W, H, LUX_RGBA8888, tu_numeric, work, sizeof work), W, H))
-                                             : lit_scene();
+                lux_context *ctx = with_work ? lit_scene_work(work, sizeof work) : lit_scene();
                 lit_arrays(ctx, pos, nrm, col);
                 unsigned start = pass == 2 ? 0u : (unsigned)lo, end = (unsigned)(hi + extra_end[pass]);
                 if (pass == 0) lux_draw_elements(ctx, LUX_TRIANGLES, gnidx, types[t], ptrs[t]);
@@ -1618,7 +1622,7 @@ static void test_draw_range_elements(void **state)
                             n += 3;
                         }
                     assert_true(n > 0 && n < gnidx);
-                    ctx = lit_setup(win_setup(tu_open_work(&tu_fb0, W, H, LUX_RGBA8888, tu_numeric, work, sizeof work), W, H));
+                    ctx = lit_scene_work(work, sizeof work);
                     lit_arrays(ctx, pos, nrm, col);
                     lux_draw_elements(ctx, LUX_TRIANGLES, n, LUX_UNSIGNED_SHORT, inside);
                     lux_finish(ctx);
