@@ -68,6 +68,16 @@ static void model_span(const lux__span_rgba *s, int x_end)
     }
 }
 
+/* n stored pixels: random colours, depths including the wrap-around and range-end values */
+static void random_pixels(uint8_t *color, uint32_t *depth, int n)
+{
+    for (int x = 0; x < n; x++) {
+        uint32_t r = next();
+        depth[x] = (r & 7u) == 0 ? 0xffffffffu : (r & 7u) == 1 ? 0u : (r & 7u) == 2 ? LUX__Z_ONE : next() % (LUX__Z_ONE + 1u);
+    }
+    for (int x = 0; x < 4 * n; x++) color[x] = (uint8_t)next();
+}
+
 static void random_span(lux__span_rgba *s, uint8_t *color, uint32_t *depth, int with_depth)
 {
     s->x0 = (int)(next() % N);
@@ -99,11 +109,7 @@ static void random_span(lux__span_rgba *s, uint8_t *color, uint32_t *depth, int 
         s->d1[k] = c1 - c0;
         s->d2[k] = c2 - c0;
     }
-    for (int x = 0; x < N + 8; x++) {
-        uint32_t r = next();
-        depth[x] = (r & 7u) == 0 ? 0xffffffffu : (r & 7u) == 1 ? 0u : (r & 7u) == 2 ? LUX__Z_ONE : next() % (LUX__Z_ONE + 1u);
-    }
-    for (int x = 0; x < 4 * (N + 8); x++) color[x] = (uint8_t)next();
+    random_pixels(color, depth, N + 8);
 }
 
 static void check_width(int lanes)
@@ -190,13 +196,7 @@ static void check_triangles(int lanes)
         int with_depth = iter % 5 != 0;
         /* the planes and modes of a random span, then a box of it */
         random_span(&t.span, color[0], depth[0], with_depth);
-        for (int r = 0; r < TRI_ROWS; r++) {
-            for (int x = 0; x < STRIDE; x++) {
-                uint32_t v = next();
-                depth[r][x] = (v & 7u) == 0 ? 0xffffffffu : (v & 7u) == 1 ? 0u : next() % (LUX__Z_ONE + 1u);
-            }
-            for (int x = 0; x < 4 * STRIDE; x++) color[r][x] = (uint8_t)next();
-        }
+        for (int r = 1; r < TRI_ROWS; r++) random_pixels(color[r], depth[r], STRIDE);
         int width = 1 + (int)(next() % 16u);
         t.span.x0 = (int)(next() % (uint32_t)(N - 16));
         t.span.x1 = t.span.x0 + width;
