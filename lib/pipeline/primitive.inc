@@ -317,6 +317,15 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
             if (phong) TAG(varyings_of)(in[i], var[i]);
         }
         const uint16_t *flatc[2] = {provoking->win.c, provoking->back16};
+        uint16_t snapped[2][4];
+        if (flat && (provoking->outcode & LUX__OUT_CLIP)) {
+            /* a quad's provoking vertex (its last) lies outside its first triangle: clipped, it
+             * was never snapped (finish_vertex), so its colours are snapped here */
+            TAG(set_rcolor)(snapped[0], provoking->color[0]);
+            TAG(set_rcolor)(snapped[1], provoking->color[1]);
+            flatc[0] = snapped[0];
+            flatc[1] = snapped[1];
+        }
         /* a vertex outside a side of the view volume (inside the guard band): cut to the viewport */
         TAG(emit_polygon)(ctx, sink, rvp, backp, flat ? flatc : NULL, w, 3, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL,
                           ((oa | ob | oc) & 0xfu) ? LUX__R_CUT : 0u);
