@@ -21,11 +21,13 @@ size_t lux_work_size(const lux_desc *desc, size_t triangles)
 
 size_t lux_draw_work_size(const lux_desc *desc, size_t vertices)
 {
-    (void)desc;
     /* + 8: alignment; + two records: the borrowing keeps one record spare in front of the vertices
-     * (lux__work_borrow), and a frame's clear takes one that a count of triangles leaves out */
-    if (vertices > (SIZE_MAX - 8 - 2 * sizeof(lux__rtri)) / LUX_LIT_VERTEX_BYTES) return SIZE_MAX;
-    return vertices * LUX_LIT_VERTEX_BYTES + 8 + 2 * sizeof(lux__rtri);
+     * (lux__work_borrow), and a frame's clear takes one that a count of triangles leaves out; and
+     * lazy lighting's marks, a bitmap of the vertices per thread (draw_lit_once) */
+    int threads = desc && desc->jobs.run && desc->jobs.threads > 1 ? desc->jobs.threads : 1;
+    size_t fixed_part = 8 + 2 * sizeof(lux__rtri), per_word = 4 * (size_t)threads;
+    if (vertices > (SIZE_MAX - fixed_part - per_word) / (LUX_LIT_VERTEX_BYTES + per_word)) return SIZE_MAX;
+    return vertices * LUX_LIT_VERTEX_BYTES + (vertices + 31) / 32 * per_word + fixed_part;
 }
 
 static int rows_of(const lux_desc *d)

@@ -40,6 +40,7 @@ static TAG(lux__cdist) TAG(clip_dist)(const SCALAR c[4], int p) { return TAG(pla
 #define LUX__OUT_EYE (1u << 6)
 #define LUX__OUT_GUARD (0xfu << 8)
 #define LUX__OUT_CLIP (0x30u | LUX__OUT_EYE | LUX__OUT_GUARD) /* what makes a triangle clipped */
+#define LUX__OUT_UNLIT (1u << 16) /* lazy lighting on demand: transformed, not lit yet (no plane's bit) */
 static uint32_t TAG(outcode)(const SCALAR c[4])
 {
     uint32_t code = 0;
@@ -160,15 +161,24 @@ static void TAG(set_rcolor)(uint16_t out[4], const SCALAR c[4])
 }
 
 /* Snap a lit vertex for the triangles that will share it: outcode, and where no clipping needs it its
- * window position and colours (the projection is per vertex, not per triangle). */
-static void TAG(finish_vertex)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
+ * window position (finish_geometry: 1 then) and colours (the projection is per vertex, not per
+ * triangle). Lazy lighting snaps the colours later, of the vertices that drawn triangles use. */
+static int TAG(finish_geometry)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
 {
     v->outcode = TAG(outcode)(v->clip);
-    if (v->outcode & LUX__OUT_CLIP) return;
-    if (!(v->clip[3] > S_ZERO)) { v->outcode = LUX__OUT_EYE; return; } /* w = 0: the eye point itself */
+    if (v->outcode & LUX__OUT_CLIP) return 0;
+    if (!(v->clip[3] > S_ZERO)) { v->outcode = LUX__OUT_EYE; return 0; } /* w = 0: the eye point itself */
     TAG(project)(ctx, v->clip, &v->win);
+    return 1;
+}
+static void TAG(finish_colours)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
+{
     TAG(set_rcolor)(v->win.c, v->color[0]);
     if (TAG(uses_back)(ctx)) TAG(set_rcolor)(v->back16, v->color[1]);
+}
+static void TAG(finish_vertex)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
+{
+    if (TAG(finish_geometry)(ctx, v)) TAG(finish_colours)(ctx, v);
 }
 
 /* Perspective weights w_min / w of one triangle, in units of 2^-30, or the affine flag when
@@ -248,20 +258,30 @@ static void TAG(put_rvert)(lux__rvert *d, const lux__rvert *s, const uint16_t c[
 #endif
 }
 
+/* Whether a polygon of doubled signed window area `area` (y down) faces the front (GL 1.5,
+ * section 2.14.1: a counter-clockwise triangle in GL's window has negative area here), and whether
+ * it is dropped: no area, or culled. The marking pass of lazy lighting (may_emit) asks the same. */
+static int TAG(faces_front)(const lux_context *ctx, int64_t area)
+{
+    int ccw = area < 0;
+    return (ctx->front_face == LUX_CCW) ? ccw : !ccw;
+}
+static int TAG(culled)(const lux_context *ctx, int64_t area)
+{
+    if (area == 0) return 1;
+    int front = TAG(faces_front)(ctx, area);
+    return (ctx->enabled & LUX__EN_CULL_FACE) && (ctx->cull_mode == LUX_BACK ? !front : front);
+}
+
 /* Facing, culling and colour choice of a projected polygon (pointers to its snapped vertices),
  * then its fan of triangles to the frame. back16 gives each vertex's snapped back colour;
  * flat != NULL: the provoking vertex's front and back colours for every vertex. */
 static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rvert *const *rv, const uint16_t *const *back16,
                               const uint16_t *const *flat, const SCALAR *w, int n, const int32_t (*var)[LUX__VARYINGS],
-                              uint32_t cut)
+                              uint32_t cut, int64_t area)
 {
-    int64_t area = 0;
-    for (int i = 1; i + 1 < n; i++) area += lux__area2(rv[0], rv[i], rv[i + 1]);
-    if (area == 0) return;
-    /* window y runs down here, so a counter-clockwise triangle in GL's window has negative area */
-    int ccw = area < 0;
-    int front = (ctx->front_face == LUX_CCW) ? ccw : !ccw;
-    if ((ctx->enabled & LUX__EN_CULL_FACE) && (ctx->cull_mode == LUX_BACK ? !front : front)) return;
+    if (TAG(culled)(ctx, area)) return;
+    int front = TAG(faces_front)(ctx, area);
     int back = TAG(uses_back)(ctx) && !front;
     uint32_t flags = lux__frame_flags(ctx);
     if (ctx->shade_model == LUX_FLAT) flags |= LUX__R_AFFINE;
@@ -294,9 +314,31 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
 static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
                                   const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking, uint32_t out, int phong);
 
-/* A triangle of lit vertices, with the provoking vertex's colours for flat shading. */
+/* Lazy lighting on demand (draw_lit_once on one thread): the draw's vertices, transformed
+ * (LUX__OUT_UNLIT) until the first triangle that is drawn with them lights them. */
+typedef struct TAG(lazy_lit) {
+    TAG(lux__lit_vertex) *lit;
+    int32_t lo; /* array index of lit[0] */
+} TAG(lazy_lit);
+static void TAG(light_transformed)(const lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *v);
+
+static void TAG(light_on_demand)(const lux_context *ctx, const TAG(lazy_lit) *lz, const TAG(lux__lit_vertex) *a,
+                                 const TAG(lux__lit_vertex) *b, const TAG(lux__lit_vertex) *c,
+                                 const TAG(lux__lit_vertex) *provoking)
+{
+    const TAG(lux__lit_vertex) *v[4] = {a, b, c, provoking};
+    for (int i = 0; i < 4; i++) {
+        TAG(lux__lit_vertex) *mine = lz->lit + (v[i] - lz->lit); /* (the draw's own, writable) */
+        if (!(mine->outcode & LUX__OUT_UNLIT)) continue;
+        mine->outcode &= ~LUX__OUT_UNLIT;
+        TAG(light_transformed)(ctx, lz->lo + (int32_t)(mine - lz->lit), mine);
+    }
+}
+
+/* A triangle of lit vertices (or of lz's, lit here if it is drawn), with the provoking vertex's
+ * colours for flat shading. */
 static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
-                          const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking)
+                          const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking, const TAG(lazy_lit) *lz)
 {
     if (ctx->enabled & LUX__EN_CULL_FACE && ctx->cull_mode == LUX_FRONT_AND_BACK) return;
     uint32_t oa = a->outcode, ob = b->outcode, oc = c->outcode;
@@ -304,6 +346,9 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
     int flat = ctx->shade_model == LUX_FLAT;
     int phong = TAG(per_pixel)(ctx) && !flat;
     if (!((oa | ob | oc) & LUX__OUT_CLIP)) {
+        int64_t area = lux__area2(&a->win, &b->win, &c->win);
+        if (TAG(culled)(ctx, area)) return;
+        if (lz) TAG(light_on_demand)(ctx, lz, a, b, c, provoking);
         const lux__rvert *rvp[3];
         const uint16_t *backp[3];
         SCALAR w[3];
@@ -328,11 +373,24 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
         }
         /* a vertex outside a side of the view volume (inside the guard band): cut to the viewport */
         TAG(emit_polygon)(ctx, sink, rvp, backp, flat ? flatc : NULL, w, 3, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL,
-                          ((oa | ob | oc) & 0xfu) ? LUX__R_CUT : 0u);
+                          ((oa | ob | oc) & 0xfu) ? LUX__R_CUT : 0u, area);
         return;
     }
     if ((oa | ob | oc) & LUX__OUT_EYE) return; /* a vertex at the eye point itself */
+    if (lz) TAG(light_on_demand)(ctx, lz, a, b, c, provoking); /* (clipping interpolates colours) */
     TAG(triangle_clipped)(ctx, sink, a, b, c, provoking, oa | ob | oc, phong);
+}
+
+/* 0 when triangle() would emit nothing for a, b, c (the same tests in the same order, before any
+ * colour is read): lazy lighting lights only the vertices of the other triangles. */
+static int TAG(may_emit)(const lux_context *ctx, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
+                         const TAG(lux__lit_vertex) *c)
+{
+    if (ctx->enabled & LUX__EN_CULL_FACE && ctx->cull_mode == LUX_FRONT_AND_BACK) return 0;
+    uint32_t oa = a->outcode, ob = b->outcode, oc = c->outcode;
+    if (oa & ob & oc & 0x3fu) return 0;
+    if ((oa | ob | oc) & LUX__OUT_CLIP) return !((oa | ob | oc) & LUX__OUT_EYE); /* clipped: it may */
+    return !TAG(culled)(ctx, lux__area2(&a->win, &b->win, &c->win));
 }
 
 /* A triangle crossing the near or far plane or the guard band (its vertices' outcodes or'ed in
@@ -374,9 +432,11 @@ static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(l
         rvp[i] = &rv[i];
         backp[i] = back16[i];
     }
+    int64_t area = 0;
+    for (int i = 1; i + 1 < n; i++) area += lux__area2(rvp[0], rvp[i], rvp[i + 1]);
     /* a vertex outside a side of the view volume: the polygon may reach into the guard band */
     TAG(emit_polygon)(ctx, sink, rvp, backp, NULL, w, n, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL,
-                      (out & 0xfu) ? LUX__R_CUT : 0u);
+                      (out & 0xfu) ? LUX__R_CUT : 0u, area);
 }
 
 /* The triangle k of a primitive of `count` vertices, as positions in the vertex list (GL's rules;
@@ -445,7 +505,7 @@ static void TAG(assemble)(lux_context *ctx, const TAG(lux__lit_vertex) *v)
         if (!TAG(prim_triangle)(ctx->prim_mode, n + 1, k, p)) continue;
         const TAG(lux__lit_vertex) *t[4];
         for (int i = 0; i < 4; i++) t[i] = p[i] == 0 ? &s[4] : &s[p[i] % 4];
-        TAG(triangle)(ctx, &ctx->sink, t[0], t[1], t[2], t[3]);
+        TAG(triangle)(ctx, &ctx->sink, t[0], t[1], t[2], t[3], NULL);
     }
 }
 
@@ -497,18 +557,27 @@ static void TAG(fetch)(const lux__array *a, int32_t i, int n, SCALAR *out)
 
 /* Vertex i of the arrays: its position into p, and where its normal and colour are (the arrays'
  * values in nrm and col, or the current ones); the colour only when pc is not NULL. */
-LUX__ALWAYS_INLINE void TAG(fetch_vertex)(const lux_context *ctx, int32_t i, SCALAR p[4], SCALAR nrm[3],
-                                          const SCALAR **pn, SCALAR col[4], const SCALAR **pc)
+LUX__ALWAYS_INLINE void TAG(fetch_attributes)(const lux_context *ctx, int32_t i, SCALAR nrm[3], const SCALAR **pn,
+                                              SCALAR col[4], const SCALAR **pc)
 {
     const TAG(lux__state) *st = ST(ctx);
-    p[0] = p[1] = p[2] = S_ZERO;
-    p[3] = S_ONE;
-    TAG(fetch)(&ctx->array[0], i, 4, p);
     *pn = st->current_normal;
     if (ctx->array[1].enabled) { TAG(fetch)(&ctx->array[1], i, 3, nrm); *pn = nrm; }
     if (!pc) return;
     *pc = st->current_color;
     if (ctx->array[2].enabled) { col[3] = S_ONE; TAG(fetch)(&ctx->array[2], i, 4, col); *pc = col; }
+}
+LUX__ALWAYS_INLINE void TAG(fetch_position)(const lux_context *ctx, int32_t i, SCALAR p[4])
+{
+    p[0] = p[1] = p[2] = S_ZERO;
+    p[3] = S_ONE;
+    TAG(fetch)(&ctx->array[0], i, 4, p);
+}
+LUX__ALWAYS_INLINE void TAG(fetch_vertex)(const lux_context *ctx, int32_t i, SCALAR p[4], SCALAR nrm[3],
+                                          const SCALAR **pn, SCALAR col[4], const SCALAR **pc)
+{
+    TAG(fetch_position)(ctx, i, p);
+    TAG(fetch_attributes)(ctx, i, nrm, pn, col, pc);
 }
 
 static void TAG(array_vertex)(lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *out)
@@ -518,6 +587,33 @@ static void TAG(array_vertex)(lux_context *ctx, int32_t i, TAG(lux__lit_vertex) 
     TAG(fetch_vertex)(ctx, i, p, nrm, &pn, col, &pc);
     TAG(process_vertex)(ctx, p, pn, pc, out);
     TAG(finish_vertex)(ctx, out);
+}
+
+/* Lazy lighting (draw_lit_once), first pass: vertex i transformed, projected and snapped as
+ * array_vertex does, but not lit; its Cartesian eye position (eye_and_normal's) is kept in eye. */
+static void TAG(transform_vertex)(const lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *out)
+{
+    const TAG(lux__state) *st = ST(ctx);
+    SCALAR p[4], eye4[4];
+    TAG(fetch_position)(ctx, i, p);
+    MAT_APPLY(&st->modelview[ctx->mv_top], p, eye4);
+    MAT_APPLY(&st->projection[ctx->proj_top], eye4, out->clip);
+    for (int k = 0; k < 3; k++)
+        out->eye[k] = (eye4[3] != S_ONE && eye4[3] != S_ZERO) ? S_DIV(eye4[k], eye4[3]) : eye4[k];
+    (void)TAG(finish_geometry)(ctx, out);
+}
+
+/* Lazy lighting, third pass: vertex i (transform_vertex's) lit and its colours snapped, with the
+ * very operations of array_vertex (its eye position, of w 1, passes eye_and_normal unchanged). */
+static void TAG(light_transformed)(const lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *v)
+{
+    SCALAR nrm[3], col[4], eye[3], n[3];
+    const SCALAR *pn, *pc;
+    TAG(fetch_attributes)(ctx, i, nrm, &pn, col, &pc);
+    const SCALAR eye4[4] = {v->eye[0], v->eye[1], v->eye[2], S_ONE};
+    TAG(eye_and_normal)(ctx, eye4, pn, eye, n);
+    TAG(light_vertex)(ctx, eye, n, pc, v->color);
+    if (!(v->outcode & LUX__OUT_CLIP)) TAG(finish_colours)(ctx, v);
 }
 
 LUX__INLINE_FAST int32_t TAG(index_at)(lux_enum type, const void *indices, int first, int k)
@@ -540,80 +636,168 @@ typedef struct TAG(draw_job) {
     int checked;                  /* the range was the caller's (lux_draw_range_elements): test
                                      every index against it */
     TAG(lux__lit_vertex) *lit;
+    /* lazy lighting: mark_parts bitmaps of mark_words words after lit, one a marking job, of the
+     * vertices that its triangles which may be drawn use (NULL: every vertex is lit) */
+    uint32_t *marks;
+    int mark_words, mark_parts;
+    TAG(lazy_lit) lazy;           /* lazy lighting on one thread: lit on demand (lazy.lit != NULL) */
+    int lanes;                    /* lazy lighting's passes in lanes (float, light_lanes applies) */
     lux__sink part[LUX__MAX_PARTS];
 } TAG(draw_job);
 
 #if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
-/* Vertices a .. b - 1 of the job as array_vertex would light them (light_job has checked that
- * light_lanes applies, or that lighting is off), LUX__LANES at a time: fetched one by one,
- * transformed and lit as structures of arrays (process_vertex's and eye_and_normal's operations
- * in their order), then finished one by one. Unlit, a vertex keeps its colour, as in
+/* The vertex stage LUX__LANES vertices at a time (light_job has checked that light_lanes applies,
+ * or that lighting is off): fetched one by one, transformed and lit as structures of arrays
+ * (process_vertex's and eye_and_normal's operations in their order), then finished one by one.
+ * A block holds the vertices idx[0 .. n - 1] of the job's lit array; lanes past n repeat idx[0]. */
+enum { LUX__B = LUX__LANES };
+
+/* the block's eye (e) and clip (c) positions */
+static void TAG(lanes_positions)(const TAG(draw_job) *j, const int32_t *idx, int n, float e[4][LUX__B],
+                                 float c[4][LUX__B])
+{
+    enum { B = LUX__B };
+    const lux_context *ctx = j->ctx;
+    const TAG(lux__state) *st = ST(ctx);
+    const float *M = st->modelview[ctx->mv_top].m, *P = st->projection[ctx->proj_top].m;
+    float p[4][B];
+    for (int k = 0; k < B; k++) {
+        SCALAR pos[4];
+        TAG(fetch_position)(ctx, j->lo + idx[k < n ? k : 0], pos);
+        for (int r = 0; r < 4; r++) p[r][k] = pos[r];
+    }
+    for (int r = 0; r < 4; r++)
+        for (int k = 0; k < B; k++) e[r][k] = S_DOT4(M[r], p[0][k], M[4 + r], p[1][k], M[8 + r], p[2][k], M[12 + r], p[3][k]);
+    for (int r = 0; r < 4; r++)
+        for (int k = 0; k < B; k++) c[r][k] = S_DOT4(P[r], e[0][k], P[4 + r], e[1][k], P[8 + r], e[2][k], P[12 + r], e[3][k]);
+}
+
+/* the block's vertex colours (when want_colour) and, lit, its eye normals as the normal stage
+ * leaves them */
+static void TAG(lanes_attributes)(const TAG(draw_job) *j, const int32_t *idx, int n, int want_colour,
+                                  TAG(lux__lanes) *v)
+{
+    enum { B = LUX__B };
+    const lux_context *ctx = j->ctx;
+    const TAG(lux__state) *st = ST(ctx);
+    const float *N = st->_normal_matrix;
+    const int lit = (ctx->enabled & LUX__EN_LIGHTING) != 0;
+    float q[3][B];
+    for (int k = 0; k < B; k++) {
+        SCALAR nrm[3], col[4];
+        const SCALAR *pn, *pc;
+        TAG(fetch_attributes)(ctx, j->lo + idx[k < n ? k : 0], nrm, &pn, col, want_colour ? &pc : NULL);
+        for (int r = 0; r < 3; r++) q[r][k] = pn[r];
+        if (want_colour)
+            for (int r = 0; r < 4; r++) v->vc[r][k] = pc[r];
+    }
+    if (!lit) return;
+    for (int k = 0; k < B; k++) {
+        v->nx[k] = S_DOT3(N[0], q[0][k], N[1], q[1][k], N[2], q[2][k]);
+        v->ny[k] = S_DOT3(N[3], q[0][k], N[4], q[1][k], N[5], q[2][k]);
+        v->nz[k] = S_DOT3(N[6], q[0][k], N[7], q[1][k], N[8], q[2][k]);
+    }
+    if (ctx->enabled & LUX__EN_NORMALIZE) {
+        int32_t ok[B];
+        TAG(normalize_lanes)(v->nx, v->ny, v->nz, ok);
+    } else if (ctx->enabled & LUX__EN_RESCALE) {
+        for (int k = 0; k < B; k++) { v->nx[k] *= st->_rescale; v->ny[k] *= st->_rescale; v->nz[k] *= st->_rescale; }
+    }
+}
+
+/* the block's Cartesian eye positions (eye_and_normal's) */
+static void TAG(lanes_eye)(float e[4][LUX__B], TAG(lux__lanes) *v) /* (e not const: C99 has no const arrays of arrays to pass) */
+{
+    for (int k = 0; k < LUX__B; k++) {
+        float w = e[3][k];
+        int32_t divide = (w != S_ONE) & (w != S_ZERO);
+        float x = e[0][k] / w, y = e[1][k] / w, z = e[2][k] / w;
+        v->ex[k] = divide ? x : e[0][k];
+        v->ey[k] = divide ? y : e[1][k];
+        v->ez[k] = divide ? z : e[2][k];
+    }
+}
+
+/* the block lit (light_lanes), its colours into the lit vertices */
+static void TAG(lanes_light)(TAG(draw_job) *j, const int32_t *idx, int n, TAG(lux__lanes) *v)
+{
+    const lux_context *ctx = j->ctx;
+    TAG(light_lanes)(ctx, v);
+    float (*back)[LUX__B] = ctx->two_side ? v->back : v->out;
+    for (int k = 0; k < n; k++)
+        for (int r = 0; r < 4; r++) {
+            j->lit[idx[k]].color[0][r] = v->out[r][k];
+            j->lit[idx[k]].color[1][r] = back[r][k];
+        }
+}
+
+/* Vertices a .. b - 1 as array_vertex would light them. Unlit, a vertex keeps its colour, as in
  * process_vertex. */
 static void TAG(light_range_lanes)(TAG(draw_job) *j, int a, int b)
 {
-    enum { B = LUX__LANES };
+    enum { B = LUX__B };
     const lux_context *ctx = j->ctx;
-    const TAG(lux__state) *st = ST(ctx);
-    const float *M = st->modelview[ctx->mv_top].m, *P = st->projection[ctx->proj_top].m, *N = st->_normal_matrix;
-    const int normalize = (ctx->enabled & LUX__EN_NORMALIZE) != 0, rescale = (ctx->enabled & LUX__EN_RESCALE) != 0;
     const int lit = (ctx->enabled & LUX__EN_LIGHTING) != 0;
     /* the vertex colour is read for colour material, or unlit to keep */
     const int want_colour = (ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0 || !lit;
     TAG(lux__lanes) v;
     for (int i0 = a; i0 < b; i0 += B) {
         int n = b - i0 < B ? b - i0 : B;
-        float p[4][B], q[3][B], e[4][B], c[4][B];
-        for (int k = 0; k < B; k++) {
-            /* a short last block repeats its first vertex in the lanes past its end */
-            int i = i0 + (k < n ? k : 0);
-            if (k < n && i + 4 < b) LUX__PREFETCH(&j->lit[i + 4], sizeof *j->lit, 1); /* as light_job */
-            SCALAR pos[4], nrm[3], col[4];
-            const SCALAR *pn, *pc;
-            TAG(fetch_vertex)(ctx, j->lo + i, pos, nrm, &pn, col, want_colour ? &pc : NULL);
-            for (int r = 0; r < 4; r++) p[r][k] = pos[r];
-            for (int r = 0; r < 3; r++) q[r][k] = pn[r];
-            if (want_colour)
-                for (int r = 0; r < 4; r++) v.vc[r][k] = pc[r];
-        }
-        for (int r = 0; r < 4; r++)
-            for (int k = 0; k < B; k++) e[r][k] = S_DOT4(M[r], p[0][k], M[4 + r], p[1][k], M[8 + r], p[2][k], M[12 + r], p[3][k]);
-        for (int r = 0; r < 4; r++)
-            for (int k = 0; k < B; k++) c[r][k] = S_DOT4(P[r], e[0][k], P[4 + r], e[1][k], P[8 + r], e[2][k], P[12 + r], e[3][k]);
-        float (*front)[B] = v.vc, (*back)[B] = v.vc; /* unlit: the vertex colour, as process_vertex */
+        int32_t idx[B];
+        for (int k = 0; k < B; k++) idx[k] = i0 + k;
+        for (int k = 0; k < n; k++)
+            if (i0 + k + 4 < b) LUX__PREFETCH(&j->lit[i0 + k + 4], sizeof *j->lit, 1); /* as light_job */
+        float e[4][B], c[4][B];
+        TAG(lanes_positions)(j, idx, n, e, c);
+        TAG(lanes_attributes)(j, idx, n, want_colour, &v);
+        for (int k = 0; k < n; k++)
+            for (int r = 0; r < 4; r++) j->lit[i0 + k].clip[r] = c[r][k];
         if (lit) {
-            for (int k = 0; k < B; k++) {
-                v.nx[k] = S_DOT3(N[0], q[0][k], N[1], q[1][k], N[2], q[2][k]);
-                v.ny[k] = S_DOT3(N[3], q[0][k], N[4], q[1][k], N[5], q[2][k]);
-                v.nz[k] = S_DOT3(N[6], q[0][k], N[7], q[1][k], N[8], q[2][k]);
-            }
-            if (normalize) {
-                int32_t ok[B];
-                TAG(normalize_lanes)(v.nx, v.ny, v.nz, ok);
-            } else if (rescale) {
-                for (int k = 0; k < B; k++) { v.nx[k] *= st->_rescale; v.ny[k] *= st->_rescale; v.nz[k] *= st->_rescale; }
-            }
-            for (int k = 0; k < B; k++) {
-                float w = e[3][k];
-                int32_t divide = (w != S_ONE) & (w != S_ZERO);
-                float x = e[0][k] / w, y = e[1][k] / w, z = e[2][k] / w;
-                v.ex[k] = divide ? x : e[0][k];
-                v.ey[k] = divide ? y : e[1][k];
-                v.ez[k] = divide ? z : e[2][k];
-            }
-            TAG(light_lanes)(ctx, &v);
-            front = v.out;
-            back = ctx->two_side ? v.back : v.out;
+            TAG(lanes_eye)(e, &v);
+            TAG(lanes_light)(j, idx, n, &v);
+        } else {
+            for (int k = 0; k < n; k++) /* the vertex colour, as process_vertex */
+                for (int r = 0; r < 4; r++) j->lit[i0 + k].color[0][r] = j->lit[i0 + k].color[1][r] = v.vc[r][k];
         }
+        for (int k = 0; k < n; k++) TAG(finish_vertex)(ctx, &j->lit[i0 + k]);
+    }
+}
+
+/* Lazy lighting's first pass in lanes: vertices a .. b - 1 transformed and snapped, their eye
+ * positions kept (transform_vertex). */
+static void TAG(transform_range_lanes)(TAG(draw_job) *j, int a, int b)
+{
+    enum { B = LUX__B };
+    TAG(lux__lanes) v;
+    for (int i0 = a; i0 < b; i0 += B) {
+        int n = b - i0 < B ? b - i0 : B;
+        int32_t idx[B];
+        for (int k = 0; k < B; k++) idx[k] = i0 + k;
+        float e[4][B], c[4][B];
+        TAG(lanes_positions)(j, idx, n, e, c);
+        TAG(lanes_eye)(e, &v);
         for (int k = 0; k < n; k++) {
             TAG(lux__lit_vertex) *out = &j->lit[i0 + k];
-            for (int r = 0; r < 4; r++) {
-                out->clip[r] = c[r][k];
-                out->color[0][r] = front[r][k];
-                out->color[1][r] = back[r][k];
-            }
-            TAG(finish_vertex)(ctx, out);
+            for (int r = 0; r < 4; r++) out->clip[r] = c[r][k];
+            out->eye[0] = v.ex[k]; out->eye[1] = v.ey[k]; out->eye[2] = v.ez[k];
+            (void)TAG(finish_geometry)(j->ctx, out);
         }
     }
+}
+
+/* Lazy lighting's third pass in lanes: the n vertices idx[] (marked) lit and snapped. */
+static void TAG(light_block_lanes)(TAG(draw_job) *j, const int32_t *idx, int n)
+{
+    enum { B = LUX__B };
+    TAG(lux__lanes) v;
+    TAG(lanes_attributes)(j, idx, n, (j->ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0, &v);
+    for (int k = 0; k < B; k++) {
+        const TAG(lux__lit_vertex) *in = &j->lit[idx[k < n ? k : 0]];
+        v.ex[k] = in->eye[0]; v.ey[k] = in->eye[1]; v.ez[k] = in->eye[2];
+    }
+    TAG(lanes_light)(j, idx, n, &v);
+    for (int k = 0; k < n; k++)
+        if (!(j->lit[idx[k]].outcode & LUX__OUT_CLIP)) TAG(finish_colours)(j->ctx, &j->lit[idx[k]]);
 }
 #endif
 
@@ -636,6 +820,58 @@ static void TAG(light_job)(void *arg, int job)
         if (i + 4 < b) LUX__PREFETCH(&j->lit[i + 4], sizeof *j->lit, 1);
         TAG(array_vertex)(j->ctx, j->lo + i, &j->lit[i]);
     }
+}
+
+/* Lazy lighting's first pass over the vertices (light_job's parts). */
+static void TAG(transform_job)(void *arg, int job)
+{
+    TAG(draw_job) *j = (TAG(draw_job) *)arg;
+    const int part = lux__job_part(job, j->parts, lux__threads(j->ctx));
+    int64_t lo, hi;
+    lux__part_range(j->nverts, j->parts, part, &lo, &hi);
+#if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
+    if (j->lanes) {
+        TAG(transform_range_lanes)(j, (int)lo, (int)hi);
+        return;
+    }
+#endif
+    for (int i = (int)lo; i < (int)hi; i++) {
+        if (i + 4 < (int)hi) LUX__PREFETCH(&j->lit[i + 4], sizeof *j->lit, 1); /* as light_job */
+        TAG(transform_vertex)(j->ctx, j->lo + i, &j->lit[i]);
+        j->lit[i].outcode |= LUX__OUT_UNLIT; /* (read by light_on_demand only) */
+    }
+}
+
+/* Lazy lighting's third pass: the vertices some marking job marked, lit. */
+static void TAG(light_marked_job)(void *arg, int job)
+{
+    TAG(draw_job) *j = (TAG(draw_job) *)arg;
+    const int part = lux__job_part(job, j->parts, lux__threads(j->ctx));
+    int64_t lo, hi;
+    lux__part_range(j->nverts, j->parts, part, &lo, &hi);
+#if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
+    int32_t block[LUX__B];
+    int filled = 0;
+#endif
+    for (int i = (int)lo; i < (int)hi;) {
+        uint32_t word = 0;
+        for (int p = 0; p < j->mark_parts; p++) word |= j->marks[(size_t)p * (size_t)j->mark_words + ((uint32_t)i >> 5)];
+        int end = (i | 31) + 1 < (int)hi ? (i | 31) + 1 : (int)hi; /* the rest of this word's vertices */
+        for (; i < end; i++) {
+            if (!(word >> ((uint32_t)i & 31u) & 1u)) continue;
+#if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
+            if (j->lanes) { /* gathered into blocks of lanes */
+                block[filled++] = i;
+                if (filled == LUX__B) { TAG(light_block_lanes)(j, block, filled); filled = 0; }
+                continue;
+            }
+#endif
+            TAG(light_transformed)(j->ctx, j->lo + i, &j->lit[i]);
+        }
+    }
+#if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
+    if (filled) TAG(light_block_lanes)(j, block, filled);
+#endif
 }
 
 #if !S_IS_FIXED
@@ -678,8 +914,26 @@ static inline int TAG(lit_has)(const TAG(draw_job) *j, int32_t i)
     return (uint32_t)i < (uint32_t)j->nverts;
 }
 
+/* The assembly's triangle: emitted, or in lazy lighting's marking pass (marks: the job's bitmap)
+ * its vertices and provoking vertex marked when triangle() may emit it. */
+LUX__INLINE_FAST void TAG(visit)(TAG(draw_job) *j, lux__sink *sink, uint32_t *marks, const TAG(lux__lit_vertex) *a,
+                                 const TAG(lux__lit_vertex) *b, const TAG(lux__lit_vertex) *c,
+                                 const TAG(lux__lit_vertex) *provoking)
+{
+    if (!marks) {
+        TAG(triangle)(j->ctx, sink, a, b, c, provoking, j->lazy.lit ? &j->lazy : NULL);
+        return;
+    }
+    if (!TAG(may_emit)(j->ctx, a, b, c)) return;
+    const TAG(lux__lit_vertex) *v[4] = {a, b, c, provoking};
+    for (int i = 0; i < 4; i++) {
+        uint32_t k = (uint32_t)(v[i] - j->lit);
+        marks[k >> 5] |= 1u << (k & 31u);
+    }
+}
+
 /* Triangles k0 .. k1 - 1 of an index list of LUX_TRIANGLES (16- or 32-bit indices, as index_at). */
-static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, const void *ix, int k0, int k1)
+static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, uint32_t *marks, const void *ix, int k0, int k1)
 {
     const TAG(lux__lit_vertex) *lit = j->lit;
     const int32_t lo = j->lo;
@@ -693,7 +947,7 @@ static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, const voi
             int32_t i0 = TAG(index_at)(j->type, ix, 0, 3 * k) - lo, i1 = TAG(index_at)(j->type, ix, 0, 3 * k + 1) - lo,
                     i2 = TAG(index_at)(j->type, ix, 0, 3 * k + 2) - lo;
             if (TAG(lit_has)(j, i0) && TAG(lit_has)(j, i1) && TAG(lit_has)(j, i2))
-                TAG(triangle)(j->ctx, sink, &lit[i0], &lit[i1], &lit[i2], &lit[i2]);
+                TAG(visit)(j, sink, marks, &lit[i0], &lit[i1], &lit[i2], &lit[i2]);
         }
         return;
     }
@@ -701,7 +955,7 @@ static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, const voi
         const uint16_t *q = (const uint16_t *)ix + 3 * (size_t)k0;
         for (int k = k0; k < k1; k++, q += 3) {
             const TAG(lux__lit_vertex) *c = &lit[q[2] - lo];
-            TAG(triangle)(j->ctx, sink, &lit[q[0] - lo], &lit[q[1] - lo], c, c);
+            TAG(visit)(j, sink, marks, &lit[q[0] - lo], &lit[q[1] - lo], c, c);
         }
         return;
     }
@@ -712,14 +966,14 @@ static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, const voi
         if (k + 6 < k1)
             for (int i = 18; i < 21; i++) LUX__PREFETCH(&lit[(int32_t)(q[i] & 0x7fffffffu) - lo], sizeof *lit, 0);
         const TAG(lux__lit_vertex) *c = &lit[(int32_t)(q[2] & 0x7fffffffu) - lo];
-        TAG(triangle)(j->ctx, sink, &lit[(int32_t)(q[0] & 0x7fffffffu) - lo], &lit[(int32_t)(q[1] & 0x7fffffffu) - lo], c, c);
+        TAG(visit)(j, sink, marks, &lit[(int32_t)(q[0] & 0x7fffffffu) - lo], &lit[(int32_t)(q[1] & 0x7fffffffu) - lo], c, c);
     }
 }
 
 /* Triangles k0 .. k1 - 1 of an index list of any mode: with mode and type constant at the call
  * (assemble_list), prim_triangle and index_at fold to that pair's arithmetic. */
-LUX__INLINE_FAST void TAG(assemble_range)(TAG(draw_job) *j, lux__sink *sink, const void *ix, int count, int k0, int k1,
-                                            const lux_enum mode, const lux_enum type)
+LUX__INLINE_FAST void TAG(assemble_range)(TAG(draw_job) *j, lux__sink *sink, uint32_t *marks, const void *ix, int count,
+                                            int k0, int k1, const lux_enum mode, const lux_enum type)
 {
     for (int k = k0; k < k1; k++) {
         int p[4];
@@ -732,31 +986,45 @@ LUX__INLINE_FAST void TAG(assemble_range)(TAG(draw_job) *j, lux__sink *sink, con
             continue;
         const TAG(lux__lit_vertex) *v[4];
         for (int i = 0; i < 4; i++) v[i] = &j->lit[at[i]];
-        TAG(triangle)(j->ctx, sink, v[0], v[1], v[2], v[3]);
+        TAG(visit)(j, sink, marks, v[0], v[1], v[2], v[3]);
     }
 }
 
-static void TAG(assemble_list)(TAG(draw_job) *j, lux__sink *sink, const void *ix, int count, int k0, int k1)
+static void TAG(assemble_list)(TAG(draw_job) *j, lux__sink *sink, uint32_t *marks, const void *ix, int count, int k0,
+                               int k1)
 {
     if (j->mode == LUX_TRIANGLES && ix && j->type != LUX_UNSIGNED_BYTE) {
         /* the common indexed case (OBJ meshes, 16-bit index lists) stepping through the list, no
          * bound test (k < count / 3, so 3 k + 2 < count): on a Cortex-M0 2% of the bunny frame
          * fewer than assemble_range with these constants */
-        TAG(assemble_triangles)(j, sink, ix, k0, k1);
+        TAG(assemble_triangles)(j, sink, marks, ix, k0, k1);
         return;
     }
 #if !defined(__OPTIMIZE_SIZE__)
     /* strips and fans of 32-bit indices (the shapes of lux-render) in loops of their own */
     if (ix && j->type == LUX_UNSIGNED_INT) {
         switch (j->mode) {
-        case LUX_QUAD_STRIP: TAG(assemble_range)(j, sink, ix, count, k0, k1, LUX_QUAD_STRIP, LUX_UNSIGNED_INT); return;
-        case LUX_TRIANGLE_STRIP: TAG(assemble_range)(j, sink, ix, count, k0, k1, LUX_TRIANGLE_STRIP, LUX_UNSIGNED_INT); return;
-        case LUX_TRIANGLE_FAN: TAG(assemble_range)(j, sink, ix, count, k0, k1, LUX_TRIANGLE_FAN, LUX_UNSIGNED_INT); return;
+        case LUX_QUAD_STRIP: TAG(assemble_range)(j, sink, marks, ix, count, k0, k1, LUX_QUAD_STRIP, LUX_UNSIGNED_INT); return;
+        case LUX_TRIANGLE_STRIP: TAG(assemble_range)(j, sink, marks, ix, count, k0, k1, LUX_TRIANGLE_STRIP, LUX_UNSIGNED_INT); return;
+        case LUX_TRIANGLE_FAN: TAG(assemble_range)(j, sink, marks, ix, count, k0, k1, LUX_TRIANGLE_FAN, LUX_UNSIGNED_INT); return;
         default: break;
         }
     }
 #endif
-    TAG(assemble_range)(j, sink, ix, count, k0, k1, j->mode, j->type);
+    TAG(assemble_range)(j, sink, marks, ix, count, k0, k1, j->mode, j->type);
+}
+
+/* Triangles a .. b - 1 of the draw (numbered across its lists), emitted into sink or marked. */
+static void TAG(assemble_part)(TAG(draw_job) *j, lux__sink *sink, uint32_t *marks, int a, int b)
+{
+    int base = 0; /* number of the first triangle of list d */
+    for (int d = 0; d < j->drawcount && base < b; d++) {
+        int n = TAG(prim_triangles)(j->mode, j->counts[d]);
+        const void *ix = j->lists ? j->lists[d] : NULL;
+        int k0 = a > base ? a - base : 0, k1 = b - base < n ? b - base : n;
+        TAG(assemble_list)(j, sink, marks, ix, j->counts[d], k0, k1);
+        base += n;
+    }
 }
 
 static void TAG(assemble_job)(void *arg, int job)
@@ -765,19 +1033,24 @@ static void TAG(assemble_job)(void *arg, int job)
     const int part = lux__job_part(job, j->parts, lux__threads(j->ctx));
     int64_t lo, hi;
     lux__part_range(j->ntris, j->parts, part, &lo, &hi);
-    int a = (int)lo, b = (int)hi;
     /* the part's sink is counted in a local: two parts' sinks share a cache line of j->part, and
      * a count there per record would move that line between the cores (false sharing) */
     lux__sink sink = j->part[part];
-    int base = 0; /* number of the first triangle of list d */
-    for (int d = 0; d < j->drawcount && base < b; d++) {
-        int n = TAG(prim_triangles)(j->mode, j->counts[d]);
-        const void *ix = j->lists ? j->lists[d] : NULL;
-        int k0 = a > base ? a - base : 0, k1 = b - base < n ? b - base : n;
-        TAG(assemble_list)(j, &sink, ix, j->counts[d], k0, k1);
-        base += n;
-    }
+    TAG(assemble_part)(j, &sink, NULL, (int)lo, (int)hi);
     j->part[part] = sink;
+}
+
+/* Lazy lighting's second pass: job `job` of mark_parts marks, in its own bitmap, the vertices of
+ * its triangles that may be drawn (one writer a bitmap: no word is shared between threads). */
+static void TAG(mark_job)(void *arg, int job)
+{
+    TAG(draw_job) *j = (TAG(draw_job) *)arg;
+    const int part = lux__job_part(job, j->mark_parts, lux__threads(j->ctx));
+    int64_t lo, hi;
+    lux__part_range(j->ntris, j->mark_parts, part, &lo, &hi);
+    uint32_t *marks = j->marks + (size_t)part * (size_t)j->mark_words;
+    memset(marks, 0, sizeof(uint32_t) * (size_t)j->mark_words);
+    TAG(assemble_part)(j, NULL, marks, (int)lo, (int)hi);
 }
 
 static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
@@ -797,15 +1070,52 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
     size_t nverts = (size_t)(hi - lo) + 1;
     if (nverts > (size_t)INT32_MAX / sizeof(TAG(lux__lit_vertex))) return 0;
     TAG(draw_job) j;
+    /* Lazy lighting: with culling on, about half of a closed mesh's vertices belong to culled
+     * triangles only. Transformed first, then the triangles that may be drawn mark theirs, then
+     * only the marked ones are lit: the same bytes (lighting a vertex depends on nothing else),
+     * On one thread the assembly lights a vertex when the first triangle it draws needs it; with
+     * threads a pass over the triangles marks them first (a bitmap a thread, within
+     * lux_draw_work_size, after the vertices in the borrowed memory). */
+    int lazy = (ctx->enabled & LUX__EN_LIGHTING) && (ctx->enabled & LUX__EN_CULL_FACE) && !TAG(per_pixel)(ctx);
+    j.lanes = 0;
+#if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
+    j.lanes = TAG(lanes_apply)(ctx); /* then marked even on one thread: lanes light blocks, not one */
+#endif
+    const int on_demand = lazy && threads == 1 && !j.lanes;
+    size_t lit_bytes = nverts * sizeof(TAG(lux__lit_vertex)), mark_words = (nverts + 31) / 32;
+    size_t mark_bytes = lazy && !on_demand ? sizeof(uint32_t) * mark_words * (size_t)threads : 0;
     /* room for a record per triangle stays in front of the borrowed vertices (clipping into fans
      * may need more: then lux_finish reports LUX_ERR_WORK, as it would without the borrowing) */
-    j.lit = (TAG(lux__lit_vertex) *)lux__work_borrow(ctx, nverts * sizeof(TAG(lux__lit_vertex)), (size_t)ntris);
+    j.lit = (TAG(lux__lit_vertex) *)lux__work_borrow(ctx, lit_bytes + mark_bytes, (size_t)ntris);
+    if (!j.lit && mark_bytes) { /* no room for the marks: every vertex lit */
+        lazy = 0;
+        j.lit = (TAG(lux__lit_vertex) *)lux__work_borrow(ctx, lit_bytes, (size_t)ntris);
+    }
     if (!j.lit) return 0;
     j.ctx = ctx; j.mode = mode; j.type = type; j.counts = counts; j.lists = lists; j.drawcount = drawcount;
     j.first = first; j.lo = lo; j.nverts = (int)nverts; j.ntris = (int)ntris; j.checked = range != NULL;
+    j.marks = NULL;
+    j.mark_words = (int)mark_words;
+    j.mark_parts = threads > 1 && j.ntris >= 1024 ? threads : 1;
+    j.lazy.lit = NULL;
+    j.lazy.lo = lo;
     /* enough work per job to pay for handing it out */
     j.parts = threads > 1 && j.nverts >= 1024 ? (threads * 4 < LUX__MAX_PARTS ? threads * 4 : LUX__MAX_PARTS) : 1;
-    lux__run_jobs(ctx, TAG(light_job), &j, j.parts);
+    if (on_demand) {
+        /* one thread: the assembly lights a vertex when the first drawn triangle needs it */
+        TAG(transform_job)(&j, 0);
+        j.lazy.lit = j.lit;
+    } else if (lazy) {
+        /* threads: the triangles that may be drawn mark their vertices (a bitmap a job), then
+         * the marked ones are lit in parallel, before the assembly */
+        j.marks = (uint32_t *)(void *)((uint8_t *)j.lit + lit_bytes); /* (108-byte vertices: aligned) */
+        lux__run_jobs(ctx, TAG(transform_job), &j, j.parts);
+        lux__run_jobs(ctx, TAG(mark_job), &j, j.mark_parts);
+        lux__run_jobs(ctx, TAG(light_marked_job), &j, j.parts);
+        j.marks = NULL;
+    } else {
+        lux__run_jobs(ctx, TAG(light_job), &j, j.parts);
+    }
     j.parts = threads > 1 && ctx->deferred && j.ntris >= 1024 ? (threads * 4 < LUX__MAX_PARTS ? threads * 4 : LUX__MAX_PARTS) : 1;
     if (j.parts == 1) {
         j.part[0] = ctx->sink;

@@ -770,7 +770,182 @@ static void test_job_parts(void **state)
         }
 }
 
+/* ---- lazy lighting: with culling, only the vertices of triangles that may be drawn are lit ----- */
+
+/* A lat-long sphere of LZ_SEG x LZ_RING quads (more than 1024 vertices and triangles, so that
+ * threads split every pass of a draw): a 16-bit triangle list and a 32-bit quad list. */
+#define LZ_SEG 40
+#define LZ_RING 30
+#define LZ_VERTS ((LZ_SEG + 1) * (LZ_RING + 1))
+static float lz_pos[LZ_VERTS][3], lz_nrm[LZ_VERTS][3];
+static uint8_t lz_col[LZ_VERTS][4];
+static uint16_t lz_tri[LZ_SEG * LZ_RING * 6];
+static uint32_t lz_quad[LZ_SEG * LZ_RING * 4];
+
+static void make_sphere(void)
+{
+    uint64_t seed = 0x1a2bu;
+    for (int r = 0; r <= LZ_RING; r++)
+        for (int s = 0; s <= LZ_SEG; s++) {
+            int v = r * (LZ_SEG + 1) + s;
+            const double pi = 3.14159265358979323846;
+            double th = pi * r / LZ_RING, ph = 2 * pi * s / LZ_SEG;
+            double n[3] = {sin(th) * cos(ph), cos(th), sin(th) * sin(ph)};
+            for (int k = 0; k < 3; k++) { lz_nrm[v][k] = (float)n[k]; lz_pos[v][k] = (float)(0.9 * n[k]); }
+            for (int k = 0; k < 4; k++) lz_col[v][k] = (uint8_t)(64 + splitmix64(&seed) % 192);
+        }
+    int t = 0, q = 0;
+    for (int r = 0; r < LZ_RING; r++)
+        for (int s = 0; s < LZ_SEG; s++) {
+            int a = r * (LZ_SEG + 1) + s, b = a + 1, c = a + LZ_SEG + 2, d = a + LZ_SEG + 1; /* counter-clockwise outside */
+            lz_tri[t++] = (uint16_t)a, lz_tri[t++] = (uint16_t)c, lz_tri[t++] = (uint16_t)b;
+            lz_tri[t++] = (uint16_t)a, lz_tri[t++] = (uint16_t)d, lz_tri[t++] = (uint16_t)c;
+            lz_quad[q++] = (uint32_t)a, lz_quad[q++] = (uint32_t)d, lz_quad[q++] = (uint32_t)c, lz_quad[q++] = (uint32_t)b;
+        }
+}
+
+/* Variant v: bit 0 two-sided lighting with front faces culled (the inside shows), bit 1 flat
+ * shading of quads (a quad's provoking vertex is its last, outside its first triangle), bit 2 the
+ * sphere through the near plane (clipped triangles); colour material in half of them. Each draws
+ * the sphere as a triangle list, a range of it, two lists at once, and (bit 1) as quads. */
+static void lazy_scene(lux_context *ctx, int v)
+{
+    static const float l0[4] = {0.3f, 0.8f, 0.6f, 0}, l1[4] = {-1.5f, 0.5f, 1.0f, 1}, spec[4] = {0.7f, 0.6f, 0.5f, 1};
+    lux_viewport(ctx, 0, 0, BW, BH);
+    lux_clear_color(ctx, 0.2f, 0.4f, 0.6f, 1); /* levels 51, 102, 153 */
+    lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
+    lux_matrix_mode(ctx, LUX_PROJECTION);
+    lux_load_identity(ctx);
+    lux_frustumf(ctx, -0.25f, 0.25f, -0.25f, 0.25f, 0.5f, 20);
+    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    lux_load_identity(ctx);
+    lux_translatef(ctx, 0.2f, -0.1f, (v & 4) ? -1.3f : -3.5f);
+    lux_rotatef(ctx, 25, 1, 0.5f, 0);
+    lux_enable(ctx, LUX_DEPTH_TEST);
+    lux_enable(ctx, LUX_CULL_FACE);
+    lux_cull_face(ctx, (v & 1) ? LUX_FRONT : LUX_BACK);
+    lux_light_modelf(ctx, LUX_LIGHT_MODEL_TWO_SIDE, (float)(v & 1));
+    lux_enable(ctx, LUX_LIGHTING);
+    lux_enable(ctx, LUX_LIGHT0);
+    lux_enable(ctx, LUX_LIGHT1);
+    lux_lightfv(ctx, LUX_LIGHT0, LUX_POSITION, l0);
+    lux_lightfv(ctx, LUX_LIGHT1, LUX_POSITION, l1);
+    lux_lightf(ctx, LUX_LIGHT1, LUX_QUADRATIC_ATTENUATION, 0.1f);
+    lux_materialfv(ctx, LUX_FRONT_AND_BACK, LUX_SPECULAR, spec);
+    lux_materialf(ctx, LUX_FRONT_AND_BACK, LUX_SHININESS, 24);
+    if (v & 2) lux_enable(ctx, LUX_COLOR_MATERIAL);
+    lux_shade_model(ctx, (v & 2) ? LUX_FLAT : LUX_SMOOTH);
+    lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, lz_pos);
+    lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, lz_nrm);
+    lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, lz_col);
+    lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
+    lux_enable_client_state(ctx, LUX_NORMAL_ARRAY);
+    lux_enable_client_state(ctx, LUX_COLOR_ARRAY);
+    const int ntri = (int)(sizeof lz_tri / sizeof lz_tri[0]), half = ntri / 6 * 3;
+    lux_draw_elements(ctx, LUX_TRIANGLES, ntri, LUX_UNSIGNED_SHORT, lz_tri);
+    lux_translatef(ctx, 0.5f, 0.3f, -0.4f);
+    lux_draw_range_elements(ctx, LUX_TRIANGLES, 0, LZ_VERTS / 2 + LZ_SEG + 2, half / 2, LUX_UNSIGNED_SHORT, lz_tri);
+    lux_translatef(ctx, -1.0f, -0.2f, 0);
+    const int counts[2] = {half, ntri - half};
+    const void *lists[2] = {lz_tri + half, lz_tri};
+    lux_multi_draw_elements(ctx, LUX_TRIANGLES, counts, LUX_UNSIGNED_SHORT, lists, 2);
+    if (v & 2) {
+        lux_translatef(ctx, 0.4f, 0.5f, 0.3f);
+        lux_draw_elements(ctx, LUX_QUADS, (int)(sizeof lz_quad / sizeof lz_quad[0]), LUX_UNSIGNED_INT, lz_quad);
+        /* four quads whose second triangle has no area (its last two corners coincide): only the
+         * first triangle is drawn, in the colour of the quad's last vertex, which no drawn
+         * triangle has among its corners */
+        static float qpos[16][3], qnrm[16][3];
+        static uint8_t qcol[16][4];
+        for (int q = 0; q < 4; q++) {
+            float x0 = -0.3f + 0.32f * (float)(q & 1), y0 = -0.3f + 0.32f * (float)(q >> 1), x1 = x0 + 0.2f, y1 = y0 + 0.2f;
+            /* counter-clockwise (front) unless front faces are culled */
+            const float c[4][2] = {{x0, y0}, {(v & 1) ? x0 : x1, (v & 1) ? y1 : y0}, {x1, y1}, {x1, y1}};
+            for (int k = 0; k < 4; k++) {
+                qpos[4 * q + k][0] = c[k][0]; qpos[4 * q + k][1] = c[k][1]; qpos[4 * q + k][2] = -0.7f;
+                qnrm[4 * q + k][0] = qnrm[4 * q + k][1] = 0; qnrm[4 * q + k][2] = 1;
+                for (int i = 0; i < 3; i++) qcol[4 * q + k][i] = (uint8_t)(k == 3 ? 200 - 40 * i : 30 + 20 * q);
+                qcol[4 * q + k][3] = 255;
+            }
+        }
+        lux_load_identity(ctx);
+        lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, qpos);
+        lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, qnrm);
+        lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, qcol);
+        lux_draw_arrays(ctx, LUX_QUADS, 0, 16);
+    }
+}
+
+/* Renders lazy_scene(v) with `threads` (0: immediate mode without work memory, every vertex lit
+ * through the vertex cache, the reference) and `less` bytes fewer than the work memory asked for;
+ * bands of 8 rows on one thread when `bands`. The work memory starts out as garbage, so that a
+ * vertex left unlit would show. */
+static void render_lazy(int v, int threads, int bands, size_t less, unsigned char *color)
+{
+    static uint32_t depth[BH * BW];
+    static assembly asm_lazy;
+    lux_desc d = base_desc(LUX_RGBA8888, color, depth, &asm_lazy);
+    if (threads > 0) on_runner(&d, jobs_serial_reversed, threads);
+    else d.flush = NULL;
+    if (bands) {
+        d.band_rows = 8;
+        d.flush = flush_cb;
+        memset(&asm_lazy, 0, sizeof asm_lazy);
+        asm_lazy.format = LUX_RGBA8888;
+        asm_lazy.stride = BW * 4;
+        asm_lazy.band_rows = 8;
+    }
+    void *work = NULL;
+    lux_context *ctx = NULL;
+    if (threads == 0) {
+        assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+    } else {
+        size_t records = 2 * (sizeof lz_tri / sizeof lz_tri[0]) + sizeof lz_quad / sizeof lz_quad[0] + 64;
+        size_t size = lux_work_size(&d, records) + lux_draw_work_size(&d, LZ_VERTS) - less;
+        work = malloc(size);
+        assert_non_null(work);
+        memset(work, 0xa5, size);
+        d.work = work;
+        d.work_size = size;
+        assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+    }
+    lazy_scene(ctx, v);
+    assert_int_equal(lux_finish(ctx), LUX_OK);
+    assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+    if (bands) memcpy(color, asm_lazy.frame, sizeof asm_lazy.frame);
+    free(work);
+}
+
+/* Lighting only what is drawn gives the bytes of lighting every vertex: on one thread (lit on
+ * demand, whole frame or bands), on threads (marked first), and on threads without room for the
+ * marks (every vertex lit), for each variant of the scene. */
+static void test_lazy_lighting(void **state)
+{
+    static unsigned char ref[BH * BW * 4], got[BH * BW * 4];
+    (void)state;
+    make_sphere();
+    for (int v = 0; v < 8; v++) {
+        render_lazy(v, 0, 0, 0, ref);
+        int shown = 0;
+        for (int i = 0; i < BW * BH; i++) shown += ref[4 * i] != 51 || ref[4 * i + 1] != 102 || ref[4 * i + 2] != 153;
+        if (shown < BW * BH / 4) fail_msg("variant %d: the sphere covers only %d pixels", v, shown);
+        static const struct { int threads, bands, no_marks; } runs[] = {{1, 0, 0}, {1, 1, 0}, {2, 0, 0}, {2, 0, 1}, {3, 0, 0}};
+        for (size_t r = 0; r < sizeof runs / sizeof runs[0]; r++) {
+            int t = runs[r].threads;
+            /* the marks' room: one bitmap of the vertices a thread (lux.h) */
+            size_t less = runs[r].no_marks ? 4 * (size_t)t * ((LZ_VERTS + 31) / 32) : 0;
+            render_lazy(v, t, runs[r].bands, less, got);
+            for (int i = 0; i < BW * BH * 4; i++)
+                if (got[i] != ref[i])
+                    fail_msg("variant %d, %d threads%s%s: byte %d is 0x%02x, lighting every vertex gave 0x%02x [%s]", v, t,
+                             runs[r].bands ? ", bands" : "", runs[r].no_marks ? ", no room for the marks" : "", i, got[i],
+                             ref[i], tu_numeric_label());
+        }
+    }
+}
+
 static const struct CMUnitTest tests[] = {
+    T(test_lazy_lighting),
     T(test_job_parts),
     T(test_tiles_many_records),
     T(test_tile_order),
