@@ -93,6 +93,8 @@ struct lux_context {
     lux__array array[3];           /* vertex, normal, colour */
     /* frame */
     int deferred;                  /* clears and triangles are recorded, rendered by lux_finish */
+    int lazy_lighting;             /* a draw on one thread lights only the vertices that drawn
+                                      triangles use (draw_lit_once); LUX__LAZY_LIGHTING */
     lux__sink sink;                /* the recorded frame (deferred mode) */
     /* the last parallel draw's records, left in its parts' shares (lux__frame_add_parts): part p
      * holds pend_count[p] records from sink.rec + pend_start[p]; they follow the sink's count */
@@ -164,6 +166,14 @@ void *lux__work_borrow(lux_context *ctx, size_t bytes, size_t records);
 void lux__work_return(lux_context *ctx);
 /* frame.c: run fn(arg, i) for i < count on the caller's job runner (or in this thread). */
 void lux__run_jobs(const lux_context *ctx, lux_job_fn fn, void *arg, int count);
+/* Lazy lighting's default (lux_init): on for microcontrollers, where a vertex that only culled
+ * triangles use costs thousands of instructions to light (Cortex-M0+ bunny: 20.82 M -> 18.70 M a
+ * frame); off on hosts, where the float lanes light a block whose lights all face away for little
+ * and one thread lighting lazily while threads light eagerly would make the threads' speed-up a
+ * comparison of two algorithms (the same bytes either way; tests switch it on). */
+#ifndef LUX__LAZY_LIGHTING
+#define LUX__LAZY_LIGHTING (!LUX__STRETCHED_JOBS)
+#endif
 static inline int lux__threads(const lux_context *ctx)
 {
     return ctx->desc.jobs.run && ctx->desc.jobs.threads > 1 ? ctx->desc.jobs.threads : 1;

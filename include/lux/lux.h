@@ -363,14 +363,9 @@ size_t lux_context_size(void);
 size_t lux_work_size(const lux_desc *desc, size_t triangles);
 /* Bytes an array draw of `vertices` vertices (its index range) borrows from the end of desc.work
  * while it runs, to transform and light each vertex once:
- * LUX_LIT_VERTEX_BYTES * vertices + 4 * T * ceil(vertices / 32) + 8 + 2 * LUX_RECORD_BYTES, with
- * T = desc->jobs.threads (1 without a job runner). With lighting and face culling on, only the
- * vertices of triangles that may be drawn are lit (about half of a closed mesh's); the second term,
- * a bitmap per thread, marks them (a fixed-point context on one thread lights them as the first
- * triangle drawn needs them instead, and needs no bitmap). The draw keeps one record spare in front of its
- * vertices, and the frame's clear takes one that a count of triangles leaves out. Without the
- * bitmaps' room the draw lights every vertex; without room for the vertices it still works,
- * through a vertex cache (the same bytes either way, more lighting). */
+ * LUX_LIT_VERTEX_BYTES * vertices + 8 + 2 * LUX_RECORD_BYTES (the draw keeps one record spare in
+ * front of its vertices, and the frame's clear takes one that a count of triangles leaves out).
+ * Without that room the draw still works, through a vertex cache (same bytes, more lighting). */
 #define LUX_LIT_VERTEX_BYTES 108
 size_t lux_draw_work_size(const lux_desc *desc, size_t vertices);
 /* Bytes of colour and depth buffer a desc needs (band_rows x band_buffers rows when band_rows > 0). */

@@ -21,13 +21,11 @@ size_t lux_work_size(const lux_desc *desc, size_t triangles)
 
 size_t lux_draw_work_size(const lux_desc *desc, size_t vertices)
 {
+    (void)desc;
     /* + 8: alignment; + two records: the borrowing keeps one record spare in front of the vertices
-     * (lux__work_borrow), and a frame's clear takes one that a count of triangles leaves out; and
-     * lazy lighting's marks, a bitmap of the vertices per thread (draw_lit_once) */
-    int threads = desc && desc->jobs.run && desc->jobs.threads > 1 ? desc->jobs.threads : 1;
-    size_t fixed_part = 8 + 2 * sizeof(lux__rtri), per_word = 4 * (size_t)threads;
-    if (vertices > (SIZE_MAX - fixed_part - per_word) / (LUX_LIT_VERTEX_BYTES + per_word)) return SIZE_MAX;
-    return vertices * LUX_LIT_VERTEX_BYTES + (vertices + 31) / 32 * per_word + fixed_part;
+     * (lux__work_borrow), and a frame's clear takes one that a count of triangles leaves out */
+    if (vertices > (SIZE_MAX - 8 - 2 * sizeof(lux__rtri)) / LUX_LIT_VERTEX_BYTES) return SIZE_MAX;
+    return vertices * LUX_LIT_VERTEX_BYTES + 8 + 2 * sizeof(lux__rtri);
 }
 
 static int rows_of(const lux_desc *d)
@@ -116,6 +114,7 @@ lux_status lux_init(lux_context **out, void *mem, size_t mem_size, const lux_des
     memset(ctx, 0, sizeof *ctx);
     ctx->desc = d;
     ctx->deferred = d.band_rows > 0 || d.jobs.threads > 1;
+    ctx->lazy_lighting = LUX__LAZY_LIGHTING;
     if (d.work && d.work_size >= 16) {
         uintptr_t p = (uintptr_t)d.work, aligned = (p + 7u) & ~(uintptr_t)7u;
         ctx->work = (uint8_t *)aligned;

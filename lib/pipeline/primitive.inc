@@ -40,7 +40,7 @@ static TAG(lux__cdist) TAG(clip_dist)(const SCALAR c[4], int p) { return TAG(pla
 #define LUX__OUT_EYE (1u << 6)
 #define LUX__OUT_GUARD (0xfu << 8)
 #define LUX__OUT_CLIP (0x30u | LUX__OUT_EYE | LUX__OUT_GUARD) /* what makes a triangle clipped */
-#define LUX__OUT_UNLIT (1u << 16) /* lazy lighting on demand: transformed, not lit yet (no plane's bit) */
+#define LUX__OUT_UNLIT (1u << 16) /* lazy lighting: transformed, not lit yet (no plane's bit) */
 static uint32_t TAG(outcode)(const SCALAR c[4])
 {
     uint32_t code = 0;
@@ -381,18 +381,6 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
     TAG(triangle_clipped)(ctx, sink, a, b, c, provoking, oa | ob | oc, phong);
 }
 
-/* 0 when triangle() would emit nothing for a, b, c (the same tests in the same order, before any
- * colour is read): lazy lighting lights only the vertices of the other triangles. */
-static int TAG(may_emit)(const lux_context *ctx, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
-                         const TAG(lux__lit_vertex) *c)
-{
-    if (ctx->enabled & LUX__EN_CULL_FACE && ctx->cull_mode == LUX_FRONT_AND_BACK) return 0;
-    uint32_t oa = a->outcode, ob = b->outcode, oc = c->outcode;
-    if (oa & ob & oc & 0x3fu) return 0;
-    if ((oa | ob | oc) & LUX__OUT_CLIP) return !((oa | ob | oc) & LUX__OUT_EYE); /* clipped: it may */
-    return !TAG(culled)(ctx, lux__area2(&a->win, &b->win, &c->win));
-}
-
 /* A triangle crossing the near or far plane or the guard band (its vertices' outcodes or'ed in
  * `out`): clipped, projected, emitted. Apart from triangle(), so the common unclipped path does not
  * carry its 3 KB of clip buffers. */
@@ -636,168 +624,81 @@ typedef struct TAG(draw_job) {
     int checked;                  /* the range was the caller's (lux_draw_range_elements): test
                                      every index against it */
     TAG(lux__lit_vertex) *lit;
-    /* lazy lighting: mark_parts bitmaps of mark_words words after lit, one a marking job, of the
-     * vertices that its triangles which may be drawn use (NULL: every vertex is lit) */
-    uint32_t *marks;
-    int mark_words, mark_parts;
-    TAG(lazy_lit) lazy;           /* lazy lighting on one thread: lit on demand (lazy.lit != NULL) */
-    int lanes;                    /* lazy lighting's passes in lanes (float, light_lanes applies) */
+    TAG(lazy_lit) lazy;           /* lazy lighting: the vertices, lit on demand (lazy.lit != NULL) */
     lux__sink part[LUX__MAX_PARTS];
 } TAG(draw_job);
 
 #if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
-/* The vertex stage LUX__LANES vertices at a time (light_job has checked that light_lanes applies,
- * or that lighting is off): fetched one by one, transformed and lit as structures of arrays
- * (process_vertex's and eye_and_normal's operations in their order), then finished one by one.
- * A block holds the vertices idx[0 .. n - 1] of the job's lit array; lanes past n repeat idx[0]. */
-enum { LUX__B = LUX__LANES };
-
-/* the block's eye (e) and clip (c) positions */
-static void TAG(lanes_positions)(const TAG(draw_job) *j, const int32_t *idx, int n, float e[4][LUX__B],
-                                 float c[4][LUX__B])
-{
-    enum { B = LUX__B };
-    const lux_context *ctx = j->ctx;
-    const TAG(lux__state) *st = ST(ctx);
-    const float *M = st->modelview[ctx->mv_top].m, *P = st->projection[ctx->proj_top].m;
-    float p[4][B];
-    for (int k = 0; k < B; k++) {
-        SCALAR pos[4];
-        TAG(fetch_position)(ctx, j->lo + idx[k < n ? k : 0], pos);
-        for (int r = 0; r < 4; r++) p[r][k] = pos[r];
-    }
-    for (int r = 0; r < 4; r++)
-        for (int k = 0; k < B; k++) e[r][k] = S_DOT4(M[r], p[0][k], M[4 + r], p[1][k], M[8 + r], p[2][k], M[12 + r], p[3][k]);
-    for (int r = 0; r < 4; r++)
-        for (int k = 0; k < B; k++) c[r][k] = S_DOT4(P[r], e[0][k], P[4 + r], e[1][k], P[8 + r], e[2][k], P[12 + r], e[3][k]);
-}
-
-/* the block's vertex colours (when want_colour) and, lit, its eye normals as the normal stage
- * leaves them */
-static void TAG(lanes_attributes)(const TAG(draw_job) *j, const int32_t *idx, int n, int want_colour,
-                                  TAG(lux__lanes) *v)
-{
-    enum { B = LUX__B };
-    const lux_context *ctx = j->ctx;
-    const TAG(lux__state) *st = ST(ctx);
-    const float *N = st->_normal_matrix;
-    const int lit = (ctx->enabled & LUX__EN_LIGHTING) != 0;
-    float q[3][B];
-    for (int k = 0; k < B; k++) {
-        SCALAR nrm[3], col[4];
-        const SCALAR *pn, *pc;
-        TAG(fetch_attributes)(ctx, j->lo + idx[k < n ? k : 0], nrm, &pn, col, want_colour ? &pc : NULL);
-        for (int r = 0; r < 3; r++) q[r][k] = pn[r];
-        if (want_colour)
-            for (int r = 0; r < 4; r++) v->vc[r][k] = pc[r];
-    }
-    if (!lit) return;
-    for (int k = 0; k < B; k++) {
-        v->nx[k] = S_DOT3(N[0], q[0][k], N[1], q[1][k], N[2], q[2][k]);
-        v->ny[k] = S_DOT3(N[3], q[0][k], N[4], q[1][k], N[5], q[2][k]);
-        v->nz[k] = S_DOT3(N[6], q[0][k], N[7], q[1][k], N[8], q[2][k]);
-    }
-    if (ctx->enabled & LUX__EN_NORMALIZE) {
-        int32_t ok[B];
-        TAG(normalize_lanes)(v->nx, v->ny, v->nz, ok);
-    } else if (ctx->enabled & LUX__EN_RESCALE) {
-        for (int k = 0; k < B; k++) { v->nx[k] *= st->_rescale; v->ny[k] *= st->_rescale; v->nz[k] *= st->_rescale; }
-    }
-}
-
-/* the block's Cartesian eye positions (eye_and_normal's) */
-static void TAG(lanes_eye)(float e[4][LUX__B], TAG(lux__lanes) *v) /* (e not const: C99 has no const arrays of arrays to pass) */
-{
-    for (int k = 0; k < LUX__B; k++) {
-        float w = e[3][k];
-        int32_t divide = (w != S_ONE) & (w != S_ZERO);
-        float x = e[0][k] / w, y = e[1][k] / w, z = e[2][k] / w;
-        v->ex[k] = divide ? x : e[0][k];
-        v->ey[k] = divide ? y : e[1][k];
-        v->ez[k] = divide ? z : e[2][k];
-    }
-}
-
-/* the block lit (light_lanes), its colours into the lit vertices */
-static void TAG(lanes_light)(TAG(draw_job) *j, const int32_t *idx, int n, TAG(lux__lanes) *v)
-{
-    const lux_context *ctx = j->ctx;
-    TAG(light_lanes)(ctx, v);
-    float (*back)[LUX__B] = ctx->two_side ? v->back : v->out;
-    for (int k = 0; k < n; k++)
-        for (int r = 0; r < 4; r++) {
-            j->lit[idx[k]].color[0][r] = v->out[r][k];
-            j->lit[idx[k]].color[1][r] = back[r][k];
-        }
-}
-
-/* Vertices a .. b - 1 as array_vertex would light them. Unlit, a vertex keeps its colour, as in
+/* Vertices a .. b - 1 of the job as array_vertex would light them (light_job has checked that
+ * light_lanes applies, or that lighting is off), LUX__LANES at a time: fetched one by one,
+ * transformed and lit as structures of arrays (process_vertex's and eye_and_normal's operations
+ * in their order), then finished one by one. Unlit, a vertex keeps its colour, as in
  * process_vertex. */
 static void TAG(light_range_lanes)(TAG(draw_job) *j, int a, int b)
 {
-    enum { B = LUX__B };
+    enum { B = LUX__LANES };
     const lux_context *ctx = j->ctx;
+    const TAG(lux__state) *st = ST(ctx);
+    const float *M = st->modelview[ctx->mv_top].m, *P = st->projection[ctx->proj_top].m, *N = st->_normal_matrix;
+    const int normalize = (ctx->enabled & LUX__EN_NORMALIZE) != 0, rescale = (ctx->enabled & LUX__EN_RESCALE) != 0;
     const int lit = (ctx->enabled & LUX__EN_LIGHTING) != 0;
     /* the vertex colour is read for colour material, or unlit to keep */
     const int want_colour = (ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0 || !lit;
     TAG(lux__lanes) v;
     for (int i0 = a; i0 < b; i0 += B) {
         int n = b - i0 < B ? b - i0 : B;
-        int32_t idx[B];
-        for (int k = 0; k < B; k++) idx[k] = i0 + k;
-        for (int k = 0; k < n; k++)
-            if (i0 + k + 4 < b) LUX__PREFETCH(&j->lit[i0 + k + 4], sizeof *j->lit, 1); /* as light_job */
-        float e[4][B], c[4][B];
-        TAG(lanes_positions)(j, idx, n, e, c);
-        TAG(lanes_attributes)(j, idx, n, want_colour, &v);
-        for (int k = 0; k < n; k++)
-            for (int r = 0; r < 4; r++) j->lit[i0 + k].clip[r] = c[r][k];
-        if (lit) {
-            TAG(lanes_eye)(e, &v);
-            TAG(lanes_light)(j, idx, n, &v);
-        } else {
-            for (int k = 0; k < n; k++) /* the vertex colour, as process_vertex */
-                for (int r = 0; r < 4; r++) j->lit[i0 + k].color[0][r] = j->lit[i0 + k].color[1][r] = v.vc[r][k];
+        float p[4][B], q[3][B], e[4][B], c[4][B];
+        for (int k = 0; k < B; k++) {
+            /* a short last block repeats its first vertex in the lanes past its end */
+            int i = i0 + (k < n ? k : 0);
+            if (k < n && i + 4 < b) LUX__PREFETCH(&j->lit[i + 4], sizeof *j->lit, 1); /* as light_job */
+            SCALAR pos[4], nrm[3], col[4];
+            const SCALAR *pn, *pc;
+            TAG(fetch_vertex)(ctx, j->lo + i, pos, nrm, &pn, col, want_colour ? &pc : NULL);
+            for (int r = 0; r < 4; r++) p[r][k] = pos[r];
+            for (int r = 0; r < 3; r++) q[r][k] = pn[r];
+            if (want_colour)
+                for (int r = 0; r < 4; r++) v.vc[r][k] = pc[r];
         }
-        for (int k = 0; k < n; k++) TAG(finish_vertex)(ctx, &j->lit[i0 + k]);
-    }
-}
-
-/* Lazy lighting's first pass in lanes: vertices a .. b - 1 transformed and snapped, their eye
- * positions kept (transform_vertex). */
-static void TAG(transform_range_lanes)(TAG(draw_job) *j, int a, int b)
-{
-    enum { B = LUX__B };
-    TAG(lux__lanes) v;
-    for (int i0 = a; i0 < b; i0 += B) {
-        int n = b - i0 < B ? b - i0 : B;
-        int32_t idx[B];
-        for (int k = 0; k < B; k++) idx[k] = i0 + k;
-        float e[4][B], c[4][B];
-        TAG(lanes_positions)(j, idx, n, e, c);
-        TAG(lanes_eye)(e, &v);
+        for (int r = 0; r < 4; r++)
+            for (int k = 0; k < B; k++) e[r][k] = S_DOT4(M[r], p[0][k], M[4 + r], p[1][k], M[8 + r], p[2][k], M[12 + r], p[3][k]);
+        for (int r = 0; r < 4; r++)
+            for (int k = 0; k < B; k++) c[r][k] = S_DOT4(P[r], e[0][k], P[4 + r], e[1][k], P[8 + r], e[2][k], P[12 + r], e[3][k]);
+        float (*front)[B] = v.vc, (*back)[B] = v.vc; /* unlit: the vertex colour, as process_vertex */
+        if (lit) {
+            for (int k = 0; k < B; k++) {
+                v.nx[k] = S_DOT3(N[0], q[0][k], N[1], q[1][k], N[2], q[2][k]);
+                v.ny[k] = S_DOT3(N[3], q[0][k], N[4], q[1][k], N[5], q[2][k]);
+                v.nz[k] = S_DOT3(N[6], q[0][k], N[7], q[1][k], N[8], q[2][k]);
+            }
+            if (normalize) {
+                int32_t ok[B];
+                TAG(normalize_lanes)(v.nx, v.ny, v.nz, ok);
+            } else if (rescale) {
+                for (int k = 0; k < B; k++) { v.nx[k] *= st->_rescale; v.ny[k] *= st->_rescale; v.nz[k] *= st->_rescale; }
+            }
+            for (int k = 0; k < B; k++) {
+                float w = e[3][k];
+                int32_t divide = (w != S_ONE) & (w != S_ZERO);
+                float x = e[0][k] / w, y = e[1][k] / w, z = e[2][k] / w;
+                v.ex[k] = divide ? x : e[0][k];
+                v.ey[k] = divide ? y : e[1][k];
+                v.ez[k] = divide ? z : e[2][k];
+            }
+            TAG(light_lanes)(ctx, &v);
+            front = v.out;
+            back = ctx->two_side ? v.back : v.out;
+        }
         for (int k = 0; k < n; k++) {
             TAG(lux__lit_vertex) *out = &j->lit[i0 + k];
-            for (int r = 0; r < 4; r++) out->clip[r] = c[r][k];
-            out->eye[0] = v.ex[k]; out->eye[1] = v.ey[k]; out->eye[2] = v.ez[k];
-            (void)TAG(finish_geometry)(j->ctx, out);
+            for (int r = 0; r < 4; r++) {
+                out->clip[r] = c[r][k];
+                out->color[0][r] = front[r][k];
+                out->color[1][r] = back[r][k];
+            }
+            TAG(finish_vertex)(ctx, out);
         }
     }
-}
-
-/* Lazy lighting's third pass in lanes: the n vertices idx[] (marked) lit and snapped. */
-static void TAG(light_block_lanes)(TAG(draw_job) *j, const int32_t *idx, int n)
-{
-    enum { B = LUX__B };
-    TAG(lux__lanes) v;
-    TAG(lanes_attributes)(j, idx, n, (j->ctx->enabled & LUX__EN_COLOR_MATERIAL) != 0, &v);
-    for (int k = 0; k < B; k++) {
-        const TAG(lux__lit_vertex) *in = &j->lit[idx[k < n ? k : 0]];
-        v.ex[k] = in->eye[0]; v.ey[k] = in->eye[1]; v.ez[k] = in->eye[2];
-    }
-    TAG(lanes_light)(j, idx, n, &v);
-    for (int k = 0; k < n; k++)
-        if (!(j->lit[idx[k]].outcode & LUX__OUT_CLIP)) TAG(finish_colours)(j->ctx, &j->lit[idx[k]]);
 }
 #endif
 
@@ -820,58 +721,6 @@ static void TAG(light_job)(void *arg, int job)
         if (i + 4 < b) LUX__PREFETCH(&j->lit[i + 4], sizeof *j->lit, 1);
         TAG(array_vertex)(j->ctx, j->lo + i, &j->lit[i]);
     }
-}
-
-/* Lazy lighting's first pass over the vertices (light_job's parts). */
-static void TAG(transform_job)(void *arg, int job)
-{
-    TAG(draw_job) *j = (TAG(draw_job) *)arg;
-    const int part = lux__job_part(job, j->parts, lux__threads(j->ctx));
-    int64_t lo, hi;
-    lux__part_range(j->nverts, j->parts, part, &lo, &hi);
-#if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
-    if (j->lanes) {
-        TAG(transform_range_lanes)(j, (int)lo, (int)hi);
-        return;
-    }
-#endif
-    for (int i = (int)lo; i < (int)hi; i++) {
-        if (i + 4 < (int)hi) LUX__PREFETCH(&j->lit[i + 4], sizeof *j->lit, 1); /* as light_job */
-        TAG(transform_vertex)(j->ctx, j->lo + i, &j->lit[i]);
-        j->lit[i].outcode |= LUX__OUT_UNLIT; /* (read by light_on_demand only) */
-    }
-}
-
-/* Lazy lighting's third pass: the vertices some marking job marked, lit. */
-static void TAG(light_marked_job)(void *arg, int job)
-{
-    TAG(draw_job) *j = (TAG(draw_job) *)arg;
-    const int part = lux__job_part(job, j->parts, lux__threads(j->ctx));
-    int64_t lo, hi;
-    lux__part_range(j->nverts, j->parts, part, &lo, &hi);
-#if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
-    int32_t block[LUX__B];
-    int filled = 0;
-#endif
-    for (int i = (int)lo; i < (int)hi;) {
-        uint32_t word = 0;
-        for (int p = 0; p < j->mark_parts; p++) word |= j->marks[(size_t)p * (size_t)j->mark_words + ((uint32_t)i >> 5)];
-        int end = (i | 31) + 1 < (int)hi ? (i | 31) + 1 : (int)hi; /* the rest of this word's vertices */
-        for (; i < end; i++) {
-            if (!(word >> ((uint32_t)i & 31u) & 1u)) continue;
-#if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
-            if (j->lanes) { /* gathered into blocks of lanes */
-                block[filled++] = i;
-                if (filled == LUX__B) { TAG(light_block_lanes)(j, block, filled); filled = 0; }
-                continue;
-            }
-#endif
-            TAG(light_transformed)(j->ctx, j->lo + i, &j->lit[i]);
-        }
-    }
-#if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
-    if (filled) TAG(light_block_lanes)(j, block, filled);
-#endif
 }
 
 #if !S_IS_FIXED
@@ -914,28 +763,11 @@ static inline int TAG(lit_has)(const TAG(draw_job) *j, int32_t i)
     return (uint32_t)i < (uint32_t)j->nverts;
 }
 
-/* The assembly's triangle: emitted, or in lazy lighting's marking pass (marks: the job's bitmap)
- * its vertices and provoking vertex marked when triangle() may emit it. */
-LUX__INLINE_FAST void TAG(visit)(TAG(draw_job) *j, lux__sink *sink, uint32_t *marks, const TAG(lux__lit_vertex) *a,
-                                 const TAG(lux__lit_vertex) *b, const TAG(lux__lit_vertex) *c,
-                                 const TAG(lux__lit_vertex) *provoking)
-{
-    if (!marks) {
-        TAG(triangle)(j->ctx, sink, a, b, c, provoking, j->lazy.lit ? &j->lazy : NULL);
-        return;
-    }
-    if (!TAG(may_emit)(j->ctx, a, b, c)) return;
-    const TAG(lux__lit_vertex) *v[4] = {a, b, c, provoking};
-    for (int i = 0; i < 4; i++) {
-        uint32_t k = (uint32_t)(v[i] - j->lit);
-        marks[k >> 5] |= 1u << (k & 31u);
-    }
-}
-
 /* Triangles k0 .. k1 - 1 of an index list of LUX_TRIANGLES (16- or 32-bit indices, as index_at). */
-static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, uint32_t *marks, const void *ix, int k0, int k1)
+static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, const void *ix, int k0, int k1)
 {
     const TAG(lux__lit_vertex) *lit = j->lit;
+    const TAG(lazy_lit) *lz = j->lazy.lit ? &j->lazy : NULL;
     const int32_t lo = j->lo;
     if (j->checked) { /* the caller's range: one test a triangle, in a loop of its own */
         for (int k = k0; k < k1; k++) {
@@ -947,7 +779,7 @@ static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, uint32_t 
             int32_t i0 = TAG(index_at)(j->type, ix, 0, 3 * k) - lo, i1 = TAG(index_at)(j->type, ix, 0, 3 * k + 1) - lo,
                     i2 = TAG(index_at)(j->type, ix, 0, 3 * k + 2) - lo;
             if (TAG(lit_has)(j, i0) && TAG(lit_has)(j, i1) && TAG(lit_has)(j, i2))
-                TAG(visit)(j, sink, marks, &lit[i0], &lit[i1], &lit[i2], &lit[i2]);
+                TAG(triangle)(j->ctx, sink, &lit[i0], &lit[i1], &lit[i2], &lit[i2], lz);
         }
         return;
     }
@@ -955,7 +787,7 @@ static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, uint32_t 
         const uint16_t *q = (const uint16_t *)ix + 3 * (size_t)k0;
         for (int k = k0; k < k1; k++, q += 3) {
             const TAG(lux__lit_vertex) *c = &lit[q[2] - lo];
-            TAG(visit)(j, sink, marks, &lit[q[0] - lo], &lit[q[1] - lo], c, c);
+            TAG(triangle)(j->ctx, sink, &lit[q[0] - lo], &lit[q[1] - lo], c, c, lz);
         }
         return;
     }
@@ -966,14 +798,14 @@ static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, uint32_t 
         if (k + 6 < k1)
             for (int i = 18; i < 21; i++) LUX__PREFETCH(&lit[(int32_t)(q[i] & 0x7fffffffu) - lo], sizeof *lit, 0);
         const TAG(lux__lit_vertex) *c = &lit[(int32_t)(q[2] & 0x7fffffffu) - lo];
-        TAG(visit)(j, sink, marks, &lit[(int32_t)(q[0] & 0x7fffffffu) - lo], &lit[(int32_t)(q[1] & 0x7fffffffu) - lo], c, c);
+        TAG(triangle)(j->ctx, sink, &lit[(int32_t)(q[0] & 0x7fffffffu) - lo], &lit[(int32_t)(q[1] & 0x7fffffffu) - lo], c, c, lz);
     }
 }
 
 /* Triangles k0 .. k1 - 1 of an index list of any mode: with mode and type constant at the call
  * (assemble_list), prim_triangle and index_at fold to that pair's arithmetic. */
-LUX__INLINE_FAST void TAG(assemble_range)(TAG(draw_job) *j, lux__sink *sink, uint32_t *marks, const void *ix, int count,
-                                            int k0, int k1, const lux_enum mode, const lux_enum type)
+LUX__INLINE_FAST void TAG(assemble_range)(TAG(draw_job) *j, lux__sink *sink, const void *ix, int count, int k0, int k1,
+                                            const lux_enum mode, const lux_enum type)
 {
     for (int k = k0; k < k1; k++) {
         int p[4];
@@ -986,45 +818,31 @@ LUX__INLINE_FAST void TAG(assemble_range)(TAG(draw_job) *j, lux__sink *sink, uin
             continue;
         const TAG(lux__lit_vertex) *v[4];
         for (int i = 0; i < 4; i++) v[i] = &j->lit[at[i]];
-        TAG(visit)(j, sink, marks, v[0], v[1], v[2], v[3]);
+        TAG(triangle)(j->ctx, sink, v[0], v[1], v[2], v[3], j->lazy.lit ? &j->lazy : NULL);
     }
 }
 
-static void TAG(assemble_list)(TAG(draw_job) *j, lux__sink *sink, uint32_t *marks, const void *ix, int count, int k0,
-                               int k1)
+static void TAG(assemble_list)(TAG(draw_job) *j, lux__sink *sink, const void *ix, int count, int k0, int k1)
 {
     if (j->mode == LUX_TRIANGLES && ix && j->type != LUX_UNSIGNED_BYTE) {
         /* the common indexed case (OBJ meshes, 16-bit index lists) stepping through the list, no
          * bound test (k < count / 3, so 3 k + 2 < count): on a Cortex-M0 2% of the bunny frame
          * fewer than assemble_range with these constants */
-        TAG(assemble_triangles)(j, sink, marks, ix, k0, k1);
+        TAG(assemble_triangles)(j, sink, ix, k0, k1);
         return;
     }
 #if !defined(__OPTIMIZE_SIZE__)
     /* strips and fans of 32-bit indices (the shapes of lux-render) in loops of their own */
     if (ix && j->type == LUX_UNSIGNED_INT) {
         switch (j->mode) {
-        case LUX_QUAD_STRIP: TAG(assemble_range)(j, sink, marks, ix, count, k0, k1, LUX_QUAD_STRIP, LUX_UNSIGNED_INT); return;
-        case LUX_TRIANGLE_STRIP: TAG(assemble_range)(j, sink, marks, ix, count, k0, k1, LUX_TRIANGLE_STRIP, LUX_UNSIGNED_INT); return;
-        case LUX_TRIANGLE_FAN: TAG(assemble_range)(j, sink, marks, ix, count, k0, k1, LUX_TRIANGLE_FAN, LUX_UNSIGNED_INT); return;
+        case LUX_QUAD_STRIP: TAG(assemble_range)(j, sink, ix, count, k0, k1, LUX_QUAD_STRIP, LUX_UNSIGNED_INT); return;
+        case LUX_TRIANGLE_STRIP: TAG(assemble_range)(j, sink, ix, count, k0, k1, LUX_TRIANGLE_STRIP, LUX_UNSIGNED_INT); return;
+        case LUX_TRIANGLE_FAN: TAG(assemble_range)(j, sink, ix, count, k0, k1, LUX_TRIANGLE_FAN, LUX_UNSIGNED_INT); return;
         default: break;
         }
     }
 #endif
-    TAG(assemble_range)(j, sink, marks, ix, count, k0, k1, j->mode, j->type);
-}
-
-/* Triangles a .. b - 1 of the draw (numbered across its lists), emitted into sink or marked. */
-static void TAG(assemble_part)(TAG(draw_job) *j, lux__sink *sink, uint32_t *marks, int a, int b)
-{
-    int base = 0; /* number of the first triangle of list d */
-    for (int d = 0; d < j->drawcount && base < b; d++) {
-        int n = TAG(prim_triangles)(j->mode, j->counts[d]);
-        const void *ix = j->lists ? j->lists[d] : NULL;
-        int k0 = a > base ? a - base : 0, k1 = b - base < n ? b - base : n;
-        TAG(assemble_list)(j, sink, marks, ix, j->counts[d], k0, k1);
-        base += n;
-    }
+    TAG(assemble_range)(j, sink, ix, count, k0, k1, j->mode, j->type);
 }
 
 static void TAG(assemble_job)(void *arg, int job)
@@ -1033,24 +851,19 @@ static void TAG(assemble_job)(void *arg, int job)
     const int part = lux__job_part(job, j->parts, lux__threads(j->ctx));
     int64_t lo, hi;
     lux__part_range(j->ntris, j->parts, part, &lo, &hi);
+    int a = (int)lo, b = (int)hi;
     /* the part's sink is counted in a local: two parts' sinks share a cache line of j->part, and
      * a count there per record would move that line between the cores (false sharing) */
     lux__sink sink = j->part[part];
-    TAG(assemble_part)(j, &sink, NULL, (int)lo, (int)hi);
+    int base = 0; /* number of the first triangle of list d */
+    for (int d = 0; d < j->drawcount && base < b; d++) {
+        int n = TAG(prim_triangles)(j->mode, j->counts[d]);
+        const void *ix = j->lists ? j->lists[d] : NULL;
+        int k0 = a > base ? a - base : 0, k1 = b - base < n ? b - base : n;
+        TAG(assemble_list)(j, &sink, ix, j->counts[d], k0, k1);
+        base += n;
+    }
     j->part[part] = sink;
-}
-
-/* Lazy lighting's second pass: job `job` of mark_parts marks, in its own bitmap, the vertices of
- * its triangles that may be drawn (one writer a bitmap: no word is shared between threads). */
-static void TAG(mark_job)(void *arg, int job)
-{
-    TAG(draw_job) *j = (TAG(draw_job) *)arg;
-    const int part = lux__job_part(job, j->mark_parts, lux__threads(j->ctx));
-    int64_t lo, hi;
-    lux__part_range(j->ntris, j->mark_parts, part, &lo, &hi);
-    uint32_t *marks = j->marks + (size_t)part * (size_t)j->mark_words;
-    memset(marks, 0, sizeof(uint32_t) * (size_t)j->mark_words);
-    TAG(assemble_part)(j, NULL, marks, (int)lo, (int)hi);
 }
 
 static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
@@ -1070,49 +883,28 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
     size_t nverts = (size_t)(hi - lo) + 1;
     if (nverts > (size_t)INT32_MAX / sizeof(TAG(lux__lit_vertex))) return 0;
     TAG(draw_job) j;
-    /* Lazy lighting: with culling on, about half of a closed mesh's vertices belong to culled
-     * triangles only. Transformed first, then the triangles that may be drawn mark theirs, then
-     * only the marked ones are lit: the same bytes (lighting a vertex depends on nothing else),
-     * On one thread the assembly lights a vertex when the first triangle it draws needs it; with
-     * threads a pass over the triangles marks them first (a bitmap a thread, within
-     * lux_draw_work_size, after the vertices in the borrowed memory). */
-    int lazy = (ctx->enabled & LUX__EN_LIGHTING) && (ctx->enabled & LUX__EN_CULL_FACE) && !TAG(per_pixel)(ctx);
-    j.lanes = 0;
-#if !S_IS_FIXED && !defined(__OPTIMIZE_SIZE__)
-    j.lanes = TAG(lanes_apply)(ctx); /* then marked even on one thread: lanes light blocks, not one */
-#endif
-    const int on_demand = lazy && threads == 1 && !j.lanes;
-    size_t lit_bytes = nverts * sizeof(TAG(lux__lit_vertex)), mark_words = (nverts + 31) / 32;
-    size_t mark_bytes = lazy && !on_demand ? sizeof(uint32_t) * mark_words * (size_t)threads : 0;
     /* room for a record per triangle stays in front of the borrowed vertices (clipping into fans
      * may need more: then lux_finish reports LUX_ERR_WORK, as it would without the borrowing) */
-    j.lit = (TAG(lux__lit_vertex) *)lux__work_borrow(ctx, lit_bytes + mark_bytes, (size_t)ntris);
-    if (!j.lit && mark_bytes) { /* no room for the marks: every vertex lit */
-        lazy = 0;
-        j.lit = (TAG(lux__lit_vertex) *)lux__work_borrow(ctx, lit_bytes, (size_t)ntris);
-    }
+    j.lit = (TAG(lux__lit_vertex) *)lux__work_borrow(ctx, nverts * sizeof(TAG(lux__lit_vertex)), (size_t)ntris);
     if (!j.lit) return 0;
     j.ctx = ctx; j.mode = mode; j.type = type; j.counts = counts; j.lists = lists; j.drawcount = drawcount;
     j.first = first; j.lo = lo; j.nverts = (int)nverts; j.ntris = (int)ntris; j.checked = range != NULL;
-    j.marks = NULL;
-    j.mark_words = (int)mark_words;
-    j.mark_parts = threads > 1 && j.ntris >= 1024 ? threads : 1;
     j.lazy.lit = NULL;
     j.lazy.lo = lo;
     /* enough work per job to pay for handing it out */
     j.parts = threads > 1 && j.nverts >= 1024 ? (threads * 4 < LUX__MAX_PARTS ? threads * 4 : LUX__MAX_PARTS) : 1;
-    if (on_demand) {
-        /* one thread: the assembly lights a vertex when the first drawn triangle needs it */
-        TAG(transform_job)(&j, 0);
+    if (ctx->lazy_lighting && threads == 1 && (ctx->enabled & LUX__EN_LIGHTING) && (ctx->enabled & LUX__EN_CULL_FACE) &&
+        !TAG(per_pixel)(ctx)) {
+        /* Lazy lighting (lux_init: ctx->lazy_lighting): about half of a closed mesh's vertices
+         * belong to culled triangles only. Every vertex is transformed and snapped here, and the
+         * assembly lights one when the first triangle it draws needs it (light_on_demand): the
+         * same bytes, since a vertex's lighting depends on nothing else. One thread only: two
+         * could light the same vertex at once. */
+        for (int i = 0; i < j.nverts; i++) {
+            TAG(transform_vertex)(ctx, j.lo + i, &j.lit[i]);
+            j.lit[i].outcode |= LUX__OUT_UNLIT;
+        }
         j.lazy.lit = j.lit;
-    } else if (lazy) {
-        /* threads: the triangles that may be drawn mark their vertices (a bitmap a job), then
-         * the marked ones are lit in parallel, before the assembly */
-        j.marks = (uint32_t *)(void *)((uint8_t *)j.lit + lit_bytes); /* (108-byte vertices: aligned) */
-        lux__run_jobs(ctx, TAG(transform_job), &j, j.parts);
-        lux__run_jobs(ctx, TAG(mark_job), &j, j.mark_parts);
-        lux__run_jobs(ctx, TAG(light_marked_job), &j, j.parts);
-        j.marks = NULL;
     } else {
         lux__run_jobs(ctx, TAG(light_job), &j, j.parts);
     }

@@ -877,10 +877,10 @@ static void lazy_scene(lux_context *ctx, int v)
 }
 
 /* Renders lazy_scene(v) with `threads` (0: immediate mode without work memory, every vertex lit
- * through the vertex cache, the reference) and `less` bytes fewer than the work memory asked for;
- * bands of 8 rows on one thread when `bands`. The work memory starts out as garbage, so that a
- * vertex left unlit would show. */
-static void render_lazy(int v, int threads, int bands, size_t less, unsigned char *color)
+ * through the vertex cache, the reference), lazy lighting on or off (the context's switch, whose
+ * default depends on the target: lux_internal.h); bands of 8 rows when `bands`. The work memory
+ * starts out as garbage, so that a vertex left unlit would show. */
+static void render_lazy(int v, int threads, int bands, int lazy, unsigned char *color)
 {
     static uint32_t depth[BH * BW];
     static assembly asm_lazy;
@@ -901,7 +901,7 @@ static void render_lazy(int v, int threads, int bands, size_t less, unsigned cha
         assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
     } else {
         size_t records = 2 * (sizeof lz_tri / sizeof lz_tri[0]) + sizeof lz_quad / sizeof lz_quad[0] + 64;
-        size_t size = lux_work_size(&d, records) + lux_draw_work_size(&d, LZ_VERTS) - less;
+        size_t size = lux_work_size(&d, records) + lux_draw_work_size(&d, LZ_VERTS);
         work = malloc(size);
         assert_non_null(work);
         memset(work, 0xa5, size);
@@ -909,6 +909,7 @@ static void render_lazy(int v, int threads, int bands, size_t less, unsigned cha
         d.work_size = size;
         assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
     }
+    ctx->lazy_lighting = lazy;
     lazy_scene(ctx, v);
     assert_int_equal(lux_finish(ctx), LUX_OK);
     assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
@@ -916,9 +917,9 @@ static void render_lazy(int v, int threads, int bands, size_t less, unsigned cha
     free(work);
 }
 
-/* Lighting only what is drawn gives the bytes of lighting every vertex: on one thread (lit on
- * demand, whole frame or bands), on threads (marked first), and on threads without room for the
- * marks (every vertex lit), for each variant of the scene. */
+/* Lighting only what is drawn (on one thread: lit on demand, whole frame or bands) gives the bytes
+ * of lighting every vertex, as do one thread without it and threads (which light every vertex),
+ * for each variant of the scene. */
 static void test_lazy_lighting(void **state)
 {
     static unsigned char ref[BH * BW * 4], got[BH * BW * 4];
@@ -929,17 +930,15 @@ static void test_lazy_lighting(void **state)
         int shown = 0;
         for (int i = 0; i < BW * BH; i++) shown += ref[4 * i] != 51 || ref[4 * i + 1] != 102 || ref[4 * i + 2] != 153;
         if (shown < BW * BH / 4) fail_msg("variant %d: the sphere covers only %d pixels", v, shown);
-        static const struct { int threads, bands, no_marks; } runs[] = {{1, 0, 0}, {1, 1, 0}, {2, 0, 0}, {2, 0, 1}, {3, 0, 0}};
+        static const struct { int threads, bands, lazy; } runs[] = {{1, 0, 1}, {1, 1, 1}, {1, 0, 0}, {2, 0, 1}, {3, 1, 1}};
         for (size_t r = 0; r < sizeof runs / sizeof runs[0]; r++) {
             int t = runs[r].threads;
-            /* the marks' room: one bitmap of the vertices a thread (lux.h) */
-            size_t less = runs[r].no_marks ? 4 * (size_t)t * ((LZ_VERTS + 31) / 32) : 0;
-            render_lazy(v, t, runs[r].bands, less, got);
+            render_lazy(v, t, runs[r].bands, runs[r].lazy, got);
             for (int i = 0; i < BW * BH * 4; i++)
                 if (got[i] != ref[i])
-                    fail_msg("variant %d, %d threads%s%s: byte %d is 0x%02x, lighting every vertex gave 0x%02x [%s]", v, t,
-                             runs[r].bands ? ", bands" : "", runs[r].no_marks ? ", no room for the marks" : "", i, got[i],
-                             ref[i], tu_numeric_label());
+                    fail_msg("variant %d, %d threads%s, lazy lighting %s: byte %d is 0x%02x, lighting every vertex gave 0x%02x [%s]",
+                             v, t, runs[r].bands ? ", bands" : "", runs[r].lazy ? "on" : "off", i, got[i], ref[i],
+                             tu_numeric_label());
         }
     }
 }
