@@ -134,7 +134,7 @@ static void TAG(project)(const lux_context *ctx, const SCALAR c[4], lux__rvert *
     /* rounded to nearest, as the float pipeline's llrint: a truncated quotient would put most
      * vertices half a sub-pixel unit from it (half of them one unit apart after the snap) */
     int64_t half = c[3] / 2, nx = lux__muls32(c[0], (int32_t)sx), ny = lux__muls32(c[1], (int32_t)sy);
-    int64_t nz = (int64_t)c[2] * (1 << 29);
+    int64_t nz = (int64_t)((uint64_t)(int64_t)c[2] << 29); /* (a shift: gcc -Os calls __muldi3 for the product) */
     int64_t x = lux__sdiv64_by(nx + (nx < 0 ? -half : half), &dw);
     int64_t y = lux__sdiv64_by(ny + (ny < 0 ? -half : half), &dw);
     int64_t z = lux__sdiv64_by(nz + (nz < 0 ? -half : half), &dw);
