@@ -225,7 +225,7 @@ static void check_matrix_m0(void)
     lux__mx_mul(&pa, &ma, &xa);
     m0_mx_mul(&pb, &mb, &xb);
     if (memcmp(&pa, &pb, sizeof pa)) fail_msg("mx_mul");
-    for (int k = 0; k < 4; k++) v[k] = rnd64() % 3 ? rnd32() : LUX_FIXED_ONE;
+    for (int k = 0; k < 4; k++) { uint64_t r = rnd64(); v[k] = r % 3 ? rnd32() : r % 2 ? LUX_FIXED_ONE : 0; }
     for (int n = 3; n <= 4; n++) {
         const lux__mat_x *ms[3] = {&ma, &xa, &pa};
         for (int i = 0; i < 3; i++) {
