@@ -97,7 +97,8 @@ LUX__ALWAYS_INLINE int64_t lux__mulsu32_halves(int32_t a, uint32_t b)
     hi += (int32_t)(m2 >> 16) + (int32_t)(l2 < l1);
     return (int64_t)(((uint64_t)(uint32_t)hi << 32) | l2); /* modulo 2^64, as gcc and clang convert */
 }
-LUX__ALWAYS_INLINE int64_t lux__muls32_halves(int32_t a, int32_t b)
+/* a b as its high (signed) and low words */
+LUX__ALWAYS_INLINE void lux__muls32_words(int32_t a, int32_t b, int32_t *hi_out, uint32_t *lo_out)
 {
     int32_t ah = a >> 16, bh = b >> 16;
     uint32_t al = (uint32_t)a & 0xffffu, bl = (uint32_t)b & 0xffffu;
@@ -107,7 +108,15 @@ LUX__ALWAYS_INLINE int64_t lux__muls32_halves(int32_t a, int32_t b)
     hi += (m1 >> 16) + (int32_t)(l1 < lo);
     uint32_t l2 = l1 + ((uint32_t)m2 << 16);
     hi += (m2 >> 16) + (int32_t)(l2 < l1);
-    return (int64_t)(((uint64_t)(uint32_t)hi << 32) | l2);
+    *hi_out = hi;
+    *lo_out = l2;
+}
+LUX__ALWAYS_INLINE int64_t lux__muls32_halves(int32_t a, int32_t b)
+{
+    int32_t hi;
+    uint32_t lo;
+    lux__muls32_words(a, b, &hi, &lo);
+    return (int64_t)(((uint64_t)(uint32_t)hi << 32) | lo);
 }
 #if LUX__MUL_HALVES
 #define lux__mulu32(a, b) lux__mulu32_halves(a, b)

@@ -77,6 +77,19 @@ void lux__mx_mul(lux__mat_x *out, const lux__mat_x *a, const lux__mat_x *b)
     }
 }
 
+#if LUX__MUL_HALVES
+/* floor(q v 2^-s) for s in 2 .. 16 from the product's two words (lux__muls32_words): a 64-bit
+ * shift by a variable is a libgcc call on Armv6-M. Apart, so that the caller's loop keeps its
+ * sums in registers (inlined, gcc -Os spills them: more instructions than the call). */
+__attribute__((noinline)) static int64_t mul_floor(int32_t q, int32_t v, int s)
+{
+    int32_t hi;
+    uint32_t lo;
+    lux__muls32_words(q, v, &hi, &lo);
+    return (int64_t)(((uint64_t)(uint32_t)(hi >> s) << 32) | ((lo >> s) | ((uint32_t)hi << (32 - s))));
+}
+#endif
+
 void lux__mx_apply(const lux__mat_x *m, const lux_fixed *v, lux_fixed *out, int n)
 {
     /* q v is in units of 2^-(e + 16); taken down e - 14 bits, 2^-30 for every column */
@@ -102,8 +115,15 @@ void lux__mx_apply(const lux__mat_x *m, const lux_fixed *v, lux_fixed *out, int 
             int32_t q = m->q[4 * c + r];
             if (!q) continue; /* projections and rigid motions: mostly zeros */
             /* w = 1 (a vertex, an eye position): q 2^16 >> sh is q << (16 - sh), no product */
+#if LUX__MUL_HALVES
+            /* (Armv6-M: that shift in words, the products' floors by mul_floor) */
+            if (v[c] == LUX_FIXED_ONE)
+                s += (int64_t)(((uint64_t)(uint32_t)((q >> 16) >> sh[c]) << 32) | ((uint32_t)q << (16 - sh[c])));
+            else s += mul_floor(q, v[c], sh[c]);
+#else
             if (v[c] == LUX_FIXED_ONE) s += (int64_t)((uint64_t)(int64_t)q << (16 - sh[c]));
             else s += lux__muls32(q, v[c]) >> sh[c];
+#endif
         }
         out[r] = lux__fx_sat64((s + (1 << 13)) >> 14);
     }
