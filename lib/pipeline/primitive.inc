@@ -260,7 +260,7 @@ static void TAG(put_rvert)(lux__rvert *d, const lux__rvert *s, const uint16_t c[
 
 /* Whether a polygon of doubled signed window area `area` (y down) faces the front (GL 1.5,
  * section 2.14.1: a counter-clockwise triangle in GL's window has negative area here), and whether
- * it is dropped: no area, or culled. The marking pass of lazy lighting (may_emit) asks the same. */
+ * it is dropped: no area, or culled (triangle() asks before lazy lighting lights the corners). */
 static int TAG(faces_front)(const lux_context *ctx, int64_t area)
 {
     int ccw = area < 0;
@@ -577,8 +577,8 @@ static void TAG(array_vertex)(lux_context *ctx, int32_t i, TAG(lux__lit_vertex) 
     TAG(finish_vertex)(ctx, out);
 }
 
-/* Lazy lighting (draw_lit_once), first pass: vertex i transformed, projected and snapped as
- * array_vertex does, but not lit; its Cartesian eye position (eye_and_normal's) is kept in eye. */
+/* Lazy lighting (draw_lit_once): vertex i transformed, projected and snapped as array_vertex does,
+ * but not lit; its Cartesian eye position (eye_and_normal's) is kept in eye. */
 static void TAG(transform_vertex)(const lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *out)
 {
     const TAG(lux__state) *st = ST(ctx);
@@ -591,7 +591,7 @@ static void TAG(transform_vertex)(const lux_context *ctx, int32_t i, TAG(lux__li
     (void)TAG(finish_geometry)(ctx, out);
 }
 
-/* Lazy lighting, third pass: vertex i (transform_vertex's) lit and its colours snapped, with the
+/* Lazy lighting, on demand: vertex i (transform_vertex's) lit and its colours snapped, with the
  * very operations of array_vertex (its eye position, of w 1, passes eye_and_normal unchanged). */
 static void TAG(light_transformed)(const lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *v)
 {
