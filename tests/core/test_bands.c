@@ -864,7 +864,7 @@ static void lazy_scene(lux_context *ctx, int v)
             for (int k = 0; k < 4; k++) {
                 qpos[4 * q + k][0] = c[k][0]; qpos[4 * q + k][1] = c[k][1]; qpos[4 * q + k][2] = -0.7f;
                 qnrm[4 * q + k][0] = qnrm[4 * q + k][1] = 0; qnrm[4 * q + k][2] = 1;
-                for (int i = 0; i < 3; i++) qcol[4 * q + k][i] = (uint8_t)(k == 3 ? 200 - 40 * i : 30 + 20 * q);
+                for (int i = 0; i < 3; i++) qcol[4 * q + k][i] = (uint8_t)(k == 3 ? 200 - 40 * i - 25 * q : 30 + 20 * q);
                 qcol[4 * q + k][3] = 255;
             }
         }
@@ -872,7 +872,8 @@ static void lazy_scene(lux_context *ctx, int v)
         lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, qpos);
         lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, qnrm);
         lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, qcol);
-        lux_draw_arrays(ctx, LUX_QUADS, 0, 16);
+        lux_draw_arrays(ctx, LUX_QUADS, 8, 8); /* (from a first vertex past 0: the lit range starts there) */
+        lux_draw_arrays(ctx, LUX_QUADS, 0, 8);
     }
 }
 
