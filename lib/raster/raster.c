@@ -44,11 +44,12 @@ static int64_t floor_div_small(int64_t n, int64_t d) /* d > 0 */
     return n >= 0 ? (int64_t)(un / ud) : -(int64_t)((un + ud - 1u) / ud); /* un + ud < 2^31 */
 }
 
-/* v SUB for |v| < 2^31 as a 32 x 32 product (gcc -Os calls __aeabi_lmul for a 64-bit product even
- * by a constant on a Cortex-M0) */
+/* v SUB for |v| < 2^31: SUB is a power of two, so a shift of the 64-bit value (modulo 2^64, as gcc
+ * and clang convert): gcc -Os calls __aeabi_lmul for a 64-bit product even by a constant on a
+ * Cortex-M0, and a 32 x 32 product from halves is longer than the shift */
 LUX__ALWAYS_INLINE int64_t times_sub(int32_t v)
 {
-    return lux__muls32(v, LUX__SUB);
+    return (int64_t)((uint64_t)(int64_t)v << LUX_SUBPIXEL_BITS);
 }
 
 static int64_t div_round(int64_t n, int64_t d) /* d > 0 */
