@@ -24,6 +24,10 @@
  * early by an exception counts whole: exact in practice (no exceptions inside the windows), while
  * the totals above are exact always.
  *
+ * addrs=FILE writes the same windows' counts per instruction address instead: "ADDRESS COUNT"
+ * (hex, decimal) in address order, for `addr2line` to turn into source lines (which lines of a
+ * function its instructions go to; embedded/hot-lines.sh). Counted per translation block too.
+ *
  * Debian ships no qemu-plugin.h, so the few declarations used are written out below from QEMU's
  * documented plugin API (docs/devel/tcg-plugins.rst, API version 1 as in QEMU 7.x). */
 #include <inttypes.h>
@@ -111,6 +115,61 @@ static uint64_t *profile_counter(const char *name)
     if (!profile[profile_used].name)
         profile[profile_used].name = "(out of memory)";
     return &profile[profile_used++].count;
+}
+
+/* Per instruction address (addrs=): the executions of each translation block, its addresses kept. */
+struct tb_addrs {
+    size_t n;
+    uint64_t count;
+    struct tb_addrs *next;   /* every block translated, for the report at exit */
+    uint64_t pc[];
+};
+static struct tb_addrs *tb_addrs_all;
+static char *addrs_path;
+
+static void on_tb_addrs(unsigned int vcpu_index, void *userdata)
+{
+    (void)vcpu_index;
+    if ((mark_set[MARK_BEGIN] && !in_window) || paused)
+        return;
+    ((struct tb_addrs *)userdata)->count++;
+}
+
+struct addr_count { uint64_t pc, count; };
+static int by_pc(const void *a, const void *b)
+{
+    uint64_t x = ((const struct addr_count *)a)->pc, y = ((const struct addr_count *)b)->pc;
+    return x < y ? -1 : x > y ? 1 : 0;
+}
+
+/* one line per address, the blocks that hold it (a block may be translated again) summed */
+static void write_addrs(void)
+{
+    size_t n = 0, k = 0;
+    if (!addrs_path)
+        return;
+    for (const struct tb_addrs *t = tb_addrs_all; t; t = t->next)
+        n += t->count ? t->n : 0;
+    struct addr_count *all = malloc((n ? n : 1) * sizeof *all);
+    FILE *f = fopen(addrs_path, "w");
+    if (!all || !f) {
+        perror(addrs_path);
+        free(all);
+        if (f) fclose(f);
+        return;
+    }
+    for (const struct tb_addrs *t = tb_addrs_all; t; t = t->next)
+        if (t->count)
+            for (size_t i = 0; i < t->n; i++) all[k++] = (struct addr_count){ t->pc[i], t->count };
+    qsort(all, n, sizeof *all, by_pc);
+    for (size_t i = 0; i < n;) {
+        uint64_t pc = all[i].pc, c = 0;
+        for (; i < n && all[i].pc == pc; i++)
+            c += all[i].count;
+        fprintf(f, "%" PRIx64 " %" PRIu64 "\n", pc, c);
+    }
+    fclose(f);
+    free(all);
 }
 
 /* Per translation block: runs of consecutive instructions of one symbol. */
@@ -293,6 +352,16 @@ static void on_translate(qemu_plugin_id_t id, struct qemu_plugin_tb *tb)
     if (model_m0plus)
         qemu_plugin_register_vcpu_tb_exec_cb(tb, on_tb_start, QEMU_PLUGIN_CB_NO_REGS,
                                              (void *)(uintptr_t)qemu_plugin_tb_vaddr(tb));
+    if (addrs_path && n > 0) {
+        struct tb_addrs *t = calloc(1, sizeof *t + n * sizeof t->pc[0]);
+        if (t) {
+            t->n = n;
+            for (size_t i = 0; i < n; i++) t->pc[i] = qemu_plugin_insn_vaddr(qemu_plugin_tb_get_insn(tb, i));
+            t->next = tb_addrs_all;
+            tb_addrs_all = t;
+            qemu_plugin_register_vcpu_tb_exec_cb(tb, on_tb_addrs, QEMU_PLUGIN_CB_NO_REGS, t);
+        }
+    }
     for (size_t i = 0; i < n; i++) {
         struct qemu_plugin_insn *insn = qemu_plugin_tb_get_insn(tb, i);
         uint64_t pc = qemu_plugin_insn_vaddr(insn);
@@ -331,6 +400,7 @@ static void on_exit_cb(qemu_plugin_id_t id, void *userdata)
     if (model_m0plus)
         emit("total_cycles", cycles + taken);
     write_profile();
+    write_addrs();
     if (out)
         fclose(out);
     out = NULL;
@@ -359,6 +429,10 @@ QEMU_PLUGIN_EXPORT int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_
             profile_path = dup_string(eq + 1);
             continue;
         }
+        if (strncmp(argv[i], "addrs=", 6) == 0) {
+            addrs_path = dup_string(eq + 1);
+            continue;
+        }
         if (strncmp(argv[i], "out=", 4) == 0) {
             out = fopen(eq + 1, "w");
             if (!out) {
@@ -381,7 +455,7 @@ QEMU_PLUGIN_EXPORT int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_
             }
         }
         if (!known) {
-            fprintf(stderr, "insn-count: unknown argument '%s' (begin, end, pause, resume, out, profile, cycles)\n",
+            fprintf(stderr, "insn-count: unknown argument '%s' (begin, end, pause, resume, out, profile, addrs, cycles)\n",
                     argv[i]);
             return -1;
         }

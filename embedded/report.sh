@@ -25,7 +25,7 @@ HEXFN='function hex(s,  i, c, v) { v = 0; s = tolower(s); sub(/^0x/, "", s);
 count() {
   elf=$1; base=$2; t=$3
   p=$(prefix "$t")
-  args=${4:+,profile=$4,cycles=m0plus}
+  args=${4:+,profile=$4,cycles=m0plus}${5:+,addrs=$5}
   for m in begin end pause resume; do
     a=$("${p}nm" "$elf" | awk -v s="fw_mark_$m" '$3 == s { print $1 }')
     if [ -n "$a" ]; then args="$args,$m=0x$a"
@@ -35,8 +35,8 @@ count() {
     { cat "$base.txt" >&2; echo "report.sh: $elf failed under QEMU" >&2; exit 1; }
 }
 for t in $targets; do
-  prof=; [ "$t" = cortex-m0plus ] && prof=$work/profile-m0.txt
-  count "$build/$t/fw-scene.elf" "$work/scene-$t" "$t" $prof
+  prof=; addrs=; [ "$t" = cortex-m0plus ] && prof=$work/profile-m0.txt && addrs=$work/addrs-m0.txt
+  count "$build/$t/fw-scene.elf" "$work/scene-$t" "$t" $prof $addrs
 done
 count "$build/cortex-m0plus/fw-bench.elf" "$work/bench-m0" cortex-m0plus
 # the two-core estimate: the same frame with two threads' jobs, each core's share counted alone
@@ -44,6 +44,11 @@ for v in 0 1; do count "$build/cortex-m0plus/fw-scene_split$v.elf" "$work/split$
 # and the frame drawn with lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT, LUX_FASTEST)
 count "$build/cortex-m0plus/fw-scene_fastest.elf" "$work/fastest-m0" cortex-m0plus
 frame_m0=$(awk '$1 == "window" { print $2; exit }' "$work/scene-cortex-m0plus.cnt")
+# the per-address counts must add up to the window they split (the plugin's addrs= option)
+addrs_sum=$(awk '{ s += $2 } END { print s + 0 }' "$work/addrs-m0.txt")
+[ "$addrs_sum" = "$frame_m0" ] ||
+  { echo "report.sh: the per-address counts add up to $addrs_sum, the window is $frame_m0" >&2; exit 1; }
+ADDR2LINE=${arm}addr2line sh "$dir/hot-lines.sh" "$build/cortex-m0plus/fw-scene.elf" "$work/addrs-m0.txt" 20 >"$work/lines-m0.txt"
 cycles_m0=$(awk '$1 == "cycles" { print $2; exit }' "$work/scene-cortex-m0plus.cnt")
 field() { sed -n "s/.* $1=\([0-9a-f]*\).*/\1/p" "$2"; }
 context=$(field context "$work/scene-cortex-m0plus.txt")
@@ -329,6 +334,14 @@ multiply or any divide instruction):
 | function | instructions | share |
 |---|---:|---:|
 $(head -25 "$work/profile-m0.txt" | awk -v t="$frame_m0" '{ printf "| %s | %s | %.1f%% |\n", $2, $1, 100 * $1 / t }')
+
+The same window by source line (the plugin's \`addrs=\` option, instructions per address, through
+\`embedded/hot-lines.sh\` and addr2line: an inlined helper's lines count as its own, a macro's as
+the line that expands it), the 20 that execute the most:
+
+| source line | function | instructions | share |
+|---|---|---:|---:|
+$(awk '{ printf "| %s | %s | %s | %s |\n", $3, $4, $1, $2 }' "$work/lines-m0.txt")
 
 ### Per lit vertex and per shaded pixel (Cortex-M0+)
 
