@@ -1,9 +1,11 @@
 # mk/halves.mk: the Cortex-M0 formulations (LUX__MUL_HALVES: products from 16-bit halves, the
-# perspective reciprocal by Newton steps, 32-bit edge functions for small boxes, ...) give the
-# bytes of the host's plain 64-bit arithmetic. test-cross compares the firmware's one frame with
-# the host's; this renders every conformance and benchmark scene, float and fixed, RGBA8888 and
-# RGB565, with lux-render built as usual and built with -DLUX__MUL_HALVES=1 -DLUX_NO_SIMD (into
-# $(BUILD)/halves), and fails unless every checksum is equal.
+# perspective reciprocal by Newton steps, 32-bit edge functions for small boxes, ...; NATIVE64=0:
+# the raster's paths for cores without 64-bit arithmetic, such as the small triangles' scan that
+# stops at the end of the covered run; LUX__LAZY_LIGHTING=1: a microcontroller's lighting on
+# demand) give the bytes of the host's plain 64-bit arithmetic and eager lighting. test-cross
+# compares the firmware's one frame with the host's; this renders every conformance and benchmark
+# scene, float and fixed, RGBA8888 and RGB565, with lux-render built as usual and built with those
+# (into $(BUILD)/halves), and fails unless every checksum is equal.
 HALVES_BUILD := $(BUILD)/halves
 # (lux-render named by path: mk/render.mk, which names RENDER_BIN, is read after this file)
 HALVES_SCENES = $(sort $(wildcard tests/conformance/*.scene)) $(sort $(wildcard bench/scenes/*.scene))
@@ -11,7 +13,7 @@ HALVES_SCENES = $(sort $(wildcard tests/conformance/*.scene)) $(sort $(wildcard 
 TESTS += test-halves
 
 test-halves: $(BUILD)/bin/lux-render
-	$(Q)$(MAKE) --no-print-directory BUILD=$(HALVES_BUILD) CFLAGS="$(CFLAGS) -DLUX__MUL_HALVES=1 -DLUX_NO_SIMD" \
+	$(Q)$(MAKE) --no-print-directory BUILD=$(HALVES_BUILD) CFLAGS="$(CFLAGS) -DLUX__MUL_HALVES=1 -DLUX_NO_SIMD -DNATIVE64=0 -DLUX__LAZY_LIGHTING=1" \
 	  $(HALVES_BUILD)/bin/lux-render
 	$(Q)n=0; for s in $(HALVES_SCENES); do for opt in "" --fixed; do for fmt in rgba8888 rgb565; do \
 	  a=$$($(BUILD)/bin/lux-render $$s --bench 1 --threads 1 --format $$fmt $$opt | sed -n 's/^checksum: //p'); \
