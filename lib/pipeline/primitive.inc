@@ -273,14 +273,14 @@ static int TAG(culled)(const lux_context *ctx, int64_t area)
     return (ctx->enabled & LUX__EN_CULL_FACE) && (ctx->cull_mode == LUX_BACK ? !front : front);
 }
 
-/* Facing, culling and colour choice of a projected polygon (pointers to its snapped vertices),
- * then its fan of triangles to the frame. back16 gives each vertex's snapped back colour;
- * flat != NULL: the provoking vertex's front and back colours for every vertex. */
+/* Facing and colour choice of a projected polygon (pointers to its snapped vertices) that culling
+ * keeps (the caller has asked culled() of its doubled signed area), then its fan of triangles to
+ * the frame. back16 gives each vertex's snapped back colour; flat != NULL: the provoking vertex's
+ * front and back colours for every vertex. */
 static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rvert *const *rv, const uint16_t *const *back16,
                               const uint16_t *const *flat, const SCALAR *w, int n, const int32_t (*var)[LUX__VARYINGS],
                               uint32_t cut, int64_t area)
 {
-    if (TAG(culled)(ctx, area)) return;
     int front = TAG(faces_front)(ctx, area);
     int back = TAG(uses_back)(ctx) && !front;
     uint32_t flags = lux__frame_flags(ctx);
@@ -422,6 +422,7 @@ static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(l
     }
     int64_t area = 0;
     for (int i = 1; i + 1 < n; i++) area += lux__area2(rvp[0], rvp[i], rvp[i + 1]);
+    if (TAG(culled)(ctx, area)) return;
     /* a vertex outside a side of the view volume: the polygon may reach into the guard band */
     TAG(emit_polygon)(ctx, sink, rvp, backp, NULL, w, n, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL,
                       (out & 0xfu) ? LUX__R_CUT : 0u, area);
