@@ -695,6 +695,13 @@ static int TAG(per_pixel)(const lux_context *ctx)
     return ctx->shade_model == LUX_PHONG && (ctx->enabled & LUX__EN_LIGHTING) && !ctx->deferred;
 }
 
+/* GL's V in Cartesian form: the eye position divided by its w (unless w is 1 or 0). */
+LUX__ALWAYS_INLINE void TAG(eye_cartesian)(const SCALAR eye4[4], SCALAR eye[3])
+{
+    for (int k = 0; k < 3; k++)
+        eye[k] = (eye4[3] != S_ONE && eye4[3] != S_ZERO) ? S_DIV(eye4[k], eye4[3]) : eye4[k];
+}
+
 /* Eye position (divided by w, GL's V in Cartesian form) and the eye normal as GL's normal stage
  * leaves it (normalised or rescaled when asked). */
 static void TAG(eye_and_normal)(const lux_context *ctx, const SCALAR eye4[4], const SCALAR *normal, SCALAR eye[3],
@@ -708,8 +715,7 @@ static void TAG(eye_and_normal)(const lux_context *ctx, const SCALAR eye4[4], co
     } else if (ctx->enabled & LUX__EN_RESCALE) {
         for (int k = 0; k < 3; k++) n[k] = S_MUL(n[k], st->_rescale);
     }
-    for (int k = 0; k < 3; k++)
-        eye[k] = (eye4[3] != S_ONE && eye4[3] != S_ZERO) ? S_DIV(eye4[k], eye4[3]) : eye4[k];
+    TAG(eye_cartesian)(eye4, eye);
 }
 
 /* Transform and light one vertex (object position p, normal, colour) into a lit vertex. */

@@ -587,8 +587,7 @@ static void TAG(transform_vertex)(const lux_context *ctx, int32_t i, TAG(lux__li
     TAG(fetch_position)(ctx, i, p);
     MAT_APPLY(&st->modelview[ctx->mv_top], p, eye4);
     MAT_APPLY(&st->projection[ctx->proj_top], eye4, out->clip);
-    for (int k = 0; k < 3; k++)
-        out->eye[k] = (eye4[3] != S_ONE && eye4[3] != S_ZERO) ? S_DIV(eye4[k], eye4[3]) : eye4[k];
+    TAG(eye_cartesian)(eye4, out->eye);
     (void)TAG(finish_geometry)(ctx, out);
 }
 
