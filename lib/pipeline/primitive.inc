@@ -579,7 +579,7 @@ static void TAG(array_vertex)(lux_context *ctx, int32_t i, TAG(lux__lit_vertex) 
 }
 
 /* Lazy lighting (draw_lit_once): vertex i transformed, projected and snapped as array_vertex does,
- * but not lit; its Cartesian eye position (eye_and_normal's) is kept in eye. */
+ * but not lit (LUX__OUT_UNLIT); its Cartesian eye position (eye_and_normal's) is kept in eye. */
 static void TAG(transform_vertex)(const lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *out)
 {
     const TAG(lux__state) *st = ST(ctx);
@@ -589,6 +589,7 @@ static void TAG(transform_vertex)(const lux_context *ctx, int32_t i, TAG(lux__li
     MAT_APPLY(&st->projection[ctx->proj_top], eye4, out->clip);
     TAG(eye_cartesian)(eye4, out->eye);
     (void)TAG(finish_geometry)(ctx, out);
+    out->outcode |= LUX__OUT_UNLIT;
 }
 
 /* Lazy lighting, on demand: vertex i (transform_vertex's) lit and its colours snapped, with the
@@ -624,7 +625,7 @@ typedef struct TAG(draw_job) {
     int checked;                  /* the range was the caller's (lux_draw_range_elements): test
                                      every index against it */
     TAG(lux__lit_vertex) *lit;
-    TAG(lazy_lit) lazy;           /* lazy lighting: the vertices, lit on demand (lazy.lit != NULL) */
+    const TAG(lazy_lit) *lz;      /* lazy lighting: the vertices, lit on demand (else NULL) */
     lux__sink part[LUX__MAX_PARTS];
 } TAG(draw_job);
 
@@ -767,7 +768,7 @@ static inline int TAG(lit_has)(const TAG(draw_job) *j, int32_t i)
 static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, const void *ix, int k0, int k1)
 {
     const TAG(lux__lit_vertex) *lit = j->lit;
-    const TAG(lazy_lit) *lz = j->lazy.lit ? &j->lazy : NULL;
+    const TAG(lazy_lit) *lz = j->lz;
     const int32_t lo = j->lo;
     if (j->checked) { /* the caller's range: one test a triangle, in a loop of its own */
         for (int k = k0; k < k1; k++) {
@@ -818,7 +819,7 @@ LUX__INLINE_FAST void TAG(assemble_range)(TAG(draw_job) *j, lux__sink *sink, con
             continue;
         const TAG(lux__lit_vertex) *v[4];
         for (int i = 0; i < 4; i++) v[i] = &j->lit[at[i]];
-        TAG(triangle)(j->ctx, sink, v[0], v[1], v[2], v[3], j->lazy.lit ? &j->lazy : NULL);
+        TAG(triangle)(j->ctx, sink, v[0], v[1], v[2], v[3], j->lz);
     }
 }
 
@@ -889,8 +890,8 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
     if (!j.lit) return 0;
     j.ctx = ctx; j.mode = mode; j.type = type; j.counts = counts; j.lists = lists; j.drawcount = drawcount;
     j.first = first; j.lo = lo; j.nverts = (int)nverts; j.ntris = (int)ntris; j.checked = range != NULL;
-    j.lazy.lit = NULL;
-    j.lazy.lo = lo;
+    TAG(lazy_lit) lazy = {j.lit, lo};
+    j.lz = NULL;
     /* enough work per job to pay for handing it out */
     j.parts = threads > 1 && j.nverts >= 1024 ? (threads * 4 < LUX__MAX_PARTS ? threads * 4 : LUX__MAX_PARTS) : 1;
     if (ctx->lazy_lighting && threads == 1 && (ctx->enabled & LUX__EN_LIGHTING) && (ctx->enabled & LUX__EN_CULL_FACE) &&
@@ -900,11 +901,8 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
          * assembly lights one when the first triangle it draws needs it (light_on_demand): the
          * same bytes, since a vertex's lighting depends on nothing else. One thread only: two
          * could light the same vertex at once. */
-        for (int i = 0; i < j.nverts; i++) {
-            TAG(transform_vertex)(ctx, j.lo + i, &j.lit[i]);
-            j.lit[i].outcode |= LUX__OUT_UNLIT;
-        }
-        j.lazy.lit = j.lit;
+        for (int i = 0; i < j.nverts; i++) TAG(transform_vertex)(ctx, j.lo + i, &j.lit[i]);
+        j.lz = &lazy;
     } else {
         lux__run_jobs(ctx, TAG(light_job), &j, j.parts);
     }
