@@ -776,6 +776,22 @@ LUX__ALWAYS_INLINE int edge_fits32(int64_t rowk, int32_t ea, int32_t eb)
     return (uint64_t)rowk + big < 2 * big && (uint32_t)(ea + 0xffff) < 0x1ffffu && (uint32_t)(eb + 0xffff) < 0x1ffffu;
 }
 
+/* The three edge functions of t at the centre of pixel (x0, y0) (rowk) and their steps a pixel (a)
+ * and a row (b), in sub-pixel units: 1 when every one stays within 32 bits over a box of up to
+ * 32 x 32 pixels (edge_fits32). */
+LUX__INLINE_FAST int box_edges(const lux__rtri *t, int x0, int y0, int64_t rowk[3], int64_t a[3], int64_t b[3])
+{
+    int fits = 1;
+    for (int k = 0; k < 3; k++) {
+        int32_t ea, eb;
+        edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea, &eb, &rowk[k]);
+        a[k] = times_sub(ea);
+        b[k] = times_sub(eb);
+        fits &= edge_fits32(rowk[k], ea, eb);
+    }
+    return fits;
+}
+
 /* Narrow triangles (most of a dense mesh): the edge functions tested at every pixel of the bounding
  * box cost less than the divisions of the row stepper, and give the same coverage (the same
  * inequalities on the same integers). A row's covered pixels are contiguous (convexity). Where
@@ -805,16 +821,10 @@ LUX__INLINE_FAST void small_rows(const span_ctx *s, const lux__rtri *t, int x0, 
         }
     }
     int64_t a[3], rowk[3], bstep[3];
-    /* 32-bit arithmetic where every edge allows it (edge_fits32, a box of up to 32 x 32 pixels):
-     * half the work on a 32-bit core and fewer registers everywhere */
+    /* 32-bit arithmetic where every edge allows it (a box of up to 32 x 32 pixels): half the work
+     * on a 32-bit core and fewer registers everywhere */
     int fits = x1 - x0 <= 32 && y1 - y0 <= 32;
-    for (int k = 0; k < 3; k++) {
-        int32_t ea, eb;
-        edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea, &eb, &rowk[k]);
-        a[k] = times_sub(ea);
-        bstep[k] = times_sub(eb);
-        fits &= edge_fits32(rowk[k], ea, eb);
-    }
+    fits &= box_edges(t, x0, y0, rowk, a, bstep);
 #if NATIVE64
     /* the first and last covered pixels of a row by selects, not branches (where a span starts
      * and ends is what a branch predictor cannot guess) */
@@ -871,15 +881,9 @@ static int small_simd(const span_ctx *s, const lux__rtri *t, int x0, int x1, int
         (with_depth && tg->depth_format == LUX_DEPTH16))
         return 0;
     lux__tri_rgba r;
-    for (int k = 0; k < 3; k++) {
-        int32_t ea, eb;
-        int64_t rowk;
-        edge_coeffs(&t->v[k], &t->v[k == 2 ? 0 : k + 1], x0, y0, &ea, &eb, &rowk);
-        if (!edge_fits32(rowk, ea, eb)) return 0;
-        r.e[k] = (int32_t)rowk;
-        r.ea[k] = (int32_t)times_sub(ea);
-        r.eb[k] = (int32_t)times_sub(eb);
-    }
+    int64_t rowk[3], a[3], b[3];
+    if (!box_edges(t, x0, y0, rowk, a, b)) return 0;
+    for (int k = 0; k < 3; k++) { r.e[k] = (int32_t)rowk[k]; r.ea[k] = (int32_t)a[k]; r.eb[k] = (int32_t)b[k]; }
     r.color = tg->color + (size_t)(y0 - tg->buf_y0) * (size_t)tg->color_stride;
     r.depth = with_depth ? (uint32_t *)(void *)(tg->depth + (size_t)(y0 - tg->buf_y0) * (size_t)tg->depth_stride) : NULL;
     r.color_stride = (size_t)tg->color_stride;
