@@ -88,17 +88,13 @@ int lux__tri_rgba_simd_lanes(const lux__tri_rgba *t, int lanes)
     return 0;
 }
 
+/* the widest the host has: 8 lanes where the CPU has AVX2, else 4 */
 int lux__tri_rgba_simd(const lux__tri_rgba *t)
 {
-#ifdef LUX__SPAN_SIMD
-#if defined(__x86_64__)
-    if (__builtin_cpu_supports("avx2")) return span_avx2_tri(t);
+#if defined(LUX__SPAN_SIMD) && defined(__x86_64__)
+    if (__builtin_cpu_supports("avx2")) return lux__tri_rgba_simd_lanes(t, 8);
 #endif
-    return span_w4_tri(t);
-#else
-    (void)t;
-    return 0;
-#endif
+    return lux__tri_rgba_simd_lanes(t, 4);
 }
 
 int lux__span_rgba_simd(const lux__span_rgba *s)
