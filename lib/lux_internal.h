@@ -167,7 +167,7 @@ void lux__work_return(lux_context *ctx);
 /* frame.c: run fn(arg, i) for i < count on the caller's job runner (or in this thread). */
 void lux__run_jobs(const lux_context *ctx, lux_job_fn fn, void *arg, int count);
 /* Lazy lighting's default (lux_init): on for microcontrollers, where a vertex that only culled
- * triangles use costs thousands of instructions to light (Cortex-M0+ bunny: 20.82 M -> 18.70 M a
+ * triangles use costs thousands of instructions to light (Cortex-M0+ bunny: 20.82 M -> 18.60 M a
  * frame); off on hosts, where the float lanes light a block whose lights all face away for little
  * and one thread lighting lazily while threads light eagerly would make the threads' speed-up a
  * comparison of two algorithms (the same bytes either way; tests switch it on). */
