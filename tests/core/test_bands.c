@@ -168,6 +168,15 @@ static int scene(lux_context *ctx)
     return tris;
 }
 
+/* a's frame empty, for bands of `band_rows` rows (0: the frame) of format f */
+static void assembly_start(assembly *a, lux_format f, int band_rows)
+{
+    memset(a, 0, sizeof *a);
+    a->format = f;
+    a->stride = (int)lux_format_row_bytes(f, BW);
+    a->band_rows = band_rows;
+}
+
 static lux_desc base_desc(lux_format f, void *color, void *depth, assembly *a)
 {
     lux_desc d;
@@ -195,9 +204,7 @@ static void render_full(lux_format f)
     lux_desc d = base_desc(f, full_color, full_depth, &asm_full);
     lux_context *ctx = NULL;
     lux_status st;
-    memset(&asm_full, 0, sizeof asm_full);
-    asm_full.format = f;
-    asm_full.stride = (int)lux_format_row_bytes(f, BW);
+    assembly_start(&asm_full, f, 0);
     memset(full_color, 0x5A, sizeof full_color);
     assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
     scene_tris = scene(ctx);
@@ -257,10 +264,7 @@ static void render_banded_work(lux_format f, int rows, int threads, size_t work_
     d.depth = depth;
     d.work = work;
     d.work_size = work_size;
-    memset(&asm_band, 0, sizeof asm_band);
-    asm_band.format = f;
-    asm_band.stride = (int)stride;
-    asm_band.band_rows = rows;
+    assembly_start(&asm_band, f, rows);
     st = lux_init(&ctx, mem.b, sizeof mem.b, &d);
     if (st != LUX_OK)
         fail_msg("lux_init with band_rows %d, threads %d: %s", rows, threads, lux_status_string(st));
@@ -446,7 +450,8 @@ static void jobs_counting(void *runner, lux_job_fn fn, void *arg, int count)
 }
 
 /* d (base_desc's) on a runner `run` that claims `threads` threads, without flushes; then lux_init
- * with `work_size` bytes of work memory, put in *work for the caller to free */
+ * with `work_size` bytes of work memory, put in *work for the caller to free. The work memory
+ * starts out as garbage (0xa5 bytes): whatever lux reads before writing it would show. */
 typedef void (*runner_fn)(void *runner, lux_job_fn fn, void *arg, int count);
 static void on_runner(lux_desc *d, runner_fn run, int threads)
 {
@@ -459,6 +464,7 @@ static lux_context *open_with_work(lux_desc *d, size_t work_size, void **work)
     lux_context *ctx = NULL;
     *work = malloc(work_size);
     assert_non_null(*work);
+    memset(*work, 0xa5, work_size);
     d->work = *work;
     d->work_size = work_size;
     assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, d), LUX_OK);
@@ -891,10 +897,7 @@ static void render_lazy(int v, int threads, int bands, int lazy, unsigned char *
     if (bands) {
         d.band_rows = 8;
         d.flush = flush_cb;
-        memset(&asm_lazy, 0, sizeof asm_lazy);
-        asm_lazy.format = LUX_RGBA8888;
-        asm_lazy.stride = BW * 4;
-        asm_lazy.band_rows = 8;
+        assembly_start(&asm_lazy, LUX_RGBA8888, 8);
     }
     void *work = NULL;
     lux_context *ctx = NULL;
@@ -902,13 +905,7 @@ static void render_lazy(int v, int threads, int bands, int lazy, unsigned char *
         assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
     } else {
         size_t records = 2 * (sizeof lz_tri / sizeof lz_tri[0]) + sizeof lz_quad / sizeof lz_quad[0] + 64;
-        size_t size = lux_work_size(&d, records) + lux_draw_work_size(&d, LZ_VERTS);
-        work = malloc(size);
-        assert_non_null(work);
-        memset(work, 0xa5, size);
-        d.work = work;
-        d.work_size = size;
-        assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+        ctx = open_with_work(&d, lux_work_size(&d, records) + lux_draw_work_size(&d, LZ_VERTS), &work);
     }
     ctx->lazy_lighting = lazy;
     lazy_scene(ctx, v);
