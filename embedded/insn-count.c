@@ -117,6 +117,12 @@ static uint64_t *profile_counter(const char *name)
     return &profile[profile_used++].count;
 }
 
+/* Whether the profiles count now: inside a window (or no begin= given), not paused. */
+static int profiling(void)
+{
+    return !(mark_set[MARK_BEGIN] && !in_window) && !paused;
+}
+
 /* Per instruction address (addrs=): the executions of each translation block, its addresses kept. */
 struct tb_addrs {
     size_t n;
@@ -130,7 +136,7 @@ static char *addrs_path;
 static void on_tb_addrs(unsigned int vcpu_index, void *userdata)
 {
     (void)vcpu_index;
-    if ((mark_set[MARK_BEGIN] && !in_window) || paused)
+    if (!profiling())
         return;
     ((struct tb_addrs *)userdata)->count++;
 }
@@ -184,7 +190,7 @@ static void on_tb_exec(unsigned int vcpu_index, void *userdata)
 {
     const struct tb_profile *p = userdata;
     (void)vcpu_index;
-    if ((mark_set[MARK_BEGIN] && !in_window) || paused)
+    if (!profiling())
         return;
     for (int r = 0; r < p->runs; r++)
         *p->counter[r] += p->insns[r];
