@@ -39,8 +39,9 @@
  *
  * FIXED-POINT RANGES (a fixed context; every product, quotient and sum saturates, none wraps)
  *   - values: S15.16, -32767.99998 .. 32767.99998, resolution 1/65536;
- *   - object, eye and clip coordinates, matrix entries, light positions: within that range after
- *     every transform (beyond it they saturate: the geometry is clamped, not drawn correctly);
+ *   - object and eye coordinates, matrix entries, light positions: within that range after every
+ *     transform (beyond it they saturate: the geometry is clamped, not drawn correctly); clip
+ *     coordinates are kept in block form (below) and do not saturate;
  *   - light distances: up to 32767; attenuation 1/(k0 + k1 d + k2 d^2) keeps 30 fraction bits of
  *     1/k, and k saturates at 32767;
  *   - colours of lights and materials: the whole range (negative lights too); results clamped;
@@ -54,7 +55,12 @@
  *   Internally: unit vectors and colours S15.16, dot products with one rounding of a 64-bit sum,
  *   the shininess power from a 258-entry table of x^s built when the shininess changes, other
  *   powers from 66- and 34-entry log2 and exp2 tables (errors measured in
- *   tests/core/test_light_powers.c), window coordinates 1/256 pixel, depth 2^-30.
+ *   tests/core/test_light_powers.c), window coordinates 1/256 pixel, depth 2^-30. Positions from
+ *   float calls and float arrays, the eye position on its way to the projection, and clip
+ *   coordinates are in block form: an int32 per coordinate and one exponent per vertex (up to 30
+ *   fraction bits for a float position, 28 after a transform), so a fixed context puts a vertex
+ *   where a float one does, within far less than the 1/256-pixel snap (the window positions of
+ *   the conformance scenes match the float pipeline's: docs/conformance.md).
  *
  * THE LIGHTING EQUATION (OpenGL 1.5 specification, section 2.14.1), evaluated per vertex:
  *
@@ -542,8 +548,9 @@ lux_status lux_format_to_rgba8(lux_format format, const void *src, int src_strid
 #ifndef LUX_NO_FLOAT
 /* On a fixed context the matrix calls (load, mult, translate, scale, rotate's axis, frustum, ortho,
  * perspective's aspect and planes, look_at) keep a float's 24 bits: they build the matrix from it
- * with 30 fraction bits, as from an S15.16 argument; angles and every other value are converted to
- * S15.16. */
+ * with 30 fraction bits, as from an S15.16 argument. Vertices (lux_vertex*f, and float vertex
+ * arrays) keep them too, in block form (see NUMBERS); angles and every other value are converted
+ * to S15.16. */
 void lux_clear_color(lux_context *ctx, float r, float g, float b, float a);
 void lux_clear_depth(lux_context *ctx, float depth);
 void lux_load_matrixf(lux_context *ctx, const float m[16]);

@@ -301,7 +301,7 @@ void lux_vertex4x(lux_context *ctx, lux_fixed x, lux_fixed y, lux_fixed z, lux_f
 {
     LUX__CHECK(ctx);
     lux_fixed v[4] = {x, y, z, w};
-    DISPATCH_X(ctx, 4, v, lux__vertex_f(ctx, f_), lux__vertex_x(ctx, v));
+    DISPATCH_X(ctx, 4, v, lux__vertex_f(ctx, f_, 0), lux__vertex_x(ctx, v, 16));
 }
 
 void lux_vertex3x(lux_context *ctx, lux_fixed x, lux_fixed y, lux_fixed z) { lux_vertex4x(ctx, x, y, z, LUX_FIXED_ONE); }
@@ -538,7 +538,10 @@ void lux_vertex4f(lux_context *ctx, float x, float y, float z, float w)
 {
     LUX__CHECK(ctx);
     float v[4] = {x, y, z, w};
-    DISPATCH_F(ctx, 4, v, lux__vertex_f(ctx, v), lux__vertex_x(ctx, x_));
+    if (IS_FLOAT(ctx)) { lux__vertex_f(ctx, v, 0); return; }
+    lux_fixed b[4];
+    int frac = lux__float_to_block(v, b); /* keeps the float's bits (up to 30 fraction bits) */
+    lux__vertex_x(ctx, b, frac);
 }
 void lux_vertex2f(lux_context *ctx, float x, float y) { lux_vertex4f(ctx, x, y, 0.0f, 1.0f); }
 void lux_vertex3f(lux_context *ctx, float x, float y, float z) { lux_vertex4f(ctx, x, y, z, 1.0f); }

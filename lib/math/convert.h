@@ -3,6 +3,7 @@
 #define LUX_MATH_CONVERT_H
 #ifndef LUX_NO_FLOAT
 #include <math.h>
+#include <string.h>
 #include "lux/lux.h"
 
 /* Rounded to nearest, saturated to the S15.16 range; NaN becomes 0. */
@@ -21,6 +22,29 @@ static inline int64_t lux__float_to_wide(float f)
     if (f >= 32767.99998f) return (int64_t)INT32_MAX * 16384;
     if (f <= -32767.99998f) return -(int64_t)INT32_MAX * 16384;
     return (int64_t)llrintf(f * 1073741824.0f);
+}
+/* A position f[0..3] in block form (the fixed-point pipeline's object positions): out[k] 2^-frac,
+ * frac returned, the most fraction bits in 16 .. 30 with every |out[k]| <= 2^30; scaled by a power
+ * of two (exact) and rounded once, so a float keeps its 24 bits where S15.16 would keep 16 of a
+ * coordinate under 1. At 16 as lux__float_to_fixed (its saturation, NaN 0). From the exponent bits
+ * (frexp's: |f| < 2^e), not a call. */
+static inline int lux__float_to_block(const float f[4], lux_fixed out[4])
+{
+    int e = -126;
+    for (int k = 0; k < 4; k++) {
+        uint32_t b;
+        memcpy(&b, &f[k], sizeof b);
+        int ek = (int)((b >> 23) & 0xffu) - 126;
+        if (ek > e) e = ek;
+    }
+    int frac = e >= 14 ? 16 : e <= 0 ? 30 : 30 - e;
+    if (frac == 16) {
+        for (int k = 0; k < 4; k++) out[k] = lux__float_to_fixed(f[k]);
+        return 16;
+    }
+    const float scale = (float)((int32_t)1 << frac);
+    for (int k = 0; k < 4; k++) out[k] = (lux_fixed)lrintf(f[k] * scale);
+    return frac;
 }
 static inline float lux__fixed_to_float(lux_fixed x) { return (float)x * (1.0f / 65536.0f); }
 #endif

@@ -78,7 +78,7 @@ void lux__mx_mul(lux__mat_x *out, const lux__mat_x *a, const lux__mat_x *b)
 }
 
 #if LUX__MUL_HALVES
-/* floor(q v 2^-s) for s in 2 .. 16 from the product's two words (lux__muls32_words): a 64-bit
+/* floor(q v 2^-s) for s in 2 .. 30 from the product's two words (lux__muls32_words): a 64-bit
  * shift by a variable is a libgcc call on Armv6-M. Apart, so that the caller's loop keeps its
  * sums in registers (inlined, gcc -Os spills them: more instructions than the call). */
 __attribute__((noinline)) static int64_t mul_floor(int32_t q, int32_t v, int s)
@@ -90,43 +90,53 @@ __attribute__((noinline)) static int64_t mul_floor(int32_t q, int32_t v, int s)
 }
 #endif
 
-void lux__mx_apply(const lux__mat_x *m, const lux_fixed *v, lux_fixed *out, int n)
+/* q v is in units of 2^-(e + vfrac), taken down sh + dv = e + vfrac - 30 bits (2 .. 30), floored:
+ * with |q| <= 2^31 (2^30 but in a column saturated at e = 16) and |v| <= 2^31 each product is at
+ * most 2^62 before the shift, each sum under 2^62. */
+void lux__mx_sums(const lux__mat_x *m, const lux_fixed *v, int vfrac, int64_t *s, int n)
 {
-    /* q v is in units of 2^-(e + 16); taken down e - 14 bits, 2^-30 for every column */
+    const lux_fixed one = (lux_fixed)1 << vfrac;
+    const int dv = vfrac - 16;
     int sh[4];
-    for (int c = 0; c < n; c++) sh[c] = m->e[c] - 14;
+    for (int c = 0; c < 4; c++) sh[c] = m->e[c] - 14;
 #if !LUX__MUL_HALVES
     if (n == 4) {
         /* with a 64-bit product in one instruction, every product straight: the same sums as the
          * loop below (a zero mantissa adds 0, and w = 1 is exactly the shift), without its tests;
          * a vertex costs a third of the instructions */
         const int32_t *q = m->q;
-        for (int r = 0; r < 4; r++) {
-            int64_t s = (((int64_t)q[r] * v[0]) >> sh[0]) + (((int64_t)q[4 + r] * v[1]) >> sh[1]) +
-                        (((int64_t)q[8 + r] * v[2]) >> sh[2]) + (((int64_t)q[12 + r] * v[3]) >> sh[3]);
-            out[r] = lux__fx_sat64((s + (1 << 13)) >> 14);
-        }
+        for (int c = 0; c < 4; c++) sh[c] += dv;
+        for (int r = 0; r < 4; r++)
+            s[r] = (((int64_t)q[r] * v[0]) >> sh[0]) + (((int64_t)q[4 + r] * v[1]) >> sh[1]) +
+                   (((int64_t)q[8 + r] * v[2]) >> sh[2]) + (((int64_t)q[12 + r] * v[3]) >> sh[3]);
         return;
     }
 #endif
     for (int r = 0; r < n; r++) {
-        int64_t s = 0;
+        int64_t sum = 0;
         for (int c = 0; c < n; c++) {
             int32_t q = m->q[4 * c + r];
             if (!q) continue; /* projections and rigid motions: mostly zeros */
-            /* w = 1 (a vertex, an eye position): q 2^16 >> sh is q << (16 - sh), no product */
+            /* v = 1 (a vertex's w, an eye position's): q 2^vfrac >> (sh + dv) is q << (16 - sh), no product */
 #if LUX__MUL_HALVES
             /* (Armv6-M: that shift in words, the products' floors by mul_floor) */
-            if (v[c] == LUX_FIXED_ONE)
-                s += (int64_t)(((uint64_t)(uint32_t)((q >> 16) >> sh[c]) << 32) | ((uint32_t)q << (16 - sh[c])));
-            else s += mul_floor(q, v[c], sh[c]);
+            if (v[c] == one)
+                sum += (int64_t)(((uint64_t)(uint32_t)((q >> 16) >> sh[c]) << 32) | ((uint32_t)q << (16 - sh[c])));
+            else sum += mul_floor(q, v[c], sh[c] + dv);
 #else
-            if (v[c] == LUX_FIXED_ONE) s += (int64_t)((uint64_t)(int64_t)q << (16 - sh[c]));
-            else s += lux__muls32(q, v[c]) >> sh[c];
+            if (v[c] == one) sum += (int64_t)((uint64_t)(int64_t)q << (16 - sh[c]));
+            else sum += lux__muls32(q, v[c]) >> (sh[c] + dv);
 #endif
         }
-        out[r] = lux__fx_sat64((s + (1 << 13)) >> 14);
+        s[r] = sum;
     }
+}
+
+void lux__mx_apply(const lux__mat_x *m, const lux_fixed *v, lux_fixed *out, int n)
+{
+    int64_t s[4];
+    lux__mx_sums(m, v, 16, s, n);
+    for (int r = 0; r < n; r++) out[r] = lux__fx_sat64((s[r] + (1 << 13)) >> 14);
 }
 
 /* a b as a 128-bit (hi, lo) from 32-bit products (plain products: builders only, so on Armv6-M

@@ -51,6 +51,11 @@ static inline lux_fixed lux__wide_to_fixed(lux__wide w)
 void lux__mx_mul(lux__mat_x *out, const lux__mat_x *a, const lux__mat_x *b);
 /* out = m v (n = 4), or the upper 3x3 times v[0..2] (n = 3): S15.16, rounded, saturated */
 void lux__mx_apply(const lux__mat_x *m, const lux_fixed *v, lux_fixed *out, int n);
+/* The sums of m v (n as above) in units of 2^-30 (each product floored there) for v with vfrac
+ * fraction bits (16 .. 30: 16 is S15.16, a float position keeps up to 30); lux__mx_apply rounds
+ * them. The fixed-point pipeline takes its eye and clip positions from them in block form
+ * (primitive.inc's block_of_sums). */
+void lux__mx_sums(const lux__mat_x *m, const lux_fixed *v, int vfrac, int64_t *s, int n);
 
 /* round(a b / c), saturated to +-LUX__WIDE_MAX; c == 0 gives the saturated sign of a b */
 lux__wide lux__wd_muldiv(lux__wide a, lux__wide b, lux__wide c);

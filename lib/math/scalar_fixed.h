@@ -9,6 +9,7 @@
 #define SCALAR lux_fixed
 #define TAG(name) name##_x
 #define S_IS_FIXED 1
+#define S_POS_FRAC 16 /* an S15.16 position's fraction bits (a float one may keep more: process_vertex) */
 #define S_C(x) LUX_FX(x)                          /* a constant, folded at compile time */
 #define S_INT(i) ((lux_fixed)((i) * 65536))
 #define S_ZERO 0

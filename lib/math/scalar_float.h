@@ -10,6 +10,7 @@
 #define SCALAR float
 #define TAG(name) name##_f
 #define S_IS_FIXED 0
+#define S_POS_FRAC 0 /* (positions are floats: no fraction bits to pass) */
 #define S_C(x) ((float)(x))                       /* a constant */
 #define S_INT(i) ((float)(i))
 #define S_ZERO 0.0f

@@ -718,14 +718,17 @@ static void TAG(eye_and_normal)(const lux_context *ctx, const SCALAR eye4[4], co
     TAG(eye_cartesian)(eye4, eye);
 }
 
-/* Transform and light one vertex (object position p, normal, colour) into a lit vertex. */
-static void TAG(process_vertex)(const lux_context *ctx, const SCALAR p[4], const SCALAR *normal, const SCALAR *vc,
-                                TAG(lux__lit_vertex) *out)
+/* primitive.inc: object position p (pfrac fraction bits) to eye4 and out's clip coordinates */
+static void TAG(transform)(const lux_context *ctx, const SCALAR p[4], int pfrac, SCALAR eye4[4],
+                           TAG(lux__lit_vertex) *out);
+
+/* Transform and light one vertex (object position p with pfrac fraction bits, normal, colour) into
+ * a lit vertex. */
+static void TAG(process_vertex)(const lux_context *ctx, const SCALAR p[4], int pfrac, const SCALAR *normal,
+                                const SCALAR *vc, TAG(lux__lit_vertex) *out)
 {
-    const TAG(lux__state) *st = &ctx->s.TAG(sel);
     SCALAR eye4[4];
-    MAT_APPLY(&st->modelview[ctx->mv_top], p, eye4);
-    MAT_APPLY(&st->projection[ctx->proj_top], eye4, out->clip);
+    TAG(transform)(ctx, p, pfrac, eye4, out);
     if (!(ctx->enabled & LUX__EN_LIGHTING) || TAG(per_pixel)(ctx)) {
         /* unlit, or lit per pixel: the vertex carries its colour (colour material's input) */
         for (int k = 0; k < 4; k++) out->color[0][k] = out->color[1][k] = vc[k];

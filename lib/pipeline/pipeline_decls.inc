@@ -25,7 +25,9 @@ void TAG(lux__clear_color)(lux_context *ctx, const SCALAR c[4]);
 void TAG(lux__clear_depth)(lux_context *ctx, SCALAR d);
 void TAG(lux__normal)(lux_context *ctx, const SCALAR n[3]);
 void TAG(lux__color)(lux_context *ctx, const SCALAR c[4]);
-void TAG(lux__vertex)(lux_context *ctx, const SCALAR v[4]);
+/* v with frac fraction bits in fixed point (16: S15.16; a float keeps up to 30, lux__float_to_block);
+ * ignored in float */
+void TAG(lux__vertex)(lux_context *ctx, const SCALAR v[4], int frac);
 void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
                     const void *const *lists, int drawcount, const int32_t *range);
 void TAG(lux__lit_color)(lux_context *ctx, const SCALAR pos[4], const SCALAR n[3], SCALAR front[4], SCALAR back[4]);

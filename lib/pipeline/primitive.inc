@@ -40,7 +40,7 @@ static TAG(lux__cdist) TAG(clip_dist)(const SCALAR c[4], int p) { return TAG(pla
 #define LUX__OUT_EYE (1u << 6)
 #define LUX__OUT_GUARD (0xfu << 8)
 #define LUX__OUT_CLIP (0x30u | LUX__OUT_EYE | LUX__OUT_GUARD) /* what makes a triangle clipped */
-#define LUX__OUT_UNLIT (1u << 16) /* lazy lighting: transformed, not lit yet (no plane's bit) */
+#define LUX__OUT_UNLIT (1u << 7) /* lazy lighting: transformed, not lit yet (no plane's bit) */
 static uint32_t TAG(outcode)(const SCALAR c[4])
 {
     uint32_t code = 0;
@@ -62,6 +62,75 @@ static uint32_t TAG(outcode)(const SCALAR c[4])
     return code;
 }
 
+#if S_IS_FIXED
+/* Sums in units of 2^-30 (lux__mx_sums, each under 2^62) in block form: out[k] 2^-f, f returned,
+ * with every |out[k]| within 2^30 (2^31 after a matrix column saturated at S15.16): at most 28 fraction
+ * bits (f = 30 - sh, sh >= 2 from the high words alone: a coordinate under 4 keeps 28 bits where
+ * S15.16 kept 16), at least -1; each floored, well under the float pipeline's own rounding. */
+static int TAG(block_of_sums)(const int64_t s[4], SCALAR out[4])
+{
+    /* (unrolled: loops cost a Cortex-M0 a third more) */
+    const int32_t h0 = (int32_t)(s[0] >> 32), h1 = (int32_t)(s[1] >> 32), h2 = (int32_t)(s[2] >> 32),
+                  h3 = (int32_t)(s[3] >> 32);
+    /* |s| < 2^32 (1 + h ^ (h >> 31)) */
+    uint32_t hi = (uint32_t)(h0 ^ (h0 >> 31)) | (uint32_t)(h1 ^ (h1 >> 31)) | (uint32_t)(h2 ^ (h2 >> 31)) |
+                  (uint32_t)(h3 ^ (h3 >> 31));
+    int sh = hi ? 34 - lux__clz32(hi) : 2;
+    if (sh > 31) sh = 31; /* (|s| < 2^62) */
+    /* s 2^-sh (sh in 2 .. 31) from the words: a variable 64-bit shift is a libgcc call on Armv6-M */
+    const int up = 32 - sh;
+    out[0] = (SCALAR)(((uint32_t)s[0] >> sh) | ((uint32_t)h0 << up));
+    out[1] = (SCALAR)(((uint32_t)s[1] >> sh) | ((uint32_t)h1 << up));
+    out[2] = (SCALAR)(((uint32_t)s[2] >> sh) | ((uint32_t)h2 << up));
+    out[3] = (SCALAR)(((uint32_t)s[3] >> sh) | ((uint32_t)h3 << up));
+    return 30 - sh;
+}
+#endif
+
+/* Object position p (pfrac fraction bits in fixed point: S_POS_FRAC, or more from a float) to its
+ * eye position eye4 and its clip coordinates. Fixed point takes the eye position to the projection
+ * in block form (to lighting in S15.16) and keeps the clip coordinates so: in S15.16 each step
+ * moved a window position by up to 2^-17 of w, a 1/256-pixel snap step from the float pipeline's
+ * more often than the shading it decides deserves. */
+static void TAG(transform)(const lux_context *ctx, const SCALAR p[4], int pfrac, SCALAR eye4[4],
+                           TAG(lux__lit_vertex) *out)
+{
+    const TAG(lux__state) *st = ST(ctx);
+#if S_IS_FIXED
+    int64_t s[4];
+    SCALAR eb[4];
+    lux__mx_sums(&st->modelview[ctx->mv_top], p, pfrac, s, 4);
+    int ef = TAG(block_of_sums)(s, eb);
+    /* the eye position in S15.16 for lighting, rounded from the block form (an ulp from rounding
+     * the sums at most) */
+    if (ef > 16) {
+        const int d = ef - 16;
+        const SCALAR half = (SCALAR)1 << (d - 1);
+        for (int k = 0; k < 4; k++) eye4[k] = (eb[k] + half) >> d;
+    } else { /* at 16 itself; below, beyond S15.16's range (2^15): saturated, as before, for both */
+        for (int k = 0; k < 4; k++) eye4[k] = lux__fx_sat64((int64_t)((uint64_t)(int64_t)eb[k] << (16 - ef)));
+        memcpy(eb, eye4, sizeof eb);
+        ef = 16;
+    }
+    lux__mx_sums(&st->projection[ctx->proj_top], eb, ef, s, 4);
+    out->clip_frac = (int16_t)TAG(block_of_sums)(s, out->clip);
+#else
+    (void)pfrac;
+    MAT_APPLY(&st->modelview[ctx->mv_top], p, eye4);
+    MAT_APPLY(&st->projection[ctx->proj_top], eye4, out->clip);
+    out->clip_frac = 0;
+#endif
+}
+
+#if S_IS_FIXED
+/* A lit vertex's clip coordinates with f fraction bits (f <= its clip_frac), rounded to nearest */
+static void TAG(clip_at)(const TAG(lux__lit_vertex) *v, int f, SCALAR c[4])
+{
+    int d = v->clip_frac - f;
+    for (int k = 0; k < 4; k++) c[k] = d ? (SCALAR)(((int64_t)v->clip[k] + ((int64_t)1 << (d - 1))) >> d) : v->clip[k];
+}
+#endif
+
 /* The point of edge in -> out on plane p; always interpolated from the inside vertex so that two
  * triangles sharing the edge get the very same point (no cracks along clipped edges), with the
  * parameter and the interpolation in extra precision (double; Q30 for fixed point) and, in float,
@@ -70,14 +139,23 @@ static uint32_t TAG(outcode)(const SCALAR c[4])
 static void TAG(intersect)(const TAG(lux__lit_vertex) *in, const TAG(lux__lit_vertex) *out, int p,
                            TAG(lux__lit_vertex) *res, int varyings)
 {
-    TAG(lux__cdist) di = TAG(clip_dist)(in->clip, p), dout = TAG(clip_dist)(out->clip, p);
 #if S_IS_FIXED
-    /* di >= 0 > dout, di < 3 2^31: di 2^30 fits 63 bits */
+    /* the two block-form points at the fewer fraction bits of the two (rounded), and so the new one */
+    SCALAR ci[4], co[4];
+    int frac = in->clip_frac < out->clip_frac ? in->clip_frac : out->clip_frac;
+    TAG(clip_at)(in, frac, ci);
+    TAG(clip_at)(out, frac, co);
+    res->clip_frac = (int16_t)frac;
+    TAG(lux__cdist) di = TAG(clip_dist)(ci, p), dout = TAG(clip_dist)(co, p);
+    /* di >= 0 > dout, di < 3 2^30: di 2^30 fits 63 bits */
     int64_t t = di - dout > 0 ? di * ((int64_t)1 << 30) / (di - dout) : 0;
 #else
+    const SCALAR *ci = in->clip, *co = out->clip;
+    TAG(lux__cdist) di = TAG(clip_dist)(ci, p), dout = TAG(clip_dist)(co, p);
     TAG(lux__ratio) t = S_RATIO(di, dout);
+    res->clip_frac = 0;
 #endif
-    for (int k = 0; k < 4; k++) res->clip[k] = S_LERP(in->clip[k], out->clip[k], t);
+    for (int k = 0; k < 4; k++) res->clip[k] = S_LERP(ci[k], co[k], t);
     for (int f = 0; f < 2; f++)
         for (int k = 0; k < 4; k++) res->color[f][k] = S_LERP(in->color[f][k], out->color[f][k], t);
     for (int k = 0; k < 3 && varyings; k++) { /* set only for per-pixel shading */
@@ -165,7 +243,7 @@ static void TAG(set_rcolor)(uint16_t out[4], const SCALAR c[4])
  * triangle). Lazy lighting snaps the colours later, of the vertices that drawn triangles use. */
 static int TAG(finish_geometry)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
 {
-    v->outcode = TAG(outcode)(v->clip);
+    v->outcode = (uint16_t)TAG(outcode)(v->clip);
     if (v->outcode & LUX__OUT_CLIP) return 0;
     if (!(v->clip[3] > S_ZERO)) { v->outcode = LUX__OUT_EYE; return 0; } /* w = 0: the eye point itself */
     TAG(project)(ctx, v->clip, &v->win);
@@ -185,8 +263,10 @@ static void TAG(finish_vertex)(const lux_context *ctx, TAG(lux__lit_vertex) *v)
  * perspective correction would change no colour by more than lux_hint's bound: the affine error
  * is about (colour range) (w_max / w_min - 1) / 4, and range is in 1/256 level, so with 2^slack = 4
  * x the bound in 1/256 level the test is range (w_max - w_min) < 2^slack w_min (1/8 level: 2^7).
- * Slack -1 (LUX_NICEST): affine only when every w is the same, where it is exact. */
-static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, uint32_t flags, int slack)
+ * Slack -1 (LUX_NICEST): affine only when every w is the same, where it is exact. The triangle's
+ * w's are pw[0], pw[i1], pw[i2] (a polygon's), in fixed point with pf's fraction bits. */
+static uint32_t TAG(set_weights)(lux__rtri *t, const SCALAR *pw, const int16_t *pf, int i1, int i2, uint32_t flags,
+                                 int slack)
 {
     int32_t range = 0;
     for (int k = 0; k < 4; k++) {
@@ -194,9 +274,19 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
         for (int i = 1; i < 3; i++) { if (t->v[i].c[k] < lo) lo = t->v[i].c[k]; if (t->v[i].c[k] > hi) hi = t->v[i].c[k]; }
         if (hi - lo > range) range = hi - lo;
     }
-    SCALAR w[3] = {w0, w1, w2};
-    SCALAR wmin = w0 < w1 ? (w0 < w2 ? w0 : w2) : (w1 < w2 ? w1 : w2);
-    SCALAR wmax = w0 > w1 ? (w0 > w2 ? w0 : w2) : (w1 > w2 ? w1 : w2);
+    SCALAR w[3] = {pw[0], pw[i1], pw[i2]};
+#if S_IS_FIXED
+    const int at[3] = {0, i1, i2}, f[3] = {pf[0], pf[i1], pf[i2]};
+    if (f[0] != f[1] || f[0] != f[2]) { /* block-form w's compared at the fewest fraction bits */
+        int flo = f[0] < f[1] ? (f[0] < f[2] ? f[0] : f[2]) : (f[1] < f[2] ? f[1] : f[2]);
+        for (int i = 0; i < 3; i++) w[i] >>= f[i] - flo;
+    }
+#else
+    (void)pf;
+#endif
+    int imin = w[0] < w[1] ? (w[0] < w[2] ? 0 : 2) : (w[1] < w[2] ? 1 : 2);
+    SCALAR wmin = w[imin];
+    SCALAR wmax = w[0] > w[1] ? (w[0] > w[2] ? w[0] : w[2]) : (w[1] > w[2] ? w[1] : w[2]);
 #if S_IS_FIXED
     int affine = slack < 0 ? wmax == wmin : lux__muls32(range, wmax - wmin) < (int64_t)wmin << slack;
 #else
@@ -208,14 +298,19 @@ static uint32_t TAG(set_weights)(lux__rtri *t, SCALAR w0, SCALAR w1, SCALAR w2, 
     }
     for (int i = 0; i < 3; i++) {
 #if S_IS_FIXED
-        /* wmin 2^30 / w (w > 0) by project's reciprocal of w; the quotient is at most 2^30 */
+        /* wmin 2^30 / w (w > 0) by project's reciprocal of vertex i's own w: wmin in its units;
+         * the quotient is at most 2^30 */
+        const uint32_t wi = (uint32_t)pw[at[i]];
         lux__divisor dw;
-        dw.shift = lux__clz32((uint32_t)w[i]);
-        dw.dn = (uint32_t)w[i] << dw.shift;
+        dw.shift = lux__clz32(wi);
+        dw.dn = wi << dw.shift;
         dw.v = t->v[i].q; /* project's reciprocal of w, carried by the record's vertex */
-        t->v[i].q = w[i] == wmin ? LUX__Q_ONE : (uint32_t)lux__udiv64_by((uint64_t)wmin << 30, &dw, 0);
+        int d = f[i] - f[imin];
+        uint64_t num = (uint32_t)pw[at[imin]];
+        if (d) num = d > 0 ? num << d : num >> -d; /* (rare: a 64-bit shift by a variable is a call on Armv6-M) */
+        t->v[i].q = i == imin || num >= wi ? LUX__Q_ONE : (uint32_t)lux__udiv64_by(num << 30, &dw, 0);
 #else
-        t->v[i].q = (uint32_t)llrint((double)wmin / (double)w[i] * (double)LUX__Q_ONE);
+        t->v[i].q = i == imin ? LUX__Q_ONE : (uint32_t)llrint((double)wmin / (double)w[i] * (double)LUX__Q_ONE);
 #endif
     }
     return flags;
@@ -278,7 +373,8 @@ static int TAG(culled)(const lux_context *ctx, int64_t area)
  * the frame. back16 gives each vertex's snapped back colour; flat != NULL: the provoking vertex's
  * front and back colours for every vertex. */
 static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rvert *const *rv, const uint16_t *const *back16,
-                              const uint16_t *const *flat, const SCALAR *w, int n, const int32_t (*var)[LUX__VARYINGS],
+                              const uint16_t *const *flat, const SCALAR *w, const int16_t *wf, int n,
+                              const int32_t (*var)[LUX__VARYINGS],
                               uint32_t cut, int64_t area)
 {
     int front = TAG(faces_front)(ctx, area);
@@ -298,7 +394,7 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
          * triangle (emit_polygon's sum), else this fan triangle's */
         int64_t a2 = n == 3 ? (area < 0 ? -area : area) : lux__area2(&t->v[0], &t->v[1], &t->v[2]);
         if (TAG(sliver)(t, a2)) continue; /* degenerate, or thinner than the snapping's precision */
-        t->flags = TAG(set_weights)(t, w[0], w[i1], w[i2], flags, ctx->persp_slack);
+        t->flags = TAG(set_weights)(t, w, wf, i1, i2, flags, ctx->persp_slack);
         if (!var) {
             lux__frame_emit(ctx, sink, t);
             continue;
@@ -330,7 +426,7 @@ static void TAG(light_on_demand)(const lux_context *ctx, const TAG(lazy_lit) *lz
     for (int i = 0; i < 4; i++) {
         TAG(lux__lit_vertex) *mine = lz->lit + (v[i] - lz->lit); /* (the draw's own, writable) */
         if (!(mine->outcode & LUX__OUT_UNLIT)) continue;
-        mine->outcode &= ~LUX__OUT_UNLIT;
+        mine->outcode = (uint16_t)(mine->outcode & ~LUX__OUT_UNLIT);
         TAG(light_transformed)(ctx, lz->lo + (int32_t)(mine - lz->lit), mine);
     }
 }
@@ -352,6 +448,7 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
         const lux__rvert *rvp[3];
         const uint16_t *backp[3];
         SCALAR w[3];
+        int16_t wf[3];
         /* inside the near and far planes and the guard band: the vertices are projected already */
         const TAG(lux__lit_vertex) *in[3] = {a, b, c};
         int32_t var[3][LUX__VARYINGS];
@@ -359,6 +456,7 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
             rvp[i] = &in[i]->win;
             backp[i] = in[i]->back16;
             w[i] = in[i]->clip[3];
+            wf[i] = in[i]->clip_frac;
             if (phong) TAG(varyings_of)(in[i], var[i]);
         }
         const uint16_t *flatc[2] = {provoking->win.c, provoking->back16};
@@ -372,7 +470,7 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
             flatc[1] = snapped[1];
         }
         /* a vertex outside a side of the view volume (inside the guard band): cut to the viewport */
-        TAG(emit_polygon)(ctx, sink, rvp, backp, flat ? flatc : NULL, w, 3, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL,
+        TAG(emit_polygon)(ctx, sink, rvp, backp, flat ? flatc : NULL, w, wf, 3, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL,
                           ((oa | ob | oc) & 0xfu) ? LUX__R_CUT : 0u, area);
         return;
     }
@@ -396,6 +494,7 @@ static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(l
     const lux__rvert *rvp[LUX__MAX_CLIP_VERTS];
     const uint16_t *backp[LUX__MAX_CLIP_VERTS];
     SCALAR w[LUX__MAX_CLIP_VERTS];
+    int16_t wf[LUX__MAX_CLIP_VERTS];
     lux__rvert rv[LUX__MAX_CLIP_VERTS];
     uint16_t back16[LUX__MAX_CLIP_VERTS][4];
     int32_t var[LUX__MAX_CLIP_VERTS][LUX__VARYINGS];
@@ -416,6 +515,7 @@ static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(l
         TAG(set_rcolor)(rv[i].c, poly[i].color[0]);
         if (TAG(uses_back)(ctx)) TAG(set_rcolor)(back16[i], poly[i].color[1]);
         w[i] = poly[i].clip[3];
+        wf[i] = poly[i].clip_frac;
         if (phong) TAG(varyings_of)(&poly[i], var[i]);
         rvp[i] = &rv[i];
         backp[i] = back16[i];
@@ -424,7 +524,7 @@ static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(l
     for (int i = 1; i + 1 < n; i++) area += lux__area2(rvp[0], rvp[i], rvp[i + 1]);
     if (TAG(culled)(ctx, area)) return;
     /* a vertex outside a side of the view volume: the polygon may reach into the guard band */
-    TAG(emit_polygon)(ctx, sink, rvp, backp, NULL, w, n, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL,
+    TAG(emit_polygon)(ctx, sink, rvp, backp, NULL, w, wf, n, phong ? (const int32_t (*)[LUX__VARYINGS])var : NULL,
                       (out & 0xfu) ? LUX__R_CUT : 0u, area);
 }
 
@@ -498,14 +598,14 @@ static void TAG(assemble)(lux_context *ctx, const TAG(lux__lit_vertex) *v)
     }
 }
 
-void TAG(lux__vertex)(lux_context *ctx, const SCALAR v[4])
+void TAG(lux__vertex)(lux_context *ctx, const SCALAR v[4], int frac)
 {
     LUX__CHECK(ctx);
     if (!ctx->prim_mode) { lux__error(ctx, LUX_INVALID_OPERATION); return; }
     if (ctx->prim_count >= (uint32_t)INT32_MAX - 4) { lux__error(ctx, LUX_INVALID_OPERATION); return; }
     if (ctx->dirty) TAG(validate)(ctx);
     TAG(lux__lit_vertex) lv;
-    TAG(process_vertex)(ctx, v, ST(ctx)->current_normal, ST(ctx)->current_color, &lv);
+    TAG(process_vertex)(ctx, v, frac, ST(ctx)->current_normal, ST(ctx)->current_color, &lv);
     TAG(finish_vertex)(ctx, &lv);
     TAG(assemble)(ctx, &lv);
 }
@@ -556,25 +656,39 @@ LUX__ALWAYS_INLINE void TAG(fetch_attributes)(const lux_context *ctx, int32_t i,
     *pc = st->current_color;
     if (ctx->array[2].enabled) { col[3] = S_ONE; TAG(fetch)(&ctx->array[2], i, 4, col); *pc = col; }
 }
-LUX__ALWAYS_INLINE void TAG(fetch_position)(const lux_context *ctx, int32_t i, SCALAR p[4])
+/* Vertex i's position into p; its fraction bits returned (S_POS_FRAC, or in fixed point more from
+ * a float array: lux__float_to_block) */
+LUX__ALWAYS_INLINE int TAG(fetch_position)(const lux_context *ctx, int32_t i, SCALAR p[4])
 {
+#if S_IS_FIXED && !defined(LUX_NO_FLOAT)
+    const lux__array *a = &ctx->array[0];
+    if (a->type == LUX_FLOAT_TYPE) {
+        float f[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        memcpy(f, TAG(element)(a, i, 4 * a->size), sizeof(float) * (size_t)a->size);
+        for (int k = 0; k < 4; k++)
+            if (!S_FINITE(f[k])) f[k] = 0.0f; /* as fetch */
+        return lux__float_to_block(f, p);
+    }
+#endif
     p[0] = p[1] = p[2] = S_ZERO;
     p[3] = S_ONE;
     TAG(fetch)(&ctx->array[0], i, 4, p);
+    return S_POS_FRAC;
 }
-LUX__ALWAYS_INLINE void TAG(fetch_vertex)(const lux_context *ctx, int32_t i, SCALAR p[4], SCALAR nrm[3],
-                                          const SCALAR **pn, SCALAR col[4], const SCALAR **pc)
+LUX__ALWAYS_INLINE int TAG(fetch_vertex)(const lux_context *ctx, int32_t i, SCALAR p[4], SCALAR nrm[3],
+                                         const SCALAR **pn, SCALAR col[4], const SCALAR **pc)
 {
-    TAG(fetch_position)(ctx, i, p);
+    int frac = TAG(fetch_position)(ctx, i, p);
     TAG(fetch_attributes)(ctx, i, nrm, pn, col, pc);
+    return frac;
 }
 
 static void TAG(array_vertex)(lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *out)
 {
     SCALAR p[4], nrm[3], col[4];
     const SCALAR *pn, *pc;
-    TAG(fetch_vertex)(ctx, i, p, nrm, &pn, col, &pc);
-    TAG(process_vertex)(ctx, p, pn, pc, out);
+    int frac = TAG(fetch_vertex)(ctx, i, p, nrm, &pn, col, &pc);
+    TAG(process_vertex)(ctx, p, frac, pn, pc, out);
     TAG(finish_vertex)(ctx, out);
 }
 
@@ -582,14 +696,12 @@ static void TAG(array_vertex)(lux_context *ctx, int32_t i, TAG(lux__lit_vertex) 
  * but not lit (LUX__OUT_UNLIT); its Cartesian eye position (eye_and_normal's) is kept in eye. */
 static void TAG(transform_vertex)(const lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *out)
 {
-    const TAG(lux__state) *st = ST(ctx);
     SCALAR p[4], eye4[4];
-    TAG(fetch_position)(ctx, i, p);
-    MAT_APPLY(&st->modelview[ctx->mv_top], p, eye4);
-    MAT_APPLY(&st->projection[ctx->proj_top], eye4, out->clip);
+    int frac = TAG(fetch_position)(ctx, i, p);
+    TAG(transform)(ctx, p, frac, eye4, out);
     TAG(eye_cartesian)(eye4, out->eye);
     (void)TAG(finish_geometry)(ctx, out);
-    out->outcode |= LUX__OUT_UNLIT;
+    out->outcode = (uint16_t)(out->outcode | LUX__OUT_UNLIT);
 }
 
 /* Lazy lighting, on demand: vertex i (transform_vertex's) lit and its colours snapped, with the
@@ -655,7 +767,7 @@ static void TAG(light_range_lanes)(TAG(draw_job) *j, int a, int b)
             if (k < n && i + 4 < b) LUX__PREFETCH(&j->lit[i + 4], sizeof *j->lit, 1); /* as light_job */
             SCALAR pos[4], nrm[3], col[4];
             const SCALAR *pn, *pc;
-            TAG(fetch_vertex)(ctx, j->lo + i, pos, nrm, &pn, col, want_colour ? &pc : NULL);
+            (void)TAG(fetch_vertex)(ctx, j->lo + i, pos, nrm, &pn, col, want_colour ? &pc : NULL);
             for (int r = 0; r < 4; r++) p[r][k] = pos[r];
             for (int r = 0; r < 3; r++) q[r][k] = pn[r];
             if (want_colour)

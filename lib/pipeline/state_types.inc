@@ -55,10 +55,11 @@ typedef struct TAG(lux__material_params) {
  * these), and, for a vertex that needs no clipping (no LUX__OUT_CLIP bit), its window position and colours
  * already snapped, so the triangles sharing it do not project it again. */
 typedef struct TAG(lux__lit_vertex) {
-    SCALAR clip[4];
+    SCALAR clip[4];        /* fixed point: in block form, clip[k] 2^-clip_frac (lux__mx_apply_block) */
     SCALAR color[2][4];
     SCALAR eye[3], normal[3]; /* per-pixel shading only: eye position and normal, interpolated */
-    uint32_t outcode;
+    uint16_t outcode;
+    int16_t clip_frac;     /* fixed point: the clip coordinates' fraction bits (float: 0, unused) */
     lux__rvert win;        /* window x, y, z and the front colour; valid then */
     uint16_t back16[4];    /* the back colour, snapped */
 } TAG(lux__lit_vertex);

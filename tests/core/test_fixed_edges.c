@@ -36,6 +36,7 @@
 #define lux__mx_to_fixed m0_mx_to_fixed
 #define lux__mx_to_wide m0_mx_to_wide
 #define lux__mx_mul m0_mx_mul
+#define lux__mx_sums m0_mx_sums
 #define lux__mx_apply m0_mx_apply
 #define lux__wd_muldiv m0_wd_muldiv
 #define lux__wd_mul m0_wd_mul
@@ -66,6 +67,7 @@
 #undef lux__mx_to_fixed
 #undef lux__mx_to_wide
 #undef lux__mx_mul
+#undef lux__mx_sums
 #undef lux__mx_apply
 #undef lux__wd_muldiv
 #undef lux__wd_mul
@@ -91,6 +93,7 @@ void lux__mx_from_fixed(lux__mat_x *m, const lux_fixed x[16]);
 void lux__mx_to_fixed(const lux__mat_x *m, lux_fixed x[16]);
 void lux__mx_mul(lux__mat_x *out, const lux__mat_x *a, const lux__mat_x *b);
 void lux__mx_apply(const lux__mat_x *m, const lux_fixed *v, lux_fixed *out, int n);
+void lux__mx_sums(const lux__mat_x *m, const lux_fixed *v, int vfrac, int64_t *s, int n);
 lux__wide lux__wd_muldiv(lux__wide a, lux__wide b, lux__wide c);
 int lux__wd_normalize3(lux__wide v[3]);
 
@@ -232,6 +235,13 @@ static void check_matrix_m0(void)
             lux__mx_apply(ms[i], v, oa, n);
             m0_mx_apply(ms[i], v, ob, n);
             if (memcmp(oa, ob, (size_t)n * sizeof oa[0])) fail_msg("mx_apply n=%d", n);
+            /* the sums for positions with more fraction bits (a float's), w = 1 among them */
+            int vfrac = 16 + (int)(rnd64() % 15);
+            lux_fixed vf[4] = {v[0], v[1], v[2], rnd64() % 2 ? (lux_fixed)1 << vfrac : v[3]};
+            int64_t sa[4], sb[4];
+            lux__mx_sums(ms[i], vf, vfrac, sa, n);
+            m0_mx_sums(ms[i], vf, vfrac, sb, n);
+            if (memcmp(sa, sb, (size_t)n * sizeof sa[0])) fail_msg("mx_sums n=%d vfrac=%d", n, vfrac);
         }
     }
     lux__mx_to_fixed(&pa, x);

@@ -5,6 +5,7 @@
  * saturate as they always did. The transformed vertex is read back through a light position,
  * which lux_light transforms by the modelview with the same code as a vertex. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "util.h"
@@ -358,6 +359,16 @@ static void test_wide_ops(void **state)
     }
 }
 
+/* Case i of a matrix (mantissas under 2^30 >> i % 3, exponents 16 .. 30) and a vector with vfrac
+ * fraction bits, a point (w = 1: the product-free path) for odd i */
+static void rnd_case(int i, int vfrac, lux__mat_x *m, lux_fixed v[4])
+{
+    for (int k = 0; k < 16; k++) m->q[k] = (int32_t)(rnd_wide() >> 32) >> (i % 3);
+    for (int c = 0; c < 4; c++) m->e[c] = (int8_t)(16 + (i + 5 * c) % 15);
+    for (int k = 0; k < 4; k++) v[k] = (lux_fixed)(rnd_wide() >> 32);
+    if (i & 1) v[3] = (lux_fixed)1 << vfrac;
+}
+
 /* lux__mx_apply against the formula in __int128: the sum of each
  * entry times the component, exact, rounded once */
 static void test_apply_exact(void **state)
@@ -365,11 +376,8 @@ static void test_apply_exact(void **state)
     (void)state;
     for (int i = 0; i < 20000; i++) {
         lux__mat_x m;
-        for (int k = 0; k < 16; k++) m.q[k] = (int32_t)(rnd_wide() >> 32) >> (i % 3); /* under 2^30 */
-        for (int c = 0; c < 4; c++) m.e[c] = (int8_t)(17 + (i + 5 * c) % 14);
         lux_fixed v[4], out[4];
-        for (int k = 0; k < 4; k++) v[k] = (lux_fixed)(rnd_wide() >> 32);
-        if (i & 1) v[3] = LUX_FIXED_ONE; /* a point: the product-free path */
+        rnd_case(i, 16, &m, v);
         lux__mx_apply(&m, v, out, 4);
         for (int r = 0; r < 4; r++) {
             i128 s = 0; /* units 2^-30: each product taken down e - 14 bits, floored, as documented */
@@ -379,6 +387,120 @@ static void test_apply_exact(void **state)
             if (out[r] != want) fail_msg("apply row %d: %d, want %d", r, out[r], want);
         }
     }
+}
+
+/* lux__mx_sums for positions with more fraction bits (a float's, in block form) against the
+ * formula in __int128: each product floored at 2^-30, summed exactly */
+static void test_sums_exact(void **state)
+{
+    (void)state;
+    for (int i = 0; i < 20000; i++) {
+        lux__mat_x m;
+        lux_fixed v[4];
+        int vfrac = 16 + i % 15;
+        rnd_case(i, vfrac, &m, v);
+        int64_t s[4];
+        lux__mx_sums(&m, v, vfrac, s, 4);
+        for (int r = 0; r < 4; r++) {
+            i128 want = 0;
+            for (int c = 0; c < 4; c++) want += ((i128)m.q[4 * c + r] * v[c]) >> (m.e[c] + vfrac - 30);
+            if (s[r] != (int64_t)want) fail_msg("sums row %d, vfrac %d: %lld, want %lld", r, vfrac, (long long)s[r], (long long)want);
+        }
+    }
+}
+
+/* Float positions on a fixed context keep their 24 bits to the window (issue 5: the fixed pipeline
+ * against the float one). A mesh of 0.016 units scaled by 5, 0.15 from the eye under a perspective
+ * projection, in a 64 x 64 window: a rounding of its positions to S15.16 moves a vertex by tens of
+ * the raster's 1/256-pixel units, S15.16 eye or clip positions by up to about half a unit. Reference: the window position in
+ * double from the same float values, snapped to 1/256 pixel (round to nearest), and the pixels
+ * whose centres lie strictly inside the snapped triangle (exact integer edge functions). Triangles
+ * with a vertex within 0.1 unit of a rounding boundary, or a pixel centre on an edge, are skipped:
+ * there the reference cannot tell. Both numerics, through lux_vertex3f and a float array. */
+#define COV_W 64
+static void cov_reference(const double m[16], const float tri[9], int64_t win[3][2], int *ok)
+{
+    *ok = 1;
+    for (int i = 0; i < 3; i++) {
+        double p[4] = {tri[3 * i], tri[3 * i + 1], tri[3 * i + 2], 1}, c[4];
+        d_apply(m, p, c);
+        for (int k = 0; k < 2; k++) {
+            double w = (c[k] / c[3] + 1) * COV_W / 2 * 256; /* GL window x or y (up), 1/256 pixel */
+            double f = w - floor(w);
+            if (fabs(f - 0.5) < 0.1) *ok = 0;
+            win[i][k] = (int64_t)floor(w + 0.5);
+        }
+    }
+}
+static void test_float_positions_to_window(void **state)
+{
+    (void)state;
+    static const lux_numeric numerics[2] = {LUX_FIXED, LUX_FLOAT};
+    uint64_t seed = 0x5eed1234abcdull;
+    double m[16];
+    d_identity(m);
+    double fr[16] = {0};
+    const double l = 0.04f, nr = 0.1f, fa = 10, z = 0.15f;
+    fr[0] = 2 * nr / (2 * l); fr[5] = fr[0]; /* frustum(-l .. l, -l .. l, nr, fa) */
+    fr[10] = -(fa + nr) / (fa - nr); fr[11] = -1; fr[14] = -2 * fa * nr / (fa - nr);
+    d_mult(m, fr);
+    d_translate(m, 0, 0, -z);
+    d_scale(m, 5, 5, 5);
+    int tested = 0;
+    for (int n = 0; n < 2; n++)
+        for (int path = 0; path < 2; path++) {
+            lux_context *ctx = tu_open_fmt(&tu_fb0, COV_W, COV_W, LUX_RGBA8888, numerics[n]);
+            lux_matrix_mode(ctx, LUX_PROJECTION);
+            lux_frustumf(ctx, -0.04f, 0.04f, -0.04f, 0.04f, 0.1f, 10.0f);
+            lux_matrix_mode(ctx, LUX_MODELVIEW);
+            lux_translatef(ctx, 0, 0, -0.15f);
+            lux_scalef(ctx, 5, 5, 5);
+            for (int t = 0; t < 150; t++) {
+                float tri[9];
+                for (int k = 0; k < 9; k++) {
+                    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+                    tri[k] = (float)((double)(seed >> 11) / 9007199254740992.0 * 0.016 - 0.008) + (k % 3 == 0 ? 0.00123f : 0.0f);
+                }
+                int64_t win[3][2];
+                int ok;
+                cov_reference(m, tri, win, &ok);
+                int64_t area = (win[1][0] - win[0][0]) * (win[2][1] - win[0][1]) - (win[1][1] - win[0][1]) * (win[2][0] - win[0][0]);
+                if (!ok || llabs(area) < (int64_t)256 * 256 * 40) continue; /* (and not a sliver) */
+                unsigned char want[COV_W * COV_W];
+                for (int y = 0; y < COV_W && ok; y++)
+                    for (int x = 0; x < COV_W && ok; x++) {
+                        int64_t px = (int64_t)x * 256 + 128, py = (int64_t)y * 256 + 128, e[3];
+                        for (int i = 0; i < 3; i++) {
+                            const int64_t *a = win[i], *b = win[(i + 1) % 3];
+                            e[i] = (b[0] - a[0]) * (py - a[1]) - (b[1] - a[1]) * (px - a[0]);
+                            if (e[i] == 0) ok = 0;
+                        }
+                        want[y * COV_W + x] = area > 0 ? (e[0] > 0 && e[1] > 0 && e[2] > 0) : (e[0] < 0 && e[1] < 0 && e[2] < 0);
+                    }
+                if (!ok) continue;
+                lux_clear(ctx, LUX_COLOR_BUFFER_BIT);
+                if (path == 0) {
+                    lux_begin(ctx, LUX_TRIANGLES);
+                    for (int i = 0; i < 3; i++) lux_vertex3f(ctx, tri[3 * i], tri[3 * i + 1], tri[3 * i + 2]);
+                    lux_end(ctx);
+                } else {
+                    lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
+                    lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, tri);
+                    lux_draw_arrays(ctx, LUX_TRIANGLES, 0, 3);
+                    lux_disable_client_state(ctx, LUX_VERTEX_ARRAY);
+                }
+                assert_int_equal(lux_finish(ctx), LUX_OK);
+                int wrong = 0;
+                for (int y = 0; y < COV_W; y++)
+                    for (int x = 0; x < COV_W; x++) wrong += (tu_px(&tu_fb0, x, y)[0] != 0) != want[y * COV_W + x];
+                if (wrong)
+                    fail_msg("%s, %s: triangle %d covers %d pixels other than the exact snap", numerics[n] == LUX_FIXED ? "fixed" : "float",
+                             path ? "float array" : "lux_vertex3f", t, wrong);
+                tested++;
+            }
+        }
+    print_message("[ window ] %d triangles, every pixel as the exact snap\n", tested);
+    assert_true(tested > 100);
 }
 
 int main(void)
@@ -392,6 +514,8 @@ int main(void)
         cmocka_unit_test(test_huge_values),
         cmocka_unit_test(test_wide_ops),
         cmocka_unit_test(test_apply_exact),
+        cmocka_unit_test(test_sums_exact),
+        cmocka_unit_test(test_float_positions_to_window),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
