@@ -42,7 +42,7 @@ are written to \`build/conformance/\`.
 |---|---|---|---|
 | float | at least 99.9% of pixels | at most 2, away from edges | at most 0.1% of pixels |
 | fixed | at least 99% of pixels | at most 4, away from edges (below) | - |
-| fixed against lux float (issue 5) | at least 99.95% of pixels | at most 2, away from edges | - |
+| fixed against lux float (issue 5) | at least 99.95% of pixels | at most 2, edges included | none |
 
 Issue 4 asks the fixed pipeline for "none beyond 4". Taken literally over every pixel, Mesa's own
 two drivers fail it against each other on $floor_beyond4 of these scenes (the noise floor below): at a
@@ -61,6 +61,13 @@ in \`build/conformance/\`). A wrong colour in a flat area or a gentle gradient i
 The float check's largest difference (at most 2 away from edges, added on 24 December 2026, when
 every float comparison against llvmpipe was within 1 there) keeps the 0.1% of pixels the other
 two allow from being wrong by any amount in a flat area.
+
+The fixed pipeline against lux's float one (issue 5: "none beyond 2") is held over every pixel,
+edges included, with no pixel covered by one image only (since 25 December 2026). The excuse above
+is for different snaps, and fixed point no longer snaps differently: a float position keeps its 24
+bits on a fixed context, and the eye and clip positions keep 28 bits in block form (docs/design.md,
+"Numbers"). Before that, three scenes (15, 16, 37) each had one silhouette pixel that went to
+another triangle or to the background.
 
 What the thresholds catch, measured by rendering deliberately wrong copies of scenes with lux
 only (24 December 2026): every widespread error of 2 levels or more fails both pipelines' checks

@@ -12,8 +12,8 @@
 #   float:  at least 99.9% of pixels within 1 level of Mesa, at most 0.1% covered in only one image
 #   fixed:  at least 99% within 1, no channel more than 4 levels off away from edges
 #           (lux-imgdiff --max-diff-interior: see docs/conformance.md for what it excuses)
-#   fixed against lux float (issue 5): at least 99.95% within 1, no channel more than 2 levels off
-#           away from edges
+#   fixed against lux float (issue 5): at least 99.95% within 1, no channel of any pixel more than
+#           2 levels off (edges included: the fixed pipeline keeps the float one's window positions)
 # The noise floor is softpipe against llvmpipe on the same scene. Against llvmpipe every scene is
 # enforced. Against softpipe a scene is enforced when softpipe and llvmpipe themselves agree within
 # the same thresholds; where they do not (they split smooth quads along different diagonals), the
@@ -44,7 +44,7 @@ PROBE=${PROBE:-$BUILD/bin/lux-png-probe}
 
 FLOAT_THRESH="--min-within1 99.9 --max-coverage-pct 0.1 --max-diff-interior 2"
 FIXED_THRESH="--min-within1 99 --max-diff-interior 4"
-FX_FLOAT_THRESH="--min-within1 99.95 --max-diff-interior 2"
+FX_FLOAT_THRESH="--min-within1 99.95 --max-diff 2 --max-coverage-pct 0"
 
 # ---- one scene (run in parallel by the main part below) ----------------------------------------
 # Writes $OUT/NAME.tsv: one line per comparison,
