@@ -54,6 +54,8 @@ $(BUILD)/lib/%.o: lib/%.c $(wildcard lib/*.h lib/*/*.h lib/*/*.inc include/lux/*
 	@$(if $(Q),echo "  CC      $<")
 	$(Q)$(CC) $(LUX_CFLAGS) -c $< -o $@
 $(BUILD)/lib/pipe_float.o: LUX_CFLAGS += $(LUX_FP_FLAGS)
+# (the fixed pipeline's float input: lrintf inline, not a call into libm)
+$(BUILD)/lib/pipe_fixed.o $(BUILD)/lib/api/entry.o: LUX_CFLAGS += $(LUX_FP_FLAGS)
 
 $(LIB): $(CORE_OBJ)
 	@mkdir -p $(dir $@)

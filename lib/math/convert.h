@@ -23,20 +23,21 @@ static inline int64_t lux__float_to_wide(float f)
     if (f <= -32767.99998f) return -(int64_t)INT32_MAX * 16384;
     return (int64_t)llrintf(f * 1073741824.0f);
 }
+/* frexp's exponent of f (|f| < 2^e) from its bits, not a call: -126 for 0 and denormals, 129 for
+ * infinities and NaN */
+static inline int lux__float_exponent(float f)
+{
+    uint32_t b;
+    memcpy(&b, &f, sizeof b);
+    return (int)((b >> 23) & 0xffu) - 126;
+}
 /* A position f[0..3] in block form (the fixed-point pipeline's object positions): out[k] 2^-frac,
  * frac returned, the most fraction bits in 16 .. 30 with every |out[k]| <= 2^30; scaled by a power
  * of two (exact) and rounded once, so a float keeps its 24 bits where S15.16 would keep 16 of a
- * coordinate under 1. At 16 as lux__float_to_fixed (its saturation, NaN 0). From the exponent bits
- * (frexp's: |f| < 2^e), not a call. */
-static inline int lux__float_to_block(const float f[4], lux_fixed out[4])
+ * coordinate under 1. At 16 as lux__float_to_fixed (its saturation, NaN 0). e: the largest
+ * lux__float_exponent of the four (lux__float_to_block finds it). */
+static inline int lux__float_to_block_e(const float f[4], int e, lux_fixed out[4])
 {
-    int e = -126;
-    for (int k = 0; k < 4; k++) {
-        uint32_t b;
-        memcpy(&b, &f[k], sizeof b);
-        int ek = (int)((b >> 23) & 0xffu) - 126;
-        if (ek > e) e = ek;
-    }
     int frac = e >= 14 ? 16 : e <= 0 ? 30 : 30 - e;
     if (frac == 16) {
         for (int k = 0; k < 4; k++) out[k] = lux__float_to_fixed(f[k]);
@@ -45,6 +46,15 @@ static inline int lux__float_to_block(const float f[4], lux_fixed out[4])
     const float scale = (float)((int32_t)1 << frac);
     for (int k = 0; k < 4; k++) out[k] = (lux_fixed)lrintf(f[k] * scale);
     return frac;
+}
+static inline int lux__float_to_block(const float f[4], lux_fixed out[4])
+{
+    int e = -126;
+    for (int k = 0; k < 4; k++) {
+        int ek = lux__float_exponent(f[k]);
+        if (ek > e) e = ek;
+    }
+    return lux__float_to_block_e(f, e, out);
 }
 static inline float lux__fixed_to_float(lux_fixed x) { return (float)x * (1.0f / 65536.0f); }
 #endif

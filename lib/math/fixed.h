@@ -168,12 +168,15 @@ static inline int lux__bit_length64(uint64_t x)
  * (fixed S2 12% faster on x86-64): lux__divisor_init and lux__udiv64_by then divide plainly, the
  * same quotients (v is 0). Not where the Armv6-M forms are asked for (LUX__MUL_HALVES), so the
  * host's test of the Cortex-M0 build (tests/core/test_fixed_edges.c) still runs the reciprocals. */
-#ifndef LUX__NATIVE_DIV64
+/* LUX__REGS64: 64-bit registers, where a 64-bit shift by a variable is one instruction (on 32-bit
+ * cores a libgcc call or a branchy sequence, so such code works in words there) */
 #if !LUX__MUL_HALVES && (defined(__x86_64__) || defined(__aarch64__))
-#define LUX__NATIVE_DIV64 1
+#define LUX__REGS64 1
 #else
-#define LUX__NATIVE_DIV64 0
+#define LUX__REGS64 0
 #endif
+#ifndef LUX__NATIVE_DIV64
+#define LUX__NATIVE_DIV64 LUX__REGS64
 #endif
 /* A divisor d > 0 made ready: dn = d << shift has its top bit set, v = floor((2^64 - 1) / dn) - 2^32. */
 typedef struct lux__divisor {

@@ -100,17 +100,7 @@ void lux__mx_sums(const lux__mat_x *m, const lux_fixed *v, int vfrac, int64_t *s
     int sh[4];
     for (int c = 0; c < 4; c++) sh[c] = m->e[c] - 14;
 #if !LUX__MUL_HALVES
-    if (n == 4) {
-        /* with a 64-bit product in one instruction, every product straight: the same sums as the
-         * loop below (a zero mantissa adds 0, and w = 1 is exactly the shift), without its tests;
-         * a vertex costs a third of the instructions */
-        const int32_t *q = m->q;
-        for (int c = 0; c < 4; c++) sh[c] += dv;
-        for (int r = 0; r < 4; r++)
-            s[r] = (((int64_t)q[r] * v[0]) >> sh[0]) + (((int64_t)q[4 + r] * v[1]) >> sh[1]) +
-                   (((int64_t)q[8 + r] * v[2]) >> sh[2]) + (((int64_t)q[12 + r] * v[3]) >> sh[3]);
-        return;
-    }
+    if (n == 4) { lux__mx_sums4(m, v, vfrac, s); return; }
 #endif
     for (int r = 0; r < n; r++) {
         int64_t sum = 0;

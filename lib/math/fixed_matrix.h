@@ -56,6 +56,22 @@ void lux__mx_apply(const lux__mat_x *m, const lux_fixed *v, lux_fixed *out, int 
  * them. The fixed-point pipeline takes its eye and clip positions from them in block form
  * (primitive.inc's block_of_sums). */
 void lux__mx_sums(const lux__mat_x *m, const lux_fixed *v, int vfrac, int64_t *s, int n);
+#if !LUX__MUL_HALVES
+/* n = 4 where a 64-bit product is one instruction: every product straight, the same sums as the
+ * Armv6-M loop (a zero mantissa adds 0, and w = 1 is exactly the shift) without its tests, inline
+ * so that the pipeline's transform keeps them in registers */
+static inline void lux__mx_sums4(const lux__mat_x *m, const lux_fixed v[4], int vfrac, int64_t s[4])
+{
+    const int32_t *q = m->q;
+    int sh[4];
+    for (int c = 0; c < 4; c++) sh[c] = m->e[c] + vfrac - 30;
+    for (int r = 0; r < 4; r++)
+        s[r] = (((int64_t)q[r] * v[0]) >> sh[0]) + (((int64_t)q[4 + r] * v[1]) >> sh[1]) +
+               (((int64_t)q[8 + r] * v[2]) >> sh[2]) + (((int64_t)q[12 + r] * v[3]) >> sh[3]);
+}
+#else
+#define lux__mx_sums4(m, v, vfrac, s) lux__mx_sums(m, v, vfrac, s, 4)
+#endif
 
 /* round(a b / c), saturated to +-LUX__WIDE_MAX; c == 0 gives the saturated sign of a b */
 lux__wide lux__wd_muldiv(lux__wide a, lux__wide b, lux__wide c);

@@ -67,9 +67,20 @@ static uint32_t TAG(outcode)(const SCALAR c[4])
  * with every |out[k]| within 2^30 (2^31 after a matrix column saturated at S15.16): at most 28 fraction
  * bits (f = 30 - sh, sh >= 2 from the high words alone: a coordinate under 4 keeps 28 bits where
  * S15.16 kept 16), at least -1; each floored, well under the float pipeline's own rounding. */
-static int TAG(block_of_sums)(const int64_t s[4], SCALAR out[4])
+LUX__INLINE_FAST int TAG(block_of_sums)(const int64_t s[4], SCALAR out[4])
 {
-    /* (unrolled: loops cost a Cortex-M0 a third more) */
+#if LUX__REGS64
+    /* with 64-bit registers: the same shift (the high word of s ^ (s >> 63) is h ^ (h >> 31)) and
+     * the same low words, without the word form's loads of half a stored sum (a stall) */
+    uint64_t m = 0;
+    for (int k = 0; k < 4; k++) m |= (uint64_t)(s[k] ^ (s[k] >> 63));
+    const uint32_t top = (uint32_t)(m >> 32);
+    int sh = top ? 34 - lux__clz32(top) : 2;
+    if (sh > 31) sh = 31;
+    for (int k = 0; k < 4; k++) out[k] = (SCALAR)(s[k] >> sh);
+    return 30 - sh;
+#else
+    /* in words (unrolled: loops cost a Cortex-M0 a third more) */
     const int32_t h0 = (int32_t)(s[0] >> 32), h1 = (int32_t)(s[1] >> 32), h2 = (int32_t)(s[2] >> 32),
                   h3 = (int32_t)(s[3] >> 32);
     /* |s| < 2^32 (1 + h ^ (h >> 31)) */
@@ -84,6 +95,7 @@ static int TAG(block_of_sums)(const int64_t s[4], SCALAR out[4])
     out[2] = (SCALAR)(((uint32_t)s[2] >> sh) | ((uint32_t)h2 << up));
     out[3] = (SCALAR)(((uint32_t)s[3] >> sh) | ((uint32_t)h3 << up));
     return 30 - sh;
+#endif
 }
 #endif
 
@@ -99,7 +111,7 @@ static void TAG(transform)(const lux_context *ctx, const SCALAR p[4], int pfrac,
 #if S_IS_FIXED
     int64_t s[4];
     SCALAR eb[4];
-    lux__mx_sums(&st->modelview[ctx->mv_top], p, pfrac, s, 4);
+    lux__mx_sums4(&st->modelview[ctx->mv_top], p, pfrac, s);
     int ef = TAG(block_of_sums)(s, eb);
     /* the eye position in S15.16 for lighting, rounded from the block form (an ulp from rounding
      * the sums at most) */
@@ -112,7 +124,7 @@ static void TAG(transform)(const lux_context *ctx, const SCALAR p[4], int pfrac,
         memcpy(eb, eye4, sizeof eb);
         ef = 16;
     }
-    lux__mx_sums(&st->projection[ctx->proj_top], eb, ef, s, 4);
+    lux__mx_sums4(&st->projection[ctx->proj_top], eb, ef, s);
     out->clip_frac = (int16_t)TAG(block_of_sums)(s, out->clip);
 #else
     (void)pfrac;
@@ -664,10 +676,19 @@ LUX__ALWAYS_INLINE int TAG(fetch_position)(const lux_context *ctx, int32_t i, SC
     const lux__array *a = &ctx->array[0];
     if (a->type == LUX_FLOAT_TYPE) {
         float f[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-        memcpy(f, TAG(element)(a, i, 4 * a->size), sizeof(float) * (size_t)a->size);
-        for (int k = 0; k < 4; k++)
-            if (!S_FINITE(f[k])) f[k] = 0.0f; /* as fetch */
-        return lux__float_to_block(f, p);
+        const uint8_t *src = TAG(element)(a, i, 4 * a->size);
+        /* each value's exponent as it is read: a 16-byte load of the four just stored would wait
+         * for the stores to retire */
+        int e = a->size < 4 ? 1 : -126; /* (w = 1's) */
+        for (int k = 0; k < a->size; k++) {
+            float x;
+            memcpy(&x, src + 4 * k, sizeof x);
+            if (!S_FINITE(x)) x = 0.0f; /* as fetch */
+            int ek = lux__float_exponent(x);
+            if (ek > e) e = ek;
+            f[k] = x;
+        }
+        return lux__float_to_block_e(f, e, p);
     }
 #endif
     p[0] = p[1] = p[2] = S_ZERO;
