@@ -650,7 +650,7 @@ static void test_fixed_float(void **state)
 {
     image im = load("fixed_float", 3 * FIXED_PANEL, FIXED_PANEL + LESSON_CAPTION_H);
     const int n = FIXED_PANEL * FIXED_PANEL;
-    int i, j, c, lit = 0, same = 0, close = 0;
+    int i, j, c, lit = 0, same = 0, close = 0, worst = 0;
     double sum = 0;
     (void)state;
     for (j = 0; j < FIXED_PANEL; j++)
@@ -667,16 +667,17 @@ static void test_fixed_float(void **state)
                        i, j);
             }
             same += m == 0;
-            close += m <= 3;
+            close += m <= 1;
+            worst = m > worst ? m : worst;
         }
-    print_message("fixed vs float: %d of %d pixels identical, %d within 3 levels, mean %.4f\n",
-                  same, n, close, sum / (3.0 * n));
+    print_message("fixed vs float: %d of %d pixels identical, %d within 1 level, largest %d, mean %.4f\n",
+                  same, n, close, worst, sum / (3.0 * n));
     EXPECT(lit > 8000, "the scene covers only %d pixels", lit);
-    /* the pipelines round differently: a level here and there, and a few silhouette pixels whose
-     * coverage flips (object against background) */
-    EXPECT(same >= 0.97 * n, "only %d of %d pixels identical", same, n);
-    EXPECT(close >= n - 20, "%d pixels differ by more than 3 levels", n - close);
-    EXPECT(sum / (3.0 * n) < 0.05, "mean difference %.3f levels", sum / (3.0 * n));
+    /* the pipelines round differently: a level here and there; they put the vertices at the same
+     * place (issue 5), so no silhouette pixel flips */
+    EXPECT(same >= 0.99 * n, "only %d of %d pixels identical", same, n);
+    EXPECT(close == n, "%d pixels differ by more than 1 level (the largest by %d)", n - close, worst);
+    EXPECT(sum / (3.0 * n) < 0.01, "mean difference %.3f levels", sum / (3.0 * n));
     expect_captions(&im, 3, FIXED_PANEL, FIXED_PANEL);
     free(im.p);
 }

@@ -40,17 +40,18 @@ are written to \`build/conformance/\`.
 
 | pipeline | within 1 level | largest difference | covered by one image only |
 |---|---|---|---|
-| float | at least 99.9% of pixels | at most 2, away from edges | at most 0.1% of pixels |
-| fixed | at least 99% of pixels | at most 4, away from edges (below) | - |
+| float and fixed | at least 99.9% of pixels | at most 2, away from edges (below) | at most 0.1% of pixels |
 | fixed against lux float (issue 5) | at least 99.95% of pixels | at most 2, edges included | none |
 
-Issue 4 asks the fixed pipeline for "none beyond 4". Taken literally over every pixel, Mesa's own
-two drivers fail it against each other on $floor_beyond4 of these scenes (the noise floor below): at a
-silhouette or crease, which triangle owns a pixel turns on where its edge passes the pixel
-centre, a sub-pixel matter, and the pixel then shows the neighbouring triangle's (or the
-background's) colour, however different. lux's fixed pipeline snaps its vertices a 1/256-pixel
-step apart from float and Mesa now and then, and gives a few such pixels to the other side. So the
-largest difference is enforced over every pixel *except* those a sub-pixel shift could explain
+Issue 4 asks the fixed pipeline for "at least 99% within 1, none beyond 4"; until 25 December
+2026 it was held at that, and since then at the float pipeline's thresholds, since it puts its
+vertices where the float one does (issue 5's check, the last row). Taken literally over every
+pixel, "none beyond 4" fails Mesa's own two drivers against each other on $floor_beyond4 of these
+scenes (the noise floor below): at a silhouette or crease, which triangle owns a pixel turns on
+where its edge passes the pixel centre, a sub-pixel matter, and the pixel then shows the
+neighbouring triangle's (or the background's) colour, however different. lux snaps its vertices
+a 1/256-pixel step apart from Mesa now and then, and gives a few such pixels to the other side.
+So the largest difference against Mesa is enforced over every pixel *except* those a sub-pixel shift could explain
 (\`lux-imgdiff --max-diff-interior\`): a pixel whose value in each image lies within 4 levels of
 the range the other image takes over the 8 pixels around it, where that range spans more than 4
 levels (both ways: a wrong line one or two pixels wide would otherwise excuse itself). That excuses edges, and also steep gradients (the rim of a small specular highlight);
@@ -121,7 +122,7 @@ awk -F'\t' 'NR > 1 && $2 != "floor" {
 echo
 echo "## Noise floor: softpipe against llvmpipe"
 echo
-echo "| scene | % within 1 | % within 2 | max diff | coverage mismatches | within the float thresholds | within the fixed thresholds |"
+echo "| scene | % within 1 | % within 2 | max diff | coverage mismatches | within the thresholds | within issue 4's fixed thresholds |"
 echo "|---|---|---|---|---|---|---|"
 awk -F'\t' 'NR > 1 && $2 == "floor" {
         printf "| %s | %s | %s | %s | %s (%s%%) | %s | %s |\n", $1, $4, $5, $6, $8, $9,

@@ -9,9 +9,12 @@
 #   -j N       scenes rendered in parallel (default: the number of CPUs)
 #
 # Thresholds, per scene and per Mesa driver (issue 4):
-#   float:  at least 99.9% of pixels within 1 level of Mesa, at most 0.1% covered in only one image
-#   fixed:  at least 99% within 1, no channel more than 4 levels off away from edges
-#           (lux-imgdiff --max-diff-interior: see docs/conformance.md for what it excuses)
+#   float and fixed: at least 99.9% of pixels within 1 level of Mesa, no channel more than 2 levels
+#           off away from edges (lux-imgdiff --max-diff-interior: see docs/conformance.md for what
+#           it excuses), at most 0.1% covered in only one image. Until 25 December 2026 the fixed
+#           pipeline had issue 4's looser ones (ISSUE4_FIXED_THRESH: 99% within 1, none beyond 4
+#           away from edges; still reported for the noise floor); now it puts vertices where the
+#           float one does.
 #   fixed against lux float (issue 5): at least 99.95% within 1, no channel of any pixel more than
 #           2 levels off (edges included: the fixed pipeline keeps the float one's window positions)
 # The noise floor is softpipe against llvmpipe on the same scene. Against llvmpipe every scene is
@@ -24,7 +27,7 @@
 # Where Mesa is wrong against the specification, the scene has a file of the same name in
 # equivalent/ (a scene Mesa renders correctly with the same expected image) that is used as the
 # reference instead, and `# probe: X,Y=R,G,B` lines with values computed by hand from the lighting
-# equation, which lux's images are checked against (within 1 for float, 4 for fixed) and which
+# equation, which lux's images are checked against (within 1, both pipelines) and which
 # the report also shows for Mesa's rendering of the original scene.
 #
 # Environment: BUILD (default build), OUT (default $BUILD/conformance), LUX_RENDER, MESA_RENDER,
@@ -43,15 +46,15 @@ CONTACT=${CONTACT:-$BUILD/bin/lux-contact}
 PROBE=${PROBE:-$BUILD/bin/lux-png-probe}
 
 FLOAT_THRESH="--min-within1 99.9 --max-coverage-pct 0.1 --max-diff-interior 2"
-FIXED_THRESH="--min-within1 99 --max-diff-interior 4"
+ISSUE4_FIXED_THRESH="--min-within1 99 --max-diff-interior 4"
 FX_FLOAT_THRESH="--min-within1 99.95 --max-diff 2 --max-coverage-pct 0"
 
 # ---- one scene (run in parallel by the main part below) ----------------------------------------
 # Writes $OUT/NAME.tsv: one line per comparison,
 #   scene pipeline reference within1 within2 max_diff psnr coverage_mismatch coverage_pct status
 # status: pass, FAIL, exempt (softpipe not enforced: the floor is above the threshold), error;
-# for the floor line (softpipe against llvmpipe): pass (within the float and the fixed
-# thresholds), float-only (within the float ones only), above (within neither).
+# for the floor line (softpipe against llvmpipe): pass (within lux's thresholds and issue 4's
+# fixed ones), float-only (within lux's only), above (within neither).
 # And $OUT/NAME.log with every command's messages.
 if [ "${1:-}" = "--one" ]; then
     scene=$2
@@ -106,11 +109,12 @@ if [ "${1:-}" = "--one" ]; then
     : > "$tsv"
     floor_float=2 floor_fixed=2
     if [ $ok_mesa = 1 ]; then
-        set -- $(diff_line "$o-softpipe.png" "$o-llvmpipe.png" "$o-floor-heat.png" $FIXED_THRESH)
+        set -- $(diff_line "$o-softpipe.png" "$o-llvmpipe.png" "$o-floor-heat.png" $ISSUE4_FIXED_THRESH)
         floor_fixed=$7
         set -- $(diff_line "$o-softpipe.png" "$o-llvmpipe.png" "$o-floor-heat.png" $FLOAT_THRESH)
         floor_float=$7
-        # floor status: pass (within the float and the fixed thresholds), float-only, above
+        # floor status: pass (within lux's thresholds and issue 4's fixed ones), float-only (lux's
+        # only), above
         if [ "$7" = 0 ] && [ "$floor_fixed" = 0 ]; then fs=pass
         elif [ "$7" = 0 ]; then fs=float-only
         else fs=above
@@ -120,7 +124,7 @@ if [ "${1:-}" = "--one" ]; then
     fi
     for p in float fixed; do
         eval okp=\$ok_$p
-        if [ "$p" = float ]; then th=$FLOAT_THRESH; fl=$floor_float; else th=$FIXED_THRESH; fl=$floor_fixed; fi
+        th=$FLOAT_THRESH; fl=$floor_float # (the same for fixed point)
         for d in llvmpipe softpipe; do
             if [ $okp = 0 ] || [ $ok_mesa = 0 ]; then
                 printf '%s\t%s\t%s\t-\t-\t-\t-\t-\t-\terror\n' "$name" "$p" "$d" >> "$tsv"
@@ -150,7 +154,6 @@ if [ "${1:-}" = "--one" ]; then
         probes=$(sed -n 's/^# probe: *//p' "$scene")
         if [ -n "$probes" ]; then
             tol=1
-            [ "$p" = fixed ] && tol=4
             if [ $okp = 1 ] && "$PROBE" "$o-$p.png" --tol $tol $probes >>"$log" 2>&1; then st=pass
             else st=FAIL
             fi
