@@ -159,7 +159,7 @@ static void TAG(intersect)(const TAG(lux__lit_vertex) *in, const TAG(lux__lit_ve
     TAG(clip_at)(out, frac, co);
     res->clip_frac = (int16_t)frac;
     TAG(lux__cdist) di = TAG(clip_dist)(ci, p), dout = TAG(clip_dist)(co, p);
-    /* di >= 0 > dout, di < 3 2^30: di 2^30 fits 63 bits */
+    /* di >= 0 > dout, di < 3 2^31 (block-form mantissas within 2^31): di 2^30 fits 63 bits */
     int64_t t = di - dout > 0 ? di * ((int64_t)1 << 30) / (di - dout) : 0;
 #else
     const SCALAR *ci = in->clip, *co = out->clip;
