@@ -27,7 +27,8 @@
  *     recorded into desc.work; lux_finish() rasterises the recorded frame band by band (calling
  *     desc.flush with each finished band) or tile by tile on the caller's job runner. The bytes are
  *     identical to the immediate mode's, whatever the band height or thread count, for a frame
- *     that starts with a clear of colour and depth (the usual frame). Without one, immediate and
+ *     that starts with a clear of colour and depth (the usual frame; with depth writes on, since
+ *     under lux_depth_mask(0) a clear keeps the depth, as GL's). Without one, immediate and
  *     tile modes draw over what the buffers hold, as GL does, but each band starts black with depth
  *     1: the band buffer holds the band before.
  *

@@ -144,7 +144,10 @@ static void finish_all(fuzz_state *s)
     compare_frames(s);
     for (int k = 0; k < NCTX; k++) {
         s->overflow[k] = 0;
-        /* a new frame: the banded context starts black, so every context clears */
+        /* a new frame: the banded context starts black with depth 1, so every context clears both,
+         * with depth writes on (a clear keeps the depth under lux_depth_mask(0), as GL's: the
+         * immediate context then kept the last frame's, which a band cannot) */
+        lux_depth_mask(s->fb[k].ctx, 1);
         lux_clear(s->fb[k].ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
     }
 }
