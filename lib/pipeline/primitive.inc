@@ -97,6 +97,12 @@ LUX__INLINE_FAST int TAG(block_of_sums)(const int64_t s[4], SCALAR out[4])
     return 30 - sh;
 #endif
 }
+/* A block-form mantissa with d fewer fraction bits (d >= 0), rounded half up: (v 2^-(d-1) + 1) / 2,
+ * which neither overflows at |v| = 2^31 nor needs a 64-bit shift */
+LUX__ALWAYS_INLINE SCALAR TAG(fewer_bits)(SCALAR v, int d)
+{
+    return d ? ((v >> (d - 1)) + 1) >> 1 : v;
+}
 #endif
 
 /* Object position p (pfrac fraction bits in fixed point: S_POS_FRAC, or more from a float) to its
@@ -115,11 +121,9 @@ static void TAG(transform)(const lux_context *ctx, const SCALAR p[4], int pfrac,
     int ef = TAG(block_of_sums)(s, eb);
     /* the eye position in S15.16 for lighting, rounded from the block form (an ulp from rounding
      * the sums at most) */
-    if (ef > 16) {
-        const int d = ef - 16;
-        const SCALAR half = (SCALAR)1 << (d - 1);
-        for (int k = 0; k < 4; k++) eye4[k] = (eb[k] + half) >> d;
-    } else { /* at 16 itself; below, beyond S15.16's range (2^15): saturated, as before, for both */
+    if (ef >= 16) {
+        for (int k = 0; k < 4; k++) eye4[k] = TAG(fewer_bits)(eb[k], ef - 16);
+    } else { /* beyond S15.16's range (2^15): saturated, as before, for both */
         for (int k = 0; k < 4; k++) eye4[k] = lux__fx_sat64((int64_t)((uint64_t)(int64_t)eb[k] << (16 - ef)));
         memcpy(eb, eye4, sizeof eb);
         ef = 16;
@@ -138,8 +142,7 @@ static void TAG(transform)(const lux_context *ctx, const SCALAR p[4], int pfrac,
 /* A lit vertex's clip coordinates with f fraction bits (f <= its clip_frac), rounded to nearest */
 static void TAG(clip_at)(const TAG(lux__lit_vertex) *v, int f, SCALAR c[4])
 {
-    int d = v->clip_frac - f;
-    for (int k = 0; k < 4; k++) c[k] = d ? (SCALAR)(((int64_t)v->clip[k] + ((int64_t)1 << (d - 1))) >> d) : v->clip[k];
+    for (int k = 0; k < 4; k++) c[k] = TAG(fewer_bits)(v->clip[k], v->clip_frac - f);
 }
 #endif
 

@@ -55,7 +55,7 @@ typedef struct TAG(lux__material_params) {
  * these), and, for a vertex that needs no clipping (no LUX__OUT_CLIP bit), its window position and colours
  * already snapped, so the triangles sharing it do not project it again. */
 typedef struct TAG(lux__lit_vertex) {
-    SCALAR clip[4];        /* fixed point: in block form, clip[k] 2^-clip_frac (lux__mx_apply_block) */
+    SCALAR clip[4];        /* fixed point: in block form, clip[k] 2^-clip_frac (primitive.inc's block_of_sums) */
     SCALAR color[2][4];
     SCALAR eye[3], normal[3]; /* per-pixel shading only: eye position and normal, interpolated */
     uint16_t outcode;
