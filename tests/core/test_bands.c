@@ -820,11 +820,7 @@ static void lazy_scene(lux_context *ctx, int v)
     lux_viewport(ctx, 0, 0, BW, BH);
     lux_clear_color(ctx, 0.2f, 0.4f, 0.6f, 1); /* levels 51, 102, 153 */
     lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
-    lux_matrix_mode(ctx, LUX_PROJECTION);
-    lux_load_identity(ctx);
-    lux_frustumf(ctx, -0.25f, 0.25f, -0.25f, 0.25f, 0.5f, 20);
-    lux_matrix_mode(ctx, LUX_MODELVIEW);
-    lux_load_identity(ctx);
+    tu_frustum(ctx, -0.25f, 0.25f, -0.25f, 0.25f, 0.5f, 20);
     lux_translatef(ctx, 0.2f, -0.1f, (v & 4) ? -1.3f : -3.5f);
     lux_rotatef(ctx, 25, 1, 0.5f, 0);
     lux_enable(ctx, LUX_DEPTH_TEST);

@@ -53,11 +53,7 @@ static void set_state(lux_context *ctx, uint64_t seed)
     float c[4];
     lux_clear_color(ctx, 0.1f, 0.1f, 0.2f, 1);
     lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
-    lux_matrix_mode(ctx, LUX_PROJECTION);
-    lux_load_identity(ctx);
-    lux_frustumf(ctx, -1, 1, -1, 1, 1, 20);
-    lux_matrix_mode(ctx, LUX_MODELVIEW);
-    lux_load_identity(ctx);
+    tu_frustum(ctx, -1, 1, -1, 1, 1, 20);
     if (pick(8)) lux_enable(ctx, LUX_LIGHTING); /* unlit: transformed eight at a time too */
     lux_enable(ctx, LUX_DITHER);
     int lights = 1 + pick(8);

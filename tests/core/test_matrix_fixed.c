@@ -450,9 +450,7 @@ static void test_float_positions_to_window(void **state)
     for (int n = 0; n < 2; n++)
         for (int path = 0; path < 2; path++) {
             lux_context *ctx = tu_open_fmt(&tu_fb0, COV_W, COV_W, LUX_RGBA8888, numerics[n]);
-            lux_matrix_mode(ctx, LUX_PROJECTION);
-            lux_frustumf(ctx, -0.04f, 0.04f, -0.04f, 0.04f, 0.1f, 10.0f);
-            lux_matrix_mode(ctx, LUX_MODELVIEW);
+            tu_frustum(ctx, -0.04f, 0.04f, -0.04f, 0.04f, 0.1f, 10.0f);
             lux_translatef(ctx, 0, 0, -0.15f);
             lux_scalef(ctx, 5, 5, 5);
             for (int t = 0; t < 150; t++) {

@@ -659,11 +659,7 @@ static void test_degenerate(void **state)
 static lux_context *perspective_window(void)
 {
     lux_context *ctx = win(&tu_fb0, W, H);
-    lux_matrix_mode(ctx, LUX_PROJECTION);
-    lux_load_identity(ctx);
-    lux_frustumf(ctx, -1, 1, -1, 1, 1, 10);
-    lux_matrix_mode(ctx, LUX_MODELVIEW);
-    lux_load_identity(ctx);
+    tu_frustum(ctx, -1, 1, -1, 1, 1, 10);
     return ctx;
 }
 
@@ -1390,10 +1386,7 @@ static void make_grid(void)
 static lux_context *lit_setup(lux_context *ctx)
 {
     const float lp[4] = {1, 2, 3, 0}, spec[4] = {0.6f, 0.6f, 0.6f, 1};
-    lux_matrix_mode(ctx, LUX_PROJECTION);
-    lux_load_identity(ctx);
-    lux_frustumf(ctx, -0.5f, 0.5f, -0.5f, 0.5f, 1, 10);
-    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    tu_frustum(ctx, -0.5f, 0.5f, -0.5f, 0.5f, 1, 10); /* (the modelview is win's identity already) */
     lux_enable(ctx, LUX_LIGHTING);
     lux_enable(ctx, LUX_LIGHT0);
     lux_lightfv(ctx, LUX_LIGHT0, LUX_POSITION, lp);

@@ -52,14 +52,28 @@ lux_context *tu_open(tu_fb *fb, int w, int h)
     return tu_open_fmt(fb, w, h, LUX_RGBA8888, tu_numeric);
 }
 
-void tu_window_coords(lux_context *ctx, int w, int h)
+/* projection = p (already applied to the identity), then the modelview the identity */
+static void projection_then_modelview(lux_context *ctx, int ortho, const float p[6])
 {
-    lux_viewport(ctx, 0, 0, w, h);
     lux_matrix_mode(ctx, LUX_PROJECTION);
     lux_load_identity(ctx);
-    lux_orthof(ctx, 0.0f, (float)w, 0.0f, (float)h, -1.0f, 1.0f);
+    if (ortho) lux_orthof(ctx, p[0], p[1], p[2], p[3], p[4], p[5]);
+    else lux_frustumf(ctx, p[0], p[1], p[2], p[3], p[4], p[5]);
     lux_matrix_mode(ctx, LUX_MODELVIEW);
     lux_load_identity(ctx);
+}
+
+void tu_window_coords(lux_context *ctx, int w, int h)
+{
+    const float p[6] = {0.0f, (float)w, 0.0f, (float)h, -1.0f, 1.0f};
+    lux_viewport(ctx, 0, 0, w, h);
+    projection_then_modelview(ctx, 1, p);
+}
+
+void tu_frustum(lux_context *ctx, float l, float r, float b, float t, float n, float f)
+{
+    const float p[6] = {l, r, b, t, n, f};
+    projection_then_modelview(ctx, 0, p);
 }
 
 const unsigned char *tu_px(const tu_fb *fb, int x, int y)

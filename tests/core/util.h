@@ -63,6 +63,8 @@ lux_context *tu_open_work(tu_fb *fb, int w, int h, lux_format format, lux_numeri
 /* Projection = glOrtho(0, w, 0, h, -1, 1), modelview = identity, viewport = the window: object x, y
  * are then window coordinates (GL's: y up from the bottom), object z = 0 is window depth 0.5. */
 void tu_window_coords(lux_context *ctx, int w, int h);
+/* Projection = glFrustum(l, r, b, t, n, f), modelview = identity (the matrix mode left at it). */
+void tu_frustum(lux_context *ctx, float l, float r, float b, float t, float n, float f);
 
 /* The RGBA8888 pixel at GL window coordinates (x, y) (y from the bottom) of a w x h buffer: memory
  * row h - 1 - y, since the buffer holds the top row first (as the PNG shows it). */
