@@ -113,6 +113,8 @@ struct lux_context {
     /* after the pipelines' state, so that adding it moved no offset into s (Thumb-1 loads reach
      * 124 bytes from a base: a shift costs code in every accessor) */
     int persp_slack;               /* lux_hint: log2 of 4 x the affine error allowed, in 1/256 level (-1: none) */
+    uint32_t ahead_culled;         /* triangles culled ahead of their vertices' transform (fixed
+                                      point's lazy lighting: primitive.inc), counted for the tests */
 };
 
 static inline int lux__is_fixed(const lux_context *ctx)
@@ -211,6 +213,9 @@ uint32_t lux__frame_flags(const lux_context *ctx);
 #ifndef LUX_NO_FLOAT
 int lux__light_arrays_f(lux_context *ctx, int first, int count, int lanes, float (*colors)[2][4], float (*clip)[4]);
 #endif
+/* Culling ahead of the transform, fixed point (primitive.inc): array vertex i's rough and exact window
+ * positions, for tests/core/test_ahead.c */
+int lux__ahead_probe_x(lux_context *ctx, int32_t i, int32_t out[6]);
 
 /* The two pipelines' functions (pipe_float.c, pipe_fixed.c). */
 #define SCALAR float

@@ -5,7 +5,8 @@
 # demand) give the bytes of the host's plain 64-bit arithmetic and eager lighting. test-cross
 # compares the firmware's one frame with the host's; this renders every conformance and benchmark
 # scene, float and fixed, RGBA8888 and RGB565, with lux-render built as usual and built with those
-# (into $(BUILD)/halves), and fails unless every checksum is equal.
+# (into $(BUILD)/halves), and fails unless every checksum is equal; and runs test_ahead (culling
+# ahead's bound, with the Newton reciprocal) in that build.
 HALVES_BUILD := $(BUILD)/halves
 # (lux-render named by path: mk/render.mk, which names RENDER_BIN, is read after this file)
 HALVES_SCENES = $(sort $(wildcard tests/conformance/*.scene)) $(sort $(wildcard bench/scenes/*.scene))
@@ -14,7 +15,8 @@ TESTS += test-halves
 
 test-halves: $(BUILD)/bin/lux-render
 	$(Q)$(MAKE) --no-print-directory BUILD=$(HALVES_BUILD) CFLAGS="$(CFLAGS) -DLUX__MUL_HALVES=1 -DLUX_NO_SIMD -DNATIVE64=0 -DLUX__LAZY_LIGHTING=1" \
-	  $(HALVES_BUILD)/bin/lux-render
+	  $(HALVES_BUILD)/bin/lux-render $(HALVES_BUILD)/tests/core/test_ahead
+	$(Q)$(HALVES_BUILD)/tests/core/test_ahead >$(HALVES_BUILD)/test_ahead.log 2>&1 || { cat $(HALVES_BUILD)/test_ahead.log; exit 1; }
 	$(Q)n=0; for s in $(HALVES_SCENES); do for opt in "" --fixed; do for fmt in rgba8888 rgb565; do \
 	  a=$$($(BUILD)/bin/lux-render $$s --bench 1 --threads 1 --format $$fmt $$opt | sed -n 's/^checksum: //p'); \
 	  b=$$($(HALVES_BUILD)/bin/lux-render $$s --bench 1 --threads 1 --format $$fmt $$opt | sed -n 's/^checksum: //p'); \

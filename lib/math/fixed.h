@@ -148,6 +148,43 @@ LUX__ALWAYS_INLINE int lux__clz32(uint32_t x)
     return lux__clz32_search(x);
 #endif
 }
+/* Reciprocals without a divider (a __udivsi3 call is about 80 Cortex-M0 instructions). Newton's
+ * r += r e / 2^30 (e = n - r qs) twice from a linear seed of 1 / x on [1, 2] (24/17 - 8/17 x,
+ * within 1/17; the error squares to 2^-8, then 2^-16): n / qs within a unit or two for qs in
+ * 2^15 .. 2^17 and n = 2^30 (+ qs / 2). r <= 2^15 + 2^11, so r qs and n stay below 2^31 and
+ * |e| < 2^27; r (e >> 11) is below 2^31. */
+#if LUX__MUL_HALVES
+LUX__ALWAYS_INLINE int32_t lux__recip_newton(uint32_t qs, uint32_t n)
+{
+    uint32_t qn = qs < 0x10000u ? qs << 1 : qs;            /* 2^16 .. 2^17 */
+    int32_t r = (int32_t)(23130u - ((qn * 7710u) >> 16)); /* 2^30 / qn, within 1/17 */
+    if (qs < 0x10000u) r *= 2;                             /* 2^30 / qs */
+    int32_t e = (int32_t)(n - (uint32_t)r * qs);
+    r += (r * (e >> 11)) >> 19;
+    e = (int32_t)(n - (uint32_t)r * qs);
+    r += (r * (e >> 11)) >> 19;
+    return r;
+}
+
+/* floor(n / q) from an estimate r within a few units of it (r q and n below 2^31) */
+LUX__ALWAYS_INLINE uint32_t lux__recip_exact(int32_t r, uint32_t q, uint32_t n)
+{
+    int32_t rem = (int32_t)(n - (uint32_t)r * q);
+    while (rem < 0) { r--; rem += (int32_t)q; }
+    while (rem >= (int32_t)q) { r++; rem -= (int32_t)q; }
+    return (uint32_t)r;
+}
+#endif
+/* floor(2^30 / q) for q in 2^15 .. 2^16, exact on every core */
+LUX__ALWAYS_INLINE uint32_t lux__recip30(uint32_t q)
+{
+#if LUX__MUL_HALVES
+    return lux__recip_exact(lux__recip_newton(q, (uint32_t)1 << 30), q, (uint32_t)1 << 30);
+#else
+    return ((uint32_t)1 << 30) / q;
+#endif
+}
+
 /* Bits of x (0 for 0): from the words' leading zeros, not libgcc's __clzdi2 where there is no
  * count instruction. */
 static inline int lux__bit_length64(uint64_t x)

@@ -41,6 +41,7 @@ static TAG(lux__cdist) TAG(clip_dist)(const SCALAR c[4], int p) { return TAG(pla
 #define LUX__OUT_GUARD (0xfu << 8)
 #define LUX__OUT_CLIP (0x30u | LUX__OUT_EYE | LUX__OUT_GUARD) /* what makes a triangle clipped */
 #define LUX__OUT_UNLIT (1u << 7) /* lazy lighting: transformed, not lit yet (no plane's bit) */
+#define LUX__OUT_AHEAD (1u << 12) /* lazy lighting, fixed point: not transformed yet (ahead_vertex) */
 static uint32_t TAG(outcode)(const SCALAR c[4])
 {
     uint32_t code = 0;
@@ -432,6 +433,13 @@ typedef struct TAG(lazy_lit) {
     int32_t lo; /* array index of lit[0] */
 } TAG(lazy_lit);
 static void TAG(light_transformed)(const lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *v);
+#if S_IS_FIXED
+static int TAG(ahead_culled)(const lux_context *ctx, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
+                             const TAG(lux__lit_vertex) *c);
+static void TAG(transform_ahead)(lux_context *ctx, const TAG(lazy_lit) *lz, const TAG(lux__lit_vertex) *a,
+                                 const TAG(lux__lit_vertex) *b, const TAG(lux__lit_vertex) *c,
+                                 const TAG(lux__lit_vertex) *provoking);
+#endif
 
 static void TAG(light_on_demand)(const lux_context *ctx, const TAG(lazy_lit) *lz, const TAG(lux__lit_vertex) *a,
                                  const TAG(lux__lit_vertex) *b, const TAG(lux__lit_vertex) *c,
@@ -452,6 +460,12 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
                           const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking, const TAG(lazy_lit) *lz)
 {
     if (ctx->enabled & LUX__EN_CULL_FACE && ctx->cull_mode == LUX_FRONT_AND_BACK) return;
+#if S_IS_FIXED
+    if (lz && ((a->outcode | b->outcode | c->outcode | provoking->outcode) & LUX__OUT_AHEAD)) {
+        if (TAG(ahead_culled)(ctx, a, b, c)) { ctx->ahead_culled++; return; }
+        TAG(transform_ahead)(ctx, lz, a, b, c, provoking);
+    }
+#endif
     uint32_t oa = a->outcode, ob = b->outcode, oc = c->outcode;
     if (oa & ob & oc & 0x3fu) return; /* all outside one plane */
     int flat = ctx->shade_model == LUX_FLAT;
@@ -640,10 +654,14 @@ static void TAG(fetch)(const lux__array *a, int32_t i, int n, SCALAR *out)
     int m = n < a->size ? n : a->size;
     /* one loop per type: the type is tested once a vertex, not once a component */
     if (a->type == LUX_FIXED_TYPE) {
+        if (((uintptr_t)p & 3u) == 0) { /* aligned: no memcpy call per value */
+            const lux_fixed *v = (const lux_fixed *)(const void *)p;
+            for (int k = 0; k < m; k++) out[k] = S_FROM_FIXED(v[k]);
+            return;
+        }
         for (int k = 0; k < m; k++) {
             lux_fixed x;
-            if (((uintptr_t)p & 3u) == 0) x = ((const lux_fixed *)(const void *)p)[k]; /* no memcpy call per value */
-            else memcpy(&x, p + 4 * k, 4);
+            memcpy(&x, p + 4 * k, 4);
             out[k] = S_FROM_FIXED(x);
         }
     } else if (a->type == LUX_UNSIGNED_BYTE) {
@@ -694,9 +712,21 @@ LUX__ALWAYS_INLINE int TAG(fetch_position)(const lux_context *ctx, int32_t i, SC
         return lux__float_to_block_e(f, e, p);
     }
 #endif
+    const lux__array *pa = &ctx->array[0];
+    if (pa->type == LUX_FIXED_TYPE && pa->size == 3) { /* the common layout, aligned: three loads */
+        const uint8_t *src = TAG(element)(pa, i, 12);
+        if (((uintptr_t)src & 3u) == 0) {
+            const lux_fixed *v = (const lux_fixed *)(const void *)src;
+            p[0] = S_FROM_FIXED(v[0]);
+            p[1] = S_FROM_FIXED(v[1]);
+            p[2] = S_FROM_FIXED(v[2]);
+            p[3] = S_ONE;
+            return S_POS_FRAC;
+        }
+    }
     p[0] = p[1] = p[2] = S_ZERO;
     p[3] = S_ONE;
-    TAG(fetch)(&ctx->array[0], i, 4, p);
+    TAG(fetch)(pa, i, 4, p);
     return S_POS_FRAC;
 }
 LUX__ALWAYS_INLINE int TAG(fetch_vertex)(const lux_context *ctx, int32_t i, SCALAR p[4], SCALAR nrm[3],
@@ -740,6 +770,320 @@ static void TAG(light_transformed)(const lux_context *ctx, int32_t i, TAG(lux__l
     TAG(light_vertex)(ctx, eye, n, pc, v->color);
     if (!(v->outcode & LUX__OUT_CLIP)) TAG(finish_colours)(ctx, v);
 }
+
+#if S_IS_FIXED
+/* ---- Culling ahead of the transform (lazy lighting's draws, fixed point) ----
+ * About half of a closed mesh's triangles face away from the eye, and the vertices that only they
+ * use need no transform at all: on a Cortex-M0 a transform is some 2,600 instructions (the 64-bit
+ * products of two matrices, three exact quotients for the window position). So before such a draw
+ * transforms anything, every vertex gets a rough window position from the composite matrix
+ * P MV held in 14-bit words (each product one 32-bit multiply) and a bound e on its distance, on
+ * either axis, from the position the exact transform snaps it to. A triangle whose area from the
+ * rough positions lies farther from zero than those distances can move it (ahead_culled) has the
+ * sign of the exact one: culling drops it then, and its vertices stay untransformed unless a
+ * drawn triangle needs them (transform_ahead). The same bytes: only triangles that the exact path
+ * culls are dropped (tests/core/test_ahead.c checks the bound and the bytes).
+ *
+ * Rows r of the composite matrix (X and Y scaled by the viewport's half size in window units of
+ * 2^-U pixel, then Z, W): the three linear entries are m[c] 2^-fr (|m| < 2^14, one exponent a
+ * row: a rotation's entries are alike), the translation mt 2^-ft. A position p with pfrac
+ * fraction bits is rounded to 15-bit words q = p 2^-sh; its w is 1, so q3 = 2^(pfrac - sh) is
+ * exact. In units of 2^-(F + pfrac - sh), F = min(fr, ft), the row's value is
+ *     S = floor((m0 q0 + m1 q1 + m2 q2) 2^-(fr - F)) + mt 2^(pfrac - sh - (ft - F))
+ * (each product under 2^29, the sum under 2^31), and bound[r] bounds its distance from the exact
+ * pipeline's: |m| |dq| + |dm| |q| a column (dq, dm <= 1/2, |q| <= 2^15), the translation's
+ * |dm| 2^14, the floors and the pipeline's own rounding (ahead_setup). */
+typedef struct TAG(ahead_row) {
+    int32_t m[3], mt;
+    int32_t drot, dt; /* fr - F, ft - F */
+} TAG(ahead_row);
+typedef struct TAG(ahead) {
+    TAG(ahead_row) row[4]; /* X, Y, Z, W */
+    int32_t bz, bw;        /* bound[Z], bound[W] */
+    int32_t h[2];          /* F_W - F_X - 15, F_W - F_Y - 15: the window offsets' scale */
+    int32_t gz;            /* F_W - F_Z */
+    int32_t guard[2];      /* the guard band's half size (the viewport's size), window units */
+    int32_t c1, c2, eb;    /* e's part (K + (|offset| + 64) bound[W]) / S_W, K the larger of
+                              bound[X] 2^(F_W - F_X), bound[Y] 2^(F_W - F_Y): (c1 + (|offset| + 64) c2)
+                              2^(eb + 30 - 8) */
+    int units;             /* U */
+} TAG(ahead);
+
+/* Bits of v (0 for 0), without libgcc's __clzdi2 */
+LUX__ALWAYS_INLINE int TAG(ahead_bits)(uint64_t v)
+{
+    uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
+    return hi ? 64 - lux__clz32(hi) : lo ? 32 - lux__clz32(lo) : 0;
+}
+
+/* The row sums of |entry|, an entry q 2^-e of column e (16 .. 30), each rounded up to 2^-16 */
+static uint64_t TAG(ahead_abs16)(const lux__mat_x *mx, int row)
+{
+    uint64_t sum = 0;
+    for (int c = 0; c < 4; c++) {
+        int32_t q = mx->q[4 * c + row];
+        uint64_t a = q < 0 ? (uint64_t)0 - (uint64_t)(int64_t)q : (uint64_t)q;
+        int s = mx->e[c] - 16;
+        sum += (a + ((uint64_t)1 << s) - 1) >> s;
+    }
+    return sum;
+}
+
+/* ceil(v 2^s) for v < 2^40, or `cap` when it would reach it */
+static uint64_t TAG(ahead_ceil_shift)(uint64_t v, int s, uint64_t cap)
+{
+    if (s >= 0) return s >= 24 || v >= (cap >> s) ? cap : v << s;
+    return -s >= 63 ? (v != 0) : (v >> -s) + ((v & (((uint64_t)1 << -s) - 1)) != 0);
+}
+
+/* round(v 2^-sh) (exact when sh <= 0); its error |v 2^-sh - m| in units of 2^-16, rounded up, in *err */
+static int32_t TAG(ahead_mantissa)(int64_t v, int sh, uint32_t *err)
+{
+    *err = 0;
+    if (sh <= 0) return (int32_t)(v * ((int64_t)1 << -sh));
+    int64_t m = (v + ((int64_t)1 << (sh - 1))) >> sh, d = v - m * ((int64_t)1 << sh); /* |d| <= 2^(sh-1) */
+    uint64_t ad = (uint64_t)(d < 0 ? -d : d);
+    *err = (uint32_t)TAG(ahead_ceil_shift)(ad, 16 - sh, (uint64_t)1 << 16);
+    return (int32_t)m;
+}
+
+/* The composite matrix and the bounds for the current viewport and matrices; 0 when they do not
+ * suit (a viewport too large for the window units, a matrix that saturated, a zero W row). */
+static int TAG(ahead_setup)(const lux_context *ctx, TAG(ahead) *ah)
+{
+    const TAG(lux__state) *st = ST(ctx);
+    const lux__mat_x *P = &st->projection[ctx->proj_top], *M = &st->modelview[ctx->mv_top];
+    /* window units of 2^-U pixel, U <= 6: the guard band (twice the viewport) within +-2^15 */
+    const int vw = ctx->viewport[2], vh = ctx->viewport[3];
+    int U = 6;
+    while (U > 1 && (vw << U > (1 << 15) || vh << U > (1 << 15))) U--;
+    if (vw <= 0 || vh <= 0 || vw << U > (1 << 15) || vh << U > (1 << 15)) return 0;
+    ah->units = U;
+    ah->guard[0] = vw << U;
+    ah->guard[1] = vh << U;
+    lux__mat_x c;
+    lux__mx_mul(&c, P, M);
+    for (int k = 0; k < 16; k++) /* a column at S15.16 holding 2^14 or more may have saturated */
+        if (c.e[k / 4] == LUX__MX_EMIN && (c.q[k] > (1 << 30) || c.q[k] < -(1 << 30))) return 0;
+    /* the pipeline's own error (eye position and clip coordinates in block form, each floored to
+     * 2^-27 of its largest part plus 2^-27; products floored to 2^-30) and this composite's
+     * rounding are under 2^-26 (2 Psum Msum |p| + Psum + 4) in clip units, Psum and Msum the
+     * largest row sums of |P| and |MV|, |p| (>= 1, w) the position's largest part: with
+     * |p| <= 2^(15 + sh - pfrac) and 2^(pfrac - sh) <= 2^14, under 2^-11 (2 Psum Msum + Psum + 4)
+     * in a row's units (times its scale and 2^F) */
+    uint64_t psum = 0, msum = 0;
+    for (int r = 0; r < 4; r++) {
+        uint64_t a = TAG(ahead_abs16)(P, r), b = TAG(ahead_abs16)(M, r);
+        psum = a > psum ? a : psum;
+        msum = b > msum ? b : msum;
+    }
+    if (psum >= ((uint64_t)1 << 28) || msum >= ((uint64_t)1 << 28)) return 0;
+    /* in 2^-32: 2 Psum Msum + Psum + 4; then in 2^-12 */
+    uint64_t perr = ((2 * psum * msum + ((psum + 4 * 65536u) << 16)) >> 20) + 1;
+    const int64_t scale[4] = {(int64_t)vw << (U - 1), (int64_t)vh << (U - 1), 1, 1};
+    int F[4];
+    uint64_t bound[4];
+    for (int r = 0; r < 4; r++) {
+        TAG(ahead_row) *w = &ah->row[r];
+        int64_t v[4];
+        int fr = INT32_MAX, ft = INT32_MAX;
+        for (int k = 0; k < 4; k++) { /* entry k is v[k] 2^-e[k], |v| under 2^49 */
+            v[k] = scale[r] * c.q[4 * k + r];
+            if (v[k] == 0) continue;
+            int f = c.e[k] - (TAG(ahead_bits)(v[k] < 0 ? (uint64_t)0 - (uint64_t)v[k] : (uint64_t)v[k]) - 14);
+            if (k == 3) ft = f;
+            else if (f < fr) fr = f;
+        }
+        uint32_t dm[4] = {0, 0, 0, 0}; /* each mantissa's rounding error, 2^-16 */
+        for (int pass = 0; pass < 2; pass++) { /* a mantissa rounded up to 2^14: one bit fewer */
+            int over = 0;
+            for (int k = 0; k < 3; k++) {
+                w->m[k] = fr == INT32_MAX ? 0 : TAG(ahead_mantissa)(v[k], c.e[k] - fr, &dm[k]);
+                over |= w->m[k] >= (1 << 14) || w->m[k] <= -(1 << 14);
+            }
+            if (!over) break;
+            fr--;
+        }
+        w->mt = ft == INT32_MAX ? 0 : TAG(ahead_mantissa)(v[3], c.e[3] - ft, &dm[3]);
+        if (w->mt >= (1 << 14) || w->mt <= -(1 << 14)) { ft--; w->mt = TAG(ahead_mantissa)(v[3], c.e[3] - ft, &dm[3]); }
+        if (fr == INT32_MAX && ft == INT32_MAX) fr = ft = 0; /* a row of zeros */
+        else if (fr == INT32_MAX) fr = ft;
+        else if (ft == INT32_MAX) ft = fr;
+        F[r] = fr < ft ? fr : ft;
+        uint64_t b = 0;
+        w->drot = fr - F[r];
+        w->dt = ft - F[r];
+        if (w->drot > 30) { w->m[0] = w->m[1] = w->m[2] = 0; w->drot = 0; b += 2; } /* under 2 units */
+        if (w->dt > 45) { w->mt = 0; w->dt = 0; b += 1; }                            /* under a unit */
+        /* (sum |m| |dq| + |dm| 2^15 + |dm| |dq|) 2^-drot and the floor (|dq| <= 1/2); |dm| 2^14
+         * 2^-dt and the floor */
+        uint64_t am = 0;
+        for (int k = 0; k < 3; k++)
+            am += (uint64_t)(w->m[k] < 0 ? -(int64_t)w->m[k] : w->m[k]) * 32768u + (uint64_t)dm[k] * 65536u + dm[k];
+        b += TAG(ahead_ceil_shift)(am, -w->drot - 16, 1u << 20) + 1;
+        b += TAG(ahead_ceil_shift)((uint64_t)dm[3] << 14, -w->dt - 16, 1u << 20) + 1;
+        b += TAG(ahead_ceil_shift)(perr * (uint64_t)scale[r], F[r] - 23, (uint64_t)1 << 20) + 16;
+        if (b >= ((uint64_t)1 << 18)) return 0;
+        bound[r] = b;
+    }
+    if (ah->row[3].m[0] == 0 && ah->row[3].m[1] == 0 && ah->row[3].m[2] == 0 && ah->row[3].mt == 0) return 0;
+    ah->bz = (int32_t)bound[2];
+    ah->bw = (int32_t)bound[3];
+    ah->h[0] = F[3] - F[0] - 15;
+    ah->h[1] = F[3] - F[1] - 15;
+    ah->gz = F[3] - F[2];
+    /* e's constants at a common exponent b: c2 = bound[W] 2^-b <= 256, c1 = K 2^-b <= 2^16 */
+    int bits_k = TAG(ahead_bits)(bound[0] > bound[1] ? bound[0] : bound[1]) + (F[3] - (F[0] < F[1] ? F[0] : F[1]));
+    int b = TAG(ahead_bits)(bound[3]) - 8;
+    if (bits_k - 16 > b) b = bits_k - 16;
+    for (;; b++) {
+        uint64_t k0 = TAG(ahead_ceil_shift)(bound[0], F[3] - F[0] - b, (uint64_t)1 << 17);
+        uint64_t k1 = TAG(ahead_ceil_shift)(bound[1], F[3] - F[1] - b, (uint64_t)1 << 17);
+        uint64_t c2 = TAG(ahead_ceil_shift)(bound[3], -b, (uint64_t)1 << 17);
+        uint64_t c1 = k0 > k1 ? k0 : k1;
+        if (c1 <= ((uint64_t)1 << 16) && c2 <= 256u) { ah->c1 = (int32_t)c1; ah->c2 = (int32_t)c2; break; }
+        if (b > 64) return 0;
+    }
+    ah->eb = b + 8 - 30;
+    return 1;
+}
+
+/* Whether a 2^g < b for certain (a, b < 2^31): a floored quotient or product errs to the safe side */
+LUX__ALWAYS_INLINE int TAG(ahead_below)(uint32_t a, int g, uint32_t b)
+{
+    if (g >= 0) return g < 31 && a < (b >> g);
+    return (-g > 31 ? 0u : a >> -g) < b;
+}
+
+/* Vertex i's rough window position (normal[0], normal[1]: x, and y down, from the viewport's
+ * centre in 2^-U pixel) and its bound e (normal[2], or -1 when the vertex is not surely inside the
+ * near and far planes and the guard band, with w clearly above 0: then no triangle of it is
+ * culled ahead); outcode LUX__OUT_AHEAD until transform_ahead. */
+static void TAG(ahead_vertex)(const lux_context *ctx, const TAG(ahead) *ah, int32_t i, TAG(lux__lit_vertex) *out)
+{
+    SCALAR p[4];
+    int frac = TAG(fetch_position)(ctx, i, p);
+    out->outcode = (uint16_t)LUX__OUT_AHEAD;
+    out->normal[2] = -1;
+    if (p[3] != (SCALAR)1 << frac) return; /* w != 1: the exact path */
+    uint32_t big = (uint32_t)1 << frac;
+    for (int k = 0; k < 3; k++) big |= p[k] < 0 ? (uint32_t)0 - (uint32_t)p[k] : (uint32_t)p[k];
+    int sh = 17 - lux__clz32(big); /* bits - 15 */
+    sh = sh > 0 ? sh : 0;
+    const int32_t q0 = TAG(fewer_bits)(p[0], sh), q1 = TAG(fewer_bits)(p[1], sh), q2 = TAG(fewer_bits)(p[2], sh);
+    const int tq = frac - sh; /* q3 = 2^tq, tq <= 14 */
+    int32_t S[4];
+    const TAG(ahead_row) *w = ah->row;
+    for (int r = 0; r < 4; r++, w++) {
+        int32_t s = (w->m[0] * q0 + w->m[1] * q1 + w->m[2] * q2) >> w->drot;
+        int t = tq - w->dt;
+        S[r] = s + (t >= 0 ? (int32_t)((uint32_t)w->mt << t) : w->mt >> (-t > 31 ? 31 : -t));
+    }
+    const int32_t sw = S[3];
+    if (sw < (1 << 18) || sw <= 16 * ah->bw) return; /* w clearly positive */
+    uint32_t az = (uint32_t)(S[2] < 0 ? -S[2] : S[2]) + (uint32_t)ah->bz;
+    if (!TAG(ahead_below)(az, ah->gz, (uint32_t)(sw - ah->bw))) return; /* |z| < w */
+    /* S_W's top 16 bits and their reciprocal: S / S_W = S 2^-k r 2^-30, within 2^-15 relatively */
+    const int k = 16 - lux__clz32((uint32_t)sw); /* 3 .. 15 */
+    const uint32_t r = lux__recip30((uint32_t)sw >> k);
+    int32_t off[2];
+    uint32_t amax = 0;
+    for (int x = 0; x < 2; x++) {
+        uint32_t a = (uint32_t)(S[x] < 0 ? -S[x] : S[x]);
+        int s = ah->h[x] - k; /* offset = S 2^(h + 15 - k) r 2^-30 = (S 2^(h - k)) r 2^-15 */
+        if (s >= 0) {
+            if (s >= 17 || a >= (1u << (17 - s))) return;
+            a <<= s;
+        } else {
+            a = -s > 31 ? 0u : a >> -s;
+        }
+        if (a >= (1u << 17)) return;
+        uint32_t o = (a * r) >> 15; /* under 2^32 */
+        if (o >= (1u << 15)) return;
+        off[x] = S[x] < 0 ? -(int32_t)o : (int32_t)o;
+        amax = o > amax ? o : amax;
+    }
+    /* e: (K + (|offset| + e) bound[W]) / S_W with e <= 64 and 1 / S_W <= (r + 1) 2^-(30 + k),
+     * rounded up; then the floor of S 2^(h - k) (a unit), 2^-15 between r 2^-15 and 2^(15 + k) /
+     * S_W (times S 2^(h - k) <= 2 (|offset| + 1)), the final floor (a unit) and the snap (half
+     * a sub-pixel) */
+    uint32_t n = (((uint32_t)ah->c1 + (amax + 64u) * (uint32_t)ah->c2) >> 8) + 1u; /* under 2^15.1 */
+    n *= r + 1u;
+    int s = ah->eb - k;
+    int32_t e;
+    if (s >= 0) {
+        if (s > 6 || n >= (1u << (31 - s))) return;
+        e = (int32_t)(n << s);
+    } else {
+        e = (int32_t)((-s > 31 ? 0u : n >> -s) + 1u);
+    }
+    e += (int32_t)(amax >> 13) + 3;
+    if (e > 64) return;
+    if ((off[0] < 0 ? -off[0] : off[0]) + e >= ah->guard[0] || (off[1] < 0 ? -off[1] : off[1]) + e >= ah->guard[1])
+        return; /* surely inside the guard band: |x|, |y| < 2 w */
+    out->normal[0] = off[0];
+    out->normal[1] = -off[1];
+    out->normal[2] = e;
+}
+
+/* Whether culling drops triangle a, b, c for certain, by its rough positions: each within e of
+ * its exact one on both axes, so the doubled area (b - a) x (c - a) moves by at most
+ * 2 e (|x1| + |y1| + |x2| + |y2|) + 8 e^2 (b - a = (x1, y1), c - a = (x2, y2)) */
+static int TAG(ahead_culled)(const lux_context *ctx, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
+                             const TAG(lux__lit_vertex) *c)
+{
+    int32_t ea = a->normal[2], eb = b->normal[2], ec = c->normal[2];
+    if ((ea | eb | ec) < 0) return 0;
+    int32_t e = ea > eb ? ea : eb;
+    e = e > ec ? e : ec;
+    int32_t x1 = b->normal[0] - a->normal[0], y1 = b->normal[1] - a->normal[1];
+    int32_t x2 = c->normal[0] - a->normal[0], y2 = c->normal[1] - a->normal[1];
+    uint32_t ax1 = (uint32_t)(x1 < 0 ? -x1 : x1), ay1 = (uint32_t)(y1 < 0 ? -y1 : y1);
+    uint32_t ax2 = (uint32_t)(x2 < 0 ? -x2 : x2), ay2 = (uint32_t)(y2 < 0 ? -y2 : y2);
+    if ((ax1 | ay1 | ax2 | ay2) >= (1u << 15)) return 0; /* the products stay under 2^30 */
+    int32_t area = x1 * y2 - x2 * y1;
+    int32_t margin = 2 * e * ((int32_t)(ax1 + ay1 + ax2 + ay2) + 4 * e); /* under 2^24 */
+    if (area <= margin && area >= -margin) return 0;
+    return TAG(culled)(ctx, area);
+}
+
+/* The vertices of a triangle that is not culled ahead, transformed (as transform_vertex) */
+static void TAG(transform_ahead)(lux_context *ctx, const TAG(lazy_lit) *lz, const TAG(lux__lit_vertex) *a,
+                                 const TAG(lux__lit_vertex) *b, const TAG(lux__lit_vertex) *c,
+                                 const TAG(lux__lit_vertex) *provoking)
+{
+    const TAG(lux__lit_vertex) *v[4] = {a, b, c, provoking};
+    for (int i = 0; i < 4; i++) {
+        TAG(lux__lit_vertex) *mine = lz->lit + (v[i] - lz->lit); /* (the draw's own, writable) */
+        if (mine->outcode & LUX__OUT_AHEAD) TAG(transform_vertex)(ctx, lz->lo + (int32_t)(mine - lz->lit), mine);
+    }
+}
+#endif
+
+#if S_IS_FIXED
+/* Test hook (tests/core/test_ahead.c): array vertex i as ahead_vertex places it and as the exact
+ * transform does, in window sub-pixels (y down): rough x, y and e (-1: not sure), exact x, y (valid
+ * when not clipped) and whether the exact path clips it; 0 when ahead_setup refuses the state. */
+int TAG(lux__ahead_probe)(lux_context *ctx, int32_t i, int32_t out[6])
+{
+    if (ctx->dirty) TAG(validate)(ctx);
+    TAG(ahead) ah;
+    if (!TAG(ahead_setup)(ctx, &ah)) return 0;
+    TAG(lux__lit_vertex) v, x;
+    TAG(ahead_vertex)(ctx, &ah, i, &v);
+    const int unit = 1 << (LUX_SUBPIXEL_BITS - ah.units);
+    const int32_t cx = ctx->viewport[0] * LUX__SUB + ctx->viewport[2] * (LUX__SUB / 2);
+    const int32_t cy = ctx->desc.height * LUX__SUB - (ctx->viewport[1] * LUX__SUB + ctx->viewport[3] * (LUX__SUB / 2));
+    out[0] = cx + v.normal[0] * unit;
+    out[1] = cy + v.normal[1] * unit;
+    out[2] = v.normal[2] < 0 ? -1 : v.normal[2] * unit;
+    TAG(transform_vertex)(ctx, i, &x);
+    out[3] = x.win.x;
+    out[4] = x.win.y;
+    out[5] = (x.outcode & LUX__OUT_CLIP) != 0;
+    return 1;
+}
+#endif
 
 LUX__INLINE_FAST int32_t TAG(index_at)(lux_enum type, const void *indices, int first, int k)
 {
@@ -1037,7 +1381,14 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
          * assembly lights one when the first triangle it draws needs it (light_on_demand): the
          * same bytes, since a vertex's lighting depends on nothing else. One thread only: two
          * could light the same vertex at once. */
-        for (int i = 0; i < j.nverts; i++) TAG(transform_vertex)(ctx, j.lo + i, &j.lit[i]);
+#if S_IS_FIXED
+        /* culling ahead of the transform: the vertices only culled triangles use stay as they are */
+        TAG(ahead) ah;
+        if (TAG(ahead_setup)(ctx, &ah))
+            for (int i = 0; i < j.nverts; i++) TAG(ahead_vertex)(ctx, &ah, j.lo + i, &j.lit[i]);
+        else
+#endif
+            for (int i = 0; i < j.nverts; i++) TAG(transform_vertex)(ctx, j.lo + i, &j.lit[i]);
         j.lz = &lazy;
     } else {
         lux__run_jobs(ctx, TAG(light_job), &j, j.parts);

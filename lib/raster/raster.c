@@ -458,35 +458,10 @@ typedef struct phong_colors {
  * are rounded, so a weight is within one unit of p 2^14 / q. The weights are kept convex (w1 + w2 <= 1, so w0 >= 0): the
  * colour is then a weighted mean of the vertex colours, in range without a clamp. */
 #define PERSP_ONE (1 << 14)
-/* floor((2^30 + q/2) / q), 2^30 / q rounded, for q in 1 .. 2^17. A Cortex-M0 has no divider (a
- * __udivsi3 call is about 80 instructions), so for q >= 2^13 (weights summing to at least an
- * eighth) it takes a linear seed of 1 / x on [1, 2] (24/17 - 8/17 x, within 1/17), two
- * Newton steps r += r e / 2^30 with e = n - r q (error 2^-8, then 2^-16: within a unit or two) and
- * an exact correction by the remainder. Bounds: r <= 2^15 + 2^11, so r q and n stay below 2^31 and
- * |e| < 2^27; r (e >> 11) is below 2^31. */
+/* floor((2^30 + q/2) / q), 2^30 / q rounded, for q in 1 .. 2^17. A Cortex-M0 has no divider, so
+ * for q >= 2^13 (weights summing to at least an eighth) it takes fixed.h's Newton steps and an
+ * exact correction by the remainder. */
 #if LUX__MUL_HALVES
-/* 2^30 / qs for qs in 2^15 .. 2^17, within a unit or two (n = 2^30 + qs / 2) */
-LUX__ALWAYS_INLINE int32_t recip_newton(uint32_t qs, uint32_t n)
-{
-    uint32_t qn = qs < 0x10000u ? qs << 1 : qs;            /* 2^16 .. 2^17 */
-    int32_t r = (int32_t)(23130u - ((qn * 7710u) >> 16)); /* 2^30 / qn, within 1/17 */
-    if (qs < 0x10000u) r *= 2;                             /* 2^30 / qs */
-    int32_t e = (int32_t)(n - (uint32_t)r * qs);
-    r += (r * (e >> 11)) >> 19;
-    e = (int32_t)(n - (uint32_t)r * qs);
-    r += (r * (e >> 11)) >> 19;
-    return r;
-}
-
-/* floor(n / q) from an estimate r within a few units of it (r q and n below 2^31) */
-LUX__ALWAYS_INLINE uint32_t recip_exact(int32_t r, uint32_t q, uint32_t n)
-{
-    int32_t rem = (int32_t)(n - (uint32_t)r * q);
-    while (rem < 0) { r--; rem += (int32_t)q; }
-    while (rem >= (int32_t)q) { r++; rem -= (int32_t)q; }
-    return (uint32_t)r;
-}
-
 /* q in 2^13 .. 2^15 (a triangle whose far vertex is over twice as far as its near one; since
  * clipping keeps the guard band, a floor reaching past the screen): q 2^s in 2^15 .. 2^16, whose
  * reciprocal times 2^s is within 2^(s+1) of q's, corrected by the remainder (r q <= 2^30 + 2^17).
@@ -495,7 +470,7 @@ __attribute__((noinline)) static uint32_t persp_recip_low(uint32_t q, uint32_t n
 {
     int s = q >= 0x4000u ? 1 : 2;
     uint32_t qs = q << s;
-    return recip_exact((int32_t)((uint32_t)recip_newton(qs, ((uint32_t)1 << 30) + (qs >> 1)) << s), q, n);
+    return lux__recip_exact((int32_t)((uint32_t)lux__recip_newton(qs, ((uint32_t)1 << 30) + (qs >> 1)) << s), q, n);
 }
 #endif
 
@@ -503,7 +478,7 @@ LUX__ALWAYS_INLINE uint32_t persp_recip(uint32_t q)
 {
     uint32_t n = ((uint32_t)1 << 30) + (q >> 1);
 #if LUX__MUL_HALVES
-    if (q >= 0x8000u) return recip_exact(recip_newton(q, n), q, n);
+    if (q >= 0x8000u) return lux__recip_exact(lux__recip_newton(q, n), q, n);
     if (q >= 0x2000u) return persp_recip_low(q, n);
 #endif
     return n / q;
