@@ -767,6 +767,36 @@ LUX__INLINE_FAST int box_edges(const lux__rtri *t, int x0, int y0, int64_t rowk[
     return fits;
 }
 
+#if !NATIVE64
+/* box_edges in 32-bit words for the common small box: with every vertex within 2^13 sub-pixels of
+ * the box's first pixel centre (d = centre - vertex), each edge's a = yi - yj, b = xj - xi and
+ * offsets are under 2^14 (edge_coeffs' short path) and E = a dxi + b dyi under 2^28 (edge_fits32's
+ * bound): the same integers, one range test a triangle, no 64-bit values to carry (a Cortex-M0
+ * spent some 340 instructions a bunny triangle on box_edges and edge_fits32); 0 when the box needs
+ * the general path */
+LUX__ALWAYS_INLINE int32_t edge32(int32_t ea, int32_t eb, int32_t ox, int32_t oy, int32_t *a, int32_t *b)
+{
+    *a = ea * LUX__SUB;
+    *b = eb * LUX__SUB;
+    return ea * ox + eb * oy - ((ea > 0 || (ea == 0 && eb > 0)) ? 0 : 1);
+}
+LUX__ALWAYS_INLINE int box_edges32(const lux__rtri *t, int x0, int y0, int32_t rowk[3], int32_t a[3], int32_t b[3])
+{
+    const int32_t cx = x0 * LUX__SUB + HALF, cy = y0 * LUX__SUB + HALF;
+    const int32_t dx0 = cx - t->v[0].x, dy0 = cy - t->v[0].y, dx1 = cx - t->v[1].x, dy1 = cy - t->v[1].y;
+    const int32_t dx2 = cx - t->v[2].x, dy2 = cy - t->v[2].y;
+    const uint32_t h = 0x2000u;
+    if ((((uint32_t)dx0 + h) | ((uint32_t)dy0 + h) | ((uint32_t)dx1 + h) | ((uint32_t)dy1 + h) | ((uint32_t)dx2 + h) |
+         ((uint32_t)dy2 + h)) >= 2 * h)
+        return 0;
+    /* edge k from vertex k to the next: a = yk - yj = dyj - dyk, b = xj - xk = dxk - dxj */
+    rowk[0] = edge32(dy1 - dy0, dx0 - dx1, dx0, dy0, &a[0], &b[0]);
+    rowk[1] = edge32(dy2 - dy1, dx1 - dx2, dx1, dy1, &a[1], &b[1]);
+    rowk[2] = edge32(dy0 - dy2, dx2 - dx0, dx2, dy2, &a[2], &b[2]);
+    return 1;
+}
+#endif
+
 /* Narrow triangles (most of a dense mesh): the edge functions tested at every pixel of the bounding
  * box cost less than the divisions of the row stepper, and give the same coverage (the same
  * inequalities on the same integers). A row's covered pixels are contiguous (convexity). Where
@@ -795,11 +825,6 @@ LUX__INLINE_FAST void small_rows(const span_ctx *s, const lux__rtri *t, int x0, 
             pc.dc2[k] = ((int64_t)t->v[2].c[k] << 8) - pc.c0[k];
         }
     }
-    int64_t a[3], rowk[3], bstep[3];
-    /* 32-bit arithmetic where every edge allows it (a box of up to 32 x 32 pixels): half the work
-     * on a 32-bit core and fewer registers everywhere */
-    int fits = x1 - x0 <= 32 && y1 - y0 <= 32;
-    fits &= box_edges(t, x0, y0, rowk, a, bstep);
 #if NATIVE64
     /* the first and last covered pixels of a row by selects, not branches (where a span starts
      * and ends is what a branch predictor cannot guess) */
@@ -821,7 +846,7 @@ LUX__INLINE_FAST void small_rows(const span_ctx *s, const lux__rtri *t, int x0, 
     for (; x < x1 && (e0 | e1 | e2) >= 0; x++) { e0 += a0; e1 += a1; e2 += a2; }         \
     int hi = x;
 #endif
-#define SMALL_ROWS(T)                                                                     \
+#define SMALL_ROWS(T, rowk, a, bstep)                                                     \
     do {                                                                                  \
         T k0 = (T)rowk[0], k1 = (T)rowk[1], k2 = (T)rowk[2];                              \
         const T a0 = (T)a[0], a1 = (T)a[1], a2 = (T)a[2];                                 \
@@ -835,8 +860,20 @@ LUX__INLINE_FAST void small_rows(const span_ctx *s, const lux__rtri *t, int x0, 
             }                                                                             \
         }                                                                                 \
     } while (0)
-    if (fits) SMALL_ROWS(int32_t);
-    else SMALL_ROWS(int64_t);
+#if !NATIVE64
+    int32_t k32[3], a32[3], b32[3];
+    if (x1 - x0 <= 32 && y1 - y0 <= 32 && box_edges32(t, x0, y0, k32, a32, b32)) {
+        SMALL_ROWS(int32_t, k32, a32, b32);
+        return;
+    }
+#endif
+    int64_t a[3], rowk[3], bstep[3];
+    /* 32-bit arithmetic where every edge allows it (a box of up to 32 x 32 pixels): half the work
+     * on a 32-bit core and fewer registers everywhere */
+    int fits = x1 - x0 <= 32 && y1 - y0 <= 32;
+    fits &= box_edges(t, x0, y0, rowk, a, bstep);
+    if (fits) SMALL_ROWS(int32_t, rowk, a, bstep);
+    else SMALL_ROWS(int64_t, rowk, a, bstep);
 #undef SMALL_ROWS
 #undef SMALL_SCAN
 }
