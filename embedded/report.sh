@@ -322,8 +322,8 @@ cat <<EOF
 Target of issue 5, at most 3.5 million Cortex-M0 instructions per frame: $frame_m0: $(met "$frame_m0" 3500000).
 
 The same frame drawn with \`lux_hint(ctx, LUX_PERSPECTIVE_CORRECTION_HINT, LUX_FASTEST)\` (a triangle's
-colours go affine when that moves them by under 1 level instead of 1/8, far below RGB565's steps
-of 8 and 4 levels; \`fw-scene_fastest\`, its checksum \`$fastest_sum\` the host's): $fastest
+colours go affine when that moves them by under one of RGB565's finest steps, 4 levels, instead
+of an eighth of it, the default; \`fw-scene_fastest\`, its checksum \`$fastest_sum\` the host's): $fastest
 Cortex-M0+ instructions, $fastest_gain% fewer (about $fps_fastest frames/s at 133 MHz, one instruction a cycle).
 
 Where the bunny frame's Cortex-M0+ instructions go (flat profile of the counting window by the

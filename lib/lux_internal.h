@@ -14,7 +14,8 @@
 #define LUX__TILE_ROWS 128            /* rows of a tile job when rendering with threads, at most */
 #define LUX__TILE_ROWS_MIN 16         /* and at least (each tile a triangle touches sets it up again) */
 /* lux_hint's bounds on the affine error, as log2 of 4 x the bound in 1/256 level (set_weights):
- * 1/8 level (128 = 2^7) and 1 level (1024 = 2^10); LUX_NICEST is -1 */
+ * 1/8 level (128 = 2^7) and 1 level (1024 = 2^10); LUX_NICEST is -1. Both count in the target's
+ * finest colour step (ctx->persp_step_bits more) unless it dithers. */
 #define LUX__PERSP_SLACK_DONT_CARE 7
 #define LUX__PERSP_SLACK_FASTEST 10
 #define LUX__MAX_PARTS 32             /* jobs one draw is split into at most */
@@ -113,6 +114,9 @@ struct lux_context {
     /* after the pipelines' state, so that adding it moved no offset into s (Thumb-1 loads reach
      * 124 bytes from a base: a shift costs code in every accessor) */
     int persp_slack;               /* lux_hint: log2 of 4 x the affine error allowed, in 1/256 level (-1: none) */
+    int persp_step_bits;           /* log2 of the target's finest colour step in 8-bit levels, at
+                                      most (8 - a channel's most bits: RGB565 2, its green steps
+                                      being 255 / 63 levels); lux_hint's bounds are in those steps */
     uint32_t ahead_culled;         /* triangles culled ahead of their vertices' transform (fixed
                                       point's lazy lighting: primitive.inc), counted for the tests */
 };

@@ -95,9 +95,10 @@
  * RASTERISATION
  *   Pixel centres at +0.5, 8 bits of sub-pixel precision, the top-left fill rule: triangles sharing an
  *   edge touch each pixel exactly once. Colours are interpolated perspective-correct (GL's rule); a
- *   triangle whose perspective error would stay under 1/8 of a colour level is interpolated affinely
+ *   triangle whose perspective error would stay under 1/8 of the target's finest colour step (an
+ *   8-bit level; 1/2 level on RGB565, whose green steps are 4 levels) is interpolated affinely
  *   (cheaper, and within rounding of the exact result); lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT)
- *   moves that bound to 1 level (LUX_FASTEST) or to exact only (LUX_NICEST). LUX_AFFINE forces
+ *   moves that bound to 1 step (LUX_FASTEST) or to exact only (LUX_NICEST). LUX_AFFINE forces
  *   affine interpolation everywhere.
  */
 #ifndef LUX_LUX_H
@@ -452,9 +453,12 @@ void lux_depth_mask(lux_context *ctx, int write);        /* default 1 */
  * drawn in perspective. Each triangle is drawn either perspective-correct (a reciprocal per pixel)
  * or with screen-linear (affine) colours, which costs half the instructions a pixel on a Cortex-M0;
  * the rasteriser takes the affine loop when its error, estimated per triangle as
- * (colour range) (w_max / w_min - 1) / 4, stays under the mode's bound:
- *   LUX_DONT_CARE (default)  1/8 of an 8-bit level
- *   LUX_FASTEST              1 level (below the steps of RGB565, 8 and 4 levels)
+ * (colour range) (w_max / w_min - 1) / 4, stays under the mode's bound, counted in the target's
+ * finest colour step: 2^(8 - the most bits of a channel) levels of 8 bits (RGBA8888, RGB888,
+ * GRAY8: 1 level; RGB565: 4, the green step being 255 / 63; RGB332: 32; MONO1: 128), or 1 level
+ * while LUX_DITHER is on (the dither shows differences finer than a step):
+ *   LUX_DONT_CARE (default)  1/8 step (RGB565: 1/2 level, under a sixteenth of its red step)
+ *   LUX_FASTEST              1 step (RGB565: 4 levels)
  *   LUX_NICEST               never, unless every vertex has the same w (then affine is exact)
  * Depth is always interpolated exactly (it is linear in the window). Read at draw time: a
  * triangle keeps the mode it was drawn with. GL's other hint targets (LUX_POINT_SMOOTH_HINT,

@@ -148,6 +148,12 @@ lux_status lux_init(lux_context **out, void *mem, size_t mem_size, const lux_des
     ctx->depth_func = LUX_LESS;
     ctx->depth_write = 1;
     ctx->persp_slack = LUX__PERSP_SLACK_DONT_CARE;
+    switch (d.format) { /* 8 - the most bits of a channel */
+    case LUX_RGB565: case LUX_RGB565BE: ctx->persp_step_bits = 2; break;
+    case LUX_RGB332: ctx->persp_step_bits = 5; break;
+    case LUX_MONO1: ctx->persp_step_bits = 7; break;
+    default: ctx->persp_step_bits = 0; break;
+    }
     ctx->cm_face = LUX_FRONT_AND_BACK;
     ctx->cm_mode = LUX_AMBIENT_AND_DIFFUSE;
     ctx->viewport[2] = d.width;

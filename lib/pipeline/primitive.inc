@@ -399,6 +399,10 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
     if (ctx->shade_model == LUX_FLAT) flags |= LUX__R_AFFINE;
     if (var) flags |= LUX__R_PHONG | (front ? 0u : LUX__R_BACK);
     flags |= cut;
+    /* lux_hint's bound counts in the target's finest colour step: an error under 1/8 of it moves
+     * hardly a pixel (RGB565: 1/2 level); a dithered target shows finer differences */
+    int slack = ctx->persp_slack;
+    if (slack >= 0 && !(flags & LUX__R_DITHER)) slack += ctx->persp_step_bits;
     for (int i = 1; i + 1 < n; i++) {
         lux__rtri scratch, *t = var ? &scratch : lux__frame_slot(ctx, sink, &scratch);
         int i1 = i, i2 = i + 1;
@@ -410,7 +414,7 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
          * triangle (emit_polygon's sum), else this fan triangle's */
         int64_t a2 = n == 3 ? (area < 0 ? -area : area) : lux__area2(&t->v[0], &t->v[1], &t->v[2]);
         if (TAG(sliver)(t, a2)) continue; /* degenerate, or thinner than the snapping's precision */
-        t->flags = TAG(set_weights)(t, w, wf, i1, i2, flags, ctx->persp_slack);
+        t->flags = TAG(set_weights)(t, w, wf, i1, i2, flags, slack);
         if (!var) {
             lux__frame_emit(ctx, sink, t);
             continue;

@@ -1347,6 +1347,64 @@ static void test_perspective_hint(void **state)
     tu_expect_error(ctx, LUX_INVALID_OPERATION, "lux_hint in begin/end");
 }
 
+/* The hint's bound counts in the target's finest colour step (<lux/lux.h>): a triangle whose
+ * affine error, range (w_max / w_min - 1) / 4, is 0.30 of a level lies above RGBA8888's
+ * DONT_CARE bound (1/8 level) and under RGB565's (1/8 of its 4-level green step), unless the
+ * RGB565 target dithers. Each image is compared with the same triangle drawn in the forced modes,
+ * LUX_AFFINE and LUX_NICEST, whose values test_perspective_hint checks against equation 3.9 and
+ * screen-linear barycentrics; the forced images differ, so each comparison can fail. */
+static void step_case(lux_format format, lux_enum hint, int affine, int dither, unsigned char *rgba)
+{
+    static const double V[3][3] = {{-1.4, -1.4, -1.5}, {1.4, -1.4, -1.5}, {0, 1.4, -1.507}};
+    double sx[3], sy[3], w[3];
+    lux_context *ctx = tu_open_fmt(&tu_fb0, W, H, format, tu_numeric);
+    tu_frustum(ctx, -1, 1, -1, 1, 1, 10);
+    if (hint) lux_hint(ctx, LUX_PERSPECTIVE_CORRECTION_HINT, hint);
+    if (affine) lux_enable(ctx, LUX_AFFINE);
+    if (dither) lux_enable(ctx, LUX_DITHER);
+    lux_clear_color(ctx, 0, 0, 0, 0);
+    lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
+    draw_rgb_eye_triangle(ctx, V, sx, sy, w);
+    assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+    double err = 255.0 * (w[2] / w[0] - 1) / 4;
+    assert_true(err > 0.125 && err < 0.5);
+    int bits = format == LUX_RGBA8888 ? 32 : 16;
+    assert_int_equal(lux_format_to_rgba8(format, tu_fb0.color.bytes, W * bits / 8, W, H, rgba, W * 4), LUX_OK);
+}
+
+static int bytes_differ(const unsigned char *a, const unsigned char *b)
+{
+    int n = 0;
+    for (int i = 0; i < W * H * 4; i++) n += a[i] != b[i];
+    return n;
+}
+
+static void test_hint_counts_in_steps(void **state)
+{
+    static unsigned char def[W * H * 4], aff[W * H * 4], exact[W * H * 4], fast[W * H * 4];
+    (void)state;
+    /* RGBA8888: perspective-correct, as LUX_NICEST */
+    step_case(LUX_RGBA8888, 0, 0, 0, def);
+    step_case(LUX_RGBA8888, LUX_NICEST, 0, 0, exact);
+    step_case(LUX_RGBA8888, 0, 1, 0, aff);
+    if (bytes_differ(aff, exact) < 10) fail_msg("RGBA8888: the forced modes drew alike [%s]", tu_numeric_label());
+    assert_memory_equal(def, exact, sizeof def);
+    /* RGB565: affine, as LUX_AFFINE (and as LUX_FASTEST) */
+    step_case(LUX_RGB565, 0, 0, 0, def);
+    step_case(LUX_RGB565, LUX_NICEST, 0, 0, exact);
+    step_case(LUX_RGB565, 0, 1, 0, aff);
+    step_case(LUX_RGB565, LUX_FASTEST, 0, 0, fast);
+    if (bytes_differ(aff, exact) < 3) fail_msg("RGB565: the forced modes drew alike [%s]", tu_numeric_label());
+    assert_memory_equal(def, aff, sizeof def);
+    assert_memory_equal(fast, aff, sizeof fast);
+    /* RGB565 dithered: perspective-correct again */
+    step_case(LUX_RGB565, 0, 0, 1, def);
+    step_case(LUX_RGB565, LUX_NICEST, 0, 1, exact);
+    step_case(LUX_RGB565, 0, 1, 1, aff);
+    if (bytes_differ(aff, exact) < 3) fail_msg("RGB565 dithered: the forced modes drew alike [%s]", tu_numeric_label());
+    assert_memory_equal(def, exact, sizeof def);
+}
+
 /* ---- vertex arrays ------------------------------------------------------------------------------------ */
 
 #define GN 5
@@ -1897,6 +1955,7 @@ static const struct CMUnitTest tests[] = {
     T(test_smooth_interpolation),
     T(test_perspective_interpolation),
     T(test_perspective_hint),
+    T(test_hint_counts_in_steps),
     T(test_vertex_arrays),
     T(test_arrays_strip),
     T(test_draw_range_elements),
