@@ -285,11 +285,17 @@ static uint32_t TAG(set_weights)(lux__rtri *t, const SCALAR *pw, const int16_t *
                                  int slack)
 {
     int32_t range = 0;
+    uint32_t in_range = LUX__R_IN_RANGE;
     for (int k = 0; k < 4; k++) {
         int32_t lo = t->v[0].c[k], hi = lo;
         for (int i = 1; i < 3; i++) { if (t->v[i].c[k] < lo) lo = t->v[i].c[k]; if (t->v[i].c[k] > hi) hi = t->v[i].c[k]; }
         if (hi - lo > range) range = hi - lo;
+        /* a channel equal at the three vertices has no gradient: exact, whatever its value */
+        if (hi != lo && (lo < 256 || hi > LUX__C_MAX - 256)) in_range = 0;
     }
+    for (int i = 0; i < 3; i++) /* z in 2^20 .. LUX__Z_ONE - 2^20 */
+        if (t->v[i].z - (1u << 20) > LUX__Z_ONE - (2u << 20)) in_range = 0;
+    flags |= in_range;
     SCALAR w[3] = {pw[0], pw[i1], pw[i2]};
 #if S_IS_FIXED
     const int at[3] = {0, i1, i2}, f[3] = {pf[0], pf[i1], pf[i2]};

@@ -939,17 +939,8 @@ LUX__INLINE_FAST int raster_prepare(const lux__target *target, const lux__rtri *
      * its gradients: at most (|di| + |dr| + 1) / 2 units of 2^-16 level, under 1/4 level on an
      * 8192-pixel screen; a margin of one level (and depth away from 0 and 1) keeps it in range */
     /* (only the affine loops ask, span_choose) */
-    s->in_range = 1;
-    if (!s->perspective) {
-        for (int k = 0; k < 4; k++) {
-            /* a channel equal at the three vertices has no gradient: exact, whatever its value */
-            if (t->v[0].c[k] == t->v[1].c[k] && t->v[0].c[k] == t->v[2].c[k]) continue;
-            for (int i = 0; i < 3; i++) /* c in 256 .. LUX__C_MAX - 256, one unsigned compare */
-                if ((uint32_t)t->v[i].c[k] - 256u > (uint32_t)(LUX__C_MAX - 512)) s->in_range = 0;
-        }
-        for (int i = 0; i < 3; i++) /* z in 2^20 .. LUX__Z_ONE - 2^20 */
-            if (t->v[i].z - (1u << 20) > LUX__Z_ONE - (2u << 20)) s->in_range = 0;
-    }
+    /* (the pipeline checked the vertex values once, set_weights: LUX__R_IN_RANGE) */
+    s->in_range = (t->flags & LUX__R_IN_RANGE) != 0;
     if (s->perspective) {
         PLANE_WIDE(&s->q, t->v[0].q, t->v[1].q, t->v[2].q);
         PLANE_WIDE(&s->p1, 0, t->v[1].q, 0);

@@ -35,6 +35,9 @@ typedef struct lux__rvert {
 #define LUX__R_BACK 0x80u          /* per-pixel shading of a back face */
 #define LUX__R_FUNC_SHIFT 8        /* depth function - LUX_NEVER, 3 bits */
 #define LUX__R_CUT 0x800u          /* may reach past the viewport (guard band): the frame cuts its box */
+#define LUX__R_IN_RANGE 0x1000u    /* every varying colour channel within 1 .. 254 levels and depth
+                                      within 2^20 of its ends at the vertices (set_weights): affine
+                                      loops need no clamp (raster_prepare) */
 
 typedef struct lux__rtri {
     lux__rvert v[3];   /* with positive area in the y-down window (clockwise on screen) */
