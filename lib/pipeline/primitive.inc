@@ -1084,9 +1084,10 @@ int TAG(lux__ahead_probe)(lux_context *ctx, int32_t i, int32_t out[6])
     const int unit = 1 << (LUX_SUBPIXEL_BITS - ah.units);
     const int32_t cx = ctx->viewport[0] * LUX__SUB + ctx->viewport[2] * (LUX__SUB / 2);
     const int32_t cy = ctx->desc.height * LUX__SUB - (ctx->viewport[1] * LUX__SUB + ctx->viewport[3] * (LUX__SUB / 2));
-    out[0] = cx + v.normal[0] * unit;
-    out[1] = cy + v.normal[1] * unit;
-    out[2] = v.normal[2] < 0 ? -1 : v.normal[2] * unit;
+    const int sure = v.normal[2] >= 0; /* (else ahead_vertex left the position unset) */
+    out[0] = sure ? cx + v.normal[0] * unit : 0;
+    out[1] = sure ? cy + v.normal[1] * unit : 0;
+    out[2] = sure ? v.normal[2] * unit : -1;
     TAG(transform_vertex)(ctx, i, &x);
     out[3] = x.win.x;
     out[4] = x.win.y;
