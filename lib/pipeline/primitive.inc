@@ -42,6 +42,7 @@ static TAG(lux__cdist) TAG(clip_dist)(const SCALAR c[4], int p) { return TAG(pla
 #define LUX__OUT_CLIP (0x30u | LUX__OUT_EYE | LUX__OUT_GUARD) /* what makes a triangle clipped */
 #define LUX__OUT_UNLIT (1u << 7) /* lazy lighting: transformed, not lit yet (no plane's bit) */
 #define LUX__OUT_AHEAD (1u << 12) /* lazy lighting, fixed point: not transformed yet (ahead_vertex) */
+#define LUX__OUT_NEEDED (1u << 13) /* and marked by a triangle not culled ahead (LAZY_MARK) */
 static uint32_t TAG(outcode)(const SCALAR c[4])
 {
     uint32_t code = 0;
@@ -436,11 +437,17 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
 static void TAG(triangle_clipped)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
                                   const TAG(lux__lit_vertex) *c, const TAG(lux__lit_vertex) *provoking, uint32_t out, int phong);
 
-/* Lazy lighting on demand (draw_lit_once on one thread): the draw's vertices, transformed
- * (LUX__OUT_UNLIT) until the first triangle that is drawn with them lights them. */
+/* Lazy lighting (draw_lit_once): on one thread, the draw's vertices transformed (LUX__OUT_UNLIT)
+ * or in fixed point not even that (LUX__OUT_AHEAD) until the first triangle drawn with them needs
+ * them (LAZY_ON_DEMAND); on threads, culling ahead in passes: a marking pass on one thread
+ * (LAZY_MARK: the vertices of the triangles not culled ahead get LUX__OUT_NEEDED), the marked
+ * vertices transformed and lit as every vertex is otherwise, on every thread, then the assembly,
+ * which drops the triangles with a vertex left untransformed (LAZY_SKIP: culled ahead). */
+enum { LAZY_ON_DEMAND, LAZY_MARK, LAZY_SKIP };
 typedef struct TAG(lazy_lit) {
     TAG(lux__lit_vertex) *lit;
     int32_t lo; /* array index of lit[0] */
+    int mode;   /* LAZY_* */
 } TAG(lazy_lit);
 static void TAG(light_transformed)(const lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *v);
 #if S_IS_FIXED
@@ -472,8 +479,10 @@ static void TAG(triangle)(lux_context *ctx, lux__sink *sink, const TAG(lux__lit_
     if (ctx->enabled & LUX__EN_CULL_FACE && ctx->cull_mode == LUX_FRONT_AND_BACK) return;
 #if S_IS_FIXED
     if (lz && ((a->outcode | b->outcode | c->outcode | provoking->outcode) & LUX__OUT_AHEAD)) {
+        if (lz->mode == LAZY_SKIP) return; /* culled ahead by the marking pass (the same test) */
         if (TAG(ahead_culled)(ctx, a, b, c)) { ctx->ahead_culled++; return; }
-        TAG(transform_ahead)(ctx, lz, a, b, c, provoking);
+        TAG(transform_ahead)(ctx, lz, a, b, c, provoking); /* (LAZY_MARK: marks them) */
+        if (lz->mode == LAZY_MARK) return;
     }
 #endif
     uint32_t oa = a->outcode, ob = b->outcode, oc = c->outcode;
@@ -1057,7 +1066,8 @@ static int TAG(ahead_culled)(const lux_context *ctx, const TAG(lux__lit_vertex) 
     return TAG(culled)(ctx, area);
 }
 
-/* The vertices of a triangle that is not culled ahead, transformed (as transform_vertex) */
+/* The vertices of a triangle that is not culled ahead, transformed (as transform_vertex), or in
+ * the marking pass marked */
 static void TAG(transform_ahead)(lux_context *ctx, const TAG(lazy_lit) *lz, const TAG(lux__lit_vertex) *a,
                                  const TAG(lux__lit_vertex) *b, const TAG(lux__lit_vertex) *c,
                                  const TAG(lux__lit_vertex) *provoking)
@@ -1065,7 +1075,9 @@ static void TAG(transform_ahead)(lux_context *ctx, const TAG(lazy_lit) *lz, cons
     const TAG(lux__lit_vertex) *v[4] = {a, b, c, provoking};
     for (int i = 0; i < 4; i++) {
         TAG(lux__lit_vertex) *mine = lz->lit + (v[i] - lz->lit); /* (the draw's own, writable) */
-        if (mine->outcode & LUX__OUT_AHEAD) TAG(transform_vertex)(ctx, lz->lo + (int32_t)(mine - lz->lit), mine);
+        if (!(mine->outcode & LUX__OUT_AHEAD)) continue;
+        if (lz->mode == LAZY_MARK) mine->outcode = (uint16_t)(mine->outcode | LUX__OUT_NEEDED);
+        else TAG(transform_vertex)(ctx, lz->lo + (int32_t)(mine - lz->lit), mine);
     }
 }
 #endif
@@ -1117,6 +1129,9 @@ typedef struct TAG(draw_job) {
                                      every index against it */
     TAG(lux__lit_vertex) *lit;
     const TAG(lazy_lit) *lz;      /* lazy lighting: the vertices, lit on demand (else NULL) */
+#if S_IS_FIXED
+    const struct TAG(ahead) *ah;  /* culling ahead on threads: the rough pass's state */
+#endif
     lux__sink part[LUX__MAX_PARTS];
 } TAG(draw_job);
 
@@ -1214,6 +1229,28 @@ static void TAG(light_job)(void *arg, int job)
         TAG(array_vertex)(j->ctx, j->lo + i, &j->lit[i]);
     }
 }
+
+#if S_IS_FIXED
+/* Culling ahead on threads (draw_lit_once), the first pass: the rough positions of a part's
+ * vertices */
+static void TAG(ahead_job)(void *arg, int job)
+{
+    TAG(draw_job) *j = (TAG(draw_job) *)arg;
+    int64_t lo, hi;
+    lux__part_range(j->nverts, j->parts, lux__job_part(job, j->parts, lux__threads(j->ctx)), &lo, &hi);
+    for (int i = (int)lo; i < (int)hi; i++) TAG(ahead_vertex)(j->ctx, j->ah, j->lo + i, &j->lit[i]);
+}
+/* The third: the part's vertices that the marking pass marked, transformed and lit as light_job
+ * does every vertex */
+static void TAG(needed_job)(void *arg, int job)
+{
+    TAG(draw_job) *j = (TAG(draw_job) *)arg;
+    int64_t lo, hi;
+    lux__part_range(j->nverts, j->parts, lux__job_part(job, j->parts, lux__threads(j->ctx)), &lo, &hi);
+    for (int i = (int)lo; i < (int)hi; i++)
+        if (j->lit[i].outcode & LUX__OUT_NEEDED) TAG(array_vertex)(j->ctx, j->lo + i, &j->lit[i]);
+}
+#endif
 
 #if !S_IS_FIXED
 int TAG(lux__light_arrays)(lux_context *ctx, int first, int count, int lanes, SCALAR (*colors)[2][4], SCALAR (*clip)[4])
@@ -1381,12 +1418,17 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
     if (!j.lit) return 0;
     j.ctx = ctx; j.mode = mode; j.type = type; j.counts = counts; j.lists = lists; j.drawcount = drawcount;
     j.first = first; j.lo = lo; j.nverts = (int)nverts; j.ntris = (int)ntris; j.checked = range != NULL;
-    TAG(lazy_lit) lazy = {j.lit, lo};
+    TAG(lazy_lit) lazy = {j.lit, lo, LAZY_ON_DEMAND};
     j.lz = NULL;
+#if S_IS_FIXED
+    TAG(ahead) ah;
+    j.ah = &ah;
+#endif
+    const int lazy_on = ctx->lazy_lighting && (ctx->enabled & LUX__EN_LIGHTING) && (ctx->enabled & LUX__EN_CULL_FACE) &&
+                        !TAG(per_pixel)(ctx);
     /* enough work per job to pay for handing it out */
     j.parts = threads > 1 && j.nverts >= 1024 ? (threads * 4 < LUX__MAX_PARTS ? threads * 4 : LUX__MAX_PARTS) : 1;
-    if (ctx->lazy_lighting && threads == 1 && (ctx->enabled & LUX__EN_LIGHTING) && (ctx->enabled & LUX__EN_CULL_FACE) &&
-        !TAG(per_pixel)(ctx)) {
+    if (lazy_on && threads == 1) {
         /* Lazy lighting (lux_init: ctx->lazy_lighting): about half of a closed mesh's vertices
          * belong to culled triangles only. Every vertex is transformed and snapped here, and the
          * assembly lights one when the first triangle it draws needs it (light_on_demand): the
@@ -1394,13 +1436,30 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
          * could light the same vertex at once. */
 #if S_IS_FIXED
         /* culling ahead of the transform: the vertices only culled triangles use stay as they are */
-        TAG(ahead) ah;
         if (TAG(ahead_setup)(ctx, &ah))
             for (int i = 0; i < j.nverts; i++) TAG(ahead_vertex)(ctx, &ah, j.lo + i, &j.lit[i]);
         else
 #endif
             for (int i = 0; i < j.nverts; i++) TAG(transform_vertex)(ctx, j.lo + i, &j.lit[i]);
         j.lz = &lazy;
+#if S_IS_FIXED
+    } else if (lazy_on && TAG(ahead_setup)(ctx, &ah)) {
+        /* Threads cannot transform or light on demand (two could do one vertex at once), but they
+         * can cull ahead in passes: the rough positions in parallel, the marks on this thread
+         * alone (the only writes that triangles of two parts would share), then the marked
+         * vertices transformed and lit in parallel, as light_job lights every vertex; the
+         * assembly drops the triangles culled ahead. The same bytes. */
+        lux__run_jobs(ctx, TAG(ahead_job), &j, j.parts);
+        const int parts = j.parts;
+        lazy.mode = LAZY_MARK;
+        j.lz = &lazy;
+        j.parts = 1;
+        j.part[0] = ctx->sink; /* (nothing is emitted) */
+        TAG(assemble_job)(&j, 0);
+        j.parts = parts;
+        lux__run_jobs(ctx, TAG(needed_job), &j, j.parts);
+        lazy.mode = LAZY_SKIP;
+#endif
     } else {
         lux__run_jobs(ctx, TAG(light_job), &j, j.parts);
     }

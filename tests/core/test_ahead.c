@@ -9,9 +9,9 @@
  *     arrays, in and around the view), every vertex the rough pass calls sure lies within e of the
  *     exact window position on both axes and is not clipped by the exact path;
  *   - test_same_bytes: meshes of small triangles turned every way (many nearly edge-on, where the
- *     rough area is closest to zero) give the same bytes with lazy lighting (culling ahead) as
- *     without it (every vertex transformed and lit), for each cull mode and front face, and the
- *     culling ahead did cull triangles.
+ *     rough area is closest to zero) give the same bytes with lazy lighting (culling ahead, on one
+ *     thread on demand, on two in passes) as without it (every vertex transformed and lit), for
+ *     each cull mode and front face, and the culling ahead did cull triangles.
  * Every expectation is the exact pipeline's own result (the reference this shortcut must equal);
  * the random inputs come from splitmix64.
  */
@@ -224,9 +224,26 @@ static void make_mesh(double size)
     for (int i = 0; i < 3 * TRIS; i++) mesh_idx[i] = (uint16_t)i;
 }
 
-static void render(int lazy, lux_enum cull, lux_enum front, unsigned char *out, uint32_t *culled)
+/* jobs one after the other, last first (any order must give the same bytes) */
+static void jobs_reversed(void *runner, lux_job_fn fn, void *arg, int count)
 {
-    lux_context *ctx = open_fixed(&tu_fb1, W, H, work_mem, sizeof work_mem);
+    (void)runner;
+    for (int i = count - 1; i >= 0; i--) fn(arg, i);
+}
+
+static void render(int lazy, int threads, lux_enum cull, lux_enum front, unsigned char *out, uint32_t *culled)
+{
+    lux_context *ctx;
+    if (threads == 1) {
+        ctx = open_fixed(&tu_fb1, W, H, work_mem, sizeof work_mem);
+    } else { /* tu_open_work's context with a runner of `threads` jobs */
+        static union { uint64_t align; unsigned char b[LUX_CONTEXT_SIZE_MAX]; } mem;
+        lux_desc d = tu_fb1.desc;
+        d.jobs.run = jobs_reversed;
+        d.jobs.threads = threads;
+        ctx = NULL;
+        assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
+    }
     ctx->lazy_lighting = lazy;
     lux_matrix_mode(ctx, LUX_PROJECTION);
     lux_load_identity(ctx);
@@ -254,6 +271,7 @@ static void render(int lazy, lux_enum cull, lux_enum front, unsigned char *out, 
     assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
     memcpy(out, tu_fb1.color.bytes, W * H * 4);
     *culled = ctx->ahead_culled;
+    memset(tu_fb1.color.bytes, 0x5a, W * H * 4); /* (the next render must draw every byte itself) */
 }
 
 static void test_same_bytes(void **state)
@@ -266,19 +284,23 @@ static void test_same_bytes(void **state)
         make_mesh(round % 3 == 0 ? 0.02 : round % 3 == 1 ? 0.08 : 0.3);
         const lux_enum cull = round % 2 ? LUX_FRONT : LUX_BACK, front = (round / 2) % 2 ? LUX_CW : LUX_CCW;
         uint32_t culled = 0, none = 0;
-        render(0, cull, front, ref, &none);
-        render(1, cull, front, got, &culled);
+        render(0, 1, cull, front, ref, &none);
         if (none != 0) fail_msg("round %d: culled ahead without lazy lighting", round);
-        for (int i = 0; i < W * H * 4; i++)
-            if (got[i] != ref[i])
-                fail_msg("round %d (cull %s, front %s): byte %d (pixel %d, %d) is 0x%02x culling ahead, 0x%02x transforming every vertex",
-                         round, cull == LUX_FRONT ? "front" : "back", front == LUX_CW ? "cw" : "ccw", i, (i / 4) % W, (i / 4) / W,
-                         got[i], ref[i]);
+        for (int threads = 1; threads <= 2; threads++) {
+            render(1, threads, cull, front, got, &culled);
+            for (int i = 0; i < W * H * 4; i++)
+                if (got[i] != ref[i])
+                    fail_msg("round %d (cull %s, front %s, %d thread%s): byte %d (pixel %d, %d) is 0x%02x culling ahead, 0x%02x "
+                             "transforming every vertex",
+                             round, cull == LUX_FRONT ? "front" : "back", front == LUX_CW ? "cw" : "ccw", threads,
+                             threads > 1 ? "s" : "", i, (i / 4) % W, (i / 4) / W, got[i], ref[i]);
+            if (culled == 0) fail_msg("round %d, %d threads: nothing culled ahead", round, threads);
+            culled_total += culled;
+        }
         for (int i = 0; i < W * H; i++) drawn += ref[4 * i] | ref[4 * i + 1] | ref[4 * i + 2] ? 1 : 0;
-        culled_total += culled;
     }
     printf("culling ahead: %u triangles culled ahead, %ld pixels drawn, same bytes\n", culled_total, drawn);
-    if (culled_total < 12 * TRIS / 10) fail_msg("only %u triangles were culled ahead: the comparison tested little", culled_total);
+    if (culled_total < 2 * 12 * TRIS / 10) fail_msg("only %u triangles were culled ahead: the comparison tested little", culled_total);
     if (drawn < 12 * W * H / 20) fail_msg("only %ld pixels drawn: the comparison tested little", drawn);
 }
 
