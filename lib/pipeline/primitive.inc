@@ -938,7 +938,7 @@ static int TAG(ahead_setup)(const lux_context *ctx, TAG(ahead) *ah)
          * 2^-dt and the floor */
         uint64_t am = 0;
         for (int k = 0; k < 3; k++)
-            am += (uint64_t)(w->m[k] < 0 ? -(int64_t)w->m[k] : w->m[k]) * 32768u + (uint64_t)dm[k] * 65536u + dm[k];
+            am += (uint64_t)(w->m[k] < 0 ? -(int64_t)w->m[k] : w->m[k]) * 32768u + (uint64_t)dm[k] * 32768u + dm[k];
         b += TAG(ahead_ceil_shift)(am, -w->drot - 16, 1u << 20) + 1;
         b += TAG(ahead_ceil_shift)((uint64_t)dm[3] << 14, -w->dt - 16, 1u << 20) + 1;
         b += TAG(ahead_ceil_shift)(perr * (uint64_t)scale[r], F[r] - 23, (uint64_t)1 << 20) + 16;
@@ -1013,19 +1013,19 @@ static void TAG(ahead_vertex)(const lux_context *ctx, const TAG(ahead) *ah, int3
         if (s >= 0) {
             if (s >= 17 || a >= (1u << (17 - s))) return;
             a <<= s;
-        } else {
-            a = -s > 31 ? 0u : a >> -s;
+        } else { /* rounded: within half a unit */
+            a = -s > 31 ? 0u : ((a >> (-s - 1)) + 1u) >> 1;
         }
         if (a >= (1u << 17)) return;
-        uint32_t o = (a * r) >> 15; /* under 2^32 */
+        uint32_t o = (a * r + (1u << 14)) >> 15; /* rounded; under 2^32 */
         if (o >= (1u << 15)) return;
         off[x] = S[x] < 0 ? -(int32_t)o : (int32_t)o;
         amax = o > amax ? o : amax;
     }
     /* e: (K + (|offset| + e) bound[W]) / S_W with e <= 64 and 1 / S_W <= (r + 1) 2^-(30 + k),
-     * rounded up; then the floor of S 2^(h - k) (a unit), 2^-15 between r 2^-15 and 2^(15 + k) /
-     * S_W (times S 2^(h - k) <= 2 (|offset| + 1)), the final floor (a unit) and the snap (half
-     * a sub-pixel) */
+     * rounded up; then the rounding of S 2^(h - k) (half a unit), 2^-15 between r 2^-15 and
+     * 2^(15 + k) / S_W (times S 2^(h - k) <= 2 (|offset| + 1)), the final rounding (half a unit)
+     * and the snap (half a sub-pixel, an eighth of a unit at most) */
     uint32_t n = (((uint32_t)ah->c1 + (amax + 64u) * (uint32_t)ah->c2) >> 8) + 1u; /* under 2^15.1 */
     n *= r + 1u;
     int s = ah->eb - k;
@@ -1036,7 +1036,7 @@ static void TAG(ahead_vertex)(const lux_context *ctx, const TAG(ahead) *ah, int3
     } else {
         e = (int32_t)((-s > 31 ? 0u : n >> -s) + 1u);
     }
-    e += (int32_t)(amax >> 13) + 3;
+    e += (int32_t)(amax >> 13) + 2;
     if (e > 64) return;
     if ((off[0] < 0 ? -off[0] : off[0]) + e >= ah->guard[0] || (off[1] < 0 ? -off[1] : off[1]) + e >= ah->guard[1])
         return; /* surely inside the guard band: |x|, |y| < 2 w */
