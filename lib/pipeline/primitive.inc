@@ -828,7 +828,8 @@ typedef struct TAG(ahead) {
     int units;             /* U */
 } TAG(ahead);
 
-/* Bits of v (0 for 0), without libgcc's __clzdi2 */
+/* Bits of v (0 for 0): fixed.h's lux__bit_length64, always inline here, since an out-of-line copy
+ * of it in pipe_fixed.o would count in the lighting core's 16 KB (docs/embedded.md) */
 LUX__ALWAYS_INLINE int TAG(ahead_bits)(uint64_t v)
 {
     uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
