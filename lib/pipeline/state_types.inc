@@ -57,7 +57,9 @@ typedef struct TAG(lux__material_params) {
 typedef struct TAG(lux__lit_vertex) {
     SCALAR clip[4];        /* fixed point: in block form, clip[k] 2^-clip_frac (primitive.inc's block_of_sums) */
     SCALAR color[2][4];
-    SCALAR eye[3], normal[3]; /* per-pixel shading only: eye position and normal, interpolated */
+    SCALAR eye[3], normal[3]; /* per-pixel shading only: eye position and normal, interpolated;
+                                 normal[] holds culling ahead's rough position instead in fixed
+                                 point's lazy draws, which never shade per pixel (primitive.inc) */
     uint16_t outcode;
     int16_t clip_frac;     /* fixed point: the clip coordinates' fraction bits (float: 0, unused) */
     lux__rvert win;        /* window x, y, z and the front colour; valid then */

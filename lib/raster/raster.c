@@ -81,6 +81,10 @@ int lux__raster_bbox(lux__rtri *t)
     return t->bbox[2] > t->bbox[0] && t->bbox[3] > t->bbox[1];
 }
 
+/* The top-left rule's bias of an edge with a = yi - yj, b = xj - xi: 0 for a left (a > 0) or top
+ * (a == 0, b > 0) edge, whose pixel centres on the edge are in, else 1 */
+LUX__ALWAYS_INLINE int32_t top_left_bias(int32_t ea, int32_t eb) { return (ea > 0 || (ea == 0 && eb > 0)) ? 0 : 1; }
+
 /* The edge function of the edge from vi to vj, E = a (x - xi) + b (y - yi), and the top-left rule's
  * bias: 0 for a left (a > 0) or top (a == 0, b > 0) edge, whose pixel centres on the edge are in,
  * else 1 (E >= 1 there). Evaluated at the centre of pixel (x0, y0): E + (pixel steps) below.
@@ -91,7 +95,7 @@ LUX__INLINE_FAST void edge_coeffs(const lux__rvert *vi, const lux__rvert *vj, in
 {
     int32_t ea = vi->y - vj->y, eb = vj->x - vi->x;
     int32_t ox = x0 * LUX__SUB + HALF - vi->x, oy = y0 * LUX__SUB + HALF - vi->y;
-    int32_t bias = (ea > 0 || (ea == 0 && eb > 0)) ? 0 : 1;
+    int32_t bias = top_left_bias(ea, eb);
     *a = ea;
     *b = eb;
 #if LUX__MUL_HALVES
@@ -778,7 +782,7 @@ LUX__ALWAYS_INLINE int32_t edge32(int32_t ea, int32_t eb, int32_t ox, int32_t oy
 {
     *a = ea * LUX__SUB;
     *b = eb * LUX__SUB;
-    return ea * ox + eb * oy - ((ea > 0 || (ea == 0 && eb > 0)) ? 0 : 1);
+    return ea * ox + eb * oy - top_left_bias(ea, eb);
 }
 LUX__ALWAYS_INLINE int box_edges32(const lux__rtri *t, int x0, int y0, int32_t rowk[3], int32_t a[3], int32_t b[3])
 {
@@ -935,11 +939,8 @@ LUX__INLINE_FAST int raster_prepare(const lux__target *target, const lux__rtri *
     s->perspective = !(t->flags & LUX__R_AFFINE) || (t->flags & LUX__R_PHONG);
     s->fast = (s->format == LUX_RGBA8888 || s->format == LUX_RGB565 || s->format == LUX_RGB565BE) &&
              !(t->flags & LUX__R_PHONG) && !s->dither && (!s->test || !target->depth || (s->write && (s->func == 1 || s->func == 3)));
-    /* inside the triangle a plane's value lies between its vertex values, off by the rounding of
-     * its gradients: at most (|di| + |dr| + 1) / 2 units of 2^-16 level, under 1/4 level on an
-     * 8192-pixel screen; a margin of one level (and depth away from 0 and 1) keeps it in range */
-    /* (only the affine loops ask, span_choose) */
-    /* (the pipeline checked the vertex values once, set_weights: LUX__R_IN_RANGE) */
+    /* whether the affine loops may skip the clamp (span_choose): the pipeline checked the vertex
+     * values once (set_weights, LUX__R_IN_RANGE) */
     s->in_range = (t->flags & LUX__R_IN_RANGE) != 0;
     if (s->perspective) {
         PLANE_WIDE(&s->q, t->v[0].q, t->v[1].q, t->v[2].q);

@@ -37,7 +37,11 @@ typedef struct lux__rvert {
 #define LUX__R_CUT 0x800u          /* may reach past the viewport (guard band): the frame cuts its box */
 #define LUX__R_IN_RANGE 0x1000u    /* every varying colour channel within 1 .. 254 levels and depth
                                       within 2^20 of its ends at the vertices (set_weights): affine
-                                      loops need no clamp (raster_prepare) */
+                                      loops need no clamp (raster_prepare). Inside the triangle a
+                                      plane's value lies between its vertex values, off by the
+                                      rounding of its gradients: at most (|di| + |dr| + 1) / 2
+                                      units of 2^-16 level, under 1/4 level on an 8192-pixel
+                                      screen, so the margin of a level keeps it in range */
 
 typedef struct lux__rtri {
     lux__rvert v[3];   /* with positive area in the y-down window (clockwise on screen) */
