@@ -5,18 +5,22 @@
 # demand) give the bytes of the host's plain 64-bit arithmetic and eager lighting. test-cross
 # compares the firmware's one frame with the host's; this renders every conformance and benchmark
 # scene, float and fixed, RGBA8888 and RGB565, with lux-render built as usual and built with those
-# (into $(BUILD)/halves), and fails unless every checksum is equal; and runs test_ahead (culling
-# ahead's bound, with the Newton reciprocal) in that build.
+# (into $(BUILD)/halves), and fails unless every checksum is equal; and runs HALVES_TESTS in that
+# build.
 HALVES_BUILD := $(BUILD)/halves
 # (lux-render named by path: mk/render.mk, which names RENDER_BIN, is read after this file)
+# the core tests run in that build too: culling ahead's bound (test_ahead), and the raster, band and
+# format tests, whose RGB565 spans there take the 32-bit cores' halfword loop (test_raster's
+# test_rgb565_spans compares it with the byte-store loop)
+HALVES_TESTS = test_ahead test_raster test_bands test_formats
 HALVES_SCENES = $(sort $(wildcard tests/conformance/*.scene)) $(sort $(wildcard bench/scenes/*.scene))
 
 TESTS += test-halves
 
 test-halves: $(BUILD)/bin/lux-render
 	$(Q)$(MAKE) --no-print-directory BUILD=$(HALVES_BUILD) CFLAGS="$(CFLAGS) -DLUX__MUL_HALVES=1 -DLUX_NO_SIMD -DNATIVE64=0 -DLUX__LAZY_LIGHTING=1" \
-	  $(HALVES_BUILD)/bin/lux-render $(HALVES_BUILD)/tests/core/test_ahead
-	$(Q)$(HALVES_BUILD)/tests/core/test_ahead >$(HALVES_BUILD)/test_ahead.log 2>&1 || { cat $(HALVES_BUILD)/test_ahead.log; exit 1; }
+	  $(HALVES_BUILD)/bin/lux-render $(addprefix $(HALVES_BUILD)/tests/core/,$(HALVES_TESTS))
+	$(Q)for t in $(HALVES_TESTS); do $(HALVES_BUILD)/tests/core/$$t >$(HALVES_BUILD)/$$t.log 2>&1 || { cat $(HALVES_BUILD)/$$t.log; exit 1; }; done
 	$(Q)n=0; for s in $(HALVES_SCENES); do for opt in "" --fixed; do for fmt in rgba8888 rgb565; do \
 	  a=$$($(BUILD)/bin/lux-render $$s --bench 1 --threads 1 --format $$fmt $$opt | sed -n 's/^checksum: //p'); \
 	  b=$$($(HALVES_BUILD)/bin/lux-render $$s --bench 1 --threads 1 --format $$fmt $$opt | sed -n 's/^checksum: //p'); \

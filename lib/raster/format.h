@@ -6,7 +6,10 @@
 #include "lux_mem.h"
 #include "lux/lux.h"
 
-extern const uint8_t lux__quant1[256], lux__quant2[256], lux__quant3[256], lux__quant5[256], lux__quant6[256];
+/* round(c (2^n - 1) / 255): the low-bit formats' channels; RGB565's 5 and 6 bits in one array */
+extern const uint8_t lux__quant1[256], lux__quant2[256], lux__quant3[256], lux__quant56[512];
+#define lux__quant5 (lux__quant56)
+#define lux__quant6 (lux__quant56 + 256)
 
 /* 4x4 Bayer matrix (Bayer 1973), thresholds 0..15 */
 static inline unsigned lux__bayer4(int x, int y)

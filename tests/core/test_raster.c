@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "splitmix.h"
 
 #define W 32
 #define H 32
@@ -1938,6 +1939,83 @@ static void test_viewport(void **state)
         }
 }
 
+/* ---- RGB565 spans, aligned or not ------------------------------------------------------------------- */
+
+/* RGB565 with 16-bit depth, LESS and LEQUAL, on small smooth triangles: drawn into an aligned
+ * colour buffer they take raster.c's halfword loop of the 32-bit cores (span565_small; test-halves
+ * runs this file in that build), into one at an odd address the byte-store loop, and the two
+ * images must be the same bytes. Each triangle is drawn twice, in other colours at the same
+ * depths: LESS must keep the image of the first layer alone and LEQUAL give that of the second
+ * alone (GL 1.5 section 4.1.5), and the two must differ. */
+#define R565_TRIS 48
+static unsigned char r565_color[W * H * 2 + 2];
+static uint16_t r565_depth[W * H];
+
+static void r565_draw(int odd, lux_enum func, int layers, unsigned char *out)
+{
+    lux_desc d;
+    lux_context *ctx = NULL;
+    memset(&d, 0, sizeof d);
+    d.width = W;
+    d.height = H;
+    d.numeric = tu_numeric;
+    d.format = LUX_RGB565;
+    d.color = r565_color + odd;
+    d.depth_format = LUX_DEPTH16;
+    d.depth = r565_depth;
+    assert_int_equal(lux_init(&ctx, tu_fb0.mem.bytes, sizeof tu_fb0.mem.bytes, &d), LUX_OK);
+    tu_window_coords(ctx, W, H);
+    lux_enable(ctx, LUX_DEPTH_TEST);
+    lux_depth_func(ctx, func);
+    lux_clear_color(ctx, 0, 0, 0, 0);
+    lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
+    for (int layer = 0; layer < 2; layer++) {
+        if (!(layers & (1 << layer))) continue;
+        uint64_t geometry = 565, colours = 1 + (uint64_t)layer;
+        lux_begin(ctx, LUX_TRIANGLES);
+        for (int i = 0; i < R565_TRIS; i++) {
+            double cx = (double)(splitmix64(&geometry) % (W * 16)) / 16, cy = (double)(splitmix64(&geometry) % (H * 16)) / 16;
+            for (int k = 0; k < 3; k++) {
+                double r = 0.05 + 0.9 * (double)(splitmix64(&colours) % 1000) / 1000;
+                double g = 0.05 + 0.9 * (double)(splitmix64(&colours) % 1000) / 1000;
+                double b = 0.05 + 0.9 * (double)(splitmix64(&colours) % 1000) / 1000;
+                double x = cx + (double)(splitmix64(&geometry) % 160) / 16 - 5;
+                double y = cy + (double)(splitmix64(&geometry) % 160) / 16 - 5;
+                double z = (double)(splitmix64(&geometry) % 1600) / 1000 - 0.8;
+                lux_color3f(ctx, (float)r, (float)g, (float)b);
+                lux_vertex3f(ctx, (float)x, (float)y, (float)z);
+            }
+        }
+        lux_end(ctx);
+    }
+    assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+    memcpy(out, r565_color + odd, W * H * 2);
+}
+
+static void test_rgb565_spans(void **state)
+{
+    static unsigned char img[2][2][4][W * H * 2]; /* [odd][func LESS, LEQUAL][layers] */
+    static const lux_enum funcs[2] = {LUX_LESS, LUX_LEQUAL};
+    (void)state;
+    for (int odd = 0; odd < 2; odd++)
+        for (int f = 0; f < 2; f++)
+            for (int layers = 1; layers < 4; layers++) r565_draw(odd, funcs[f], layers, img[odd][f][layers]);
+    for (int f = 0; f < 2; f++)
+        for (int layers = 1; layers < 4; layers++)
+            if (memcmp(img[0][f][layers], img[1][f][layers], W * H * 2) != 0)
+                fail_msg("RGB565 %s, layers %d: the aligned buffer's bytes differ from the odd one's [%s]",
+                         f ? "LEQUAL" : "LESS", layers, tu_numeric_label());
+    int covered = 0;
+    for (int i = 0; i < W * H * 2; i++) covered += img[0][0][1][i] != 0;
+    if (covered < W * H / 2) fail_msg("RGB565: the first layer covers only %d bytes [%s]", covered, tu_numeric_label());
+    if (memcmp(img[0][0][3], img[0][0][1], W * H * 2) != 0)
+        fail_msg("RGB565 LESS: the second layer at equal depths replaced pixels of the first [%s]", tu_numeric_label());
+    if (memcmp(img[0][1][3], img[0][1][2], W * H * 2) != 0)
+        fail_msg("RGB565 LEQUAL: the second layer at equal depths is not the image of its own [%s]", tu_numeric_label());
+    if (memcmp(img[0][0][1], img[0][1][2], W * H * 2) == 0)
+        fail_msg("RGB565: the two layers drew alike [%s]", tu_numeric_label());
+}
+
 #define T(f) cmocka_unit_test(f)
 static const struct CMUnitTest tests[] = {
     T(test_golden_detects_difference),
@@ -1962,6 +2040,7 @@ static const struct CMUnitTest tests[] = {
     T(test_draw_range_strip),
     T(test_lit_pixels),
     T(test_depth_formats),
+    T(test_rgb565_spans),
     T(test_viewport),
 };
 
