@@ -698,7 +698,7 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
  * span_choose), and RGB565's two tables are one array (the green index offset by 256 in its plane's
  * start), so the loop's values fit the eight low registers and its steps the high ones; gcc -Os
  * spilled span_fast's to the stack (52 instructions a pixel). The same bytes as span_fast. */
-LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1, const int le)
+LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1, const int clamp, const int le)
 {
     const lux__target *t = s->t;
     uint8_t *p = t->color + (size_t)(row - t->buf_y0) * (size_t)t->color_stride + 2 * (size_t)x0;
@@ -708,21 +708,32 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
         (uintptr_t)(t->depth + (size_t)(row - t->buf_y0) * (size_t)t->depth_stride + 2 * (size_t)x0) - (uintptr_t)p;
     const int32_t di = x0 - s->i_ref, dr = row - s->r_ref;
     uint32_t z = plane_at(&s->z, di, dr);
-    /* level (v + 2^15) >> 16 as span_fast's exact loop; green's from the table's second half */
-    uint32_t r = plane_at(&s->c[0], di, dr) + 0x8000u, g = plane_at(&s->c[1], di, dr) + 0x8000u + (256u << 16);
-    uint32_t b = plane_at(&s->c[2], di, dr) + 0x8000u;
+    /* level (v + 2^15) >> 16 as span_fast's exact loop (level_of where colours may leave their
+     * range); green's from the table's second half */
+    const uint32_t round = clamp ? 0u : 0x8000u, green = clamp ? 0u : 256u << 16;
+    uint32_t r = plane_at(&s->c[0], di, dr) + round, g = plane_at(&s->c[1], di, dr) + round + green;
+    uint32_t b = plane_at(&s->c[2], di, dr) + round;
     const uint32_t gz = s->z.gx, gr = s->c[0].gx, gg = s->c[1].gx, gb = s->c[2].gx;
     const uint8_t *q = lux__quant56;
     for (; p < end; p += 2, z += gz, r += gr, g += gg, b += gb) {
-        uint32_t zs = depth16_of(z);
+        uint32_t zs = depth16_of(clamp ? depth_of(z) : z);
         uint16_t *zp = (uint16_t *)(void *)((uintptr_t)p + to_depth);
         if (le ? zs > *zp : zs >= *zp) continue;
         *zp = (uint16_t)zs;
-        *(uint16_t *)(void *)p = (uint16_t)(((unsigned)q[r >> 16] << 11) | ((unsigned)q[g >> 16] << 5) | q[b >> 16]);
+        unsigned ri = clamp ? level_of(r) : r >> 16, gi = clamp ? 256 + level_of(g) : g >> 16;
+        unsigned bi = clamp ? level_of(b) : b >> 16;
+        *(uint16_t *)(void *)p = (uint16_t)(((unsigned)q[ri] << 11) | ((unsigned)q[gi] << 5) | q[bi]);
     }
 }
-static void fast_rgb565_small_less(const span_ctx *s, int row, int x0, int x1) { span565_small(s, row, x0, x1, 0); }
-static void fast_rgb565_small_lequal(const span_ctx *s, int row, int x0, int x1) { span565_small(s, row, x0, x1, 1); }
+#define SPAN565(name, clamp, le) \
+    static void name(const span_ctx *s, int row, int x0, int x1) { span565_small(s, row, x0, x1, clamp, le); }
+SPAN565(fast_rgb565_small_less, 0, 0)
+SPAN565(fast_rgb565_small_lequal, 0, 1)
+SPAN565(fast_rgb565_small_clamp_less, 1, 0)
+SPAN565(fast_rgb565_small_clamp_lequal, 1, 1)
+#undef SPAN565
+#else
+#define SPAN565_SMALL 0
 #endif
 
 #define LUX__HAS_FORMAT(f) ((LUX_FORMATS >> (f)) & 1u)
@@ -769,9 +780,10 @@ LUX__INLINE_FAST span_fn span_choose(const span_ctx *s)
     if (!s->fast) return span;
     int d16 = s->t->depth_format == LUX_DEPTH16;
 #if SPAN565_SMALL
-    if (LUX__HAS_FORMAT(LUX_RGB565) && s->format == LUX_RGB565 && !s->perspective && s->in_range && d16 &&
-        s->test && s->t->depth && !(((uintptr_t)s->t->color | (uintptr_t)s->t->color_stride) & 1u))
-        return s->func == 3 ? fast_rgb565_small_lequal : fast_rgb565_small_less;
+    if (LUX__HAS_FORMAT(LUX_RGB565) && s->format == LUX_RGB565 && !s->perspective && d16 && s->test &&
+        s->t->depth && !(((uintptr_t)s->t->color | (uintptr_t)s->t->color_stride) & 1u))
+        return s->in_range ? (s->func == 3 ? fast_rgb565_small_lequal : fast_rgb565_small_less)
+                           : (s->func == 3 ? fast_rgb565_small_clamp_lequal : fast_rgb565_small_clamp_less);
 #endif
 #define PICK(tag)                                                                            \
     return s->perspective ? (d16 ? fast_##tag##_persp16 : fast_##tag##_persp32)              \

@@ -1941,15 +1941,23 @@ static void test_viewport(void **state)
 
 /* ---- RGB565 spans, aligned or not ------------------------------------------------------------------- */
 
-/* RGB565 with 16-bit depth, LESS and LEQUAL, on small smooth triangles: drawn into an aligned
- * colour buffer they take raster.c's halfword loop of the 32-bit cores (span565_small; test-halves
- * runs this file in that build), into one at an odd address the byte-store loop, and the two
- * images must be the same bytes. Each triangle is drawn twice, in other colours at the same
+/* RGB565 with 16-bit depth, LESS and LEQUAL, on small smooth triangles (most with a colour at 0 or
+ * 1, so that their spans clamp): drawn into an aligned colour buffer they take raster.c's halfword
+ * loops of the 32-bit cores (span565_small; test-halves runs this file in that build), into one at
+ * an odd address the byte-store loops, and the two images must be the same bytes. Each triangle is drawn twice, in other colours at the same
  * depths: LESS must keep the image of the first layer alone and LEQUAL give that of the second
  * alone (GL 1.5 section 4.1.5), and the two must differ. */
 #define R565_TRIS 48
 static unsigned char r565_color[W * H * 2 + 2];
 static uint16_t r565_depth[W * H];
+
+/* a colour channel: inside (0, 1), where the span needs no clamp, or at 0 or 1 (one in 12 each),
+ * where it does (the loops that clamp) */
+static double r565_channel(uint64_t *colours)
+{
+    uint64_t c = splitmix64(colours) % 1200;
+    return c < 100 ? 0.0 : c >= 1100 ? 1.0 : 0.05 + 0.9 * (double)(c - 100) / 1000;
+}
 
 static void r565_draw(int odd, lux_enum func, int layers, unsigned char *out)
 {
@@ -1976,9 +1984,7 @@ static void r565_draw(int odd, lux_enum func, int layers, unsigned char *out)
         for (int i = 0; i < R565_TRIS; i++) {
             double cx = (double)(splitmix64(&geometry) % (W * 16)) / 16, cy = (double)(splitmix64(&geometry) % (H * 16)) / 16;
             for (int k = 0; k < 3; k++) {
-                double r = 0.05 + 0.9 * (double)(splitmix64(&colours) % 1000) / 1000;
-                double g = 0.05 + 0.9 * (double)(splitmix64(&colours) % 1000) / 1000;
-                double b = 0.05 + 0.9 * (double)(splitmix64(&colours) % 1000) / 1000;
+                double r = r565_channel(&colours), g = r565_channel(&colours), b = r565_channel(&colours);
                 double x = cx + (double)(splitmix64(&geometry) % 160) / 16 - 5;
                 double y = cy + (double)(splitmix64(&geometry) % 160) / 16 - 5;
                 double z = (double)(splitmix64(&geometry) % 1600) / 1000 - 0.8;
