@@ -867,6 +867,53 @@ LUX__ALWAYS_INLINE int box_edges32(const lux__rtri *t, int x0, int y0, int32_t r
 #else
 #define SMALL_WIDTH 16
 #endif
+
+#if !NATIVE64
+/* The small box's rows by the kinds of its edges, on a 32-bit core (box_edges32's words): along a
+ * row a left edge's function (a > 0) only grows and the others' never do, so the first covered
+ * pixel is where the left edges have all turned non-negative (the others tested there once, at
+ * their value by one product: negative means the row is empty) and the run ends where one of the
+ * others turns negative. Each loop steps only the edges that can end it: the same pixels as
+ * small_rows' scan of all three (the same inequalities on the same integers), in fewer
+ * instructions. two_left: edges l0 and l1 are left edges and r0 the other; else l0 is the one left
+ * edge and r0, r1 the others (a triangle of positive area has one or two of each). */
+LUX__ALWAYS_INLINE void rows_by_kind(const span_ctx *s, int x0, int x1, int y0, int y1, const int32_t k[3],
+                                     const int32_t a[3], const int32_t b[3], int l0, int l1, int r0, int r1,
+                                     const int two_left)
+{
+    int32_t kl0 = k[l0], kl1 = k[l1], kr0 = k[r0], kr1 = k[r1];
+    const int32_t al0 = a[l0], al1 = a[l1], ar0 = a[r0], ar1 = a[r1];
+    const int32_t bl0 = b[l0], bl1 = b[l1], br0 = b[r0], br1 = b[r1];
+    for (int row = y0; row < y1; row++, kl0 += bl0, kl1 += bl1, kr0 += br0, kr1 += br1) {
+        int x = x0;
+        int32_t e0 = kl0, e1 = kl1;
+        if (two_left) {
+            while ((e0 | e1) < 0) {
+                if (++x == x1) goto next_row;
+                e0 += al0; e1 += al1;
+            }
+        } else {
+            while (e0 < 0) {
+                if (++x == x1) goto next_row;
+                e0 += al0;
+            }
+        }
+        {
+            const int32_t n = x - x0;
+            int32_t f0 = kr0 + ar0 * n, f1 = two_left ? 0 : kr1 + ar1 * n;
+            if ((f0 | f1) < 0) continue;
+            const int lo = x;
+            if (two_left) {
+                do { x++; f0 += ar0; } while (x < x1 && f0 >= 0);
+            } else {
+                do { x++; f0 += ar0; f1 += ar1; } while (x < x1 && (f0 | f1) >= 0);
+            }
+            s->draw(s, row, lo, x);
+        }
+    next_row:;
+    }
+}
+#endif
 LUX__INLINE_FAST void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, int y0, int y1)
 {
     /* per-pixel shading walks its (rare) triangles this way whatever their width; its varyings
@@ -920,6 +967,16 @@ LUX__INLINE_FAST void small_rows(const span_ctx *s, const lux__rtri *t, int x0, 
 #if !NATIVE64
     int32_t k32[3], a32[3], b32[3];
     if (x1 - x0 <= 32 && y1 - y0 <= 32 && box_edges32(t, x0, y0, k32, a32, b32)) {
+        if (!phong) {
+            /* which edges grow along a row (a > 0: left edges) and which do not */
+            int nl = (a32[0] > 0) + (a32[1] > 0) + (a32[2] > 0);
+            int i = a32[0] > 0 ? 0 : a32[1] > 0 ? 1 : 2; /* a left edge */
+            int j = i == 2 ? 0 : i + 1, m = j == 2 ? 0 : j + 1;
+            if (nl == 1) rows_by_kind(s, x0, x1, y0, y1, k32, a32, b32, i, i, j, m, 0);
+            else if (a32[j] > 0) rows_by_kind(s, x0, x1, y0, y1, k32, a32, b32, i, j, m, m, 1);
+            else rows_by_kind(s, x0, x1, y0, y1, k32, a32, b32, i, m, j, j, 1);
+            return;
+        }
         SMALL_ROWS(int32_t, k32, a32, b32);
         return;
     }
