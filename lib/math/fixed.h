@@ -310,18 +310,29 @@ static inline lux_fixed lux__fx_mul(lux_fixed a, lux_fixed b)
 #if defined(__GNUC__)
 __attribute__((noinline, unused))
 #endif
+/* (operands of 2048 and more: rare, so the plain 64-bit products, libgcc's, which take the least
+ * code) */
 static lux_fixed lux__fx_dot3_wide(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2, lux_fixed b2)
 {
-    int64_t hm = 0;
-    uint32_t l = 0;
-    lux__prods_add(&hm, &l, a0, b0, 2);
-    lux__prods_add(&hm, &l, a1, b1, 2);
-    lux__prods_add(&hm, &l, a2, b2, 2);
-    return lux__fx_sat64(hm + ((l + 0x2000u) >> 14));
+    int64_t p = ((int64_t)a0 * b0 >> 2) + ((int64_t)a1 * b1 >> 2) + ((int64_t)a2 * b2 >> 2);
+    return lux__fx_sat64((p + 0x2000) >> 14);
 }
+/* Operands under 2 in magnitude (unit vectors, colours: most of the lighting's dot products) in
+ * two products each: with b = bh 2^14 + bl (bl the low 14 bits), a bl is under 2^31 and a bh under
+ * 2^20, and floor(a b / 4) = a bh 2^12 + floor(a bl / 4). With H the sum of the a bh (under
+ * 3 2^20) and L that of the floors (under 3 2^29), the result floor((H 2^12 + L + 2^13) / 2^14) is
+ * (H >> 2) + (((H & 3) 2^12 + L + 2^13) >> 14), every term a 32-bit word. */
+#define LUX__FX_UNDER2(x) ((uint32_t)(x) + 0x20000u)
+#define LUX__FX_UNDER2_ALL(u) ((u) < 0x40000u)
 static inline lux_fixed lux__fx_dot3_halves(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
                                             lux_fixed b2)
 {
+    if (LUX__FX_UNDER2_ALL(LUX__FX_UNDER2(a0) | LUX__FX_UNDER2(b0) | LUX__FX_UNDER2(a1) | LUX__FX_UNDER2(b1) |
+                           LUX__FX_UNDER2(a2) | LUX__FX_UNDER2(b2))) {
+        int32_t hs = a0 * (b0 >> 14) + a1 * (b1 >> 14) + a2 * (b2 >> 14);
+        int32_t ls = ((a0 * (b0 & 0x3fff)) >> 2) + ((a1 * (b1 & 0x3fff)) >> 2) + ((a2 * (b2 & 0x3fff)) >> 2);
+        return (hs >> 2) + ((((hs & 3) << 12) + ls + 0x2000) >> 14);
+    }
     if (!LUX__FX_SMALL_ALL(LUX__FX_SMALL(a0) | LUX__FX_SMALL(b0) | LUX__FX_SMALL(a1) | LUX__FX_SMALL(b1) |
                            LUX__FX_SMALL(a2) | LUX__FX_SMALL(b2)))
         return lux__fx_dot3_wide(a0, b0, a1, b1, a2, b2);

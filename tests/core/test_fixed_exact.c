@@ -26,6 +26,8 @@ static const int32_t edges[] = {
     0, 1, -1, 2, -2, 3, 0x7fff, 0x8000, 0x8001, 0xffff, 0x10000, 0x10001, -0x7fff, -0x8000, -0x8001,
     -0xffff, -0x10000, -0x10001, 0x7fffffff, -0x7fffffff, (int32_t)0x80000000, 0x7fff0000, 0x7fff8000,
     0x40000000, -0x40000000, 0x12345678, -0x12345678, 0x0000ff00, 0x00ff00ff, (int32_t)0xb5050000 /* 46341 << 16 */, 181 * 65536,
+    /* the borders of dot3's two-product path (operands under 2^17) and of its 14-bit split */
+    0x1ffff, 0x20000, -0x1ffff, -0x20000, -0x20001, 0x3fff, 0x4000, -0x4000, -0x4001,
 };
 #define NEDGES (sizeof edges / sizeof edges[0])
 #define SAMPLES 2000000
@@ -82,6 +84,11 @@ static void test_dots(void **state)
         }
     for (long n = 0; n < SAMPLES / 2; n++) {
         for (int k = 0; k < 8; k++) v[k] = rnd32();
+        check_dots(v);
+    }
+    /* operands around 2 in magnitude, where dot3 takes two products each or leaves that path */
+    for (long n = 0; n < SAMPLES / 2; n++) {
+        for (int k = 0; k < 8; k++) v[k] = (int32_t)(rnd64() % (2 * 0x20002 + 1)) - 0x20002;
         check_dots(v);
     }
 }
