@@ -345,15 +345,14 @@ static uint32_t TAG(set_weights)(lux__rtri *t, const SCALAR *pw, const int16_t *
 static int TAG(sliver)(const lux__rtri *t, int64_t a2)
 {
     if (a2 <= 0) return 1;
-    /* window coordinates are clamped to +-2^23 sub-pixels (project), so differences fit 32 bits */
-    int32_t len = 0;
-    for (int i = 0; i < 3; i++) {
-        const lux__rvert *p = &t->v[i], *q = &t->v[i == 2 ? 0 : i + 1];
-        int32_t dx = q->x - p->x, dy = q->y - p->y;
-        dx = dx < 0 ? -dx : dx; dy = dy < 0 ? -dy : dy;
-        if (dx > len) len = dx;
-        if (dy > len) len = dy;
-    }
+    /* len, the largest |dx| or |dy| of an edge: every two corners of a triangle make an edge, so
+     * it is the larger side of the bounding box (window coordinates are clamped to +-2^23
+     * sub-pixels by project, so the sides fit 32 bits) */
+    int32_t x0 = t->v[0].x, x1 = t->v[1].x, x2 = t->v[2].x, y0 = t->v[0].y, y1 = t->v[1].y, y2 = t->v[2].y;
+    int32_t xlo = x0 < x1 ? x0 : x1, xhi = x0 < x1 ? x1 : x0, ylo = y0 < y1 ? y0 : y1, yhi = y0 < y1 ? y1 : y0;
+    xlo = x2 < xlo ? x2 : xlo; xhi = x2 > xhi ? x2 : xhi;
+    ylo = y2 < ylo ? y2 : ylo; yhi = y2 > yhi ? y2 : yhi;
+    int32_t len = xhi - xlo > yhi - ylo ? xhi - xlo : yhi - ylo;
     return a2 < len; /* height = a2 / |longest edge| <= a2 / len */
 }
 
