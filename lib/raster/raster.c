@@ -237,7 +237,15 @@ LUX__INLINE_FAST int64_t basis_term(int32_t delta, const recip *rc)
     if (delta == 0) return 0;
     uint32_t ad = (uint32_t)(delta < 0 ? -delta : delta); /* < 2^24 */
     /* r is at most 2^32: a 32 x 32 product (from halves on a Cortex-M0) or a shift */
-    uint64_t m = rc->r >> 32 ? (uint64_t)ad << 32 : lux__mulu32(ad, (uint32_t)rc->r); /* < 2^24 2^32 */
+    uint64_t m;
+#if LUX__MUL_HALVES
+    if (!(rc->r >> 32) && ad < 0x10000u) {
+        /* a delta under 256 pixels (a small triangle's): two 16 x 16 products, each under 2^32 */
+        const uint32_t r = (uint32_t)rc->r;
+        m = ((uint64_t)(ad * (r >> 16)) << 16) + ad * (r & 0xffffu);
+    } else
+#endif
+        m = rc->r >> 32 ? (uint64_t)ad << 32 : lux__mulu32(ad, (uint32_t)rc->r); /* < 2^24 2^32 */
     /* shift is 25 + sh >= -6 (area2 >= 1) and <= 41 (area2 < 2^48); m 2^6 < 2^62 */
     uint64_t u;
     int n = rc->shift;
