@@ -200,8 +200,10 @@ static lux_status fw_scene_frame(lux_context *ctx)
     lux_status status;
     fw_mark_begin();
     lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
-    lux_draw_elements(ctx, LUX_TRIANGLES, fw_mesh_triangle_count * 3, LUX_UNSIGNED_SHORT,
-                      fw_mesh_indices);
+    /* the mesh's index range is known, so the draw says it (GL 1.2's glDrawRangeElements) and
+     * lux does not search the 11,022 indices for it each frame */
+    lux_draw_range_elements(ctx, LUX_TRIANGLES, 0, (unsigned)fw_mesh_vertex_count - 1u,
+                            fw_mesh_triangle_count * 3, LUX_UNSIGNED_SHORT, fw_mesh_indices);
     status = lux_finish(ctx);
     fw_mark_end();
     return status;

@@ -1298,6 +1298,15 @@ static void TAG(assemble_triangles)(TAG(draw_job) *j, lux__sink *sink, const voi
     const TAG(lux__lit_vertex) *lit = j->lit;
     const TAG(lazy_lit) *lz = j->lz;
     const int32_t lo = j->lo;
+    if (j->checked && j->type == LUX_UNSIGNED_SHORT) { /* the caller's range: three compares a triangle */
+        const uint16_t *q = (const uint16_t *)ix + 3 * (size_t)k0;
+        const uint32_t n = (uint32_t)j->nverts;
+        for (int k = k0; k < k1; k++, q += 3) {
+            const uint32_t i0 = (uint32_t)(q[0] - lo), i1 = (uint32_t)(q[1] - lo), i2 = (uint32_t)(q[2] - lo);
+            if (i0 < n && i1 < n && i2 < n) TAG(triangle)(j->ctx, sink, &lit[i0], &lit[i1], &lit[i2], &lit[i2], lz);
+        }
+        return;
+    }
     if (j->checked) { /* the caller's range: one test a triangle, in a loop of its own */
         for (int k = k0; k < k1; k++) {
             if (k + 6 < k1 && j->type == LUX_UNSIGNED_INT) /* (as below) */

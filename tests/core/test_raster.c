@@ -1643,14 +1643,15 @@ static void test_draw_range_elements(void **state)
     static const lux_enum types[3] = {LUX_UNSIGNED_BYTE, LUX_UNSIGNED_SHORT, LUX_UNSIGNED_INT};
     const void *ptrs[3] = {idx8, gidx16, idx32};
     for (int with_work = 0; with_work < 2; with_work++) {
-        for (int pass = 0; pass < 5; pass++) {
+        for (int pass = 0; pass < 6; pass++) {
             /* pass 0: lux_draw_elements (the reference); 1-3: ranges holding every index; 4: one
-             * leaving out the largest */
-            static const int extra_end[5] = {0, 0, 0, 300, -1};
+             * leaving out the largest, 5: the smallest (the first corner of the first triangle) */
+            static const int extra_end[6] = {0, 0, 0, 300, -1, 0};
             for (int t = 0; t < 3; t++) {
                 lux_context *ctx = with_work ? lit_scene_work(work, sizeof work) : lit_scene();
                 lit_arrays(ctx, pos, nrm, col);
-                unsigned start = pass == 2 ? 0u : (unsigned)lo, end = (unsigned)(hi + extra_end[pass]);
+                unsigned start = pass == 2 ? 0u : pass == 5 ? (unsigned)lo + 1u : (unsigned)lo;
+                unsigned end = (unsigned)(hi + extra_end[pass]);
                 if (pass == 0) lux_draw_elements(ctx, LUX_TRIANGLES, gnidx, types[t], ptrs[t]);
                 else lux_draw_range_elements(ctx, LUX_TRIANGLES, start, end, gnidx, types[t], ptrs[t]);
                 lux_finish(ctx);
@@ -1666,10 +1667,11 @@ static void test_draw_range_elements(void **state)
                 } else if (with_work) {
                     memcpy(c1, tu_fb0.color.bytes, sizeof c1);
                     memcpy(d1, tu_fb0.depth, sizeof d1);
-                    /* the reference: the triangles without the largest index, drawn as elements */
+                    /* the reference: the triangles without the index left out, drawn as elements */
+                    const int out = pass == 4 ? hi : lo;
                     int n = 0;
                     for (int k = 0; k < gnidx; k += 3)
-                        if (gidx16[k] != hi && gidx16[k + 1] != hi && gidx16[k + 2] != hi) {
+                        if (gidx16[k] != out && gidx16[k + 1] != out && gidx16[k + 2] != out) {
                             memcpy(&inside[n], &gidx16[k], 3 * sizeof inside[0]);
                             n += 3;
                         }
@@ -1679,7 +1681,7 @@ static void test_draw_range_elements(void **state)
                     lux_draw_elements(ctx, LUX_TRIANGLES, n, LUX_UNSIGNED_SHORT, inside);
                     lux_finish(ctx);
                     compare_frames(what, c1, d1);
-                    if (!memcmp(c0, c1, sizeof c0)) fail_msg("%s: drew the triangles of the largest index", what);
+                    if (!memcmp(c0, c1, sizeof c0)) fail_msg("%s: drew the triangles of the index left out", what);
                 }
             }
         }
