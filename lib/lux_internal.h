@@ -145,7 +145,8 @@ static inline void lux__error(lux_context *ctx, lux_enum e)
     if ((ctx)->prim_mode) { lux__error((ctx), LUX_INVALID_OPERATION); return; } } while (0)
 
 /* frame.c: a finished triangle or a clear goes to the frame (raster now, or record into sink).
- * t may be the sink's next free record (lux__frame_slot): then recording copies nothing. */
+ * A triangle comes with its bounding box set and not empty (lux__raster_bbox or _of). t may be the
+ * sink's next free record (lux__frame_slot): then recording copies nothing. */
 void lux__frame_emit(lux_context *ctx, lux__sink *sink, lux__rtri *t);
 /* Where to build the next triangle for lux__frame_emit: in deferred mode the sink's next free
  * record, so that the record is written once, else (or when the sink is full) scratch. */

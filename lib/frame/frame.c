@@ -146,13 +146,12 @@ static void replay(const lux__target *target, const lux__rtri *t)
 
 typedef char lux__varyings_fit[(sizeof(lux__varyings) <= sizeof(lux__rtri)) ? 1 : -1];
 
-/* Whether a triangle record touches the frame and the viewport (computing its bounding box, cut
- * to the viewport when the record may reach past it, LUX__R_CUT: a triangle in the guard band, where
- * GL's clipping would have cut it off): a viewport may lie outside the frame, and what falls
- * outside is not recorded. */
+/* Whether a triangle record touches the frame and the viewport (its bounding box, which the
+ * pipeline has set, cut to the viewport when the record may reach past it, LUX__R_CUT: a triangle
+ * in the guard band, where GL's clipping would have cut it off): a viewport may lie outside the
+ * frame, and what falls outside is not recorded. */
 static int in_frame(const lux_context *ctx, lux__rtri *r)
 {
-    if (!lux__raster_bbox(r)) return 0;
     if (!(r->flags & LUX__R_CUT)) return r->bbox[0] < ctx->desc.width && r->bbox[1] < ctx->desc.height;
     const int *vp = ctx->viewport; /* x, y from the bottom, width, height (clamped by lux_viewport) */
     int x0 = vp[0], x1 = vp[0] + vp[2], y0 = ctx->desc.height - (vp[1] + vp[3]), y1 = ctx->desc.height - vp[1];

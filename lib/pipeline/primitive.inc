@@ -339,10 +339,11 @@ static uint32_t TAG(set_weights)(lux__rtri *t, const SCALAR *pw, const int16_t *
     return flags;
 }
 
-/* A triangle whose height is under one sub-pixel unit: degenerate at the precision of the snap.
- * Collinear vertices (zero area in object space, where GL draws nothing) snap independently and
- * may gain such a sliver of area, which would then hold the pixel centres on their line. */
-static int TAG(sliver)(const lux__rtri *t, int64_t a2)
+/* Whether a triangle is dropped before the frame: its height is under one sub-pixel unit
+ * (degenerate at the precision of the snap: collinear vertices, zero area in object space where GL
+ * draws nothing, snap independently and may gain such a sliver of area, which would then hold the
+ * pixel centres on their line), or its bounding box, set here, covers no pixel centre. */
+static int TAG(dropped)(lux__rtri *t, int64_t a2)
 {
     if (a2 <= 0) return 1;
     /* len, the largest |dx| or |dy| of an edge: every two corners of a triangle make an edge, so
@@ -353,7 +354,8 @@ static int TAG(sliver)(const lux__rtri *t, int64_t a2)
     xlo = x2 < xlo ? x2 : xlo; xhi = x2 > xhi ? x2 : xhi;
     ylo = y2 < ylo ? y2 : ylo; yhi = y2 > yhi ? y2 : yhi;
     int32_t len = xhi - xlo > yhi - ylo ? xhi - xlo : yhi - ylo;
-    return a2 < len; /* height = a2 / |longest edge| <= a2 / len */
+    if (a2 < len) return 1; /* height = a2 / |longest edge| <= a2 / len */
+    return !lux__raster_bbox_of(t, xlo, xhi, ylo, yhi);
 }
 
 /* A vertex's varyings for per-pixel shading, as S15.16 integers (the raster interpolates them). */
@@ -419,7 +421,7 @@ static void TAG(emit_polygon)(lux_context *ctx, lux__sink *sink, const lux__rver
         /* a triangle's doubled area, positive in the record's order: the polygon's own for one
          * triangle (emit_polygon's sum), else this fan triangle's */
         int64_t a2 = n == 3 ? (area < 0 ? -area : area) : lux__area2(&t->v[0], &t->v[1], &t->v[2]);
-        if (TAG(sliver)(t, a2)) continue; /* degenerate, or thinner than the snapping's precision */
+        if (TAG(dropped)(t, a2)) continue; /* degenerate, thinner than the snap's precision, or empty */
         t->flags = TAG(set_weights)(t, w, wf, i1, i2, flags, slack);
         if (!var) {
             lux__frame_emit(ctx, sink, t);

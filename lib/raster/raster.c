@@ -66,6 +66,11 @@ int lux__raster_bbox(lux__rtri *t)
         if (t->v[i].y < ymin) ymin = t->v[i].y;
         if (t->v[i].y > ymax) ymax = t->v[i].y;
     }
+    return lux__raster_bbox_of(t, xmin, xmax, ymin, ymax);
+}
+
+int lux__raster_bbox_of(lux__rtri *t, int32_t xmin, int32_t xmax, int32_t ymin, int32_t ymax)
+{
     /* pixel i is a candidate when its centre i*SUB + HALF lies in [min, max]; window coordinates
      * are within +-2^23 sub-pixels (pipeline's clamp), so a bias of 2^24 makes the floors shifts,
      * of values under 2^25 (32-bit words) */

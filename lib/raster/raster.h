@@ -75,6 +75,8 @@ typedef struct lux__target {
 
 /* Compute bbox (clamped to 0..LUX_MAX_SIZE) of a triangle record; returns 0 if it covers nothing. */
 int lux__raster_bbox(lux__rtri *t);
+/* The same from the extremes of its vertices' x and y, which a caller may have already */
+int lux__raster_bbox_of(lux__rtri *t, int32_t xmin, int32_t xmax, int32_t ymin, int32_t ymax);
 /* t[0]; for a LUX__R_PHONG record also t[1], its varyings (a lux__varyings in the record's bytes) */
 void lux__raster_triangle(const lux__target *target, const lux__rtri *t);
 /* The same in two steps, for a triangle drawn into several targets (bands): its set-up (planes,

@@ -38,6 +38,7 @@
 #define lux__wd_sincos_deg m0_wd_sincos_deg
 #define lux__fx_sincos_deg m0_fx_sincos_deg
 #define lux__raster_bbox m0_raster_bbox
+#define lux__raster_bbox_of m0_raster_bbox_of
 #define lux__raster_setup_size m0_raster_setup_size
 #define lux__raster_prepare m0_raster_prepare
 #define lux__raster_draw m0_raster_draw
@@ -59,6 +60,7 @@
 #undef lux__wd_sincos_deg
 #undef lux__fx_sincos_deg
 #undef lux__raster_bbox
+#undef lux__raster_bbox_of
 #undef lux__raster_setup_size
 #undef lux__raster_prepare
 #undef lux__raster_draw
