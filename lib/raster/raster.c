@@ -1175,13 +1175,15 @@ static void fill_pattern(uint8_t *d, size_t n, const pattern *pat)
     uint32_t *w = (uint32_t *)(void *)d;
     if (r.w[0] == r.w[1] && r.w[0] == r.w[2]) {
         /* a pattern of 4 bytes (RGBA8888, 32-bit depth) or 2 (RGB565, 16-bit depth): one word,
-         * by the host's vector stores where it has them, else four word stores a step */
+         * by the host's vector stores where it has them, else eight word stores a step, then
+         * four (a Cortex-M0 clears 307 KB a bunny frame: one loop test a 32 bytes, not two) */
         const uint32_t v = r.w[0];
         if (LUX__SPAN_SIMD_HOST) { /* the host's widest stores */
             size_t done = lux__fill32_simd(w, n / 4u, v);
             w += done;
             n -= 4u * done;
         }
+        for (; n >= 32u; n -= 32u, w += 8) { w[0] = v; w[1] = v; w[2] = v; w[3] = v; w[4] = v; w[5] = v; w[6] = v; w[7] = v; }
         for (; n >= 16u; n -= 16u, w += 4) { w[0] = v; w[1] = v; w[2] = v; w[3] = v; }
         for (; n >= 4u; n -= 4u) *w++ = v;
     } else {
