@@ -279,19 +279,19 @@ lux_fixed lux__fx_pow(lux_fixed x, lux_fixed s)
  * with the truncated degrees-to-radians product before it, measured up to 2.02 units of 2^-30). */
 static void sincos_q30(int64_t x, int64_t *s, int64_t *c)
 {
+    /* in Horner's form, sin x = x (1 - x^2 / (2 3) (1 - x^2 / (4 5) (1 - ...))) and cos x =
+     * 1 - x^2 / (1 2) (1 - x^2 / (3 4) (...)), innermost factor first (a loop: this runs when a
+     * matrix is built, and the unrolled 64-bit steps took 300 more bytes of the lighting core);
+     * the first step's (x2 one) >> 30 is x2 itself */
+    static const uint8_t ks[5] = {110, 72, 42, 20, 6}, kc[5] = {90, 56, 30, 12, 2};
     const int64_t one = (int64_t)1 << 30;
-    int64_t x2 = (x * x) >> 30;
-    int64_t ts = one - x2 / 110;
-    ts = one - ((x2 * ts) >> 30) / 72;
-    ts = one - ((x2 * ts) >> 30) / 42;
-    ts = one - ((x2 * ts) >> 30) / 20;
-    ts = one - ((x2 * ts) >> 30) / 6;
+    int64_t x2 = (x * x) >> 30, ts = one, tc = one;
+    for (int i = 0; i < 5; i++) {
+        ts = one - ((x2 * ts) >> 30) / ks[i];
+        tc = one - ((x2 * tc) >> 30) / kc[i];
+    }
     *s = (x * ts) >> 30;
-    int64_t tc = one - x2 / 90;
-    tc = one - ((x2 * tc) >> 30) / 56;
-    tc = one - ((x2 * tc) >> 30) / 30;
-    tc = one - ((x2 * tc) >> 30) / 12;
-    *c = one - ((x2 * tc) >> 30) / 2;
+    *c = tc;
 }
 
 void lux__wd_sincos_deg(lux_fixed degrees, lux__wide *s, lux__wide *c)
