@@ -291,8 +291,6 @@ static uint32_t TAG(set_weights)(lux__rtri *t, const SCALAR *pw, const int16_t *
         int32_t lo = t->v[0].c[k], hi = lo;
         for (int i = 1; i < 3; i++) { if (t->v[i].c[k] < lo) lo = t->v[i].c[k]; if (t->v[i].c[k] > hi) hi = t->v[i].c[k]; }
         if (hi - lo > range) range = hi - lo;
-        /* a channel equal at the three vertices has no gradient: exact, whatever its value */
-        if (hi != lo && (lo < 256 || hi > LUX__C_MAX - 256)) in_range = 0;
     }
     for (int i = 0; i < 3; i++) /* z in 2^20 .. LUX__Z_ONE - 2^20 */
         if (t->v[i].z - (1u << 20) > LUX__Z_ONE - (2u << 20)) in_range = 0;

@@ -1062,9 +1062,11 @@ LUX__INLINE_FAST int raster_prepare(const lux__target *target, const lux__rtri *
     s->perspective = !(t->flags & LUX__R_AFFINE) || (t->flags & LUX__R_PHONG);
     s->fast = (s->format == LUX_RGBA8888 || s->format == LUX_RGB565 || s->format == LUX_RGB565BE) &&
              !(t->flags & LUX__R_PHONG) && !s->dither && (!s->test || !target->depth || (s->write && (s->func == 1 || s->func == 3)));
-    /* whether the affine loops may skip the clamp (span_choose): the pipeline checked the vertex
-     * values once (set_weights, LUX__R_IN_RANGE) */
-    s->in_range = (t->flags & LUX__R_IN_RANGE) != 0;
+    /* whether the affine loops may skip the clamp (span_choose): the pipeline checked the
+     * vertices' depths (set_weights, LUX__R_IN_RANGE), and the colours' overshoot stays under half
+     * a level with a small basis or a box under 1024 pixels a side (raster.h) */
+    s->in_range = (t->flags & LUX__R_IN_RANGE) &&
+                  (b.small || (t->bbox[2] - t->bbox[0] <= 1024 && t->bbox[3] - t->bbox[1] <= 1024));
     if (s->perspective) {
         PLANE_WIDE(&s->q, t->v[0].q, t->v[1].q, t->v[2].q);
         PLANE_WIDE(&s->p1, 0, t->v[1].q, 0);

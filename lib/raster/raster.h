@@ -35,13 +35,22 @@ typedef struct lux__rvert {
 #define LUX__R_BACK 0x80u          /* per-pixel shading of a back face */
 #define LUX__R_FUNC_SHIFT 8        /* depth function - LUX_NEVER, 3 bits */
 #define LUX__R_CUT 0x800u          /* may reach past the viewport (guard band): the frame cuts its box */
-#define LUX__R_IN_RANGE 0x1000u    /* every varying colour channel within 1 .. 254 levels and depth
-                                      within 2^20 of its ends at the vertices (set_weights): affine
-                                      loops need no clamp (raster_prepare). Inside the triangle a
-                                      plane's value lies between its vertex values, off by the
-                                      rounding of its gradients: at most (|di| + |dr| + 1) / 2
-                                      units of 2^-16 level, under 1/4 level on an 8192-pixel
-                                      screen, so the margin of a level keeps it in range */
+#define LUX__R_IN_RANGE 0x1000u    /* depth within 2^20 of its ends at the vertices (set_weights): with
+                                      the colours (0 .. 255 levels at the vertices, as always) what
+                                      lets the affine loops skip the clamp (raster_prepare). Inside
+                                      the triangle a plane's value lies between its vertex values,
+                                      off by the rounding of its gradients. Each basis value
+                                      (raster.c) is off by at most 2^-30 of itself plus 2 units, so a
+                                      colour gradient (deltas under 2^24) by 2^25 (b 2^-30 + 2)
+                                      2^-30 plus its rounding: under 0.65 units of 2^-16 level a
+                                      pixel with a basis under 2^31 (basis_small; 0.16 level over
+                                      16384 pixels), under 8.6 for a triangle thinner than half a
+                                      pixel (b up to 2^38, the sliver test's limit; 0.27 level over
+                                      2048 pixels). An overshoot under half a level rounds to 0 or
+                                      255 as the clamp would (a value just below 0 wraps modulo 2^32
+                                      to under 2^15 once the rounding's 2^15 is added), so with a
+                                      small basis or a box under 1024 pixels a side no clamp is
+                                      needed; depth's margin dwarfs its error (1.5 units a pixel) */
 
 typedef struct lux__rtri {
     lux__rvert v[3];   /* with positive area in the y-down window (clockwise on screen) */

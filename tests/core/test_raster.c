@@ -1120,6 +1120,80 @@ static void test_primitive_types(void **state)
 
 /* ---- interpolation ------------------------------------------------------------------------------------ */
 
+/* Smooth triangles whose vertex colours sit at 0 and 255 levels (the affine span loops take them
+ * unclamped: raster.h's LUX__R_IN_RANGE says why an overshoot of the planes under half a level
+ * rounds as the clamp would): small ones, slivers under half a pixel thick (their gradients from
+ * large basis values), and ones with their corners on pixel centres (so that edges between two
+ * corners at 0 pass through centres, where the exact value is 0 and the planes' rounding may take
+ * it below). Every pixel the triangle covers (alpha 255 on a clear alpha of 0) must hold the colour
+ * interpolated in double precision at its centre within one level (corners on the 1/256-pixel
+ * grid, so lux snaps nothing). A value just below 0 that wrapped without the rounding's 2^15
+ * would show as 255. */
+static double extreme_channel(uint64_t *rng)
+{
+    uint64_t c = splitmix64(rng) % 4;
+    return c < 2 ? 0.0 : c == 2 ? 1.0 : (double)(splitmix64(rng) % 256) / 255;
+}
+
+static void test_affine_extremes(void **state)
+{
+    uint64_t rng = 0xe87;
+    int checked[3] = {0, 0, 0}, worst = 0;
+    static const char *const kinds[3] = {"small", "thin", "on centres"};
+    (void)state;
+    for (int n = 0; n < 900; n++) {
+        lux_context *ctx = win(&tu_fb0, W, H); /* clear colour 0, alpha 0 */
+        double x[3], y[3], c[3][3];
+        const int kind = n % 3;
+        for (int i = 0; i < 3; i++) {
+            x[i] = (double)(splitmix64(&rng) % (W * SUB)) / SUB;
+            y[i] = (double)(splitmix64(&rng) % (H * SUB)) / SUB;
+            if (kind == 2) { x[i] = floor(x[i] / 4) + 0.5; y[i] = floor(y[i] / 4) + 0.5; } /* within 8 px */
+        }
+        if (kind == 1) { /* the third corner within 0.4 pixel of the first edge's line */
+            double t = (double)(splitmix64(&rng) % 1001) / 1000, len = hypot(x[1] - x[0], y[1] - y[0]) + 1e-9;
+            double off = ((double)(splitmix64(&rng) % 801) / 1000 - 0.4);
+            x[2] = floor((x[0] + t * (x[1] - x[0]) - off * (y[1] - y[0]) / len) * SUB + 0.5) / SUB;
+            y[2] = floor((y[0] + t * (y[1] - y[0]) + off * (x[1] - x[0]) / len) * SUB + 0.5) / SUB;
+        }
+        lux_begin(ctx, LUX_TRIANGLES);
+        for (int i = 0; i < 3; i++) {
+            for (int k = 0; k < 3; k++) c[i][k] = extreme_channel(&rng);
+            lux_color4f(ctx, (float)c[i][0], (float)c[i][1], (float)c[i][2], 1);
+            lux_vertex2f(ctx, (float)x[i], (float)y[i]);
+        }
+        lux_end(ctx);
+        lux_finish(ctx);
+        assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+        double area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+        for (int py = 0; py < H; py++)
+            for (int px = 0; px < W; px++) {
+                const unsigned char *p = tu_px(&tu_fb0, px, py);
+                if (p[3] == 0) continue; /* not covered */
+                if (p[3] != 255 || area == 0)
+                    fail_msg("triangle %d (%s) pixel (%d,%d): alpha %d [%s]", n, kinds[kind], px, py, p[3], tu_numeric_label());
+                double cx = px + 0.5, cy = py + 0.5, l[3];
+                for (int i = 0; i < 3; i++) { /* the weight of vertex i */
+                    int j = (i + 1) % 3, k = (i + 2) % 3;
+                    l[i] = ((x[k] - x[j]) * (cy - y[j]) - (cx - x[j]) * (y[k] - y[j])) / area;
+                }
+                for (int k = 0; k < 3; k++) {
+                    double e = 255 * (l[0] * c[0][k] + l[1] * c[1][k] + l[2] * c[2][k]);
+                    int d = abs((int)p[k] - (int)floor(e + 0.5));
+                    if (d > worst) worst = d;
+                    if (d > 1)
+                        fail_msg("triangle %d (%s) pixel (%d,%d) channel %d: %d, expected %.3f levels [%s]", n,
+                                 kinds[kind], px, py, k, p[k], e, tu_numeric_label());
+                }
+                checked[kind]++;
+            }
+    }
+    if (checked[0] < 2000 || checked[1] < 50 || checked[2] < 1000)
+        fail_msg("only %d, %d and %d pixels checked [%s]", checked[0], checked[1], checked[2], tu_numeric_label());
+    print_message("affine extremes [%s]: %d, %d and %d pixels, worst %d level\n", tu_numeric_label(), checked[0],
+                  checked[1], checked[2], worst);
+}
+
 static void test_smooth_interpolation(void **state)
 {
     lux_context *ctx = win(&tu_fb0, W, H);
@@ -2039,6 +2113,7 @@ static const struct CMUnitTest tests[] = {
     T(test_culling),
     T(test_primitive_types),
     T(test_smooth_interpolation),
+    T(test_affine_extremes),
     T(test_perspective_interpolation),
     T(test_perspective_hint),
     T(test_hint_counts_in_steps),

@@ -124,17 +124,10 @@ static uint16_t colour(void)
     return (uint16_t)(c == 0 ? 0 : c == 1 ? LUX__C_MAX : c == 2 ? rnd(LUX__C_MAX + 1) : 256 + rnd(LUX__C_MAX - 511));
 }
 
-/* set_weights' LUX__R_IN_RANGE (primitive.inc), the promise the affine loops rely on */
+/* set_weights' LUX__R_IN_RANGE (primitive.inc), the depths' part of the promise the affine loops
+ * rely on (the colours' part holds for every triangle the raster's set-up lets through) */
 static uint32_t in_range(const lux__rtri *t)
 {
-    for (int k = 0; k < 4; k++) {
-        int lo = t->v[0].c[k], hi = lo;
-        for (int i = 1; i < 3; i++) {
-            if (t->v[i].c[k] < lo) lo = t->v[i].c[k];
-            if (t->v[i].c[k] > hi) hi = t->v[i].c[k];
-        }
-        if (hi != lo && (lo < 256 || hi > LUX__C_MAX - 256)) return 0;
-    }
     for (int i = 0; i < 3; i++)
         if (t->v[i].z - (1u << 20) > LUX__Z_ONE - (2u << 20)) return 0;
     return LUX__R_IN_RANGE;
