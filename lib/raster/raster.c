@@ -324,6 +324,16 @@ LUX__ALWAYS_INLINE uint32_t ref_offset(int64_t gx, int64_t gy, int32_t dx, int32
 #endif
 }
 
+/* ref_offset for gradients under 2^24 in magnitude (plane_color's): each product is under 2^31,
+ * and floor((a + b + HALF) / 2^8) = (a >> 8) + (b >> 8) + (((a & 255) + (b & 255) + HALF) >> 8),
+ * all in 32-bit words */
+LUX__ALWAYS_INLINE uint32_t ref_offset24(int32_t gx, int32_t gy, int32_t dx, int32_t dy)
+{
+    const int32_t a = gx * dx, b = gy * dy;
+    return (uint32_t)((a >> LUX_SUBPIXEL_BITS) + (b >> LUX_SUBPIXEL_BITS) +
+                      (((a & (LUX__SUB - 1)) + (b & (LUX__SUB - 1)) + HALF) >> LUX_SUBPIXEL_BITS));
+}
+
 /* d b for |d|, |b| < 2^31; a Cortex-M0 skips the product of a zero delta (the perspective weight
  * planes have one in each pair) */
 LUX__ALWAYS_INLINE int64_t mul_delta(int32_t d, int32_t b)
@@ -397,7 +407,7 @@ static void plane_color(plane *p, const basis *b, int32_t c0, int32_t c1, int32_
         int32_t gx = (px + (qx >> 16) + 32) >> 6, gy = (py + (qy >> 16) + 32) >> 6; /* under 2^24 */
         p->gx = (uint32_t)gx;
         p->gy = (uint32_t)gy;
-        p->ref = ((uint32_t)c0 << 8) + ref_offset(gx, gy, b->dx, b->dy);
+        p->ref = ((uint32_t)c0 << 8) + ref_offset24(gx, gy, b->dx, b->dy);
         return;
     }
 #endif

@@ -241,8 +241,24 @@ static void test_same_bytes(void **state)
         }
 }
 
+/* plane_color's ref_offset24 against the 64-bit sum it replaces, at every residue of the two
+ * products modulo 256 (where its carry is decided) and at the bounds: |g| < 2^24, d in -127 .. 128 */
+static void test_ref_offset24(void **state)
+{
+    (void)state;
+    for (long n = 0; n < 2000000; n++) {
+        int32_t gx = (int32_t)(splitmix64(&rng) % (1u << 25)) - (1 << 24) + 1;
+        int32_t gy = (int32_t)(splitmix64(&rng) % (1u << 25)) - (1 << 24) + 1;
+        if (n % 4 == 0) gx = (n & 8) ? (1 << 24) - 1 : -(1 << 24) + 1;
+        int32_t dx = (int32_t)(splitmix64(&rng) % 256) - 127, dy = (int32_t)(splitmix64(&rng) % 256) - 127;
+        uint32_t want = (uint32_t)(((int64_t)gx * dx + (int64_t)gy * dy + HALF) >> LUX_SUBPIXEL_BITS);
+        if (ref_offset24(gx, gy, dx, dy) != want)
+            fail_msg("ref_offset24(%d, %d, %d, %d) = %u, expected %u", gx, gy, dx, dy, ref_offset24(gx, gy, dx, dy), want);
+    }
+}
+
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(test_same_bytes)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(test_same_bytes), cmocka_unit_test(test_ref_offset24)};
     return cmocka_run_group_tests_name("raster, Cortex-M0 formulation against the host's", tests, NULL, NULL);
 }
