@@ -156,10 +156,10 @@ static int in_frame(const lux_context *ctx, lux__rtri *r)
     const int *vp = ctx->viewport; /* x, y from the bottom, width, height (clamped by lux_viewport) */
     int x0 = vp[0], x1 = vp[0] + vp[2], y0 = ctx->desc.height - (vp[1] + vp[3]), y1 = ctx->desc.height - vp[1];
     /* (the box starts at 0 or more, so only its ends can need a floor) */
-    if (r->bbox[0] < x0) r->bbox[0] = (int16_t)x0;
-    if (r->bbox[2] > x1) r->bbox[2] = (int16_t)(x1 < 0 ? 0 : x1);
-    if (r->bbox[1] < y0) r->bbox[1] = (int16_t)y0;
-    if (r->bbox[3] > y1) r->bbox[3] = (int16_t)(y1 < 0 ? 0 : y1);
+    if (r->bbox[0] < x0) r->bbox[0] = (uint16_t)x0;
+    if (r->bbox[2] > x1) r->bbox[2] = (uint16_t)(x1 < 0 ? 0 : x1);
+    if (r->bbox[1] < y0) r->bbox[1] = (uint16_t)y0;
+    if (r->bbox[3] > y1) r->bbox[3] = (uint16_t)(y1 < 0 ? 0 : y1);
     return r->bbox[0] < r->bbox[2] && r->bbox[1] < r->bbox[3] && r->bbox[0] < ctx->desc.width &&
            r->bbox[1] < ctx->desc.height;
 }

@@ -80,8 +80,8 @@ int lux__raster_bbox_of(lux__rtri *t, int32_t xmin, int32_t xmax, int32_t ymin, 
     int32_t y0 = ((ymin + bias - HALF + LUX__SUB - 1) >> LUX_SUBPIXEL_BITS) - bias_px;
     int32_t y1 = ((ymax + bias - HALF) >> LUX_SUBPIXEL_BITS) - bias_px + 1;
 #define CLAMP(v) ((v) < 0 ? 0 : (v) > LUX_MAX_SIZE ? LUX_MAX_SIZE : (v))
-    t->bbox[0] = (int16_t)CLAMP(x0); t->bbox[1] = (int16_t)CLAMP(y0);
-    t->bbox[2] = (int16_t)CLAMP(x1); t->bbox[3] = (int16_t)CLAMP(y1);
+    t->bbox[0] = (uint16_t)CLAMP(x0); t->bbox[1] = (uint16_t)CLAMP(y0);
+    t->bbox[2] = (uint16_t)CLAMP(x1); t->bbox[3] = (uint16_t)CLAMP(y1);
 #undef CLAMP
     return t->bbox[2] > t->bbox[0] && t->bbox[3] > t->bbox[1];
 }

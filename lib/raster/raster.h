@@ -55,7 +55,8 @@ typedef struct lux__rvert {
 typedef struct lux__rtri {
     lux__rvert v[3];   /* with positive area in the y-down window (clockwise on screen) */
     uint32_t flags;
-    int16_t bbox[4];   /* pixel bounds x0, y0, x1, y1 (exclusive ends), for binning */
+    uint16_t bbox[4];  /* pixel bounds x0, y0, x1, y1 (exclusive ends), 0 .. LUX_MAX_SIZE, for binning
+                          (unsigned: a Cortex-M0 loads a signed halfword by a register offset only) */
 } lux__rtri;
 
 /* Where the rasteriser may write: a rectangle of the frame and the buffers holding it. */
