@@ -253,8 +253,15 @@ int main(void)
     sizing.width = FW_WIDTH;
     sizing.height = FW_HEIGHT;
     sizing.band_rows = FW_BAND_ROWS;
+#ifdef FW_SCENE_RP2040
+    /* the variant that fits an RP2040's 264 KB with the rest of this firmware: records for
+     * FW_SCENE_RP2040 triangles, no room to light each vertex once (the draw then lights through the
+     * context's vertex cache); the same bytes */
+    need = lux_work_size(&sizing, (size_t)FW_SCENE_RP2040);
+#else
     need = lux_work_size(&sizing, (size_t)fw_mesh_triangle_count) +
            lux_draw_work_size(&sizing, (size_t)fw_mesh_vertex_count);
+#endif
     if (fw_scene_setup(&ctx, &hash, need) != 0)
         return 1;
     status = fw_scene_frame(ctx);
@@ -271,6 +278,12 @@ int main(void)
     fw_write_u32((uint32_t)lux_context_size());
     fw_write(" work=");
     fw_write_u32((uint32_t)need);
+    fw_write(" draw=");
+#ifdef FW_SCENE_RP2040
+    fw_write_u32(0u);
+#else
+    fw_write_u32((uint32_t)lux_draw_work_size(&sizing, (size_t)fw_mesh_vertex_count));
+#endif
     fw_write(" stack=");
     fw_write_u32(fw_stack_used());
     fw_write(" checksum=");

@@ -43,6 +43,8 @@ count "$build/cortex-m0plus/fw-bench.elf" "$work/bench-m0" cortex-m0plus
 for v in 0 1; do count "$build/cortex-m0plus/fw-scene_split$v.elf" "$work/split$v-m0" cortex-m0plus; done
 # and the frame drawn with lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT, LUX_FASTEST)
 count "$build/cortex-m0plus/fw-scene_fastest.elf" "$work/fastest-m0" cortex-m0plus
+# and the frame with a work area that fits an RP2040 (no room to light each vertex once)
+count "$build/cortex-m0plus/fw-scene_rp2040.elf" "$work/rp2040-m0" cortex-m0plus
 frame_m0=$(awk '$1 == "window" { print $2; exit }' "$work/scene-cortex-m0plus.cnt")
 # the per-address counts must add up to the window they split (the plugin's addrs= option)
 addrs_sum=$(awk '{ s += $2 } END { print s + 0 }' "$work/addrs-m0.txt")
@@ -155,6 +157,17 @@ fps=$(awk -v f="$frame_m0" 'BEGIN { printf "%.1f", 133e6 / f }')
 fps_cyc=$(awk -v f="$cycles_m0" 'BEGIN { printf "%.1f", 133e6 / f }')
 cpi=$(awk -v c="$cycles_m0" -v f="$frame_m0" 'BEGIN { printf "%.2f", c / f }')
 mips_frame=$(awk -v f="$frame_m0" 'BEGIN { printf "%.2f", f / 1e6 }')
+# the variant that fits an RP2040's SRAM (FW_SCENE_RP2040): the same bytes through the vertex cache
+rp_frame=$(awk '$1 == "window" { print $2; exit }' "$work/rp2040-m0.cnt")
+rp_work=$(field work "$work/rp2040-m0.txt")
+rp_stack=$(field stack "$work/rp2040-m0.txt")
+[ "$(field checksum "$work/rp2040-m0.txt")" = "$host_sum" ] ||
+  { echo "report.sh: the RP2040-sized frame's checksum is not the host's $host_sum" >&2; exit 1; }
+rp_ram=$(( ${context:-0} + ${rp_work:-0} + 15360 + ${rp_stack:-0} ))
+rp_fps=$(awk -v f="$rp_frame" 'BEGIN { printf "%.1f", 133e6 / f }')
+rp_ratio=$(awk -v r="$rp_frame" -v f="$frame_m0" 'BEGIN { printf "%.1f", r / f }')
+draw_work=$(field draw "$work/scene-cortex-m0plus.txt")
+lit_ram=$(( ${context:-0} + ${work_min:-0} + ${draw_work:-0} + 15360 + ${stack_meas:-0} ))
 split0=$(awk '$1 == "window" { print $2; exit }' "$work/split0-m0.cnt")
 split1=$(awk '$1 == "window" { print $2; exit }' "$work/split1-m0.cnt")
 for v in 0 1; do
@@ -272,14 +285,17 @@ $("${arm}nm" -A -S --size-sort "$build/cortex-m0plus/liblux.a" | awk "$HEXFN"'NF
 | stack used by the bunny firmware (painted at reset, measured after the frame) | $stack_meas |
 
 The firmware sizes the work area for every triangle of the mesh (3674), which is safe for any view,
-plus room to light each of the 1839 vertices once; the instruction counts below are for that
-configuration. The deferred mode records only the triangles left after culling and clipping: for
-this view $visible of them, so $work_min bytes suffice (found by \`fw-scene-worksearch\`, the
-smallest size that renders the same checksum; with it the draw has no room to light each vertex
-once and goes through the vertex cache instead, the same bytes for about twice the instructions).
-Total for this view with the smallest work area: context + work +
-bands + measured stack = $(( ${context:-0} + ${work_min:-0} + 15360 + ${stack_meas:-0} )) bytes, against the RP2040's 264 KB
-(270336 bytes) of SRAM.
+plus room to light each of the 1839 vertices once (\`lux_draw_work_size\`, $draw_work bytes); the
+instruction counts below are for that configuration. The deferred mode records only the triangles
+left after culling and clipping: for this view $visible of them, so $work_min bytes of records
+suffice (found by \`fw-scene-worksearch\`, the smallest size that renders the same checksum). The
+frame as counted thus needs at least context + records + vertices + bands + measured stack =
+$lit_ram bytes: **more than the RP2040's 264 KB (270336 bytes) of SRAM**. A work area that fits one
+(\`fw-scene_rp2040\`: records for 2048 triangles, $rp_work bytes, enough for any view of this closed
+mesh with its back faces culled; $rp_ram bytes in all) leaves no room to light each vertex once, and
+the draw lights through the context's small vertex cache instead: no lazy lighting, no culling
+ahead, and a vertex lit again for most of the triangles that share it (the mesh's index order has
+little locality). The same bytes take $rp_frame instructions there, $rp_ratio times as many.
 
 ## Stack depth (static, Cortex-M0+)
 
@@ -383,7 +399,9 @@ M0+ instructions take one cycle, but loads, stores, taken branches and calls tak
 frames are slower than this), one core, code running from RAM or XIP cache hits, the display transfer
 done by DMA in parallel:
 
-- bunny frame: $mips_frame million instructions, so about **$fps frames/s**;
+- bunny frame: $mips_frame million instructions, so about **$fps frames/s**, with the work area
+  above that does not fit an RP2040's SRAM; in one that fits, $rp_frame instructions, about
+  **$rp_fps frames/s** (see RAM);
 - the same frame with each instruction weighted by its Cortex-M0+ cycle count (the plugin's
   \`cycles=m0plus\` model: the timings of the Cortex-M0+ Technical Reference Manual with the
   single-cycle multiplier and zero-wait-state memory, taken branches seen as executed):
@@ -435,8 +453,10 @@ estimate above.
 
 A typical configuration, the one measured above (Cortex-M0+, fixed point, 320x240 RGB565 in bands
 of 12 rows, 16-bit depth, two lights): $m0_linked bytes of lux code; RAM: $context bytes of context,
-15360 bytes of band buffers and the work area, $work_min bytes for the bunny's $visible visible
-triangles (\`lux_work_size()\` gives it for any count), plus about $stack_meas bytes of stack.
+15360 bytes of band buffers, a work area of $work_min bytes of records for the bunny's $visible
+visible triangles (\`lux_work_size()\` gives it for any count) and $draw_work bytes to light each
+vertex once (\`lux_draw_work_size()\`), plus about $stack_meas bytes of stack: $lit_ram bytes. Without
+the room to light each vertex once the same frame costs $rp_ratio times the instructions (RAM).
 EOF
 } >"$tmp"
 mv "$tmp" "$outfile"

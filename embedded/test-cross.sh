@@ -49,6 +49,19 @@ for v in 0 1; do
     fail=1
   fi
 done
+# the frame with a work area that fits an RP2040 (no room to light each vertex once: the vertex
+# cache's path): the same bytes
+elf=$build/cortex-m0plus/fw-scene_rp2040.elf
+if [ -f "$elf" ]; then
+  if sh "$dir/run-qemu.sh" mps2-an385 "$elf" >"$out/rp2040.txt" 2>"$out/rp2040.err" &&
+     [ "$(checksum "$out/rp2040.txt")" = "$ref" ]; then
+    echo "test-cross: cortex-m0plus, work area that fits an RP2040 (vertex cache): checksum $ref"
+  else
+    cat "$out/rp2040.txt" "$out/rp2040.err" >&2
+    echo "test-cross: FAILED: the RP2040-sized Cortex-M0+ frame (fw-scene_rp2040) is not the host's $ref" >&2
+    fail=1
+  fi
+fi
 # the frame drawn with lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT, LUX_FASTEST): the host's bytes too,
 # and not the default's (the hint reaches the firmware's frame)
 elf=$build/cortex-m0plus/fw-scene_fastest.elf
