@@ -11,6 +11,9 @@
 
 #define LUX__MAGIC 0x6c757821u        /* "lux!": catches an uninitialised or foreign pointer */
 #define LUX__VCACHE_SIZE 32           /* draw_elements cache without work memory (power of two) */
+#define LUX__VCACHE_SLACK 32          /* records a borrowed vertex cache leaves before it: more than one
+                                         vertex can make (a quad's two triangles, each clipped into a fan
+                                         of up to 7, per-pixel shading's two records each) */
 #define LUX__TILE_ROWS 128            /* rows of a tile job when rendering with threads, at most */
 #define LUX__TILE_ROWS_MIN 16         /* and at least (each tile a triangle touches sets it up again) */
 /* lux_hint's bounds on the affine error, as log2 of 4 x the bound in 1/256 level (set_weights):

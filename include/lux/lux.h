@@ -373,7 +373,10 @@ size_t lux_work_size(const lux_desc *desc, size_t triangles);
  * while it runs, to transform and light each vertex once:
  * LUX_LIT_VERTEX_BYTES * vertices + 8 + 2 * LUX_RECORD_BYTES (the draw keeps one record spare in
  * front of its vertices, and the frame's clear takes one that a count of triangles leaves out).
- * Without that room the draw still works, through a vertex cache (same bytes, more lighting).
+ * Without that room the draw still works, through a vertex cache (same bytes, more lighting): a
+ * direct-mapped one in whatever work memory the records leave (up to 4096 vertices, halved
+ * whenever the records need its room, so it never costs a recorded triangle), else 32 entries in
+ * the context.
  * Built for a microcontroller (Arm's M profile, bare-metal RISC-V, Xtensa), such a draw on one
  * thread with face culling on lights a vertex only when the first triangle drawn with it needs it
  * (the same bytes; on a closed mesh about half of the vertices are never lit). */

@@ -1512,31 +1512,33 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
     if (ctx->dirty) TAG(validate)(ctx);
     lux__frame_settle(ctx); /* the last draw's parts, before this one records */
     if (TAG(draw_lit_once)(ctx, mode, first, counts, type, lists, drawcount, range)) return;
-    /* no work memory for the whole vertex range: stream through a direct-mapped vertex cache, the
-     * largest power of two (up to 4096 vertices) that the spare work memory holds beside the
-     * records, else the context's own 32 entries */
+    /* No work memory for the whole vertex range: stream through a direct-mapped vertex cache, in
+     * the spare work memory the largest power of two of entries (up to 4096) that it holds, else
+     * the context's own 32. The borrowed cache sits at the end of the work memory, slot s the s-th
+     * entry down from there, so that halving it keeps its lower slots where they are (an index's
+     * slot is idx mod size) and hands the upper half's memory to the records: whenever fewer than
+     * LUX__VCACHE_SLACK records are left before it, it halves (down to the context's cache), so the
+     * draw records as many triangles as it would without a cache (it borrowed room for every one
+     * before, and so got none in a work area sized for the visible triangles). */
     TAG(lux__state) *st = ST(ctx);
-    TAG(lux__lit_vertex) *cache = st->cache;
-    int32_t *tags = st->cache_tag;
-    int32_t mask = LUX__VCACHE_SIZE - 1;
-    int64_t ntris = 0;
-    for (int d = 0; d < drawcount; d++) ntris += TAG(prim_triangles)(mode, counts[d]);
-    for (int32_t size = 4096; size > LUX__VCACHE_SIZE; size /= 2) {
-        size_t bytes = (size_t)size * (sizeof(TAG(lux__lit_vertex)) + sizeof(int32_t));
-        uint8_t *mem = (uint8_t *)lux__work_borrow(ctx, bytes, (size_t)ntris);
+    TAG(vcache_entry) *top = NULL; /* borrowed: slot s is top[-1 - s] */
+    int32_t size = LUX__VCACHE_SIZE;
+    for (int32_t n = 4096; lists && n > LUX__VCACHE_SIZE; n /= 2) { /* (draw_arrays has no use for one) */
+        uint8_t *mem = (uint8_t *)lux__work_borrow(ctx, (size_t)n * sizeof(TAG(vcache_entry)), LUX__VCACHE_SLACK);
         if (mem) {
-            cache = (TAG(lux__lit_vertex) *)(void *)mem;
-            tags = (int32_t *)(void *)(mem + (size_t)size * sizeof(TAG(lux__lit_vertex)));
-            mask = size - 1;
+            top = (TAG(vcache_entry) *)(void *)mem + n;
+            size = n;
             break;
         }
     }
-    int borrowed = cache != st->cache;
     for (int d = 0; d < drawcount; d++) {
         const void *ix = lists ? lists[d] : NULL;
         ctx->prim_mode = mode;
         ctx->prim_count = 0;
-        for (int32_t i = 0; i <= mask; i++) tags[i] = -1;
+        for (int32_t i = 0; i < size; i++) {
+            if (top) top[-1 - i].tag = -1;
+            else st->cache_tag[i] = -1;
+        }
         for (int k = 0; k < counts[d]; k++) {
             int32_t idx = TAG(index_at)(type, ix, first, k);
             if (!ix) {
@@ -1545,15 +1547,28 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
                 TAG(assemble)(ctx, &lv);
                 continue;
             }
-            int32_t slot = idx & mask;
-            if (tags[slot] != idx) {
-                TAG(array_vertex)(ctx, idx, &cache[slot]);
-                tags[slot] = idx;
+            if (top && ctx->deferred && ctx->sink.cap - ctx->sink.count < LUX__VCACHE_SLACK) {
+                if (size / 2 > LUX__VCACHE_SIZE) { /* the same memory's top half: it fits */
+                    size /= 2;
+                    (void)lux__work_borrow(ctx, (size_t)size * sizeof(TAG(vcache_entry)), 0);
+                } else {
+                    lux__work_return(ctx);
+                    top = NULL;
+                    size = LUX__VCACHE_SIZE;
+                    for (int32_t i = 0; i < size; i++) st->cache_tag[i] = -1;
+                }
             }
-            TAG(assemble)(ctx, &cache[slot]);
+            int32_t slot = idx & (size - 1);
+            TAG(lux__lit_vertex) *v = top ? &top[-1 - slot].v : &st->cache[slot];
+            int32_t *tag = top ? &top[-1 - slot].tag : &st->cache_tag[slot];
+            if (*tag != idx) {
+                TAG(array_vertex)(ctx, idx, v);
+                *tag = idx;
+            }
+            TAG(assemble)(ctx, v);
         }
     }
-    if (borrowed) lux__work_return(ctx);
+    if (top) lux__work_return(ctx);
     ctx->prim_mode = 0;
     ctx->prim_count = 0;
 }

@@ -66,6 +66,12 @@ typedef struct TAG(lux__lit_vertex) {
     uint16_t back16[4];    /* the back colour, snapped */
 } TAG(lux__lit_vertex);
 
+/* An entry of a draw's vertex cache in borrowed work memory (lux__draw) */
+typedef struct TAG(vcache_entry) {
+    TAG(lux__lit_vertex) v;
+    int32_t tag;           /* the vertex index it holds, -1 for none */
+} TAG(vcache_entry);
+
 typedef struct TAG(lux__state) {
     MATRIX modelview[LUX_MAX_MODELVIEW_STACK_DEPTH];
     MATRIX projection[LUX_MAX_PROJECTION_STACK_DEPTH];

@@ -937,8 +937,61 @@ static void test_lazy_lighting(void **state)
     }
 }
 
+/* lazy_scene(v) in bands of 8 rows on one thread with room for `records` triangle records, and
+ * (vertex_room) to light each vertex once or not: without it the draws light through a vertex
+ * cache in the spare work memory, which halves whenever the records need its room. Returns
+ * lux_finish's status; the frame in color, the records it made in *made (the sink's count before
+ * lux_finish). */
+static lux_status render_records(int v, size_t records, int vertex_room, unsigned char *color, size_t *made)
+{
+    static uint32_t depth[BH * BW];
+    static assembly asm_rec;
+    lux_desc d = base_desc(LUX_RGBA8888, color, depth, &asm_rec);
+    d.band_rows = 8;
+    d.flush = flush_cb;
+    assembly_start(&asm_rec, LUX_RGBA8888, 8);
+    void *work = NULL;
+    lux_context *ctx =
+        open_with_work(&d, lux_work_size(&d, records) + (vertex_room ? lux_draw_work_size(&d, LZ_VERTS) : 0), &work);
+    lazy_scene(ctx, v);
+    *made = ctx->sink.count;
+    lux_status st = lux_finish(ctx);
+    if (st == LUX_OK) assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+    memcpy(color, asm_rec.frame, sizeof asm_rec.frame);
+    free(work);
+    return st;
+}
+
+/* A draw without room to light each vertex once borrows the spare work memory for its vertex cache
+ * and gives it back as the records need it: in a work area just large enough for the frame's
+ * records (the count the frame made with room to spare, plus the cache's LUX__VCACHE_SLACK of 32),
+ * the frame succeeds, and its bytes are those of lighting every vertex. A cache that kept its
+ * memory would leave too little for the records (LUX_ERR_WORK); one that did not leave it to them
+ * would overwrite them, or they it. */
+static void test_vertex_cache_yields(void **state)
+{
+    static unsigned char ref[BH * BW * 4], got[BH * BW * 4];
+    (void)state;
+    make_sphere();
+    for (int v = 0; v < 8; v += 5) {
+        render_lazy(v, 0, 0, 0, ref);
+        size_t made = 0, again = 0;
+        assert_int_equal(render_records(v, 65536, 0, got, &made), LUX_OK);
+        if (made < 100) fail_msg("variant %d: only %zu records", v, made);
+        lux_status st = render_records(v, made + 32, 0, got, &again);
+        if (st != LUX_OK || again != made)
+            fail_msg("variant %d: in room for %zu records the vertex cache's frame gave status %d, %zu records (%zu with "
+                     "room to spare) [%s]", v, made + 32, (int)st, again, made, tu_numeric_label());
+        for (int i = 0; i < BW * BH * 4; i++)
+            if (got[i] != ref[i])
+                fail_msg("variant %d, the vertex cache in %zu records' work memory: byte %d is 0x%02x, lighting every "
+                         "vertex gave 0x%02x [%s]", v, made + 32, i, got[i], ref[i], tu_numeric_label());
+    }
+}
+
 static const struct CMUnitTest tests[] = {
     T(test_lazy_lighting),
+    T(test_vertex_cache_yields),
     T(test_job_parts),
     T(test_tiles_many_records),
     T(test_tile_order),
