@@ -447,6 +447,8 @@ typedef struct TAG(lazy_lit) {
     TAG(lux__lit_vertex) *lit;
     int32_t lo; /* array index of lit[0] */
     int mode;   /* LAZY_* */
+    TAG(vcache_entry) *cache; /* lit == NULL: the draw's vertex cache (lux__draw), one past its top
+                                 entry; a vertex is the v of an entry, whose tag is its index */
 } TAG(lazy_lit);
 static void TAG(light_transformed)(const lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *v);
 #if S_IS_FIXED
@@ -462,6 +464,15 @@ static void TAG(light_on_demand)(const lux_context *ctx, const TAG(lazy_lit) *lz
                                  const TAG(lux__lit_vertex) *provoking)
 {
     const TAG(lux__lit_vertex) *v[4] = {a, b, c, provoking};
+    if (!lz->lit) { /* entries of the draw's vertex cache (its own, writable) */
+        for (int i = 0; i < 4; i++) {
+            if (!(v[i]->outcode & LUX__OUT_UNLIT)) continue;
+            TAG(vcache_entry) *e = lz->cache + ((const TAG(vcache_entry) *)(const void *)v[i] - lz->cache);
+            e->v.outcode = (uint16_t)(e->v.outcode & ~LUX__OUT_UNLIT);
+            TAG(light_transformed)(ctx, e->tag, &e->v);
+        }
+        return;
+    }
     for (int i = 0; i < 4; i++) {
         TAG(lux__lit_vertex) *mine = lz->lit + (v[i] - lz->lit); /* (the draw's own, writable) */
         if (!(mine->outcode & LUX__OUT_UNLIT)) continue;
@@ -1427,7 +1438,7 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
     if (!j.lit) return 0;
     j.ctx = ctx; j.mode = mode; j.type = type; j.counts = counts; j.lists = lists; j.drawcount = drawcount;
     j.first = first; j.lo = lo; j.nverts = (int)nverts; j.ntris = (int)ntris; j.checked = range != NULL;
-    TAG(lazy_lit) lazy = {j.lit, lo, LAZY_ON_DEMAND};
+    TAG(lazy_lit) lazy = {j.lit, lo, LAZY_ON_DEMAND, NULL};
     j.lz = NULL;
 #if S_IS_FIXED
     TAG(ahead) ah;
@@ -1531,6 +1542,10 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
             break;
         }
     }
+    /* lazy lighting (as draw_lit_once's) in the borrowed cache, for triangle lists: a missing vertex
+     * is transformed only, lit when a triangle drawn with it needs it (light_on_demand) */
+    const int lazy_on = ctx->lazy_lighting && (ctx->enabled & LUX__EN_LIGHTING) && (ctx->enabled & LUX__EN_CULL_FACE) &&
+                        !TAG(per_pixel)(ctx) && mode == LUX_TRIANGLES;
     for (int d = 0; d < drawcount; d++) {
         const void *ix = lists ? lists[d] : NULL;
         ctx->prim_mode = mode;
@@ -1539,7 +1554,40 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
             if (top) top[-1 - i].tag = -1;
             else st->cache_tag[i] = -1;
         }
-        for (int k = 0; k < counts[d]; k++) {
+        int k = 0;
+        if (lazy_on && ix) {
+            TAG(lazy_lit) lz = {NULL, 0, LAZY_ON_DEMAND, top};
+            for (; k + 2 < counts[d] && top; k += 3) {
+                if (ctx->deferred && ctx->sink.cap - ctx->sink.count < LUX__VCACHE_SLACK) {
+                    if (size / 2 <= LUX__VCACHE_SIZE) break; /* the rest through the context's cache */
+                    size /= 2;
+                    (void)lux__work_borrow(ctx, (size_t)size * sizeof(TAG(vcache_entry)), 0);
+                }
+                const int32_t i0 = TAG(index_at)(type, ix, first, k), i1 = TAG(index_at)(type, ix, first, k + 1),
+                              i2 = TAG(index_at)(type, ix, first, k + 2);
+                const int32_t s0 = i0 & (size - 1), s1 = i1 & (size - 1), s2 = i2 & (size - 1);
+                TAG(vcache_entry) *e0 = &top[-1 - s0], *e1 = &top[-1 - s1], *e2 = &top[-1 - s2];
+                if ((s0 == s1 && i0 != i1) || (s0 == s2 && i0 != i2) || (s1 == s2 && i1 != i2)) {
+                    /* two corners in one slot: this triangle through copies, lit as they come */
+                    TAG(lux__lit_vertex) lv[3];
+                    const int32_t id[3] = {i0, i1, i2};
+                    for (int i = 0; i < 3; i++) TAG(array_vertex)(ctx, id[i], &lv[i]);
+                    TAG(triangle)(ctx, &ctx->sink, &lv[0], &lv[1], &lv[2], &lv[2], NULL);
+                    continue;
+                }
+                if (e0->tag != i0) { TAG(transform_vertex)(ctx, i0, &e0->v); e0->tag = i0; }
+                if (e1->tag != i1) { TAG(transform_vertex)(ctx, i1, &e1->v); e1->tag = i1; }
+                if (e2->tag != i2) { TAG(transform_vertex)(ctx, i2, &e2->v); e2->tag = i2; }
+                TAG(triangle)(ctx, &ctx->sink, &e0->v, &e1->v, &e2->v, &e2->v, &lz);
+            }
+            if (k < counts[d] && top) { /* the context's cache for the rest */
+                lux__work_return(ctx);
+                top = NULL;
+                size = LUX__VCACHE_SIZE;
+                for (int32_t i = 0; i < size; i++) st->cache_tag[i] = -1;
+            }
+        }
+        for (; k < counts[d]; k++) {
             int32_t idx = TAG(index_at)(type, ix, first, k);
             if (!ix) {
                 TAG(lux__lit_vertex) lv;

@@ -787,6 +787,11 @@ static float lz_pos[LZ_VERTS][3], lz_nrm[LZ_VERTS][3];
 static uint8_t lz_col[LZ_VERTS][4];
 static uint16_t lz_tri[LZ_SEG * LZ_RING * 6];
 static uint32_t lz_quad[LZ_SEG * LZ_RING * 4];
+/* the same sphere with its vertices shuffled, so that a triangle's corners lie far apart in the
+ * arrays: they share slots of a small vertex cache */
+static float lz_ppos[LZ_VERTS][3], lz_pnrm[LZ_VERTS][3];
+static uint8_t lz_pcol[LZ_VERTS][4];
+static uint16_t lz_ptri[LZ_SEG * LZ_RING * 6];
 
 static void make_sphere(void)
 {
@@ -808,12 +813,26 @@ static void make_sphere(void)
             lz_tri[t++] = (uint16_t)a, lz_tri[t++] = (uint16_t)d, lz_tri[t++] = (uint16_t)c;
             lz_quad[q++] = (uint32_t)a, lz_quad[q++] = (uint32_t)d, lz_quad[q++] = (uint32_t)c, lz_quad[q++] = (uint32_t)b;
         }
+    static int perm[LZ_VERTS];
+    for (int v = 0; v < LZ_VERTS; v++) perm[v] = v;
+    for (int v = LZ_VERTS - 1; v > 0; v--) { /* Fisher-Yates */
+        int w = (int)(splitmix64(&seed) % (uint64_t)(v + 1)), x = perm[v];
+        perm[v] = perm[w];
+        perm[w] = x;
+    }
+    for (int v = 0; v < LZ_VERTS; v++) {
+        memcpy(lz_ppos[perm[v]], lz_pos[v], sizeof lz_ppos[0]);
+        memcpy(lz_pnrm[perm[v]], lz_nrm[v], sizeof lz_pnrm[0]);
+        memcpy(lz_pcol[perm[v]], lz_col[v], sizeof lz_pcol[0]);
+    }
+    for (int i = 0; i < t; i++) lz_ptri[i] = (uint16_t)perm[lz_tri[i]];
 }
 
 /* Variant v: bit 0 two-sided lighting with front faces culled (the inside shows), bit 1 flat
  * shading of quads (a quad's provoking vertex is its last, outside its first triangle), bit 2 the
  * sphere through the near plane (clipped triangles); colour material in half of them. Each draws
- * the sphere as a triangle list, a range of it, two lists at once, and (bit 1) as quads. */
+ * the sphere as a triangle list, a range of it, two lists at once, with its vertices shuffled, and
+ * (bit 1) as quads. */
 static void lazy_scene(lux_context *ctx, int v)
 {
     static const float l0[4] = {0.3f, 0.8f, 0.6f, 0}, l1[4] = {-1.5f, 0.5f, 1.0f, 1}, spec[4] = {0.7f, 0.6f, 0.5f, 1};
@@ -851,6 +870,14 @@ static void lazy_scene(lux_context *ctx, int v)
     const int counts[2] = {half, ntri - half};
     const void *lists[2] = {lz_tri + half, lz_tri};
     lux_multi_draw_elements(ctx, LUX_TRIANGLES, counts, LUX_UNSIGNED_SHORT, lists, 2);
+    lux_translatef(ctx, 0.3f, -0.6f, 0.2f);
+    lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, lz_ppos);
+    lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, lz_pnrm);
+    lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, lz_pcol);
+    lux_draw_elements(ctx, LUX_TRIANGLES, ntri, LUX_UNSIGNED_SHORT, lz_ptri);
+    lux_vertex_pointer(ctx, 3, LUX_FLOAT_TYPE, 0, lz_pos);
+    lux_normal_pointer(ctx, LUX_FLOAT_TYPE, 0, lz_nrm);
+    lux_color_pointer(ctx, 4, LUX_UNSIGNED_BYTE, 0, lz_col);
     if (v & 2) {
         lux_translatef(ctx, 0.4f, 0.5f, 0.3f);
         lux_draw_elements(ctx, LUX_QUADS, (int)(sizeof lz_quad / sizeof lz_quad[0]), LUX_UNSIGNED_INT, lz_quad);
@@ -942,7 +969,7 @@ static void test_lazy_lighting(void **state)
  * cache in the spare work memory, which halves whenever the records need its room. Returns
  * lux_finish's status; the frame in color, the records it made in *made (the sink's count before
  * lux_finish). */
-static lux_status render_records(int v, size_t records, int vertex_room, unsigned char *color, size_t *made)
+static lux_status render_records(int v, size_t records, int vertex_room, int lazy, unsigned char *color, size_t *made)
 {
     static uint32_t depth[BH * BW];
     static assembly asm_rec;
@@ -953,6 +980,7 @@ static lux_status render_records(int v, size_t records, int vertex_room, unsigne
     void *work = NULL;
     lux_context *ctx =
         open_with_work(&d, lux_work_size(&d, records) + (vertex_room ? lux_draw_work_size(&d, LZ_VERTS) : 0), &work);
+    ctx->lazy_lighting = lazy;
     lazy_scene(ctx, v);
     *made = ctx->sink.count;
     lux_status st = lux_finish(ctx);
@@ -965,27 +993,36 @@ static lux_status render_records(int v, size_t records, int vertex_room, unsigne
 /* A draw without room to light each vertex once borrows the spare work memory for its vertex cache
  * and gives it back as the records need it: in a work area just large enough for the frame's
  * records (the count the frame made with room to spare, plus the cache's LUX__VCACHE_SLACK of 32),
- * the frame succeeds, and its bytes are those of lighting every vertex. A cache that kept its
- * memory would leave too little for the records (LUX_ERR_WORK); one that did not leave it to them
- * would overwrite them, or they it. */
+ * the frame succeeds, and its bytes are those of lighting every vertex, with lazy lighting (the
+ * cache's triangle lists light a vertex when a drawn triangle needs it) and without, for every
+ * variant of the scene. A cache that kept its memory would leave too little for the records
+ * (LUX_ERR_WORK); one that did not leave it to them would overwrite them, or they it. */
 static void test_vertex_cache_yields(void **state)
 {
     static unsigned char ref[BH * BW * 4], got[BH * BW * 4];
     (void)state;
     make_sphere();
-    for (int v = 0; v < 8; v += 5) {
+    for (int v = 0; v < 8; v++) {
         render_lazy(v, 0, 0, 0, ref);
-        size_t made = 0, again = 0;
-        assert_int_equal(render_records(v, 65536, 0, got, &made), LUX_OK);
-        if (made < 100) fail_msg("variant %d: only %zu records", v, made);
-        lux_status st = render_records(v, made + 32, 0, got, &again);
-        if (st != LUX_OK || again != made)
-            fail_msg("variant %d: in room for %zu records the vertex cache's frame gave status %d, %zu records (%zu with "
-                     "room to spare) [%s]", v, made + 32, (int)st, again, made, tu_numeric_label());
-        for (int i = 0; i < BW * BH * 4; i++)
-            if (got[i] != ref[i])
-                fail_msg("variant %d, the vertex cache in %zu records' work memory: byte %d is 0x%02x, lighting every "
-                         "vertex gave 0x%02x [%s]", v, made + 32, i, got[i], ref[i], tu_numeric_label());
+        for (int lazy = 0; lazy < 2; lazy++) {
+            size_t made = 0, again = 0;
+            assert_int_equal(render_records(v, 65536, 0, lazy, got, &made), LUX_OK);
+            if (made < 100) fail_msg("variant %d: only %zu records", v, made);
+            /* room for the records alone (the cache ends in the context's 32 entries), and for 200 more
+             * (it ends at 128 entries, where the shuffled sphere's corners share slots) */
+            for (size_t extra = 32; extra <= 232; extra += 200) {
+                lux_status st = render_records(v, made + extra, 0, lazy, got, &again);
+                if (st != LUX_OK || again != made)
+                    fail_msg("variant %d, lazy %d: in room for %zu records the vertex cache's frame gave status %d, %zu "
+                             "records (%zu with room to spare) [%s]", v, lazy, made + extra, (int)st, again, made,
+                             tu_numeric_label());
+                for (int i = 0; i < BW * BH * 4; i++)
+                    if (got[i] != ref[i])
+                        fail_msg("variant %d, lazy %d, the vertex cache in %zu records' work memory: byte %d is 0x%02x, "
+                                 "lighting every vertex gave 0x%02x [%s]", v, lazy, made + extra, i, got[i], ref[i],
+                                 tu_numeric_label());
+            }
+        }
     }
 }
 
