@@ -294,9 +294,9 @@ $lit_ram bytes: **more than the RP2040's 264 KB (270336 bytes) of SRAM**. A work
 (\`fw-scene_rp2040\`: records for 2048 triangles, $rp_work bytes, enough for any view of this closed
 mesh with its back faces culled; $rp_ram bytes in all) leaves no room to light each vertex once, and
 the draw lights through a vertex cache in the work memory the records leave instead (halved as
-they need it): lazily (a vertex lit when a drawn triangle needs it), but with no culling ahead,
-and a vertex transformed again whenever the cache lost it (the mesh's index order has little
-locality). The same bytes take $rp_frame instructions there,
+they need it): lazily and culling ahead as above, but a vertex placed (and, if a drawn triangle
+needs it, transformed and lit) again whenever the cache lost it: the mesh's index order has little
+locality. The same bytes take $rp_frame instructions there,
 $rp_ratio times as many.
 
 ## Stack depth (static, Cortex-M0+)

@@ -1084,6 +1084,14 @@ static void TAG(transform_ahead)(lux_context *ctx, const TAG(lazy_lit) *lz, cons
                                  const TAG(lux__lit_vertex) *provoking)
 {
     const TAG(lux__lit_vertex) *v[4] = {a, b, c, provoking};
+    if (!lz->lit) { /* entries of the draw's vertex cache (lux__draw) */
+        for (int i = 0; i < 4; i++) {
+            if (!(v[i]->outcode & LUX__OUT_AHEAD)) continue;
+            TAG(vcache_entry) *e = lz->cache + ((const TAG(vcache_entry) *)(const void *)v[i] - lz->cache);
+            TAG(transform_vertex)(ctx, e->tag, &e->v);
+        }
+        return;
+    }
     for (int i = 0; i < 4; i++) {
         TAG(lux__lit_vertex) *mine = lz->lit + (v[i] - lz->lit); /* (the draw's own, writable) */
         if (!(mine->outcode & LUX__OUT_AHEAD)) continue;
@@ -1557,6 +1565,19 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
         int k = 0;
         if (lazy_on && ix) {
             TAG(lazy_lit) lz = {NULL, 0, LAZY_ON_DEMAND, top};
+#if S_IS_FIXED
+            /* culling ahead too: a missing corner gets its rough position only, and triangle()
+             * transforms the corners of a triangle it does not cull ahead (transform_ahead) */
+            TAG(ahead) ah;
+            const int ahead = TAG(ahead_setup)(ctx, &ah);
+#define CACHE_FILL(e, i)                                                                      \
+    do {                                                                                      \
+        if (ahead) TAG(ahead_vertex)(ctx, &ah, i, &(e)->v);                                   \
+        else TAG(transform_vertex)(ctx, i, &(e)->v);                                          \
+    } while (0)
+#else
+#define CACHE_FILL(e, i) TAG(transform_vertex)(ctx, i, &(e)->v)
+#endif
             for (; k + 2 < counts[d] && top; k += 3) {
                 if (ctx->deferred && ctx->sink.cap - ctx->sink.count < LUX__VCACHE_SLACK) {
                     if (size / 2 <= LUX__VCACHE_SIZE) break; /* the rest through the context's cache */
@@ -1575,11 +1596,12 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
                     TAG(triangle)(ctx, &ctx->sink, &lv[0], &lv[1], &lv[2], &lv[2], NULL);
                     continue;
                 }
-                if (e0->tag != i0) { TAG(transform_vertex)(ctx, i0, &e0->v); e0->tag = i0; }
-                if (e1->tag != i1) { TAG(transform_vertex)(ctx, i1, &e1->v); e1->tag = i1; }
-                if (e2->tag != i2) { TAG(transform_vertex)(ctx, i2, &e2->v); e2->tag = i2; }
+                if (e0->tag != i0) { CACHE_FILL(e0, i0); e0->tag = i0; }
+                if (e1->tag != i1) { CACHE_FILL(e1, i1); e1->tag = i1; }
+                if (e2->tag != i2) { CACHE_FILL(e2, i2); e2->tag = i2; }
                 TAG(triangle)(ctx, &ctx->sink, &e0->v, &e1->v, &e2->v, &e2->v, &lz);
             }
+#undef CACHE_FILL
             if (k < counts[d] && top) { /* the context's cache for the rest */
                 lux__work_return(ctx);
                 top = NULL;
