@@ -255,8 +255,8 @@ int main(void)
     sizing.band_rows = FW_BAND_ROWS;
 #ifdef FW_SCENE_RP2040
     /* the variant that fits an RP2040's 264 KB with the rest of this firmware: records for
-     * FW_SCENE_RP2040 triangles, no room to light each vertex once (the draw then lights through the
-     * context's vertex cache); the same bytes */
+     * FW_SCENE_RP2040 triangles, no room to light each vertex once (the draw then lights through a
+     * vertex cache in the work memory the records leave); the same bytes */
     need = lux_work_size(&sizing, (size_t)FW_SCENE_RP2040);
 #else
     need = lux_work_size(&sizing, (size_t)fw_mesh_triangle_count) +

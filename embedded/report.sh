@@ -164,6 +164,7 @@ rp_stack=$(field stack "$work/rp2040-m0.txt")
 [ "$(field checksum "$work/rp2040-m0.txt")" = "$host_sum" ] ||
   { echo "report.sh: the RP2040-sized frame's checksum is not the host's $host_sum" >&2; exit 1; }
 rp_ram=$(( ${context:-0} + ${rp_work:-0} + 15360 + ${rp_stack:-0} ))
+rp_tris=$(( (${rp_work:-16} - 16) / 84 )) # (lux_work_size's formula, <lux/lux.h>)
 rp_fps=$(awk -v f="$rp_frame" 'BEGIN { printf "%.1f", 133e6 / f }')
 rp_ratio=$(awk -v r="$rp_frame" -v f="$frame_m0" 'BEGIN { printf "%.1f", r / f }')
 draw_work=$(field draw "$work/scene-cortex-m0plus.txt")
@@ -291,8 +292,9 @@ left after culling and clipping: for this view $visible of them, so $work_min by
 suffice (found by \`fw-scene-worksearch\`, the smallest size that renders the same checksum). The
 frame as counted thus needs at least context + records + vertices + bands + measured stack =
 $lit_ram bytes: **more than the RP2040's 264 KB (270336 bytes) of SRAM**. A work area that fits one
-(\`fw-scene_rp2040\`: records for 2048 triangles, $rp_work bytes, enough for any view of this closed
-mesh with its back faces culled; $rp_ram bytes in all) leaves no room to light each vertex once, and
+(\`fw-scene_rp2040\`: records for $rp_tris triangles, $rp_work bytes: $(( rp_tris * 100 / 3674 ))% of the mesh's, where a
+view of this closed mesh with its back faces culled draws about half; $rp_ram bytes in all,
+$(( 270336 - rp_ram )) bytes left for the application) leaves no room to light each vertex once, and
 the draw lights through a vertex cache in the work memory the records leave instead (halved as
 they need it): lazily and culling ahead as above, but a vertex placed (and, if a drawn triangle
 needs it, transformed and lit) again whenever the cache lost it: the mesh's index order has little

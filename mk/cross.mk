@@ -103,11 +103,11 @@ $(BUILD)/cortex-m0plus/embedded/fw_scene_fastest.o: embedded/fw_scene.c embedded
 	@mkdir -p $(dir $@)
 	$(Q)$(CROSS_PREFIX_cortex-m0plus)gcc $(CROSS_ARCH_cortex-m0plus) $(CROSS_CFLAGS) $(CROSS_FW_INC) -DFW_SCENE_HINT=LUX_FASTEST -c $< -o $@
 FW_SPLIT_ELFS += $(BUILD)/cortex-m0plus/fw-scene_fastest.elf
-# and the variant whose RAM fits an RP2040 (FW_SCENE_RP2040: records for 2048 triangles, no room to
-# light each vertex once)
+# and the variant whose RAM fits an RP2040 (FW_SCENE_RP2040: records for 2600 triangles, 218 KB,
+# the rest of its 264 KB but some 23 KB; no room to light each vertex once)
 $(BUILD)/cortex-m0plus/embedded/fw_scene_rp2040.o: embedded/fw_scene.c embedded/fw.h embedded/fw_mesh.h include/lux/lux.h
 	@mkdir -p $(dir $@)
-	$(Q)$(CROSS_PREFIX_cortex-m0plus)gcc $(CROSS_ARCH_cortex-m0plus) $(CROSS_CFLAGS) $(CROSS_FW_INC) -DFW_SCENE_RP2040=2048 -c $< -o $@
+	$(Q)$(CROSS_PREFIX_cortex-m0plus)gcc $(CROSS_ARCH_cortex-m0plus) $(CROSS_CFLAGS) $(CROSS_FW_INC) -DFW_SCENE_RP2040=2600 -c $< -o $@
 FW_SPLIT_ELFS += $(BUILD)/cortex-m0plus/fw-scene_rp2040.elf
 
 # The RISC-V startup file needs Zicsr (see above).
