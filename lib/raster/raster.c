@@ -324,6 +324,7 @@ LUX__ALWAYS_INLINE uint32_t ref_offset(int64_t gx, int64_t gy, int32_t dx, int32
 #endif
 }
 
+#if LUX__MUL_HALVES
 /* ref_offset for gradients under 2^24 in magnitude (plane_color's): each product is under 2^31,
  * and floor((a + b + HALF) / 2^8) = (a >> 8) + (b >> 8) + (((a & 255) + (b & 255) + HALF) >> 8),
  * all in 32-bit words */
@@ -333,6 +334,7 @@ LUX__ALWAYS_INLINE uint32_t ref_offset24(int32_t gx, int32_t gy, int32_t dx, int
     return (uint32_t)((a >> LUX_SUBPIXEL_BITS) + (b >> LUX_SUBPIXEL_BITS) +
                       (((a & (LUX__SUB - 1)) + (b & (LUX__SUB - 1)) + HALF) >> LUX_SUBPIXEL_BITS));
 }
+#endif
 
 /* d b for |d|, |b| < 2^31; a Cortex-M0 skips the product of a zero delta (the perspective weight
  * planes have one in each pair) */
