@@ -288,6 +288,15 @@ static int basis_small(const basis *b)
            b->by2 > -m;
 }
 
+/* Whether a basis value reached BASIS_LIMIT (a sliver thinner than the pipeline's sliver test lets
+ * through: its gradients may be far off, so its colours need the clamp) */
+static int basis_clamped(const basis *b)
+{
+    const int64_t m = BASIS_LIMIT;
+    return b->bx1 >= m || b->bx1 <= -m || b->bx2 >= m || b->bx2 <= -m || b->by1 >= m || b->by1 <= -m || b->by2 >= m ||
+           b->by2 <= -m;
+}
+
 LUX__INLINE_FAST void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
 {
     const lux__rvert *v = t->v;
@@ -1077,8 +1086,8 @@ LUX__INLINE_FAST int raster_prepare(const lux__target *target, const lux__rtri *
     /* whether the affine loops may skip the clamp (span_choose): the pipeline checked the
      * vertices' depths (set_weights, LUX__R_IN_RANGE), and the colours' overshoot stays under half
      * a level with a small basis or a box under 1024 pixels a side (raster.h) */
-    s->in_range = (t->flags & LUX__R_IN_RANGE) &&
-                  (b.small || (t->bbox[2] - t->bbox[0] <= 1024 && t->bbox[3] - t->bbox[1] <= 1024));
+    s->in_range = (t->flags & LUX__R_IN_RANGE) && (b.small || (t->bbox[2] - t->bbox[0] <= 1024 &&
+                                                               t->bbox[3] - t->bbox[1] <= 1024 && !basis_clamped(&b)));
     if (s->perspective) {
         PLANE_WIDE(&s->q, t->v[0].q, t->v[1].q, t->v[2].q);
         PLANE_WIDE(&s->p1, 0, t->v[1].q, 0);

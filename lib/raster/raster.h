@@ -49,8 +49,10 @@ typedef struct lux__rvert {
                                       2048 pixels). An overshoot under half a level rounds to 0 or
                                       255 as the clamp would (a value just below 0 wraps modulo 2^32
                                       to under 2^15 once the rounding's 2^15 is added), so with a
-                                      small basis or a box under 1024 pixels a side no clamp is
-                                      needed; depth's margin dwarfs its error (1.5 units a pixel) */
+                                      small basis, or a box under 1024 pixels a side and no basis
+                                      value at its limit (2^38: a sliver that the pipeline drops,
+                                      but the raster does not rely on that), no clamp is needed;
+                                      depth's margin dwarfs its error (1.5 units a pixel) */
 
 typedef struct lux__rtri {
     lux__rvert v[3];   /* with positive area in the y-down window (clockwise on screen) */

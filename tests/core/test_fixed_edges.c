@@ -17,19 +17,7 @@
 
 /* ---- the Armv6-M formulation of lib/math, renamed so it links beside the host's ------------- */
 #define LUX__MUL_HALVES 1
-#define lux__divisor_init m0_divisor_init
-#define lux__udiv64_by m0_udiv64_by
-#define lux__fx_div m0_fx_div
-#define lux__fx_muldiv m0_fx_muldiv
-#define lux__isqrt64 m0_isqrt64
-#define lux__fx_rsqrt_q32 m0_fx_rsqrt_q32
-#define lux__fx_sqrt m0_fx_sqrt
-#define lux__fx_rsqrt m0_fx_rsqrt
-#define lux__fx_pow m0_fx_pow
-#define lux__fx_sincos_deg m0_fx_sincos_deg
-#define lux__fx_length3 m0_fx_length3
-#define lux__fx_normalize3 m0_fx_normalize3
-#define lux__wd_sincos_deg m0_wd_sincos_deg
+#include "m0_fixed_names.h"
 #define lux__mx_set_column m0_mx_set_column
 #define lux__mx_from_wide m0_mx_from_wide
 #define lux__mx_from_fixed m0_mx_from_fixed
@@ -48,19 +36,9 @@
 #include "math/fixed_matrix.c"
 #include "math/fixed_tables.c"
 #include "math/convert.h"
-#undef lux__divisor_init
-#undef lux__udiv64_by
-#undef lux__fx_div
-#undef lux__fx_muldiv
-#undef lux__isqrt64
-#undef lux__fx_rsqrt_q32
-#undef lux__fx_sqrt
-#undef lux__fx_rsqrt
-#undef lux__fx_pow
-#undef lux__fx_sincos_deg
-#undef lux__fx_length3
-#undef lux__fx_normalize3
-#undef lux__wd_sincos_deg
+#define M0_FIXED_UNNAME
+#include "m0_fixed_names.h"
+#undef M0_FIXED_UNNAME
 #undef lux__mx_set_column
 #undef lux__mx_from_wide
 #undef lux__mx_from_fixed
