@@ -8,7 +8,8 @@
 #                           fuzz replays under it (any report fails)
 #   make test-valgrind      lux-render under valgrind memcheck on example and conformance scenes
 #   make test-fuzz          the libFuzzer targets (clang) on their regressions, then each for
-#                           FUZZ_CI_SECONDS (20 s each, 60 s in all)
+#                           FUZZ_CI_SECONDS (20 s each, 60 s in all); then fuzz_raster and
+#                           fuzz_scene so again in the Cortex-M0 build (FUZZ_M0=1, 40 s)
 #   make fuzz FUZZ_SECONDS=600   a longer run of each fuzzer (corpus kept in $(BUILD)/fuzz/corpus);
 #                           FUZZ_RECOVER=1 lists every undefined-behaviour site instead of stopping
 #   make sanitize-survey    every distinct undefined-behaviour site the tests and regressions reach
@@ -186,9 +187,13 @@ test-valgrind: $(LUX_RENDER_BIN)
 # FUZZ_RECOVER=1: a separate build where UndefinedBehaviorSanitizer reports and goes on (each source
 # location once), so that one run lists every undefined-behaviour site it reaches
 # ($(BUILD)/fuzz-recover/TARGET-ub.txt) instead of stopping at the first.
-FUZZ_BUILD := $(BUILD)/fuzz$(if $(FUZZ_RECOVER),-recover)
+# FUZZ_M0=1: the core built with the Cortex-M0 formulations, as test-halves builds it (the raster's
+# 32-bit paths, products from halves, lazy lighting and culling ahead, the borrowed vertex cache's
+# lazy path), which a host build never takes; test-fuzz runs fuzz_raster and fuzz_scene so too.
+FUZZ_M0_DEFS := -DLUX__MUL_HALVES=1 -DNATIVE64=0 -DLUX__LAZY_LIGHTING=1 -DLUX_NO_SIMD
+FUZZ_BUILD := $(BUILD)/fuzz$(if $(FUZZ_RECOVER),-recover)$(if $(FUZZ_M0),-m0)
 FUZZ_FLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined \
-        $(if $(FUZZ_RECOVER),-fsanitize-recover=undefined,-fno-sanitize-recover=all)
+        $(if $(FUZZ_RECOVER),-fsanitize-recover=undefined,-fno-sanitize-recover=all) $(if $(FUZZ_M0),$(FUZZ_M0_DEFS))
 FUZZ_CI_SECONDS ?= 20
 FUZZ_SECONDS ?= 600
 FUZZ_JOBS ?= 1
@@ -224,6 +229,7 @@ endef
 test-fuzz: fuzz-build
 	$(call FUZZ_RUN,$(FUZZ_CI_SECONDS))
 	@echo "test-fuzz: $(FUZZ_TARGETS) ran $(FUZZ_CI_SECONDS) s each without a crash"
+	$(Q)$(if $(FUZZ_M0),,$(MAKE) --no-print-directory FUZZ_M0=1 FUZZ_TARGETS="fuzz_raster fuzz_scene" test-fuzz)
 
 fuzz: fuzz-build
 	$(call FUZZ_RUN,$(FUZZ_SECONDS))
