@@ -305,17 +305,22 @@ static inline lux_fixed lux__fx_mul(lux_fixed a, lux_fixed b)
  * product >> 2 is H 2^30 + M 2^14 + (L >> 2), and four L >> 2 plus 2^13 stay under 2^32. */
 /* (kept apart from dot4 with a zero fourth term: 0.5% fewer Cortex-M0 instructions per bunny
  * frame and 200 bytes less) */
-/* the 64-bit form, apart (never inlined), so that the common 32-bit path of dot3_halves keeps its
- * registers: with it inline gcc -Os splits every operand before the test and spills */
-#if defined(__GNUC__)
-__attribute__((noinline, unused))
-#endif
-/* (operands of 2048 and more: rare, so the plain 64-bit products, libgcc's, which take the least
- * code) */
-static lux_fixed lux__fx_dot3_wide(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2, lux_fixed b2)
+/* the plain 64-bit form (one instruction a product where the core has it) */
+static inline lux_fixed lux__fx_dot3_64(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
+                                        lux_fixed b2)
 {
     int64_t p = ((int64_t)a0 * b0 >> 2) + ((int64_t)a1 * b1 >> 2) + ((int64_t)a2 * b2 >> 2);
     return lux__fx_sat64((p + 0x2000) >> 14);
+}
+/* dot3_halves' fallback for operands of 2048 and more (rare): the plain form, libgcc's products on
+ * a Cortex-M0, which take the least code; apart (never inlined), so that dot3_halves' common paths
+ * keep their registers (with it inline gcc -Os splits every operand before the test and spills) */
+#if defined(__GNUC__)
+__attribute__((noinline, unused))
+#endif
+static lux_fixed lux__fx_dot3_wide(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2, lux_fixed b2)
+{
+    return lux__fx_dot3_64(a0, b0, a1, b1, a2, b2);
 }
 /* Operands under 2 in magnitude (unit vectors, colours: most of the lighting's dot products) in
  * two products each: with b = bh 2^14 + bl (bl the low 14 bits), a bl is under 2^31 and a bh under
@@ -371,8 +376,7 @@ static inline lux_fixed lux__fx_dot3(lux_fixed a0, lux_fixed b0, lux_fixed a1, l
 #if LUX__MUL_HALVES
     return lux__fx_dot3_halves(a0, b0, a1, b1, a2, b2);
 #else
-    int64_t p = ((int64_t)a0 * b0 >> 2) + ((int64_t)a1 * b1 >> 2) + ((int64_t)a2 * b2 >> 2);
-    return lux__fx_sat64((p + 0x2000) >> 14);
+    return lux__fx_dot3_64(a0, b0, a1, b1, a2, b2);
 #endif
 }
 

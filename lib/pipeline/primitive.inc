@@ -451,6 +451,11 @@ typedef struct TAG(lazy_lit) {
                                  entry; a vertex is the v of an entry, whose tag is its index */
 } TAG(lazy_lit);
 static void TAG(light_transformed)(const lux_context *ctx, int32_t i, TAG(lux__lit_vertex) *v);
+/* The cache entry (the draw's own, writable) whose vertex v is, when lz is a vertex cache's */
+static inline TAG(vcache_entry) *TAG(cache_entry)(const TAG(lazy_lit) *lz, const TAG(lux__lit_vertex) *v)
+{
+    return lz->cache + ((const TAG(vcache_entry) *)(const void *)v - lz->cache);
+}
 #if S_IS_FIXED
 static int TAG(ahead_culled)(const lux_context *ctx, const TAG(lux__lit_vertex) *a, const TAG(lux__lit_vertex) *b,
                              const TAG(lux__lit_vertex) *c);
@@ -464,10 +469,10 @@ static void TAG(light_on_demand)(const lux_context *ctx, const TAG(lazy_lit) *lz
                                  const TAG(lux__lit_vertex) *provoking)
 {
     const TAG(lux__lit_vertex) *v[4] = {a, b, c, provoking};
-    if (!lz->lit) { /* entries of the draw's vertex cache (its own, writable) */
+    if (!lz->lit) { /* entries of the draw's vertex cache */
         for (int i = 0; i < 4; i++) {
             if (!(v[i]->outcode & LUX__OUT_UNLIT)) continue;
-            TAG(vcache_entry) *e = lz->cache + ((const TAG(vcache_entry) *)(const void *)v[i] - lz->cache);
+            TAG(vcache_entry) *e = TAG(cache_entry)(lz, v[i]);
             e->v.outcode = (uint16_t)(e->v.outcode & ~LUX__OUT_UNLIT);
             TAG(light_transformed)(ctx, e->tag, &e->v);
         }
@@ -1087,7 +1092,7 @@ static void TAG(transform_ahead)(lux_context *ctx, const TAG(lazy_lit) *lz, cons
     if (!lz->lit) { /* entries of the draw's vertex cache (lux__draw) */
         for (int i = 0; i < 4; i++) {
             if (!(v[i]->outcode & LUX__OUT_AHEAD)) continue;
-            TAG(vcache_entry) *e = lz->cache + ((const TAG(vcache_entry) *)(const void *)v[i] - lz->cache);
+            TAG(vcache_entry) *e = TAG(cache_entry)(lz, v[i]);
             TAG(transform_vertex)(ctx, e->tag, &e->v);
         }
         return;
@@ -1523,6 +1528,23 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
     return 1;
 }
 
+/* lux__draw's borrowed vertex cache (top, size) when fewer than LUX__VCACHE_SLACK records' room is
+ * left in front of it: the same memory's top half (its lower slots stay where they are), or, below
+ * twice the context's cache, the context's cache with its tags emptied (top NULL) */
+static void TAG(vcache_yield)(lux_context *ctx, TAG(vcache_entry) **top, int32_t *size)
+{
+    if (*size / 2 > LUX__VCACHE_SIZE) {
+        *size /= 2;
+        (void)lux__work_borrow(ctx, (size_t)*size * sizeof(TAG(vcache_entry)), 0); /* (it fits) */
+        return;
+    }
+    lux__work_return(ctx);
+    *top = NULL;
+    *size = LUX__VCACHE_SIZE;
+    for (int32_t i = 0; i < LUX__VCACHE_SIZE; i++) ST(ctx)->cache_tag[i] = -1;
+}
+#define VCACHE_CROWDED(ctx, top) ((top) && (ctx)->deferred && (ctx)->sink.cap - (ctx)->sink.count < LUX__VCACHE_SLACK)
+
 /* Arguments are checked by the entry points (api/context.c). lists == NULL: one list of `counts[0]`
  * consecutive vertices from `first` (draw_arrays). */
 void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
@@ -1578,12 +1600,9 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
 #else
 #define CACHE_FILL(e, i) TAG(transform_vertex)(ctx, i, &(e)->v)
 #endif
-            for (; k + 2 < counts[d] && top; k += 3) {
-                if (ctx->deferred && ctx->sink.cap - ctx->sink.count < LUX__VCACHE_SLACK) {
-                    if (size / 2 <= LUX__VCACHE_SIZE) break; /* the rest through the context's cache */
-                    size /= 2;
-                    (void)lux__work_borrow(ctx, (size_t)size * sizeof(TAG(vcache_entry)), 0);
-                }
+            for (; k + 2 < counts[d]; k += 3) {
+                if (VCACHE_CROWDED(ctx, top)) TAG(vcache_yield)(ctx, &top, &size);
+                if (!top) break; /* the rest through the context's cache */
                 const int32_t i0 = TAG(index_at)(type, ix, first, k), i1 = TAG(index_at)(type, ix, first, k + 1),
                               i2 = TAG(index_at)(type, ix, first, k + 2);
                 const int32_t s0 = i0 & (size - 1), s1 = i1 & (size - 1), s2 = i2 & (size - 1);
@@ -1602,12 +1621,6 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
                 TAG(triangle)(ctx, &ctx->sink, &e0->v, &e1->v, &e2->v, &e2->v, &lz);
             }
 #undef CACHE_FILL
-            if (k < counts[d] && top) { /* the context's cache for the rest */
-                lux__work_return(ctx);
-                top = NULL;
-                size = LUX__VCACHE_SIZE;
-                for (int32_t i = 0; i < size; i++) st->cache_tag[i] = -1;
-            }
         }
         for (; k < counts[d]; k++) {
             int32_t idx = TAG(index_at)(type, ix, first, k);
@@ -1617,17 +1630,7 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
                 TAG(assemble)(ctx, &lv);
                 continue;
             }
-            if (top && ctx->deferred && ctx->sink.cap - ctx->sink.count < LUX__VCACHE_SLACK) {
-                if (size / 2 > LUX__VCACHE_SIZE) { /* the same memory's top half: it fits */
-                    size /= 2;
-                    (void)lux__work_borrow(ctx, (size_t)size * sizeof(TAG(vcache_entry)), 0);
-                } else {
-                    lux__work_return(ctx);
-                    top = NULL;
-                    size = LUX__VCACHE_SIZE;
-                    for (int32_t i = 0; i < size; i++) st->cache_tag[i] = -1;
-                }
-            }
+            if (VCACHE_CROWDED(ctx, top)) TAG(vcache_yield)(ctx, &top, &size);
             int32_t slot = idx & (size - 1);
             TAG(lux__lit_vertex) *v = top ? &top[-1 - slot].v : &st->cache[slot];
             int32_t *tag = top ? &top[-1 - slot].tag : &st->cache_tag[slot];
@@ -1642,3 +1645,4 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
     ctx->prim_mode = 0;
     ctx->prim_count = 0;
 }
+#undef VCACHE_CROWDED

@@ -175,7 +175,7 @@ typedef struct plane {
  * Colour deltas are below 2^24 (255 levels in 2^-16), so a basis value up to 2^38 keeps d * basis in
  * 63 bits; only slivers far thinner than a pixel reach that clamp (their colours are clamped to
  * range on output). Depth and perspective weights (deltas up to 2^30) use the basis when it is
- * below 2^31 (basis_small), else the exact division of plane_setup_exact. */
+ * below 2^31 (b.small), else the exact division of plane_setup_exact. */
 #define BASIS_BITS 30
 #define BASIS_LIMIT ((int64_t)1 << 38)
 /* The basis is delta 2^38 / area2 for four coordinate deltas: one reciprocal of the area serves
@@ -195,7 +195,7 @@ typedef struct recip {
 
 typedef struct basis {
     int64_t bx1, bx2, by1, by2;
-    int small;        /* basis_small: each of the four fits 32 bits */
+    int small;        /* each of the four within +-2^31 (basis_within) */
     int32_t i_ref, r_ref;
     int32_t dx, dy;   /* centre of the reference pixel minus vertex 0, sub-pixels: -127..128 */
     recip rc;
@@ -277,24 +277,16 @@ LUX__INLINE_FAST int64_t basis_term(int32_t delta, const recip *rc)
     return delta < 0 ? -b : b;
 }
 
-/* Whether every basis value is below 2^31, so that deltas up to 2^30 (depth, perspective weights)
- * times the basis stay in 63 bits: the triangle is more than about half a pixel thick. Then those
- * planes need no division of their own; their gradients are off by at most 1.5 units instead of
- * 0.5 (2^-30 of the depth range per pixel). */
-static int basis_small(const basis *b)
+/* Whether every basis value lies strictly within +-m. Below 2^31 (basis_small), deltas up to 2^30
+ * (depth, perspective weights) times the basis stay in 63 bits: the triangle is more than about
+ * half a pixel thick. Then those planes need no division of their own; their gradients are off by
+ * at most 1.5 units instead of 0.5 (2^-30 of the depth range per pixel). One at BASIS_LIMIT
+ * belongs to a sliver thinner than the pipeline's sliver test lets through: its gradients may be
+ * far off, so its colours need the clamp (raster_prepare). */
+static int basis_within(const basis *b, int64_t m)
 {
-    const int64_t m = (int64_t)1 << 31;
     return b->bx1 < m && b->bx1 > -m && b->bx2 < m && b->bx2 > -m && b->by1 < m && b->by1 > -m && b->by2 < m &&
            b->by2 > -m;
-}
-
-/* Whether a basis value reached BASIS_LIMIT (a sliver thinner than the pipeline's sliver test lets
- * through: its gradients may be far off, so its colours need the clamp) */
-static int basis_clamped(const basis *b)
-{
-    const int64_t m = BASIS_LIMIT;
-    return b->bx1 >= m || b->bx1 <= -m || b->bx2 >= m || b->bx2 <= -m || b->by1 >= m || b->by1 <= -m || b->by2 >= m ||
-           b->by2 <= -m;
 }
 
 LUX__INLINE_FAST void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
@@ -306,7 +298,7 @@ LUX__INLINE_FAST void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
     b->bx2 = basis_term(v[1].y - v[0].y, &b->rc);
     b->by1 = basis_term(v[1].x - v[0].x, &b->rc);
     b->by2 = basis_term(v[2].x - v[0].x, &b->rc);
-    b->small = basis_small(b);
+    b->small = basis_within(b, (int64_t)1 << 31);
     /* floor division by SUB as an arithmetic shift (as fixed.h, every supported compiler) */
     b->i_ref = v[0].x >> LUX_SUBPIXEL_BITS;
     b->r_ref = v[0].y >> LUX_SUBPIXEL_BITS;
@@ -357,7 +349,7 @@ LUX__ALWAYS_INLINE int64_t mul_delta(int32_t d, int32_t b)
 
 /* A plane through values up to 2^30 (depth, perspective weights) by its own two divisions:
  * d (2^30) times a coordinate difference (2^23) times SUB (2^8) stays below 2^62. Only for slivers
- * (see basis_small): the others take the basis too. */
+ * (see basis_within): the others take the basis too. */
 static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int64_t area2, int32_t a0, int32_t a1,
                               int32_t a2)
 {
@@ -1087,7 +1079,7 @@ LUX__INLINE_FAST int raster_prepare(const lux__target *target, const lux__rtri *
      * vertices' depths (set_weights, LUX__R_IN_RANGE), and the colours' overshoot stays under half
      * a level with a small basis or a box under 1024 pixels a side (raster.h) */
     s->in_range = (t->flags & LUX__R_IN_RANGE) && (b.small || (t->bbox[2] - t->bbox[0] <= 1024 &&
-                                                               t->bbox[3] - t->bbox[1] <= 1024 && !basis_clamped(&b)));
+                                                               t->bbox[3] - t->bbox[1] <= 1024 && basis_within(&b, BASIS_LIMIT)));
     if (s->perspective) {
         PLANE_WIDE(&s->q, t->v[0].q, t->v[1].q, t->v[2].q);
         PLANE_WIDE(&s->p1, 0, t->v[1].q, 0);

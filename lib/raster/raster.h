@@ -43,7 +43,7 @@ typedef struct lux__rvert {
                                       (raster.c) is off by at most 2^-30 of itself plus 2 units, so a
                                       colour gradient (deltas under 2^24) by 2^25 (b 2^-30 + 2)
                                       2^-30 plus its rounding: under 0.65 units of 2^-16 level a
-                                      pixel with a basis under 2^31 (basis_small; 0.16 level over
+                                      pixel with a basis under 2^31 (a small basis; 0.16 level over
                                       16384 pixels), under 8.6 for a triangle thinner than half a
                                       pixel (b up to 2^38, the sliver test's limit; 0.27 level over
                                       2048 pixels). An overshoot under half a level rounds to 0 or

@@ -57,6 +57,14 @@ static void flush_cb(void *user, const lux_band *band)
  * too few vertices and the strip's ends would come out wrong. */
 #define LONG_QUADS 8
 #define LONG_REPEAT 8400 /* even: the strip's winding continues as without it */
+/* The first byte at which two RGBA8888 frames of BW x BH differ, or -1 */
+static int first_difference(const unsigned char *got, const unsigned char *ref)
+{
+    for (int i = 0; i < BW * BH * 4; i++)
+        if (got[i] != ref[i]) return i;
+    return -1;
+}
+
 static int long_list;
 
 static int draw_long_list(lux_context *ctx, float y)
@@ -696,10 +704,10 @@ static int render_dense(int threads, size_t work_size, const unsigned char *ref)
     if (st == LUX_ERR_WORK) return -1;
     assert_int_equal(st, LUX_OK);
     assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
-    for (int i = 0; i < BW * BH * 4; i++)
-        if (color[i] != ref[i])
-            fail_msg("%d threads, %zu bytes of work memory: byte %d is 0x%02x, immediate mode's 0x%02x [%s]", threads,
-                     work_size, i, color[i], ref[i], tu_numeric_label());
+    int i = first_difference(color, ref);
+    if (i >= 0)
+        fail_msg("%d threads, %zu bytes of work memory: byte %d is 0x%02x, immediate mode's 0x%02x [%s]", threads,
+                 work_size, i, color[i], ref[i], tu_numeric_label());
     return batches;
 }
 
@@ -955,11 +963,11 @@ static void test_lazy_lighting(void **state)
         for (size_t r = 0; r < sizeof runs / sizeof runs[0]; r++) {
             int t = runs[r].threads;
             render_lazy(v, t, runs[r].bands, runs[r].lazy, got);
-            for (int i = 0; i < BW * BH * 4; i++)
-                if (got[i] != ref[i])
-                    fail_msg("variant %d, %d threads%s, lazy lighting %s: byte %d is 0x%02x, lighting every vertex gave 0x%02x [%s]",
-                             v, t, runs[r].bands ? ", bands" : "", runs[r].lazy ? "on" : "off", i, got[i], ref[i],
-                             tu_numeric_label());
+            int i = first_difference(got, ref);
+            if (i >= 0)
+                fail_msg("variant %d, %d threads%s, lazy lighting %s: byte %d is 0x%02x, lighting every vertex gave 0x%02x [%s]",
+                         v, t, runs[r].bands ? ", bands" : "", runs[r].lazy ? "on" : "off", i, got[i], ref[i],
+                         tu_numeric_label());
         }
     }
 }
@@ -1016,11 +1024,11 @@ static void test_vertex_cache_yields(void **state)
                     fail_msg("variant %d, lazy %d: in room for %zu records the vertex cache's frame gave status %d, %zu "
                              "records (%zu with room to spare) [%s]", v, lazy, made + extra, (int)st, again, made,
                              tu_numeric_label());
-                for (int i = 0; i < BW * BH * 4; i++)
-                    if (got[i] != ref[i])
-                        fail_msg("variant %d, lazy %d, the vertex cache in %zu records' work memory: byte %d is 0x%02x, "
-                                 "lighting every vertex gave 0x%02x [%s]", v, lazy, made + extra, i, got[i], ref[i],
-                                 tu_numeric_label());
+                int i = first_difference(got, ref);
+                if (i >= 0)
+                    fail_msg("variant %d, lazy %d, the vertex cache in %zu records' work memory: byte %d is 0x%02x, "
+                             "lighting every vertex gave 0x%02x [%s]", v, lazy, made + extra, i, got[i], ref[i],
+                             tu_numeric_label());
             }
         }
     }
