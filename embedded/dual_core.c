@@ -70,8 +70,8 @@ void lux_dual_core_run(void *runner, lux_job_fn fn, void *arg, int count)
     uint32_t batch = dc->posted + 1u;
     put(&dc->posted, batch); /* the batch is written before its number */
     LUX_DUAL_WAKE();
-    /* (unsigned: i += 2 past INT_MAX - 1 would overflow an int when count is INT_MAX) */
-    for (unsigned i = 0; i < (unsigned)count; i += 2u) fn(arg, (int)i);
+    for (unsigned i = 0; i < (unsigned)count; i++)
+        if (lux_dual_core_side(i) == 0) fn(arg, (int)i);
     while (get(&dc->done) != batch) LUX_DUAL_IDLE(); /* core 1's results are seen after it */
     dc->busy = 0;
 }
@@ -90,7 +90,8 @@ void lux_dual_core_worker(lux_dual_core *dc)
         lux_job_fn fn = dc->fn;
         void *arg = dc->arg;
         int count = dc->count;
-        for (unsigned i = 1; i < (unsigned)count; i += 2u) fn(arg, (int)i); /* (as core 0's loop) */
+        for (unsigned i = 1; i < (unsigned)count; i++)
+            if (lux_dual_core_side(i) == 1) fn(arg, (int)i);
         put(&dc->done, seen); /* the results before the word that says so */
         LUX_DUAL_WAKE();
     }

@@ -16,6 +16,9 @@
 
 #include "fw.h"
 #include "fw_mesh.h"
+#ifdef FW_SCENE_SPLIT
+#include "dual_core.h" /* lux_dual_core_side: which core runs a job */
+#endif
 
 #define FW_WIDTH 320
 #define FW_HEIGHT 240
@@ -67,16 +70,16 @@ static void fw_flush(void *user, const lux_band *band)
 #ifdef FW_SCENE_SPLIT
 /* A build variant for the report's two-core estimate (RP2040): the frame with desc.jobs of two
  * threads, every job run here on the one emulated core, and the jobs the other core would run
- * left out of the count (embedded/dual_core.c gives core 0 a batch's even jobs and core 1 its odd
- * ones; a batch of one job runs on core 0, as everything outside the jobs), two bands in flight
- * (desc.band_buffers: each core rasterises one). FW_SCENE_SPLIT is the parity left out: 1 counts
- * core 0's frame, 0 core 1's jobs with the serial part. The bytes are those of one thread (the
+ * left out of the count (embedded/dual_core.c's lux_dual_core_side: core 0 jobs 0, 3, 4, 7, ...,
+ * core 1 jobs 1, 2, 5, 6, ...; a batch of one job runs on core 0, as everything outside the
+ * jobs), two bands in flight (desc.band_buffers: each core rasterises one). FW_SCENE_SPLIT is the
+ * side left out: 1 counts core 0's frame, 0 core 1's jobs with the serial part. The bytes are those of one thread (the
  * checksum is checked). */
 static void fw_split_run(void *runner, lux_job_fn fn, void *arg, int count)
 {
     (void)runner;
     for (int i = 0; i < count; i++) {
-        int other = count > 1 && (i & 1) == FW_SCENE_SPLIT;
+        int other = count > 1 && lux_dual_core_side((unsigned)i) == FW_SCENE_SPLIT;
         if (other) fw_mark_pause();
         fn(arg, i);
         if (other) fw_mark_resume();

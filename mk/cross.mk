@@ -94,7 +94,7 @@ endef
 $(foreach t,$(CROSS_TARGETS),$(eval $(call CROSS_template,$(t))))
 
 # The two-core estimate's variants of the bunny firmware (fw_scene.c, FW_SCENE_SPLIT): Cortex-M0+
-$(BUILD)/cortex-m0plus/embedded/fw_scene_split%.o: embedded/fw_scene.c embedded/fw.h embedded/fw_mesh.h include/lux/lux.h
+$(BUILD)/cortex-m0plus/embedded/fw_scene_split%.o: embedded/fw_scene.c embedded/fw.h embedded/fw_mesh.h embedded/dual_core.h include/lux/lux.h
 	@mkdir -p $(dir $@)
 	$(Q)$(CROSS_PREFIX_cortex-m0plus)gcc $(CROSS_ARCH_cortex-m0plus) $(CROSS_CFLAGS) $(CROSS_FW_INC) -DFW_SCENE_SPLIT=$* -c $< -o $@
 FW_SPLIT_ELFS := $(BUILD)/cortex-m0plus/fw-scene_split0.elf $(BUILD)/cortex-m0plus/fw-scene_split1.elf

@@ -1,6 +1,6 @@
 /* The two-core runner of embedded/dual_core.c (a microcontroller's second core plugged into
  * lux_desc.jobs), on the host with a thread standing in for core 1: every job of every batch runs
- * exactly once, even jobs on core 0 and odd ones on core 1, a core 1 that starts late still takes
+ * exactly once, jobs 0, 3, 4, 7, ... on core 0 and 1, 2, 5, 6, ... on core 1, a core 1 that starts late still takes
  * the batch waiting for it, and lux's tiles rendered through it give the bytes of one thread. */
 #include <pthread.h>
 #include <setjmp.h>
@@ -46,7 +46,8 @@ static void check_batch(ran *r, int count, pthread_t self, int batch)
     for (int i = 0; i < count; i++) {
         if (r->times[i] != 1) fail_msg("batch %d of %d jobs: job %d ran %d times", batch, count, i, r->times[i]);
         int mine = pthread_equal(r->who[i], self) != 0;
-        if (mine != (i % 2 == 0)) fail_msg("batch %d: job %d ran on core %d", batch, i, mine ? 0 : 1);
+        /* ABBA: core 0 takes the jobs 0 and 3 of every four */
+        if (mine != (i % 4 == 0 || i % 4 == 3)) fail_msg("batch %d: job %d ran on core %d", batch, i, mine ? 0 : 1);
     }
 }
 
