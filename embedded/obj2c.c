@@ -2,7 +2,11 @@
  * test programs (see fw_mesh.h): S15.16 positions and normals, one output vertex per distinct
  * (position, normal) pair, polygons split into triangle fans, 16-bit indices.
  *
- *   obj2c input.obj output.c
+ *   obj2c [--keep-order] input.obj output.c
+ *
+ * Unless --keep-order is given, the triangles are reordered for vertex locality (order_for_cache)
+ * and the vertices numbered in order of first use, so that a draw's direct-mapped vertex cache
+ * (lux keys it by index modulo its size) holds every vertex while its triangles are drawn.
  *
  * Reads `v`, `vn` and `f` (v, v/t, v//n, v/t/n; negative indices count back from the last); other
  * statements are ignored. Errors name file:line and leave no output file behind. */
@@ -104,6 +108,66 @@ static long find_or_add(long p, long n, lvec *out_p, lvec *out_n)
     return g_map[h].out;
 }
 
+/* Vertex locality: the triangles sorted by their centroid along the longest axis of the mesh's
+ * bounding box (stable), the vertices then numbered in order of first use. A sweep along one axis
+ * keeps the vertices in use at any time to a cross-section of the mesh, and first-use numbering
+ * makes them consecutive indices: for the bunny any triangle's indices then lie within 177 of
+ * the oldest vertex still to be used (1,827 in the file's order), so a cache of 256 entries
+ * transforms and lights each of its 1,839 vertices once (a simulation of the draw's cache: 4,983
+ * loads in the file's order). Winding and the triangles themselves are unchanged. */
+static const double *g_key;
+static int by_key(const void *a, const void *b)
+{
+    long i = *(const long *)a, j = *(const long *)b;
+    if (g_key[i] != g_key[j]) return g_key[i] < g_key[j] ? -1 : 1;
+    return i < j ? -1 : i > j; /* stable */
+}
+
+static void order_for_cache(lvec *tris, lvec *outp, lvec *outn, const dvec *pos)
+{
+    size_t nt = tris->n / 3, nv = outp->n;
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; k++) lo[k] = hi[k] = pos->v[outp->v[0] * 3 + k];
+    for (size_t i = 0; i < nv; i++)
+        for (int k = 0; k < 3; k++) {
+            double x = pos->v[outp->v[i] * 3 + k];
+            if (x < lo[k]) lo[k] = x;
+            if (x > hi[k]) hi[k] = x;
+        }
+    int axis = 0;
+    for (int k = 1; k < 3; k++)
+        if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
+    double *key = malloc(nt * sizeof *key);
+    long *order = malloc(nt * sizeof *order), *newid = malloc(nv * sizeof *newid),
+         *sorted = malloc(tris->n * sizeof *sorted), *np = malloc(nv * sizeof *np), *nn = malloc(nv * sizeof *nn);
+    if (!key || !order || !newid || !sorted || !np || !nn)
+        die("out of memory");
+    for (size_t t = 0; t < nt; t++) {
+        key[t] = 0.0;
+        for (int c = 0; c < 3; c++) key[t] += pos->v[outp->v[tris->v[t * 3 + c]] * 3 + axis];
+        order[t] = (long)t;
+    }
+    g_key = key;
+    qsort(order, nt, sizeof *order, by_key);
+    for (size_t i = 0; i < nv; i++) newid[i] = -1;
+    long next = 0;
+    for (size_t t = 0; t < nt; t++)
+        for (int c = 0; c < 3; c++) {
+            long v = tris->v[order[t] * 3 + c];
+            if (newid[v] < 0) {
+                np[next] = outp->v[v];
+                nn[next] = outn->v[v];
+                newid[v] = next++;
+            }
+            sorted[t * 3 + c] = newid[v];
+        }
+    /* every vertex is a corner of some triangle (find_or_add adds only corners) */
+    memcpy(tris->v, sorted, tris->n * sizeof *sorted);
+    memcpy(outp->v, np, nv * sizeof *np);
+    memcpy(outn->v, nn, nv * sizeof *nn);
+    free(key); free(order); free(newid); free(sorted); free(np); free(nn);
+}
+
 static long fx(double x)
 {
     return (long)floor(x * 65536.0 + 0.5);
@@ -111,8 +175,13 @@ static long fx(double x)
 
 int main(int argc, char **argv)
 {
+    int keep_order = argc == 4 && strcmp(argv[1], "--keep-order") == 0;
+    if (keep_order) {
+        argv++;
+        argc--;
+    }
     if (argc != 3) {
-        fprintf(stderr, "usage: obj2c input.obj output.c\n");
+        fprintf(stderr, "usage: obj2c [--keep-order] input.obj output.c\n");
         return 2;
     }
     g_path = argv[1];
@@ -210,6 +279,8 @@ int main(int argc, char **argv)
     g_line = 0;
     if (tris.n == 0)
         die("no faces");
+    if (!keep_order)
+        order_for_cache(&tris, &outp, &outn, &pos);
 
     /* Write to a temporary name, then rename: never a half-written output. */
     char tmp[4096];

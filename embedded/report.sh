@@ -296,10 +296,12 @@ $lit_ram bytes: **more than the RP2040's 264 KB (270336 bytes) of SRAM**. A work
 view of this closed mesh with its back faces culled draws about half; $rp_ram bytes in all,
 $(( 270336 - rp_ram )) bytes left for the application) leaves no room to light each vertex once, and
 the draw lights through a vertex cache in the work memory the records leave instead (halved as
-they need it): lazily and culling ahead as above, but a vertex placed (and, if a drawn triangle
-needs it, transformed and lit) again whenever the cache lost it: the mesh's index order has little
-locality. The same bytes take $rp_frame instructions there,
-$rp_ratio times as many.
+they need it): lazily and culling ahead as above, a vertex placed (and, if a drawn triangle needs
+it, transformed and lit) again whenever the cache lost it. \`embedded/obj2c\` orders the mesh for
+that cache (triangles swept along the mesh's longest axis, vertices numbered in order of first
+use: the indices in use at any time lie within 177 of each other, so a cache of 256 entries or
+more loses none; in the OBJ file's order it loaded 4,983 vertices for 1,839). The same bytes take
+$rp_frame instructions there, $rp_ratio times as many (16.62 M in the file's order).
 
 ## Stack depth (static, Cortex-M0+)
 
@@ -414,7 +416,7 @@ done by DMA in parallel:
   V x (per-vertex cost for L) + P x $pix (affine) or $pixp (perspective-correct) instructions, plus
   about $empty_frame per frame.
 
-Both cores (\`embedded/dual_core.c\`: core 0 runs a batch's even jobs, core 1 its odd ones; two
+Both cores (\`embedded/dual_core.c\`: core 0 runs a batch's jobs 0, 3, 4, 7, ..., core 1 jobs 1, 2, 5, 6, ...; two
 bands in flight, \`desc.band_buffers = 2\`, so each core rasterises a band; 30720 bytes of band
 buffers): the firmware built with two threads' jobs (\`FW_SCENE_SPLIT\`, the same checksum) counts
 each core's share alone, everything outside the jobs included in both: core 0 $split1, core 1
@@ -447,8 +449,10 @@ PlatformIO: put lux in the project's \`lib/\` folder (its \`library.json\` build
 fixed-point-only build.
 
 Two cores (RP2040, ESP32): \`embedded/dual_core.c\` is a job runner for \`desc.jobs\` that needs no
-atomic instruction (the M0+ has none): core 0 runs a batch's even jobs, core 1 (started by the
-application on \`lux_dual_core_worker\`) its odd ones, handed over by two words and memory
+atomic instruction (the M0+ has none): core 0 runs a batch's jobs 0, 3, 4, 7, 8, ..., core 1
+(started by the application on \`lux_dual_core_worker\`) jobs 1, 2, 5, 6, ... (pairs that alternate,
+so that a cost growing along a draw's parts, as along a mesh sorted for locality, splits evenly:
+with even and odd jobs the bunny ordered by obj2c took 8.60 M / 7.87 M a core), handed over by two words and memory
 barriers. \`make cross\` compiles it for every target (float-free), \`make test\` runs it on the
 host with a thread as core 1 (\`tests/render/test_dual_core.c\`: every job once, on its core, and
 the same bytes as one thread). In bands the draws' lighting and assembly run on both cores, and

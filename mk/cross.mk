@@ -144,6 +144,16 @@ $(BUILD)/embedded/bunny_mesh.c: $(BUNNY_OBJ) $(BUILD)/embedded/obj2c
 	$(Q)$(if $(BUNNY_OBJ),,echo "bunny.obj not found (set BUNNY_OBJ=path)" >&2; exit 1;)
 	$(Q)$(BUILD)/embedded/obj2c $(BUNNY_OBJ) $@
 
+# obj2c run as a program: its vertex-locality order keeps the bunny's triangles and windings, a
+# 256-entry direct-mapped cache loads each vertex once, and broken files fail cleanly
+$(BUILD)/tests/embedded/test_obj2c: tests/embedded/test_obj2c.c
+	@mkdir -p $(dir $@)
+	$(Q)$(CC) $(TOOL_CFLAGS) $(RENDER_CMOCKA_CFLAGS) $< -o $@ $(RENDER_CMOCKA_LIBS)
+test-obj2c: $(BUILD)/tests/embedded/test_obj2c $(BUILD)/embedded/obj2c
+	@mkdir -p $(BUILD)/tests/embedded/obj2c-work
+	$(Q)$(if $(BUNNY_OBJ),,echo "bunny.obj not found (set BUNNY_OBJ=path)" >&2; exit 1;)
+	$(Q)$(BUILD)/tests/embedded/test_obj2c $(BUILD)/embedded/obj2c $(BUNNY_OBJ) $(BUILD)/tests/embedded/obj2c-work
+
 $(BUILD)/embedded/insn-count.so: embedded/insn-count.c
 	@mkdir -p $(dir $@)
 	$(Q)$(CC) -std=c99 -Wall -Wextra -O2 -fPIC -shared -fvisibility=hidden $< -o $@
@@ -212,5 +222,5 @@ test-cmake: deps
 	  [ "$$v" = "$(VERSION)" ] || { echo "test-cmake: FAILED: library.json version '$$v' != lux.h '$(VERSION)'" >&2; exit 1; }
 	@echo "test-cmake: add_subdirectory + lux built by CMake for Cortex-M0+, float-free, runs under QEMU; library.json $(VERSION)"
 
-TESTS += test-cross test-cmake
-.PHONY: cross cross-report
+TESTS += test-cross test-cmake test-obj2c
+.PHONY: cross cross-report test-obj2c
