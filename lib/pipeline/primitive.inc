@@ -1543,7 +1543,20 @@ static void TAG(vcache_yield)(lux_context *ctx, TAG(vcache_entry) **top, int32_t
     *size = LUX__VCACHE_SIZE;
     for (int32_t i = 0; i < LUX__VCACHE_SIZE; i++) ST(ctx)->cache_tag[i] = -1;
 }
-#define VCACHE_CROWDED(ctx, top) ((top) && (ctx)->deferred && (ctx)->sink.cap - (ctx)->sink.count < LUX__VCACHE_SLACK)
+/* The sink's count from which fewer than LUX__VCACHE_SLACK records' room is left in front of the
+ * borrowed cache (never, without one): only lux__work_borrow and lux__work_return move sink.cap,
+ * so it holds until the next vcache_yield, and the test is one compare a triangle */
+static size_t TAG(vcache_crowded_at)(const lux_context *ctx, const TAG(vcache_entry) *top)
+{
+    if (!top || !ctx->deferred) return SIZE_MAX;
+    return ctx->sink.cap + 1u > LUX__VCACHE_SLACK ? ctx->sink.cap + 1u - LUX__VCACHE_SLACK : 0u;
+}
+#define VCACHE_CROWDED(ctx, at) ((ctx)->sink.count >= (at))
+#define VCACHE_YIELD(ctx, top, size, at)                                                           \
+    do {                                                                                          \
+        TAG(vcache_yield)(ctx, &(top), &(size));                                                  \
+        (at) = TAG(vcache_crowded_at)(ctx, top);                                                  \
+    } while (0)
 
 /* Arguments are checked by the entry points (api/context.c). lists == NULL: one list of `counts[0]`
  * consecutive vertices from `first` (draw_arrays). */
@@ -1572,6 +1585,7 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
             break;
         }
     }
+    size_t crowded_at = TAG(vcache_crowded_at)(ctx, top);
     /* lazy lighting (as draw_lit_once's) in the borrowed cache, for triangle lists: a missing vertex
      * is transformed only, lit when a triangle drawn with it needs it (light_on_demand) */
     const int lazy_on = ctx->lazy_lighting && (ctx->enabled & LUX__EN_LIGHTING) && (ctx->enabled & LUX__EN_CULL_FACE) &&
@@ -1600,11 +1614,19 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
 #else
 #define CACHE_FILL(e, i) TAG(transform_vertex)(ctx, i, &(e)->v)
 #endif
-            for (; k + 2 < counts[d]; k += 3) {
-                if (VCACHE_CROWDED(ctx, top)) TAG(vcache_yield)(ctx, &top, &size);
+            /* 16-bit lists (OBJ meshes, firmware) read in line: index_at is a call under -Os */
+            const uint16_t *q16 = type == LUX_UNSIGNED_SHORT ? (const uint16_t *)ix : NULL;
+            const int count = counts[d];
+            for (; k + 2 < count; k += 3) {
+                if (VCACHE_CROWDED(ctx, crowded_at)) VCACHE_YIELD(ctx, top, size, crowded_at);
                 if (!top) break; /* the rest through the context's cache */
-                const int32_t i0 = TAG(index_at)(type, ix, first, k), i1 = TAG(index_at)(type, ix, first, k + 1),
-                              i2 = TAG(index_at)(type, ix, first, k + 2);
+                int32_t i0, i1, i2;
+                if (q16) {
+                    i0 = q16[k]; i1 = q16[k + 1]; i2 = q16[k + 2];
+                } else {
+                    i0 = TAG(index_at)(type, ix, first, k); i1 = TAG(index_at)(type, ix, first, k + 1);
+                    i2 = TAG(index_at)(type, ix, first, k + 2);
+                }
                 const int32_t s0 = i0 & (size - 1), s1 = i1 & (size - 1), s2 = i2 & (size - 1);
                 TAG(vcache_entry) *e0 = &top[-1 - s0], *e1 = &top[-1 - s1], *e2 = &top[-1 - s2];
                 if ((s0 == s1 && i0 != i1) || (s0 == s2 && i0 != i2) || (s1 == s2 && i1 != i2)) {
@@ -1630,7 +1652,7 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
                 TAG(assemble)(ctx, &lv);
                 continue;
             }
-            if (VCACHE_CROWDED(ctx, top)) TAG(vcache_yield)(ctx, &top, &size);
+            if (VCACHE_CROWDED(ctx, crowded_at)) VCACHE_YIELD(ctx, top, size, crowded_at);
             int32_t slot = idx & (size - 1);
             TAG(lux__lit_vertex) *v = top ? &top[-1 - slot].v : &st->cache[slot];
             int32_t *tag = top ? &top[-1 - slot].tag : &st->cache_tag[slot];
@@ -1646,3 +1668,4 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
     ctx->prim_count = 0;
 }
 #undef VCACHE_CROWDED
+#undef VCACHE_YIELD
