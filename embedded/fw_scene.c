@@ -111,6 +111,18 @@ static void fw_material(lux_context *ctx, lux_enum pname, lux_fixed a, lux_fixed
     lux_materialxv(ctx, LUX_FRONT_AND_BACK, pname, v);
 }
 
+/* The camera and the model's place: the modelview an animation would specify before each frame
+ * (here with the same values every time, so that each frame has the same bytes). */
+static void fw_scene_pose(lux_context *ctx)
+{
+    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    lux_load_identity(ctx);
+    lux_look_atx(ctx, LUX_FX(0.0), LUX_FX(6.0), LUX_FX(17.0), LUX_FX(0.0), LUX_FX(4.6), LUX_FX(0.0),
+                 LUX_FX(0.0), LUX_FX(1.0), LUX_FX(0.0));
+    /* the model: turned 25 degrees about y, standing on the origin */
+    lux_rotatex(ctx, LUX_FX(25.0), 0, LUX_FIXED_ONE, 0);
+}
+
 /* Create the context with `work_size` bytes of work area and set up the scene (everything but the
  * frame itself). Returns 0, or 1 after printing why not. */
 static int fw_scene_setup(lux_context **out, fw_hash *hash, size_t work_size)
@@ -184,8 +196,7 @@ static int fw_scene_setup(lux_context **out, fw_hash *hash, size_t work_size)
 #endif
     lux_clear_colorx(ctx, LUX_FX(0.1), LUX_FX(0.12), LUX_FX(0.16), LUX_FIXED_ONE);
 
-    /* The model: turned 25 degrees about y, standing on the origin. */
-    lux_rotatex(ctx, LUX_FX(25.0), 0, LUX_FIXED_ONE, 0);
+    fw_scene_pose(ctx);
     lux_enable_client_state(ctx, LUX_VERTEX_ARRAY);
     lux_enable_client_state(ctx, LUX_NORMAL_ARRAY);
     lux_vertex_pointer(ctx, 3, LUX_FIXED_TYPE, 0, fw_mesh_positions);
@@ -197,18 +208,42 @@ static int fw_scene_setup(lux_context **out, fw_hash *hash, size_t work_size)
     return 0;
 }
 
-/* One frame: what the instruction counts of docs/embedded.md measure (hashing left out). */
-static lux_status fw_scene_frame(lux_context *ctx)
+/* One frame; `counted`: what the instruction counts of docs/embedded.md measure (hashing left
+ * out). */
+static lux_status fw_scene_frame(lux_context *ctx, int counted)
 {
     lux_status status;
-    fw_mark_begin();
+    if (counted) fw_mark_begin();
     lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
     /* the mesh's index range is known, so the draw says it (GL 1.2's glDrawRangeElements) and
      * lux does not search the 11,022 indices for it each frame */
     lux_draw_range_elements(ctx, LUX_TRIANGLES, 0, (unsigned)fw_mesh_vertex_count - 1u,
                             fw_mesh_triangle_count * 3, LUX_UNSIGNED_SHORT, fw_mesh_indices);
     status = lux_finish(ctx);
-    fw_mark_end();
+    if (counted) fw_mark_end();
+    return status;
+}
+
+/* Two frames, as an animation draws them: the first (which also derives, once, what stays from
+ * frame to frame: the shininess power's table, the lights' products), then the modelview specified
+ * again and the second. Counted: the second, or with FW_SCENE_FIRST_FRAME the first. Both must
+ * give the same bytes; *hash is the second's. Returns the first failing status. */
+static lux_status fw_scene_frames(lux_context *ctx, fw_hash *hash)
+{
+#ifdef FW_SCENE_FIRST_FRAME
+    const int count_first = 1;
+#else
+    const int count_first = 0;
+#endif
+    lux_status status = fw_scene_frame(ctx, count_first);
+    if (status != LUX_OK) return status;
+    const fw_hash first = *hash;
+    hash->state = FW_FNV_OFFSET;
+    hash->next_row = 0;
+    fw_scene_pose(ctx);
+    status = fw_scene_frame(ctx, !count_first);
+    if (status == LUX_OK && (first.state != hash->state || first.bad_band || first.next_row != FW_HEIGHT))
+        hash->bad_band = 1; /* the frames differ: reported as malformed bands below */
     return status;
 }
 
@@ -228,7 +263,7 @@ static void fw_work_search(uint64_t reference)
         lux_context *ctx = NULL;
         if (fw_scene_setup(&ctx, &hash, lux_work_size(&sizing, mid)) != 0)
             return;
-        if (fw_scene_frame(ctx) == LUX_OK && hash.state == reference)
+        if (fw_scene_frame(ctx, 0) == LUX_OK && hash.state == reference)
             hi = mid;
         else
             lo = mid + 1;
@@ -267,7 +302,7 @@ int main(void)
 #endif
     if (fw_scene_setup(&ctx, &hash, need) != 0)
         return 1;
-    status = fw_scene_frame(ctx);
+    status = fw_scene_frames(ctx, &hash);
 
     if (status != LUX_OK)
         return fw_fail(lux_status_string(status), (uint32_t)status);
@@ -275,7 +310,8 @@ int main(void)
     if (error != LUX_NO_ERROR)
         return fw_fail(lux_error_string(error), (uint32_t)error);
     if (hash.bad_band || hash.next_row != FW_HEIGHT)
-        return fw_fail("bands missing, out of order or malformed; rows seen", (uint32_t)hash.next_row);
+        return fw_fail("bands missing, out of order or malformed, or the two frames differ; rows seen",
+                       (uint32_t)hash.next_row);
 
     fw_write("fw-scene: context=");
     fw_write_u32((uint32_t)lux_context_size());

@@ -45,6 +45,8 @@ for v in 0 1; do count "$build/cortex-m0plus/fw-scene_split$v.elf" "$work/split$
 count "$build/cortex-m0plus/fw-scene_fastest.elf" "$work/fastest-m0" cortex-m0plus
 # and the frame with a work area that fits an RP2040 (no room to light each vertex once)
 count "$build/cortex-m0plus/fw-scene_rp2040.elf" "$work/rp2040-m0" cortex-m0plus
+# and the first frame (FW_SCENE_FIRST_FRAME: the one that also derives the state kept between frames)
+count "$build/cortex-m0plus/fw-scene_first.elf" "$work/first-m0" cortex-m0plus
 frame_m0=$(awk '$1 == "window" { print $2; exit }' "$work/scene-cortex-m0plus.cnt")
 # the per-address counts must add up to the window they split (the plugin's addrs= option)
 addrs_sum=$(awk '{ s += $2 } END { print s + 0 }' "$work/addrs-m0.txt")
@@ -176,6 +178,10 @@ for v in 0 1; do
   [ "$got" = "$host_sum" ] || { echo "report.sh: the two-thread frame (split $v) has checksum '$got', not $host_sum" >&2; exit 1; }
 done
 two_core=$(awk -v a="$split0" -v b="$split1" 'BEGIN { print (a > b ? a : b) }')
+first_frame=$(awk '$1 == "window" { print $2; exit }' "$work/first-m0.cnt")
+[ "$(field checksum "$work/first-m0.txt")" = "$host_sum" ] ||
+  { echo "report.sh: the first-frame variant's checksum is not the host's $host_sum" >&2; exit 1; }
+first_extra=$(( first_frame - frame_m0 ))
 fastest=$(awk '$1 == "window" { print $2; exit }' "$work/fastest-m0.cnt")
 fastest_sum=$("$build/bin/fw-scene-host-fastest" | sed -n 's/.*checksum=\([0-9a-f]*\).*/\1/p')
 [ -n "$fastest_sum" ] && [ "$(field checksum "$work/fastest-m0.txt")" = "$fastest_sum" ] ||
@@ -329,7 +335,12 @@ Counts of executed instructions from \`embedded/insn-count.c\`, a TCG plugin tha
 instruction; Armv6-M code (\`-mcpu=cortex-m0plus\`) runs on QEMU's Cortex-M3 board, which executes
 the same instructions (an M3 runs Armv6-M code unchanged). Instructions, not cycles. The counting
 windows leave out the test's own FNV-1a hashing in the flush callback (a real driver would start a
-DMA transfer there).
+DMA transfer there). The firmware draws two frames as an animation does, specifying the modelview
+again before the second (with the same values, so both have the same bytes, which it checks), and
+the counts are of the second: a frame of an animation, whose matrices change every frame. The
+first frame also derives, once, what stays from frame to frame while lights and materials do
+(the shininess power's table, the lights' unit directions, half vectors and colour products): $first_frame instructions,
+$first_extra more (\`fw-scene_first\`, the same checksum).
 
 ### The bunny, 320x240 RGB565, bands of 12 rows, two lights with specular
 

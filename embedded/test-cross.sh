@@ -62,6 +62,18 @@ if [ -f "$elf" ]; then
     fail=1
   fi
 fi
+# the variant that counts the first of its two frames: the same bytes
+elf=$build/cortex-m0plus/fw-scene_first.elf
+if [ -f "$elf" ]; then
+  if sh "$dir/run-qemu.sh" mps2-an385 "$elf" >"$out/first.txt" 2>"$out/first.err" &&
+     [ "$(checksum "$out/first.txt")" = "$ref" ]; then
+    echo "test-cross: cortex-m0plus, the first frame counted: checksum $ref"
+  else
+    cat "$out/first.txt" "$out/first.err" >&2
+    echo "test-cross: FAILED: the first-frame Cortex-M0+ variant (fw-scene_first) is not the host's $ref" >&2
+    fail=1
+  fi
+fi
 # the frame drawn with lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT, LUX_FASTEST): the host's bytes too,
 # and not the default's (the hint reaches the firmware's frame)
 elf=$build/cortex-m0plus/fw-scene_fastest.elf
