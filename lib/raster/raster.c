@@ -289,15 +289,65 @@ static int basis_within(const basis *b, int64_t m)
            b->by2 > -m;
 }
 
+#if LUX__MUL_HALVES
+/* basis_term of the four deltas of a small triangle in 32-bit words, the same integers: with
+ * |delta| < 2^15 (128 pixels) and r < 2^32, m = A 2^16 + B for A = |d| (r >> 16) and
+ * B = |d| (r & 0xffff), both under 2^31, and u = round(m 2^-n) is
+ *   n in 17 .. 47: (A + floor(B / 2^16) + 2^(n-17)) >> (n - 16), since 2^(n-1) is a multiple of
+ *                  2^16 (floor((m + 2^(n-1)) / 2^16) = A + floor(B / 2^16) + 2^(n-17), under 2^32);
+ *   n in 1 .. 16:  A 2^(16-n) + ((B + 2^(n-1)) >> n), since A 2^16 is a multiple of 2^n (under
+ *                  2^32 when A < 2^(15+n));
+ * both under 2^32, so below BASIS_LIMIT. One branch on n for the four (the usual bunny triangle
+ * has n about 15); 0 when they do not fit (basis_term then). Out of line: inlined, gcc -Os spills
+ * raster_prepare's registers around it. */
+__attribute__((noinline)) static int basis_words(basis *b, int32_t d0, int32_t d1, int32_t d2, int32_t d3)
+{
+    const recip *rc = &b->rc;
+    if (rc->r >> 32) return 0;
+    const uint32_t rh = (uint32_t)rc->r >> 16, rl = (uint32_t)rc->r & 0xffffu;
+    const int n = rc->shift;
+    const uint32_t a0 = (uint32_t)(d0 < 0 ? -d0 : d0), a1 = (uint32_t)(d1 < 0 ? -d1 : d1),
+                   a2 = (uint32_t)(d2 < 0 ? -d2 : d2), a3 = (uint32_t)(d3 < 0 ? -d3 : d3);
+    const uint32_t big = a0 | a1 | a2 | a3;
+    if (big >= 0x8000u) return 0;
+    uint32_t u0, u1, u2, u3;
+    if (n > 16 && n < 48) {
+        const uint32_t h = 1u << (n - 17);
+        const int s = n - 16;
+#define WORDS_HI(a) ((a * rh + ((a * rl) >> 16) + h) >> s)
+        u0 = WORDS_HI(a0); u1 = WORDS_HI(a1); u2 = WORDS_HI(a2); u3 = WORDS_HI(a3);
+#undef WORDS_HI
+    } else if (n >= 1 && n <= 16 && !((big * rh) >> (15 + n))) { /* big rh bounds every A */
+        const uint32_t h = 1u << (n - 1);
+        const int s = 16 - n;
+#define WORDS_LO(a) (((a * rh) << s) + ((a * rl + h) >> n))
+        u0 = WORDS_LO(a0); u1 = WORDS_LO(a1); u2 = WORDS_LO(a2); u3 = WORDS_LO(a3);
+#undef WORDS_LO
+    } else {
+        return 0;
+    }
+    b->bx1 = d0 < 0 ? -(int64_t)u0 : (int64_t)u0;
+    b->bx2 = d1 < 0 ? -(int64_t)u1 : (int64_t)u1;
+    b->by1 = d2 < 0 ? -(int64_t)u2 : (int64_t)u2;
+    b->by2 = d3 < 0 ? -(int64_t)u3 : (int64_t)u3;
+    return 1;
+}
+#endif
+
 LUX__INLINE_FAST void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
 {
     const lux__rvert *v = t->v;
     recip_setup(&b->rc, area2);
     /* deltas up to 2^24 sub-pixels (coordinates within +-2^23) */
-    b->bx1 = basis_term(v[2].y - v[0].y, &b->rc);
-    b->bx2 = basis_term(v[1].y - v[0].y, &b->rc);
-    b->by1 = basis_term(v[1].x - v[0].x, &b->rc);
-    b->by2 = basis_term(v[2].x - v[0].x, &b->rc);
+#if LUX__MUL_HALVES
+    if (!basis_words(b, v[2].y - v[0].y, v[1].y - v[0].y, v[1].x - v[0].x, v[2].x - v[0].x))
+#endif
+    {
+        b->bx1 = basis_term(v[2].y - v[0].y, &b->rc);
+        b->bx2 = basis_term(v[1].y - v[0].y, &b->rc);
+        b->by1 = basis_term(v[1].x - v[0].x, &b->rc);
+        b->by2 = basis_term(v[2].x - v[0].x, &b->rc);
+    }
     b->small = basis_within(b, (int64_t)1 << 31);
     /* floor division by SUB as an arithmetic shift (as fixed.h, every supported compiler) */
     b->i_ref = v[0].x >> LUX_SUBPIXEL_BITS;

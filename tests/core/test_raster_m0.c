@@ -235,8 +235,42 @@ static void test_ref_offset24(void **state)
     }
 }
 
+/* basis_words (a small triangle's four basis values in 32-bit words) against round(|d| r 2^-n)
+ * in 64 bits for the reciprocal recip_setup made: areas from 1 to 2^47 square sub-pixels (every
+ * shift n), deltas up to and at 2^15 - 1 of either sign, and both of its shift ranges taken */
+static void test_basis_words(void **state)
+{
+    (void)state;
+    long taken[2] = {0, 0};
+    for (long it = 0; it < 400000; it++) {
+        int64_t area2 = (int64_t)1 << rnd(47);
+        area2 += (int64_t)(splitmix64(&rng) % (uint64_t)area2);
+        basis b;
+        recip_setup(&b.rc, area2);
+        int32_t d[4];
+        for (int k = 0; k < 4; k++) {
+            int32_t m = rnd(16) == 0 ? 0x7fff : rnd(1 << (1 + rnd(15)));
+            d[k] = rnd(2) ? -m : m;
+        }
+        if (!basis_words(&b, d[0], d[1], d[2], d[3])) continue;
+        taken[b.rc.shift > 16]++;
+        const int64_t got[4] = {b.bx1, b.bx2, b.by1, b.by2};
+        for (int k = 0; k < 4; k++) {
+            uint64_t ad = (uint64_t)(d[k] < 0 ? -d[k] : d[k]), m = ad * b.rc.r; /* under 2^47 */
+            int n = b.rc.shift;
+            uint64_t u = n > 0 ? (m + ((uint64_t)1 << (n - 1))) >> n : m << -n;
+            int64_t want = d[k] < 0 ? -(int64_t)u : (int64_t)u;
+            if (got[k] != want || got[k] != basis_term(d[k], &b.rc))
+                fail_msg("area2 %lld, delta %d: basis_words %lld, exact %lld, basis_term %lld", (long long)area2, d[k],
+                         (long long)got[k], (long long)want, (long long)basis_term(d[k], &b.rc));
+        }
+    }
+    if (taken[0] < 1000 || taken[1] < 1000) fail_msg("basis_words' shift ranges taken %ld and %ld times", taken[0], taken[1]);
+}
+
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(test_same_bytes), cmocka_unit_test(test_ref_offset24)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(test_same_bytes), cmocka_unit_test(test_ref_offset24),
+                                       cmocka_unit_test(test_basis_words)};
     return cmocka_run_group_tests_name("raster, Cortex-M0 formulation against the host's", tests, NULL, NULL);
 }
