@@ -129,16 +129,17 @@ static inline int64_t lux__muls32(int32_t a, int32_t b) { return (int64_t)a * b;
 #endif
 
 /* Leading zeros of x != 0. Armv6-M has no CLZ instruction (gcc calls libgcc's __clzsi2): a binary
- * search of five steps is cheaper than the call. */
+ * search of five steps is cheaper than the call. Each step tests the top bits by a shift that
+ * sets the flags (x < 2^16 would load the constant first: two instructions more a step). */
 LUX__ALWAYS_INLINE int lux__clz32_search(uint32_t x)
 {
     int n = 0;
-    if (x < 0x10000u) { n += 16; x <<= 16; }
-    if (x < 0x1000000u) { n += 8; x <<= 8; }
-    if (x < 0x10000000u) { n += 4; x <<= 4; }
-    if (x < 0x40000000u) { n += 2; x <<= 2; }
-    if (x < 0x80000000u) n += 1;
-    return n;
+    uint32_t t;
+    t = x >> 16; if (!t) { n += 16; x <<= 16; }
+    t = x >> 24; if (!t) { n += 8; x <<= 8; }
+    t = x >> 28; if (!t) { n += 4; x <<= 4; }
+    t = x >> 30; if (!t) { n += 2; x <<= 2; }
+    return n + (int)(~x >> 31);
 }
 LUX__ALWAYS_INLINE int lux__clz32(uint32_t x)
 {
