@@ -508,18 +508,21 @@ static inline uint32_t depth16_of(uint32_t z)
 }
 
 /* (what the pixel loops read first: a Cortex-M0 loads a word with an immediate offset only within
- * the first 128 bytes of a structure) */
+ * the first 128 bytes of a structure, so the affine loops' fields, which most of a small core's
+ * spans read, come first: the target, the reference pixel, depth and colour planes, 72 bytes;
+ * -50 K instructions a bunny frame against the perspective fields first) */
 struct lux__rsetup {
-    int32_t pbase[4], pd1[4], pd2[4]; /* perspective: persp_level's base and colour deltas */
-    plane z, q, p1, p2;   /* perspective: sum of weights, weights of vertices 1 and 2 */
-    plane c[4];           /* affine: colour planes in 2^-16 level */
     const lux__target *t;
+    int32_t i_ref, r_ref;
+    plane z;
+    plane c[4];           /* affine: colour planes in 2^-16 level */
+    plane q, p1, p2;      /* perspective: sum of weights, weights of vertices 1 and 2 */
+    int32_t pbase[4], pd1[4], pd2[4]; /* perspective: persp_level's base and colour deltas */
     lux_format format;
     unsigned func;
     int test, write, dither, perspective;
     int fast;             /* RGBA8888, 32-bit depth LESS or LEQUAL written (or no test), affine */
     int in_range;         /* every colour stays inside (0, 255) levels: no clamp needed */
-    int32_t i_ref, r_ref;
     void (*draw)(const struct lux__rsetup *s, int row, int x0, int x1); /* span_choose's pick */
 };
 typedef struct lux__rsetup span_ctx;
