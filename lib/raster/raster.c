@@ -330,6 +330,7 @@ __attribute__((noinline)) static int basis_words(basis *b, int32_t d0, int32_t d
     b->bx2 = d1 < 0 ? -(int64_t)u1 : (int64_t)u1;
     b->by1 = d2 < 0 ? -(int64_t)u2 : (int64_t)u2;
     b->by2 = d3 < 0 ? -(int64_t)u3 : (int64_t)u3;
+    b->small = !((u0 | u1 | u2 | u3) >> 31); /* basis_within(b, 2^31): every |value| under 2^31 */
     return 1;
 }
 #endif
@@ -347,8 +348,8 @@ LUX__INLINE_FAST void basis_setup(basis *b, const lux__rtri *t, int64_t area2)
         b->bx2 = basis_term(v[1].y - v[0].y, &b->rc);
         b->by1 = basis_term(v[1].x - v[0].x, &b->rc);
         b->by2 = basis_term(v[2].x - v[0].x, &b->rc);
+        b->small = basis_within(b, (int64_t)1 << 31);
     }
-    b->small = basis_within(b, (int64_t)1 << 31);
     /* floor division by SUB as an arithmetic shift (as fixed.h, every supported compiler) */
     b->i_ref = v[0].x >> LUX_SUBPIXEL_BITS;
     b->r_ref = v[0].y >> LUX_SUBPIXEL_BITS;

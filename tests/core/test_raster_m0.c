@@ -235,8 +235,8 @@ static void test_ref_offset24(void **state)
     }
 }
 
-/* basis_words (a small triangle's four basis values in 32-bit words) against round(|d| r 2^-n)
- * in 64 bits for the reciprocal recip_setup made: areas from 1 to 2^47 square sub-pixels (every
+/* basis_words (a small triangle's four basis values in 32-bit words, and whether they are small)
+ * against round(|d| r 2^-n) in 64 bits (and basis_within) for the reciprocal recip_setup made: areas from 1 to 2^47 square sub-pixels (every
  * shift n), deltas up to and at 2^15 - 1 of either sign, and both of its shift ranges taken */
 static void test_basis_words(void **state)
 {
@@ -254,6 +254,9 @@ static void test_basis_words(void **state)
         }
         if (!basis_words(&b, d[0], d[1], d[2], d[3])) continue;
         taken[b.rc.shift > 16]++;
+        if (b.small != basis_within(&b, (int64_t)1 << 31))
+            fail_msg("area2 %lld: basis_words' small %d, basis_within %d", (long long)area2, b.small,
+                     basis_within(&b, (int64_t)1 << 31));
         const int64_t got[4] = {b.bx1, b.bx2, b.by1, b.by2};
         for (int k = 0; k < 4; k++) {
             uint64_t ad = (uint64_t)(d[k] < 0 ? -d[k] : d[k]), m = ad * b.rc.r; /* under 2^47 */
