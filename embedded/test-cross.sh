@@ -62,6 +62,21 @@ if [ -f "$elf" ]; then
     fail=1
   fi
 fi
+# the span loops (on the Cortex-M0+ in assembly) on random small triangles, LESS and LEQUAL: the
+# host's bytes on every target
+"$build/bin/fw-spans-host" >"$out/spans-host.txt" || { cat "$out/spans-host.txt"; echo "test-cross: FAILED: fw-spans-host" >&2; exit 1; }
+ref_spans=$(checksum "$out/spans-host.txt")
+for t in $targets; do
+  m=$(printf '%s\n' $machines | sed -n "s/^$t=//p")
+  if [ -n "$ref_spans" ] && sh "$dir/run-qemu.sh" "$m" "$build/$t/fw-spans.elf" >"$out/spans-$t.txt" 2>"$out/spans-$t.err" &&
+     [ "$(checksum "$out/spans-$t.txt")" = "$ref_spans" ]; then
+    echo "test-cross: $t span loops, LESS and LEQUAL: checksum $ref_spans (host's)"
+  else
+    cat "$out/spans-host.txt" "$out/spans-$t.txt" "$out/spans-$t.err" >&2 2>/dev/null
+    echo "test-cross: FAILED: $t fw-spans is not the host's '$ref_spans'" >&2
+    fail=1
+  fi
+done
 # the variant that counts the first of its two frames: the same bytes
 elf=$build/cortex-m0plus/fw-scene_first.elf
 if [ -f "$elf" ]; then

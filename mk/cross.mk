@@ -122,9 +122,11 @@ CROSS_LIBS := $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/liblux.a)
 CROSS_NEG := $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/negative/libstray_float.a \
         $(BUILD)/$(t)/negative/libstray_libc.a) $(BUILD)/cortex-m4f/negative/libstray_fpu.a
 CROSS_ELFS := $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/fw-scene.elf)
+# the span loops against the host's bytes (embedded/fw_spans.c)
+CROSS_ELFS += $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/fw-spans.elf)
 # Firmware objects are made by pattern rules; keep them (make would delete them as intermediates).
 .SECONDARY: $(foreach t,$(CROSS_TARGETS),$(patsubst %,$(BUILD)/$(t)/embedded/%.o,$(FW_COMMON) \
-        fw_scene fw_bench bunny_mesh $(FW_START_$(CROSS_FAMILY_$(t)))))
+        fw_scene fw_bench fw_spans bunny_mesh $(FW_START_$(CROSS_FAMILY_$(t)))))
 
 # The two-core job runner (embedded/dual_core.c, for an RP2040's or ESP32's second core) is
 # compiled for every target too and must be as float-free as the core.
@@ -179,6 +181,10 @@ $(BUILD)/bin/fw-scene-host: embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) em
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $@")
 	$(Q)$(CC) $(TOOL_CFLAGS) -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) -o $@ $(LIBM)
+$(BUILD)/bin/fw-spans-host: embedded/fw_spans.c $(FW_HOST_SRC) $(FW_HOST_LIB) embedded/fw.h
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC      $@")
+	$(Q)$(CC) $(TOOL_CFLAGS) -Iembedded -I$(BUILD)/embedded embedded/fw_spans.c $(FW_HOST_SRC) $(FW_HOST_LIB) -o $@ $(LIBM)
 $(BUILD)/bin/fw-scene-host-fastest: embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) embedded/fw.h embedded/fw_mesh.h
 	@mkdir -p $(dir $@)
 	$(Q)$(CC) $(TOOL_CFLAGS) -DFW_SCENE_HINT=LUX_FASTEST -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) -o $@ $(LIBM)
@@ -190,7 +196,7 @@ $(BUILD)/embedded/fw-scene-worksearch: embedded/fw_scene.c $(FW_HOST_SRC) $(FW_H
 	$(Q)$(CC) $(TOOL_CFLAGS) -DFW_SCENE_WORK_SEARCH -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) -o $@ $(LIBM)
 
 # Firmware checksums under QEMU must equal the host's.
-test-cross: cross $(CROSS_ELFS) $(FW_SPLIT_ELFS) $(BUILD)/bin/fw-scene-host $(BUILD)/bin/fw-scene-host-fastest $(BUILD)/host-nofloat/fw-scene $(BUILD)/embedded/insn-count.so
+test-cross: cross $(CROSS_ELFS) $(FW_SPLIT_ELFS) $(BUILD)/bin/fw-spans-host $(BUILD)/bin/fw-scene-host $(BUILD)/bin/fw-scene-host-fastest $(BUILD)/host-nofloat/fw-scene $(BUILD)/embedded/insn-count.so
 	$(Q)for t in $(CROSS_TARGETS); do \
 	  case $$t in rv32*) p=$(RV_PREFIX);; *) p=$(ARM_PREFIX);; esac; \
 	  fpu=; [ $$t = cortex-m4f ] && fpu=--fpu; \

@@ -772,6 +772,12 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
 #if !NATIVE64 && defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && \
     __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
 #define SPAN565_SMALL 1
+/* its unclamped loops in Armv6-M assembly (GCC, Thumb-1 code only; LUX_NO_ASM for the C) */
+#if defined(__GNUC__) && defined(__thumb__) && !defined(__thumb2__) && !defined(LUX_NO_ASM)
+#define SPAN565_ASM 1
+#else
+#define SPAN565_ASM 0
+#endif
 /* span_fast's RGB565 loop with 16-bit depth, LESS or LEQUAL, colours in range, for a 32-bit core
  * with few registers (the bunny's spans on a Cortex-M0): one pointer walks the colour row and
  * reaches the depth row at a fixed distance, a pixel is one halfword store (the buffer is aligned:
@@ -807,8 +813,156 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
 }
 #define SPAN565(name, clamp, le) \
     static void name(const span_ctx *s, int row, int x0, int x1) { span565_small(s, row, x0, x1, clamp, le); }
+#if SPAN565_ASM
+/* span565_small without the clamp in Armv6-M instructions, set-up included: the loop's values in
+ * the eight low registers, its steps, blue and the end in high ones (ADD, MOV and CMP take those;
+ * GCC refuses the h constraint in Thumb-1 code, so they are clobbered by name); the inputs'
+ * registers become the table (s), depth (row), red (x0) and green (x1). gcc -Os kept two of the
+ * loop's values on the stack: 34 instructions a pixel drawn, here 26 (the set-up is about as long,
+ * some 80 with the high registers' saves). The same arithmetic modulo 2^32 as span565_small;
+ * embedded/fw_spans.c checks it under QEMU against the host's bytes (make test-cross). BR skips
+ * the pixel: bhs for LESS (zs >= stored fails), bhi for LEQUAL. */
+#define SPAN565_ASM_BODY(BR)                                                                                  \
+    do {                                                                                                      \
+        uint32_t p_, td_, t1_, t2_;                                                                           \
+        __asm__ volatile(".syntax unified\n\t" /* (GCC wraps Thumb-1 inline assembly in divided syntax) */   \
+                         "ldr %[t1], [%[s], %[o_t]]\n\t"                                                      \
+                         "ldr %[p], [%[t1], %[o_y0]]\n\t"                                                     \
+                         "subs %[p], %[row], %[p]\n\t"           /* rows into the buffers */                 \
+                         "ldr %[td], [%[t1], %[o_ds]]\n\t"                                                    \
+                         "muls %[td], %[p]\n\t"                                                               \
+                         "ldr %[t2], [%[t1], %[o_d]]\n\t"                                                     \
+                         "adds %[td], %[td], %[t2]\n\t"          /* the depth row */                          \
+                         "ldr %[t2], [%[t1], %[o_cs]]\n\t"                                                    \
+                         "muls %[p], %[t2]\n\t"                                                               \
+                         "ldr %[t2], [%[t1], %[o_c]]\n\t"                                                     \
+                         "adds %[p], %[p], %[t2]\n\t"            /* the colour row */                         \
+                         "subs %[td], %[td], %[p]\n\t"           /* depth - colour, both + 2 x0 */            \
+                         "lsls %[t1], %[x0], #1\n\t"                                                          \
+                         "adds %[p], %[p], %[t1]\n\t"            /* p: pixel x0 */                           \
+                         "subs %[t2], %[x1], %[x0]\n\t"                                                       \
+                         "lsls %[t2], %[t2], #1\n\t"                                                          \
+                         "adds %[t2], %[p], %[t2]\n\t"                                                        \
+                         "mov lr, %[t2]\n\t"                     /* the end */                               \
+                         "ldr %[t1], [%[s], %[o_ir]]\n\t"                                                     \
+                         "subs %[x0], %[x0], %[t1]\n\t"          /* di */                                    \
+                         "ldr %[t1], [%[s], %[o_rr]]\n\t"                                                     \
+                         "subs %[row], %[row], %[t1]\n\t"        /* dr */                                    \
+                         /* blue: ref + gx di + gy dr + 2^15 in r8, its step in r12 */                        \
+                         "ldr %[t1], [%[s], %[o_b]+4]\n\t"                                                     \
+                         "mov r12, %[t1]\n\t"                                                                 \
+                         "muls %[t1], %[x0]\n\t"                                                              \
+                         "ldr %[t2], [%[s], %[o_b]+8]\n\t"                                                     \
+                         "muls %[t2], %[row]\n\t"                                                             \
+                         "adds %[t1], %[t1], %[t2]\n\t"                                                       \
+                         "ldr %[t2], [%[s], %[o_b]]\n\t"                                                      \
+                         "adds %[t1], %[t1], %[t2]\n\t"                                                       \
+                         "movs %[t2], #128\n\t"                                                               \
+                         "lsls %[t2], %[t2], #8\n\t"                                                          \
+                         "adds %[t1], %[t1], %[t2]\n\t"                                                       \
+                         "mov r8, %[t1]\n\t"                                                                  \
+                         /* green + 2^15 + 2^24 (the table's second half) in x1, its step in r11 */           \
+                         "ldr %[t1], [%[s], %[o_g]+4]\n\t"                                                     \
+                         "mov r11, %[t1]\n\t"                                                                 \
+                         "muls %[t1], %[x0]\n\t"                                                              \
+                         "ldr %[x1], [%[s], %[o_g]+8]\n\t"                                                     \
+                         "muls %[x1], %[row]\n\t"                                                             \
+                         "adds %[x1], %[x1], %[t1]\n\t"                                                       \
+                         "ldr %[t1], [%[s], %[o_g]]\n\t"                                                      \
+                         "adds %[x1], %[x1], %[t1]\n\t"                                                       \
+                         "adds %[x1], %[x1], %[t2]\n\t"                                                       \
+                         "movs %[t1], #1\n\t"                                                                 \
+                         "lsls %[t1], %[t1], #24\n\t"                                                         \
+                         "adds %[x1], %[x1], %[t1]\n\t"                                                       \
+                         /* depth in r10 for now, its step in r9 */                                           \
+                         "ldr %[t1], [%[s], %[o_z]+4]\n\t"                                                     \
+                         "mov r9, %[t1]\n\t"                                                                  \
+                         "muls %[t1], %[x0]\n\t"                                                              \
+                         "ldr %[t2], [%[s], %[o_z]+8]\n\t"                                                     \
+                         "muls %[t2], %[row]\n\t"                                                             \
+                         "adds %[t1], %[t1], %[t2]\n\t"                                                       \
+                         "ldr %[t2], [%[s], %[o_z]]\n\t"                                                      \
+                         "adds %[t1], %[t1], %[t2]\n\t"                                                       \
+                         "mov r10, %[t1]\n\t"                                                                 \
+                         /* red + 2^15 in x0, then depth in row, red's step in r10, the table in s */         \
+                         "ldr %[t1], [%[s], %[o_r]+4]\n\t"                                                     \
+                         "ldr %[t2], [%[s], %[o_r]+8]\n\t"                                                     \
+                         "muls %[t2], %[row]\n\t"                                                             \
+                         "mov %[row], r10\n\t"                                                                \
+                         "mov r10, %[t1]\n\t"                                                                 \
+                         "muls %[t1], %[x0]\n\t"                                                              \
+                         "adds %[t1], %[t1], %[t2]\n\t"                                                       \
+                         "ldr %[t2], [%[s], %[o_r]]\n\t"                                                      \
+                         "adds %[t1], %[t1], %[t2]\n\t"                                                       \
+                         "movs %[t2], #128\n\t"                                                               \
+                         "lsls %[t2], %[t2], #8\n\t"                                                          \
+                         "adds %[x0], %[t1], %[t2]\n\t"                                                       \
+                         "ldr %[s], 9f\n\t"                                                                   \
+                         "cmp %[p], lr\n\t"                                                                   \
+                         "bhs 4f\n"                                                                            \
+                         "1:\n\t"                                                                             \
+                         "lsrs %[t1], %[row], #16\n\t"                                                        \
+                         "subs %[t1], %[row], %[t1]\n\t"                                                      \
+                         "lsrs %[t1], %[t1], #14\n\t"            /* depth16_of(z) */                         \
+                         "ldrh %[t2], [%[p], %[td]]\n\t"                                                      \
+                         "cmp %[t1], %[t2]\n\t"                                                               \
+                         BR " 2f\n\t"                                                                         \
+                         "strh %[t1], [%[p], %[td]]\n\t"                                                      \
+                         "lsrs %[t1], %[x0], #16\n\t"                                                         \
+                         "ldrb %[t1], [%[s], %[t1]]\n\t"                                                      \
+                         "lsls %[t1], %[t1], #11\n\t"                                                         \
+                         "lsrs %[t2], %[x1], #16\n\t"                                                         \
+                         "ldrb %[t2], [%[s], %[t2]]\n\t"                                                      \
+                         "lsls %[t2], %[t2], #5\n\t"                                                          \
+                         "orrs %[t1], %[t2]\n\t"                                                              \
+                         "mov %[t2], r8\n\t"                                                                  \
+                         "lsrs %[t2], %[t2], #16\n\t"                                                         \
+                         "ldrb %[t2], [%[s], %[t2]]\n\t"                                                      \
+                         "orrs %[t1], %[t2]\n\t"                                                              \
+                         "strh %[t1], [%[p]]\n"                                                                \
+                         "2:\n\t"                                                                             \
+                         "add %[row], r9\n\t"                                                                 \
+                         "add %[x0], r10\n\t"                                                                 \
+                         "add %[x1], r11\n\t"                                                                 \
+                         "add r8, r12\n\t"                                                                    \
+                         "adds %[p], #2\n\t"                                                                  \
+                         "cmp %[p], lr\n\t"                                                                   \
+                         "blo 1b\n\t"                                                                         \
+                         "b 4f\n\t"                                                                           \
+                         ".p2align 2\n"                                                                        \
+                         "9:\n\t"                                                                             \
+                         ".word %c[q]\n"                                                                       \
+                         "4:\n\t"                                                                             \
+                         ".syntax divided"                                                                     \
+                         : [s] "+l"(s_), [row] "+l"(row), [x0] "+l"(x0), [x1] "+l"(x1), [p] "=&l"(p_),            \
+                           [td] "=&l"(td_), [t1] "=&l"(t1_), [t2] "=&l"(t2_)                                     \
+                         : [o_t] "i"(offsetof(span_ctx, t)), [o_ir] "i"(offsetof(span_ctx, i_ref)),               \
+                           [o_rr] "i"(offsetof(span_ctx, r_ref)), [o_z] "i"(offsetof(span_ctx, z)),               \
+                           [o_r] "i"(offsetof(span_ctx, c[0])), [o_g] "i"(offsetof(span_ctx, c[1])),              \
+                           [o_b] "i"(offsetof(span_ctx, c[2])), [o_c] "i"(offsetof(lux__target, color)),          \
+                           [o_cs] "i"(offsetof(lux__target, color_stride)), [o_d] "i"(offsetof(lux__target, depth)), \
+                           [o_ds] "i"(offsetof(lux__target, depth_stride)), [o_y0] "i"(offsetof(lux__target, buf_y0)), \
+                           [q] "i"(lux__quant56)                                                                \
+                         : "r8", "r9", "r10", "r11", "r12", "lr", "cc", "memory");                                \
+        (void)p_; (void)td_; (void)t1_; (void)t2_;                                                             \
+    } while (0)
+/* (a plane is ref, gx, gy at +0, +4, +8, as the loads above take them) */
+typedef char span565_plane_layout[offsetof(plane, gx) == 4 && offsetof(plane, gy) == 8 ? 1 : -1];
+static void fast_rgb565_small_less(const span_ctx *s, int row, int x0, int x1)
+{
+    const span_ctx *s_ = s;
+    SPAN565_ASM_BODY("bhs");
+}
+static void fast_rgb565_small_lequal(const span_ctx *s, int row, int x0, int x1)
+{
+    const span_ctx *s_ = s;
+    SPAN565_ASM_BODY("bhi");
+}
+#undef SPAN565_ASM_BODY
+#else
 SPAN565(fast_rgb565_small_less, 0, 0)
 SPAN565(fast_rgb565_small_lequal, 0, 1)
+#endif
 SPAN565(fast_rgb565_small_clamp_less, 1, 0)
 SPAN565(fast_rgb565_small_clamp_lequal, 1, 1)
 #undef SPAN565

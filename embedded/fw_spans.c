@@ -1,0 +1,119 @@
+/* fw_spans: the RGB565 span loops with a 16-bit depth buffer (on a Cortex-M0+ the Armv6-M assembly
+ * of lib/raster/raster.c) against the host's bytes, for `make test-cross`.
+ *
+ * Thousands of small random Gouraud triangles, unlit, at random sub-pixel positions and depths
+ * under an orthographic projection (window = object coordinates), drawn into a 96 x 64 RGB565 frame
+ * with the depth test LESS and then LEQUAL; every third triangle is drawn again with other colours
+ * at the same depth, so that the two functions differ exactly where depths are equal. The program
+ * prints the FNV-1a hash of the colour and depth buffers after each pass; the same source on the
+ * host (fw-spans-host) must print the same. The bunny frame (fw_scene.c) takes the LESS loop only. */
+#include <stddef.h>
+#include <stdint.h>
+
+#include <lux/lux.h>
+
+#include "fw.h"
+
+#define FW_W 96
+#define FW_H 64
+#define FW_TRIANGLES 3000
+
+static union { uint64_t align; unsigned char bytes[LUX_CONTEXT_SIZE_MAX]; } fw_context_mem;
+static uint16_t fw_color[FW_W * FW_H];
+static uint16_t fw_depth[FW_W * FW_H];
+static uint32_t fw_rng = 0x2545f491u;
+
+static uint32_t fw_next(void) /* xorshift32 */
+{
+    fw_rng ^= fw_rng << 13;
+    fw_rng ^= fw_rng >> 17;
+    fw_rng ^= fw_rng << 5;
+    return fw_rng;
+}
+
+static uint64_t fw_hash_buffers(void)
+{
+    uint64_t h = 0xcbf29ce484222325ull;
+    const unsigned char *bytes[2] = { (const unsigned char *)fw_color, (const unsigned char *)fw_depth };
+    for (int b = 0; b < 2; b++)
+        for (size_t i = 0; i < sizeof fw_color; i++) {
+            h ^= bytes[b][i];
+            h *= 0x100000001b3ull;
+        }
+    return h;
+}
+
+/* a coordinate in S15.16: `extent` pixels around `centre`, with a random fraction */
+static lux_fixed fw_coord(int32_t centre, uint32_t extent)
+{
+    int32_t whole = centre + (int32_t)(fw_next() % (2u * extent + 1u)) - (int32_t)extent;
+    return (lux_fixed)(whole * 65536 + (int32_t)(fw_next() & 0xffffu));
+}
+
+static void fw_pass(lux_context *ctx, lux_enum func)
+{
+    lux_depth_func(ctx, func);
+    lux_clear(ctx, LUX_COLOR_BUFFER_BIT | LUX_DEPTH_BUFFER_BIT);
+    for (int t = 0; t < FW_TRIANGLES; t++) {
+        /* most of them a few pixels across, as a dense mesh's; one in eight up to 24 */
+        const uint32_t extent = (fw_next() & 7u) == 0u ? 12u : 1u + fw_next() % 4u;
+        const int32_t cx = (int32_t)(fw_next() % FW_W), cy = (int32_t)(fw_next() % FW_H);
+        lux_fixed v[3][3];
+        for (int k = 0; k < 3; k++) {
+            v[k][0] = fw_coord(cx, extent);
+            v[k][1] = fw_coord(cy, extent);
+            v[k][2] = (lux_fixed)(fw_next() % 117965u) - 58982; /* within -0.9 .. 0.9 */
+        }
+        for (int again = 0; again < (t % 3 == 0 ? 2 : 1); again++) {
+            lux_begin(ctx, LUX_TRIANGLES);
+            for (int k = 0; k < 3; k++) {
+                const uint32_t c = fw_next();
+                lux_color4ub(ctx, (uint8_t)c, (uint8_t)(c >> 8), (uint8_t)(c >> 16), 255);
+                lux_vertex3x(ctx, v[k][0], v[k][1], v[k][2]);
+            }
+            lux_end(ctx);
+        }
+    }
+}
+
+int main(void)
+{
+    lux_desc desc = { 0 };
+    lux_context *ctx = NULL;
+    desc.width = FW_W;
+    desc.height = FW_H;
+    desc.numeric = LUX_FIXED;
+    desc.format = LUX_RGB565;
+    desc.color = fw_color;
+    desc.depth_format = LUX_DEPTH16;
+    desc.depth = fw_depth;
+    lux_status status = lux_init(&ctx, fw_context_mem.bytes, sizeof fw_context_mem.bytes, &desc);
+    if (status != LUX_OK) {
+        fw_write("fw-spans: FAILED: ");
+        fw_write(lux_status_string(status));
+        fw_write("\n");
+        return 1;
+    }
+    lux_matrix_mode(ctx, LUX_PROJECTION);
+    lux_load_identity(ctx);
+    lux_orthox(ctx, 0, LUX_FX(96.0), 0, LUX_FX(64.0), LUX_FX(-1.0), LUX_FX(1.0));
+    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    lux_load_identity(ctx);
+    lux_enable(ctx, LUX_DEPTH_TEST);
+    fw_pass(ctx, LUX_LESS);
+    const uint64_t less = fw_hash_buffers();
+    fw_pass(ctx, LUX_LEQUAL);
+    const uint64_t lequal = fw_hash_buffers();
+    if (lux_finish(ctx) != LUX_OK || lux_get_error(ctx) != LUX_NO_ERROR) {
+        fw_write("fw-spans: FAILED: lux reported an error\n");
+        return 1;
+    }
+    fw_write("fw-spans: less=");
+    fw_write_hex64(less);
+    fw_write(" lequal=");
+    fw_write_hex64(lequal);
+    fw_write(" checksum=");
+    fw_write_hex64(less ^ (lequal * 0x100000001b3ull));
+    fw_write("\n");
+    return less == lequal; /* the passes must differ: equal depths exist */
+}
