@@ -144,7 +144,7 @@ static void order_for_cache(lvec *tris, lvec *outp, lvec *outn, const dvec *pos)
         die("out of memory");
     for (size_t t = 0; t < nt; t++) {
         key[t] = 0.0;
-        for (int c = 0; c < 3; c++) key[t] += pos->v[outp->v[tris->v[t * 3 + c]] * 3 + axis];
+        for (size_t c = 0; c < 3; c++) key[t] += pos->v[outp->v[tris->v[t * 3 + c]] * 3 + axis];
         order[t] = (long)t;
     }
     g_key = key;
@@ -152,8 +152,8 @@ static void order_for_cache(lvec *tris, lvec *outp, lvec *outn, const dvec *pos)
     for (size_t i = 0; i < nv; i++) newid[i] = -1;
     long next = 0;
     for (size_t t = 0; t < nt; t++)
-        for (int c = 0; c < 3; c++) {
-            long v = tris->v[order[t] * 3 + c];
+        for (size_t c = 0; c < 3; c++) {
+            long v = tris->v[(size_t)order[t] * 3 + c];
             if (newid[v] < 0) {
                 np[next] = outp->v[v];
                 nn[next] = outn->v[v];

@@ -233,5 +233,21 @@ test-cmake: deps
 	  [ "$$v" = "$(VERSION)" ] || { echo "test-cmake: FAILED: library.json version '$$v' != lux.h '$(VERSION)'" >&2; exit 1; }
 	@echo "test-cmake: add_subdirectory + lux built by CMake for Cortex-M0+, float-free, runs under QEMU; library.json $(VERSION)"
 
-TESTS += test-cross test-cmake test-obj2c
-.PHONY: cross cross-report test-obj2c
+# The Armv6-M assembly span loops (lib/raster/raster.c) at other optimisation levels than the
+# cross builds' -Os: with -O0 and with a frame pointer r7 is not free, and the loops must still
+# assemble and give the host's bytes (fw_spans.c on the M0+ under QEMU)
+SPAN_OPT_LEVELS := O0 Os-fp
+SPAN_OPT_FLAGS_O0 := -O0
+SPAN_OPT_FLAGS_Os-fp := -Os -fno-omit-frame-pointer
+test-cross-opt: $(BUILD)/bin/fw-spans-host
+	$(Q)ref=$$($(BUILD)/bin/fw-spans-host | sed -n 's/.*checksum=//p'); \
+	for l in $(SPAN_OPT_LEVELS); do \
+	  case $$l in O0) f="$(SPAN_OPT_FLAGS_O0)";; *) f="$(SPAN_OPT_FLAGS_Os-fp)";; esac; \
+	  $(MAKE) --no-print-directory BUILD=$(BUILD)/opt-$$l CROSS_OPT="$$f" $(BUILD)/opt-$$l/cortex-m0plus/fw-spans.elf >/dev/null || exit 1; \
+	  got=$$($(QEMU_ENV) sh embedded/run-qemu.sh $(CROSS_MACHINE_cortex-m0plus) $(BUILD)/opt-$$l/cortex-m0plus/fw-spans.elf | sed -n 's/.*checksum=//p'); \
+	  [ -n "$$ref" ] && [ "$$got" = "$$ref" ] || { echo "test-cross-opt: FAILED: fw-spans at $$f gave '$$got', the host $$ref" >&2; exit 1; }; \
+	  echo "test-cross-opt: Cortex-M0+ span loops built with $$f: checksum $$ref (host's)"; \
+	done
+
+TESTS += test-cross test-cmake test-obj2c test-cross-opt
+.PHONY: cross cross-report test-obj2c test-cross-opt

@@ -824,26 +824,31 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
  * the pixel: bhs for LESS (zs >= stored fails), bhi for LEQUAL. */
 #define SPAN565_ASM_BODY(BR)                                                                                  \
     do {                                                                                                      \
-        uint32_t p_, td_, t1_, t2_;                                                                           \
+        /* every operand in r0 .. r6 by name and r7 saved around its use (a temporary), so that a                \
+         * build with a frame pointer in r7 (-O0, -fno-omit-frame-pointer) compiles it too */                 \
+        register const span_ctx *s_ __asm__("r0") = s;                                                        \
+        register int row_ __asm__("r1") = row, x0_ __asm__("r2") = x0, x1_ __asm__("r3") = x1;               \
+        register uint32_t p_ __asm__("r4"), td_ __asm__("r5"), t1_ __asm__("r6");                            \
         __asm__ volatile(".syntax unified\n\t" /* (GCC wraps Thumb-1 inline assembly in divided syntax) */   \
+                         "push {r7}\n\t"                                                                        \
                          "ldr %[t1], [%[s], %[o_t]]\n\t"                                                      \
                          "ldr %[p], [%[t1], %[o_y0]]\n\t"                                                     \
                          "subs %[p], %[row], %[p]\n\t"           /* rows into the buffers */                 \
                          "ldr %[td], [%[t1], %[o_ds]]\n\t"                                                    \
                          "muls %[td], %[p]\n\t"                                                               \
-                         "ldr %[t2], [%[t1], %[o_d]]\n\t"                                                     \
-                         "adds %[td], %[td], %[t2]\n\t"          /* the depth row */                          \
-                         "ldr %[t2], [%[t1], %[o_cs]]\n\t"                                                    \
-                         "muls %[p], %[t2]\n\t"                                                               \
-                         "ldr %[t2], [%[t1], %[o_c]]\n\t"                                                     \
-                         "adds %[p], %[p], %[t2]\n\t"            /* the colour row */                         \
+                         "ldr r7, [%[t1], %[o_d]]\n\t"                                                     \
+                         "adds %[td], %[td], r7\n\t"          /* the depth row */                          \
+                         "ldr r7, [%[t1], %[o_cs]]\n\t"                                                    \
+                         "muls %[p], r7\n\t"                                                               \
+                         "ldr r7, [%[t1], %[o_c]]\n\t"                                                     \
+                         "adds %[p], %[p], r7\n\t"            /* the colour row */                         \
                          "subs %[td], %[td], %[p]\n\t"           /* depth - colour, both + 2 x0 */            \
                          "lsls %[t1], %[x0], #1\n\t"                                                          \
                          "adds %[p], %[p], %[t1]\n\t"            /* p: pixel x0 */                           \
-                         "subs %[t2], %[x1], %[x0]\n\t"                                                       \
-                         "lsls %[t2], %[t2], #1\n\t"                                                          \
-                         "adds %[t2], %[p], %[t2]\n\t"                                                        \
-                         "mov lr, %[t2]\n\t"                     /* the end */                               \
+                         "subs r7, %[x1], %[x0]\n\t"                                                       \
+                         "lsls r7, r7, #1\n\t"                                                          \
+                         "adds r7, %[p], r7\n\t"                                                        \
+                         "mov lr, r7\n\t"                     /* the end */                               \
                          "ldr %[t1], [%[s], %[o_ir]]\n\t"                                                     \
                          "subs %[x0], %[x0], %[t1]\n\t"          /* di */                                    \
                          "ldr %[t1], [%[s], %[o_rr]]\n\t"                                                     \
@@ -852,14 +857,14 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
                          "ldr %[t1], [%[s], %[o_b]+4]\n\t"                                                     \
                          "mov r12, %[t1]\n\t"                                                                 \
                          "muls %[t1], %[x0]\n\t"                                                              \
-                         "ldr %[t2], [%[s], %[o_b]+8]\n\t"                                                     \
-                         "muls %[t2], %[row]\n\t"                                                             \
-                         "adds %[t1], %[t1], %[t2]\n\t"                                                       \
-                         "ldr %[t2], [%[s], %[o_b]]\n\t"                                                      \
-                         "adds %[t1], %[t1], %[t2]\n\t"                                                       \
-                         "movs %[t2], #128\n\t"                                                               \
-                         "lsls %[t2], %[t2], #8\n\t"                                                          \
-                         "adds %[t1], %[t1], %[t2]\n\t"                                                       \
+                         "ldr r7, [%[s], %[o_b]+8]\n\t"                                                     \
+                         "muls r7, %[row]\n\t"                                                             \
+                         "adds %[t1], %[t1], r7\n\t"                                                       \
+                         "ldr r7, [%[s], %[o_b]]\n\t"                                                      \
+                         "adds %[t1], %[t1], r7\n\t"                                                       \
+                         "movs r7, #128\n\t"                                                               \
+                         "lsls r7, r7, #8\n\t"                                                          \
+                         "adds %[t1], %[t1], r7\n\t"                                                       \
                          "mov r8, %[t1]\n\t"                                                                  \
                          /* green + 2^15 + 2^24 (the table's second half) in x1, its step in r11 */           \
                          "ldr %[t1], [%[s], %[o_g]+4]\n\t"                                                     \
@@ -870,7 +875,7 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
                          "adds %[x1], %[x1], %[t1]\n\t"                                                       \
                          "ldr %[t1], [%[s], %[o_g]]\n\t"                                                      \
                          "adds %[x1], %[x1], %[t1]\n\t"                                                       \
-                         "adds %[x1], %[x1], %[t2]\n\t"                                                       \
+                         "adds %[x1], %[x1], r7\n\t"                                                       \
                          "movs %[t1], #1\n\t"                                                                 \
                          "lsls %[t1], %[t1], #24\n\t"                                                         \
                          "adds %[x1], %[x1], %[t1]\n\t"                                                       \
@@ -878,25 +883,25 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
                          "ldr %[t1], [%[s], %[o_z]+4]\n\t"                                                     \
                          "mov r9, %[t1]\n\t"                                                                  \
                          "muls %[t1], %[x0]\n\t"                                                              \
-                         "ldr %[t2], [%[s], %[o_z]+8]\n\t"                                                     \
-                         "muls %[t2], %[row]\n\t"                                                             \
-                         "adds %[t1], %[t1], %[t2]\n\t"                                                       \
-                         "ldr %[t2], [%[s], %[o_z]]\n\t"                                                      \
-                         "adds %[t1], %[t1], %[t2]\n\t"                                                       \
+                         "ldr r7, [%[s], %[o_z]+8]\n\t"                                                     \
+                         "muls r7, %[row]\n\t"                                                             \
+                         "adds %[t1], %[t1], r7\n\t"                                                       \
+                         "ldr r7, [%[s], %[o_z]]\n\t"                                                      \
+                         "adds %[t1], %[t1], r7\n\t"                                                       \
                          "mov r10, %[t1]\n\t"                                                                 \
                          /* red + 2^15 in x0, then depth in row, red's step in r10, the table in s */         \
                          "ldr %[t1], [%[s], %[o_r]+4]\n\t"                                                     \
-                         "ldr %[t2], [%[s], %[o_r]+8]\n\t"                                                     \
-                         "muls %[t2], %[row]\n\t"                                                             \
+                         "ldr r7, [%[s], %[o_r]+8]\n\t"                                                     \
+                         "muls r7, %[row]\n\t"                                                             \
                          "mov %[row], r10\n\t"                                                                \
                          "mov r10, %[t1]\n\t"                                                                 \
                          "muls %[t1], %[x0]\n\t"                                                              \
-                         "adds %[t1], %[t1], %[t2]\n\t"                                                       \
-                         "ldr %[t2], [%[s], %[o_r]]\n\t"                                                      \
-                         "adds %[t1], %[t1], %[t2]\n\t"                                                       \
-                         "movs %[t2], #128\n\t"                                                               \
-                         "lsls %[t2], %[t2], #8\n\t"                                                          \
-                         "adds %[x0], %[t1], %[t2]\n\t"                                                       \
+                         "adds %[t1], %[t1], r7\n\t"                                                       \
+                         "ldr r7, [%[s], %[o_r]]\n\t"                                                      \
+                         "adds %[t1], %[t1], r7\n\t"                                                       \
+                         "movs r7, #128\n\t"                                                               \
+                         "lsls r7, r7, #8\n\t"                                                          \
+                         "adds %[x0], %[t1], r7\n\t"                                                       \
                          "ldr %[s], 9f\n\t"                                                                   \
                          "cmp %[p], lr\n\t"                                                                   \
                          "bhs 4f\n"                                                                            \
@@ -904,21 +909,21 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
                          "lsrs %[t1], %[row], #16\n\t"                                                        \
                          "subs %[t1], %[row], %[t1]\n\t"                                                      \
                          "lsrs %[t1], %[t1], #14\n\t"            /* depth16_of(z) */                         \
-                         "ldrh %[t2], [%[p], %[td]]\n\t"                                                      \
-                         "cmp %[t1], %[t2]\n\t"                                                               \
+                         "ldrh r7, [%[p], %[td]]\n\t"                                                      \
+                         "cmp %[t1], r7\n\t"                                                               \
                          BR " 2f\n\t"                                                                         \
                          "strh %[t1], [%[p], %[td]]\n\t"                                                      \
                          "lsrs %[t1], %[x0], #16\n\t"                                                         \
                          "ldrb %[t1], [%[s], %[t1]]\n\t"                                                      \
                          "lsls %[t1], %[t1], #11\n\t"                                                         \
-                         "lsrs %[t2], %[x1], #16\n\t"                                                         \
-                         "ldrb %[t2], [%[s], %[t2]]\n\t"                                                      \
-                         "lsls %[t2], %[t2], #5\n\t"                                                          \
-                         "orrs %[t1], %[t2]\n\t"                                                              \
-                         "mov %[t2], r8\n\t"                                                                  \
-                         "lsrs %[t2], %[t2], #16\n\t"                                                         \
-                         "ldrb %[t2], [%[s], %[t2]]\n\t"                                                      \
-                         "orrs %[t1], %[t2]\n\t"                                                              \
+                         "lsrs r7, %[x1], #16\n\t"                                                         \
+                         "ldrb r7, [%[s], r7]\n\t"                                                      \
+                         "lsls r7, r7, #5\n\t"                                                          \
+                         "orrs %[t1], r7\n\t"                                                              \
+                         "mov r7, r8\n\t"                                                                  \
+                         "lsrs r7, r7, #16\n\t"                                                         \
+                         "ldrb r7, [%[s], r7]\n\t"                                                      \
+                         "orrs %[t1], r7\n\t"                                                              \
                          "strh %[t1], [%[p]]\n"                                                                \
                          "2:\n\t"                                                                             \
                          "add %[row], r9\n\t"                                                                 \
@@ -933,9 +938,10 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
                          "9:\n\t"                                                                             \
                          ".word %c[q]\n"                                                                       \
                          "4:\n\t"                                                                             \
+                         "pop {r7}\n\t"                                                                         \
                          ".syntax divided"                                                                     \
-                         : [s] "+l"(s_), [row] "+l"(row), [x0] "+l"(x0), [x1] "+l"(x1), [p] "=&l"(p_),            \
-                           [td] "=&l"(td_), [t1] "=&l"(t1_), [t2] "=&l"(t2_)                                     \
+                         : [s] "+l"(s_), [row] "+l"(row_), [x0] "+l"(x0_), [x1] "+l"(x1_), [p] "=&l"(p_),         \
+                           [td] "=&l"(td_), [t1] "=&l"(t1_)                                                      \
                          : [o_t] "i"(offsetof(span_ctx, t)), [o_ir] "i"(offsetof(span_ctx, i_ref)),               \
                            [o_rr] "i"(offsetof(span_ctx, r_ref)), [o_z] "i"(offsetof(span_ctx, z)),               \
                            [o_r] "i"(offsetof(span_ctx, c[0])), [o_g] "i"(offsetof(span_ctx, c[1])),              \
@@ -944,20 +950,12 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
                            [o_ds] "i"(offsetof(lux__target, depth_stride)), [o_y0] "i"(offsetof(lux__target, buf_y0)), \
                            [q] "i"(lux__quant56)                                                                \
                          : "r8", "r9", "r10", "r11", "r12", "lr", "cc", "memory");                                \
-        (void)p_; (void)td_; (void)t1_; (void)t2_;                                                             \
+        (void)p_; (void)td_; (void)t1_;                                                                       \
     } while (0)
 /* (a plane is ref, gx, gy at +0, +4, +8, as the loads above take them) */
 typedef char span565_plane_layout[offsetof(plane, gx) == 4 && offsetof(plane, gy) == 8 ? 1 : -1];
-static void fast_rgb565_small_less(const span_ctx *s, int row, int x0, int x1)
-{
-    const span_ctx *s_ = s;
-    SPAN565_ASM_BODY("bhs");
-}
-static void fast_rgb565_small_lequal(const span_ctx *s, int row, int x0, int x1)
-{
-    const span_ctx *s_ = s;
-    SPAN565_ASM_BODY("bhi");
-}
+static void fast_rgb565_small_less(const span_ctx *s, int row, int x0, int x1) { SPAN565_ASM_BODY("bhs"); }
+static void fast_rgb565_small_lequal(const span_ctx *s, int row, int x0, int x1) { SPAN565_ASM_BODY("bhi"); }
 #undef SPAN565_ASM_BODY
 #else
 SPAN565(fast_rgb565_small_less, 0, 0)
