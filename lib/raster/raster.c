@@ -772,8 +772,10 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
 #if !NATIVE64 && defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && \
     __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
 #define SPAN565_SMALL 1
-/* its unclamped loops in Armv6-M assembly (GCC, Thumb-1 code only; LUX_NO_ASM for the C) */
-#if defined(__GNUC__) && defined(__thumb__) && !defined(__thumb2__) && !defined(LUX_NO_ASM)
+/* its unclamped loops in Armv6-M assembly (GCC, Thumb-1 code only; LUX_NO_ASM for the C; clang
+ * takes the C: its assembler has no divided syntax to return to, and the loops are checked with
+ * GCC's code only) */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__thumb__) && !defined(__thumb2__) && !defined(LUX_NO_ASM)
 #define SPAN565_ASM 1
 #else
 #define SPAN565_ASM 0
