@@ -2,11 +2,12 @@
  * of lib/raster/raster.c) against the host's bytes, for `make test-cross`.
  *
  * Thousands of small random Gouraud triangles, unlit, at random sub-pixel positions and depths
- * under an orthographic projection (window = object coordinates), drawn into a 96 x 64 RGB565 frame
+ * under an orthographic projection (window = object coordinates), drawn into a 90 x 64 RGB565 frame
  * with the depth test LESS and then LEQUAL; every third triangle is drawn again with other colours
  * at the same depth, so that the two functions differ exactly where depths are equal. The program
  * prints the FNV-1a hash of the colour and depth buffers after each pass; the same source on the
- * host (fw-spans-host) must print the same. The bunny frame (fw_scene.c) takes the LESS loop only. */
+ * host (fw-spans-host) must print the same. The bunny frame (fw_scene.c) takes the LESS loop only,
+ * and its rows (640 bytes) are whole blocks of the clears' store-multiple loop. */
 #include <stddef.h>
 #include <stdint.h>
 
@@ -14,7 +15,7 @@
 
 #include "fw.h"
 
-#define FW_W 96
+#define FW_W 90 /* rows of 180 bytes: the clears' block loop and its remainder loops */
 #define FW_H 64
 #define FW_TRIANGLES 3000
 
@@ -96,7 +97,7 @@ int main(void)
     }
     lux_matrix_mode(ctx, LUX_PROJECTION);
     lux_load_identity(ctx);
-    lux_orthox(ctx, 0, LUX_FX(96.0), 0, LUX_FX(64.0), LUX_FX(-1.0), LUX_FX(1.0));
+    lux_orthox(ctx, 0, LUX_FX(90.0), 0, LUX_FX(64.0), LUX_FX(-1.0), LUX_FX(1.0));
     lux_matrix_mode(ctx, LUX_MODELVIEW);
     lux_load_identity(ctx);
     lux_enable(ctx, LUX_DEPTH_TEST);

@@ -29,6 +29,15 @@
 #define NATIVE64 (UINTPTR_MAX > 0xffffffffu)
 #endif
 
+/* Armv6-M inline assembly for the hottest loops (the RGB565 spans, the clears' word stores): GCC
+ * on Thumb-1 code only. LUX_NO_ASM keeps the C; clang takes the C (its assembler has no divided
+ * syntax to return to, and the assembly is checked with GCC's code only: make test-cross). */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__thumb__) && !defined(__thumb2__) && !defined(LUX_NO_ASM)
+#define ARMV6M_ASM 1
+#else
+#define ARMV6M_ASM 0
+#endif
+
 static int64_t floor_div(int64_t n, int64_t d) /* d > 0 */
 {
     return n >= 0 ? n / d : -((-n + d - 1) / d);
@@ -772,14 +781,8 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
 #if !NATIVE64 && defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && \
     __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
 #define SPAN565_SMALL 1
-/* its unclamped loops in Armv6-M assembly (GCC, Thumb-1 code only; LUX_NO_ASM for the C; clang
- * takes the C: its assembler has no divided syntax to return to, and the loops are checked with
- * GCC's code only) */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__thumb__) && !defined(__thumb2__) && !defined(LUX_NO_ASM)
-#define SPAN565_ASM 1
-#else
-#define SPAN565_ASM 0
-#endif
+/* its unclamped loops in Armv6-M assembly (ARMV6M_ASM) */
+#define SPAN565_ASM ARMV6M_ASM
 /* span_fast's RGB565 loop with 16-bit depth, LESS or LEQUAL, colours in range, for a 32-bit core
  * with few registers (the bunny's spans on a Cortex-M0): one pointer walks the colour row and
  * reaches the depth row at a fixed distance, a pixel is one halfword store (the buffer is aligned:
@@ -1406,6 +1409,27 @@ static void fill_pattern(uint8_t *d, size_t n, const pattern *pat)
             w += done;
             n -= 4u * done;
         }
+#if ARMV6M_ASM
+        if (n >= 32u) {
+            /* Armv6-M: two four-register store-multiples a block (4 instructions, 13 cycles, for
+             * 32 bytes; eight word stores and the loop are 12 and 20), the registers by name */
+            register uint32_t *w_ __asm__("r0") = w;
+            register size_t k_ __asm__("r1") = n / 32u;
+            register uint32_t a_ __asm__("r2") = v, b_ __asm__("r3") = v, c_ __asm__("r4") = v, d_ __asm__("r5") = v;
+            __asm__ volatile(".syntax unified\n"
+                             "1:\n\t"
+                             "stmia %[w]!, {%[a], %[b], %[c], %[d]}\n\t"
+                             "stmia %[w]!, {%[a], %[b], %[c], %[d]}\n\t"
+                             "subs %[k], #1\n\t"
+                             "bne 1b\n\t"
+                             ".syntax divided"
+                             : [w] "+r"(w_), [k] "+r"(k_)
+                             : [a] "r"(a_), [b] "r"(b_), [c] "r"(c_), [d] "r"(d_)
+                             : "cc", "memory");
+            w = w_;
+            n %= 32u;
+        }
+#endif
         for (; n >= 32u; n -= 32u, w += 8) { w[0] = v; w[1] = v; w[2] = v; w[3] = v; w[4] = v; w[5] = v; w[6] = v; w[7] = v; }
         for (; n >= 16u; n -= 16u, w += 4) { w[0] = v; w[1] = v; w[2] = v; w[3] = v; }
         for (; n >= 4u; n -= 4u) *w++ = v;
