@@ -526,6 +526,10 @@ struct lux__rsetup {
     int32_t i_ref, r_ref;
     plane z;
     plane c[4];           /* affine: colour planes in 2^-16 level */
+#if ARMV6M_ASM
+    uint32_t c565[3];     /* the assembly RGB565 loops' references: red, green, blue's c[k].ref with
+                             the rounding (2^15) and green's table offset (2^24) added once */
+#endif
     plane q, p1, p2;      /* perspective: sum of weights, weights of vertices 1 and 2 */
     int32_t pbase[4], pd1[4], pd2[4]; /* perspective: persp_level's base and colour deltas */
     lux_format format;
@@ -865,10 +869,7 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
                          "ldr r7, [%[s], %[o_b]+8]\n\t"                                                     \
                          "muls r7, %[row]\n\t"                                                             \
                          "adds %[t1], %[t1], r7\n\t"                                                       \
-                         "ldr r7, [%[s], %[o_b]]\n\t"                                                      \
-                         "adds %[t1], %[t1], r7\n\t"                                                       \
-                         "movs r7, #128\n\t"                                                               \
-                         "lsls r7, r7, #8\n\t"                                                          \
+                         "ldr r7, [%[s], %[o_b5]]\n\t"                                                     \
                          "adds %[t1], %[t1], r7\n\t"                                                       \
                          "mov r8, %[t1]\n\t"                                                                  \
                          /* green + 2^15 + 2^24 (the table's second half) in x1, its step in r11 */           \
@@ -878,11 +879,7 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
                          "ldr %[x1], [%[s], %[o_g]+8]\n\t"                                                     \
                          "muls %[x1], %[row]\n\t"                                                             \
                          "adds %[x1], %[x1], %[t1]\n\t"                                                       \
-                         "ldr %[t1], [%[s], %[o_g]]\n\t"                                                      \
-                         "adds %[x1], %[x1], %[t1]\n\t"                                                       \
-                         "adds %[x1], %[x1], r7\n\t"                                                       \
-                         "movs %[t1], #1\n\t"                                                                 \
-                         "lsls %[t1], %[t1], #24\n\t"                                                         \
+                         "ldr %[t1], [%[s], %[o_g5]]\n\t"                                                     \
                          "adds %[x1], %[x1], %[t1]\n\t"                                                       \
                          /* depth in r10 for now, its step in r9 */                                           \
                          "ldr %[t1], [%[s], %[o_z]+4]\n\t"                                                     \
@@ -902,10 +899,7 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
                          "mov r10, %[t1]\n\t"                                                                 \
                          "muls %[t1], %[x0]\n\t"                                                              \
                          "adds %[t1], %[t1], r7\n\t"                                                       \
-                         "ldr r7, [%[s], %[o_r]]\n\t"                                                      \
-                         "adds %[t1], %[t1], r7\n\t"                                                       \
-                         "movs r7, #128\n\t"                                                               \
-                         "lsls r7, r7, #8\n\t"                                                          \
+                         "ldr r7, [%[s], %[o_r5]]\n\t"                                                     \
                          "adds %[x0], %[t1], r7\n\t"                                                       \
                          "ldr %[s], 9f\n\t"                                                                   \
                          "cmp %[p], lr\n\t"                                                                   \
@@ -951,6 +945,8 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
                            [o_rr] "i"(offsetof(span_ctx, r_ref)), [o_z] "i"(offsetof(span_ctx, z)),               \
                            [o_r] "i"(offsetof(span_ctx, c[0])), [o_g] "i"(offsetof(span_ctx, c[1])),              \
                            [o_b] "i"(offsetof(span_ctx, c[2])), [o_c] "i"(offsetof(lux__target, color)),          \
+                           [o_r5] "i"(offsetof(span_ctx, c565[0])), [o_g5] "i"(offsetof(span_ctx, c565[1])),      \
+                           [o_b5] "i"(offsetof(span_ctx, c565[2])),                                              \
                            [o_cs] "i"(offsetof(lux__target, color_stride)), [o_d] "i"(offsetof(lux__target, depth)), \
                            [o_ds] "i"(offsetof(lux__target, depth_stride)), [o_y0] "i"(offsetof(lux__target, buf_y0)), \
                            [q] "i"(lux__quant56)                                                                \
@@ -1304,6 +1300,11 @@ LUX__INLINE_FAST int raster_prepare(const lux__target *target, const lux__rtri *
     } else {
         for (int k = 0; k < 4; k++)
             plane_color(&s->c[k], &b, t->v[0].c[k], t->v[1].c[k], t->v[2].c[k]);
+#if ARMV6M_ASM
+        s->c565[0] = s->c[0].ref + 0x8000u;
+        s->c565[1] = s->c[1].ref + 0x8000u + (256u << 16);
+        s->c565[2] = s->c[2].ref + 0x8000u;
+#endif
     }
 #undef PLANE_WIDE
 
