@@ -41,6 +41,8 @@ done
 count "$build/cortex-m0plus/fw-bench.elf" "$work/bench-m0" cortex-m0plus
 # the two-core estimate: the same frame with two threads' jobs, each core's share counted alone
 for v in 0 1; do count "$build/cortex-m0plus/fw-scene_split$v.elf" "$work/split$v-m0" cortex-m0plus; done
+# and on two cores in the RP2040-sized work area (the vertex cache's draw runs on core 0 alone)
+for v in 0 1; do count "$build/cortex-m0plus/fw-scene_rp2040split$v.elf" "$work/rpsplit$v-m0" cortex-m0plus; done
 # and the frame drawn with lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT, LUX_FASTEST)
 count "$build/cortex-m0plus/fw-scene_fastest.elf" "$work/fastest-m0" cortex-m0plus
 # and the frame with a work area that fits an RP2040 (no room to light each vertex once)
@@ -178,6 +180,16 @@ for v in 0 1; do
   [ "$got" = "$host_sum" ] || { echo "report.sh: the two-thread frame (split $v) has checksum '$got', not $host_sum" >&2; exit 1; }
 done
 two_core=$(awk -v a="$split0" -v b="$split1" 'BEGIN { print (a > b ? a : b) }')
+rpsplit0=$(awk '$1 == "window" { print $2; exit }' "$work/rpsplit0-m0.cnt")
+rpsplit1=$(awk '$1 == "window" { print $2; exit }' "$work/rpsplit1-m0.cnt")
+for v in 0 1; do
+  got=$(field checksum "$work/rpsplit$v-m0.txt")
+  [ "$got" = "$host_sum" ] || { echo "report.sh: the RP2040-sized two-thread frame (split $v) has checksum '$got', not $host_sum" >&2; exit 1; }
+done
+rp_two=$(awk -v a="$rpsplit0" -v b="$rpsplit1" 'BEGIN { print (a > b ? a : b) }')
+rp_two_work=$(field work "$work/rpsplit0-m0.txt")
+rp_two_ram=$(( ${context:-0} + ${rp_two_work:-0} + 30720 + ${rp_stack:-0} ))
+fps_rp_two=$(awk -v f="$rp_two" 'BEGIN { printf "%.1f", 133e6 / f }')
 first_frame=$(awk '$1 == "window" { print $2; exit }' "$work/first-m0.cnt")
 [ "$(field checksum "$work/first-m0.txt")" = "$host_sum" ] ||
   { echo "report.sh: the first-frame variant's checksum is not the host's $host_sum" >&2; exit 1; }
@@ -435,6 +447,14 @@ $split0 instructions. The frame takes at least the larger, **$two_core instructi
 $speedup_two times faster than one core), so at most about **$fps_two frames/s** at one instruction
 a cycle: an estimate, not a measurement; each batch (a pair of bands, the jobs of a draw) waits for
 its slower half, and the hand-over and the two cores' contention for SRAM are not counted.
+
+That work area does not fit an RP2040 either. In the one that does (\`fw-scene_rp2040split0/1\`:
+records for $rp_tris triangles and the two bands, $rp_two_ram bytes with the context and the stack,
+$(( 270336 - rp_two_ram )) left of the 264 KB) the draw lights through the vertex cache, which only
+one thread may use (two could fill one slot at once), so the transform, lighting and assembly run
+on core 0 and the bands are rasterised on both: core 0 $rpsplit1, core 1 $rpsplit0 instructions
+(the draw, outside the jobs, counted in both: core 1 waits for it), at least **$rp_two** a frame,
+about **$fps_rp_two frames/s** at one instruction a cycle.
 
 libgcc's integer division is used as is; the RP2040's hardware divider (which the Pico SDK
 substitutes for \`__aeabi_idiv\`) would make divisions cheaper than counted here.

@@ -49,6 +49,19 @@ for v in 0 1; do
     fail=1
   fi
 done
+# and in the RP2040-sized work area (the vertex cache's draw on one core, the bands on both)
+for v in 0 1; do
+  elf=$build/cortex-m0plus/fw-scene_rp2040split$v.elf
+  [ -f "$elf" ] || continue
+  if sh "$dir/run-qemu.sh" mps2-an385 "$elf" >"$out/rpsplit$v.txt" 2>"$out/rpsplit$v.err" &&
+     [ "$(checksum "$out/rpsplit$v.txt")" = "$ref" ]; then
+    echo "test-cross: cortex-m0plus, two threads in an RP2040-sized work area (split $v): checksum $ref"
+  else
+    cat "$out/rpsplit$v.txt" "$out/rpsplit$v.err" >&2
+    echo "test-cross: FAILED: the RP2040-sized two-thread frame (fw-scene_rp2040split$v) is not the host's $ref" >&2
+    fail=1
+  fi
+done
 # the frame with a work area that fits an RP2040 (no room to light each vertex once: the vertex
 # cache's path): the same bytes
 elf=$build/cortex-m0plus/fw-scene_rp2040.elf

@@ -109,6 +109,11 @@ $(BUILD)/cortex-m0plus/embedded/fw_scene_rp2040.o: embedded/fw_scene.c embedded/
 	@mkdir -p $(dir $@)
 	$(Q)$(CROSS_PREFIX_cortex-m0plus)gcc $(CROSS_ARCH_cortex-m0plus) $(CROSS_CFLAGS) $(CROSS_FW_INC) -DFW_SCENE_RP2040=2600 -c $< -o $@
 FW_SPLIT_ELFS += $(BUILD)/cortex-m0plus/fw-scene_rp2040.elf
+# and the two-core variants in that work area (FW_SCENE_RP2040 and FW_SCENE_SPLIT)
+$(BUILD)/cortex-m0plus/embedded/fw_scene_rp2040split%.o: embedded/fw_scene.c embedded/fw.h embedded/fw_mesh.h embedded/dual_core.h include/lux/lux.h
+	@mkdir -p $(dir $@)
+	$(Q)$(CROSS_PREFIX_cortex-m0plus)gcc $(CROSS_ARCH_cortex-m0plus) $(CROSS_CFLAGS) $(CROSS_FW_INC) -DFW_SCENE_RP2040=2600 -DFW_SCENE_SPLIT=$* -c $< -o $@
+FW_SPLIT_ELFS += $(BUILD)/cortex-m0plus/fw-scene_rp2040split0.elf $(BUILD)/cortex-m0plus/fw-scene_rp2040split1.elf
 # and the variant that counts the first frame instead of the second (FW_SCENE_FIRST_FRAME)
 $(BUILD)/cortex-m0plus/embedded/fw_scene_first.o: embedded/fw_scene.c embedded/fw.h embedded/fw_mesh.h include/lux/lux.h
 	@mkdir -p $(dir $@)
