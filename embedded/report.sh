@@ -450,11 +450,11 @@ its slower half, and the hand-over and the two cores' contention for SRAM are no
 
 That work area does not fit an RP2040 either. In the one that does (\`fw-scene_rp2040split0/1\`:
 records for $rp_tris triangles and the two bands, $rp_two_ram bytes with the context and the stack,
-$(( 270336 - rp_two_ram )) left of the 264 KB) the draw lights through the vertex cache, which only
-one thread may use (two could fill one slot at once), so the transform, lighting and assembly run
-on core 0 and the bands are rasterised on both: core 0 $rpsplit1, core 1 $rpsplit0 instructions
-(the draw, outside the jobs, counted in both: core 1 waits for it), at least **$rp_two** a frame,
-about **$fps_rp_two frames/s** at one instruction a cycle.
+$(( 270336 - rp_two_ram )) left of the 264 KB) a vertex cache would be one thread's (two could fill
+one slot at once), so the draw goes in runs of consecutive triangles whose index ranges fit
+(obj2c's order gives them locality), each lit once by both cores' jobs, a vertex shared by two
+runs transformed in both: core 0 $rpsplit1, core 1 $rpsplit0 instructions, at least
+**$rp_two** a frame, about **$fps_rp_two frames/s** at one instruction a cycle.
 
 libgcc's integer division is used as is; the RP2040's hardware divider (which the Pico SDK
 substitutes for \`__aeabi_idiv\`) would make divisions cheaper than counted here.

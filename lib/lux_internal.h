@@ -22,6 +22,16 @@
 #define LUX__PERSP_SLACK_DONT_CARE 7
 #define LUX__PERSP_SLACK_FASTEST 10
 #define LUX__MAX_PARTS 32             /* jobs one draw is split into at most */
+/* vertices (or triangles) a draw's part needs to be worth handing out: a host's threads take
+ * microseconds to start a batch, a microcontroller's second core (embedded/dual_core.c) some
+ * hundred instructions */
+#ifndef LUX__PART_MIN /* (test-halves sets the microcontrollers' on the host) */
+#if LUX__STRETCHED_JOBS
+#define LUX__PART_MIN 1024
+#else
+#define LUX__PART_MIN 256
+#endif
+#endif
 #define LUX__PEND_MAX 8               /* a parallel draw's parts left where they were filled */
 
 /* ctx->enabled bits */
@@ -122,6 +132,7 @@ struct lux_context {
                                       being 255 / 63 levels); lux_hint's bounds are in those steps */
     uint32_t ahead_culled;         /* triangles culled ahead of their vertices' transform (fixed
                                       point's lazy lighting: primitive.inc), counted for the tests */
+    uint32_t lit_runs;             /* runs of a triangle list lit once each (draw_runs), for the tests */
 };
 
 static inline int lux__is_fixed(const lux_context *ctx)
@@ -174,6 +185,8 @@ void lux__frame_emit_phong(lux_context *ctx, lux__sink *sink, const lux__rtri *t
  * will record); lux__work_return gives them back. */
 void *lux__work_borrow(lux_context *ctx, size_t bytes, size_t records);
 void lux__work_return(lux_context *ctx);
+/* Bytes a borrow could take now with no records reserved (lux__work_borrow's room, less alignment) */
+size_t lux__work_room(const lux_context *ctx);
 /* frame.c: run fn(arg, i) for i < count on the caller's job runner (or in this thread). */
 void lux__run_jobs(const lux_context *ctx, lux_job_fn fn, void *arg, int count);
 /* Lazy lighting's default (lux_init): on for microcontrollers, where a vertex that only culled

@@ -18,7 +18,7 @@ HALVES_SCENES = $(sort $(wildcard tests/conformance/*.scene)) $(sort $(wildcard 
 TESTS += test-halves
 
 test-halves: $(BUILD)/bin/lux-render
-	$(Q)$(MAKE) --no-print-directory BUILD=$(HALVES_BUILD) CFLAGS="$(CFLAGS) -DLUX__MUL_HALVES=1 -DLUX_NO_SIMD -DNATIVE64=0 -DLUX__LAZY_LIGHTING=1" \
+	$(Q)$(MAKE) --no-print-directory BUILD=$(HALVES_BUILD) CFLAGS="$(CFLAGS) -DLUX__MUL_HALVES=1 -DLUX_NO_SIMD -DNATIVE64=0 -DLUX__LAZY_LIGHTING=1 -DLUX__PART_MIN=256" \
 	  $(HALVES_BUILD)/bin/lux-render $(addprefix $(HALVES_BUILD)/tests/core/,$(HALVES_TESTS))
 	$(Q)for t in $(HALVES_TESTS); do $(HALVES_BUILD)/tests/core/$$t >$(HALVES_BUILD)/$$t.log 2>&1 || { cat $(HALVES_BUILD)/$$t.log; exit 1; }; done
 	$(Q)n=0; for s in $(HALVES_SCENES); do for opt in "" --fixed; do for fmt in rgba8888 rgb565; do \

@@ -373,10 +373,12 @@ size_t lux_work_size(const lux_desc *desc, size_t triangles);
  * while it runs, to transform and light each vertex once:
  * LUX_LIT_VERTEX_BYTES * vertices + 8 + 2 * LUX_RECORD_BYTES (the draw keeps one record spare in
  * front of its vertices, and the frame's clear takes one that a count of triangles leaves out).
- * Without that room the draw still works, through a vertex cache (same bytes, more lighting): a
- * direct-mapped one in whatever work memory the records leave (up to 4096 vertices, halved
- * whenever the records need its room, so it never costs a recorded triangle), else 32 entries in
- * the context.
+ * Without that room the draw still works (same bytes, more lighting): with threads, a triangle list
+ * whose order has locality goes in runs of consecutive triangles whose index ranges fit, each lit
+ * once by the jobs; otherwise through a vertex cache: a direct-mapped one in whatever work memory
+ * the records leave (up to 4096 vertices, halved whenever the records need its room, so it never
+ * costs a recorded triangle), else 32 entries in the context. Order a mesh's triangles and
+ * vertices for locality (embedded/obj2c does) and both need little room.
  * Built for a microcontroller (Arm's M profile, bare-metal RISC-V, Xtensa), such a draw on one
  * thread with face culling on lights a vertex only when the first triangle drawn with it needs it
  * (the same bytes; on a closed mesh about half of the vertices are never lit). */

@@ -46,7 +46,7 @@ void *lux__work_borrow(lux_context *ctx, size_t bytes, size_t records)
 }
 
 /* Bytes a borrow could take in all (what lux__work_borrow would grant, records = 0). */
-static size_t work_room(const lux_context *ctx)
+size_t lux__work_room(const lux_context *ctx)
 {
     const uint8_t *used = work_free(ctx, 0);
     return used ? (size_t)(ctx->work_end - used) : 0;
@@ -372,7 +372,7 @@ static void bin_records(lux_context *ctx, bins *b, int rows, int count)
 #endif
     /* every record is in one bin at least: without room for that many entries, counting them
      * would be in vain */
-    if (records > (UINT32_MAX / 4u - head - 4u) || work_room(ctx) < sizeof(uint32_t) * (head + records) + 8u) return;
+    if (records > (UINT32_MAX / 4u - head - 4u) || lux__work_room(ctx) < sizeof(uint32_t) * (head + records) + 8u) return;
     uint32_t *start = (uint32_t *)lux__work_borrow(ctx, sizeof(uint32_t) * head, 0);
     if (!start) return;
     b->borrowed = sizeof(uint32_t) * head;
@@ -437,7 +437,7 @@ static void carry_init(lux_context *ctx, carry *c, const bins *b)
     c->cap = c->nfree = c->in = c->n_in = c->at = c->n_out = 0;
     if (!b->entry) return;
     c->stride = (lux__raster_setup_size() + 7u) & ~(size_t)7u;
-    size_t per = c->stride + 5 * sizeof(uint32_t), room = work_room(ctx), head = b->borrowed + 16u;
+    size_t per = c->stride + 5 * sizeof(uint32_t), room = lux__work_room(ctx), head = b->borrowed + 16u;
     size_t n = room > head ? (room - head) / per : 0;
     if (n > LUX__CARRY_MAX) n = LUX__CARRY_MAX;
     if (n < 2) return;

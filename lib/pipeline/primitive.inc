@@ -1460,7 +1460,7 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
     const int lazy_on = ctx->lazy_lighting && (ctx->enabled & LUX__EN_LIGHTING) && (ctx->enabled & LUX__EN_CULL_FACE) &&
                         !TAG(per_pixel)(ctx);
     /* enough work per job to pay for handing it out */
-    j.parts = threads > 1 && j.nverts >= 1024 ? (threads * 4 < LUX__MAX_PARTS ? threads * 4 : LUX__MAX_PARTS) : 1;
+    j.parts = threads > 1 && j.nverts >= LUX__PART_MIN ? (threads * 4 < LUX__MAX_PARTS ? threads * 4 : LUX__MAX_PARTS) : 1;
     if (lazy_on && threads == 1) {
         /* Lazy lighting (lux_init: ctx->lazy_lighting): about half of a closed mesh's vertices
          * belong to culled triangles only. Every vertex is transformed and snapped here, and the
@@ -1496,7 +1496,7 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
     } else {
         lux__run_jobs(ctx, TAG(light_job), &j, j.parts);
     }
-    j.parts = threads > 1 && ctx->deferred && j.ntris >= 1024 ? (threads * 4 < LUX__MAX_PARTS ? threads * 4 : LUX__MAX_PARTS) : 1;
+    j.parts = threads > 1 && ctx->deferred && j.ntris >= LUX__PART_MIN ? (threads * 4 < LUX__MAX_PARTS ? threads * 4 : LUX__MAX_PARTS) : 1;
     if (j.parts == 1) {
         j.part[0] = ctx->sink;
         TAG(assemble_job)(&j, 0);
@@ -1558,6 +1558,60 @@ static size_t TAG(vcache_crowded_at)(const lux_context *ctx, const TAG(vcache_en
         (at) = TAG(vcache_crowded_at)(ctx, top);                                                  \
     } while (0)
 
+static void TAG(draw_cached)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
+                             const void *const *lists, int drawcount);
+
+/* A triangle list on threads without room to light its whole index range once (an RP2040's two
+ * cores: the vertex cache is one thread's, two could fill one slot at once): in runs of
+ * consecutive triangles, each as long as its index range and a record per triangle fit the work
+ * memory left, each drawn by draw_lit_once (its passes as jobs) with its range. A vertex shared by
+ * two runs is transformed (and lit) in both; the runs' records follow each other in the list's
+ * order, so the frame has the bytes of one draw. Only where the list has locality (a run's range
+ * at most its triangles + 256 vertices: obj2c's order, or any strip-like mesh); else, and when the
+ * records leave too little room, the rest of the list goes through the vertex cache. Returns the
+ * triangles drawn in runs. */
+#define RUN_MIN 64 /* triangles: a shorter run (but the list's last) is not worth its passes */
+static int TAG(draw_runs)(lux_context *ctx, int first, int count, lux_enum type, const void *list)
+{
+    const int ntris = count / 3;
+    const size_t esize = type == LUX_UNSIGNED_BYTE ? 1u : type == LUX_UNSIGNED_SHORT ? 2u : 4u;
+    const size_t per_tri = ctx->deferred ? sizeof(lux__rtri) : 0u, per_vert = sizeof(TAG(lux__lit_vertex));
+    int k = 0;
+    while (k < ntris) {
+        /* draw_lit_once's borrow: its vertices, a record per triangle in front, alignment */
+        const size_t room = lux__work_room(ctx);
+        if (room < 16u + per_vert) break;
+        /* (the divisions once a run: a Cortex-M0 has no divider) */
+        const size_t cap = room - 16u, max_nv = cap / per_vert, max_t = per_tri ? cap / per_tri : (size_t)ntris;
+        const uint16_t *q16 = type == LUX_UNSIGNED_SHORT ? (const uint16_t *)list : NULL;
+        int32_t lo = INT32_MAX, hi = -1;
+        int e = k;
+        for (; e < ntris; e++) {
+            int32_t l = lo, h = hi;
+            for (int c = 0; c < 3; c++) {
+                const int32_t i = q16 ? q16[3 * e + c] : TAG(index_at)(type, list, first, 3 * e + c);
+                l = i < l ? i : l;
+                h = i > h ? i : h;
+            }
+            const size_t nv = (size_t)(h - l) + 1u, nt = (size_t)(e - k) + 1u; /* (indices are under 2^31) */
+            if (nv > max_nv || nt > max_t || nt * per_tri > cap - nv * per_vert) break;
+            lo = l;
+            hi = h;
+        }
+        const int t = e - k;
+        if (t == 0 || (t < RUN_MIN && e < ntris) || hi - lo + 1 > t + 256) break;
+        const int32_t run_range[2] = {lo, hi};
+        const int run_count = 3 * t;
+        const void *run_list = (const uint8_t *)list + (size_t)3 * (size_t)k * esize;
+        if (!TAG(draw_lit_once)(ctx, LUX_TRIANGLES, first, &run_count, type, &run_list, 1, run_range)) break;
+        lux__frame_settle(ctx); /* its parts, before the next run records */
+        ctx->lit_runs++;
+        k = e;
+    }
+    return k;
+}
+#undef RUN_MIN
+
 /* Arguments are checked by the entry points (api/context.c). lists == NULL: one list of `counts[0]`
  * consecutive vertices from `first` (draw_arrays). */
 void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
@@ -1566,6 +1620,24 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
     if (ctx->dirty) TAG(validate)(ctx);
     lux__frame_settle(ctx); /* the last draw's parts, before this one records */
     if (TAG(draw_lit_once)(ctx, mode, first, counts, type, lists, drawcount, range)) return;
+    if (lux__threads(ctx) > 1 && mode == LUX_TRIANGLES && lists) {
+        for (int d = 0; d < drawcount; d++) {
+            const int done = TAG(draw_runs)(ctx, first, counts[d], type, lists[d]);
+            if (3 * done >= counts[d]) continue;
+            const size_t esize = type == LUX_UNSIGNED_BYTE ? 1u : type == LUX_UNSIGNED_SHORT ? 2u : 4u;
+            const int rest = counts[d] - 3 * done;
+            const void *rest_list = (const uint8_t *)lists[d] + (size_t)3 * (size_t)done * esize;
+            TAG(draw_cached)(ctx, mode, first, &rest, type, &rest_list, 1);
+        }
+        return;
+    }
+    TAG(draw_cached)(ctx, mode, first, counts, type, lists, drawcount);
+}
+
+/* lux__draw without room to light the draw's vertices once */
+static void TAG(draw_cached)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
+                             const void *const *lists, int drawcount)
+{
     /* No work memory for the whole vertex range: stream through a direct-mapped vertex cache, in
      * the spare work memory the largest power of two of entries (up to 4096) that it holds, else
      * the context's own 32. The borrowed cache sits at the end of the work memory, slot s the s-th

@@ -1034,8 +1034,67 @@ static void test_vertex_cache_yields(void **state)
     }
 }
 
+/* lazy_scene(v) on `threads` jobs in bands of 8 rows, with room for the frame's records (made, as
+ * counted with room to spare) and for `verts` lit vertices: a triangle list whose index range
+ * does not fit is drawn in runs that do (draw_runs), each lit once by the jobs; the shuffled
+ * sphere, which has no locality, through the vertex cache. *runs: how many. */
+static void render_runs(int v, int threads, int lazy, size_t made, int verts, unsigned char *color, uint32_t *runs)
+{
+    static uint32_t depth[BH * BW];
+    static assembly asm_runs;
+    lux_desc d = base_desc(LUX_RGBA8888, color, depth, &asm_runs);
+    on_runner(&d, jobs_serial_reversed, threads);
+    d.band_rows = 8;
+    d.flush = flush_cb;
+    assembly_start(&asm_runs, LUX_RGBA8888, 8);
+    void *work = NULL;
+    lux_context *ctx = open_with_work(&d, lux_work_size(&d, made + 64) + lux_draw_work_size(&d, (size_t)verts), &work);
+    ctx->lazy_lighting = lazy;
+    lazy_scene(ctx, v);
+    *runs = ctx->lit_runs;
+    assert_int_equal(lux_finish(ctx), LUX_OK);
+    assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
+    memcpy(color, asm_runs.frame, sizeof asm_runs.frame);
+    free(work);
+}
+
+/* Threads without room to light a draw's vertices once draw its triangle lists in runs (each run's
+ * index range lit once, by the jobs): the bytes of lighting every vertex, for every variant, lazy
+ * lighting on and off, in room for 90% of the sphere's vertices (long runs, whose passes split into
+ * parts) and for 30% (shorter ones, or the cache where a run would be too short); and runs happen,
+ * or the test proves nothing. */
+static void test_lit_runs(void **state)
+{
+    static unsigned char ref[BH * BW * 4], got[BH * BW * 4];
+    (void)state;
+    make_sphere();
+    for (int v = 0; v < 8; v++) {
+        render_lazy(v, 0, 0, 0, ref);
+        size_t made = 0;
+        (void)render_records(v, 65536, 0, 0, got, &made);
+        for (int threads = 2; threads <= 3; threads++)
+            for (int lazy = 0; lazy < 2; lazy++) {
+                for (int pct = 90; pct >= 30; pct -= 60) {
+                    uint32_t runs = 0;
+                    render_runs(v, threads, lazy, made, LZ_VERTS * pct / 100, got, &runs);
+                    int i = first_difference(got, ref);
+                    if (i >= 0)
+                        fail_msg("variant %d, %d threads, lazy %d, room for %d%% of the vertices: byte %d is 0x%02x, "
+                                 "lighting every vertex gave 0x%02x [%s]", v, threads, lazy, pct, i, got[i], ref[i],
+                                 tu_numeric_label());
+                    /* (the draws that fit whole in the room the records leave early in the frame are
+                     * lit once without runs) */
+                    if (runs < 1)
+                        fail_msg("variant %d, %d threads, lazy %d, room for %d%%: no runs [%s]", v, threads, lazy, pct,
+                                 tu_numeric_label());
+                }
+            }
+    }
+}
+
 static const struct CMUnitTest tests[] = {
     T(test_lazy_lighting),
+    T(test_lit_runs),
     T(test_vertex_cache_yields),
     T(test_job_parts),
     T(test_tiles_many_records),
