@@ -364,7 +364,7 @@ size_t lux_context_size(void);
  * front of them, and alignment). If they do not fit, every tile scans all the records
  * instead (the same pixels, more time). Tiles on threads with 4096 records or more take 4 bytes
  * per record and tile instead when that much is free (binned in one pass: faster). In bands, lux_finish then takes what work memory is still
- * free, up to 512 x 212 bytes (220 on 64-bit hosts), to keep the set-up of each triangle that
+ * free, up to 512 x 164 bytes (172 on 64-bit hosts), to keep the set-up of each triangle that
  * reaches into the next band, so that it is set up once, not in every band it touches; with less
  * room it keeps fewer (again the same pixels, more time). */
 #define LUX_RECORD_BYTES 84

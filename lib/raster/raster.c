@@ -518,20 +518,28 @@ static inline uint32_t depth16_of(uint32_t z)
 }
 
 /* (what the pixel loops read first: a Cortex-M0 loads a word with an immediate offset only within
- * the first 128 bytes of a structure, so the affine loops' fields, which most of a small core's
- * spans read, come first: the target, the reference pixel, depth and colour planes, 72 bytes;
- * -50 K instructions a bunny frame against the perspective fields first) */
+ * the first 128 bytes of a structure, so the loops' fields come first: the target, the reference
+ * pixel, depth, then the affine or the perspective planes; -50 K instructions a bunny frame against
+ * the perspective fields first, and the perspective loop's 210 instructions a pixel back to 196) */
 struct lux__rsetup {
     const lux__target *t;
     int32_t i_ref, r_ref;
     plane z;
-    plane c[4];           /* affine: colour planes in 2^-16 level */
+    /* a triangle is drawn affine or perspective-correct, never both: each loop's planes start at
+     * the same place, within a Cortex-M0's reach */
+    union {
+        struct {
+            plane c[4];           /* colour planes in 2^-16 level */
 #if ARMV6M_ASM
-    uint32_t c565[3];     /* the assembly RGB565 loops' references: red, green, blue's c[k].ref with
-                             the rounding (2^15) and green's table offset (2^24) added once */
+            uint32_t c565[3];     /* the assembly RGB565 loops' references: red, green, blue's c[k].ref
+                                     with the rounding (2^15) and green's table offset (2^24) added */
 #endif
-    plane q, p1, p2;      /* perspective: sum of weights, weights of vertices 1 and 2 */
-    int32_t pbase[4], pd1[4], pd2[4]; /* perspective: persp_level's base and colour deltas */
+        } a;                      /* affine */
+        struct {
+            plane q, p1, p2;      /* sum of weights, weights of vertices 1 and 2 */
+            int32_t pbase[4], pd1[4], pd2[4]; /* persp_level's base and colour deltas */
+        } p;                      /* perspective-correct */
+    } u;
     lux_format format;
     unsigned func;
     int test, write, dither, perspective;
@@ -630,23 +638,23 @@ LUX__ALWAYS_INLINE void span_fmt(const span_ctx *s, int row, int x0, int x1, con
     int32_t di = x0 - s->i_ref, dr = row - s->r_ref;
     uint32_t z = plane_at(&s->z, di, dr), gz = (uint32_t)s->z.gx;
     if (!s->perspective) {
-        uint32_t c0 = plane_at(&s->c[0], di, dr), c1 = plane_at(&s->c[1], di, dr);
-        uint32_t c2 = plane_at(&s->c[2], di, dr), c3 = plane_at(&s->c[3], di, dr);
-        uint32_t g0 = (uint32_t)s->c[0].gx, g1 = (uint32_t)s->c[1].gx, g2 = (uint32_t)s->c[2].gx, g3 = (uint32_t)s->c[3].gx;
+        uint32_t c0 = plane_at(&s->u.a.c[0], di, dr), c1 = plane_at(&s->u.a.c[1], di, dr);
+        uint32_t c2 = plane_at(&s->u.a.c[2], di, dr), c3 = plane_at(&s->u.a.c[3], di, dr);
+        uint32_t g0 = (uint32_t)s->u.a.c[0].gx, g1 = (uint32_t)s->u.a.c[1].gx, g2 = (uint32_t)s->u.a.c[2].gx, g3 = (uint32_t)s->u.a.c[3].gx;
         for (int x = x0; x < x1; x++, z += gz, c0 += g0, c1 += g1, c2 += g2, c3 += g3) {
             if (drow && !depth_stage(s, drow, x, z, d16)) continue;
             lux__put_pixel(format, crow, x, level_of(c0), level_of(c1), level_of(c2), level_of(c3), s->dither, row);
         }
         return;
     }
-    uint32_t q = plane_at(&s->q, di, dr), p1 = plane_at(&s->p1, di, dr), p2 = plane_at(&s->p2, di, dr);
-    uint32_t gq = (uint32_t)s->q.gx, gp1 = (uint32_t)s->p1.gx, gp2 = (uint32_t)s->p2.gx;
+    uint32_t q = plane_at(&s->u.p.q, di, dr), p1 = plane_at(&s->u.p.p1, di, dr), p2 = plane_at(&s->u.p.p2, di, dr);
+    uint32_t gq = (uint32_t)s->u.p.q.gx, gp1 = (uint32_t)s->u.p.p1.gx, gp2 = (uint32_t)s->u.p.p2.gx;
     for (int x = x0; x < x1; x++, z += gz, q += gq, p1 += gp1, p2 += gp2) {
         if (drow && !depth_stage(s, drow, x, z, d16)) continue;
         int32_t w1, w2;
         persp_weights(q, p1, p2, &w1, &w2);
         unsigned l[4];
-        for (int k = 0; k < 4; k++) l[k] = persp_level(s->pbase[k], s->pd1[k], s->pd2[k], w1, w2);
+        for (int k = 0; k < 4; k++) l[k] = persp_level(s->u.p.pbase[k], s->u.p.pd1[k], s->u.p.pd2[k], w1, w2);
         lux__put_pixel(format, crow, x, l[0], l[1], l[2], l[3], s->dither, row);
     }
 }
@@ -664,8 +672,8 @@ static void span_phong(const span_ctx *s, const phong_colors *pc, const lux__var
     int d16 = t->depth_format == LUX_DEPTH16;
     int32_t di = x0 - s->i_ref, dr = row - s->r_ref;
     uint32_t z = plane_at(&s->z, di, dr), gz = (uint32_t)s->z.gx;
-    uint32_t q = plane_at(&s->q, di, dr), p1 = plane_at(&s->p1, di, dr), p2 = plane_at(&s->p2, di, dr);
-    uint32_t gq = (uint32_t)s->q.gx, gp1 = (uint32_t)s->p1.gx, gp2 = (uint32_t)s->p2.gx;
+    uint32_t q = plane_at(&s->u.p.q, di, dr), p1 = plane_at(&s->u.p.p1, di, dr), p2 = plane_at(&s->u.p.p2, di, dr);
+    uint32_t gq = (uint32_t)s->u.p.q.gx, gp1 = (uint32_t)s->u.p.p1.gx, gp2 = (uint32_t)s->u.p.p2.gx;
     for (int x = x0; x < x1; x++, z += gz, q += gq, p1 += gp1, p2 += gp2) {
         if (drow && !depth_stage(s, drow, x, z, d16)) continue;
         int32_t qs = (int32_t)q;
@@ -721,11 +729,11 @@ LUX__ALWAYS_INLINE void span_planes(lux__span_rgba *v, const span_ctx *s, int32_
     v->z = plane_at(&s->z, di, dr); v->gz = (uint32_t)s->z.gx;
     v->le = s->func == 3; v->clamp = clamp; v->persp = persp;
     if (persp) {
-        v->q = plane_at(&s->q, di, dr); v->p1 = plane_at(&s->p1, di, dr); v->p2 = plane_at(&s->p2, di, dr);
-        v->gq = (uint32_t)s->q.gx; v->gp1 = (uint32_t)s->p1.gx; v->gp2 = (uint32_t)s->p2.gx;
-        for (int k = 0; k < 4; k++) { v->base[k] = s->pbase[k]; v->d1[k] = s->pd1[k]; v->d2[k] = s->pd2[k]; }
+        v->q = plane_at(&s->u.p.q, di, dr); v->p1 = plane_at(&s->u.p.p1, di, dr); v->p2 = plane_at(&s->u.p.p2, di, dr);
+        v->gq = (uint32_t)s->u.p.q.gx; v->gp1 = (uint32_t)s->u.p.p1.gx; v->gp2 = (uint32_t)s->u.p.p2.gx;
+        for (int k = 0; k < 4; k++) { v->base[k] = s->u.p.pbase[k]; v->d1[k] = s->u.p.pd1[k]; v->d2[k] = s->u.p.pd2[k]; }
     } else {
-        for (int k = 0; k < 4; k++) { v->c[k] = plane_at(&s->c[k], di, dr); v->g[k] = (uint32_t)s->c[k].gx; }
+        for (int k = 0; k < 4; k++) { v->c[k] = plane_at(&s->u.a.c[k], di, dr); v->g[k] = (uint32_t)s->u.a.c[k].gx; }
     }
 }
 
@@ -756,23 +764,23 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
     if (persp) {
         /* the gradients are read from s in the loop, not held: a Cortex-M0 has too few registers
          * for them and the loop's values, and a reload is cheaper than a spill and a reload */
-        uint32_t q = plane_at(&s->q, di, dr), p1 = plane_at(&s->p1, di, dr), p2 = plane_at(&s->p2, di, dr);
-        for (int x = x0; x < x1; x++, z += s->z.gx, q += s->q.gx, p1 += s->p1.gx, p2 += s->p2.gx) {
+        uint32_t q = plane_at(&s->u.p.q, di, dr), p1 = plane_at(&s->u.p.p1, di, dr), p2 = plane_at(&s->u.p.p2, di, dr);
+        for (int x = x0; x < x1; x++, z += s->z.gx, q += s->u.p.q.gx, p1 += s->u.p.p1.gx, p2 += s->u.p.p2.gx) {
             if (zbase && !depth_fast(z16, z32, x, z, le, clamp, d16)) continue;
             int32_t w1, w2;
             persp_weights(q, p1, p2, &w1, &w2);
-            unsigned r = persp_level(s->pbase[0], s->pd1[0], s->pd2[0], w1, w2);
-            unsigned g = persp_level(s->pbase[1], s->pd1[1], s->pd2[1], w1, w2);
-            unsigned b = persp_level(s->pbase[2], s->pd1[2], s->pd2[2], w1, w2);
-            unsigned a = format == LUX_RGBA8888 ? persp_level(s->pbase[3], s->pd1[3], s->pd2[3], w1, w2) : 0u;
+            unsigned r = persp_level(s->u.p.pbase[0], s->u.p.pd1[0], s->u.p.pd2[0], w1, w2);
+            unsigned g = persp_level(s->u.p.pbase[1], s->u.p.pd1[1], s->u.p.pd2[1], w1, w2);
+            unsigned b = persp_level(s->u.p.pbase[2], s->u.p.pd1[2], s->u.p.pd2[2], w1, w2);
+            unsigned a = format == LUX_RGBA8888 ? persp_level(s->u.p.pbase[3], s->u.p.pd1[3], s->u.p.pd2[3], w1, w2) : 0u;
             fast_store(crow, x, r, g, b, a, format);
         }
         return;
     }
     uint32_t gz = s->z.gx;
-    uint32_t c0 = plane_at(&s->c[0], di, dr), c1 = plane_at(&s->c[1], di, dr);
-    uint32_t c2 = plane_at(&s->c[2], di, dr), c3 = plane_at(&s->c[3], di, dr);
-    uint32_t g0 = s->c[0].gx, g1 = s->c[1].gx, g2 = s->c[2].gx, g3 = s->c[3].gx;
+    uint32_t c0 = plane_at(&s->u.a.c[0], di, dr), c1 = plane_at(&s->u.a.c[1], di, dr);
+    uint32_t c2 = plane_at(&s->u.a.c[2], di, dr), c3 = plane_at(&s->u.a.c[3], di, dr);
+    uint32_t g0 = s->u.a.c[0].gx, g1 = s->u.a.c[1].gx, g2 = s->u.a.c[2].gx, g3 = s->u.a.c[3].gx;
     for (int x = x0; x < x1; x++, z += gz, c0 += g0, c1 += g1, c2 += g2, c3 += g3) {
         if (zbase && !depth_fast(z16, z32, x, z, le, clamp, d16)) continue;
         unsigned r, g, b, a;
@@ -806,9 +814,9 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
     /* level (v + 2^15) >> 16 as span_fast's exact loop (level_of where colours may leave their
      * range); green's from the table's second half */
     const uint32_t round = clamp ? 0u : 0x8000u, green = clamp ? 0u : 256u << 16;
-    uint32_t r = plane_at(&s->c[0], di, dr) + round, g = plane_at(&s->c[1], di, dr) + round + green;
-    uint32_t b = plane_at(&s->c[2], di, dr) + round;
-    const uint32_t gz = s->z.gx, gr = s->c[0].gx, gg = s->c[1].gx, gb = s->c[2].gx;
+    uint32_t r = plane_at(&s->u.a.c[0], di, dr) + round, g = plane_at(&s->u.a.c[1], di, dr) + round + green;
+    uint32_t b = plane_at(&s->u.a.c[2], di, dr) + round;
+    const uint32_t gz = s->z.gx, gr = s->u.a.c[0].gx, gg = s->u.a.c[1].gx, gb = s->u.a.c[2].gx;
     const uint8_t *q = lux__quant56;
     for (; p < end; p += 2, z += gz, r += gr, g += gg, b += gb) {
         uint32_t zs = depth16_of(clamp ? depth_of(z) : z);
@@ -943,10 +951,10 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
                            [td] "=&l"(td_), [t1] "=&l"(t1_)                                                      \
                          : [o_t] "i"(offsetof(span_ctx, t)), [o_ir] "i"(offsetof(span_ctx, i_ref)),               \
                            [o_rr] "i"(offsetof(span_ctx, r_ref)), [o_z] "i"(offsetof(span_ctx, z)),               \
-                           [o_r] "i"(offsetof(span_ctx, c[0])), [o_g] "i"(offsetof(span_ctx, c[1])),              \
-                           [o_b] "i"(offsetof(span_ctx, c[2])), [o_c] "i"(offsetof(lux__target, color)),          \
-                           [o_r5] "i"(offsetof(span_ctx, c565[0])), [o_g5] "i"(offsetof(span_ctx, c565[1])),      \
-                           [o_b5] "i"(offsetof(span_ctx, c565[2])),                                              \
+                           [o_r] "i"(offsetof(span_ctx, u.a.c[0])), [o_g] "i"(offsetof(span_ctx, u.a.c[1])),              \
+                           [o_b] "i"(offsetof(span_ctx, u.a.c[2])), [o_c] "i"(offsetof(lux__target, color)),          \
+                           [o_r5] "i"(offsetof(span_ctx, u.a.c565[0])), [o_g5] "i"(offsetof(span_ctx, u.a.c565[1])),      \
+                           [o_b5] "i"(offsetof(span_ctx, u.a.c565[2])),                                              \
                            [o_cs] "i"(offsetof(lux__target, color_stride)), [o_d] "i"(offsetof(lux__target, depth)), \
                            [o_ds] "i"(offsetof(lux__target, depth_stride)), [o_y0] "i"(offsetof(lux__target, buf_y0)), \
                            [q] "i"(lux__quant56)                                                                \
@@ -1253,8 +1261,8 @@ static int small_simd(const span_ctx *s, const lux__rtri *t, int x0, int x1, int
     /* span_choose's loops: perspective ones clamp depth, affine ones when not in range */
     span_planes(&r.span, s, x0 - s->i_ref, y0 - s->r_ref, s->perspective || !s->in_range, s->perspective);
     r.zy = s->z.gy;
-    if (s->perspective) { r.qy = s->q.gy; r.p1y = s->p1.gy; r.p2y = s->p2.gy; }
-    else for (int k = 0; k < 4; k++) r.cy[k] = s->c[k].gy;
+    if (s->perspective) { r.qy = s->u.p.q.gy; r.p1y = s->u.p.p1.gy; r.p2y = s->u.p.p2.gy; }
+    else for (int k = 0; k < 4; k++) r.cy[k] = s->u.a.c[k].gy;
     return lux__tri_rgba_simd(&r);
 }
 #endif
@@ -1288,22 +1296,22 @@ LUX__INLINE_FAST int raster_prepare(const lux__target *target, const lux__rtri *
     s->in_range = (t->flags & LUX__R_IN_RANGE) && (b.small || (t->bbox[2] - t->bbox[0] <= 1024 &&
                                                                t->bbox[3] - t->bbox[1] <= 1024 && basis_within(&b, BASIS_LIMIT)));
     if (s->perspective) {
-        PLANE_WIDE(&s->q, t->v[0].q, t->v[1].q, t->v[2].q);
-        PLANE_WIDE(&s->p1, 0, t->v[1].q, 0);
-        PLANE_WIDE(&s->p2, 0, 0, t->v[2].q);
+        PLANE_WIDE(&s->u.p.q, t->v[0].q, t->v[1].q, t->v[2].q);
+        PLANE_WIDE(&s->u.p.p1, 0, t->v[1].q, 0);
+        PLANE_WIDE(&s->u.p.p2, 0, 0, t->v[2].q);
         for (int k = 0; k < 4; k++) {
-            s->pbase[k] = ((int32_t)t->v[0].c[k] << 14) + (1 << 21);
-            s->pd1[k] = (int32_t)t->v[1].c[k] - (int32_t)t->v[0].c[k];
-            s->pd2[k] = (int32_t)t->v[2].c[k] - (int32_t)t->v[0].c[k];
+            s->u.p.pbase[k] = ((int32_t)t->v[0].c[k] << 14) + (1 << 21);
+            s->u.p.pd1[k] = (int32_t)t->v[1].c[k] - (int32_t)t->v[0].c[k];
+            s->u.p.pd2[k] = (int32_t)t->v[2].c[k] - (int32_t)t->v[0].c[k];
         }
         /* (the colour planes s->c are not read by the perspective loops) */
     } else {
         for (int k = 0; k < 4; k++)
-            plane_color(&s->c[k], &b, t->v[0].c[k], t->v[1].c[k], t->v[2].c[k]);
+            plane_color(&s->u.a.c[k], &b, t->v[0].c[k], t->v[1].c[k], t->v[2].c[k]);
 #if ARMV6M_ASM
-        s->c565[0] = s->c[0].ref + 0x8000u;
-        s->c565[1] = s->c[1].ref + 0x8000u + (256u << 16);
-        s->c565[2] = s->c[2].ref + 0x8000u;
+        s->u.a.c565[0] = s->u.a.c[0].ref + 0x8000u;
+        s->u.a.c565[1] = s->u.a.c[1].ref + 0x8000u + (256u << 16);
+        s->u.a.c565[2] = s->u.a.c[2].ref + 0x8000u;
 #endif
     }
 #undef PLANE_WIDE
