@@ -55,15 +55,17 @@ typedef struct TAG(lux__material_params) {
  * these), and, for a vertex that needs no clipping (no LUX__OUT_CLIP bit), its window position and colours
  * already snapped, so the triangles sharing it do not project it again. */
 typedef struct TAG(lux__lit_vertex) {
+    /* (the halfwords first: a Cortex-M0 loads a halfword with an immediate offset under 64 only,
+     * and every triangle reads its corners' outcodes) */
+    uint16_t outcode;
+    int16_t clip_frac;     /* fixed point: the clip coordinates' fraction bits (float: 0, unused) */
+    uint16_t back16[4];    /* the back colour, snapped */
     SCALAR clip[4];        /* fixed point: in block form, clip[k] 2^-clip_frac (primitive.inc's block_of_sums) */
     SCALAR color[2][4];
     SCALAR eye[3], normal[3]; /* per-pixel shading only: eye position and normal, interpolated;
                                  normal[] holds culling ahead's rough position instead in fixed
                                  point's lazy draws, which never shade per pixel (primitive.inc) */
-    uint16_t outcode;
-    int16_t clip_frac;     /* fixed point: the clip coordinates' fraction bits (float: 0, unused) */
     lux__rvert win;        /* window x, y, z and the front colour; valid then */
-    uint16_t back16[4];    /* the back colour, snapped */
 } TAG(lux__lit_vertex);
 
 /* An entry of a draw's vertex cache in borrowed work memory (lux__draw) */
