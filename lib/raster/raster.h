@@ -17,11 +17,14 @@
 #define LUX__Q_ONE ((uint32_t)1 << 30)          /* perspective weight of the nearest vertex */
 #define LUX__C_MAX (255 * 256)                  /* colour 1.0 in units of 1/256 level */
 
+/* (the halfwords of a record first: a Cortex-M0 loads a halfword with an immediate offset under
+ * 64 only, so a record's box and its three vertices' colours all lie within that: box 0..7,
+ * colours at 8, 32 and 56) */
 typedef struct lux__rvert {
+    uint16_t c[4];     /* R, G, B, A in 0..LUX__C_MAX */
     int32_t x, y;      /* window position, 1/256 pixel, y down */
     uint32_t z;        /* window depth, 0..LUX__Z_ONE */
     uint32_t q;        /* w_min / w of the triangle, 0..LUX__Q_ONE (perspective weight) */
-    uint16_t c[4];     /* R, G, B, A in 0..LUX__C_MAX */
 } lux__rvert;
 
 /* flags of a record */
@@ -55,10 +58,10 @@ typedef struct lux__rvert {
                                       depth's margin dwarfs its error (1.5 units a pixel) */
 
 typedef struct lux__rtri {
-    lux__rvert v[3];   /* with positive area in the y-down window (clockwise on screen) */
-    uint32_t flags;
     uint16_t bbox[4];  /* pixel bounds x0, y0, x1, y1 (exclusive ends), 0 .. LUX_MAX_SIZE, for binning
                           (unsigned: a Cortex-M0 loads a signed halfword by a register offset only) */
+    lux__rvert v[3];   /* with positive area in the y-down window (clockwise on screen) */
+    uint32_t flags;
 } lux__rtri;
 
 /* Where the rasteriser may write: a rectangle of the frame and the buffers holding it. */
