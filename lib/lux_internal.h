@@ -117,15 +117,6 @@ struct lux_context {
     uint8_t *work, *work_end;      /* desc.work, aligned: records from the start, a draw's lit
                                       vertices borrowed from the end */
     size_t rec_cap_full;           /* sink.cap when no draw borrows the end */
-    lux__target full;              /* immediate mode: the whole frame */
-    union {
-#ifndef LUX_NO_FLOAT
-        lux__state_f f;
-#endif
-        lux__state_x x;
-    } s;
-    /* after the pipelines' state, so that adding it moved no offset into s (Thumb-1 loads reach
-     * 124 bytes from a base: a shift costs code in every accessor) */
     int persp_slack;               /* lux_hint: log2 of 4 x the affine error allowed, in 1/256 level (-1: none) */
     int persp_step_bits;           /* log2 of the target's finest colour step in 8-bit levels, at
                                       most (8 - a channel's most bits: RGB565 2, its green steps
@@ -133,6 +124,14 @@ struct lux_context {
     uint32_t ahead_culled;         /* triangles culled ahead of their vertices' transform (fixed
                                       point's lazy lighting: primitive.inc), counted for the tests */
     uint32_t lit_runs;             /* runs of a triangle list lit once each (draw_runs), for the tests */
+    union {
+#ifndef LUX_NO_FLOAT
+        lux__state_f f;
+#endif
+        lux__state_x x;
+    } s;
+    lux__target full;              /* immediate mode: the whole frame (after the pipelines' state:
+                                      what the triangles read per draw stays near the start) */
 };
 
 static inline int lux__is_fixed(const lux_context *ctx)
