@@ -832,7 +832,7 @@ typedef struct TAG(ahead_row) {
     int32_t drot, dt; /* fr - F, ft - F */
 } TAG(ahead_row);
 typedef struct TAG(ahead) {
-    TAG(ahead_row) row[4]; /* X, Y, Z, W */
+    /* (the scalars first, within a Cortex-M0's load offsets; the rows are walked by a pointer) */
     int32_t bz, bw;        /* bound[Z], bound[W] */
     int32_t h[2];          /* F_W - F_X - 15, F_W - F_Y - 15: the window offsets' scale */
     int32_t gz;            /* F_W - F_Z */
@@ -841,6 +841,7 @@ typedef struct TAG(ahead) {
                               bound[X] 2^(F_W - F_X), bound[Y] 2^(F_W - F_Y): (c1 + (|offset| + 64) c2)
                               2^(eb + 30 - 8) */
     int units;             /* U */
+    TAG(ahead_row) row[4]; /* X, Y, Z, W */
 } TAG(ahead);
 
 /* Bits of v (0 for 0): fixed.h's lux__bit_length64, always inline here, since an out-of-line copy
