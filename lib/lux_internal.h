@@ -25,6 +25,17 @@
 /* vertices (or triangles) a draw's part needs to be worth handing out: a host's threads take
  * microseconds to start a batch, a microcontroller's second core (embedded/dual_core.c) some
  * hundred instructions */
+/* A draw's assembly in this many parts a thread: the parts' records join the frame closed up when
+ * the next draw records (lux__frame_settle moves all but the first part's), and a
+ * microcontroller's second core takes its jobs statically (dual_core.c): two a core there (the
+ * two-core bunny in an RP2040-sized work area, drawn in runs: 8.48 M on the busier core against
+ * 8.56 M with four; lit once, 7.45 M against 7.47 M), four on hosts, whose threads take jobs as
+ * they come */
+#if LUX__STRETCHED_JOBS
+#define LUX__ASSEMBLY_PARTS 4
+#else
+#define LUX__ASSEMBLY_PARTS 2
+#endif
 #ifndef LUX__PART_MIN /* (test-halves sets the microcontrollers' on the host) */
 #if LUX__STRETCHED_JOBS
 #define LUX__PART_MIN 1024

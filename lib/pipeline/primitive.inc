@@ -1497,7 +1497,8 @@ static int TAG(draw_lit_once)(lux_context *ctx, lux_enum mode, int first, const 
     } else {
         lux__run_jobs(ctx, TAG(light_job), &j, j.parts);
     }
-    j.parts = threads > 1 && ctx->deferred && j.ntris >= LUX__PART_MIN ? (threads * 4 < LUX__MAX_PARTS ? threads * 4 : LUX__MAX_PARTS) : 1;
+    const int aparts = threads * LUX__ASSEMBLY_PARTS;
+    j.parts = threads > 1 && ctx->deferred && j.ntris >= LUX__PART_MIN ? (aparts < LUX__MAX_PARTS ? aparts : LUX__MAX_PARTS) : 1;
     if (j.parts == 1) {
         j.part[0] = ctx->sink;
         TAG(assemble_job)(&j, 0);
