@@ -173,26 +173,23 @@ rp_fps=$(awk -v f="$rp_frame" 'BEGIN { printf "%.1f", 133e6 / f }')
 rp_ratio=$(awk -v r="$rp_frame" -v f="$frame_m0" 'BEGIN { printf "%.1f", r / f }')
 draw_work=$(field draw "$work/scene-cortex-m0plus.txt")
 lit_ram=$(( ${context:-0} + ${work_min:-0} + ${draw_work:-0} + 15360 + ${stack_meas:-0} ))
-split0=$(awk '$1 == "window" { print $2; exit }' "$work/split0-m0.cnt")
-split1=$(awk '$1 == "window" { print $2; exit }' "$work/split1-m0.cnt")
-for v in 0 1; do
-  got=$(field checksum "$work/split$v-m0.txt")
-  [ "$got" = "$host_sum" ] || { echo "report.sh: the two-thread frame (split $v) has checksum '$got', not $host_sum" >&2; exit 1; }
-done
-two_core=$(awk -v a="$split0" -v b="$split1" 'BEGIN { print (a > b ? a : b) }')
-rpsplit0=$(awk '$1 == "window" { print $2; exit }' "$work/rpsplit0-m0.cnt")
-rpsplit1=$(awk '$1 == "window" { print $2; exit }' "$work/rpsplit1-m0.cnt")
-for v in 0 1; do
-  got=$(field checksum "$work/rpsplit$v-m0.txt")
-  [ "$got" = "$host_sum" ] || { echo "report.sh: the RP2040-sized two-thread frame (split $v) has checksum '$got', not $host_sum" >&2; exit 1; }
-done
-rp_two=$(awk -v a="$rpsplit0" -v b="$rpsplit1" 'BEGIN { print (a > b ? a : b) }')
+# window BASE: the counting window of a variant whose checksum must be the host's
+window() {
+  [ "$(field checksum "$work/$1-m0.txt")" = "$host_sum" ] ||
+    { echo "report.sh: the variant $1 has checksum '$(field checksum "$work/$1-m0.txt")', not $host_sum" >&2; exit 1; }
+  awk '$1 == "window" { print $2; exit }' "$work/$1-m0.cnt"
+}
+larger() { awk -v a="$1" -v b="$2" 'BEGIN { print (a > b ? a : b) }'; }
+split0=$(window split0) || exit 1
+split1=$(window split1) || exit 1
+two_core=$(larger "$split0" "$split1")
+rpsplit0=$(window rpsplit0) || exit 1
+rpsplit1=$(window rpsplit1) || exit 1
+rp_two=$(larger "$rpsplit0" "$rpsplit1")
 rp_two_work=$(field work "$work/rpsplit0-m0.txt")
 rp_two_ram=$(( ${context:-0} + ${rp_two_work:-0} + 30720 + ${rp_stack:-0} ))
 fps_rp_two=$(awk -v f="$rp_two" 'BEGIN { printf "%.1f", 133e6 / f }')
-first_frame=$(awk '$1 == "window" { print $2; exit }' "$work/first-m0.cnt")
-[ "$(field checksum "$work/first-m0.txt")" = "$host_sum" ] ||
-  { echo "report.sh: the first-frame variant's checksum is not the host's $host_sum" >&2; exit 1; }
+first_frame=$(window first) || exit 1
 first_extra=$(( first_frame - frame_m0 ))
 fastest=$(awk '$1 == "window" { print $2; exit }' "$work/fastest-m0.cnt")
 fastest_sum=$("$build/bin/fw-scene-host-fastest" | sed -n 's/.*checksum=\([0-9a-f]*\).*/\1/p')

@@ -36,45 +36,27 @@ for t in $targets; do
     fail=1
   fi
 done
-# the frame with two threads' jobs (the two-core estimate's firmware, Cortex-M0+): the same bytes
+# same_bytes ELF NAME WHAT: a Cortex-M0+ variant of the bunny firmware (if built) must give the
+# host's bytes
+same_bytes() {
+  [ -f "$1" ] || return 0
+  if sh "$dir/run-qemu.sh" mps2-an385 "$1" >"$out/$2.txt" 2>"$out/$2.err" && [ "$(checksum "$out/$2.txt")" = "$ref" ]; then
+    echo "test-cross: cortex-m0plus, $3: checksum $ref"
+  else
+    cat "$out/$2.txt" "$out/$2.err" >&2
+    echo "test-cross: FAILED: $3 ($(basename "$1")) is not the host's $ref" >&2
+    fail=1
+  fi
+}
+# the frame with two threads' jobs (the two-core estimate's firmware), also in an RP2040-sized
+# work area (drawn in runs); the work area that fits an RP2040 on one thread (the vertex cache's
+# path); the variant that counts the first of its two frames
 for v in 0 1; do
-  elf=$build/cortex-m0plus/fw-scene_split$v.elf
-  [ -f "$elf" ] || continue
-  if sh "$dir/run-qemu.sh" mps2-an385 "$elf" >"$out/split$v.txt" 2>"$out/split$v.err" &&
-     [ "$(checksum "$out/split$v.txt")" = "$ref" ]; then
-    echo "test-cross: cortex-m0plus, jobs for two threads (split $v): checksum $ref"
-  else
-    cat "$out/split$v.txt" "$out/split$v.err" >&2
-    echo "test-cross: FAILED: the two-thread Cortex-M0+ frame (fw-scene_split$v) is not the host's $ref" >&2
-    fail=1
-  fi
+  same_bytes "$build/cortex-m0plus/fw-scene_split$v.elf" "split$v" "jobs for two threads (split $v)"
+  same_bytes "$build/cortex-m0plus/fw-scene_rp2040split$v.elf" "rpsplit$v" "two threads in an RP2040-sized work area (split $v)"
 done
-# and in the RP2040-sized work area (the vertex cache's draw on one core, the bands on both)
-for v in 0 1; do
-  elf=$build/cortex-m0plus/fw-scene_rp2040split$v.elf
-  [ -f "$elf" ] || continue
-  if sh "$dir/run-qemu.sh" mps2-an385 "$elf" >"$out/rpsplit$v.txt" 2>"$out/rpsplit$v.err" &&
-     [ "$(checksum "$out/rpsplit$v.txt")" = "$ref" ]; then
-    echo "test-cross: cortex-m0plus, two threads in an RP2040-sized work area (split $v): checksum $ref"
-  else
-    cat "$out/rpsplit$v.txt" "$out/rpsplit$v.err" >&2
-    echo "test-cross: FAILED: the RP2040-sized two-thread frame (fw-scene_rp2040split$v) is not the host's $ref" >&2
-    fail=1
-  fi
-done
-# the frame with a work area that fits an RP2040 (no room to light each vertex once: the vertex
-# cache's path): the same bytes
-elf=$build/cortex-m0plus/fw-scene_rp2040.elf
-if [ -f "$elf" ]; then
-  if sh "$dir/run-qemu.sh" mps2-an385 "$elf" >"$out/rp2040.txt" 2>"$out/rp2040.err" &&
-     [ "$(checksum "$out/rp2040.txt")" = "$ref" ]; then
-    echo "test-cross: cortex-m0plus, work area that fits an RP2040 (vertex cache): checksum $ref"
-  else
-    cat "$out/rp2040.txt" "$out/rp2040.err" >&2
-    echo "test-cross: FAILED: the RP2040-sized Cortex-M0+ frame (fw-scene_rp2040) is not the host's $ref" >&2
-    fail=1
-  fi
-fi
+same_bytes "$build/cortex-m0plus/fw-scene_rp2040.elf" rp2040 "work area that fits an RP2040 (vertex cache)"
+same_bytes "$build/cortex-m0plus/fw-scene_first.elf" first "the first frame counted"
 # the span loops (on the Cortex-M0+ in assembly) on random small triangles, LESS and LEQUAL: the
 # host's bytes on every target
 "$build/bin/fw-spans-host" >"$out/spans-host.txt" || { cat "$out/spans-host.txt"; echo "test-cross: FAILED: fw-spans-host" >&2; exit 1; }
@@ -90,18 +72,6 @@ for t in $targets; do
     fail=1
   fi
 done
-# the variant that counts the first of its two frames: the same bytes
-elf=$build/cortex-m0plus/fw-scene_first.elf
-if [ -f "$elf" ]; then
-  if sh "$dir/run-qemu.sh" mps2-an385 "$elf" >"$out/first.txt" 2>"$out/first.err" &&
-     [ "$(checksum "$out/first.txt")" = "$ref" ]; then
-    echo "test-cross: cortex-m0plus, the first frame counted: checksum $ref"
-  else
-    cat "$out/first.txt" "$out/first.err" >&2
-    echo "test-cross: FAILED: the first-frame Cortex-M0+ variant (fw-scene_first) is not the host's $ref" >&2
-    fail=1
-  fi
-fi
 # the frame drawn with lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT, LUX_FASTEST): the host's bytes too,
 # and not the default's (the hint reaches the firmware's frame)
 elf=$build/cortex-m0plus/fw-scene_fastest.elf
