@@ -1573,10 +1573,11 @@ static void TAG(draw_cached)(lux_context *ctx, lux_enum mode, int first, const i
  * records leave too little room, the rest of the list goes through the vertex cache. Returns the
  * triangles drawn in runs. */
 #define RUN_MIN 64 /* triangles: a shorter run (but the list's last) is not worth its passes */
+#define INDEX_BYTES(type) ((type) == LUX_UNSIGNED_BYTE ? 1u : (type) == LUX_UNSIGNED_SHORT ? 2u : 4u)
 static int TAG(draw_runs)(lux_context *ctx, int first, int count, lux_enum type, const void *list)
 {
     const int ntris = count / 3;
-    const size_t esize = type == LUX_UNSIGNED_BYTE ? 1u : type == LUX_UNSIGNED_SHORT ? 2u : 4u;
+    const size_t esize = INDEX_BYTES(type);
     const size_t per_tri = ctx->deferred ? sizeof(lux__rtri) : 0u, per_vert = sizeof(TAG(lux__lit_vertex));
     int k = 0;
     while (k < ntris) {
@@ -1626,15 +1627,15 @@ void TAG(lux__draw)(lux_context *ctx, lux_enum mode, int first, const int *count
         for (int d = 0; d < drawcount; d++) {
             const int done = TAG(draw_runs)(ctx, first, counts[d], type, lists[d]);
             if (3 * done >= counts[d]) continue;
-            const size_t esize = type == LUX_UNSIGNED_BYTE ? 1u : type == LUX_UNSIGNED_SHORT ? 2u : 4u;
             const int rest = counts[d] - 3 * done;
-            const void *rest_list = (const uint8_t *)lists[d] + (size_t)3 * (size_t)done * esize;
+            const void *rest_list = (const uint8_t *)lists[d] + (size_t)3 * (size_t)done * INDEX_BYTES(type);
             TAG(draw_cached)(ctx, mode, first, &rest, type, &rest_list, 1);
         }
         return;
     }
     TAG(draw_cached)(ctx, mode, first, counts, type, lists, drawcount);
 }
+#undef INDEX_BYTES
 
 /* lux__draw without room to light the draw's vertices once */
 static void TAG(draw_cached)(lux_context *ctx, lux_enum mode, int first, const int *counts, lux_enum type,
