@@ -793,8 +793,6 @@ LUX__ALWAYS_INLINE void span_fast(const span_ctx *s, int row, int x0, int x1, co
 #if !NATIVE64 && defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && \
     __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
 #define SPAN565_SMALL 1
-/* its unclamped loops in Armv6-M assembly (ARMV6M_ASM) */
-#define SPAN565_ASM ARMV6M_ASM
 /* span_fast's RGB565 loop with 16-bit depth, LESS or LEQUAL, colours in range, for a 32-bit core
  * with few registers (the bunny's spans on a Cortex-M0): one pointer walks the colour row and
  * reaches the depth row at a fixed distance, a pixel is one halfword store (the buffer is aligned:
@@ -830,7 +828,7 @@ LUX__ALWAYS_INLINE void span565_small(const span_ctx *s, int row, int x0, int x1
 }
 #define SPAN565(name, clamp, le) \
     static void name(const span_ctx *s, int row, int x0, int x1) { span565_small(s, row, x0, x1, clamp, le); }
-#if SPAN565_ASM
+#if ARMV6M_ASM /* its unclamped loops in Armv6-M assembly */
 /* span565_small without the clamp in Armv6-M instructions, set-up included: the loop's values in
  * the eight low registers, its steps, blue and the end in high ones (ADD, MOV and CMP take those;
  * GCC refuses the h constraint in Thumb-1 code, so they are clobbered by name); the inputs'

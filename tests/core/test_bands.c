@@ -916,9 +916,12 @@ static void lazy_scene(lux_context *ctx, int v)
 
 /* Renders lazy_scene(v) with `threads` (0: immediate mode without work memory, every vertex lit
  * through the vertex cache, the reference), lazy lighting on or off (the context's switch, whose
- * default depends on the target: lux_internal.h); bands of 8 rows when `bands`. The work memory
- * starts out as garbage, so that a vertex left unlit would show. */
-static void render_lazy(int v, int threads, int bands, int lazy, unsigned char *color)
+ * default depends on the target: lux_internal.h); bands of 8 rows when `bands`; with threads, work
+ * memory for `records` triangle records and `verts` lit vertices. The work memory starts out as
+ * garbage, so that a vertex left unlit would show. *runs (unless NULL): the draws' runs
+ * (draw_runs). */
+static void render_lazy_in(int v, int threads, int bands, int lazy, size_t records, int verts, unsigned char *color,
+                           uint32_t *runs)
 {
     static uint32_t depth[BH * BW];
     static assembly asm_lazy;
@@ -935,15 +938,21 @@ static void render_lazy(int v, int threads, int bands, int lazy, unsigned char *
     if (threads == 0) {
         assert_int_equal(lux_init(&ctx, mem.b, sizeof mem.b, &d), LUX_OK);
     } else {
-        size_t records = 2 * (sizeof lz_tri / sizeof lz_tri[0]) + sizeof lz_quad / sizeof lz_quad[0] + 64;
-        ctx = open_with_work(&d, lux_work_size(&d, records) + lux_draw_work_size(&d, LZ_VERTS), &work);
+        ctx = open_with_work(&d, lux_work_size(&d, records) + lux_draw_work_size(&d, (size_t)verts), &work);
     }
     ctx->lazy_lighting = lazy;
     lazy_scene(ctx, v);
+    if (runs) *runs = ctx->lit_runs;
     assert_int_equal(lux_finish(ctx), LUX_OK);
     assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
     if (bands) memcpy(color, asm_lazy.frame, sizeof asm_lazy.frame);
     free(work);
+}
+/* ... with room for every record and every vertex */
+static void render_lazy(int v, int threads, int bands, int lazy, unsigned char *color)
+{
+    const size_t records = 2 * (sizeof lz_tri / sizeof lz_tri[0]) + sizeof lz_quad / sizeof lz_quad[0] + 64;
+    render_lazy_in(v, threads, bands, lazy, records, LZ_VERTS, color, NULL);
 }
 
 /* Lighting only what is drawn (on one thread: lit on demand, whole frame or bands) gives the bytes
@@ -1034,30 +1043,6 @@ static void test_vertex_cache_yields(void **state)
     }
 }
 
-/* lazy_scene(v) on `threads` jobs in bands of 8 rows, with room for the frame's records (made, as
- * counted with room to spare) and for `verts` lit vertices: a triangle list whose index range
- * does not fit is drawn in runs that do (draw_runs), each lit once by the jobs; the shuffled
- * sphere, which has no locality, through the vertex cache. *runs: how many. */
-static void render_runs(int v, int threads, int lazy, size_t made, int verts, unsigned char *color, uint32_t *runs)
-{
-    static uint32_t depth[BH * BW];
-    static assembly asm_runs;
-    lux_desc d = base_desc(LUX_RGBA8888, color, depth, &asm_runs);
-    on_runner(&d, jobs_serial_reversed, threads);
-    d.band_rows = 8;
-    d.flush = flush_cb;
-    assembly_start(&asm_runs, LUX_RGBA8888, 8);
-    void *work = NULL;
-    lux_context *ctx = open_with_work(&d, lux_work_size(&d, made + 64) + lux_draw_work_size(&d, (size_t)verts), &work);
-    ctx->lazy_lighting = lazy;
-    lazy_scene(ctx, v);
-    *runs = ctx->lit_runs;
-    assert_int_equal(lux_finish(ctx), LUX_OK);
-    assert_int_equal(lux_get_error(ctx), LUX_NO_ERROR);
-    memcpy(color, asm_runs.frame, sizeof asm_runs.frame);
-    free(work);
-}
-
 /* Threads without room to light a draw's vertices once draw its triangle lists in runs (each run's
  * index range lit once, by the jobs): the bytes of lighting every vertex, for every variant, lazy
  * lighting on and off, in room for 90% of the sphere's vertices (long runs, whose passes split into
@@ -1076,7 +1061,10 @@ static void test_lit_runs(void **state)
             for (int lazy = 0; lazy < 2; lazy++) {
                 for (int pct = 90; pct >= 30; pct -= 60) {
                     uint32_t runs = 0;
-                    render_runs(v, threads, lazy, made, LZ_VERTS * pct / 100, got, &runs);
+                    /* in bands of 8 rows, room for the frame's records (made, as counted with room to
+                     * spare) and pct% of the vertices: a list whose range does not fit goes in runs
+                     * (draw_runs), the shuffled sphere (no locality) through the vertex cache */
+                    render_lazy_in(v, threads, 1, lazy, made + 64, LZ_VERTS * pct / 100, got, &runs);
                     int i = first_difference(got, ref);
                     if (i >= 0)
                         fail_msg("variant %d, %d threads, lazy %d, room for %d%% of the vertices: byte %d is 0x%02x, "
