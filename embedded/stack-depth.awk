@@ -26,6 +26,7 @@ BEGIN {
         if (line ~ /^[ \t]*(#|$)/) continue
         n = split(line, w, /[ \t]+/)
         if (w[2] == "outside") { outside[w[1]] = 1; continue }
+        if (w[1] == "frame") { asm_frame[w[2]] = w[3] + 0; continue }
         nt++; t_caller[nt] = w[1]; t_pat[nt] = w[2]; t_hits[nt] = 0
         has_line[w[1]] = 1
     }
@@ -42,6 +43,7 @@ BEGIN {
     } else if (!(t in frame)) {
         frame[t] = 0
     }
+    if (t in asm_frame) { frame[t] = asm_frame[t]; asm_seen[t] = 1 }
     next
 }
 /^edge:/ {
@@ -111,6 +113,8 @@ END {
     }
     for (i = 1; i <= nt; i++)
         if (!t_hits[i]) add_error("pattern for " t_caller[i] " matches no function: " t_pat[i])
+    for (f in asm_frame)
+        if (!(f in asm_seen)) add_error("frame line for " f " matches no function")
     recursion = ""
     top = -1; root = ""
     for (f in defined)

@@ -57,21 +57,26 @@ for v in 0 1; do
 done
 same_bytes "$build/cortex-m0plus/fw-scene_rp2040.elf" rp2040 "work area that fits an RP2040 (vertex cache)"
 same_bytes "$build/cortex-m0plus/fw-scene_first.elf" first "the first frame counted"
-# the span loops (on the Cortex-M0+ in assembly) on random small triangles, LESS and LEQUAL: the
-# host's bytes on every target
-"$build/bin/fw-spans-host" >"$out/spans-host.txt" || { cat "$out/spans-host.txt"; echo "test-cross: FAILED: fw-spans-host" >&2; exit 1; }
-ref_spans=$(checksum "$out/spans-host.txt")
-for t in $targets; do
-  m=$(printf '%s\n' $machines | sed -n "s/^$t=//p")
-  if [ -n "$ref_spans" ] && sh "$dir/run-qemu.sh" "$m" "$build/$t/fw-spans.elf" >"$out/spans-$t.txt" 2>"$out/spans-$t.err" &&
-     [ "$(checksum "$out/spans-$t.txt")" = "$ref_spans" ]; then
-    echo "test-cross: $t span loops, LESS and LEQUAL: checksum $ref_spans (host's)"
-  else
-    cat "$out/spans-host.txt" "$out/spans-$t.txt" "$out/spans-$t.err" >&2 2>/dev/null
-    echo "test-cross: FAILED: $t fw-spans is not the host's '$ref_spans'" >&2
-    fail=1
-  fi
-done
+# programs whose checksum on every target must be the host's: the span loops (on the Cortex-M0+ in
+# assembly) on random small triangles, LESS and LEQUAL; the fixed-point kernels with Armv6-M
+# assembly (the transform's sums) on random operands, each also checked in the program
+host_bytes() { # program what
+  "$build/bin/$1-host" >"$out/$1-host.txt" || { cat "$out/$1-host.txt"; echo "test-cross: FAILED: $1-host" >&2; exit 1; }
+  ref_prog=$(checksum "$out/$1-host.txt")
+  for t in $targets; do
+    m=$(printf '%s\n' $machines | sed -n "s/^$t=//p")
+    if [ -n "$ref_prog" ] && sh "$dir/run-qemu.sh" "$m" "$build/$t/$1.elf" >"$out/$1-$t.txt" 2>"$out/$1-$t.err" &&
+       [ "$(checksum "$out/$1-$t.txt")" = "$ref_prog" ]; then
+      echo "test-cross: $t $2: checksum $ref_prog (host's)"
+    else
+      cat "$out/$1-host.txt" "$out/$1-$t.txt" "$out/$1-$t.err" >&2 2>/dev/null
+      echo "test-cross: FAILED: $t $1 is not the host's '$ref_prog'" >&2
+      fail=1
+    fi
+  done
+}
+host_bytes fw-spans "span loops, LESS and LEQUAL"
+host_bytes fw-math "transform sums, every one the formula's"
 # the frame drawn with lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT, LUX_FASTEST): the host's bytes too,
 # and not the default's (the hint reaches the firmware's frame)
 elf=$build/cortex-m0plus/fw-scene_fastest.elf

@@ -127,11 +127,15 @@ CROSS_LIBS := $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/liblux.a)
 CROSS_NEG := $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/negative/libstray_float.a \
         $(BUILD)/$(t)/negative/libstray_libc.a) $(BUILD)/cortex-m4f/negative/libstray_fpu.a
 CROSS_ELFS := $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/fw-scene.elf)
-# the span loops against the host's bytes (embedded/fw_spans.c)
-CROSS_ELFS += $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/fw-spans.elf)
+# the span loops against the host's bytes (embedded/fw_spans.c), and the fixed-point kernels with
+# Armv6-M assembly against a reference and the host's sums (embedded/fw_math.c: internal headers)
+CROSS_ELFS += $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/fw-spans.elf $(BUILD)/$(t)/fw-math.elf)
+FW_MATH_OBJ := $(foreach t,$(CROSS_TARGETS),$(BUILD)/$(t)/embedded/fw_math.o)
+$(FW_MATH_OBJ): CROSS_FW_INC += -Ilib
+$(FW_MATH_OBJ): $(CROSS_HDRS)
 # Firmware objects are made by pattern rules; keep them (make would delete them as intermediates).
 .SECONDARY: $(foreach t,$(CROSS_TARGETS),$(patsubst %,$(BUILD)/$(t)/embedded/%.o,$(FW_COMMON) \
-        fw_scene fw_bench fw_spans bunny_mesh $(FW_START_$(CROSS_FAMILY_$(t)))))
+        fw_scene fw_bench fw_spans fw_math bunny_mesh $(FW_START_$(CROSS_FAMILY_$(t)))))
 
 # The two-core job runner (embedded/dual_core.c, for an RP2040's or ESP32's second core) is
 # compiled for every target too and must be as float-free as the core.
@@ -190,6 +194,10 @@ $(BUILD)/bin/fw-spans-host: embedded/fw_spans.c $(FW_HOST_SRC) $(FW_HOST_LIB) em
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $@")
 	$(Q)$(CC) $(TOOL_CFLAGS) -Iembedded -I$(BUILD)/embedded embedded/fw_spans.c $(FW_HOST_SRC) $(FW_HOST_LIB) -o $@ $(LIBM)
+$(BUILD)/bin/fw-math-host: embedded/fw_math.c $(FW_HOST_SRC) $(FW_HOST_LIB) embedded/fw.h $(CROSS_HDRS)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC      $@")
+	$(Q)$(CC) $(TOOL_CFLAGS) -Iembedded -Ilib -I$(BUILD)/embedded embedded/fw_math.c $(FW_HOST_SRC) $(FW_HOST_LIB) -o $@ $(LIBM)
 $(BUILD)/bin/fw-scene-host-fastest: embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) embedded/fw.h embedded/fw_mesh.h
 	@mkdir -p $(dir $@)
 	$(Q)$(CC) $(TOOL_CFLAGS) -DFW_SCENE_HINT=LUX_FASTEST -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) -o $@ $(LIBM)
@@ -201,7 +209,7 @@ $(BUILD)/embedded/fw-scene-worksearch: embedded/fw_scene.c $(FW_HOST_SRC) $(FW_H
 	$(Q)$(CC) $(TOOL_CFLAGS) -DFW_SCENE_WORK_SEARCH -Iembedded -I$(BUILD)/embedded embedded/fw_scene.c $(FW_HOST_SRC) $(FW_HOST_LIB) -o $@ $(LIBM)
 
 # Firmware checksums under QEMU must equal the host's.
-test-cross: cross $(CROSS_ELFS) $(FW_SPLIT_ELFS) $(BUILD)/bin/fw-spans-host $(BUILD)/bin/fw-scene-host $(BUILD)/bin/fw-scene-host-fastest $(BUILD)/host-nofloat/fw-scene $(BUILD)/embedded/insn-count.so
+test-cross: cross $(CROSS_ELFS) $(FW_SPLIT_ELFS) $(BUILD)/bin/fw-spans-host $(BUILD)/bin/fw-math-host $(BUILD)/bin/fw-scene-host $(BUILD)/bin/fw-scene-host-fastest $(BUILD)/host-nofloat/fw-scene $(BUILD)/embedded/insn-count.so
 	$(Q)for t in $(CROSS_TARGETS); do \
 	  case $$t in rv32*) p=$(RV_PREFIX);; *) p=$(ARM_PREFIX);; esac; \
 	  fpu=; [ $$t = cortex-m4f ] && fpu=--fpu; \
@@ -238,20 +246,23 @@ test-cmake: deps
 	  [ "$$v" = "$(VERSION)" ] || { echo "test-cmake: FAILED: library.json version '$$v' != lux.h '$(VERSION)'" >&2; exit 1; }
 	@echo "test-cmake: add_subdirectory + lux built by CMake for Cortex-M0+, float-free, runs under QEMU; library.json $(VERSION)"
 
-# The Armv6-M assembly span loops (lib/raster/raster.c) at other optimisation levels than the
-# cross builds' -Os: with -O0 and with a frame pointer r7 is not free, and the loops must still
-# assemble and give the host's bytes (fw_spans.c on the M0+ under QEMU)
+# The Armv6-M assembly (the span loops of lib/raster/raster.c, the transform's sums of
+# lib/math/fixed_matrix.c) at other optimisation levels than the cross builds' -Os: with -O0 and
+# with a frame pointer r7 is not free, and the assembly must still build and give the host's bytes
+# (fw_spans.c and fw_math.c on the M0+ under QEMU)
 SPAN_OPT_LEVELS := O0 Os-fp
 SPAN_OPT_FLAGS_O0 := -O0
 SPAN_OPT_FLAGS_Os-fp := -Os -fno-omit-frame-pointer
-test-cross-opt: $(BUILD)/bin/fw-spans-host
-	$(Q)ref=$$($(BUILD)/bin/fw-spans-host | sed -n 's/.*checksum=//p'); \
-	for l in $(SPAN_OPT_LEVELS); do \
-	  case $$l in O0) f="$(SPAN_OPT_FLAGS_O0)";; *) f="$(SPAN_OPT_FLAGS_Os-fp)";; esac; \
-	  $(MAKE) --no-print-directory BUILD=$(BUILD)/opt-$$l CROSS_OPT="$$f" $(BUILD)/opt-$$l/cortex-m0plus/fw-spans.elf >/dev/null || exit 1; \
-	  got=$$($(QEMU_ENV) sh embedded/run-qemu.sh $(CROSS_MACHINE_cortex-m0plus) $(BUILD)/opt-$$l/cortex-m0plus/fw-spans.elf | sed -n 's/.*checksum=//p'); \
-	  [ -n "$$ref" ] && [ "$$got" = "$$ref" ] || { echo "test-cross-opt: FAILED: fw-spans at $$f gave '$$got', the host $$ref" >&2; exit 1; }; \
-	  echo "test-cross-opt: Cortex-M0+ span loops built with $$f: checksum $$ref (host's)"; \
+test-cross-opt: $(BUILD)/bin/fw-spans-host $(BUILD)/bin/fw-math-host
+	$(Q)for p in fw-spans fw-math; do \
+	  ref=$$($(BUILD)/bin/$$p-host | sed -n 's/.*checksum=//p'); \
+	  for l in $(SPAN_OPT_LEVELS); do \
+	    case $$l in O0) f="$(SPAN_OPT_FLAGS_O0)";; *) f="$(SPAN_OPT_FLAGS_Os-fp)";; esac; \
+	    $(MAKE) --no-print-directory BUILD=$(BUILD)/opt-$$l CROSS_OPT="$$f" $(BUILD)/opt-$$l/cortex-m0plus/$$p.elf >/dev/null || exit 1; \
+	    got=$$($(QEMU_ENV) sh embedded/run-qemu.sh $(CROSS_MACHINE_cortex-m0plus) $(BUILD)/opt-$$l/cortex-m0plus/$$p.elf | sed -n 's/.*checksum=//p'); \
+	    [ -n "$$ref" ] && [ "$$got" = "$$ref" ] || { echo "test-cross-opt: FAILED: $$p at $$f gave '$$got', the host $$ref" >&2; exit 1; }; \
+	    echo "test-cross-opt: Cortex-M0+ $$p built with $$f: checksum $$ref (host's)"; \
+	  done; \
 	done
 
 TESTS += test-cross test-cmake test-obj2c test-cross-opt

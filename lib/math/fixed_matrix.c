@@ -77,6 +77,116 @@ void lux__mx_mul(lux__mat_x *out, const lux__mat_x *a, const lux__mat_x *b)
     }
 }
 
+#if LUX__ARMV6M_ASM
+/* lux__mx_sums for n = 4 in Armv6-M instructions: gcc -Os keeps the loop's 64-bit sum, the
+ * column's shift and the product's four halves apart and calls a floor per product (some 58
+ * instructions a nonzero entry and 23 a zero one); here a row's sum stays in r6:r7, the columns'
+ * four shifts e[c] + vfrac - 30 (2 .. 30) are packed in one word's bytes (a shift by register
+ * reads its low byte only), and a product is lux__muls32_words' four MULS and carries inline,
+ * floored by the shift in words: 34 instructions an entry, 4 a zero one. The same integers as
+ * the C (the floors of the same exact products, summed modulo 2^64); embedded/fw_math.c checks
+ * them under QEMU against the host's 64-bit products (make test-cross). */
+#define MX_COLUMN(C, OFF_Q, OFF_V, SHIFT_BYTE)                                                         \
+    "mov r0, r8\n\t"                                                                                   \
+    "ldr r0, [r0, #" OFF_Q "]\n\t"  /* q = m->q[4 C + r] */                                            \
+    "cmp r0, #0\n\t"                                                                                   \
+    "beq 1" C "f\n\t"                                                                                  \
+    "mov r1, r9\n\t"                                                                                   \
+    "ldr r1, [r1, #" OFF_V "]\n\t"  /* v[C] */                                                         \
+    "asrs r2, r0, #16\n\t"          /* qh */                                                           \
+    "uxth r0, r0\n\t"               /* ql */                                                           \
+    "asrs r3, r1, #16\n\t"          /* vh */                                                           \
+    "uxth r1, r1\n\t"               /* vl */                                                           \
+    "movs r4, r0\n\t"                                                                                  \
+    "muls r4, r1\n\t"               /* lo = ql vl (unsigned) */                                        \
+    "muls r0, r3\n\t"               /* ql vh (signed, under 2^31) */                                   \
+    "muls r1, r2\n\t"               /* qh vl */                                                        \
+    "muls r2, r3\n\t"               /* hi = qh vh */                                                   \
+    "lsls r3, r1, #16\n\t"                                                                             \
+    "asrs r1, r1, #16\n\t"                                                                             \
+    "adds r4, r4, r3\n\t"                                                                              \
+    "adcs r2, r1\n\t"               /* + qh vl 2^16 */                                                 \
+    "lsls r3, r0, #16\n\t"                                                                             \
+    "asrs r0, r0, #16\n\t"                                                                             \
+    "adds r4, r4, r3\n\t"                                                                              \
+    "adcs r2, r0\n\t"               /* + ql vh 2^16: q v in r2:r4 */                                   \
+    "mov r5, r11\n\t"                                                                                  \
+    SHIFT_BYTE                      /* the column's shift in r5's low byte */                          \
+    "lsrs r4, r5\n\t"                                                                                  \
+    "movs r3, #32\n\t"                                                                                 \
+    "subs r3, r3, r5\n\t"           /* 32 - shift in the low byte */                                   \
+    "movs r0, r2\n\t"                                                                                  \
+    "lsls r0, r3\n\t"                                                                                  \
+    "orrs r4, r0\n\t"                                                                                  \
+    "asrs r2, r5\n\t"               /* floor(q v 2^-shift) in r2:r4 */                                 \
+    "adds r6, r6, r4\n\t"                                                                              \
+    "adcs r7, r2\n"                                                                                    \
+    "1" C ":\n\t"
+#define MX_UNUSED __attribute__((unused)) /* (a naked function's arguments are the assembly's) */
+__attribute__((naked, noinline)) void lux__mx_sums4_armv6m(const lux__mat_x *m MX_UNUSED, const lux_fixed *v MX_UNUSED,
+                                                          int vfrac MX_UNUSED, int64_t *s MX_UNUSED)
+{
+    __asm__ volatile(".syntax unified\n\t"
+                     "push {r4, r5, r6, r7, lr}\n\t"
+                     "mov r4, r8\n\t"
+                     "mov r5, r9\n\t"
+                     "mov r6, r11\n\t"
+                     "push {r4, r5, r6}\n\t"
+                     /* the shifts e[c] + vfrac - 30, bytewise without borrows (each is 2 or more) */
+                     "ldr r4, [r0, #64]\n\t" /* e[0 .. 3] */
+                     "movs r5, #30\n\t"
+                     "subs r5, r5, r2\n\t"
+                     "ldr r6, 9f\n\t"
+                     "muls r5, r6\n\t"
+                     "subs r4, r4, r5\n\t"
+                     "mov r11, r4\n\t"
+                     "mov r8, r0\n\t" /* &q[r]: column c at 16 c */
+                     "mov r9, r1\n\t"
+                     "adds r0, #16\n\t"
+                     "mov lr, r0\n\t" /* the rows' end */
+                     "mov r12, r3\n"
+                     "2:\n\t"
+                     "movs r6, #0\n\t"
+                     "movs r7, #0\n\t"
+                     MX_COLUMN("0", "0", "0", "")
+                     MX_COLUMN("1", "16", "4", "lsrs r5, r5, #8\n\t")
+                     MX_COLUMN("2", "32", "8", "lsrs r5, r5, #16\n\t")
+                     MX_COLUMN("3", "48", "12", "lsrs r5, r5, #24\n\t")
+                     "mov r0, r12\n\t"
+                     "stmia r0!, {r6, r7}\n\t" /* s[r] */
+                     "mov r12, r0\n\t"
+                     "mov r0, r8\n\t"
+                     "adds r0, #4\n\t"
+                     "mov r8, r0\n\t"
+                     "cmp r0, lr\n\t"
+                     "beq 3f\n\t"
+                     "b 2b\n" /* (beyond a conditional branch's reach) */
+                     "3:\n\t"
+                     "pop {r4, r5, r6}\n\t"
+                     "mov r8, r4\n\t"
+                     "mov r9, r5\n\t"
+                     "mov r11, r6\n\t"
+                     "pop {r4, r5, r6, r7, pc}\n\t"
+                     ".p2align 2\n"
+                     "9:\n\t"
+                     ".word 0x01010101\n\t"
+                     ".syntax divided");
+}
+#undef MX_COLUMN
+#undef MX_UNUSED
+/* (the mantissas at 0, the exponents as four bytes at 64, as the loads above take them) */
+typedef char mx_sums4_layout[offsetof(lux__mat_x, q) == 0 && offsetof(lux__mat_x, e) == 64 ? 1 : -1];
+
+void lux__mx_sums(const lux__mat_x *m, const lux_fixed *v, int vfrac, int64_t *s, int n)
+{
+    if (n == 4) { lux__mx_sums4_armv6m(m, v, vfrac, s); return; }
+    /* the upper 3 x 3 (state changes only): a fourth column times 0 adds nothing */
+    const lux_fixed v4[4] = {v[0], v[1], v[2], 0};
+    int64_t s4[4];
+    lux__mx_sums4_armv6m(m, v4, vfrac, s4);
+    for (int r = 0; r < 3; r++) s[r] = s4[r];
+}
+#else
 #if LUX__MUL_HALVES
 /* floor(q v 2^-s) for s in 2 .. 30 from the product's two words (lux__muls32_words): a 64-bit
  * shift by a variable is a libgcc call on Armv6-M. Apart, so that the caller's loop keeps its
@@ -89,7 +199,6 @@ __attribute__((noinline)) static int64_t mul_floor(int32_t q, int32_t v, int s)
     return (int64_t)(((uint64_t)(uint32_t)(hi >> s) << 32) | ((lo >> s) | ((uint32_t)hi << (32 - s))));
 }
 #endif
-
 /* q v is in units of 2^-(e + vfrac), taken down sh + dv = e + vfrac - 30 bits (2 .. 30), floored:
  * with |q| <= 2^31 (2^30 but in a column saturated at e = 16) and |v| <= 2^31 each product is at
  * most 2^62 before the shift, each sum under 2^62. */
@@ -121,6 +230,7 @@ void lux__mx_sums(const lux__mat_x *m, const lux_fixed *v, int vfrac, int64_t *s
         s[r] = sum;
     }
 }
+#endif
 
 void lux__mx_apply(const lux__mat_x *m, const lux_fixed *v, lux_fixed *out, int n)
 {

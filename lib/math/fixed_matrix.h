@@ -69,6 +69,10 @@ static inline void lux__mx_sums4(const lux__mat_x *m, const lux_fixed v[4], int 
         s[r] = (((int64_t)q[r] * v[0]) >> sh[0]) + (((int64_t)q[4 + r] * v[1]) >> sh[1]) +
                (((int64_t)q[8 + r] * v[2]) >> sh[2]) + (((int64_t)q[12 + r] * v[3]) >> sh[3]);
 }
+#elif LUX__ARMV6M_ASM
+/* (n = 4 in Armv6-M assembly: fixed_matrix.c) */
+void lux__mx_sums4_armv6m(const lux__mat_x *m, const lux_fixed *v, int vfrac, int64_t *s);
+#define lux__mx_sums4(m, v, vfrac, s) lux__mx_sums4_armv6m(m, v, vfrac, s)
 #else
 #define lux__mx_sums4(m, v, vfrac, s) lux__mx_sums(m, v, vfrac, s, 4)
 #endif

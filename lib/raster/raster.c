@@ -29,14 +29,7 @@
 #define NATIVE64 (UINTPTR_MAX > 0xffffffffu)
 #endif
 
-/* Armv6-M inline assembly for the hottest loops (the RGB565 spans, the clears' word stores): GCC
- * on Thumb-1 code only. LUX_NO_ASM keeps the C; clang takes the C (its assembler has no divided
- * syntax to return to, and the assembly is checked with GCC's code only: make test-cross). */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__thumb__) && !defined(__thumb2__) && !defined(LUX_NO_ASM)
-#define ARMV6M_ASM 1
-#else
-#define ARMV6M_ASM 0
-#endif
+#define ARMV6M_ASM LUX__ARMV6M_ASM /* (lux_compiler.h) */
 
 static int64_t floor_div(int64_t n, int64_t d) /* d > 0 */
 {
