@@ -4,8 +4,10 @@
  * Thousands of small random Gouraud triangles, unlit, at random sub-pixel positions and depths
  * under an orthographic projection (window = object coordinates), drawn into a 90 x 64 RGB565 frame
  * with the depth test LESS and then LEQUAL; every third triangle is drawn again with other colours
- * at the same depth, so that the two functions differ exactly where depths are equal. The program
- * prints the FNV-1a hash of the colour and depth buffers after each pass; the same source on the
+ * at the same depth, so that the two functions differ exactly where depths are equal; a third pass
+ * (LESS) draws them into a viewport inside the frame, whose sides cut the boxes of the triangles
+ * that reach past it. The program prints the FNV-1a hash of the colour and depth buffers after
+ * each pass; the same source on the
  * host (fw-spans-host) must print the same. The bunny frame (fw_scene.c) takes the LESS loop only,
  * and its rows (640 bytes) are whole blocks of the clears' store-multiple loop. */
 #include <stddef.h>
@@ -105,6 +107,12 @@ int main(void)
     const uint64_t less = fw_hash_buffers();
     fw_pass(ctx, LUX_LEQUAL);
     const uint64_t lequal = fw_hash_buffers();
+    /* a viewport inside the frame: the triangles that reach past it have their boxes cut to it,
+     * which the whole-triangle loop of the M0+ must leave to the span loops (it relies on the
+     * pixels just outside a box being outside the triangle) */
+    lux_viewport(ctx, 10, 6, 70, 52);
+    fw_pass(ctx, LUX_LESS);
+    const uint64_t inner = fw_hash_buffers();
     if (lux_finish(ctx) != LUX_OK || lux_get_error(ctx) != LUX_NO_ERROR) {
         fw_write("fw-spans: FAILED: lux reported an error\n");
         return 1;
@@ -113,8 +121,10 @@ int main(void)
     fw_write_hex64(less);
     fw_write(" lequal=");
     fw_write_hex64(lequal);
+    fw_write(" inner=");
+    fw_write_hex64(inner);
     fw_write(" checksum=");
-    fw_write_hex64(less ^ (lequal * 0x100000001b3ull));
+    fw_write_hex64(less ^ (lequal * 0x100000001b3ull) ^ (inner * 0x9e3779b97f4a7c15ull));
     fw_write("\n");
     return less == lequal; /* the passes must differ: equal depths exist */
 }

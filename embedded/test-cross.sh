@@ -57,8 +57,9 @@ for v in 0 1; do
 done
 same_bytes "$build/cortex-m0plus/fw-scene_rp2040.elf" rp2040 "work area that fits an RP2040 (vertex cache)"
 same_bytes "$build/cortex-m0plus/fw-scene_first.elf" first "the first frame counted"
-# programs whose checksum on every target must be the host's: the span loops (on the Cortex-M0+ in
-# assembly) on random small triangles, LESS and LEQUAL; the fixed-point kernels with Armv6-M
+# programs whose checksum on every target must be the host's: the span loops and the whole small
+# triangles (on the Cortex-M0+ in assembly) on random small triangles, LESS and LEQUAL, and in a
+# viewport inside the frame; the fixed-point kernels with Armv6-M
 # assembly (the transform's sums) on random operands, each also checked in the program
 host_bytes() { # program what
   "$build/bin/$1-host" >"$out/$1-host.txt" || { cat "$out/$1-host.txt"; echo "test-cross: FAILED: $1-host" >&2; exit 1; }
@@ -75,7 +76,7 @@ host_bytes() { # program what
     fi
   done
 }
-host_bytes fw-spans "span loops, LESS and LEQUAL"
+host_bytes fw-spans "span and small-triangle loops, LESS, LEQUAL and an inner viewport"
 host_bytes fw-math "transform sums, every one the formula's"
 # the frame drawn with lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT, LUX_FASTEST): the host's bytes too,
 # and not the default's (the hint reaches the firmware's frame)

@@ -1146,6 +1146,251 @@ LUX__ALWAYS_INLINE void rows_by_kind(const span_ctx *s, int x0, int x1, int y0, 
     }
 }
 #endif
+#if ARMV6M_ASM
+/* A small box's rows and their RGB565 pixels with 16-bit depth, unclamped (the case of
+ * fast_rgb565_small_less/lequal), in one Armv6-M loop: no span call and its set-up (some 80
+ * instructions a span of ~3 pixels: the pushes, the rows' products, four plane_at). Each row
+ * scans from the box's side where two edges enter (two left edges: from x0 rightwards; two right
+ * edges: from x1 - 1 leftwards, the steps negated) until both are >= 0, one edge at a time (each
+ * only grows in that direction), then finds the run's other end by the third edge alone, which
+ * only falls (its value at the entry by one product): the first and last pixels where all three
+ * are >= 0, as SMALL_SCAN finds them (the same inequalities on the same integers). The run's end
+ * needs no bound: the pixel just outside the box on either side is outside the triangle, and
+ * there the two entering edges are still >= 0, so the third is < 0 (hence a box that is the
+ * triangle's own at both sides, not cut to the target or the viewport). The pixels are span565_small's, the same arithmetic modulo 2^32
+ * (embedded/fw_spans.c and fw_scene.c check the bytes under QEMU). The rows' values are kept in
+ * the structure, each stepped a row (LDM, three adds, STM); a run's first pixel takes its values
+ * from them by one product each. Field offsets are the assembly's (the layout check below). */
+typedef struct tri565 {
+    int32_t e[3], eb[3];      /* +0: the entering edges and the third at the row's first pixel; a row's steps */
+    int32_t ea[3], width;     /* +24: a pixel's steps in the scan's direction; the box's width */
+    uint32_t v0[3], v0y[3];   /* +40: depth, red and green at (x0, row); their row steps */
+    uint32_t v1[3], v1y[3];   /* +64: blue at (x0, row), the row's colour pointer at x0, depth - colour; steps */
+    uint32_t gx[4];           /* +88: depth, red, green and blue a pixel */
+    int32_t rows;             /* +104 */
+    int32_t backward;         /* +108: scanned from x1 - 1 */
+} tri565;
+typedef char tri565_layout[offsetof(tri565, eb) == 12 && offsetof(tri565, ea) == 24 && offsetof(tri565, v0) == 40 &&
+                                   offsetof(tri565, v1) == 64 && offsetof(tri565, gx) == 88 &&
+                                   offsetof(tri565, rows) == 104 && offsetof(tri565, backward) == 108 ? 1 : -1];
+/* (each block of three values and its three steps: one row's step) */
+#define TRI565_STEP3                                                                                     \
+    "ldmia r7!, {r0, r1, r2, r3, r4, r5}\n\t"                                                            \
+    "adds r0, r0, r3\n\t"                                                                                \
+    "adds r1, r1, r4\n\t"                                                                                \
+    "adds r2, r2, r5\n\t"                                                                                \
+    "subs r7, #24\n\t"                                                                                   \
+    "stmia r7!, {r0, r1, r2}\n\t"
+/* BR skips the pixel: bhs for LESS, bhi for LEQUAL (as SPAN565_ASM_BODY) */
+#define TRI565_ASM(BR)                                                                                   \
+    __asm__ volatile(".syntax unified\n\t"                                                               \
+                     "push {r4, r5, r6, r7, lr}\n\t"                                                     \
+                     "mov r4, r8\n\t"                                                                    \
+                     "mov r5, r9\n\t"                                                                    \
+                     "mov r6, r10\n\t"                                                                   \
+                     "mov r7, r11\n\t"                                                                   \
+                     "push {r4, r5, r6, r7}\n\t"                                                         \
+                     "sub sp, #8\n\t"                                                                    \
+                     "str r0, [sp, #0]\n\t"          /* T */                                             \
+                     "ldr r1, [r0, #104]\n\t"                                                            \
+                     "str r1, [sp, #4]\n\t"          /* rows left */                                     \
+                     "adds r0, #88\n\t"                                                                  \
+                     "ldmia r0!, {r1, r2, r3, r4}\n\t"                                                   \
+                     "mov r9, r1\n\t"                /* the pixel steps in the high registers */         \
+                     "mov r10, r2\n\t"                                                                   \
+                     "mov r11, r3\n\t"                                                                   \
+                     "mov r12, r4\n"                                                                     \
+                     "10:\n\t"                       /* a row */                                         \
+                     "ldr r7, [sp, #0]\n\t"                                                              \
+                     "ldmia r7!, {r0, r2, r4}\n\t"   /* the entering edges, the third */                 \
+                     "adds r7, #12\n\t"                                                                  \
+                     "ldmia r7!, {r1, r3, r5, r6}\n\t" /* their steps, the width */                      \
+                     "mov r8, r6\n\t"                                                                    \
+                     "cmp r0, #0\n\t"                /* r6 counts the pixels left */                     \
+                     "bpl 12f\n"                                                                         \
+                     "11:\n\t"                       /* until the first entering edge is >= 0 */         \
+                     "subs r6, #1\n\t"                                                                   \
+                     "beq 18f\n\t"                   /* none: the next row */                            \
+                     "adds r2, r2, r3\n\t"                                                               \
+                     "adds r0, r0, r1\n\t"                                                               \
+                     "bmi 11b\n"                                                                         \
+                     "12:\n\t"                                                                           \
+                     "cmp r2, #0\n\t"                                                                    \
+                     "bpl 14f\n"                                                                         \
+                     "13:\n\t"                       /* until the second is */                           \
+                     "subs r6, #1\n\t"                                                                   \
+                     "beq 18f\n\t"                                                                       \
+                     "adds r2, r2, r3\n\t"                                                               \
+                     "bmi 13b\n"                                                                         \
+                     "14:\n\t"                                                                           \
+                     "mov r0, r8\n\t"                                                                    \
+                     "subs r0, r0, r6\n\t"           /* the entry, pixels from the start */              \
+                     "movs r7, r5\n\t"                                                                   \
+                     "muls r7, r0\n\t"                                                                   \
+                     "adds r4, r4, r7\n\t"           /* the third edge there */                          \
+                     "bmi 18f\n\t"                                                                       \
+                     "movs r6, r0\n"                                                                     \
+                     "15:\n\t"                       /* until it is < 0: the exit */                     \
+                     "adds r6, #1\n\t"                                                                   \
+                     "adds r4, r4, r5\n\t"                                                               \
+                     "bpl 15b\n\t"                                                                       \
+                     "ldr r7, [sp, #0]\n\t"                                                              \
+                     "ldr r1, [r7, #108]\n\t"                                                            \
+                     "cmp r1, #0\n\t"                                                                    \
+                     "beq 16f\n\t"                                                                       \
+                     "mov r1, r8\n\t"                /* backward: lo = w - exit, hi = w - entry */       \
+                     "subs r2, r1, r0\n\t"                                                               \
+                     "subs r0, r1, r6\n\t"                                                               \
+                     "movs r6, r2\n"                                                                     \
+                     "16:\n\t"                       /* the span lo (r0) .. hi (r6) */                   \
+                     "movs r5, r0\n\t"                                                                   \
+                     "subs r6, r6, r5\n\t"                                                               \
+                     "lsls r6, r6, #1\n\t"           /* its bytes */                                     \
+                     "adds r7, #40\n\t"                                                                  \
+                     "ldmia r7!, {r0, r1, r2}\n\t"   /* depth, red, green at x0 */                       \
+                     "mov r3, r9\n\t"                                                                    \
+                     "muls r3, r5\n\t"                                                                   \
+                     "adds r0, r0, r3\n\t"                                                               \
+                     "mov r3, r10\n\t"                                                                   \
+                     "muls r3, r5\n\t"                                                                   \
+                     "adds r1, r1, r3\n\t"                                                               \
+                     "mov r3, r11\n\t"                                                                   \
+                     "muls r3, r5\n\t"                                                                   \
+                     "adds r2, r2, r3\n\t"                                                               \
+                     "mov r3, r12\n\t"                                                                   \
+                     "muls r3, r5\n\t"                                                                   \
+                     "mov r8, r3\n\t"                                                                    \
+                     "adds r7, #12\n\t"                                                                  \
+                     "ldm r7, {r3, r4, r7}\n\t"      /* blue at x0, the colour row, depth - colour */    \
+                     "add r3, r8\n\t"                                                                    \
+                     "mov r8, r3\n\t"                /* blue */                                          \
+                     "lsls r5, r5, #1\n\t"                                                               \
+                     "adds r4, r4, r5\n\t"           /* p: pixel lo */                                   \
+                     "adds r6, r4, r6\n\t"                                                               \
+                     "mov lr, r6\n\t"                /* the end */                                       \
+                     "movs r5, r7\n\t"               /* depth - colour */                                \
+                     "ldr r3, 19f\n"                 /* the table */                                     \
+                     "15:\n\t"                                                                           \
+                     "lsrs r6, r0, #16\n\t"                                                              \
+                     "subs r6, r0, r6\n\t"                                                               \
+                     "lsrs r6, r6, #14\n\t"          /* depth16_of(z) */                                 \
+                     "ldrh r7, [r4, r5]\n\t"                                                             \
+                     "cmp r6, r7\n\t"                                                                    \
+                     BR " 16f\n\t"                                                                       \
+                     "strh r6, [r4, r5]\n\t"                                                             \
+                     "lsrs r6, r1, #16\n\t"                                                              \
+                     "ldrb r6, [r3, r6]\n\t"                                                             \
+                     "lsls r6, r6, #11\n\t"                                                              \
+                     "lsrs r7, r2, #16\n\t"                                                              \
+                     "ldrb r7, [r3, r7]\n\t"                                                             \
+                     "lsls r7, r7, #5\n\t"                                                               \
+                     "orrs r6, r7\n\t"                                                                   \
+                     "mov r7, r8\n\t"                                                                    \
+                     "lsrs r7, r7, #16\n\t"                                                              \
+                     "ldrb r7, [r3, r7]\n\t"                                                             \
+                     "orrs r6, r7\n\t"                                                                   \
+                     "strh r6, [r4]\n"                                                                   \
+                     "16:\n\t"                                                                           \
+                     "add r0, r9\n\t"                                                                    \
+                     "add r1, r10\n\t"                                                                   \
+                     "add r2, r11\n\t"                                                                   \
+                     "add r8, r12\n\t"                                                                   \
+                     "adds r4, #2\n\t"                                                                   \
+                     "cmp r4, lr\n\t"                                                                    \
+                     "blo 15b\n"                                                                         \
+                     "18:\n\t"                       /* the next row: every row value stepped */         \
+                     "ldr r7, [sp, #0]\n\t"                                                              \
+                     TRI565_STEP3                                                                        \
+                     "adds r7, #28\n\t"                                                                  \
+                     TRI565_STEP3                                                                        \
+                     "adds r7, #12\n\t"                                                                  \
+                     TRI565_STEP3                                                                        \
+                     "ldr r0, [sp, #4]\n\t"                                                              \
+                     "subs r0, #1\n\t"                                                                   \
+                     "str r0, [sp, #4]\n\t"                                                              \
+                     "beq 17f\n\t"                                                                       \
+                     "b 10b\n"                       /* (beyond a conditional branch's reach) */         \
+                     "17:\n\t"                                                                           \
+                     "add sp, #8\n\t"                                                                    \
+                     "pop {r4, r5, r6, r7}\n\t"                                                          \
+                     "mov r8, r4\n\t"                                                                    \
+                     "mov r9, r5\n\t"                                                                    \
+                     "mov r10, r6\n\t"                                                                   \
+                     "mov r11, r7\n\t"                                                                   \
+                     "pop {r4, r5, r6, r7, pc}\n\t"                                                      \
+                     ".p2align 2\n"                                                                      \
+                     "19:\n\t"                                                                           \
+                     ".word lux__quant56\n\t"                                                            \
+                     ".syntax divided")
+#define TRI_UNUSED __attribute__((unused)) /* (a naked function's argument is the assembly's) */
+__attribute__((naked, noinline)) static void tri565_less(tri565 *t TRI_UNUSED) { TRI565_ASM("bhs"); }
+__attribute__((naked, noinline)) static void tri565_lequal(tri565 *t TRI_UNUSED) { TRI565_ASM("bhi"); }
+#undef TRI_UNUSED
+#undef TRI565_ASM
+#undef TRI565_STEP3
+
+/* tri565's start values for a small box that is the triangle's own at both sides; 0 when its
+ * edges do not fit 32-bit words (box_edges32's test; the caller draws it). The vertices are
+ * rotated (which keeps each edge and its direction) so that edges 0 and 1 are of one kind and edge
+ * 2 the other: the entering pair and the third. The edges' integers are box_edges32's. */
+static int small_tri565(const span_ctx *s, const lux__rtri *t, int x0, int x1, int y0, int y1)
+{
+    const lux__rvert *v = t->v, *p0 = v, *p1 = v + 1, *p2 = v + 2;
+    const int l0 = v[0].y > v[1].y, l1 = v[1].y > v[2].y, l2 = v[2].y > v[0].y; /* left edges (a > 0) */
+    if (l0 != l1) {
+        if (l1 == l2) { p0 = v + 1; p1 = v + 2; p2 = v; }
+        else { p0 = v + 2; p1 = v; p2 = v + 1; }
+    }
+    const int32_t cx = x0 * LUX__SUB + HALF, cy = y0 * LUX__SUB + HALF;
+    const int32_t dx0 = cx - p0->x, dy0 = cy - p0->y, dx1 = cx - p1->x, dy1 = cy - p1->y;
+    const int32_t dx2 = cx - p2->x, dy2 = cy - p2->y;
+    const uint32_t h = 0x2000u;
+    if ((((uint32_t)dx0 + h) | ((uint32_t)dy0 + h) | ((uint32_t)dx1 + h) | ((uint32_t)dy1 + h) | ((uint32_t)dx2 + h) |
+         ((uint32_t)dy2 + h)) >= 2 * h)
+        return 0;
+    tri565 tr;
+    int32_t a0, a1, a2;
+    tr.e[0] = edge32(dy1 - dy0, dx0 - dx1, dx0, dy0, &a0, &tr.eb[0]);
+    tr.e[1] = edge32(dy2 - dy1, dx1 - dx2, dx1, dy1, &a1, &tr.eb[1]);
+    tr.e[2] = edge32(dy0 - dy2, dx2 - dx0, dx2, dy2, &a2, &tr.eb[2]);
+    const int32_t w = x1 - x0;
+    if (a0 > 0) { /* two left edges: forward from x0, the right one exits */
+        tr.ea[0] = a0; tr.ea[1] = a1; tr.ea[2] = a2;
+        tr.backward = 0;
+    } else { /* two right edges: backward from x1 - 1, the left one exits */
+        const int32_t n = w - 1;
+        tr.e[0] += a0 * n; tr.e[1] += a1 * n; tr.e[2] += a2 * n;
+        tr.ea[0] = -a0; tr.ea[1] = -a1; tr.ea[2] = -a2;
+        tr.backward = 1;
+    }
+    tr.width = w;
+    const lux__target *tg = s->t;
+    const int32_t di = x0 - s->i_ref, dr = y0 - s->r_ref;
+    tr.v0[0] = plane_at(&s->z, di, dr);
+    tr.v0[1] = s->u.a.c565[0] + s->u.a.c[0].gx * (uint32_t)di + s->u.a.c[0].gy * (uint32_t)dr;
+    tr.v0[2] = s->u.a.c565[1] + s->u.a.c[1].gx * (uint32_t)di + s->u.a.c[1].gy * (uint32_t)dr;
+    tr.v1[0] = s->u.a.c565[2] + s->u.a.c[2].gx * (uint32_t)di + s->u.a.c[2].gy * (uint32_t)dr;
+    tr.v0y[0] = s->z.gy;
+    tr.v0y[1] = s->u.a.c[0].gy;
+    tr.v0y[2] = s->u.a.c[1].gy;
+    tr.v1y[0] = s->u.a.c[2].gy;
+    const uintptr_t crow = (uintptr_t)(tg->color + (size_t)(y0 - tg->buf_y0) * (size_t)tg->color_stride + 2 * (size_t)x0);
+    const uintptr_t drow = (uintptr_t)(tg->depth + (size_t)(y0 - tg->buf_y0) * (size_t)tg->depth_stride + 2 * (size_t)x0);
+    tr.v1[1] = (uint32_t)crow;
+    tr.v1[2] = (uint32_t)(drow - crow);
+    tr.v1y[1] = (uint32_t)tg->color_stride;
+    tr.v1y[2] = (uint32_t)tg->depth_stride - (uint32_t)tg->color_stride;
+    tr.gx[0] = s->z.gx;
+    tr.gx[1] = s->u.a.c[0].gx;
+    tr.gx[2] = s->u.a.c[1].gx;
+    tr.gx[3] = s->u.a.c[2].gx;
+    tr.rows = y1 - y0;
+    if (s->draw == fast_rgb565_small_less) tri565_less(&tr);
+    else tri565_lequal(&tr);
+    return 1;
+}
+#endif
+
 LUX__INLINE_FAST void small_rows(const span_ctx *s, const lux__rtri *t, int x0, int x1, int y0, int y1)
 {
     /* per-pixel shading walks its (rare) triangles this way whatever their width; its varyings
@@ -1197,6 +1442,14 @@ LUX__INLINE_FAST void small_rows(const span_ctx *s, const lux__rtri *t, int x0, 
         }                                                                                 \
     } while (0)
 #if !NATIVE64
+#if ARMV6M_ASM
+    /* (the span loop's case, in a box that is the triangle's own at both sides: neither cut by the
+     * target or the viewport nor clamped to 0 .. LUX_MAX_SIZE) */
+    if (!phong && (s->draw == fast_rgb565_small_less || s->draw == fast_rgb565_small_lequal) &&
+        !(t->flags & LUX__R_CUT) && x0 == t->bbox[0] && x0 > 0 && x1 == t->bbox[2] && x1 < LUX_MAX_SIZE &&
+        x1 - x0 <= 32 && y1 - y0 <= 32 && small_tri565(s, t, x0, x1, y0, y1))
+        return;
+#endif
     int32_t k32[3], a32[3], b32[3];
     if (x1 - x0 <= 32 && y1 - y0 <= 32 && box_edges32(t, x0, y0, k32, a32, b32)) {
         if (!phong) {
