@@ -5,16 +5,22 @@
  * column's exponent in 16 .. 30, mantissas of every size up to 2^30, zeros) times random vectors
  * (fraction bits 16 .. 30, components of every size, 0 and exactly 1 among them), each sum
  * compared with the formula's floor(q v 2^-(e + vfrac - 30)) in plain 64-bit products (libgcc's on
- * a Cortex-M0). The program prints the FNV-1a hash of every sum; the host's build (fw-math-host,
- * 64-bit products) must print the same, and the exit code says whether every sum matched. */
+ * a Cortex-M0). lux__divisor_init and lux__udiv64_by (the projection's and the rasteriser's
+ * quotients): divisors of every size and at the edges (1, 2^31, 2^32 - 1, powers of two and their
+ * neighbours), the reciprocal against floor((2^64 - 1) / dn) - 2^32 and each quotient and remainder
+ * against libgcc's 64-bit division. The program prints the FNV-1a hash of every result; the host's
+ * build (fw-math-host, 64-bit products and divisions) must print the same, and the exit code says
+ * whether every result matched. */
 #include <stddef.h>
 #include <stdint.h>
 
+#include "math/fixed.h"
 #include "math/fixed_matrix.h"
 
 #include "fw.h"
 
 #define FW_CASES 20000
+#define FW_DIVISIONS 20000
 
 static uint32_t fw_rng = 0x9e3779b9u;
 
@@ -69,9 +75,43 @@ int main(void)
             fw_hash_sum(s[r]);
         }
     }
+    /* lux__divisor_init and lux__udiv64_by against libgcc's 64-bit division: divisors of every
+     * size (and 1, 2^31, 2^32 - 1, powers of two and their neighbours), dividends of every size */
+    uint32_t wrong_div = 0;
+    for (int k = 0; k < FW_DIVISIONS; k++) {
+        uint32_t d;
+        switch (k & 7) {
+        case 0: d = 1u << (fw_next() % 32u); break;
+        case 1: d = (1u << (fw_next() % 32u)) + (fw_next() & 1u ? 1u : (uint32_t)-1); break;
+        case 2: d = k & 8 ? 0xffffffffu : 0x80000000u; break;
+        default: d = fw_next() >> (fw_next() % 32u); break;
+        }
+        if (d == 0) d = 1;
+        lux__divisor dv;
+        lux__divisor_init(&dv, d);
+        int sh = 0;
+        while (!((d << sh) & 0x80000000u)) sh++;
+        /* (64-bit hosts divide plainly and leave v 0: fixed.h) */
+        const uint32_t want_v = LUX__NATIVE_DIV64 ? 0u : (uint32_t)(~(uint64_t)0 / ((uint64_t)d << sh) - ((uint64_t)1 << 32));
+        if (dv.dn != d << sh || dv.shift != sh || dv.v != want_v) wrong_div++;
+        fw_hash_sum((int64_t)dv.dn + ((int64_t)dv.shift << 32));
+        for (int j = 0; j < 4; j++) {
+            const int bits = 1 + (int)(fw_next() % 64u);
+            uint64_t n = ((uint64_t)fw_next() << 32 | fw_next()) >> (64 - bits);
+            uint32_t rem = 0;
+            const uint64_t q = lux__udiv64_by(n, &dv, j & 1 ? &rem : NULL);
+            if (q != n / d || ((j & 1) && rem != (uint32_t)(n % d))) wrong_div++;
+            fw_hash_sum((int64_t)q);
+            fw_hash_sum(rem);
+        }
+    }
     fw_write("fw-math: sums ");
     fw_write_u32(wrong);
     fw_write(wrong ? " wrong" : " wrong (none)");
+    fw_write(", divisions ");
+    fw_write_u32(wrong_div);
+    fw_write(wrong_div ? " wrong" : " wrong (none)");
+    wrong += wrong_div;
     fw_write(" checksum=");
     fw_write_hex64(fw_hash);
     fw_write("\n");

@@ -3,6 +3,218 @@
 #include "math/fixed.h"
 #include "math/fixed_matrix.h"
 
+#if LUX__ARMV6M_ASM
+/* lux__divisor_init and lux__udiv64_by in Armv6-M instructions: the same algorithms as the C
+ * below (the cubic seed, two Newton steps, the exact correction; Moller and Granlund's 2-by-1
+ * step), each 32 x 32 -> 64 product as four MULS with its carries in line instead of gcc -Os's
+ * calls and spills (some 216 and 90 Cortex-M0 instructions a call, here about 150 and 55). Both
+ * results are exact (v = floor((2^64 - 1) / dn) - 2^32 by its correction, the quotient by the
+ * 2-by-1 step's), so the same integers as the C; embedded/fw_math.c checks them under QEMU against
+ * libgcc's 64-bit division (make test-cross). */
+/* (hi, lo) = a b unsigned: T1 the high word, L the low; A and B kept, T0, T2, T3 clobbered */
+#define UMUL64(A, B, T0, T1, T2, T3, L)                                                                   \
+    "uxth " T0 ", " A "\n\t"                                                                             \
+    "lsrs " T1 ", " A ", #16\n\t"                                                                        \
+    "uxth " T2 ", " B "\n\t"                                                                             \
+    "lsrs " T3 ", " B ", #16\n\t"                                                                        \
+    "movs " L ", " T0 "\n\t"                                                                             \
+    "muls " L ", " T2 "\n\t"        /* al bl */                                                          \
+    "muls " T0 ", " T3 "\n\t"       /* al bh */                                                          \
+    "muls " T2 ", " T1 "\n\t"       /* ah bl */                                                          \
+    "muls " T1 ", " T3 "\n\t"       /* ah bh */                                                          \
+    "lsls " T3 ", " T0 ", #16\n\t"                                                                       \
+    "lsrs " T0 ", " T0 ", #16\n\t"                                                                       \
+    "adds " L ", " L ", " T3 "\n\t"                                                                      \
+    "adcs " T1 ", " T0 "\n\t"                                                                            \
+    "lsls " T3 ", " T2 ", #16\n\t"                                                                       \
+    "lsrs " T2 ", " T2 ", #16\n\t"                                                                       \
+    "adds " L ", " L ", " T3 "\n\t"                                                                      \
+    "adcs " T1 ", " T2 "\n\t"
+#define DIV_UNUSED __attribute__((unused)) /* (a naked function's arguments are the assembly's) */
+__attribute__((naked, noinline)) void lux__divisor_init(lux__divisor *dv DIV_UNUSED, uint32_t d DIV_UNUSED)
+{
+    __asm__ volatile(".syntax unified\n\t"
+                     "push {r4, r5, r6, r7, lr}\n\t"
+                     "mov r12, r0\n\t"
+                     /* sh = clz(d), dn = d << sh */
+                     "movs r2, #0\n\t"
+                     "lsrs r3, r1, #16\n\t"
+                     "bne 1f\n\t"
+                     "adds r2, #16\n\t"
+                     "lsls r1, r1, #16\n"
+                     "1:\n\t"
+                     "lsrs r3, r1, #24\n\t"
+                     "bne 2f\n\t"
+                     "adds r2, #8\n\t"
+                     "lsls r1, r1, #8\n"
+                     "2:\n\t"
+                     "lsrs r3, r1, #28\n\t"
+                     "bne 3f\n\t"
+                     "adds r2, #4\n\t"
+                     "lsls r1, r1, #4\n"
+                     "3:\n\t"
+                     "lsrs r3, r1, #30\n\t"
+                     "bne 4f\n\t"
+                     "adds r2, #2\n\t"
+                     "lsls r1, r1, #2\n"
+                     "4:\n\t"
+                     "cmp r1, #0\n\t"
+                     "blt 5f\n\t"
+                     "adds r2, #1\n\t"
+                     "lsls r1, r1, #1\n"
+                     "5:\n\t"
+                     "str r1, [r0, #0]\n\t"      /* dn */
+                     "str r2, [r0, #8]\n\t"      /* shift */
+                     "movs r4, #1\n\t"
+                     "lsls r4, r4, #31\n\t"
+                     "cmp r1, r4\n\t"
+                     "bne 6f\n\t"
+                     "movs r4, #0\n\t"
+                     "mvns r4, r4\n\t"           /* dn = 2^31: v = 2^32 - 1 */
+                     "b 11f\n"
+                     "6:\n\t"
+                     /* the cubic seed: w = (0 - dn) >> 15, w3 = w^3 2^-32, f = (36283 w + 29026 w3) - 14861480, not below 0 */
+                     "rsbs r4, r1, #0\n\t"
+                     "lsrs r4, r4, #15\n\t"
+                     "movs r5, r4\n\t"
+                     "muls r5, r4\n\t"
+                     "lsrs r5, r5, #16\n\t"
+                     "muls r5, r4\n\t"
+                     "lsrs r5, r5, #16\n\t"
+                     "ldr r6, 12f\n\t"
+                     "muls r4, r6\n\t"
+                     "ldr r6, 13f\n\t"
+                     "muls r5, r6\n\t"
+                     "adds r4, r4, r5\n\t"
+                     "ldr r6, 14f\n\t"
+                     "subs r4, r4, r6\n\t"
+                     "bcs 7f\n\t"
+                     "movs r4, #0\n"
+                     "7:\n\t"
+                     /* two Newton steps: e = 0 - dn - hi(dn f), f += e + hi(e f) */
+                     "movs r5, #2\n\t"
+                     "mov lr, r5\n"
+                     "8:\n\t"
+                     UMUL64("r1", "r4", "r0", "r2", "r3", "r6", "r7")
+                     "rsbs r5, r1, #0\n\t"
+                     "subs r5, r5, r2\n\t"
+                     UMUL64("r5", "r4", "r0", "r2", "r3", "r6", "r7")
+                     "adds r4, r4, r5\n\t"
+                     "adds r4, r4, r2\n\t"
+                     "mov r5, lr\n\t"
+                     "subs r5, #1\n\t"
+                     "mov lr, r5\n\t"
+                     "bne 8b\n\t"
+                     /* the remainder 2^64 - 1 - (2^32 + v) dn in r3:r7, into [0, dn) */
+                     UMUL64("r4", "r1", "r0", "r2", "r3", "r6", "r7")
+                     "mvns r7, r7\n\t"           /* 2^32 - 1 - low */
+                     "mvns r3, r1\n\t"
+                     "subs r3, r3, r2\n\t"       /* 2^32 - 1 - dn - high */
+                     "movs r0, #0\n"
+                     "9:\n\t"
+                     "cmp r3, #0\n\t"
+                     "bge 10f\n\t"
+                     "subs r4, #1\n\t"           /* below 0: v - 1 */
+                     "adds r7, r7, r1\n\t"
+                     "adcs r3, r0\n\t"
+                     "b 9b\n"
+                     "10:\n\t"
+                     "bne 15f\n\t"               /* above 2^32: v + 1 */
+                     "cmp r7, r1\n\t"
+                     "blo 11f\n"
+                     "15:\n\t"
+                     "adds r4, #1\n\t"
+                     "subs r7, r7, r1\n\t"
+                     "sbcs r3, r0\n\t"
+                     "cmp r3, #0\n\t"
+                     "b 10b\n"
+                     "11:\n\t"
+                     "mov r0, r12\n\t"
+                     "str r4, [r0, #4]\n\t"      /* v */
+                     "pop {r4, r5, r6, r7, pc}\n\t"
+                     ".p2align 2\n"
+                     "12:\n\t"
+                     ".word 36283\n"
+                     "13:\n\t"
+                     ".word 29026\n"
+                     "14:\n\t"
+                     ".word 14861480\n\t"
+                     ".syntax divided");
+}
+
+/* one 2-by-1 step (lux__div_2by1) of U1 U0 by dn (r12) with v in r6: the quotient in r2, the
+ * remainder in r4; r0, r5, r7 clobbered */
+#define DIV_2BY1(U1, U0)                                                                                 \
+    UMUL64("r6", U1, "r0", "r2", "r4", "r5", "r7")                                                       \
+    "adds r7, r7, " U0 "\n\t"       /* q = v u1 + (u1 + 1) 2^32 + u0: q0 in r7 */                        \
+    "adcs r2, " U1 "\n\t"                                                                                \
+    "adds r2, #1\n\t"               /* q1 */                                                             \
+    "mov r0, r12\n\t"                                                                                    \
+    "muls r0, r2\n\t"                                                                                    \
+    "subs r4, " U0 ", r0\n\t"       /* u0 - q1 dn */                                                     \
+    "cmp r4, r7\n\t"                                                                                     \
+    "bls 1f\n\t"                                                                                         \
+    "subs r2, #1\n\t"                                                                                    \
+    "add r4, r12\n"                                                                                      \
+    "1:\n\t"                                                                                             \
+    "cmp r4, r12\n\t"                                                                                    \
+    "blo 2f\n\t"                                                                                         \
+    "adds r2, #1\n\t"                                                                                    \
+    "mov r0, r12\n\t"                                                                                    \
+    "subs r4, r4, r0\n"                                                                                  \
+    "2:\n\t"
+__attribute__((naked, noinline)) uint64_t lux__udiv64_by(uint64_t n DIV_UNUSED, const lux__divisor *dv DIV_UNUSED,
+                                                         uint32_t *rem DIV_UNUSED)
+{
+    __asm__ volatile(".syntax unified\n\t"
+                     "push {r2, r3, r4, r5, r6, r7, lr}\n\t"
+                     "sub sp, #4\n\t"            /* [sp]: the high word of the quotient */
+                     "ldmia r2!, {r5, r6, r7}\n\t" /* dn, v, shift */
+                     "mov r12, r5\n\t"
+                     /* n << sh as n2 n1 n0 (a shift by 32 gives 0: sh = 0 needs no case) */
+                     "movs r4, #32\n\t"
+                     "subs r4, r4, r7\n\t"
+                     "movs r3, r1\n\t"
+                     "lsrs r3, r4\n\t"           /* n2 */
+                     "lsls r1, r7\n\t"
+                     "movs r2, r0\n\t"
+                     "lsrs r2, r4\n\t"
+                     "orrs r1, r2\n\t"           /* n1 */
+                     "lsls r0, r7\n\t"
+                     "mov lr, r0\n\t"            /* n0 */
+                     "movs r2, #0\n\t"
+                     "str r2, [sp, #0]\n\t"
+                     "cmp r3, #0\n\t"
+                     "bne 3f\n\t"
+                     "cmp r1, r12\n\t"
+                     "blo 4f\n"                  /* a quotient under 2^32: one step */
+                     "3:\n\t"
+                     DIV_2BY1("r3", "r1")
+                     "str r2, [sp, #0]\n\t"
+                     "movs r1, r4\n"
+                     "4:\n\t"
+                     "mov r3, lr\n\t"
+                     DIV_2BY1("r1", "r3")
+                     "ldr r1, [sp, #8]\n\t"      /* rem */
+                     "cmp r1, #0\n\t"
+                     "beq 5f\n\t"
+                     "ldr r0, [sp, #4]\n\t"      /* dv */
+                     "ldr r0, [r0, #8]\n\t"
+                     "lsrs r4, r0\n\t"
+                     "str r4, [r1, #0]\n"
+                     "5:\n\t"
+                     "movs r0, r2\n\t"
+                     "ldr r1, [sp, #0]\n\t"
+                     "add sp, #4\n\t"
+                     "pop {r2, r3, r4, r5, r6, r7, pc}\n\t"
+                     ".syntax divided");
+}
+#undef DIV_2BY1
+#undef DIV_UNUSED
+#undef UMUL64
+/* (dn, v and shift at +0, +4 and +8, as the loads above take them) */
+typedef char divisor_layout[offsetof(lux__divisor, v) == 4 && offsetof(lux__divisor, shift) == 8 ? 1 : -1];
+#else
 #if !LUX__NATIVE_DIV64 /* (only the reciprocal of lux__divisor_init needs it) */
 /* high word of a b (32 x 32 -> 64); on Armv6-M from 16-bit halves, all in 32-bit words */
 static uint32_t umulhi32(uint32_t a, uint32_t b)
@@ -77,6 +289,7 @@ uint64_t lux__udiv64_by(uint64_t n, const lux__divisor *dv, uint32_t *rem)
     return ((uint64_t)qh << 32) | ql;
 #endif
 }
+#endif /* LUX__ARMV6M_ASM */
 
 lux_fixed lux__fx_div(lux_fixed a, lux_fixed b)
 {
