@@ -8,7 +8,8 @@
  * a Cortex-M0). lux__divisor_init and lux__udiv64_by (the projection's and the rasteriser's
  * quotients): divisors of every size and at the edges (1, 2^31, 2^32 - 1, powers of two and their
  * neighbours), the reciprocal against floor((2^64 - 1) / dn) - 2^32 and each quotient and remainder
- * against libgcc's 64-bit division. The program prints the FNV-1a hash of every result; the host's
+ * against libgcc's 64-bit division. lux__fx_dot3 (the lighting's dot products): operands under 2
+ * (the assembly's form), of every size and mixed, against the plain 64-bit form. The program prints the FNV-1a hash of every result; the host's
  * build (fw-math-host, 64-bit products and divisions) must print the same, and the exit code says
  * whether every result matched. */
 #include <stddef.h>
@@ -21,6 +22,7 @@
 
 #define FW_CASES 20000
 #define FW_DIVISIONS 20000
+#define FW_DOTS 30000
 
 static uint32_t fw_rng = 0x9e3779b9u;
 
@@ -105,13 +107,30 @@ int main(void)
             fw_hash_sum(rem);
         }
     }
+    /* lux__fx_dot3 (the lighting's dot products) against the plain 64-bit form: operands under 2
+     * (the assembly's form), of every size, and mixed */
+    uint32_t wrong_dot = 0;
+    for (int k = 0; k < FW_DOTS; k++) {
+        lux_fixed x[6];
+        const int kind = k % 3;
+        for (int i = 0; i < 6; i++) {
+            const int big = kind == 1 || (kind == 2 && (fw_next() & 1u));
+            x[i] = big ? fw_value(31) : fw_value(18) / 2; /* under 2: |x| < 2^17 */
+        }
+        const lux_fixed got = lux__fx_dot3(x[0], x[1], x[2], x[3], x[4], x[5]);
+        wrong_dot += got != lux__fx_dot3_64(x[0], x[1], x[2], x[3], x[4], x[5]);
+        fw_hash_sum(got);
+    }
     fw_write("fw-math: sums ");
     fw_write_u32(wrong);
     fw_write(wrong ? " wrong" : " wrong (none)");
     fw_write(", divisions ");
     fw_write_u32(wrong_div);
     fw_write(wrong_div ? " wrong" : " wrong (none)");
-    wrong += wrong_div;
+    fw_write(", dot products ");
+    fw_write_u32(wrong_dot);
+    fw_write(wrong_dot ? " wrong" : " wrong (none)");
+    wrong += wrong_div + wrong_dot;
     fw_write(" checksum=");
     fw_write_hex64(fw_hash);
     fw_write("\n");

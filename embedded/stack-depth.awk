@@ -27,6 +27,7 @@ BEGIN {
         n = split(line, w, /[ \t]+/)
         if (w[2] == "outside") { outside[w[1]] = 1; continue }
         if (w[1] == "frame") { asm_frame[w[2]] = w[3] + 0; continue }
+        if (w[1] == "calls") { na++; asm_src[na] = w[2]; asm_dst[na] = w[3]; continue }
         nt++; t_caller[nt] = w[1]; t_pat[nt] = w[2]; t_hits[nt] = 0
         has_line[w[1]] = 1
     }
@@ -96,6 +97,16 @@ function chain(f,    s, n) {
 }
 END {
     if (errors != "") { print "errors " errors; exit 1 }
+    # the calls that assembly makes (GCC's graph cannot see them)
+    for (i = 1; i <= na; i++) {
+        if (!(asm_src[i] in defined) || !(asm_dst[i] in defined)) {
+            add_error("calls line " asm_src[i] " -> " asm_dst[i] " names no function")
+            continue
+        }
+        key = asm_src[i] SUBSEP asm_dst[i]
+        if (!(key in edge)) { edge[key] = 1; ncallee[asm_src[i]]++; callee[asm_src[i], ncallee[asm_src[i]]] = asm_dst[i] }
+        called[asm_dst[i]] = 1
+    }
     # the table: complete for this build
     for (f in indirect)
         if (!(f in has_line) && !(f in outside)) add_error("indirect call in " f " has no line in " targets)

@@ -209,6 +209,85 @@ __attribute__((naked, noinline)) uint64_t lux__udiv64_by(uint64_t n DIV_UNUSED, 
                      "pop {r2, r3, r4, r5, r6, r7, pc}\n\t"
                      ".syntax divided");
 }
+/* lux__fx_dot3_halves' common form (every operand under 2 in magnitude: the lighting's unit
+ * vectors, weights and colours) in Armv6-M instructions: the range test as the OR of x ^ (x >> 31),
+ * the six products and the rounding of fixed.h's comment, all in registers (gcc -Os: some 66
+ * instructions a call with its other forms, here 54); the other operands through the C
+ * (lux__fx_dot3_beyond2). The same
+ * integers; embedded/fw_math.c checks both paths under QEMU against the 64-bit formula. */
+__attribute__((naked, noinline)) lux_fixed lux__fx_dot3_armv6m(lux_fixed a0 DIV_UNUSED, lux_fixed b0 DIV_UNUSED,
+                                                               lux_fixed a1 DIV_UNUSED, lux_fixed b1 DIV_UNUSED,
+                                                               lux_fixed a2 DIV_UNUSED, lux_fixed b2 DIV_UNUSED)
+{
+    __asm__ volatile(".syntax unified\n\t"
+                     "push {r4, r5, r6, r7, lr}\n\t"
+                     "ldr r4, [sp, #20]\n\t"     /* a2 */
+                     "ldr r5, [sp, #24]\n\t"     /* b2 */
+                     "asrs r7, r0, #31\n\t"      /* every |x| < 2: x ^ (x >> 31) < 2^17 */
+                     "eors r7, r0\n\t"
+                     "asrs r6, r1, #31\n\t"
+                     "eors r6, r1\n\t"
+                     "orrs r7, r6\n\t"
+                     "asrs r6, r2, #31\n\t"
+                     "eors r6, r2\n\t"
+                     "orrs r7, r6\n\t"
+                     "asrs r6, r3, #31\n\t"
+                     "eors r6, r3\n\t"
+                     "orrs r7, r6\n\t"
+                     "asrs r6, r4, #31\n\t"
+                     "eors r6, r4\n\t"
+                     "orrs r7, r6\n\t"
+                     "asrs r6, r5, #31\n\t"
+                     "eors r6, r5\n\t"
+                     "orrs r7, r6\n\t"
+                     "lsrs r7, r7, #17\n\t"
+                     "bne 1f\n\t"
+                     /* H = sum a (b >> 14), L = sum (a (b & 0x3fff)) >> 2 */
+                     "asrs r6, r1, #14\n\t"
+                     "muls r6, r0\n\t"
+                     "lsls r7, r1, #18\n\t"
+                     "lsrs r7, r7, #18\n\t"
+                     "muls r7, r0\n\t"
+                     "asrs r7, r7, #2\n\t"
+                     "asrs r1, r3, #14\n\t"
+                     "muls r1, r2\n\t"
+                     "adds r6, r6, r1\n\t"
+                     "lsls r0, r3, #18\n\t"
+                     "lsrs r0, r0, #18\n\t"
+                     "muls r0, r2\n\t"
+                     "asrs r0, r0, #2\n\t"
+                     "adds r7, r7, r0\n\t"
+                     "asrs r1, r5, #14\n\t"
+                     "muls r1, r4\n\t"
+                     "adds r6, r6, r1\n\t"
+                     "lsls r0, r5, #18\n\t"
+                     "lsrs r0, r0, #18\n\t"
+                     "muls r0, r4\n\t"
+                     "asrs r0, r0, #2\n\t"
+                     "adds r7, r7, r0\n\t"
+                     /* (H >> 2) + (((H & 3) 2^12 + L + 2^13) >> 14) */
+                     "lsls r1, r6, #30\n\t"
+                     "lsrs r1, r1, #18\n\t"
+                     "adds r1, r1, r7\n\t"
+                     "movs r0, #1\n\t"
+                     "lsls r0, r0, #13\n\t"
+                     "adds r1, r1, r0\n\t"
+                     "asrs r1, r1, #14\n\t"
+                     "asrs r0, r6, #2\n\t"
+                     "adds r0, r0, r1\n\t"
+                     "pop {r4, r5, r6, r7, pc}\n"
+                     "1:\n\t"                    /* the other operands: the C, as a tail call */
+                     "ldr r4, [sp, #16]\n\t"
+                     "mov lr, r4\n\t"
+                     "pop {r4, r5, r6, r7}\n\t"
+                     "add sp, #4\n\t"
+                     "b lux__fx_dot3_other\n\t"
+                     ".syntax divided");
+}
+lux_fixed lux__fx_dot3_other(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2, lux_fixed b2)
+{
+    return lux__fx_dot3_beyond2(a0, b0, a1, b1, a2, b2);
+}
 #undef DIV_2BY1
 #undef DIV_UNUSED
 #undef UMUL64

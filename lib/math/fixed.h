@@ -330,15 +330,10 @@ static lux_fixed lux__fx_dot3_wide(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux
  * (H >> 2) + (((H & 3) 2^12 + L + 2^13) >> 14), every term a 32-bit word. */
 #define LUX__FX_UNDER2(x) ((uint32_t)(x) + 0x20000u)
 #define LUX__FX_UNDER2_ALL(u) ((u) < 0x40000u)
-static inline lux_fixed lux__fx_dot3_halves(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
-                                            lux_fixed b2)
+/* dot3_halves for operands not all under 2: under 2^27 in 32-bit words, else the plain form */
+static inline lux_fixed lux__fx_dot3_beyond2(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
+                                             lux_fixed b2)
 {
-    if (LUX__FX_UNDER2_ALL(LUX__FX_UNDER2(a0) | LUX__FX_UNDER2(b0) | LUX__FX_UNDER2(a1) | LUX__FX_UNDER2(b1) |
-                           LUX__FX_UNDER2(a2) | LUX__FX_UNDER2(b2))) {
-        int32_t hs = a0 * (b0 >> 14) + a1 * (b1 >> 14) + a2 * (b2 >> 14);
-        int32_t ls = ((a0 * (b0 & 0x3fff)) >> 2) + ((a1 * (b1 & 0x3fff)) >> 2) + ((a2 * (b2 & 0x3fff)) >> 2);
-        return (hs >> 2) + ((((hs & 3) << 12) + ls + 0x2000) >> 14);
-    }
     if (!LUX__FX_SMALL_ALL(LUX__FX_SMALL(a0) | LUX__FX_SMALL(b0) | LUX__FX_SMALL(a1) | LUX__FX_SMALL(b1) |
                            LUX__FX_SMALL(a2) | LUX__FX_SMALL(b2)))
         return lux__fx_dot3_wide(a0, b0, a1, b1, a2, b2);
@@ -349,6 +344,17 @@ static inline lux_fixed lux__fx_dot3_halves(lux_fixed a0, lux_fixed b0, lux_fixe
     lux__prods_add32(&h, &m, &l, a2, b2, 2);
     if (!LUX__FX_SPLIT_FITS(h)) return lux__fx_dot3_wide(a0, b0, a1, b1, a2, b2);
     return h * 65536 + m + (int32_t)(l >> 14);
+}
+static inline lux_fixed lux__fx_dot3_halves(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
+                                            lux_fixed b2)
+{
+    if (LUX__FX_UNDER2_ALL(LUX__FX_UNDER2(a0) | LUX__FX_UNDER2(b0) | LUX__FX_UNDER2(a1) | LUX__FX_UNDER2(b1) |
+                           LUX__FX_UNDER2(a2) | LUX__FX_UNDER2(b2))) {
+        int32_t hs = a0 * (b0 >> 14) + a1 * (b1 >> 14) + a2 * (b2 >> 14);
+        int32_t ls = ((a0 * (b0 & 0x3fff)) >> 2) + ((a1 * (b1 & 0x3fff)) >> 2) + ((a2 * (b2 & 0x3fff)) >> 2);
+        return (hs >> 2) + ((((hs & 3) << 12) + ls + 0x2000) >> 14);
+    }
+    return lux__fx_dot3_beyond2(a0, b0, a1, b1, a2, b2);
 }
 static inline lux_fixed lux__fx_dot4_halves(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
                                             lux_fixed b2, lux_fixed a3, lux_fixed b3)
@@ -371,10 +377,17 @@ static inline lux_fixed lux__fx_dot4_halves(lux_fixed a0, lux_fixed b0, lux_fixe
     lux__prods_add(&hm, &l, a3, b3, 2);
     return lux__fx_sat64(hm + ((l + 0x2000u) >> 14));
 }
+#if LUX__ARMV6M_ASM
+/* dot3_halves' under-2 form in Armv6-M assembly (fixed.c), the rest through lux__fx_dot3_other */
+lux_fixed lux__fx_dot3_armv6m(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2, lux_fixed b2);
+lux_fixed lux__fx_dot3_other(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2, lux_fixed b2);
+#endif
 static inline lux_fixed lux__fx_dot3(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed b1, lux_fixed a2,
                                      lux_fixed b2)
 {
-#if LUX__MUL_HALVES
+#if LUX__ARMV6M_ASM
+    return lux__fx_dot3_armv6m(a0, b0, a1, b1, a2, b2);
+#elif LUX__MUL_HALVES
     return lux__fx_dot3_halves(a0, b0, a1, b1, a2, b2);
 #else
     return lux__fx_dot3_64(a0, b0, a1, b1, a2, b2);
