@@ -9,7 +9,9 @@
  * quotients): divisors of every size and at the edges (1, 2^31, 2^32 - 1, powers of two and their
  * neighbours), the reciprocal against floor((2^64 - 1) / dn) - 2^32 and each quotient and remainder
  * against libgcc's 64-bit division. lux__fx_dot3 (the lighting's dot products): operands under 2
- * (the assembly's form), of every size and mixed, against the plain 64-bit form. The program prints the FNV-1a hash of every result; the host's
+ * (the assembly's form), of every size and mixed, against the plain 64-bit form. lux__fx_mul_hi
+ * (products with the lighting's reciprocals): r of every size up to 2^46 and around 2^32, against
+ * the plain 64-bit formula. The program prints the FNV-1a hash of every result; the host's
  * build (fw-math-host, 64-bit products and divisions) must print the same, and the exit code says
  * whether every result matched. */
 #include <stddef.h>
@@ -121,6 +123,23 @@ int main(void)
         wrong_dot += got != lux__fx_dot3_64(x[0], x[1], x[2], x[3], x[4], x[5]);
         fw_hash_sum(got);
     }
+    /* lux__fx_mul_hi (a times a reciprocal with 30 fraction bits) against the plain 64-bit
+     * formula: r of every size up to 2^46, 2^32 and its neighbours, a of every size */
+    uint32_t wrong_mulhi = 0;
+    for (int k = 0; k < FW_DOTS; k++) {
+        const lux_fixed a = fw_value(31);
+        int64_t r;
+        switch (k & 3) {
+        case 0: r = ((int64_t)1 << 32) + (int64_t)(fw_next() % 3u) - 1; break;
+        case 1: r = (int64_t)(((uint64_t)fw_next() << 32 | fw_next()) >> (18 + fw_next() % 46u)); break;
+        default: r = (int64_t)(fw_next() >> (fw_next() % 32u)); break;
+        }
+        const lux_fixed got = lux__fx_mul_hi(a, r);
+        const int64_t want = r <= ((int64_t)1 << 32) ? ((int64_t)a * r + ((int64_t)1 << 29)) >> 30
+                                                     : ((int64_t)a * (r >> 16) + ((int64_t)1 << 13)) >> 14;
+        wrong_mulhi += got != lux__fx_sat64(want);
+        fw_hash_sum(got);
+    }
     fw_write("fw-math: sums ");
     fw_write_u32(wrong);
     fw_write(wrong ? " wrong" : " wrong (none)");
@@ -130,7 +149,10 @@ int main(void)
     fw_write(", dot products ");
     fw_write_u32(wrong_dot);
     fw_write(wrong_dot ? " wrong" : " wrong (none)");
-    wrong += wrong_div + wrong_dot;
+    fw_write(", reciprocal products ");
+    fw_write_u32(wrong_mulhi);
+    fw_write(wrong_mulhi ? " wrong" : " wrong (none)");
+    wrong += wrong_div + wrong_dot + wrong_mulhi;
     fw_write(" checksum=");
     fw_write_hex64(fw_hash);
     fw_write("\n");

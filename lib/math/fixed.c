@@ -288,6 +288,67 @@ lux_fixed lux__fx_dot3_other(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed
 {
     return lux__fx_dot3_beyond2(a0, b0, a1, b1, a2, b2);
 }
+/* lux__fx_mul_hi for r under 2^32 (lux__fx_recip_hi of k >= 1/4, every reciprocal length of the
+ * lighting) in Armv6-M instructions: the signed x unsigned product as four MULS with carries,
+ * rounded, shifted and saturated in words (gcc -Os: some 56 instructions a call, here 36); the
+ * rest through the C (lux__fx_mul_hi_other). The same integers; embedded/fw_math.c checks both
+ * paths under QEMU against the plain 64-bit formula. */
+__attribute__((naked, noinline)) lux_fixed lux__fx_mul_hi_armv6m(lux_fixed a DIV_UNUSED, int64_t r DIV_UNUSED)
+{
+    __asm__ volatile(".syntax unified\n\t"
+                     "cmp r3, #0\n\t"            /* r in r3:r2 */
+                     "bne 3f\n\t"
+                     "push {r4, r5, r6, r7}\n\t"
+                     "asrs r4, r0, #16\n\t"      /* ah */
+                     "uxth r0, r0\n\t"           /* al */
+                     "lsrs r5, r2, #16\n\t"      /* rh */
+                     "uxth r2, r2\n\t"           /* rl */
+                     "movs r6, r0\n\t"
+                     "muls r6, r2\n\t"           /* al rl */
+                     "muls r0, r5\n\t"           /* al rh (unsigned) */
+                     "muls r2, r4\n\t"           /* ah rl (signed) */
+                     "muls r4, r5\n\t"           /* ah rh (signed) */
+                     "lsls r5, r2, #16\n\t"
+                     "asrs r2, r2, #16\n\t"
+                     "adds r6, r6, r5\n\t"
+                     "adcs r4, r2\n\t"
+                     "lsls r5, r0, #16\n\t"
+                     "lsrs r0, r0, #16\n\t"
+                     "adds r6, r6, r5\n\t"
+                     "adcs r4, r0\n\t"           /* a r in r4:r6 */
+                     "movs r5, #1\n\t"
+                     "lsls r5, r5, #29\n\t"
+                     "movs r7, #0\n\t"
+                     "adds r6, r6, r5\n\t"
+                     "adcs r4, r7\n\t"           /* + 2^29 */
+                     "lsrs r6, r6, #30\n\t"
+                     "lsls r5, r4, #2\n\t"
+                     "orrs r6, r5\n\t"
+                     "asrs r4, r4, #30\n\t"      /* >> 30: r4:r6 */
+                     "asrs r5, r6, #31\n\t"
+                     "cmp r4, r5\n\t"
+                     "bne 1f\n\t"                /* beyond 32 bits */
+                     "movs r0, r6\n\t"
+                     "subs r5, r6, #1\n\t"
+                     "bvc 2f\n\t"                /* INT32_MIN: to -INT32_MAX */
+                     "adds r0, #1\n\t"
+                     "b 2f\n"
+                     "1:\n\t"
+                     "ldr r0, 4f\n\t"            /* INT32_MAX, or -INT32_MAX below 0 */
+                     "cmp r4, #0\n\t"
+                     "bge 2f\n\t"
+                     "rsbs r0, r0, #0\n"
+                     "2:\n\t"
+                     "pop {r4, r5, r6, r7}\n\t"
+                     "bx lr\n"
+                     "3:\n\t"
+                     "b lux__fx_mul_hi_other\n\t"
+                     ".p2align 2\n"
+                     "4:\n\t"
+                     ".word 0x7fffffff\n\t"
+                     ".syntax divided");
+}
+lux_fixed lux__fx_mul_hi_other(lux_fixed a, int64_t r) { return lux__fx_mul_hi_c(a, r); }
 #undef DIV_2BY1
 #undef DIV_UNUSED
 #undef UMUL64

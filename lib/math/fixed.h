@@ -451,7 +451,16 @@ static inline int64_t lux__fx_recip_hi(lux_fixed k)
 }
 /* a * r for r in [0, 2^46] (lux__fx_recip_hi's range), saturated: rounded for r <= 2^32; above
  * (k < 1/4) the low 16 bits of r are dropped first, within 2^-16 of the product relatively. */
-static inline lux_fixed lux__fx_mul_hi(lux_fixed a, int64_t r)
+#if LUX__ARMV6M_ASM
+/* r under 2^32 (the common case) in Armv6-M assembly (fixed.c), the rest through the C below */
+lux_fixed lux__fx_mul_hi_armv6m(lux_fixed a, int64_t r);
+lux_fixed lux__fx_mul_hi_other(lux_fixed a, int64_t r);
+#define lux__fx_mul_hi(a, r) lux__fx_mul_hi_armv6m(a, r)
+#define LUX__FX_MUL_HI_C lux__fx_mul_hi_c
+#else
+#define LUX__FX_MUL_HI_C lux__fx_mul_hi
+#endif
+static inline lux_fixed LUX__FX_MUL_HI_C(lux_fixed a, int64_t r)
 {
     if (r <= ((int64_t)1 << 32)) {
         /* a signed 32 x unsigned 32 product, plus a 2^32 when r is 2^32 */
