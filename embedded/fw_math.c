@@ -11,12 +11,15 @@
  * against libgcc's 64-bit division. lux__fx_dot3 (the lighting's dot products): operands under 2
  * (the assembly's form), of every size and mixed, against the plain 64-bit form. lux__fx_mul_hi
  * (products with the lighting's reciprocals): r of every size up to 2^46 and around 2^32, against
- * the plain 64-bit formula. The program prints the FNV-1a hash of every result; the host's
+ * the plain 64-bit formula. The projection (lib/pipeline/project_armv6m.c on the Cortex-M0):
+ * clip coordinates and viewports of every size against primitive.inc's formula in 64-bit
+ * integers. The program prints the FNV-1a hash of every result; the host's
  * build (fw-math-host, 64-bit products and divisions) must print the same, and the exit code says
  * whether every result matched. */
 #include <stddef.h>
 #include <stdint.h>
 
+#include "lux_internal.h"
 #include "math/fixed.h"
 #include "math/fixed_matrix.h"
 
@@ -140,6 +143,38 @@ int main(void)
         wrong_mulhi += got != lux__fx_sat64(want);
         fw_hash_sum(got);
     }
+    /* the projection (window x, y and depth of clip coordinates with w > 0, rounded half away
+     * from zero, clamped) by the formula of primitive.inc's project in 64-bit integers, and where
+     * it has assembly (the Cortex-M0) the assembly against it */
+    uint32_t wrong_proj = 0;
+    for (int k = 0; k < FW_DOTS; k++) {
+        int32_t c[4];
+        for (int i = 0; i < 3; i++) c[i] = fw_value(31);
+        c[3] = fw_value(31);
+        if (c[3] < 0) c[3] = -c[3];
+        if (c[3] == 0) c[3] = 1;
+        const int vp[4] = {(int)(fw_next() % 8192u) - 4096, (int)(fw_next() % 8192u) - 4096, 1 + (int)(fw_next() % 8192u),
+                           1 + (int)(fw_next() % 8192u)};
+        const int height = 1 + (int)(fw_next() % 8192u);
+        const int64_t sx = (int64_t)vp[2] * 128, sy = (int64_t)vp[3] * 128, half = c[3] / 2;
+        const int64_t nx = c[0] * sx, ny = c[1] * sy, nz = (int64_t)((uint64_t)(int64_t)c[2] << 29);
+        const int64_t x = (nx + (nx < 0 ? -half : half)) / c[3], y = (ny + (ny < 0 ? -half : half)) / c[3];
+        const int64_t z = (nz + (nz < 0 ? -half : half)) / c[3];
+        const int64_t lim = (int64_t)4 * LUX_MAX_SIZE * 256;
+        const int64_t wx = (int64_t)vp[0] * 256 + sx + x, wy = (int64_t)height * 256 - ((int64_t)vp[1] * 256 + sy + y);
+        const int64_t wz = z + (1 << 29);
+        const int32_t want[3] = {(int32_t)(wx < -lim ? -lim : wx > lim ? lim : wx),
+                                 (int32_t)(wy < -lim ? -lim : wy > lim ? lim : wy),
+                                 (int32_t)(wz < 0 ? 0 : wz > (1 << 30) ? (1 << 30) : wz)};
+        for (int i = 0; i < 3; i++) fw_hash_sum(want[i]);
+#if LUX__ARMV6M_ASM
+        lux__rvert rv;
+        lux__project_armv6m(c, vp, height, &rv);
+        lux__divisor dw;
+        lux__divisor_init(&dw, (uint32_t)c[3]);
+        wrong_proj += rv.x != want[0] || rv.y != want[1] || rv.z != (uint32_t)want[2] || rv.q != dw.v;
+#endif
+    }
     fw_write("fw-math: sums ");
     fw_write_u32(wrong);
     fw_write(wrong ? " wrong" : " wrong (none)");
@@ -152,7 +187,10 @@ int main(void)
     fw_write(", reciprocal products ");
     fw_write_u32(wrong_mulhi);
     fw_write(wrong_mulhi ? " wrong" : " wrong (none)");
-    wrong += wrong_div + wrong_dot + wrong_mulhi;
+    fw_write(", projections ");
+    fw_write_u32(wrong_proj);
+    fw_write(wrong_proj ? " wrong" : " wrong (none)");
+    wrong += wrong_div + wrong_dot + wrong_mulhi + wrong_proj;
     fw_write(" checksum=");
     fw_write_hex64(fw_hash);
     fw_write("\n");

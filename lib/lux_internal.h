@@ -9,6 +9,12 @@
 #include "raster/raster.h"
 #include "math/fixed_matrix.h"
 
+#if LUX__ARMV6M_ASM
+/* primitive.inc's fixed-point project (window x, y, z and the reciprocal of w of clip
+ * coordinates c with w > 0) in Armv6-M assembly: lib/pipeline/project_armv6m.c */
+void lux__project_armv6m(const int32_t c[4], const int *vp, int height, lux__rvert *rv);
+#endif
+
 #define LUX__MAGIC 0x6c757821u        /* "lux!": catches an uninitialised or foreign pointer */
 #define LUX__VCACHE_SIZE 32           /* draw_elements cache without work memory (power of two) */
 #define LUX__VCACHE_SLACK 32          /* records a borrowed vertex cache leaves before it: more than one

@@ -217,6 +217,9 @@ static int TAG(clip_polygon)(TAG(lux__lit_vertex) *poly, int n, uint32_t planes,
  * perspective weight, which then divides by it. */
 static void TAG(project)(const lux_context *ctx, const SCALAR c[4], lux__rvert *rv)
 {
+#if S_IS_FIXED && LUX__ARMV6M_ASM
+    lux__project_armv6m(c, ctx->viewport, ctx->desc.height, rv); /* (the same, in assembly) */
+#else
     const int *vp = ctx->viewport;
     int64_t sx = (int64_t)vp[2] * (LUX__SUB / 2), sy = (int64_t)vp[3] * (LUX__SUB / 2);
     int64_t ox = (int64_t)vp[0] * LUX__SUB + sx;
@@ -245,6 +248,7 @@ static void TAG(project)(const lux_context *ctx, const SCALAR c[4], lux__rvert *
     rv->x = (int32_t)(wx < -lim ? -lim : wx > lim ? lim : wx);
     rv->y = (int32_t)(wy < -lim ? -lim : wy > lim ? lim : wy);
     rv->z = (uint32_t)(wz < 0 ? 0 : wz > (int64_t)LUX__Z_ONE ? LUX__Z_ONE : wz);
+#endif
 }
 
 /* Whether back faces take the back colour (emit_polygon): else no one reads it. */
