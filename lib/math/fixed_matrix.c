@@ -83,7 +83,8 @@ void lux__mx_mul(lux__mat_x *out, const lux__mat_x *a, const lux__mat_x *b)
  * instructions a nonzero entry and 23 a zero one); here a row's sum stays in r6:r7, the columns'
  * four shifts e[c] + vfrac - 30 (2 .. 30) are packed in one word's bytes (a shift by register
  * reads its low byte only), and a product is lux__muls32_words' four MULS and carries inline,
- * floored by the shift in words: 34 instructions an entry, 4 a zero one. The same integers as
+ * floored by the shift in words: 34 instructions an entry, 4 a zero one; with w = 1 (every
+ * vertex and eye position) the fourth column's terms are shifts, not products. The same integers as
  * the C (the floors of the same exact products, summed modulo 2^64); embedded/fw_math.c checks
  * them under QEMU against the host's 64-bit products (make test-cross). */
 #define MX_COLUMN(C, OFF_Q, OFF_V, SHIFT_BYTE)                                                         \
@@ -130,8 +131,9 @@ __attribute__((naked, noinline)) void lux__mx_sums4_armv6m(const lux__mat_x *m M
                      "push {r4, r5, r6, r7, lr}\n\t"
                      "mov r4, r8\n\t"
                      "mov r5, r9\n\t"
-                     "mov r6, r11\n\t"
-                     "push {r4, r5, r6}\n\t"
+                     "mov r6, r10\n\t"
+                     "mov r7, r11\n\t"
+                     "push {r4, r5, r6, r7}\n\t"
                      /* the shifts e[c] + vfrac - 30, bytewise without borrows (each is 2 or more) */
                      "ldr r4, [r0, #64]\n\t" /* e[0 .. 3] */
                      "movs r5, #30\n\t"
@@ -142,15 +144,64 @@ __attribute__((naked, noinline)) void lux__mx_sums4_armv6m(const lux__mat_x *m M
                      "mov r11, r4\n\t"
                      "mov r8, r0\n\t" /* &q[r]: column c at 16 c */
                      "mov r9, r1\n\t"
-                     "adds r0, #16\n\t"
-                     "mov lr, r0\n\t" /* the rows' end */
-                     "mov r12, r3\n"
-                     "2:\n\t"
-                     "movs r6, #0\n\t"
+                     "mov r12, r3\n\t"
+                     /* w = 1 (a vertex's, an eye position's): column 3's terms are q 2^(30 - e[3])
+                      * exactly, no product; they start the sums and the rows skip the column (r10) */
+                     "movs r5, #1\n\t"
+                     "lsls r5, r2\n\t"
+                     "ldr r4, [r1, #12]\n\t"
                      "movs r7, #0\n\t"
+                     "cmp r4, r5\n\t"
+                     "bne 5f\n\t"
+                     "ldr r4, [r0, #64]\n\t"
+                     "lsrs r4, r4, #24\n\t" /* e[3] */
+                     "movs r5, #30\n\t"
+                     "subs r5, r5, r4\n\t" /* k = 30 - e[3], 0 .. 14 */
+                     "movs r6, #32\n\t"
+                     "subs r6, r6, r5\n\t"
+                     "adds r0, #48\n\t"
+                     "ldmia r0!, {r1, r2}\n\t"
+                     "movs r4, r1\n\t"
+                     "lsls r1, r5\n\t"
+                     "asrs r4, r6\n\t"
+                     "stmia r3!, {r1, r4}\n\t"
+                     "movs r4, r2\n\t"
+                     "lsls r2, r5\n\t"
+                     "asrs r4, r6\n\t"
+                     "stmia r3!, {r2, r4}\n\t"
+                     "ldmia r0!, {r1, r2}\n\t"
+                     "movs r4, r1\n\t"
+                     "lsls r1, r5\n\t"
+                     "asrs r4, r6\n\t"
+                     "stmia r3!, {r1, r4}\n\t"
+                     "movs r4, r2\n\t"
+                     "lsls r2, r5\n\t"
+                     "asrs r4, r6\n\t"
+                     "stmia r3!, {r2, r4}\n\t"
+                     "movs r7, #1\n\t"
+                     "b 6f\n"
+                     "5:\n\t" /* else the sums start at 0 */
+                     "movs r1, #0\n\t"
+                     "movs r2, #0\n\t"
+                     "stmia r3!, {r1, r2}\n\t"
+                     "stmia r3!, {r1, r2}\n\t"
+                     "stmia r3!, {r1, r2}\n\t"
+                     "stmia r3!, {r1, r2}\n"
+                     "6:\n\t"
+                     "mov r10, r7\n\t"
+                     "mov r0, r8\n\t"
+                     "adds r0, #16\n\t"
+                     "mov lr, r0\n" /* the rows' end */
+                     "2:\n\t"
+                     "mov r0, r12\n\t"
+                     "ldr r6, [r0, #0]\n\t"
+                     "ldr r7, [r0, #4]\n\t"
                      MX_COLUMN("0", "0", "0", "")
                      MX_COLUMN("1", "16", "4", "lsrs r5, r5, #8\n\t")
                      MX_COLUMN("2", "32", "8", "lsrs r5, r5, #16\n\t")
+                     "mov r0, r10\n\t"
+                     "cmp r0, #0\n\t"
+                     "bne 13f\n\t"
                      MX_COLUMN("3", "48", "12", "lsrs r5, r5, #24\n\t")
                      "mov r0, r12\n\t"
                      "stmia r0!, {r6, r7}\n\t" /* s[r] */
@@ -162,10 +213,11 @@ __attribute__((naked, noinline)) void lux__mx_sums4_armv6m(const lux__mat_x *m M
                      "beq 3f\n\t"
                      "b 2b\n" /* (beyond a conditional branch's reach) */
                      "3:\n\t"
-                     "pop {r4, r5, r6}\n\t"
+                     "pop {r4, r5, r6, r7}\n\t"
                      "mov r8, r4\n\t"
                      "mov r9, r5\n\t"
-                     "mov r11, r6\n\t"
+                     "mov r10, r6\n\t"
+                     "mov r11, r7\n\t"
                      "pop {r4, r5, r6, r7, pc}\n\t"
                      ".p2align 2\n"
                      "9:\n\t"
