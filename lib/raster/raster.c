@@ -424,7 +424,12 @@ static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int6
     p->ref = (uint32_t)a0 + ref_offset(gx, gy, b->dx, b->dy);
 }
 
-/* The plane through a0, a1, a2 (each in 0..2^30). */
+/* The plane through a0, a1, a2 (each in 0..2^30). (Out of line: on the Cortex-M0, where the
+ * small basis takes plane_small, gcc would inline it into plane_color's rare path and spill
+ * raster_prepare's colour loop: +85 instructions a triangle.) */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
 static void plane_setup(plane *p, const basis *b, int32_t a0, int32_t a1, int32_t a2)
 {
     int32_t d1 = a1 - a0, d2 = a2 - a0;
@@ -444,6 +449,141 @@ static void plane_setup(plane *p, const basis *b, int32_t a0, int32_t a1, int32_
     /* |gx|, |gy| < 2^34 (deltas times basis over 2^30) */
     p->ref = (uint32_t)a0 + ref_offset(gx, gy, b->dx, b->dy);
 }
+
+#if ARMV6M_ASM
+/* plane_setup with a small basis (each value within 2^31: the depth plane and the perspective
+ * weights' of every triangle but slivers) in Armv6-M instructions: the four 32 x 32 -> 64
+ * products as four MULS each with carries (a zero delta's skipped, as mul_delta skips it), the
+ * rounding shift by 30 and ref_offset in words; gcc -Os: some 190 instructions a plane, here about
+ * 150. The same integers (embedded/fw_spans.c and fw_scene.c check the bytes under QEMU). */
+/* HI:LO = A B signed; A, B and T clobbered */
+#define SMUL64(A, B, HI, LO, T)                                                                           \
+    "asrs " HI ", " A ", #16\n\t"                                                                        \
+    "uxth " A ", " A "\n\t"                                                                              \
+    "asrs " T ", " B ", #16\n\t"                                                                         \
+    "uxth " B ", " B "\n\t"                                                                              \
+    "movs " LO ", " A "\n\t"                                                                             \
+    "muls " LO ", " B "\n\t"                                                                             \
+    "muls " A ", " T "\n\t"                                                                              \
+    "muls " B ", " HI "\n\t"                                                                             \
+    "muls " HI ", " T "\n\t"                                                                             \
+    "lsls " T ", " B ", #16\n\t"                                                                         \
+    "asrs " B ", " B ", #16\n\t"                                                                         \
+    "adds " LO ", " LO ", " T "\n\t"                                                                     \
+    "adcs " HI ", " B "\n\t"                                                                             \
+    "lsls " T ", " A ", #16\n\t"                                                                         \
+    "asrs " A ", " A ", #16\n\t"                                                                         \
+    "adds " LO ", " LO ", " T "\n\t"                                                                     \
+    "adcs " HI ", " A "\n\t"
+/* (d at [sp + D]) times the basis word at [r7 + W], into r2:r3 (0 for d = 0); r0, r1, r4 clobbered */
+#define DELTA_TIMES(D, W, L)                                                                             \
+    "movs r2, #0\n\t"                                                                                    \
+    "movs r3, #0\n\t"                                                                                    \
+    "ldr r0, [sp, #" D "]\n\t"                                                                           \
+    "cmp r0, #0\n\t"                                                                                     \
+    "beq " L "f\n\t"                                                                                     \
+    "ldr r1, [r7, #" W "]\n\t"                                                                           \
+    SMUL64("r0", "r1", "r2", "r3", "r4")                                                                 \
+    L ":\n\t"
+/* a gradient: (r2:r3 - r5:r6 + 2^29) >> 30 in r6 (low word) and r5 (high) */
+#define GRADIENT                                                                                         \
+    "subs r3, r3, r6\n\t"                                                                                \
+    "sbcs r2, r5\n\t"                                                                                    \
+    "movs r5, #1\n\t"                                                                                    \
+    "lsls r5, r5, #29\n\t"                                                                               \
+    "movs r6, #0\n\t"                                                                                    \
+    "adds r3, r3, r5\n\t"                                                                                \
+    "adcs r2, r6\n\t"                                                                                    \
+    "lsrs r6, r3, #30\n\t"                                                                               \
+    "lsls r5, r2, #2\n\t"                                                                                \
+    "orrs r6, r5\n\t"                                                                                    \
+    "asrs r5, r2, #30\n\t"
+#define PLANE_UNUSED __attribute__((unused)) /* (a naked function's arguments are the assembly's) */
+__attribute__((naked, noinline)) static void plane_small(plane *p PLANE_UNUSED, const basis *b PLANE_UNUSED,
+                                                         int32_t a0 PLANE_UNUSED, int32_t a1 PLANE_UNUSED,
+                                                         int32_t a2 PLANE_UNUSED)
+{
+    __asm__ volatile(".syntax unified\n\t"
+                     "push {r4, r5, r6, r7, lr}\n\t"
+                     "ldr r4, [sp, #20]\n\t"     /* a2 */
+                     "subs r3, r3, r2\n\t"       /* d1 */
+                     "subs r4, r4, r2\n\t"       /* d2 */
+                     "movs r5, r3\n\t"
+                     "orrs r5, r4\n\t"
+                     "bne 1f\n\t"
+                     "str r2, [r0, #0]\n\t"      /* a constant: ref a0, no gradient */
+                     "str r5, [r0, #4]\n\t"
+                     "str r5, [r0, #8]\n\t"
+                     "pop {r4, r5, r6, r7, pc}\n"
+                     "1:\n\t"
+                     "sub sp, #24\n\t"           /* [0] d1, [4] d2, [8] a0, [12] p, [16] gx (low, high) */
+                     "str r3, [sp, #0]\n\t"
+                     "str r4, [sp, #4]\n\t"
+                     "str r2, [sp, #8]\n\t"
+                     "str r0, [sp, #12]\n\t"
+                     "movs r7, r1\n\t"           /* b */
+                     /* gx = (d1 bx1 - d2 bx2 + 2^29) >> 30 */
+                     DELTA_TIMES("4", "8", "2")
+                     "movs r5, r2\n\t"
+                     "movs r6, r3\n\t"
+                     DELTA_TIMES("0", "0", "3")
+                     GRADIENT
+                     "str r6, [sp, #16]\n\t"
+                     "str r5, [sp, #20]\n\t"
+                     /* gy = (d2 by1 - d1 by2 + 2^29) >> 30 */
+                     DELTA_TIMES("0", "24", "4")
+                     "movs r5, r2\n\t"
+                     "movs r6, r3\n\t"
+                     DELTA_TIMES("4", "16", "5")
+                     GRADIENT
+                     /* ref = a0 + ref_offset(gx, gy, dx, dy): h 2^24 + m 2^8 + floor(l / 2^8) */
+                     "ldr r0, [r7, #44]\n\t"     /* dx */
+                     "ldr r1, [r7, #48]\n\t"     /* dy */
+                     "muls r5, r1\n\t"           /* gy's high word dy */
+                     "ldr r2, [sp, #20]\n\t"
+                     "muls r2, r0\n\t"           /* gx's high word dx */
+                     "adds r5, r5, r2\n\t"       /* h */
+                     "ldr r2, [sp, #16]\n\t"     /* gx's low word */
+                     "lsrs r3, r2, #16\n\t"
+                     "muls r3, r0\n\t"
+                     "uxth r2, r2\n\t"
+                     "muls r2, r0\n\t"           /* x's m and l */
+                     "lsrs r4, r6, #16\n\t"
+                     "muls r4, r1\n\t"
+                     "adds r3, r3, r4\n\t"       /* m */
+                     "uxth r4, r6\n\t"
+                     "muls r4, r1\n\t"
+                     "adds r2, r2, r4\n\t"
+                     "adds r2, #128\n\t"         /* l (+ HALF) */
+                     "asrs r2, r2, #8\n\t"
+                     "lsls r3, r3, #8\n\t"
+                     "adds r2, r2, r3\n\t"
+                     "lsls r5, r5, #24\n\t"
+                     "adds r2, r2, r5\n\t"
+                     "ldr r3, [sp, #8]\n\t"
+                     "adds r2, r2, r3\n\t"       /* ref */
+                     "ldr r0, [sp, #12]\n\t"
+                     "ldr r3, [sp, #16]\n\t"
+                     "str r2, [r0, #0]\n\t"
+                     "str r3, [r0, #4]\n\t"
+                     "str r6, [r0, #8]\n\t"
+                     "add sp, #24\n\t"
+                     "pop {r4, r5, r6, r7, pc}\n\t"
+                     ".syntax divided");
+}
+#undef PLANE_UNUSED
+#undef GRADIENT
+#undef DELTA_TIMES
+#undef SMUL64
+/* (the basis words and offsets, the plane's fields at the assembly's offsets) */
+typedef char plane_small_layout[offsetof(basis, bx1) == 0 && offsetof(basis, bx2) == 8 && offsetof(basis, by1) == 16 &&
+                                        offsetof(basis, by2) == 24 && offsetof(basis, dx) == 44 &&
+                                        offsetof(basis, dy) == 48 && offsetof(plane, ref) == 0 && HALF == 128 &&
+                                        LUX_SUBPIXEL_BITS == 8 ? 1 : -1];
+#define plane_setup_small plane_small
+#else
+#define plane_setup_small plane_setup
+#endif
 
 /* The plane of a colour channel, c0, c1, c2 in 1/256 level (the plane in 2^-16 level): plane_setup's
  * bits. When the basis fits 32 bits and both deltas are under 2^14 (64 levels, the usual small
@@ -467,7 +607,8 @@ static void plane_color(plane *p, const basis *b, int32_t c0, int32_t c1, int32_
         return;
     }
 #endif
-    plane_setup(p, b, c0 << 8, c1 << 8, c2 << 8);
+    if (b->small) plane_setup_small(p, b, c0 << 8, c1 << 8, c2 << 8);
+    else plane_setup(p, b, c0 << 8, c1 << 8, c2 << 8);
 }
 
 /* The plane's value modulo 2^32 (see the top of this file): 32-bit products only, because the exact
@@ -1526,7 +1667,7 @@ LUX__INLINE_FAST int raster_prepare(const lux__target *target, const lux__rtri *
     s->i_ref = b.i_ref;
     s->r_ref = b.r_ref;
 #define PLANE_WIDE(p, a0, a1, a2) \
-    (b.small ? plane_setup(p, &b, (int32_t)(a0), (int32_t)(a1), (int32_t)(a2))  \
+    (b.small ? plane_setup_small(p, &b, (int32_t)(a0), (int32_t)(a1), (int32_t)(a2))  \
              : plane_setup_exact(p, t, &b, area2, (int32_t)(a0), (int32_t)(a1), (int32_t)(a2)))
     PLANE_WIDE(&s->z, t->v[0].z, t->v[1].z, t->v[2].z);
 
