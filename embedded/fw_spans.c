@@ -6,8 +6,10 @@
  * with the depth test LESS and then LEQUAL; every third triangle is drawn again with other colours
  * at the same depth, so that the two functions differ exactly where depths are equal; a third pass
  * (LESS) draws them into a viewport inside the frame, whose sides cut the boxes of the triangles
- * that reach past it. The program prints the FNV-1a hash of the colour and depth buffers after
- * each pass; the same source on the
+ * that reach past it, and a fourth (LESS) records them and draws them in bands of 5 rows, so that
+ * most triangles continue in a second band from the set-up the first left (the colour bands put
+ * together into the frame). The program prints the FNV-1a hash of the colour and depth buffers
+ * after each pass; the same source on the
  * host (fw-spans-host) must print the same. The bunny frame (fw_scene.c) takes the LESS loop only,
  * and its rows (640 bytes) are whole blocks of the clears' store-multiple loop. */
 #include <stddef.h>
@@ -22,6 +24,14 @@
 #define FW_TRIANGLES 3000
 
 static union { uint64_t align; unsigned char bytes[LUX_CONTEXT_SIZE_MAX]; } fw_context_mem;
+/* the banded pass: bands of FW_BAND_ROWS rows (5: most triangles reach into a second band, whose
+ * rows continue the set-up of the band before), the recorded frame, the frame put together */
+#define FW_BAND_ROWS 5
+#define FW_WORK_BYTES (600u * 1024u)
+static union { uint64_t align; unsigned char bytes[FW_WORK_BYTES]; } fw_work;
+static uint16_t fw_color_band[FW_W * FW_BAND_ROWS];
+static uint16_t fw_depth_band[FW_W * FW_BAND_ROWS];
+static int fw_band_next;
 static uint16_t fw_color[FW_W * FW_H];
 static uint16_t fw_depth[FW_W * FW_H];
 static uint32_t fw_rng = 0x2545f491u;
@@ -79,6 +89,54 @@ static void fw_pass(lux_context *ctx, lux_enum func)
     }
 }
 
+/* a band's rows into fw_color (fw_depth keeps the immediate passes' depth: bands start at 1) */
+static void fw_flush(void *user, const lux_band *band)
+{
+    (void)user;
+    const unsigned char *row = band->color;
+    for (int r = 0; r < band->rows && band->y + r < FW_H; r++, row += band->color_stride)
+        for (int x = 0; x < FW_W; x++) fw_color[(band->y + r) * FW_W + x] = ((const uint16_t *)(const void *)row)[x];
+    fw_band_next = band->y + band->rows;
+}
+
+/* The LESS pass again in bands (deferred): 0, or 1 after printing why not */
+static int fw_banded(void)
+{
+    lux_desc desc = { 0 };
+    lux_context *ctx = NULL;
+    desc.width = FW_W;
+    desc.height = FW_H;
+    desc.numeric = LUX_FIXED;
+    desc.format = LUX_RGB565;
+    desc.color = fw_color_band;
+    desc.depth_format = LUX_DEPTH16;
+    desc.depth = fw_depth_band;
+    desc.band_rows = FW_BAND_ROWS;
+    desc.flush = fw_flush;
+    desc.work = fw_work.bytes;
+    desc.work_size = lux_work_size(&desc, 2u * FW_TRIANGLES);
+    if (desc.work_size > sizeof fw_work.bytes || lux_color_buffer_size(&desc) > sizeof fw_color_band) {
+        fw_write("fw-spans: FAILED: the banded pass's buffers are too small\n");
+        return 1;
+    }
+    if (lux_init(&ctx, fw_context_mem.bytes, sizeof fw_context_mem.bytes, &desc) != LUX_OK) {
+        fw_write("fw-spans: FAILED: lux_init (banded)\n");
+        return 1;
+    }
+    lux_matrix_mode(ctx, LUX_PROJECTION);
+    lux_load_identity(ctx);
+    lux_orthox(ctx, 0, LUX_FX(90.0), 0, LUX_FX(64.0), LUX_FX(-1.0), LUX_FX(1.0));
+    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    lux_load_identity(ctx);
+    lux_enable(ctx, LUX_DEPTH_TEST);
+    fw_pass(ctx, LUX_LESS);
+    if (lux_finish(ctx) != LUX_OK || lux_get_error(ctx) != LUX_NO_ERROR || fw_band_next < FW_H) {
+        fw_write("fw-spans: FAILED: the banded pass\n");
+        return 1;
+    }
+    return 0;
+}
+
 int main(void)
 {
     lux_desc desc = { 0 };
@@ -117,14 +175,18 @@ int main(void)
         fw_write("fw-spans: FAILED: lux reported an error\n");
         return 1;
     }
+    if (fw_banded()) return 1;
+    const uint64_t banded = fw_hash_buffers();
     fw_write("fw-spans: less=");
     fw_write_hex64(less);
     fw_write(" lequal=");
     fw_write_hex64(lequal);
     fw_write(" inner=");
     fw_write_hex64(inner);
+    fw_write(" banded=");
+    fw_write_hex64(banded);
     fw_write(" checksum=");
-    fw_write_hex64(less ^ (lequal * 0x100000001b3ull) ^ (inner * 0x9e3779b97f4a7c15ull));
+    fw_write_hex64(less ^ (lequal * 0x100000001b3ull) ^ (inner * 0x9e3779b97f4a7c15ull) ^ (banded * 0xff51afd7ed558ccdull));
     fw_write("\n");
     return less == lequal; /* the passes must differ: equal depths exist */
 }

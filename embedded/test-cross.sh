@@ -76,7 +76,7 @@ host_bytes() { # program what
     fi
   done
 }
-host_bytes fw-spans "span and small-triangle loops, LESS, LEQUAL and an inner viewport"
+host_bytes fw-spans "span and small-triangle loops, LESS, LEQUAL, an inner viewport and bands"
 host_bytes fw-math "fixed-point kernels (sums, divisions, dot and reciprocal products, projections), each the reference's"
 # the frame drawn with lux_hint(LUX_PERSPECTIVE_CORRECTION_HINT, LUX_FASTEST): the host's bytes too,
 # and not the default's (the hint reaches the firmware's frame)

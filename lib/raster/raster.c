@@ -651,6 +651,22 @@ static inline uint32_t depth16_of(uint32_t z)
     return (z - (z >> 16)) >> 14;
 }
 
+#if ARMV6M_ASM
+/* tri565's rows (below); kept in the set-up so that a band continues the band before's */
+typedef struct tri565 {
+    int32_t e[3], eb[3];      /* +0: the entering edges and the third at the row's first pixel; a row's steps */
+    int32_t ea[3], width;     /* +24: a pixel's steps in the scan's direction; the box's width */
+    uint32_t v0[3], v0y[3];   /* +40: depth, red and green at (x0, row); their row steps */
+    uint32_t v1[3], v1y[3];   /* +64: blue at (x0, row), the row's colour pointer at x0, depth - colour; steps */
+    uint32_t gx[4];           /* +88: depth, red, green and blue a pixel */
+    int32_t rows;             /* +104 */
+    int32_t backward;         /* +108: scanned from x1 - 1 */
+} tri565;
+typedef char tri565_layout[offsetof(tri565, eb) == 12 && offsetof(tri565, ea) == 24 && offsetof(tri565, v0) == 40 &&
+                                   offsetof(tri565, v1) == 64 && offsetof(tri565, gx) == 88 &&
+                                   offsetof(tri565, rows) == 104 && offsetof(tri565, backward) == 108 ? 1 : -1];
+#endif
+
 /* (what the pixel loops read first: a Cortex-M0 loads a word with an immediate offset only within
  * the first 128 bytes of a structure, so the loops' fields come first: the target, the reference
  * pixel, depth, then the affine or the perspective planes; -50 K instructions a bunny frame against
@@ -680,6 +696,13 @@ struct lux__rsetup {
     int fast;             /* RGBA8888, 32-bit depth LESS or LEQUAL written (or no test), affine */
     int in_range;         /* every colour stays inside (0, 255) levels: no clamp needed */
     void (*draw)(const struct lux__rsetup *s, int row, int x0, int x1); /* span_choose's pick */
+#if ARMV6M_ASM
+    /* tri565's state after the rows it drew, which continue at row tr_row (-1: none): a triangle
+     * that reaches into the next band is drawn there from them (its edges and values already
+     * stepped to that row) instead of set up again; only the band's pointers are new */
+    int32_t tr_row;
+    tri565 tr;
+#endif
 };
 typedef struct lux__rsetup span_ctx;
 
@@ -1302,18 +1325,6 @@ LUX__ALWAYS_INLINE void rows_by_kind(const span_ctx *s, int x0, int x1, int y0, 
  * (embedded/fw_spans.c and fw_scene.c check the bytes under QEMU). The rows' values are kept in
  * the structure, each stepped a row (LDM, three adds, STM); a run's first pixel takes its values
  * from them by one product each. Field offsets are the assembly's (the layout check below). */
-typedef struct tri565 {
-    int32_t e[3], eb[3];      /* +0: the entering edges and the third at the row's first pixel; a row's steps */
-    int32_t ea[3], width;     /* +24: a pixel's steps in the scan's direction; the box's width */
-    uint32_t v0[3], v0y[3];   /* +40: depth, red and green at (x0, row); their row steps */
-    uint32_t v1[3], v1y[3];   /* +64: blue at (x0, row), the row's colour pointer at x0, depth - colour; steps */
-    uint32_t gx[4];           /* +88: depth, red, green and blue a pixel */
-    int32_t rows;             /* +104 */
-    int32_t backward;         /* +108: scanned from x1 - 1 */
-} tri565;
-typedef char tri565_layout[offsetof(tri565, eb) == 12 && offsetof(tri565, ea) == 24 && offsetof(tri565, v0) == 40 &&
-                                   offsetof(tri565, v1) == 64 && offsetof(tri565, gx) == 88 &&
-                                   offsetof(tri565, rows) == 104 && offsetof(tri565, backward) == 108 ? 1 : -1];
 /* (each block of three values and its three steps: one row's step) */
 #define TRI565_STEP3                                                                                     \
     "ldmia r7!, {r0, r1, r2, r3, r4, r5}\n\t"                                                            \
@@ -1473,61 +1484,69 @@ __attribute__((naked, noinline)) static void tri565_lequal(tri565 *t TRI_UNUSED)
 /* tri565's start values for a small box that is the triangle's own at both sides; 0 when its
  * edges do not fit 32-bit words (box_edges32's test; the caller draws it). The vertices are
  * rotated (which keeps each edge and its direction) so that edges 0 and 1 are of one kind and edge
- * 2 the other: the entering pair and the third. The edges' integers are box_edges32's. */
-static int small_tri565(const span_ctx *s, const lux__rtri *t, int x0, int x1, int y0, int y1)
+ * 2 the other: the entering pair and the third. The edges' integers are box_edges32's. A band
+ * that begins where the set-up's last rows ended (s->tr_row: a triangle carried from the band
+ * before, frame.c) continues from them: the edges and values at its first row are those, and its
+ * edge functions still fit, since every vertex lies within 2^13 sub-pixels of the first band's
+ * corner horizontally and vertically and so every pixel centre of the box and the one beside it
+ * within 2^14: |E| < 2^14 2^14 2 = 2^29. */
+static int small_tri565(span_ctx *s, const lux__rtri *t, int x0, int x1, int y0, int y1)
 {
-    const lux__rvert *v = t->v, *p0 = v, *p1 = v + 1, *p2 = v + 2;
-    const int l0 = v[0].y > v[1].y, l1 = v[1].y > v[2].y, l2 = v[2].y > v[0].y; /* left edges (a > 0) */
-    if (l0 != l1) {
-        if (l1 == l2) { p0 = v + 1; p1 = v + 2; p2 = v; }
-        else { p0 = v + 2; p1 = v; p2 = v + 1; }
+    tri565 *tr = &s->tr;
+    if (s->tr_row != y0) {
+        const lux__rvert *v = t->v, *p0 = v, *p1 = v + 1, *p2 = v + 2;
+        const int l0 = v[0].y > v[1].y, l1 = v[1].y > v[2].y, l2 = v[2].y > v[0].y; /* left edges (a > 0) */
+        if (l0 != l1) {
+            if (l1 == l2) { p0 = v + 1; p1 = v + 2; p2 = v; }
+            else { p0 = v + 2; p1 = v; p2 = v + 1; }
+        }
+        const int32_t cx = x0 * LUX__SUB + HALF, cy = y0 * LUX__SUB + HALF;
+        const int32_t dx0 = cx - p0->x, dy0 = cy - p0->y, dx1 = cx - p1->x, dy1 = cy - p1->y;
+        const int32_t dx2 = cx - p2->x, dy2 = cy - p2->y;
+        const uint32_t h = 0x2000u;
+        if ((((uint32_t)dx0 + h) | ((uint32_t)dy0 + h) | ((uint32_t)dx1 + h) | ((uint32_t)dy1 + h) | ((uint32_t)dx2 + h) |
+             ((uint32_t)dy2 + h)) >= 2 * h)
+            return 0;
+        int32_t a0, a1, a2;
+        tr->e[0] = edge32(dy1 - dy0, dx0 - dx1, dx0, dy0, &a0, &tr->eb[0]);
+        tr->e[1] = edge32(dy2 - dy1, dx1 - dx2, dx1, dy1, &a1, &tr->eb[1]);
+        tr->e[2] = edge32(dy0 - dy2, dx2 - dx0, dx2, dy2, &a2, &tr->eb[2]);
+        const int32_t w = x1 - x0;
+        if (a0 > 0) { /* two left edges: forward from x0, the right one exits */
+            tr->ea[0] = a0; tr->ea[1] = a1; tr->ea[2] = a2;
+            tr->backward = 0;
+        } else { /* two right edges: backward from x1 - 1, the left one exits */
+            const int32_t n = w - 1;
+            tr->e[0] += a0 * n; tr->e[1] += a1 * n; tr->e[2] += a2 * n;
+            tr->ea[0] = -a0; tr->ea[1] = -a1; tr->ea[2] = -a2;
+            tr->backward = 1;
+        }
+        tr->width = w;
+        const int32_t di = x0 - s->i_ref, dr = y0 - s->r_ref;
+        tr->v0[0] = plane_at(&s->z, di, dr);
+        tr->v0[1] = s->u.a.c565[0] + s->u.a.c[0].gx * (uint32_t)di + s->u.a.c[0].gy * (uint32_t)dr;
+        tr->v0[2] = s->u.a.c565[1] + s->u.a.c[1].gx * (uint32_t)di + s->u.a.c[1].gy * (uint32_t)dr;
+        tr->v1[0] = s->u.a.c565[2] + s->u.a.c[2].gx * (uint32_t)di + s->u.a.c[2].gy * (uint32_t)dr;
+        tr->v0y[0] = s->z.gy;
+        tr->v0y[1] = s->u.a.c[0].gy;
+        tr->v0y[2] = s->u.a.c[1].gy;
+        tr->v1y[0] = s->u.a.c[2].gy;
+        tr->gx[0] = s->z.gx;
+        tr->gx[1] = s->u.a.c[0].gx;
+        tr->gx[2] = s->u.a.c[1].gx;
+        tr->gx[3] = s->u.a.c[2].gx;
     }
-    const int32_t cx = x0 * LUX__SUB + HALF, cy = y0 * LUX__SUB + HALF;
-    const int32_t dx0 = cx - p0->x, dy0 = cy - p0->y, dx1 = cx - p1->x, dy1 = cy - p1->y;
-    const int32_t dx2 = cx - p2->x, dy2 = cy - p2->y;
-    const uint32_t h = 0x2000u;
-    if ((((uint32_t)dx0 + h) | ((uint32_t)dy0 + h) | ((uint32_t)dx1 + h) | ((uint32_t)dy1 + h) | ((uint32_t)dx2 + h) |
-         ((uint32_t)dy2 + h)) >= 2 * h)
-        return 0;
-    tri565 tr;
-    int32_t a0, a1, a2;
-    tr.e[0] = edge32(dy1 - dy0, dx0 - dx1, dx0, dy0, &a0, &tr.eb[0]);
-    tr.e[1] = edge32(dy2 - dy1, dx1 - dx2, dx1, dy1, &a1, &tr.eb[1]);
-    tr.e[2] = edge32(dy0 - dy2, dx2 - dx0, dx2, dy2, &a2, &tr.eb[2]);
-    const int32_t w = x1 - x0;
-    if (a0 > 0) { /* two left edges: forward from x0, the right one exits */
-        tr.ea[0] = a0; tr.ea[1] = a1; tr.ea[2] = a2;
-        tr.backward = 0;
-    } else { /* two right edges: backward from x1 - 1, the left one exits */
-        const int32_t n = w - 1;
-        tr.e[0] += a0 * n; tr.e[1] += a1 * n; tr.e[2] += a2 * n;
-        tr.ea[0] = -a0; tr.ea[1] = -a1; tr.ea[2] = -a2;
-        tr.backward = 1;
-    }
-    tr.width = w;
     const lux__target *tg = s->t;
-    const int32_t di = x0 - s->i_ref, dr = y0 - s->r_ref;
-    tr.v0[0] = plane_at(&s->z, di, dr);
-    tr.v0[1] = s->u.a.c565[0] + s->u.a.c[0].gx * (uint32_t)di + s->u.a.c[0].gy * (uint32_t)dr;
-    tr.v0[2] = s->u.a.c565[1] + s->u.a.c[1].gx * (uint32_t)di + s->u.a.c[1].gy * (uint32_t)dr;
-    tr.v1[0] = s->u.a.c565[2] + s->u.a.c[2].gx * (uint32_t)di + s->u.a.c[2].gy * (uint32_t)dr;
-    tr.v0y[0] = s->z.gy;
-    tr.v0y[1] = s->u.a.c[0].gy;
-    tr.v0y[2] = s->u.a.c[1].gy;
-    tr.v1y[0] = s->u.a.c[2].gy;
     const uintptr_t crow = (uintptr_t)(tg->color + (size_t)(y0 - tg->buf_y0) * (size_t)tg->color_stride + 2 * (size_t)x0);
     const uintptr_t drow = (uintptr_t)(tg->depth + (size_t)(y0 - tg->buf_y0) * (size_t)tg->depth_stride + 2 * (size_t)x0);
-    tr.v1[1] = (uint32_t)crow;
-    tr.v1[2] = (uint32_t)(drow - crow);
-    tr.v1y[1] = (uint32_t)tg->color_stride;
-    tr.v1y[2] = (uint32_t)tg->depth_stride - (uint32_t)tg->color_stride;
-    tr.gx[0] = s->z.gx;
-    tr.gx[1] = s->u.a.c[0].gx;
-    tr.gx[2] = s->u.a.c[1].gx;
-    tr.gx[3] = s->u.a.c[2].gx;
-    tr.rows = y1 - y0;
-    if (s->draw == fast_rgb565_small_less) tri565_less(&tr);
-    else tri565_lequal(&tr);
+    tr->v1[1] = (uint32_t)crow;
+    tr->v1[2] = (uint32_t)(drow - crow);
+    tr->v1y[1] = (uint32_t)tg->color_stride;
+    tr->v1y[2] = (uint32_t)tg->depth_stride - (uint32_t)tg->color_stride;
+    tr->rows = y1 - y0;
+    if (s->draw == fast_rgb565_small_less) tri565_less(tr);
+    else tri565_lequal(tr);
+    s->tr_row = y1; /* (the rows' values are stepped to y1 now) */
     return 1;
 }
 #endif
@@ -1588,8 +1607,8 @@ LUX__INLINE_FAST void small_rows(const span_ctx *s, const lux__rtri *t, int x0, 
      * target or the viewport nor clamped to 0 .. LUX_MAX_SIZE) */
     if (!phong && (s->draw == fast_rgb565_small_less || s->draw == fast_rgb565_small_lequal) &&
         !(t->flags & LUX__R_CUT) && x0 == t->bbox[0] && x0 > 0 && x1 == t->bbox[2] && x1 < LUX_MAX_SIZE &&
-        x1 - x0 <= 32 && y1 - y0 <= 32 && small_tri565(s, t, x0, x1, y0, y1))
-        return;
+        x1 - x0 <= 32 && y1 - y0 <= 32 && small_tri565((span_ctx *)(uintptr_t)s, t, x0, x1, y0, y1))
+        return; /* (raster_draw's set-up is not const: small_rows only reads the rest of it) */
 #endif
     int32_t k32[3], a32[3], b32[3];
     if (x1 - x0 <= 32 && y1 - y0 <= 32 && box_edges32(t, x0, y0, k32, a32, b32)) {
@@ -1702,6 +1721,9 @@ LUX__INLINE_FAST int raster_prepare(const lux__target *target, const lux__rtri *
 #undef PLANE_WIDE
 
     s->draw = span_choose(s);
+#if ARMV6M_ASM
+    s->tr_row = -1;
+#endif
     return 1;
 }
 
