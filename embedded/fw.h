@@ -33,6 +33,9 @@ void fw_show_rows(const uint16_t *rows, int count, int width, int height, int st
  * painting the stack at reset; host: 0, unknown). */
 uint32_t fw_stack_used(void);
 
+/* The test programs' random numbers: xorshift32 (Marsaglia 2003) of *state, which must not be 0. */
+uint32_t fw_xorshift32(uint32_t *state);
+
 /* Small formatting helpers without printf (which would pull float code into a bare-metal link). */
 void fw_write_u32(uint32_t value);         /* decimal */
 void fw_write_hex64(uint64_t value);       /* 16 lower-case hex digits */

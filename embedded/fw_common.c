@@ -40,3 +40,13 @@ void fw_write_hex64(uint64_t value)
     text[16] = '\0';
     fw_write(text);
 }
+
+uint32_t fw_xorshift32(uint32_t *state)
+{
+    uint32_t x = *state;
+    x ^= x << 13;
+    x ^= x >> 17;
+    x ^= x << 5;
+    *state = x;
+    return x;
+}

@@ -31,13 +31,7 @@
 
 static uint32_t fw_rng = 0x9e3779b9u;
 
-static uint32_t fw_next(void) /* xorshift32 */
-{
-    fw_rng ^= fw_rng << 13;
-    fw_rng ^= fw_rng >> 17;
-    fw_rng ^= fw_rng << 5;
-    return fw_rng;
-}
+static uint32_t fw_next(void) { return fw_xorshift32(&fw_rng); }
 
 /* a signed value of up to `bits` bits (1 .. 31), of a random size below that */
 static int32_t fw_value(int bits)
@@ -55,6 +49,14 @@ static void fw_hash_sum(int64_t v)
         fw_hash ^= (u >> (8 * i)) & 0xffu;
         fw_hash *= 0x100000001b3ull;
     }
+}
+
+/* "<what>N wrong" (with "(none)" for 0) */
+static void fw_count(const char *what, uint32_t n)
+{
+    fw_write(what);
+    fw_write_u32(n);
+    fw_write(n ? " wrong" : " wrong (none)");
 }
 
 int main(void)
@@ -175,21 +177,12 @@ int main(void)
         wrong_proj += rv.x != want[0] || rv.y != want[1] || rv.z != (uint32_t)want[2] || rv.q != dw.v;
 #endif
     }
-    fw_write("fw-math: sums ");
-    fw_write_u32(wrong);
-    fw_write(wrong ? " wrong" : " wrong (none)");
-    fw_write(", divisions ");
-    fw_write_u32(wrong_div);
-    fw_write(wrong_div ? " wrong" : " wrong (none)");
-    fw_write(", dot products ");
-    fw_write_u32(wrong_dot);
-    fw_write(wrong_dot ? " wrong" : " wrong (none)");
-    fw_write(", reciprocal products ");
-    fw_write_u32(wrong_mulhi);
-    fw_write(wrong_mulhi ? " wrong" : " wrong (none)");
-    fw_write(", projections ");
-    fw_write_u32(wrong_proj);
-    fw_write(wrong_proj ? " wrong" : " wrong (none)");
+    fw_write("fw-math:");
+    fw_count(" sums ", wrong);
+    fw_count(", divisions ", wrong_div);
+    fw_count(", dot products ", wrong_dot);
+    fw_count(", reciprocal products ", wrong_mulhi);
+    fw_count(", projections ", wrong_proj);
     wrong += wrong_div + wrong_dot + wrong_mulhi + wrong_proj;
     fw_write(" checksum=");
     fw_write_hex64(fw_hash);

@@ -36,13 +36,7 @@ static uint16_t fw_color[FW_W * FW_H];
 static uint16_t fw_depth[FW_W * FW_H];
 static uint32_t fw_rng = 0x2545f491u;
 
-static uint32_t fw_next(void) /* xorshift32 */
-{
-    fw_rng ^= fw_rng << 13;
-    fw_rng ^= fw_rng >> 17;
-    fw_rng ^= fw_rng << 5;
-    return fw_rng;
-}
+static uint32_t fw_next(void) { return fw_xorshift32(&fw_rng); }
 
 static uint64_t fw_hash_buffers(void)
 {
@@ -89,6 +83,31 @@ static void fw_pass(lux_context *ctx, lux_enum func)
     }
 }
 
+/* the frame's desc: FW_W x FW_H fixed point, RGB565 with 16-bit depth in these buffers */
+static lux_desc fw_desc(uint16_t *color, uint16_t *depth)
+{
+    lux_desc desc = { 0 };
+    desc.width = FW_W;
+    desc.height = FW_H;
+    desc.numeric = LUX_FIXED;
+    desc.format = LUX_RGB565;
+    desc.color = color;
+    desc.depth_format = LUX_DEPTH16;
+    desc.depth = depth;
+    return desc;
+}
+
+/* window = object coordinates (an orthographic projection of the frame), the depth test on */
+static void fw_view(lux_context *ctx)
+{
+    lux_matrix_mode(ctx, LUX_PROJECTION);
+    lux_load_identity(ctx);
+    lux_orthox(ctx, 0, LUX_FX(90.0), 0, LUX_FX(64.0), LUX_FX(-1.0), LUX_FX(1.0));
+    lux_matrix_mode(ctx, LUX_MODELVIEW);
+    lux_load_identity(ctx);
+    lux_enable(ctx, LUX_DEPTH_TEST);
+}
+
 /* a band's rows into fw_color (fw_depth keeps the immediate passes' depth: bands start at 1) */
 static void fw_flush(void *user, const lux_band *band)
 {
@@ -102,15 +121,8 @@ static void fw_flush(void *user, const lux_band *band)
 /* The LESS pass again in bands (deferred): 0, or 1 after printing why not */
 static int fw_banded(void)
 {
-    lux_desc desc = { 0 };
+    lux_desc desc = fw_desc(fw_color_band, fw_depth_band);
     lux_context *ctx = NULL;
-    desc.width = FW_W;
-    desc.height = FW_H;
-    desc.numeric = LUX_FIXED;
-    desc.format = LUX_RGB565;
-    desc.color = fw_color_band;
-    desc.depth_format = LUX_DEPTH16;
-    desc.depth = fw_depth_band;
     desc.band_rows = FW_BAND_ROWS;
     desc.flush = fw_flush;
     desc.work = fw_work.bytes;
@@ -123,12 +135,7 @@ static int fw_banded(void)
         fw_write("fw-spans: FAILED: lux_init (banded)\n");
         return 1;
     }
-    lux_matrix_mode(ctx, LUX_PROJECTION);
-    lux_load_identity(ctx);
-    lux_orthox(ctx, 0, LUX_FX(90.0), 0, LUX_FX(64.0), LUX_FX(-1.0), LUX_FX(1.0));
-    lux_matrix_mode(ctx, LUX_MODELVIEW);
-    lux_load_identity(ctx);
-    lux_enable(ctx, LUX_DEPTH_TEST);
+    fw_view(ctx);
     fw_pass(ctx, LUX_LESS);
     if (lux_finish(ctx) != LUX_OK || lux_get_error(ctx) != LUX_NO_ERROR || fw_band_next < FW_H) {
         fw_write("fw-spans: FAILED: the banded pass\n");
@@ -139,15 +146,8 @@ static int fw_banded(void)
 
 int main(void)
 {
-    lux_desc desc = { 0 };
+    lux_desc desc = fw_desc(fw_color, fw_depth);
     lux_context *ctx = NULL;
-    desc.width = FW_W;
-    desc.height = FW_H;
-    desc.numeric = LUX_FIXED;
-    desc.format = LUX_RGB565;
-    desc.color = fw_color;
-    desc.depth_format = LUX_DEPTH16;
-    desc.depth = fw_depth;
     lux_status status = lux_init(&ctx, fw_context_mem.bytes, sizeof fw_context_mem.bytes, &desc);
     if (status != LUX_OK) {
         fw_write("fw-spans: FAILED: ");
@@ -155,12 +155,7 @@ int main(void)
         fw_write("\n");
         return 1;
     }
-    lux_matrix_mode(ctx, LUX_PROJECTION);
-    lux_load_identity(ctx);
-    lux_orthox(ctx, 0, LUX_FX(90.0), 0, LUX_FX(64.0), LUX_FX(-1.0), LUX_FX(1.0));
-    lux_matrix_mode(ctx, LUX_MODELVIEW);
-    lux_load_identity(ctx);
-    lux_enable(ctx, LUX_DEPTH_TEST);
+    fw_view(ctx);
     fw_pass(ctx, LUX_LESS);
     const uint64_t less = fw_hash_buffers();
     fw_pass(ctx, LUX_LEQUAL);

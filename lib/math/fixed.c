@@ -2,6 +2,7 @@
  * build with LUX_NO_FLOAT for a chip without an FPU, and the cross build proves it. */
 #include "math/fixed.h"
 #include "math/fixed_matrix.h"
+#include "math/asm_armv6m.h"
 
 #if LUX__ARMV6M_ASM
 /* lux__divisor_init and lux__udiv64_by in Armv6-M instructions: the same algorithms as the C
@@ -11,25 +12,7 @@
  * results are exact (v = floor((2^64 - 1) / dn) - 2^32 by its correction, the quotient by the
  * 2-by-1 step's), so the same integers as the C; embedded/fw_math.c checks them under QEMU against
  * libgcc's 64-bit division (make test-cross). */
-/* (hi, lo) = a b unsigned: T1 the high word, L the low; A and B kept, T0, T2, T3 clobbered */
-#define UMUL64(A, B, T0, T1, T2, T3, L)                                                                   \
-    "uxth " T0 ", " A "\n\t"                                                                             \
-    "lsrs " T1 ", " A ", #16\n\t"                                                                        \
-    "uxth " T2 ", " B "\n\t"                                                                             \
-    "lsrs " T3 ", " B ", #16\n\t"                                                                        \
-    "movs " L ", " T0 "\n\t"                                                                             \
-    "muls " L ", " T2 "\n\t"        /* al bl */                                                          \
-    "muls " T0 ", " T3 "\n\t"       /* al bh */                                                          \
-    "muls " T2 ", " T1 "\n\t"       /* ah bl */                                                          \
-    "muls " T1 ", " T3 "\n\t"       /* ah bh */                                                          \
-    "lsls " T3 ", " T0 ", #16\n\t"                                                                       \
-    "lsrs " T0 ", " T0 ", #16\n\t"                                                                       \
-    "adds " L ", " L ", " T3 "\n\t"                                                                      \
-    "adcs " T1 ", " T0 "\n\t"                                                                            \
-    "lsls " T3 ", " T2 ", #16\n\t"                                                                       \
-    "lsrs " T2 ", " T2 ", #16\n\t"                                                                       \
-    "adds " L ", " L ", " T3 "\n\t"                                                                      \
-    "adcs " T1 ", " T2 "\n\t"
+#define UMUL64 LUX__ASM_UMUL64 /* (math/asm_armv6m.h) */
 #define DIV_UNUSED __attribute__((unused)) /* (a naked function's arguments are the assembly's) */
 __attribute__((naked, noinline)) void lux__divisor_init(lux__divisor *dv DIV_UNUSED, uint32_t d DIV_UNUSED)
 {

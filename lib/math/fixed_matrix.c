@@ -1,5 +1,6 @@
 /* Matrices of the fixed-point pipeline (see fixed_matrix.h). Integer code only. */
 #include "math/fixed_matrix.h"
+#include "math/asm_armv6m.h"
 
 /* round(w 2^-sh) for sh > 0 (ties up, as fixed.h), w 2^-sh for sh <= 0; no overflow near
  * INT64_MAX (a saturated wide value) since the half is not added first */
@@ -94,23 +95,7 @@ void lux__mx_mul(lux__mat_x *out, const lux__mat_x *a, const lux__mat_x *b)
     "beq 1" C "f\n\t"                                                                                  \
     "mov r1, r9\n\t"                                                                                   \
     "ldr r1, [r1, #" OFF_V "]\n\t"  /* v[C] */                                                         \
-    "asrs r2, r0, #16\n\t"          /* qh */                                                           \
-    "uxth r0, r0\n\t"               /* ql */                                                           \
-    "asrs r3, r1, #16\n\t"          /* vh */                                                           \
-    "uxth r1, r1\n\t"               /* vl */                                                           \
-    "movs r4, r0\n\t"                                                                                  \
-    "muls r4, r1\n\t"               /* lo = ql vl (unsigned) */                                        \
-    "muls r0, r3\n\t"               /* ql vh (signed, under 2^31) */                                   \
-    "muls r1, r2\n\t"               /* qh vl */                                                        \
-    "muls r2, r3\n\t"               /* hi = qh vh */                                                   \
-    "lsls r3, r1, #16\n\t"                                                                             \
-    "asrs r1, r1, #16\n\t"                                                                             \
-    "adds r4, r4, r3\n\t"                                                                              \
-    "adcs r2, r1\n\t"               /* + qh vl 2^16 */                                                 \
-    "lsls r3, r0, #16\n\t"                                                                             \
-    "asrs r0, r0, #16\n\t"                                                                             \
-    "adds r4, r4, r3\n\t"                                                                              \
-    "adcs r2, r0\n\t"               /* + ql vh 2^16: q v in r2:r4 */                                   \
+    LUX__ASM_SMUL64("r0", "r1", "r2", "r4", "r3") /* q v in r2:r4 */                                 \
     "mov r5, r11\n\t"                                                                                  \
     SHIFT_BYTE                      /* the column's shift in r5's low byte */                          \
     "lsrs r4, r5\n\t"                                                                                  \
@@ -123,6 +108,17 @@ void lux__mx_mul(lux__mat_x *out, const lux__mat_x *a, const lux__mat_x *b)
     "adds r6, r6, r4\n\t"                                                                              \
     "adcs r7, r2\n"                                                                                    \
     "1" C ":\n\t"
+/* two rows' column-3 terms when w = 1: q 2^k (k in r5, 32 - k in r6) as 64-bit sums, stored */
+#define MX_W_ROWS                                                                                      \
+    "ldmia r0!, {r1, r2}\n\t"                                                                          \
+    "movs r4, r1\n\t"                                                                                  \
+    "lsls r1, r5\n\t"                                                                                  \
+    "asrs r4, r6\n\t"                                                                                  \
+    "stmia r3!, {r1, r4}\n\t"                                                                          \
+    "movs r4, r2\n\t"                                                                                  \
+    "lsls r2, r5\n\t"                                                                                  \
+    "asrs r4, r6\n\t"                                                                                  \
+    "stmia r3!, {r2, r4}\n\t"
 #define MX_UNUSED __attribute__((unused)) /* (a naked function's arguments are the assembly's) */
 __attribute__((naked, noinline)) void lux__mx_sums4_armv6m(const lux__mat_x *m MX_UNUSED, const lux_fixed *v MX_UNUSED,
                                                           int vfrac MX_UNUSED, int64_t *s MX_UNUSED)
@@ -160,24 +156,8 @@ __attribute__((naked, noinline)) void lux__mx_sums4_armv6m(const lux__mat_x *m M
                      "movs r6, #32\n\t"
                      "subs r6, r6, r5\n\t"
                      "adds r0, #48\n\t"
-                     "ldmia r0!, {r1, r2}\n\t"
-                     "movs r4, r1\n\t"
-                     "lsls r1, r5\n\t"
-                     "asrs r4, r6\n\t"
-                     "stmia r3!, {r1, r4}\n\t"
-                     "movs r4, r2\n\t"
-                     "lsls r2, r5\n\t"
-                     "asrs r4, r6\n\t"
-                     "stmia r3!, {r2, r4}\n\t"
-                     "ldmia r0!, {r1, r2}\n\t"
-                     "movs r4, r1\n\t"
-                     "lsls r1, r5\n\t"
-                     "asrs r4, r6\n\t"
-                     "stmia r3!, {r1, r4}\n\t"
-                     "movs r4, r2\n\t"
-                     "lsls r2, r5\n\t"
-                     "asrs r4, r6\n\t"
-                     "stmia r3!, {r2, r4}\n\t"
+                     MX_W_ROWS /* rows 0 and 1 */
+                     MX_W_ROWS /* rows 2 and 3 */
                      "movs r7, #1\n\t"
                      "b 6f\n"
                      "5:\n\t" /* else the sums start at 0 */
@@ -225,6 +205,7 @@ __attribute__((naked, noinline)) void lux__mx_sums4_armv6m(const lux__mat_x *m M
                      ".syntax divided");
 }
 #undef MX_COLUMN
+#undef MX_W_ROWS
 #undef MX_UNUSED
 /* (the mantissas at 0, the exponents as four bytes at 64, as the loads above take them) */
 typedef char mx_sums4_layout[offsetof(lux__mat_x, q) == 0 && offsetof(lux__mat_x, e) == 64 ? 1 : -1];

@@ -9,6 +9,7 @@
  * against the C formula). */
 #include "lux_internal.h"
 #include "math/fixed.h"
+#include "math/asm_armv6m.h"
 
 #if LUX__ARMV6M_ASM
 /* n (r1:r0, signed 64-bit) to round(n / w) with ties away from zero, as project's
@@ -34,26 +35,7 @@
     "subs r0, r0, r4\n\t"                                                                                \
     "sbcs r1, r4\n\t"
 /* r1:r0 = r0 r1 (signed 32 x 32 -> 64); r2 .. r4 clobbered */
-#define SMUL64                                                                                           \
-    "asrs r2, r0, #16\n\t"                                                                               \
-    "uxth r0, r0\n\t"                                                                                    \
-    "asrs r3, r1, #16\n\t"                                                                               \
-    "uxth r1, r1\n\t"                                                                                    \
-    "movs r4, r0\n\t"                                                                                    \
-    "muls r4, r1\n\t"                                                                                    \
-    "muls r0, r3\n\t"                                                                                    \
-    "muls r1, r2\n\t"                                                                                    \
-    "muls r2, r3\n\t"                                                                                    \
-    "lsls r3, r1, #16\n\t"                                                                               \
-    "asrs r1, r1, #16\n\t"                                                                               \
-    "adds r4, r4, r3\n\t"                                                                                \
-    "adcs r2, r1\n\t"                                                                                    \
-    "lsls r3, r0, #16\n\t"                                                                               \
-    "asrs r0, r0, #16\n\t"                                                                               \
-    "adds r4, r4, r3\n\t"                                                                                \
-    "adcs r2, r0\n\t"                                                                                    \
-    "movs r0, r4\n\t"                                                                                    \
-    "movs r1, r2\n\t"
+#define SMUL64 LUX__ASM_SMUL64("r0", "r1", "r2", "r4", "r3") "movs r0, r4\n\t" "movs r1, r2\n\t"
 /* r0 = r1:r0 clamped to +-lim (the word at label 9); r2 clobbered; L a label number */
 #define CLAMP_LIM(L)                                                                                     \
     "asrs r2, r0, #31\n\t"                                                                               \

@@ -21,6 +21,7 @@
 #include "raster/raster.h"
 #include "raster/format.h"
 #include "raster/span_simd.h"
+#include "math/asm_armv6m.h"
 
 #define HALF (LUX__SUB / 2)
 /* a 64-bit host: 64-bit products and divisions are single instructions (overridable, -DNATIVE64=0,
@@ -456,25 +457,7 @@ static void plane_setup(plane *p, const basis *b, int32_t a0, int32_t a1, int32_
  * products as four MULS each with carries (a zero delta's skipped, as mul_delta skips it), the
  * rounding shift by 30 and ref_offset in words; gcc -Os: some 190 instructions a plane, here about
  * 150. The same integers (embedded/fw_spans.c and fw_scene.c check the bytes under QEMU). */
-/* HI:LO = A B signed; A, B and T clobbered */
-#define SMUL64(A, B, HI, LO, T)                                                                           \
-    "asrs " HI ", " A ", #16\n\t"                                                                        \
-    "uxth " A ", " A "\n\t"                                                                              \
-    "asrs " T ", " B ", #16\n\t"                                                                         \
-    "uxth " B ", " B "\n\t"                                                                              \
-    "movs " LO ", " A "\n\t"                                                                             \
-    "muls " LO ", " B "\n\t"                                                                             \
-    "muls " A ", " T "\n\t"                                                                              \
-    "muls " B ", " HI "\n\t"                                                                             \
-    "muls " HI ", " T "\n\t"                                                                             \
-    "lsls " T ", " B ", #16\n\t"                                                                         \
-    "asrs " B ", " B ", #16\n\t"                                                                         \
-    "adds " LO ", " LO ", " T "\n\t"                                                                     \
-    "adcs " HI ", " B "\n\t"                                                                             \
-    "lsls " T ", " A ", #16\n\t"                                                                         \
-    "asrs " A ", " A ", #16\n\t"                                                                         \
-    "adds " LO ", " LO ", " T "\n\t"                                                                     \
-    "adcs " HI ", " A "\n\t"
+#define SMUL64 LUX__ASM_SMUL64 /* (math/asm_armv6m.h) */
 /* (d at [sp + D]) times the basis word at [r7 + W], into r2:r3 (0 for d = 0); r0, r1, r4 clobbered */
 #define DELTA_TIMES(D, W, L)                                                                             \
     "movs r2, #0\n\t"                                                                                    \
