@@ -425,10 +425,10 @@ static void plane_setup_exact(plane *p, const lux__rtri *t, const basis *b, int6
     p->ref = (uint32_t)a0 + ref_offset(gx, gy, b->dx, b->dy);
 }
 
-/* The plane through a0, a1, a2 (each in 0..2^30). (Out of line: on the Cortex-M0, where the
- * small basis takes plane_small, gcc would inline it into plane_color's rare path and spill
- * raster_prepare's colour loop: +85 instructions a triangle.) */
-#if defined(__GNUC__)
+/* The plane through a0, a1, a2 (each in 0..2^30). (Out of line on the Cortex-M0, where the
+ * small basis takes plane_small: gcc would inline it into plane_color's rare path and spill
+ * raster_prepare's colour loop, +85 instructions a triangle.) */
+#if ARMV6M_ASM
 __attribute__((noinline))
 #endif
 static void plane_setup(plane *p, const basis *b, int32_t a0, int32_t a1, int32_t a2)
@@ -590,8 +590,10 @@ static void plane_color(plane *p, const basis *b, int32_t c0, int32_t c1, int32_
         return;
     }
 #endif
-    if (b->small) plane_setup_small(p, b, c0 << 8, c1 << 8, c2 << 8);
-    else plane_setup(p, b, c0 << 8, c1 << 8, c2 << 8);
+#if ARMV6M_ASM
+    if (b->small) { plane_small(p, b, c0 << 8, c1 << 8, c2 << 8); return; }
+#endif
+    plane_setup(p, b, c0 << 8, c1 << 8, c2 << 8);
 }
 
 /* The plane's value modulo 2^32 (see the top of this file): 32-bit products only, because the exact
