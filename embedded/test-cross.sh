@@ -58,9 +58,10 @@ done
 same_bytes "$build/cortex-m0plus/fw-scene_rp2040.elf" rp2040 "work area that fits an RP2040 (vertex cache)"
 same_bytes "$build/cortex-m0plus/fw-scene_first.elf" first "the first frame counted"
 # programs whose checksum on every target must be the host's: the span loops and the whole small
-# triangles (on the Cortex-M0+ in assembly) on random small triangles, LESS and LEQUAL, and in a
-# viewport inside the frame; the fixed-point kernels with Armv6-M
-# assembly (the transform's sums) on random operands, each also checked in the program
+# triangles (on the Cortex-M0+ in assembly) on random small triangles, LESS and LEQUAL, in a
+# viewport inside the frame and in bands; the fixed-point kernels with Armv6-M assembly (sums,
+# divisions, dot and reciprocal products, the projection) on random operands, each result also
+# checked against a reference in the program
 host_bytes() { # program what
   "$build/bin/$1-host" >"$out/$1-host.txt" || { cat "$out/$1-host.txt"; echo "test-cross: FAILED: $1-host" >&2; exit 1; }
   ref_prog=$(checksum "$out/$1-host.txt")

@@ -53,8 +53,9 @@
 #else
 #define LUX__STRETCHED_JOBS 1
 #endif
-/* Armv6-M assembly for the hottest loops (the transform's sums, the RGB565 spans, the clears' word
- * stores): GCC on Thumb-1 code only. LUX_NO_ASM keeps the C; clang takes the C (its assembler has no
+/* Armv6-M assembly for the Cortex-M0's hottest code (the fixed-point kernels of lib/math, the
+ * projection, the rasteriser's set-up, small triangles, spans and clears; math/asm_armv6m.h has
+ * the pieces they share): GCC on Thumb-1 code only. LUX_NO_ASM keeps the C; clang takes the C (its assembler has no
  * divided syntax to return to, and the assembly is checked with GCC's code only: make test-cross). */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__thumb__) && !defined(__thumb2__) && !defined(LUX_NO_ASM)
 #define LUX__ARMV6M_ASM 1

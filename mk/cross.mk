@@ -251,15 +251,15 @@ test-cmake: deps
 # and with a frame pointer r7 is not free, and the assembly must still build and give the host's
 # bytes; and without it (LUX_NO_ASM), the C that the other targets run, on the M0+ too (fw_spans.c,
 # fw_math.c and the bunny of fw_scene.c on the M0+ under QEMU)
-SPAN_OPT_LEVELS := O0 Os-fp Os-noasm
-SPAN_OPT_FLAGS_O0 := -O0
-SPAN_OPT_FLAGS_Os-fp := -Os -fno-omit-frame-pointer
-SPAN_OPT_FLAGS_Os-noasm := -Os -DLUX_NO_ASM
+ASM_OPT_LEVELS := O0 Os-fp Os-noasm
+ASM_OPT_FLAGS_O0 := -O0
+ASM_OPT_FLAGS_Os-fp := -Os -fno-omit-frame-pointer
+ASM_OPT_FLAGS_Os-noasm := -Os -DLUX_NO_ASM
 test-cross-opt: $(BUILD)/bin/fw-spans-host $(BUILD)/bin/fw-math-host $(BUILD)/bin/fw-scene-host
 	$(Q)for p in fw-spans fw-math fw-scene; do \
 	  ref=$$($(BUILD)/bin/$$p-host | sed -n 's/.*checksum=//p'); \
-	  for l in $(SPAN_OPT_LEVELS); do \
-	    case $$l in O0) f="$(SPAN_OPT_FLAGS_O0)";; Os-fp) f="$(SPAN_OPT_FLAGS_Os-fp)";; *) f="$(SPAN_OPT_FLAGS_Os-noasm)";; esac; \
+	  for l in $(ASM_OPT_LEVELS); do \
+	    case $$l in O0) f="$(ASM_OPT_FLAGS_O0)";; Os-fp) f="$(ASM_OPT_FLAGS_Os-fp)";; *) f="$(ASM_OPT_FLAGS_Os-noasm)";; esac; \
 	    $(MAKE) --no-print-directory BUILD=$(BUILD)/opt-$$l CROSS_OPT="$$f" $(BUILD)/opt-$$l/cortex-m0plus/$$p.elf >/dev/null || exit 1; \
 	    got=$$($(QEMU_ENV) sh embedded/run-qemu.sh $(CROSS_MACHINE_cortex-m0plus) $(BUILD)/opt-$$l/cortex-m0plus/$$p.elf | sed -n 's/.*checksum=//p'); \
 	    [ -n "$$ref" ] && [ "$$got" = "$$ref" ] || { echo "test-cross-opt: FAILED: $$p at $$f gave '$$got', the host $$ref" >&2; exit 1; }; \

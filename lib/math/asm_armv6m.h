@@ -5,6 +5,11 @@
 #ifndef LUX_MATH_ASM_ARMV6M_H
 #define LUX_MATH_ASM_ARMV6M_H
 
+/* A function that is assembly only (no prologue of GCC's: the assembly saves what it uses), and
+ * its arguments, which only the assembly reads (in r0 .. r3 and on the stack, by the AAPCS) */
+#define LUX__ASM_FUNCTION __attribute__((naked, noinline))
+#define LUX__ASM_ARG __attribute__((unused))
+
 /* HI:LO = A B, signed; A, B and T clobbered (all five distinct low registers) */
 #define LUX__ASM_SMUL64(A, B, HI, LO, T)                                                                   \
     "asrs " HI ", " A ", #16\n\t"   /* ah */                                                              \

@@ -13,8 +13,7 @@
  * 2-by-1 step's), so the same integers as the C; embedded/fw_math.c checks them under QEMU against
  * libgcc's 64-bit division (make test-cross). */
 #define UMUL64 LUX__ASM_UMUL64 /* (math/asm_armv6m.h) */
-#define DIV_UNUSED __attribute__((unused)) /* (a naked function's arguments are the assembly's) */
-__attribute__((naked, noinline)) void lux__divisor_init(lux__divisor *dv DIV_UNUSED, uint32_t d DIV_UNUSED)
+LUX__ASM_FUNCTION void lux__divisor_init(lux__divisor *dv LUX__ASM_ARG, uint32_t d LUX__ASM_ARG)
 {
     __asm__ volatile(".syntax unified\n\t"
                      "push {r4, r5, r6, r7, lr}\n\t"
@@ -146,8 +145,8 @@ __attribute__((naked, noinline)) void lux__divisor_init(lux__divisor *dv DIV_UNU
     "mov r0, r12\n\t"                                                                                    \
     "subs r4, r4, r0\n"                                                                                  \
     "2:\n\t"
-__attribute__((naked, noinline)) uint64_t lux__udiv64_by(uint64_t n DIV_UNUSED, const lux__divisor *dv DIV_UNUSED,
-                                                         uint32_t *rem DIV_UNUSED)
+LUX__ASM_FUNCTION uint64_t lux__udiv64_by(uint64_t n LUX__ASM_ARG, const lux__divisor *dv LUX__ASM_ARG,
+                                                         uint32_t *rem LUX__ASM_ARG)
 {
     __asm__ volatile(".syntax unified\n\t"
                      "push {r2, r3, r4, r5, r6, r7, lr}\n\t"
@@ -198,9 +197,9 @@ __attribute__((naked, noinline)) uint64_t lux__udiv64_by(uint64_t n DIV_UNUSED, 
  * instructions a call with its other forms, here 54); the other operands through the C
  * (lux__fx_dot3_beyond2). The same
  * integers; embedded/fw_math.c checks both paths under QEMU against the 64-bit formula. */
-__attribute__((naked, noinline)) lux_fixed lux__fx_dot3_armv6m(lux_fixed a0 DIV_UNUSED, lux_fixed b0 DIV_UNUSED,
-                                                               lux_fixed a1 DIV_UNUSED, lux_fixed b1 DIV_UNUSED,
-                                                               lux_fixed a2 DIV_UNUSED, lux_fixed b2 DIV_UNUSED)
+LUX__ASM_FUNCTION lux_fixed lux__fx_dot3_armv6m(lux_fixed a0 LUX__ASM_ARG, lux_fixed b0 LUX__ASM_ARG,
+                                                               lux_fixed a1 LUX__ASM_ARG, lux_fixed b1 LUX__ASM_ARG,
+                                                               lux_fixed a2 LUX__ASM_ARG, lux_fixed b2 LUX__ASM_ARG)
 {
     __asm__ volatile(".syntax unified\n\t"
                      "push {r4, r5, r6, r7, lr}\n\t"
@@ -276,7 +275,7 @@ lux_fixed lux__fx_dot3_other(lux_fixed a0, lux_fixed b0, lux_fixed a1, lux_fixed
  * rounded, shifted and saturated in words (gcc -Os: some 56 instructions a call, here 36); the
  * rest through the C (lux__fx_mul_hi_other). The same integers; embedded/fw_math.c checks both
  * paths under QEMU against the plain 64-bit formula. */
-__attribute__((naked, noinline)) lux_fixed lux__fx_mul_hi_armv6m(lux_fixed a DIV_UNUSED, int64_t r DIV_UNUSED)
+LUX__ASM_FUNCTION lux_fixed lux__fx_mul_hi_armv6m(lux_fixed a LUX__ASM_ARG, int64_t r LUX__ASM_ARG)
 {
     __asm__ volatile(".syntax unified\n\t"
                      "cmp r3, #0\n\t"            /* r in r3:r2 */
@@ -333,7 +332,6 @@ __attribute__((naked, noinline)) lux_fixed lux__fx_mul_hi_armv6m(lux_fixed a DIV
 }
 lux_fixed lux__fx_mul_hi_other(lux_fixed a, int64_t r) { return lux__fx_mul_hi_c(a, r); }
 #undef DIV_2BY1
-#undef DIV_UNUSED
 #undef UMUL64
 /* (dn, v and shift at +0, +4 and +8, as the loads above take them) */
 typedef char divisor_layout[offsetof(lux__divisor, v) == 4 && offsetof(lux__divisor, shift) == 8 ? 1 : -1];

@@ -451,16 +451,7 @@ static inline int64_t lux__fx_recip_hi(lux_fixed k)
 }
 /* a * r for r in [0, 2^46] (lux__fx_recip_hi's range), saturated: rounded for r <= 2^32; above
  * (k < 1/4) the low 16 bits of r are dropped first, within 2^-16 of the product relatively. */
-#if LUX__ARMV6M_ASM
-/* r under 2^32 (the common case) in Armv6-M assembly (fixed.c), the rest through the C below */
-lux_fixed lux__fx_mul_hi_armv6m(lux_fixed a, int64_t r);
-lux_fixed lux__fx_mul_hi_other(lux_fixed a, int64_t r);
-#define lux__fx_mul_hi(a, r) lux__fx_mul_hi_armv6m(a, r)
-#define LUX__FX_MUL_HI_C lux__fx_mul_hi_c
-#else
-#define LUX__FX_MUL_HI_C lux__fx_mul_hi
-#endif
-static inline lux_fixed LUX__FX_MUL_HI_C(lux_fixed a, int64_t r)
+static inline lux_fixed lux__fx_mul_hi_c(lux_fixed a, int64_t r)
 {
     if (r <= ((int64_t)1 << 32)) {
         /* a signed 32 x unsigned 32 product, plus a 2^32 when r is 2^32 */
@@ -470,6 +461,14 @@ static inline lux_fixed LUX__FX_MUL_HI_C(lux_fixed a, int64_t r)
     /* k < 1/4: r large; r >> 16 <= 2^30 */
     return lux__fx_sat64((lux__muls32(a, (int32_t)(r >> 16)) + ((int64_t)1 << 13)) >> 14);
 }
+#if LUX__ARMV6M_ASM
+/* r under 2^32 (the common case) in Armv6-M assembly (fixed.c), the rest through the C above */
+lux_fixed lux__fx_mul_hi_armv6m(lux_fixed a, int64_t r);
+lux_fixed lux__fx_mul_hi_other(lux_fixed a, int64_t r);
+#define lux__fx_mul_hi lux__fx_mul_hi_armv6m
+#else
+#define lux__fx_mul_hi lux__fx_mul_hi_c
+#endif
 /* Clipping's parameter d_in / (d_in - d_out) in Q2.30 for d_in >= 0 > d_out, and a + t (b - a)
  * with it: S15.16 would keep 16 bits of t, an error of 0.5 for coordinates near 32767. */
 static inline int64_t lux__fx_ratio(lux_fixed din, lux_fixed dout)

@@ -119,9 +119,8 @@ void lux__mx_mul(lux__mat_x *out, const lux__mat_x *a, const lux__mat_x *b)
     "lsls r2, r5\n\t"                                                                                  \
     "asrs r4, r6\n\t"                                                                                  \
     "stmia r3!, {r2, r4}\n\t"
-#define MX_UNUSED __attribute__((unused)) /* (a naked function's arguments are the assembly's) */
-__attribute__((naked, noinline)) void lux__mx_sums4_armv6m(const lux__mat_x *m MX_UNUSED, const lux_fixed *v MX_UNUSED,
-                                                          int vfrac MX_UNUSED, int64_t *s MX_UNUSED)
+LUX__ASM_FUNCTION void lux__mx_sums4_armv6m(const lux__mat_x *m LUX__ASM_ARG, const lux_fixed *v LUX__ASM_ARG,
+                                                          int vfrac LUX__ASM_ARG, int64_t *s LUX__ASM_ARG)
 {
     __asm__ volatile(".syntax unified\n\t"
                      "push {r4, r5, r6, r7, lr}\n\t"
@@ -206,7 +205,6 @@ __attribute__((naked, noinline)) void lux__mx_sums4_armv6m(const lux__mat_x *m M
 }
 #undef MX_COLUMN
 #undef MX_W_ROWS
-#undef MX_UNUSED
 /* (the mantissas at 0, the exponents as four bytes at 64, as the loads above take them) */
 typedef char mx_sums4_layout[offsetof(lux__mat_x, q) == 0 && offsetof(lux__mat_x, e) == 64 ? 1 : -1];
 

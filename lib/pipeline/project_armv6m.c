@@ -56,9 +56,8 @@
     "bge 4" L "f\n\t"                                                                                    \
     "rsbs r0, r0, #0\n"                                                                                  \
     "4" L ":\n\t"
-#define PROJ_UNUSED __attribute__((unused)) /* (a naked function's arguments are the assembly's) */
-__attribute__((naked, noinline)) void lux__project_armv6m(const int32_t c[4] PROJ_UNUSED, const int *vp PROJ_UNUSED,
-                                                         int height PROJ_UNUSED, lux__rvert *rv PROJ_UNUSED)
+LUX__ASM_FUNCTION void lux__project_armv6m(const int32_t c[4] LUX__ASM_ARG, const int *vp LUX__ASM_ARG,
+                                                         int height LUX__ASM_ARG, lux__rvert *rv LUX__ASM_ARG)
 {
     __asm__ volatile(".syntax unified\n\t"
                      "push {r4, r5, r6, r7, lr}\n\t"
@@ -149,7 +148,6 @@ __attribute__((naked, noinline)) void lux__project_armv6m(const int32_t c[4] PRO
                      ".word 0x800000\n\t"        /* 4 LUX_MAX_SIZE LUX__SUB */
                      ".syntax divided");
 }
-#undef PROJ_UNUSED
 #undef CLAMP_LIM
 #undef SMUL64
 #undef ROUND_DIV

@@ -481,10 +481,9 @@ static void plane_setup(plane *p, const basis *b, int32_t a0, int32_t a1, int32_
     "lsls r5, r2, #2\n\t"                                                                                \
     "orrs r6, r5\n\t"                                                                                    \
     "asrs r5, r2, #30\n\t"
-#define PLANE_UNUSED __attribute__((unused)) /* (a naked function's arguments are the assembly's) */
-__attribute__((naked, noinline)) static void plane_small(plane *p PLANE_UNUSED, const basis *b PLANE_UNUSED,
-                                                         int32_t a0 PLANE_UNUSED, int32_t a1 PLANE_UNUSED,
-                                                         int32_t a2 PLANE_UNUSED)
+LUX__ASM_FUNCTION static void plane_small(plane *p LUX__ASM_ARG, const basis *b LUX__ASM_ARG,
+                                                         int32_t a0 LUX__ASM_ARG, int32_t a1 LUX__ASM_ARG,
+                                                         int32_t a2 LUX__ASM_ARG)
 {
     __asm__ volatile(".syntax unified\n\t"
                      "push {r4, r5, r6, r7, lr}\n\t"
@@ -554,7 +553,6 @@ __attribute__((naked, noinline)) static void plane_small(plane *p PLANE_UNUSED, 
                      "pop {r4, r5, r6, r7, pc}\n\t"
                      ".syntax divided");
 }
-#undef PLANE_UNUSED
 #undef GRADIENT
 #undef DELTA_TIMES
 #undef SMUL64
@@ -598,9 +596,10 @@ static void plane_color(plane *p, const basis *b, int32_t c0, int32_t c1, int32_
 
 /* The plane's value modulo 2^32 (see the top of this file): 32-bit products only, because the exact
  * value reduced modulo 2^32 is the sum of the reduced terms. */
+#define PLANE_FROM(ref, p, di, dr) ((ref) + (p)->gx * (uint32_t)(di) + (p)->gy * (uint32_t)(dr)) /* (another ref) */
 LUX__ALWAYS_INLINE uint32_t plane_at(const plane *p, int32_t di, int32_t dr)
 {
-    return p->ref + p->gx * (uint32_t)di + p->gy * (uint32_t)dr;
+    return PLANE_FROM(p->ref, p, di, dr);
 }
 
 static inline int depth_pass(unsigned func, uint32_t z, uint32_t stored)
@@ -1218,11 +1217,12 @@ LUX__ALWAYS_INLINE int32_t edge32(int32_t ea, int32_t eb, int32_t ox, int32_t oy
     *b = eb * LUX__SUB;
     return ea * ox + eb * oy - top_left_bias(ea, eb);
 }
-LUX__ALWAYS_INLINE int box_edges32(const lux__rtri *t, int x0, int y0, int32_t rowk[3], int32_t a[3], int32_t b[3])
+LUX__ALWAYS_INLINE int box_edges32_of(const lux__rvert *p0, const lux__rvert *p1, const lux__rvert *p2, int x0, int y0,
+                                      int32_t rowk[3], int32_t a[3], int32_t b[3])
 {
     const int32_t cx = x0 * LUX__SUB + HALF, cy = y0 * LUX__SUB + HALF;
-    const int32_t dx0 = cx - t->v[0].x, dy0 = cy - t->v[0].y, dx1 = cx - t->v[1].x, dy1 = cy - t->v[1].y;
-    const int32_t dx2 = cx - t->v[2].x, dy2 = cy - t->v[2].y;
+    const int32_t dx0 = cx - p0->x, dy0 = cy - p0->y, dx1 = cx - p1->x, dy1 = cy - p1->y;
+    const int32_t dx2 = cx - p2->x, dy2 = cy - p2->y;
     const uint32_t h = 0x2000u;
     if ((((uint32_t)dx0 + h) | ((uint32_t)dy0 + h) | ((uint32_t)dx1 + h) | ((uint32_t)dy1 + h) | ((uint32_t)dx2 + h) |
          ((uint32_t)dy2 + h)) >= 2 * h)
@@ -1232,6 +1232,11 @@ LUX__ALWAYS_INLINE int box_edges32(const lux__rtri *t, int x0, int y0, int32_t r
     rowk[1] = edge32(dy2 - dy1, dx1 - dx2, dx1, dy1, &a[1], &b[1]);
     rowk[2] = edge32(dy0 - dy2, dx2 - dx0, dx2, dy2, &a[2], &b[2]);
     return 1;
+}
+/* (t's vertices in their order) */
+LUX__ALWAYS_INLINE int box_edges32(const lux__rtri *t, int x0, int y0, int32_t rowk[3], int32_t a[3], int32_t b[3])
+{
+    return box_edges32_of(&t->v[0], &t->v[1], &t->v[2], x0, y0, rowk, a, b);
 }
 #endif
 
@@ -1459,17 +1464,15 @@ LUX__ALWAYS_INLINE void rows_by_kind(const span_ctx *s, int x0, int x1, int y0, 
                      "19:\n\t"                                                                           \
                      ".word lux__quant56\n\t"                                                            \
                      ".syntax divided")
-#define TRI_UNUSED __attribute__((unused)) /* (a naked function's argument is the assembly's) */
-__attribute__((naked, noinline)) static void tri565_less(tri565 *t TRI_UNUSED) { TRI565_ASM("bhs"); }
-__attribute__((naked, noinline)) static void tri565_lequal(tri565 *t TRI_UNUSED) { TRI565_ASM("bhi"); }
-#undef TRI_UNUSED
+LUX__ASM_FUNCTION static void tri565_less(tri565 *t LUX__ASM_ARG) { TRI565_ASM("bhs"); }
+LUX__ASM_FUNCTION static void tri565_lequal(tri565 *t LUX__ASM_ARG) { TRI565_ASM("bhi"); }
 #undef TRI565_ASM
 #undef TRI565_STEP3
 
 /* tri565's start values for a small box that is the triangle's own at both sides; 0 when its
  * edges do not fit 32-bit words (box_edges32's test; the caller draws it). The vertices are
  * rotated (which keeps each edge and its direction) so that edges 0 and 1 are of one kind and edge
- * 2 the other: the entering pair and the third. The edges' integers are box_edges32's. A band
+ * 2 the other: the entering pair and the third (box_edges32's edges of the rotated vertices). A band
  * that begins where the set-up's last rows ended (s->tr_row: a triangle carried from the band
  * before, frame.c) continues from them: the edges and values at its first row are those, and its
  * edge functions still fit, since every vertex lies within 2^13 sub-pixels of the first band's
@@ -1485,33 +1488,26 @@ static int small_tri565(span_ctx *s, const lux__rtri *t, int x0, int x1, int y0,
             if (l1 == l2) { p0 = v + 1; p1 = v + 2; p2 = v; }
             else { p0 = v + 2; p1 = v; p2 = v + 1; }
         }
-        const int32_t cx = x0 * LUX__SUB + HALF, cy = y0 * LUX__SUB + HALF;
-        const int32_t dx0 = cx - p0->x, dy0 = cy - p0->y, dx1 = cx - p1->x, dy1 = cy - p1->y;
-        const int32_t dx2 = cx - p2->x, dy2 = cy - p2->y;
-        const uint32_t h = 0x2000u;
-        if ((((uint32_t)dx0 + h) | ((uint32_t)dy0 + h) | ((uint32_t)dx1 + h) | ((uint32_t)dy1 + h) | ((uint32_t)dx2 + h) |
-             ((uint32_t)dy2 + h)) >= 2 * h)
-            return 0;
-        int32_t a0, a1, a2;
-        tr->e[0] = edge32(dy1 - dy0, dx0 - dx1, dx0, dy0, &a0, &tr->eb[0]);
-        tr->e[1] = edge32(dy2 - dy1, dx1 - dx2, dx1, dy1, &a1, &tr->eb[1]);
-        tr->e[2] = edge32(dy0 - dy2, dx2 - dx0, dx2, dy2, &a2, &tr->eb[2]);
+        int32_t k[3], a[3], b[3];
+        if (!box_edges32_of(p0, p1, p2, x0, y0, k, a, b)) return 0;
+        tr->e[0] = k[0]; tr->e[1] = k[1]; tr->e[2] = k[2];
+        tr->eb[0] = b[0]; tr->eb[1] = b[1]; tr->eb[2] = b[2];
         const int32_t w = x1 - x0;
-        if (a0 > 0) { /* two left edges: forward from x0, the right one exits */
-            tr->ea[0] = a0; tr->ea[1] = a1; tr->ea[2] = a2;
+        if (a[0] > 0) { /* two left edges: forward from x0, the right one exits */
+            tr->ea[0] = a[0]; tr->ea[1] = a[1]; tr->ea[2] = a[2];
             tr->backward = 0;
         } else { /* two right edges: backward from x1 - 1, the left one exits */
             const int32_t n = w - 1;
-            tr->e[0] += a0 * n; tr->e[1] += a1 * n; tr->e[2] += a2 * n;
-            tr->ea[0] = -a0; tr->ea[1] = -a1; tr->ea[2] = -a2;
+            tr->e[0] += a[0] * n; tr->e[1] += a[1] * n; tr->e[2] += a[2] * n;
+            tr->ea[0] = -a[0]; tr->ea[1] = -a[1]; tr->ea[2] = -a[2];
             tr->backward = 1;
         }
         tr->width = w;
         const int32_t di = x0 - s->i_ref, dr = y0 - s->r_ref;
         tr->v0[0] = plane_at(&s->z, di, dr);
-        tr->v0[1] = s->u.a.c565[0] + s->u.a.c[0].gx * (uint32_t)di + s->u.a.c[0].gy * (uint32_t)dr;
-        tr->v0[2] = s->u.a.c565[1] + s->u.a.c[1].gx * (uint32_t)di + s->u.a.c[1].gy * (uint32_t)dr;
-        tr->v1[0] = s->u.a.c565[2] + s->u.a.c[2].gx * (uint32_t)di + s->u.a.c[2].gy * (uint32_t)dr;
+        tr->v0[1] = PLANE_FROM(s->u.a.c565[0], &s->u.a.c[0], di, dr); /* (the biased references) */
+        tr->v0[2] = PLANE_FROM(s->u.a.c565[1], &s->u.a.c[1], di, dr);
+        tr->v1[0] = PLANE_FROM(s->u.a.c565[2], &s->u.a.c[2], di, dr);
         tr->v0y[0] = s->z.gy;
         tr->v0y[1] = s->u.a.c[0].gy;
         tr->v0y[2] = s->u.a.c[1].gy;
